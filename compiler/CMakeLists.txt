@@ -1,0 +1,29 @@
+# orrery_compiler: XML front-end, geometry, flattening and packing (everything offline).
+add_library(orrery_compiler STATIC
+    ir/diagnostics.cpp
+    xml/scene_reader.cpp
+    geometry/mesh.cpp
+    geometry/face_grid.cpp
+    geometry/plane.cpp
+    geometry/box.cpp
+    geometry/sphere.cpp
+    geometry/cone.cpp
+    geometry/primitive_spec.cpp
+    geometry/model_file.cpp
+    resolve/model_resolver.cpp
+    flatten/flatten.cpp
+    flatten/camera_framing.cpp
+    pack/geometry_packer.cpp
+    pack/command_list.cpp
+    pack/blob_writer.cpp
+    pack/atomic_file.cpp
+    compile.cpp)
+target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(orrery_compiler
+    PUBLIC orrery_glm
+    PRIVATE orrery_schema tinyxml2::tinyxml2 meshoptimizer::meshoptimizer orrery_warnings)
+
+add_executable(orreryc orreryc.cpp)
+target_compile_definitions(orreryc PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(orreryc PRIVATE orrery_compiler orrery_cli orrery_warnings)

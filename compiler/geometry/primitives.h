@@ -1,0 +1,54 @@
+// Primitives: the course's shapes, tessellated as indexed meshes with shared vertices.
+//
+// Each make_* lives in a file of its own and documents its vertex and triangle counts, its UV
+// mapping and its normals. A PrimitiveSpec is a primitive plus its parameters, parsed and
+// checked the same way whether it came from the generator's command line or from a course file
+// name such as sphere_1_10_10.3d.
+#pragma once
+
+#include "geometry/mesh.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+// A square of side `length` in the XZ plane, centred on the origin, `divisions` cells per side.
+Mesh make_plane(float length, int divisions);
+// A cube of side `length` centred on the origin, each face a grid of `divisions`² cells.
+Mesh make_box(float length, int divisions);
+// A sphere of `radius` centred on the origin: `slices` around Y, `stacks` from pole to pole.
+Mesh make_sphere(float radius, int slices, int stacks);
+// A cone with its base of `radius` on the XZ plane and its apex at (0, height, 0).
+Mesh make_cone(float radius, float height, int slices, int stacks);
+
+enum class PrimitiveKind { Plane, Box, Sphere, Cone };
+
+struct PrimitiveSpec {
+    PrimitiveKind kind = PrimitiveKind::Plane;
+    std::vector<double> params; // in the order the course's generator takes them
+};
+
+// The primitive's name as the generator spells it ("plane", "box", ...).
+const char* primitive_name(PrimitiveKind kind);
+// "sphere radius slices stacks": the usage line for one primitive.
+std::string primitive_usage(PrimitiveKind kind);
+// Every primitive's usage, one per line.
+std::string primitive_usage_all();
+
+// Parses `name` and its parameters as the generator takes them. On failure returns nothing and
+// sets `error` to a sentence naming the parameter at fault.
+std::optional<PrimitiveSpec> parse_primitive(const std::string& name,
+                                             const std::vector<std::string>& args,
+                                             std::string& error);
+
+// Triangles the spec will produce, computed without tessellating (for limits).
+uint64_t primitive_triangle_count(const PrimitiveSpec& spec);
+
+Mesh tessellate(const PrimitiveSpec& spec);
+
+// A canonical text for the spec, equal for equal shapes ("sphere 1 10 10").
+std::string primitive_key(const PrimitiveSpec& spec);
+
+} // namespace orrery

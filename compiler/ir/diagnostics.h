@@ -1,0 +1,37 @@
+// Diagnostics: the problems a compile finds, as `file:line: error: message`.
+//
+// Every stage reports into one Diagnostics value that the caller owns and passes down; no
+// stage prints or exits by itself. Must not depend on tinyxml2, GL or the blob format.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+enum class Severity { Warning, Error };
+
+struct Diagnostic {
+    Severity severity = Severity::Error;
+    std::string file;
+    int line = 0; // 0: the problem belongs to the file as a whole
+    std::string message;
+};
+
+// "file:line: error: message" (the line is left out when it is 0).
+std::string format_diagnostic(const Diagnostic& d);
+
+struct Diagnostics {
+    std::vector<Diagnostic> items;
+
+    void error(const std::string& file, int line, std::string message) {
+        items.push_back({Severity::Error, file, line, std::move(message)});
+    }
+    void warning(const std::string& file, int line, std::string message) {
+        items.push_back({Severity::Warning, file, line, std::move(message)});
+    }
+    bool has_errors() const;
+    std::string to_string() const; // every item formatted, one per line
+};
+
+} // namespace orrery

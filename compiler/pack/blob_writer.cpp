@@ -1,0 +1,122 @@
+#include "pack/compiled_scene.h"
+
+#include "orrery_generated.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace orrery {
+namespace {
+
+// FlatBuffers offsets are signed 32-bit: a buffer must stay below 2 GiB.
+constexpr uint64_t kMaxBlobBytes = (uint64_t(1) << 31) - 1;
+// Large arrays are aligned so the runtime can hand them to GL straight from the mapping.
+constexpr size_t kPayloadAlignment = 16;
+
+fb::Vec3 to_fb(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+fb::Vec4 to_fb(const glm::vec4& v) { return {v.x, v.y, v.z, v.w}; }
+fb::Bounds to_fb(const Bounds& b) { return {to_fb(b.min), to_fb(b.max)}; }
+fb::Mat4 to_fb(const glm::mat4& m) {
+    return fb::Mat4(flatbuffers::span<const float, 16>(glm::value_ptr(m), 16));
+}
+
+template <typename Fb, typename T, typename Convert>
+flatbuffers::Offset<flatbuffers::Vector<const Fb*>>
+create_structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items, Convert convert,
+               size_t alignment = 0) {
+    std::vector<Fb> converted;
+    converted.reserve(items.size());
+    for (const T& item : items) converted.push_back(convert(item));
+    if (alignment) fbb.ForceVectorAlignment(converted.size(), sizeof(Fb), alignment);
+    return fbb.CreateVectorOfStructs(converted);
+}
+
+// Everything but the big arrays; an estimate of the bytes it will take, so that the size check
+// happens before the builder allocates.
+uint64_t estimated_size(const CompiledScene& s) {
+    return uint64_t(s.geometry.vertices.size()) * sizeof(fb::Vertex) +
+           uint64_t(s.geometry.indices.size()) * 4 +
+           uint64_t(s.geometry.meshes.size()) * sizeof(fb::Mesh) +
+           uint64_t(s.nodes.size()) * sizeof(fb::Node) +
+           uint64_t(s.materials.size()) * sizeof(fb::Material) +
+           uint64_t(s.commands.draws.size()) * (sizeof(fb::Draw) + sizeof(fb::DrawCommand)) +
+           uint64_t(s.commands.batches.size()) * sizeof(fb::Batch) + 4096;
+}
+
+} // namespace
+
+std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
+    if (estimated_size(s) > kMaxBlobBytes) {
+        error = "the scene needs about " + std::to_string(estimated_size(s) >> 20) +
+                " MiB, more than the 2 GiB a blob can hold";
+        return {};
+    }
+    flatbuffers::FlatBufferBuilder fbb(1 << 16);
+    fbb.ForceDefaults(true); // every field present: byte layout does not depend on values
+
+    auto vertices = create_structs<fb::Vertex>(
+        fbb, s.geometry.vertices,
+        [](const Vertex& v) {
+            return fb::Vertex(to_fb(v.position), to_fb(v.normal),
+                              flatbuffers::span<const float, 2>(glm::value_ptr(v.uv), 2));
+        },
+        kPayloadAlignment);
+    fbb.ForceVectorAlignment(s.geometry.indices.size(), sizeof(uint32_t), kPayloadAlignment);
+    auto indices = fbb.CreateVector(s.geometry.indices);
+    auto meshes = create_structs<fb::Mesh>(fbb, s.geometry.meshes, [](const MeshRange& m) {
+        return fb::Mesh(m.first_index, m.index_count, m.base_vertex, m.vertex_count,
+                        to_fb(m.bounds));
+    });
+    auto nodes = create_structs<fb::Node>(fbb, s.nodes, [](const FlatNode& n) {
+        return fb::Node(n.parent, static_cast<uint32_t>(n.line), to_fb(n.world));
+    });
+    auto materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
+        return fb::Material(to_fb(m.diffuse), to_fb(m.ambient), to_fb(m.specular),
+                            to_fb(m.emissive), m.shininess, m.texture, 0, 0);
+    });
+    auto draws = create_structs<fb::Draw>(fbb, s.commands.draws, [](const FlatDraw& d) {
+        return fb::Draw(d.node, d.mesh, d.material, static_cast<uint32_t>(d.line));
+    });
+    auto commands = create_structs<fb::DrawCommand>(
+        fbb, s.commands.commands,
+        [](const DrawCommand& c) {
+            return fb::DrawCommand(c.count, c.instance_count, c.first_index, c.base_vertex,
+                                   c.base_instance);
+        },
+        kPayloadAlignment);
+    auto batches = create_structs<fb::Batch>(fbb, s.commands.batches, [](const Batch& b) {
+        return fb::Batch(static_cast<fb::Pipeline>(b.pipeline), b.texture, b.first_command,
+                         b.command_count);
+    });
+    auto generator = fbb.CreateString("orreryc " ORRERY_VERSION);
+
+    const fb::Window window(static_cast<uint32_t>(s.window.width),
+                            static_cast<uint32_t>(s.window.height));
+    const fb::Camera camera(to_fb(s.camera.position), to_fb(s.camera.look_at),
+                            to_fb(s.camera.up), s.camera.fov_degrees, s.camera.near,
+                            s.camera.far);
+    const fb::Bounds bounds = to_fb(s.bounds);
+
+    fb::SceneBuilder scene(fbb);
+    scene.add_format_version(static_cast<uint32_t>(fb::FormatVersion::Current));
+    scene.add_generator(generator);
+    scene.add_window(&window);
+    scene.add_camera(&camera);
+    scene.add_vertices(vertices);
+    scene.add_indices(indices);
+    scene.add_meshes(meshes);
+    scene.add_nodes(nodes);
+    scene.add_materials(materials);
+    scene.add_draws(draws);
+    scene.add_commands(commands);
+    scene.add_batches(batches);
+    scene.add_scene_bounds(&bounds);
+    fbb.Finish(scene.Finish(), fb::SceneIdentifier());
+
+    if (fbb.GetSize() > kMaxBlobBytes) {
+        error = "the blob would be larger than the 2 GiB FlatBuffers can address";
+        return {};
+    }
+    return {fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize()};
+}
+
+} // namespace orrery

@@ -1,0 +1,34 @@
+// Model resolution: turns each <model file="..."> of a scene into a mesh, made once per source.
+//
+// A name resolves to (a) an existing .3d file beside the scene, read; else (b) a course name
+// such as sphere_1_10_10.3d, tessellated from the parameters in the name; else it is an error
+// at the model's line. Equal sources (the same file, or the same primitive and parameters)
+// share one mesh. Reads files; knows nothing of transforms, GL or the blob.
+#pragma once
+
+#include "geometry/mesh.h"
+#include "geometry/primitives.h"
+#include "ir/diagnostics.h"
+#include "ir/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+struct ResolvedModels {
+    std::vector<Mesh> meshes;          // one per distinct source
+    std::vector<std::string> keys;     // what each mesh was made from, e.g. "sphere 1 10 10"
+    std::vector<int> model_mesh;       // per Scene::models entry; -1 where it failed
+    std::vector<std::string> inputs;   // every file read, for dependency tracking
+};
+
+// Parses a course model name ("cone_1_2_4_3.3d"). Returns false with `error` empty when the
+// name is not in the course convention at all, or with `error` set when it is but its
+// parameters are wrong.
+bool parse_course_model_name(const std::string& file_name, PrimitiveSpec& spec,
+                             std::string& error);
+
+ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics);
+
+} // namespace orrery

@@ -1,0 +1,20 @@
+# orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
+# windowed front-ends. Links no compiler code, no XML parser and no image decoder.
+add_library(orrery_runtime STATIC
+    blob/mapped_file.cpp
+    blob/blob_verifier.cpp
+    gl/shaders.cpp
+    gl/renderer.cpp
+    headless/egl_context.cpp
+    headless/render_image.cpp
+    headless/png_writer.cpp
+    view/camera.cpp
+    view/viewer.cpp)
+target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orrery_runtime
+    PUBLIC orrery_schema orrery_glm
+    PRIVATE PkgConfig::EPOXY glfw orrery_stb orrery_warnings)
+
+add_executable(orrery orrery.cpp)
+target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
+target_link_libraries(orrery PRIVATE orrery_runtime orrery_cli orrery_warnings)

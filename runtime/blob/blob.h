@@ -1,0 +1,49 @@
+// Blob loading: maps an .orb file and proves it safe to read before anything else touches it.
+//
+// A blob is untrusted input. load_blob runs the FlatBuffers Verifier and then checks every
+// offset, count and index against the array it points into, so that the GL upload and the
+// per-frame replay can read the mapping without another check. Must not call GL.
+#pragma once
+
+#include "orrery_generated.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace orrery {
+
+// A read-only memory mapping of a whole file. Move-only; unmaps on destruction.
+class MappedFile {
+public:
+    static std::optional<MappedFile> open(const std::string& path, std::string& error);
+    MappedFile(MappedFile&& other) noexcept;
+    MappedFile& operator=(MappedFile&& other) noexcept;
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    ~MappedFile();
+
+    const uint8_t* data() const { return data_; }
+    size_t size() const { return size_; }
+
+private:
+    MappedFile(const uint8_t* data, size_t size) : data_(data), size_(size) {}
+    const uint8_t* data_ = nullptr;
+    size_t size_ = 0;
+};
+
+// Checks that `size` bytes at `data` are a complete, consistent blob this runtime can draw.
+// Returns an empty string when they are, otherwise what is wrong, in one sentence. `data`
+// must be aligned to at least 16 bytes (a mapping is page aligned).
+std::string verify_blob(const uint8_t* data, size_t size);
+
+struct Blob {
+    MappedFile file;
+    const fb::Scene* scene = nullptr; // points into `file`; valid while the Blob lives
+};
+
+// Maps and verifies `path`. On failure sets `error` to what is wrong (without the path).
+std::optional<Blob> load_blob(const std::string& path, std::string& error);
+
+} // namespace orrery

@@ -1,0 +1,151 @@
+#include "blob/blob.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace orrery {
+namespace {
+
+constexpr uint32_t kMaxWindowSize = 16384;
+constexpr uintptr_t kPayloadAlignment = 16;
+
+std::string item(const char* what, size_t index) {
+    return std::string(what) + " " + std::to_string(index);
+}
+
+bool finite(const fb::Vec3& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+bool finite(const fb::Mat4& m) {
+    for (uint32_t i = 0; i < 16; ++i)
+        if (!std::isfinite(m.m()->Get(i))) return false;
+    return true;
+}
+
+template <typename T> bool aligned(const flatbuffers::Vector<T>* v) {
+    return reinterpret_cast<uintptr_t>(v->Data()) % kPayloadAlignment == 0;
+}
+
+std::string verify_header(const fb::Scene& s) {
+    if (s.format_version() != static_cast<uint32_t>(fb::FormatVersion::Current))
+        return "format version " + std::to_string(s.format_version()) +
+               ", but this runtime reads version " +
+               std::to_string(static_cast<uint32_t>(fb::FormatVersion::Current)) +
+               ": compile the scene again with this orreryc";
+    if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.meshes() ||
+        !s.nodes() || !s.materials() || !s.draws() || !s.commands() || !s.batches())
+        return "a required section is missing";
+    const fb::Window& w = *s.window();
+    if (w.width() < 1 || w.height() < 1 || w.width() > kMaxWindowSize ||
+        w.height() > kMaxWindowSize)
+        return "the window size is out of range";
+    const fb::Camera& c = *s.camera();
+    if (!finite(c.position()) || !finite(c.look_at()) || !finite(c.up()) ||
+        !(c.fov_y_degrees() > 0 && c.fov_y_degrees() < 180) || !(c.near() > 0) ||
+        !(c.far() > c.near()))
+        return "the camera is invalid";
+    if (!aligned(s.vertices()) || !aligned(s.indices()) || !aligned(s.commands()))
+        return "a GPU buffer is not 16-byte aligned";
+    return {};
+}
+
+std::string verify_meshes(const fb::Scene& s) {
+    const auto& meshes = *s.meshes();
+    const uint64_t index_total = s.indices()->size();
+    const uint64_t vertex_total = s.vertices()->size();
+    const uint32_t* indices = s.indices()->data();
+    for (uint32_t i = 0; i < meshes.size(); ++i) {
+        const fb::Mesh& m = *meshes.Get(i);
+        if (uint64_t(m.first_index()) + m.index_count() > index_total || m.index_count() % 3)
+            return item("mesh", i) + " has an index range outside the index buffer";
+        if (uint64_t(m.base_vertex()) + m.vertex_count() > vertex_total)
+            return item("mesh", i) + " has a vertex range outside the vertex buffer";
+        for (uint32_t k = 0; k < m.index_count(); ++k)
+            if (indices[m.first_index() + k] >= m.vertex_count())
+                return item("mesh", i) + " has an index past its vertices";
+    }
+    return {};
+}
+
+std::string verify_nodes_and_draws(const fb::Scene& s) {
+    const auto& nodes = *s.nodes();
+    for (uint32_t i = 0; i < nodes.size(); ++i) {
+        const fb::Node& n = *nodes.Get(i);
+        if (n.parent() < -1 || n.parent() >= static_cast<int64_t>(i))
+            return item("node", i) + " has a parent that does not come before it";
+        if (!finite(n.world())) return item("node", i) + " has a non-finite matrix";
+    }
+    const auto& materials = *s.materials();
+    for (uint32_t i = 0; i < materials.size(); ++i)
+        if (materials.Get(i)->texture() != -1)
+            return item("material", i) + " refers to a texture that does not exist";
+
+    const auto& draws = *s.draws();
+    const auto& commands = *s.commands();
+    if (commands.size() != draws.size()) return "the draw and command counts differ";
+    for (uint32_t i = 0; i < draws.size(); ++i) {
+        const fb::Draw& d = *draws.Get(i);
+        if (d.node() >= nodes.size() || d.mesh() >= s.meshes()->size() ||
+            d.material() >= materials.size())
+            return item("draw", i) + " refers to a node, mesh or material that does not exist";
+        // The command must draw exactly its mesh: that is what verify_meshes proved safe.
+        const fb::Mesh& m = *s.meshes()->Get(d.mesh());
+        const fb::DrawCommand& c = *commands.Get(i);
+        if (c.count() != m.index_count() || c.first_index() != m.first_index() ||
+            c.base_vertex() != static_cast<int32_t>(m.base_vertex()) || c.instance_count() != 1 ||
+            c.base_instance() != i)
+            return item("draw command", i) + " does not match its mesh";
+    }
+    return {};
+}
+
+std::string verify_batches(const fb::Scene& s) {
+    const auto& batches = *s.batches();
+    uint64_t next = 0;
+    for (uint32_t i = 0; i < batches.size(); ++i) {
+        const fb::Batch& b = *batches.Get(i);
+        if (b.pipeline() != fb::Pipeline::Wireframe)
+            return item("batch", i) + " uses a pipeline this runtime does not know";
+        if (b.texture() != -1) return item("batch", i) + " refers to a texture that does not exist";
+        if (b.first_command() != next)
+            return item("batch", i) + " does not start where the previous batch ends";
+        next = uint64_t(b.first_command()) + b.command_count();
+        if (next > s.commands()->size())
+            return item("batch", i) + " has a command range outside the command list";
+    }
+    if (next != s.commands()->size()) return "some draw commands belong to no batch";
+    return {};
+}
+
+} // namespace
+
+std::string verify_blob(const uint8_t* data, size_t size) {
+    if (size < 8 || !fb::SceneBufferHasIdentifier(data))
+        return std::string("not an Orrery blob (the file identifier '") + fb::SceneIdentifier() +
+               "' is missing)";
+    flatbuffers::Verifier::Options options;
+    options.max_depth = 16;          // the schema nests three deep
+    options.max_tables = 1u << 30;   // one table per blob; vectors of structs are not counted
+    options.check_alignment = true;
+    flatbuffers::Verifier verifier(data, size, options);
+    if (!fb::VerifySceneBuffer(verifier))
+        return "the blob is truncated or corrupted (its tables do not verify)";
+    const fb::Scene& scene = *fb::GetScene(data);
+    for (auto check : {verify_header, verify_meshes, verify_nodes_and_draws, verify_batches}) {
+        std::string error = check(scene);
+        if (!error.empty()) return error;
+    }
+    return {};
+}
+
+std::optional<Blob> load_blob(const std::string& path, std::string& error) {
+    std::optional<MappedFile> file = MappedFile::open(path, error);
+    if (!file) return std::nullopt;
+    error = verify_blob(file->data(), file->size());
+    if (!error.empty()) return std::nullopt;
+    const fb::Scene* scene = fb::GetScene(file->data());
+    return Blob{std::move(*file), scene};
+}
+
+} // namespace orrery

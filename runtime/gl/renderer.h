@@ -1,0 +1,58 @@
+// Renderer: uploads a verified blob into GL buffers once and replays its command list.
+//
+// Needs a current OpenGL 4.5 core context (window or headless: the renderer does not care).
+// Per frame it updates one small uniform buffer and issues one glMultiDrawElementsIndirect per
+// batch, straight from the uploaded command buffer: no tree walk, no per-object dispatch, no
+// allocation. Must not read files or decode anything: the blob is all it knows.
+#pragma once
+
+#include "orrery_generated.h"
+
+#include <glm/mat4x4.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+struct FrameParams {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    int width = 1; // viewport, in pixels
+    int height = 1;
+    bool axes = false; // X, Y, Z from −100 to 100 in red, green, blue
+};
+
+struct FrameStats {
+    uint32_t draw_calls = 0; // GL draw calls issued, axes included
+    uint64_t triangles = 0;
+};
+
+class Renderer {
+public:
+    // Uploads `scene` (which must have passed verify_blob). Returns null with `error` set when
+    // the context lacks what the renderer needs or a shader fails to build.
+    static std::unique_ptr<Renderer> create(const fb::Scene& scene, std::string& error);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    FrameStats draw_frame(const FrameParams& params);
+
+private:
+    Renderer() = default;
+    struct BatchRange {
+        uint32_t first_command;
+        uint32_t command_count;
+    };
+    std::vector<BatchRange> batches_;
+    uint64_t triangles_ = 0;
+    uint32_t vao_ = 0, empty_vao_ = 0;
+    uint32_t vertex_buffer_ = 0, index_buffer_ = 0, draw_id_buffer_ = 0, command_buffer_ = 0;
+    uint32_t world_buffer_ = 0, draw_buffer_ = 0, frame_buffer_ = 0;
+    uint32_t wireframe_program_ = 0, axes_program_ = 0;
+};
+
+} // namespace orrery

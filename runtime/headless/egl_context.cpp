@@ -1,0 +1,69 @@
+#include "headless/headless.h"
+
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+
+namespace orrery {
+
+std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) {
+    // The surfaceless platform needs no X server and no DRM device: it is what CI has.
+    // eglGetDisplay(EGL_DEFAULT_DISPLAY) would pick X11 and fail without a DISPLAY.
+    EGLDisplay display = EGL_NO_DISPLAY;
+    if (epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
+        display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                           nullptr);
+    if (display == EGL_NO_DISPLAY) {
+        error = "no EGL surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)";
+        return nullptr;
+    }
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(display, &major, &minor)) {
+        error = "eglInitialize failed";
+        return nullptr;
+    }
+    std::unique_ptr<HeadlessContext> out(new HeadlessContext());
+    out->display_ = display;
+    if (!eglBindAPI(EGL_OPENGL_API)) {
+        error = "EGL cannot bind the desktop OpenGL API";
+        return nullptr;
+    }
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    // Surfaceless contexts render into FBOs; a config is still needed to create one.
+    if (!eglChooseConfig(display, config_attribs, &config, 1, &count) || count < 1) {
+        const EGLint any[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+        if (!eglChooseConfig(display, any, &config, 1, &count) || count < 1) config = nullptr;
+    }
+    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
+                                      EGL_CONTEXT_MINOR_VERSION, 5,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
+    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
+    if (context == EGL_NO_CONTEXT) {
+        error = "cannot create an OpenGL 4.5 core context through EGL";
+        return nullptr;
+    }
+    out->context_ = context;
+    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+        error = "cannot make the EGL context current without a surface";
+        return nullptr;
+    }
+    return out;
+}
+
+HeadlessContext::~HeadlessContext() {
+    if (!display_) return;
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+}
+
+std::string HeadlessContext::renderer_name() const {
+    const GLubyte* name = glGetString(GL_RENDERER);
+    return name ? reinterpret_cast<const char*>(name) : "";
+}
+
+} // namespace orrery

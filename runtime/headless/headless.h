@@ -1,0 +1,61 @@
+// Headless rendering: an OpenGL 4.5 core context with no window, no display and no GPU
+// (EGL's surfaceless Mesa platform, llvmpipe), and frames read back as images.
+//
+// This is `orrery render` and every pixel test. It owns no global state: a HeadlessContext is
+// an object, current on the thread that made it while it lives.
+#pragma once
+
+#include "orrery_generated.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+class HeadlessContext {
+public:
+    static std::unique_ptr<HeadlessContext> create(std::string& error);
+    ~HeadlessContext();
+    HeadlessContext(const HeadlessContext&) = delete;
+    HeadlessContext& operator=(const HeadlessContext&) = delete;
+    std::string renderer_name() const; // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+private:
+    HeadlessContext() = default;
+    void* display_ = nullptr;
+    void* context_ = nullptr;
+};
+
+// RGBA8, top row first (as image files store it).
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> rgba;
+    const uint8_t* pixel(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
+};
+
+struct RenderRequest {
+    int width = 0; // 0: the blob's window size
+    int height = 0;
+    double time = 0.0; // seconds since the animation started
+    bool axes = false;
+};
+
+struct RenderResult {
+    Image image;
+    uint32_t draw_calls = 0;
+    uint64_t triangles = 0;
+};
+
+// Renders one frame of `scene` (already verified) from its own camera into an offscreen
+// framebuffer and reads it back. Needs a current context (a HeadlessContext or a window's).
+std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderRequest& request,
+                                         std::string& error);
+
+// Writes `image` as a PNG; returns false with `error` set on failure.
+bool write_png(const std::string& path, const Image& image, std::string& error);
+
+} // namespace orrery

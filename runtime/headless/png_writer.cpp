@@ -1,0 +1,40 @@
+// The runtime encodes PNGs (screenshots, `orrery render`) but never decodes an image.
+#include "headless/headless.h"
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#endif
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <cstdio>
+#include <filesystem>
+
+namespace orrery {
+
+bool write_png(const std::string& path, const Image& image, std::string& error) {
+    // Encode beside the target and rename, so a failed write leaves no partial image.
+    const std::string temp = path + ".tmp";
+    if (!stbi_write_png(temp.c_str(), image.width, image.height, 4, image.rgba.data(),
+                        image.width * 4)) {
+        error = "cannot write the PNG";
+        std::remove(temp.c_str());
+        return false;
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        error = "cannot write the PNG: " + ec.message();
+        std::remove(temp.c_str());
+        return false;
+    }
+    return true;
+}
+
+} // namespace orrery

@@ -1,0 +1,90 @@
+// orrery: draws a compiled .orb blob, in a window (`view`) or headless to a PNG (`render`).
+#include "blob/blob.h"
+#include "headless/headless.h"
+#include "view/viewer.h"
+
+#include "cli_main.h"
+
+#include <iostream>
+#include <regex>
+
+namespace {
+
+bool parse_size(const std::string& text, int& width, int& height) {
+    std::smatch m;
+    static const std::regex pattern(R"((\d{1,5})[xX](\d{1,5}))");
+    if (!std::regex_match(text, m, pattern)) return false;
+    width = std::stoi(m[1]);
+    height = std::stoi(m[2]);
+    return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
+}
+
+int render(const orrery::Blob& blob, const std::string& input, const std::string& output,
+           const orrery::RenderRequest& request, bool stats) {
+    std::string error;
+    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
+    if (!context) {
+        std::cerr << "orrery: error: " << error << "\n";
+        return orrery::kExitBadInput;
+    }
+    std::optional<orrery::RenderResult> result =
+        orrery::render_image(*blob.scene, request, error);
+    if (!result) {
+        std::cerr << input << ": error: " << error << "\n";
+        return orrery::kExitBadInput;
+    }
+    if (!orrery::write_png(output, result->image, error)) {
+        std::cerr << output << ": error: " << error << "\n";
+        return orrery::kExitBadInput;
+    }
+    if (stats)
+        std::cout << "draw calls: " << result->draw_calls << "\ntriangles: " << result->triangles
+                  << "\n";
+    return orrery::kExitOk;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"orrery: draws a compiled scene (.orb)"};
+    app.set_version_flag("--version", "orrery " ORRERY_VERSION);
+    app.require_subcommand(1);
+
+    std::string input, output, size;
+    bool axes = false, stats = false;
+    double time = 0.0;
+
+    CLI::App* view = app.add_subcommand("view", "open the scene in a window");
+    view->add_option("scene", input, "compiled scene (.orb)")->required();
+    view->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
+
+    CLI::App* render_cmd = app.add_subcommand("render", "render one frame headless to a PNG");
+    render_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
+    render_cmd->add_option("-o,--output", output, "PNG to write")->required();
+    render_cmd->add_option("--size", size, "frame size WxH (default: the scene's <window>)");
+    render_cmd->add_option("--time", time, "seconds since the animation started (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    render_cmd->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
+    render_cmd->add_flag("--stats", stats, "print draw calls and triangles");
+
+    if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
+
+    orrery::RenderRequest request;
+    request.axes = axes;
+    request.time = time;
+    if (!size.empty() && !parse_size(size, request.width, request.height)) {
+        std::cerr << "orrery: error: --size must be WIDTHxHEIGHT between 1x1 and 16384x16384, "
+                     "not '"
+                  << size << "'\n";
+        return orrery::kExitBadUsage;
+    }
+
+    std::string error;
+    std::optional<orrery::Blob> blob = orrery::load_blob(input, error);
+    if (!blob) {
+        std::cerr << input << ": error: " << error << "\n";
+        return orrery::kExitBadInput;
+    }
+    if (*view) return orrery::run_viewer(*blob, "orrery - " + input, {axes});
+    return render(*blob, input, output, request, stats);
+}

@@ -1,0 +1,16 @@
+# orrery_schema: runs flatc on orrery.fbs at build time; both compiler and runtime include
+# the generated orrery_generated.h through this target and nothing else.
+set(_generated ${CMAKE_CURRENT_BINARY_DIR}/include/orrery_generated.h)
+add_custom_command(
+    OUTPUT ${_generated}
+    COMMAND flatbuffers::flatc --cpp --scoped-enums -o ${CMAKE_CURRENT_BINARY_DIR}/include
+            ${CMAKE_CURRENT_SOURCE_DIR}/orrery.fbs
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/orrery.fbs flatbuffers::flatc
+    COMMENT "flatc orrery.fbs"
+    VERBATIM)
+add_custom_target(orrery_schema_generate DEPENDS ${_generated})
+
+add_library(orrery_schema INTERFACE)
+add_dependencies(orrery_schema orrery_schema_generate)
+target_include_directories(orrery_schema INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(orrery_schema INTERFACE flatbuffers::flatbuffers)
