@@ -14,14 +14,14 @@ namespace {
 
 // A scene of `count` groups in a grid, each drawing one of three spheres.
 std::string write_grid_scene(int count) {
-    const std::string path = std::string(ORRERY_BENCH_TMP_DIR) + "/grid_" + std::to_string(count) +
-                             ".xml";
+    const std::string path =
+        std::string(ORRERY_BENCH_TMP_DIR) + "/grid_" + std::to_string(count) + ".xml";
     std::ofstream out(path);
     out << "<world><camera><position x='0' y='50' z='50'/><lookAt x='0' y='0' z='0'/></camera>"
            "<group>\n";
     for (int i = 0; i < count; ++i)
-        out << "<group><transform><translate x='" << (i % 100) * 3 << "' y='0' z='"
-            << (i / 100) * 3 << "'/></transform><models><model file='sphere_1_" << 16 + (i % 3) * 8
+        out << "<group><transform><translate x='" << (i % 100) * 3 << "' y='0' z='" << (i / 100) * 3
+            << "'/></transform><models><model file='sphere_1_" << 16 + (i % 3) * 8
             << "_16.3d'/></models></group>\n";
     out << "</group></world>\n";
     return path;
@@ -29,7 +29,8 @@ std::string write_grid_scene(int count) {
 
 void BM_TessellateSphere(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
-    for (auto _ : state) benchmark::DoNotOptimize(orrery::make_sphere(1.0f, n, n));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(orrery::make_sphere(1.0f, n, n));
     state.SetItemsProcessed(state.iterations() * 2 * n * (n - 1));
 }
 BENCHMARK(BM_TessellateSphere)->Arg(32)->Arg(256)->Unit(benchmark::kMicrosecond);
@@ -52,7 +53,8 @@ void BM_LoadAndVerify(benchmark::State& state) {
         .write(reinterpret_cast<const char*>(result.blob.data()),
                static_cast<std::streamsize>(result.blob.size()));
     std::string error;
-    for (auto _ : state) benchmark::DoNotOptimize(orrery::load_blob(blob, error));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(orrery::load_blob(blob, error));
     state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(result.blob.size()));
 }
 BENCHMARK(BM_LoadAndVerify)->Arg(100)->Arg(2000)->Unit(benchmark::kMicrosecond);

@@ -24,7 +24,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     out.geometry = pack_geometry(models.meshes);
 
     std::vector<Bounds> bounds;
-    for (const MeshRange& m : out.geometry.meshes) bounds.push_back(m.bounds);
+    for (const MeshRange& m : out.geometry.meshes)
+        bounds.push_back(m.bounds);
     std::vector<FlatDraw> draws = make_draws(scene.models, models.model_mesh);
     const SceneBounds world = scene_bounds(out.nodes, draws, bounds);
     out.bounds = world.bounds;

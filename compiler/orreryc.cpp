@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
     orrery::Diagnostics diagnostics;
     orrery::CompileResult result = orrery::compile_scene(input, diagnostics);
     if (werror)
-        for (orrery::Diagnostic& d : diagnostics.items) d.severity = orrery::Severity::Error;
+        for (orrery::Diagnostic& d : diagnostics.items)
+            d.severity = orrery::Severity::Error;
     print_diagnostics(diagnostics);
 
     std::string error;

@@ -27,8 +27,7 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
         std::cerr << "orrery: error: " << error << "\n";
         return orrery::kExitBadInput;
     }
-    std::optional<orrery::RenderResult> result =
-        orrery::render_image(*blob.scene, request, error);
+    std::optional<orrery::RenderResult> result = orrery::render_image(*blob.scene, request, error);
     if (!result) {
         std::cerr << input << ": error: " << error << "\n";
         return orrery::kExitBadInput;

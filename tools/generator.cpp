@@ -9,8 +9,7 @@
 
 int main(int argc, char** argv) {
     CLI::App app{"generator: writes a course primitive as a .3d model file\n\nprimitives:\n" +
-                 orrery::primitive_usage_all() +
-                 "\nexample: generator sphere 1 10 10 sphere.3d"};
+                 orrery::primitive_usage_all() + "\nexample: generator sphere 1 10 10 sphere.3d"};
     app.set_version_flag("--version", "generator " ORRERY_VERSION);
     std::string primitive;
     std::vector<std::string> rest;

@@ -9,11 +9,15 @@ glm::mat4 local_matrix(const std::vector<TransformOp>& transforms) {
     glm::mat4 m(1.0f);
     for (const TransformOp& op : transforms) {
         switch (op.kind) {
-        case TransformKind::Translate: m = glm::translate(m, op.vector); break;
+        case TransformKind::Translate:
+            m = glm::translate(m, op.vector);
+            break;
         case TransformKind::Rotate:
             m = glm::rotate(m, glm::radians(op.angle_degrees), glm::normalize(op.vector));
             break;
-        case TransformKind::Scale: m = glm::scale(m, op.vector); break;
+        case TransformKind::Scale:
+            m = glm::scale(m, op.vector);
+            break;
         }
     }
     return m;

@@ -16,7 +16,8 @@ Mesh make_box(float length, int divisions) {
         {2, -1.0f, 0, -1.0f, 1, 1.0f, 1.0f}, // −Z
     };
     Mesh mesh;
-    for (const FaceGrid& face : kFaces) append_face_grid(mesh, face, length, divisions);
+    for (const FaceGrid& face : kFaces)
+        append_face_grid(mesh, face, length, divisions);
     return mesh;
 }
 

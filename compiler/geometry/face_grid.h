@@ -6,8 +6,9 @@
 namespace orrery {
 
 // One face of an axis-aligned square of side `length`, facing `normal_sign` along axis
-// `normal_axis` and lying at `offset`·length/2 along it (1 for a box face, 0 for a plane). The grid runs along `u_axis` (u_sign) and `v_axis` (v_sign), which must satisfy
-// u × v = normal so that triangles are counter-clockwise seen from outside.
+// `normal_axis` and lying at `offset`·length/2 along it (1 for a box face, 0 for a plane). The grid
+// runs along `u_axis` (u_sign) and `v_axis` (v_sign), which must satisfy u × v = normal so that
+// triangles are counter-clockwise seen from outside.
 struct FaceGrid {
     int normal_axis;
     float normal_sign;

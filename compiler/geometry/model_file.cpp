@@ -29,7 +29,8 @@ struct LineCursor {
             stop = line_end;
             p = nl ? nl + 1 : end;
             ++line;
-            while (begin < stop && (*begin == ' ' || *begin == '\t')) ++begin;
+            while (begin < stop && (*begin == ' ' || *begin == '\t'))
+                ++begin;
             while (stop > begin && (stop[-1] == '\r' || stop[-1] == ' ' || stop[-1] == '\t'))
                 --stop;
             if (begin < stop && *begin != '#') return true;
@@ -48,7 +49,8 @@ bool read_floats(const char* begin, const char* stop, float* out, int count) {
         if (next == s || errno == ERANGE || !std::isfinite(out[i])) return false;
         s = next;
     }
-    while (*s == ' ' || *s == '\t') ++s;
+    while (*s == ' ' || *s == '\t')
+        ++s;
     return *s == '\0';
 }
 
@@ -61,7 +63,8 @@ bool read_count(const char* begin, const char* stop, const char* keyword, uint64
     errno = 0;
     unsigned long long value = std::strtoull(s, &next, 10);
     if (next == s || errno == ERANGE || *s == '-') return false;
-    while (*next == ' ' || *next == '\t') ++next;
+    while (*next == ' ' || *next == '\t')
+        ++next;
     if (*next != '\0') return false;
     out = value;
     return true;
@@ -78,8 +81,8 @@ std::string format_3d(const Mesh& mesh, const std::string& comment) {
     char buffer[256];
     for (const Vertex& v : mesh.vertices) {
         std::snprintf(buffer, sizeof buffer, "%.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n",
-                      v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y,
-                      v.normal.z, v.uv.x, v.uv.y);
+                      v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
+                      v.uv.x, v.uv.y);
         out += buffer;
     }
     out += "triangles " + std::to_string(mesh.indices.size() / 3) + "\n";

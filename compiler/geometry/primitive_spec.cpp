@@ -60,23 +60,26 @@ std::string format_number(double value) {
 
 } // namespace
 
-const char* primitive_name(PrimitiveKind kind) { return info(kind).name; }
+const char* primitive_name(PrimitiveKind kind) {
+    return info(kind).name;
+}
 
 std::string primitive_usage(PrimitiveKind kind) {
     std::string usage = info(kind).name;
-    for (const ParamInfo& p : info(kind).params) usage += std::string(" ") + p.name;
+    for (const ParamInfo& p : info(kind).params)
+        usage += std::string(" ") + p.name;
     return usage;
 }
 
 std::string primitive_usage_all() {
     std::string out;
-    for (const PrimitiveInfo& p : primitive_table()) out += primitive_usage(p.kind) + "\n";
+    for (const PrimitiveInfo& p : primitive_table())
+        out += primitive_usage(p.kind) + "\n";
     return out;
 }
 
-std::optional<PrimitiveSpec> parse_primitive(const std::string& name,
-                                             const std::vector<std::string>& args,
-                                             std::string& error) {
+std::optional<PrimitiveSpec>
+parse_primitive(const std::string& name, const std::vector<std::string>& args, std::string& error) {
     const PrimitiveInfo* found = nullptr;
     for (const PrimitiveInfo& p : primitive_table())
         if (name == p.name) found = &p;
@@ -98,9 +101,8 @@ std::optional<PrimitiveSpec> parse_primitive(const std::string& name,
             return std::nullopt;
         }
         if (p.integer && (value != std::floor(value) || value < p.min || value > kMaxDivisions)) {
-            error = name + " " + p.name + " must be a whole number from " +
-                    format_number(p.min) + " to " + std::to_string(kMaxDivisions) + ", not '" +
-                    args[i] + "'";
+            error = name + " " + p.name + " must be a whole number from " + format_number(p.min) +
+                    " to " + std::to_string(kMaxDivisions) + ", not '" + args[i] + "'";
             return std::nullopt;
         }
         if (!p.integer && !(value > p.min)) {
@@ -115,10 +117,14 @@ std::optional<PrimitiveSpec> parse_primitive(const std::string& name,
 uint64_t primitive_triangle_count(const PrimitiveSpec& spec) {
     auto n = [&](size_t i) { return static_cast<uint64_t>(spec.params[i]); };
     switch (spec.kind) {
-    case PrimitiveKind::Plane: return 2 * n(1) * n(1);
-    case PrimitiveKind::Box: return 12 * n(1) * n(1);
-    case PrimitiveKind::Sphere: return 2 * n(1) * (n(2) - 1);
-    case PrimitiveKind::Cone: return 2 * n(2) * n(3);
+    case PrimitiveKind::Plane:
+        return 2 * n(1) * n(1);
+    case PrimitiveKind::Box:
+        return 12 * n(1) * n(1);
+    case PrimitiveKind::Sphere:
+        return 2 * n(1) * (n(2) - 1);
+    case PrimitiveKind::Cone:
+        return 2 * n(2) * n(3);
     }
     return 0;
 }
@@ -127,17 +133,22 @@ Mesh tessellate(const PrimitiveSpec& spec) {
     auto f = [&](size_t i) { return static_cast<float>(spec.params[i]); };
     auto n = [&](size_t i) { return static_cast<int>(spec.params[i]); };
     switch (spec.kind) {
-    case PrimitiveKind::Plane: return make_plane(f(0), n(1));
-    case PrimitiveKind::Box: return make_box(f(0), n(1));
-    case PrimitiveKind::Sphere: return make_sphere(f(0), n(1), n(2));
-    case PrimitiveKind::Cone: return make_cone(f(0), f(1), n(2), n(3));
+    case PrimitiveKind::Plane:
+        return make_plane(f(0), n(1));
+    case PrimitiveKind::Box:
+        return make_box(f(0), n(1));
+    case PrimitiveKind::Sphere:
+        return make_sphere(f(0), n(1), n(2));
+    case PrimitiveKind::Cone:
+        return make_cone(f(0), f(1), n(2), n(3));
     }
     return {};
 }
 
 std::string primitive_key(const PrimitiveSpec& spec) {
     std::string key = primitive_name(spec.kind);
-    for (double p : spec.params) key += " " + format_number(p);
+    for (double p : spec.params)
+        key += " " + format_number(p);
     return key;
 }
 

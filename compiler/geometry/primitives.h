@@ -39,9 +39,8 @@ std::string primitive_usage_all();
 
 // Parses `name` and its parameters as the generator takes them. On failure returns nothing and
 // sets `error` to a sentence naming the parameter at fault.
-std::optional<PrimitiveSpec> parse_primitive(const std::string& name,
-                                             const std::vector<std::string>& args,
-                                             std::string& error);
+std::optional<PrimitiveSpec>
+parse_primitive(const std::string& name, const std::vector<std::string>& args, std::string& error);
 
 // Triangles the spec will produce, computed without tessellating (for limits).
 uint64_t primitive_triangle_count(const PrimitiveSpec& spec);

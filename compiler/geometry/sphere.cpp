@@ -34,12 +34,15 @@ Mesh make_sphere(float radius, int slices, int stacks) {
     };
 
     const uint32_t south = 0;
-    for (int i = 0; i < slices; ++i) mesh.vertices.push_back(pole_vertex(i, -1.0f));
+    for (int i = 0; i < slices; ++i)
+        mesh.vertices.push_back(pole_vertex(i, -1.0f));
     const uint32_t rings = static_cast<uint32_t>(mesh.vertices.size());
     for (int j = 1; j < stacks; ++j)
-        for (int i = 0; i <= slices; ++i) mesh.vertices.push_back(ring_vertex(i, j));
+        for (int i = 0; i <= slices; ++i)
+            mesh.vertices.push_back(ring_vertex(i, j));
     const uint32_t north = static_cast<uint32_t>(mesh.vertices.size());
-    for (int i = 0; i < slices; ++i) mesh.vertices.push_back(pole_vertex(i, 1.0f));
+    for (int i = 0; i < slices; ++i)
+        mesh.vertices.push_back(pole_vertex(i, 1.0f));
 
     const uint32_t inner = static_cast<uint32_t>(stacks) - 1; // rings between the poles
     for (uint32_t i = 0; i < static_cast<uint32_t>(slices); ++i) {

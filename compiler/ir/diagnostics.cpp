@@ -18,7 +18,8 @@ bool Diagnostics::has_errors() const {
 
 std::string Diagnostics::to_string() const {
     std::string out;
-    for (const Diagnostic& d : items) out += format_diagnostic(d) + "\n";
+    for (const Diagnostic& d : items)
+        out += format_diagnostic(d) + "\n";
     return out;
 }
 

@@ -12,9 +12,15 @@ constexpr uint64_t kMaxBlobBytes = (uint64_t(1) << 31) - 1;
 // Large arrays are aligned so the runtime can hand them to GL straight from the mapping.
 constexpr size_t kPayloadAlignment = 16;
 
-fb::Vec3 to_fb(const glm::vec3& v) { return {v.x, v.y, v.z}; }
-fb::Vec4 to_fb(const glm::vec4& v) { return {v.x, v.y, v.z, v.w}; }
-fb::Bounds to_fb(const Bounds& b) { return {to_fb(b.min), to_fb(b.max)}; }
+fb::Vec3 to_fb(const glm::vec3& v) {
+    return {v.x, v.y, v.z};
+}
+fb::Vec4 to_fb(const glm::vec4& v) {
+    return {v.x, v.y, v.z, v.w};
+}
+fb::Bounds to_fb(const Bounds& b) {
+    return {to_fb(b.min), to_fb(b.max)};
+}
 fb::Mat4 to_fb(const glm::mat4& m) {
     return fb::Mat4(flatbuffers::span<const float, 16>(glm::value_ptr(m), 16));
 }
@@ -25,7 +31,8 @@ create_structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items,
                size_t alignment = 0) {
     std::vector<Fb> converted;
     converted.reserve(items.size());
-    for (const T& item : items) converted.push_back(convert(item));
+    for (const T& item : items)
+        converted.push_back(convert(item));
     if (alignment) fbb.ForceVectorAlignment(converted.size(), sizeof(Fb), alignment);
     return fbb.CreateVectorOfStructs(converted);
 }
@@ -91,9 +98,8 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
 
     const fb::Window window(static_cast<uint32_t>(s.window.width),
                             static_cast<uint32_t>(s.window.height));
-    const fb::Camera camera(to_fb(s.camera.position), to_fb(s.camera.look_at),
-                            to_fb(s.camera.up), s.camera.fov_degrees, s.camera.near,
-                            s.camera.far);
+    const fb::Camera camera(to_fb(s.camera.position), to_fb(s.camera.look_at), to_fb(s.camera.up),
+                            s.camera.fov_degrees, s.camera.near, s.camera.far);
     const fb::Bounds bounds = to_fb(s.bounds);
 
     fb::SceneBuilder scene(fbb);

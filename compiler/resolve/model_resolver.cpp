@@ -20,7 +20,8 @@ std::vector<std::string> split(const std::string& text, char separator) {
     std::vector<std::string> parts;
     std::string part;
     std::istringstream in(text);
-    while (std::getline(in, part, separator)) parts.push_back(part);
+    while (std::getline(in, part, separator))
+        parts.push_back(part);
     return parts;
 }
 
@@ -111,12 +112,14 @@ ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics) {
                     mesh = add_mesh(key, tessellate(spec));
             } else if (!error.empty()) {
                 diagnostics.error(scene.path, model.line,
-                                  "model '" + model.file + "' is not a file, and as a course "
-                                  "name it is wrong: " + error);
+                                  "model '" + model.file +
+                                      "' is not a file, and as a course "
+                                      "name it is wrong: " +
+                                      error);
             } else {
                 diagnostics.error(scene.path, model.line,
-                                  "cannot find '" + model.file + "' (looked for " +
-                                      path.string() + "; a course name such as "
+                                  "cannot find '" + model.file + "' (looked for " + path.string() +
+                                      "; a course name such as "
                                       "sphere_1_10_10.3d or box_2_3.3d is made automatically)");
             }
         }

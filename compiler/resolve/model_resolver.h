@@ -17,17 +17,16 @@
 namespace orrery {
 
 struct ResolvedModels {
-    std::vector<Mesh> meshes;          // one per distinct source
-    std::vector<std::string> keys;     // what each mesh was made from, e.g. "sphere 1 10 10"
-    std::vector<int> model_mesh;       // per Scene::models entry; -1 where it failed
-    std::vector<std::string> inputs;   // every file read, for dependency tracking
+    std::vector<Mesh> meshes;        // one per distinct source
+    std::vector<std::string> keys;   // what each mesh was made from, e.g. "sphere 1 10 10"
+    std::vector<int> model_mesh;     // per Scene::models entry; -1 where it failed
+    std::vector<std::string> inputs; // every file read, for dependency tracking
 };
 
 // Parses a course model name ("cone_1_2_4_3.3d"). Returns false with `error` empty when the
 // name is not in the course convention at all, or with `error` set when it is but its
 // parameters are wrong.
-bool parse_course_model_name(const std::string& file_name, PrimitiveSpec& spec,
-                             std::string& error);
+bool parse_course_model_name(const std::string& file_name, PrimitiveSpec& spec, std::string& error);
 
 ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics);
 

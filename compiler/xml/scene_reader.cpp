@@ -33,7 +33,8 @@ bool parse_float(const char* text, float& out) {
     char* end = nullptr;
     double value = std::strtod(text, &end);
     if (end == text || errno == ERANGE) return false;
-    while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r') ++end;
+    while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r')
+        ++end;
     if (*end != '\0' || !std::isfinite(value)) return false;
     out = static_cast<float>(value);
     return true;
@@ -61,7 +62,8 @@ void warn_unknown_attributes(Reader& r, const XMLElement* e,
                              std::initializer_list<const char*> known) {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
         bool found = false;
-        for (const char* k : known) found = found || std::string(a->Name()) == k;
+        for (const char* k : known)
+            found = found || std::string(a->Name()) == k;
         if (!found)
             r.warning(e, std::string("unknown attribute '") + a->Name() + "' on <" + e->Name() +
                              "> is ignored");
@@ -83,8 +85,8 @@ void warn_stray_text(Reader& r, const XMLElement* parent) {
         std::string value = text->Value();
         if (value.find_first_not_of(" \t\r\n") == std::string::npos) continue;
         r.diagnostics.warning(r.scene.path, n->GetLineNum(),
-                              "unexpected text '" + trimmed(value) + "' inside <" +
-                                  parent->Name() + "> is ignored");
+                              "unexpected text '" + trimmed(value) + "' inside <" + parent->Name() +
+                                  "> is ignored");
     }
 }
 
@@ -125,8 +127,7 @@ void read_camera(Reader& r, const XMLElement* camera) {
             read_float(r, e, "far", c.far);
             if (c.fov_degrees <= 0 || c.fov_degrees >= 180)
                 r.error(e, "<projection> fov must be between 0 and 180 degrees");
-            if (c.near <= 0 || c.far <= c.near)
-                r.error(e, "<projection> needs 0 < near < far");
+            if (c.near <= 0 || c.far <= c.near) r.error(e, "<projection> needs 0 < near < far");
         } else {
             r.warning(e, "unknown element <" + name + "> inside <camera> is ignored");
         }
@@ -209,7 +210,8 @@ void read_group(Reader& r, const XMLElement* e, int parent) {
         else
             r.warning(c, "unknown element <" + name + "> inside <group> is ignored");
     }
-    for (const XMLElement* c : children) read_group(r, c, index);
+    for (const XMLElement* c : children)
+        read_group(r, c, index);
 }
 
 void read_world(Reader& r, const XMLElement* world) {
@@ -232,14 +234,30 @@ void read_world(Reader& r, const XMLElement* world) {
 std::string xml_error_reason(const tinyxml2::XMLDocument& doc) {
     std::string reason;
     switch (doc.ErrorID()) {
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: reason = "an element is closed by the wrong end tag"; break;
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: reason = "an element is not closed or is badly formed"; break;
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: reason = "an attribute is badly formed (name=\"value\")"; break;
-    case tinyxml2::XML_ERROR_PARSING_TEXT: reason = "stray text cannot be read"; break;
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: reason = "a comment is not closed with -->"; break;
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: reason = "the file is empty"; break;
-    case tinyxml2::XML_ERROR_PARSING_DECLARATION: reason = "the <?xml ...?> declaration is badly formed"; break;
-    default: reason = doc.ErrorName(); break;
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+        reason = "an element is closed by the wrong end tag";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+        reason = "an element is not closed or is badly formed";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+        reason = "an attribute is badly formed (name=\"value\")";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+        reason = "stray text cannot be read";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+        reason = "a comment is not closed with -->";
+        break;
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+        reason = "the file is empty";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION:
+        reason = "the <?xml ...?> declaration is badly formed";
+        break;
+    default:
+        reason = doc.ErrorName();
+        break;
     }
     std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
     size_t colon = full.find(": ");

@@ -16,7 +16,7 @@ namespace orrery {
 
 // A read-only memory mapping of a whole file. Move-only; unmaps on destruction.
 class MappedFile {
-public:
+  public:
     static std::optional<MappedFile> open(const std::string& path, std::string& error);
     MappedFile(MappedFile&& other) noexcept;
     MappedFile& operator=(MappedFile&& other) noexcept;
@@ -27,7 +27,7 @@ public:
     const uint8_t* data() const { return data_; }
     size_t size() const { return size_; }
 
-private:
+  private:
     MappedFile(const uint8_t* data, size_t size) : data_(data), size_(size) {}
     const uint8_t* data_ = nullptr;
     size_t size_ = 0;

@@ -33,8 +33,8 @@ std::string verify_header(const fb::Scene& s) {
                ", but this runtime reads version " +
                std::to_string(static_cast<uint32_t>(fb::FormatVersion::Current)) +
                ": compile the scene again with this orreryc";
-    if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.meshes() ||
-        !s.nodes() || !s.materials() || !s.draws() || !s.commands() || !s.batches())
+    if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.meshes() || !s.nodes() ||
+        !s.materials() || !s.draws() || !s.commands() || !s.batches())
         return "a required section is missing";
     const fb::Window& w = *s.window();
     if (w.width() < 1 || w.height() < 1 || w.width() > kMaxWindowSize ||
@@ -125,8 +125,8 @@ std::string verify_blob(const uint8_t* data, size_t size) {
         return std::string("not an Orrery blob (the file identifier '") + fb::SceneIdentifier() +
                "' is missing)";
     flatbuffers::Verifier::Options options;
-    options.max_depth = 16;          // the schema nests three deep
-    options.max_tables = 1u << 30;   // one table per blob; vectors of structs are not counted
+    options.max_depth = 16;        // the schema nests three deep
+    options.max_tables = 1u << 30; // one table per blob; vectors of structs are not counted
     options.check_alignment = true;
     flatbuffers::Verifier verifier(data, size, options);
     if (!fb::VerifySceneBuffer(verifier))

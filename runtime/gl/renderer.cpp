@@ -44,11 +44,11 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
     if (!r->axes_program_) return nullptr;
 
     // The big arrays go to GL exactly as they lie in the mapping.
-    r->vertex_buffer_ = make_buffer(scene.vertices()->Data(),
-                                    scene.vertices()->size() * sizeof(fb::Vertex));
+    r->vertex_buffer_ =
+        make_buffer(scene.vertices()->Data(), scene.vertices()->size() * sizeof(fb::Vertex));
     r->index_buffer_ = make_buffer(scene.indices()->Data(), scene.indices()->size() * 4);
-    r->command_buffer_ = make_buffer(scene.commands()->Data(),
-                                     scene.commands()->size() * sizeof(fb::DrawCommand));
+    r->command_buffer_ =
+        make_buffer(scene.commands()->Data(), scene.commands()->size() * sizeof(fb::DrawCommand));
     r->draw_buffer_ = make_buffer(scene.draws()->Data(), scene.draws()->size() * sizeof(fb::Draw));
 
     // World matrices: the node table interleaves them with parents and lines, so they are
@@ -86,7 +86,8 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
 
     for (const fb::Batch* b : *scene.batches())
         r->batches_.push_back({b->first_command(), b->command_count()});
-    for (const fb::DrawCommand* c : *scene.commands()) r->triangles_ += c->count() / 3;
+    for (const fb::DrawCommand* c : *scene.commands())
+        r->triangles_ += c->count() / 3;
     return r;
 }
 

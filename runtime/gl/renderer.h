@@ -31,7 +31,7 @@ struct FrameStats {
 };
 
 class Renderer {
-public:
+  public:
     // Uploads `scene` (which must have passed verify_blob). Returns null with `error` set when
     // the context lacks what the renderer needs or a shader fails to build.
     static std::unique_ptr<Renderer> create(const fb::Scene& scene, std::string& error);
@@ -41,7 +41,7 @@ public:
 
     FrameStats draw_frame(const FrameParams& params);
 
-private:
+  private:
     Renderer() = default;
     struct BatchRange {
         uint32_t first_command;

@@ -10,8 +10,8 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) {
     // eglGetDisplay(EGL_DEFAULT_DISPLAY) would pick X11 and fail without a DISPLAY.
     EGLDisplay display = EGL_NO_DISPLAY;
     if (epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
-        display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                           nullptr);
+        display =
+            eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display == EGL_NO_DISPLAY) {
         error = "no EGL surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)";
         return nullptr;
@@ -36,8 +36,10 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) {
         const EGLint any[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
         if (!eglChooseConfig(display, any, &config, 1, &count) || count < 1) config = nullptr;
     }
-    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                      EGL_CONTEXT_MINOR_VERSION, 5,
+    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      4,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      5,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                       EGL_NONE};

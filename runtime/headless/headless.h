@@ -16,14 +16,14 @@
 namespace orrery {
 
 class HeadlessContext {
-public:
+  public:
     static std::unique_ptr<HeadlessContext> create(std::string& error);
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
     std::string renderer_name() const; // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
-private:
+  private:
     HeadlessContext() = default;
     void* display_ = nullptr;
     void* context_ = nullptr;

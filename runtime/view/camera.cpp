@@ -61,7 +61,9 @@ FpsCamera FpsCamera::from_pose(const CameraPose& pose) {
     return c;
 }
 
-glm::vec3 FpsCamera::forward() const { return direction(up, yaw, pitch); }
+glm::vec3 FpsCamera::forward() const {
+    return direction(up, yaw, pitch);
+}
 
 void FpsCamera::move(float forward_amount, float right_amount, float upward_amount) {
     const glm::vec3 f = forward();
@@ -74,7 +76,9 @@ void FpsCamera::turn(float yaw_delta, float pitch_delta) {
     pitch = std::clamp(pitch + pitch_delta, -kPitchLimit, kPitchLimit);
 }
 
-CameraPose FpsCamera::pose() const { return {position, position + forward(), up}; }
+CameraPose FpsCamera::pose() const {
+    return {position, position + forward(), up};
+}
 
 OrbitCamera OrbitCamera::from_pose(const CameraPose& pose) {
     OrbitCamera c;
@@ -90,7 +94,9 @@ void OrbitCamera::orbit(float yaw_delta, float pitch_delta) {
     pitch = std::clamp(pitch + pitch_delta, -kPitchLimit, kPitchLimit);
 }
 
-void OrbitCamera::zoom(float steps) { distance = std::max(distance * std::pow(0.9f, steps), 1e-3f); }
+void OrbitCamera::zoom(float steps) {
+    distance = std::max(distance * std::pow(0.9f, steps), 1e-3f);
+}
 
 CameraPose OrbitCamera::pose() const {
     return {target + distance * direction(up, yaw, pitch), target, up};

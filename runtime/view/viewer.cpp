@@ -49,7 +49,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     ViewerState& s = state_of(window);
     switch (key) {
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    case GLFW_KEY_ESCAPE:
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        break;
     case GLFW_KEY_C:
         // Switch without a jump: the new camera starts where the old one is.
         if (s.mode == CameraMode::Fps) {
@@ -61,9 +63,14 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         }
         std::cout << (s.mode == CameraMode::Fps ? "camera: FPS\n" : "camera: orbit\n");
         break;
-    case GLFW_KEY_R: s.reset(); break;
-    case GLFW_KEY_X: s.axes = !s.axes; break;
-    default: break;
+    case GLFW_KEY_R:
+        s.reset();
+        break;
+    case GLFW_KEY_X:
+        s.axes = !s.axes;
+        break;
+    default:
+        break;
     }
 }
 
@@ -122,9 +129,9 @@ int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& 
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     const fb::Scene& scene = *blob.scene;
-    GLFWwindow* window =
-        glfwCreateWindow(static_cast<int>(scene.window()->width()),
-                         static_cast<int>(scene.window()->height()), title.c_str(), nullptr, nullptr);
+    GLFWwindow* window = glfwCreateWindow(static_cast<int>(scene.window()->width()),
+                                          static_cast<int>(scene.window()->height()), title.c_str(),
+                                          nullptr, nullptr);
     if (!window) {
         std::cerr << "orrery: error: cannot create an OpenGL 4.5 core window\n";
         glfwTerminate();
