@@ -2,12 +2,20 @@
 add_library(orrery_compiler STATIC
     ir/diagnostics.cpp
     xml/scene_reader.cpp
+    xml/reader_context.cpp
+    xml/shared_elements.cpp
+    xml/world_reader.cpp
+    xml/scene2017_reader.cpp
     geometry/mesh.cpp
     geometry/face_grid.cpp
     geometry/plane.cpp
     geometry/box.cpp
     geometry/sphere.cpp
     geometry/cone.cpp
+    geometry/torus.cpp
+    geometry/cylinder.cpp
+    geometry/ring.cpp
+    geometry/bezier_patch.cpp
     geometry/primitive_spec.cpp
     geometry/model_file.cpp
     resolve/model_resolver.cpp
@@ -17,12 +25,15 @@ add_library(orrery_compiler STATIC
     pack/command_list.cpp
     pack/blob_writer.cpp
     pack/atomic_file.cpp
+    cook/textures.cpp
+    cook/materials.cpp
     compile.cpp)
 target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
     PUBLIC orrery_glm
-    PRIVATE orrery_schema tinyxml2::tinyxml2 meshoptimizer::meshoptimizer orrery_warnings)
+    PRIVATE orrery_schema orrery_animation orrery_stb tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
+            orrery_warnings)
 
 add_executable(orreryc orreryc.cpp)
 target_compile_definitions(orreryc PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

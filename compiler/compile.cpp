@@ -1,5 +1,6 @@
 #include "compile.h"
 
+#include "cook/cook.h"
 #include "flatten/camera_framing.h"
 #include "flatten/flatten.h"
 #include "resolve/model_resolver.h"
@@ -17,20 +18,29 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     result.inputs.insert(result.inputs.end(), models.inputs.begin(), models.inputs.end());
     if (diagnostics.has_errors()) return result;
 
+    CookedAppearance appearance = cook_appearance(scene, diagnostics);
+    result.inputs.insert(result.inputs.end(), appearance.inputs.begin(), appearance.inputs.end());
+    if (diagnostics.has_errors()) return result;
+
     CompiledScene& out = result.scene;
     out.window = scene.window;
-    out.nodes = flatten_groups(scene.groups);
-    out.materials = {Material{}}; // the statement's default material until <color> is read
+    out.flat = flatten_groups(scene.groups);
+    out.lights = flatten_lights(scene.lights, out.flat);
+    out.materials = std::move(appearance.materials);
+    out.textures = std::move(appearance.textures);
     out.geometry = pack_geometry(models.meshes);
 
     std::vector<Bounds> bounds;
     for (const MeshRange& m : out.geometry.meshes)
         bounds.push_back(m.bounds);
-    std::vector<FlatDraw> draws = make_draws(scene.models, models.model_mesh);
-    const SceneBounds world = scene_bounds(out.nodes, draws, bounds);
+    std::vector<FlatDraw> draws =
+        make_draws(scene.models, out.flat, models.model_mesh, appearance.model_material);
+    const SceneBounds world = scene_bounds(out.flat, draws, bounds);
     out.bounds = world.bounds;
     out.camera = frame_camera(scene.camera, world.bounds, world.valid);
-    out.commands = build_command_list(std::move(draws), out.geometry.meshes, out.materials);
+    const Pipeline pipeline = scene.lights.empty() ? Pipeline::Wireframe : Pipeline::Lit;
+    out.commands =
+        build_command_list(std::move(draws), out.geometry.meshes, out.materials, pipeline);
 
     std::string error;
     result.blob = write_blob(out, error);

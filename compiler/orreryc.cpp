@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     }
     if (verbose) {
         const orrery::CompiledScene& s = result.scene;
-        std::cout << output << ": " << result.blob.size() << " bytes, " << s.nodes.size()
+        std::cout << output << ": " << result.blob.size() << " bytes, " << s.flat.nodes.size()
                   << " nodes, " << s.geometry.meshes.size() << " meshes, "
                   << s.geometry.vertices.size() << " vertices, " << s.geometry.indices.size() / 3
                   << " triangles, " << s.commands.draws.size() << " draws in "

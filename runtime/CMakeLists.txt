@@ -3,6 +3,7 @@
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
     blob/blob_verifier.cpp
+    anim/node_animator.cpp
     gl/shaders.cpp
     gl/renderer.cpp
     headless/egl_context.cpp
@@ -12,7 +13,7 @@ add_library(orrery_runtime STATIC
     view/viewer.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
-    PUBLIC orrery_schema orrery_glm
+    PUBLIC orrery_schema orrery_animation orrery_glm
     PRIVATE PkgConfig::EPOXY glfw orrery_stb orrery_warnings)
 
 add_executable(orrery orrery.cpp)

@@ -65,12 +65,21 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     render_cmd->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
     render_cmd->add_flag("--stats", stats, "print draw calls and triangles");
+    std::string shading = "vertex", polygon = "scene";
+    render_cmd->add_option("--shading", shading, "lighting per vertex (as the course) or fragment")
+        ->check(CLI::IsMember({"vertex", "fragment"}));
+    render_cmd->add_option("--polygon", polygon, "fill or line (default: the scene's look)")
+        ->check(CLI::IsMember({"scene", "fill", "line"}));
 
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
 
     orrery::RenderRequest request;
     request.axes = axes;
     request.time = time;
+    request.shading = shading == "fragment" ? orrery::Shading::Fragment : orrery::Shading::Vertex;
+    request.polygon = polygon == "fill"   ? orrery::PolygonOverride::Fill
+                      : polygon == "line" ? orrery::PolygonOverride::Line
+                                          : orrery::PolygonOverride::Scene;
     if (!size.empty() && !parse_size(size, request.width, request.height)) {
         std::cerr << "orrery: error: --size must be WIDTHxHEIGHT between 1x1 and 16384x16384, "
                      "not '"

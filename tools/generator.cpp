@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "generator " ORRERY_VERSION);
     std::string primitive;
     std::vector<std::string> rest;
-    app.add_option("primitive", primitive, "plane, box, sphere or cone")->required();
+    app.add_option("primitive", primitive, "one of the primitives listed above")->required();
     app.add_option("parameters", rest, "the primitive's parameters, then the output file")
         ->required();
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;

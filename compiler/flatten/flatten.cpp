@@ -1,62 +1,190 @@
 #include "flatten/flatten.h"
 
+#include "animation.h"
+
 #include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+
 namespace orrery {
+namespace {
+
+glm::mat4 static_op_matrix(const TransformOp& op) {
+    switch (op.kind) {
+    case TransformKind::Translate:
+        return glm::translate(glm::mat4(1.0f), op.vector);
+    case TransformKind::Rotate:
+        return glm::rotate(glm::mat4(1.0f), glm::radians(op.angle_degrees),
+                           glm::normalize(op.vector));
+    case TransformKind::Scale:
+        return glm::scale(glm::mat4(1.0f), op.vector);
+    case TransformKind::Spin:
+    case TransformKind::Curve:
+        break;
+    }
+    return glm::mat4(1.0f);
+}
+
+// A group's transforms as ops: each run of static ones folded into one matrix (identity runs
+// dropped), each animated one kept.
+std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
+    std::vector<AnimOp> ops;
+    glm::mat4 run(1.0f);
+    auto flush = [&]() {
+        if (run != glm::mat4(1.0f)) ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, {}});
+        run = glm::mat4(1.0f);
+    };
+    for (const TransformOp& t : transforms) {
+        if (!t.animated()) {
+            run = run * static_op_matrix(t);
+            continue;
+        }
+        flush();
+        AnimOp op;
+        op.period = t.period;
+        if (t.kind == TransformKind::Spin) {
+            op.kind = AnimKind::Spin;
+            op.axis = t.vector;
+        } else {
+            op.kind = AnimKind::Curve;
+            op.align = t.align;
+            op.points = t.points;
+        }
+        ops.push_back(op);
+    }
+    flush();
+    return ops;
+}
+
+glm::mat4 op_matrix(const AnimOp& op, double time) {
+    switch (op.kind) {
+    case AnimKind::Matrix:
+        return op.matrix;
+    case AnimKind::Spin:
+        return anim::spin_matrix(op.axis, op.period, time);
+    case AnimKind::Curve:
+        return anim::curve_matrix(op.points.data(), op.points.size(), op.period, op.align, time);
+    }
+    return glm::mat4(1.0f);
+}
+
+} // namespace
 
 glm::mat4 local_matrix(const std::vector<TransformOp>& transforms) {
     glm::mat4 m(1.0f);
-    for (const TransformOp& op : transforms) {
-        switch (op.kind) {
-        case TransformKind::Translate:
-            m = glm::translate(m, op.vector);
-            break;
-        case TransformKind::Rotate:
-            m = glm::rotate(m, glm::radians(op.angle_degrees), glm::normalize(op.vector));
-            break;
-        case TransformKind::Scale:
-            m = glm::scale(m, op.vector);
-            break;
-        }
-    }
+    for (const TransformOp& op : transforms)
+        m = m * static_op_matrix(op);
     return m;
 }
 
-std::vector<FlatNode> flatten_groups(const std::vector<Group>& groups) {
-    std::vector<FlatNode> nodes;
-    nodes.reserve(groups.size());
-    for (const Group& g : groups) {
-        const glm::mat4 local = local_matrix(g.transforms);
-        const glm::mat4 parent = g.parent >= 0 ? nodes[g.parent].world : glm::mat4(1.0f);
-        nodes.push_back({g.parent, parent * local, g.line});
-    }
-    return nodes;
+glm::mat4 evaluate_node(const FlatNode& node, const std::vector<glm::mat4>& worlds, double time) {
+    if (node.ops.empty()) return node.world;
+    glm::mat4 m = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
+    for (const AnimOp& op : node.ops)
+        m = m * op_matrix(op, time);
+    return m;
 }
 
-std::vector<FlatDraw> make_draws(const std::vector<Model>& models,
-                                 const std::vector<int>& model_mesh) {
+FlatScene flatten_groups(const std::vector<Group>& groups) {
+    // Which groups move: those with an animated transform, and everything below them.
+    std::vector<bool> animated(groups.size(), false);
+    for (size_t i = 0; i < groups.size(); ++i) {
+        const Group& g = groups[i];
+        animated[i] = (g.parent >= 0 && animated[g.parent]) ||
+                      std::any_of(g.transforms.begin(), g.transforms.end(),
+                                  [](const TransformOp& t) { return t.animated(); });
+    }
+    // Static groups first, then animated ones; the IR's parent-first order holds within each
+    // part, and no static group has an animated parent.
+    std::vector<size_t> order;
+    for (size_t i = 0; i < groups.size(); ++i)
+        if (!animated[i]) order.push_back(i);
+    FlatScene flat;
+    flat.first_animated = static_cast<uint32_t>(order.size());
+    for (size_t i = 0; i < groups.size(); ++i)
+        if (animated[i]) order.push_back(i);
+
+    flat.group_node.assign(groups.size(), -1);
+    std::vector<glm::mat4> worlds;
+    for (size_t g : order) {
+        FlatNode node;
+        node.parent = groups[g].parent >= 0 ? flat.group_node[groups[g].parent] : -1;
+        node.line = groups[g].line;
+        if (animated[g]) {
+            node.ops = group_ops(groups[g].transforms);
+            // An animated node with no ops of its own (a static child of a moving group)
+            // still needs one so that the runtime recomputes it from its parent.
+            if (node.ops.empty()) node.ops.push_back({});
+        }
+        const glm::mat4 parent = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
+        node.world = animated[g] ? glm::mat4(1.0f) : parent * local_matrix(groups[g].transforms);
+        flat.group_node[g] = static_cast<int>(flat.nodes.size());
+        flat.nodes.push_back(node);
+        worlds.push_back(evaluate_node(flat.nodes.back(), worlds, 0.0));
+        flat.nodes.back().world = worlds.back();
+    }
+    return flat;
+}
+
+std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatScene& flat,
+                                 const std::vector<int>& model_mesh,
+                                 const std::vector<int>& model_material) {
     std::vector<FlatDraw> draws;
     for (size_t i = 0; i < models.size(); ++i) {
         if (model_mesh[i] < 0) continue;
-        draws.push_back({static_cast<uint32_t>(models[i].group),
-                         static_cast<uint32_t>(model_mesh[i]), 0, models[i].line});
+        draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
+                         static_cast<uint32_t>(model_mesh[i]),
+                         static_cast<uint32_t>(model_material[i]), models[i].line});
     }
     return draws;
 }
 
-SceneBounds scene_bounds(const std::vector<FlatNode>& nodes, const std::vector<FlatDraw>& draws,
+std::vector<FlatLight> flatten_lights(const std::vector<Light>& lights, const FlatScene& flat) {
+    std::vector<FlatLight> out;
+    for (const Light& l : lights) {
+        FlatLight f{l.type, -1, l.position, l.direction, l.cutoff_degrees, l.line};
+        const int node = l.group >= 0 ? flat.group_node[l.group] : -1;
+        if (node >= 0 && flat.nodes[node].ops.empty()) {
+            const glm::mat4& world = flat.nodes[node].world;
+            f.position = glm::vec3(world * glm::vec4(l.position, 1.0f));
+            f.direction = glm::mat3(world) * l.direction;
+        } else {
+            f.node = node;
+        }
+        out.push_back(f);
+    }
+    return out;
+}
+
+SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& draws,
                          const std::vector<Bounds>& mesh_bounds) {
+    // Animated nodes are sampled over the longest period in the scene: every motion then
+    // shows all of its path at least once.
+    float longest = 0.0f;
+    for (const FlatNode& n : flat.nodes)
+        for (const AnimOp& op : n.ops)
+            longest = std::max(longest, op.period);
+    const int samples = longest > 0 ? 256 : 1;
+
     SceneBounds out;
-    for (const FlatDraw& d : draws) {
-        const Bounds& b = mesh_bounds[d.mesh];
-        for (int corner = 0; corner < 8; ++corner) {
-            const glm::vec3 local(corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
-                                  corner & 4 ? b.max.z : b.min.z);
-            const glm::vec3 p = glm::vec3(nodes[d.node].world * glm::vec4(local, 1.0f));
-            out.bounds.min = out.valid ? glm::min(out.bounds.min, p) : p;
-            out.bounds.max = out.valid ? glm::max(out.bounds.max, p) : p;
-            out.valid = true;
+    std::vector<glm::mat4> worlds(flat.nodes.size());
+    for (int s = 0; s < samples; ++s) {
+        const double time = longest * s / samples;
+        for (size_t i = 0; i < flat.nodes.size(); ++i)
+            worlds[i] = evaluate_node(flat.nodes[i], worlds, time);
+        for (const FlatDraw& d : draws) {
+            if (s > 0 && flat.nodes[d.node].ops.empty()) continue;
+            const Bounds& b = mesh_bounds[d.mesh];
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::vec3 local(corner & 1 ? b.max.x : b.min.x,
+                                      corner & 2 ? b.max.y : b.min.y,
+                                      corner & 4 ? b.max.z : b.min.z);
+                const glm::vec3 p = glm::vec3(worlds[d.node] * glm::vec4(local, 1.0f));
+                out.bounds.min = out.valid ? glm::min(out.bounds.min, p) : p;
+                out.bounds.max = out.valid ? glm::max(out.bounds.max, p) : p;
+                out.valid = true;
+            }
         }
     }
     return out;

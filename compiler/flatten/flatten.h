@@ -1,8 +1,12 @@
-// Flattening: the scene's group tree becomes a flat node table with world matrices multiplied
-// out, and each model becomes a draw of (node, mesh, material).
+// Flattening: the scene's group tree becomes a flat node table, each model a draw of
+// (node, mesh, material) and each light a light on a node.
 //
-// Pure functions of the IR: no file access, no GL, no blob. The node table keeps the IR's
-// parent-first order, so any consumer can compute a node after its parent in one pass.
+// A static node (no animated transform on it or above it) gets its full world matrix here.
+// An animated node keeps a short list of ops: runs of static transforms multiplied into one
+// matrix, and the timed rotations and curves between them; its world matrix is its parent's
+// times those ops, evaluated at a time. Static nodes come first, then animated ones, each
+// part parent-first, so the runtime updates one contiguous tail. Pure functions of the IR: no
+// files, no GL, no blob.
 #pragma once
 
 #include "geometry/mesh.h"
@@ -15,10 +19,28 @@
 
 namespace orrery {
 
+enum class AnimKind { Matrix, Spin, Curve };
+
+struct AnimOp {
+    AnimKind kind = AnimKind::Matrix;
+    glm::mat4 matrix{1.0f};           // Matrix
+    glm::vec3 axis{0.0f, 1.0f, 0.0f}; // Spin
+    float period = 0.0f;              // Spin and Curve, seconds
+    bool align = false;               // Curve
+    std::vector<glm::vec3> points;    // Curve
+};
+
 struct FlatNode {
     int parent = -1;
-    glm::mat4 world{1.0f};
+    glm::mat4 world{1.0f};   // final for a static node; at t = 0 for an animated one
+    std::vector<AnimOp> ops; // empty: static
     int line = 0;
+};
+
+struct FlatScene {
+    std::vector<FlatNode> nodes;
+    std::vector<int> group_node; // Scene::groups index → nodes index
+    uint32_t first_animated = 0; // nodes[first_animated..] are animated
 };
 
 struct FlatDraw {
@@ -28,22 +50,38 @@ struct FlatDraw {
     int line = 0;
 };
 
-// The matrix of a group's own transforms, in document order.
+struct FlatLight {
+    LightType type = LightType::Point;
+    int node = -1; // -1: position and direction are in world space
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    float cutoff_degrees = 180.0f;
+    int line = 0;
+};
+
+// The matrix of a run of static transforms, in document order.
 glm::mat4 local_matrix(const std::vector<TransformOp>& transforms);
 
-// One node per group, in the same order.
-std::vector<FlatNode> flatten_groups(const std::vector<Group>& groups);
+FlatScene flatten_groups(const std::vector<Group>& groups);
 
-// One draw per model whose mesh resolved (model_mesh[i] >= 0), in document order.
-std::vector<FlatDraw> make_draws(const std::vector<Model>& models,
-                                 const std::vector<int>& model_mesh);
+// A node's world matrix at `time`, given the world matrices of the nodes before it.
+glm::mat4 evaluate_node(const FlatNode& node, const std::vector<glm::mat4>& worlds, double time);
 
-// World-space bounds of every draw's mesh; `valid` is false when nothing is drawn.
+// One draw per model whose mesh resolved (model_mesh[i] >= 0) and material model_material[i].
+std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatScene& flat,
+                                 const std::vector<int>& model_mesh,
+                                 const std::vector<int>& model_material);
+
+// Lights on static nodes are moved into world space; lights on animated nodes keep the node.
+std::vector<FlatLight> flatten_lights(const std::vector<Light>& lights, const FlatScene& flat);
+
+// World-space bounds of every draw, animated ones sampled along their motion; `valid` is
+// false when nothing is drawn.
 struct SceneBounds {
     Bounds bounds;
     bool valid = false;
 };
-SceneBounds scene_bounds(const std::vector<FlatNode>& nodes, const std::vector<FlatDraw>& draws,
+SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& draws,
                          const std::vector<Bounds>& mesh_bounds);
 
 } // namespace orrery

@@ -4,14 +4,23 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 namespace orrery {
 namespace {
 
+enum class ParamType {
+    Length, // a number > 0
+    Offset, // a number >= 0
+    Count,  // a whole number from `min` to kMaxDivisions
+    File    // a path
+};
+
 struct ParamInfo {
     const char* name;
-    bool integer;
-    double min; // inclusive for integers, exclusive (> min) for lengths
+    ParamType type;
+    double min = 0; // for counts
 };
 
 struct PrimitiveInfo {
@@ -25,15 +34,26 @@ struct PrimitiveInfo {
 constexpr int kMaxDivisions = 1 << 14;
 
 const std::vector<PrimitiveInfo>& primitive_table() {
+    constexpr ParamType L = ParamType::Length, O = ParamType::Offset, C = ParamType::Count,
+                        F = ParamType::File;
     static const std::vector<PrimitiveInfo> table = {
-        {PrimitiveKind::Plane, "plane", {{"length", false, 0}, {"divisions", true, 1}}},
-        {PrimitiveKind::Box, "box", {{"length", false, 0}, {"divisions", true, 1}}},
-        {PrimitiveKind::Sphere,
-         "sphere",
-         {{"radius", false, 0}, {"slices", true, 3}, {"stacks", true, 2}}},
+        {PrimitiveKind::Plane, "plane", {{"length", L}, {"divisions", C, 1}}},
+        {PrimitiveKind::Box, "box", {{"length", L}, {"divisions", C, 1}}},
+        {PrimitiveKind::Sphere, "sphere", {{"radius", L}, {"slices", C, 3}, {"stacks", C, 2}}},
         {PrimitiveKind::Cone,
          "cone",
-         {{"radius", false, 0}, {"height", false, 0}, {"slices", true, 3}, {"stacks", true, 1}}},
+         {{"radius", L}, {"height", L}, {"slices", C, 3}, {"stacks", C, 1}}},
+        {PrimitiveKind::Torus,
+         "torus",
+         {{"radius", L}, {"tube", L}, {"slices", C, 3}, {"stacks", C, 3}}},
+        {PrimitiveKind::Cylinder,
+         "cylinder",
+         {{"radius", L}, {"height", L}, {"slices", C, 3}, {"stacks", C, 1}}},
+        {PrimitiveKind::Ring, "ring", {{"inner", O}, {"outer", L}, {"slices", C, 3}}},
+        {PrimitiveKind::Disc, "disc", {{"radius", L}, {"slices", C, 3}}},
+        {PrimitiveKind::Patch, "patch", {{"file", F}, {"tessellation", C, 1}}},
+        // The 2021/22 tests spell it this way.
+        {PrimitiveKind::Patch, "bezier", {{"file", F}, {"tessellation", C, 1}}},
     };
     return table;
 }
@@ -58,7 +78,37 @@ std::string format_number(double value) {
     return buffer;
 }
 
+bool load_patches(PrimitiveSpec& spec, std::string& error) {
+    std::ifstream in(spec.file, std::ios::binary);
+    if (!in) {
+        error = "cannot open the patch file '" + spec.file + "'";
+        return false;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    int line = 0;
+    std::string message;
+    std::optional<PatchSet> set = parse_patch_file(text.str(), line, message);
+    if (!set) {
+        error = spec.file + ":" + std::to_string(line) + ": " + message;
+        return false;
+    }
+    spec.patches = std::move(*set);
+    return true;
+}
+
 } // namespace
+
+std::vector<std::string> primitive_parameters(const std::string& name) {
+    for (const PrimitiveInfo& p : primitive_table()) {
+        if (name != p.name) continue;
+        std::vector<std::string> names;
+        for (const ParamInfo& param : p.params)
+            names.push_back(param.name);
+        return names;
+    }
+    return {};
+}
 
 const char* primitive_name(PrimitiveKind kind) {
     return info(kind).name;
@@ -73,8 +123,12 @@ std::string primitive_usage(PrimitiveKind kind) {
 
 std::string primitive_usage_all() {
     std::string out;
-    for (const PrimitiveInfo& p : primitive_table())
-        out += primitive_usage(p.kind) + "\n";
+    for (const PrimitiveInfo& p : primitive_table()) {
+        out += p.name;
+        for (const ParamInfo& param : p.params)
+            out += std::string(" ") + param.name;
+        out += "\n";
+    }
     return out;
 }
 
@@ -92,25 +146,40 @@ parse_primitive(const std::string& name, const std::vector<std::string>& args, s
                 primitive_usage(found->kind) + "), not " + std::to_string(args.size());
         return std::nullopt;
     }
-    PrimitiveSpec spec{found->kind, {}};
+    PrimitiveSpec spec{found->kind, {}, {}, {}};
     for (size_t i = 0; i < args.size(); ++i) {
         const ParamInfo& p = found->params[i];
+        if (p.type == ParamType::File) {
+            spec.file = args[i];
+            continue;
+        }
         double value = 0;
         if (!parse_number(args[i], value)) {
             error = name + " " + p.name + " must be a number, not '" + args[i] + "'";
             return std::nullopt;
         }
-        if (p.integer && (value != std::floor(value) || value < p.min || value > kMaxDivisions)) {
+        const bool bad_count =
+            p.type == ParamType::Count &&
+            (value != std::floor(value) || value < p.min || value > kMaxDivisions);
+        if (bad_count) {
             error = name + " " + p.name + " must be a whole number from " + format_number(p.min) +
                     " to " + std::to_string(kMaxDivisions) + ", not '" + args[i] + "'";
             return std::nullopt;
         }
-        if (!p.integer && !(value > p.min)) {
-            error = name + " " + p.name + " must be greater than 0, not '" + args[i] + "'";
+        if ((p.type == ParamType::Length && !(value > 0)) ||
+            (p.type == ParamType::Offset && !(value >= 0))) {
+            error = name + " " + p.name + " must be " +
+                    (p.type == ParamType::Length ? "greater than 0" : "0 or more") + ", not '" +
+                    args[i] + "'";
             return std::nullopt;
         }
         spec.params.push_back(value);
     }
+    if (spec.kind == PrimitiveKind::Ring && !(spec.params[1] > spec.params[0])) {
+        error = "ring outer radius must be greater than its inner radius";
+        return std::nullopt;
+    }
+    if (spec.kind == PrimitiveKind::Patch && !load_patches(spec, error)) return std::nullopt;
     return spec;
 }
 
@@ -125,6 +194,16 @@ uint64_t primitive_triangle_count(const PrimitiveSpec& spec) {
         return 2 * n(1) * (n(2) - 1);
     case PrimitiveKind::Cone:
         return 2 * n(2) * n(3);
+    case PrimitiveKind::Torus:
+        return 2 * n(2) * n(3);
+    case PrimitiveKind::Cylinder:
+        return 2 * n(2) * (n(3) + 1);
+    case PrimitiveKind::Ring:
+        return (spec.params[0] > 0 ? 4 : 2) * n(2);
+    case PrimitiveKind::Disc:
+        return 2 * n(1);
+    case PrimitiveKind::Patch:
+        return patch_triangle_count(spec.patches, static_cast<int>(spec.params[0]));
     }
     return 0;
 }
@@ -141,12 +220,23 @@ Mesh tessellate(const PrimitiveSpec& spec) {
         return make_sphere(f(0), n(1), n(2));
     case PrimitiveKind::Cone:
         return make_cone(f(0), f(1), n(2), n(3));
+    case PrimitiveKind::Torus:
+        return make_torus(f(0), f(1), n(2), n(3));
+    case PrimitiveKind::Cylinder:
+        return make_cylinder(f(0), f(1), n(2), n(3));
+    case PrimitiveKind::Ring:
+        return make_ring(f(0), f(1), n(2));
+    case PrimitiveKind::Disc:
+        return make_ring(0.0f, f(0), n(1));
+    case PrimitiveKind::Patch:
+        return tessellate_patches(spec.patches, n(0));
     }
     return {};
 }
 
 std::string primitive_key(const PrimitiveSpec& spec) {
     std::string key = primitive_name(spec.kind);
+    if (!spec.file.empty()) key += " " + spec.file;
     for (double p : spec.params)
         key += " " + format_number(p);
     return key;

@@ -6,6 +6,7 @@
 // name such as sphere_1_10_10.3d.
 #pragma once
 
+#include "geometry/bezier_patch.h"
 #include "geometry/mesh.h"
 
 #include <optional>
@@ -22,12 +23,20 @@ Mesh make_box(float length, int divisions);
 Mesh make_sphere(float radius, int slices, int stacks);
 // A cone with its base of `radius` on the XZ plane and its apex at (0, height, 0).
 Mesh make_cone(float radius, float height, int slices, int stacks);
+// A torus around the Y axis (torus.cpp).
+Mesh make_torus(float radius, float tube_radius, int slices, int stacks);
+// A closed cylinder around the Y axis, centred on the origin (cylinder.cpp).
+Mesh make_cylinder(float radius, float height, int slices, int stacks);
+// A flat two-sided ring in the XZ plane; inner 0 makes a disc (ring.cpp).
+Mesh make_ring(float inner, float outer, int slices);
 
-enum class PrimitiveKind { Plane, Box, Sphere, Cone };
+enum class PrimitiveKind { Plane, Box, Sphere, Cone, Torus, Cylinder, Ring, Disc, Patch };
 
 struct PrimitiveSpec {
     PrimitiveKind kind = PrimitiveKind::Plane;
-    std::vector<double> params; // in the order the course's generator takes them
+    std::vector<double> params; // the numbers, in the order the generator takes them
+    std::string file;           // a patch's .patch file, as given
+    PatchSet patches;           // its contents, read when the spec is parsed
 };
 
 // The primitive's name as the generator spells it ("plane", "box", ...).
@@ -37,8 +46,13 @@ std::string primitive_usage(PrimitiveKind kind);
 // Every primitive's usage, one per line.
 std::string primitive_usage_all();
 
-// Parses `name` and its parameters as the generator takes them. On failure returns nothing and
-// sets `error` to a sentence naming the parameter at fault.
+// The parameter names of primitive `name` ("radius", "slices", ...), in order; empty when
+// there is no such primitive. `patch` takes "file" then "tessellation".
+std::vector<std::string> primitive_parameters(const std::string& name);
+
+// Parses `name` and its parameters as the generator takes them (a patch's file is read here,
+// so that tessellate needs no file access). On failure returns nothing and sets `error` to a
+// sentence naming the parameter at fault.
 std::optional<PrimitiveSpec>
 parse_primitive(const std::string& name, const std::vector<std::string>& args, std::string& error);
 

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace orrery {
@@ -37,14 +38,25 @@ struct Camera {
     bool has_look_at = false;
 };
 
-enum class TransformKind { Translate, Rotate, Scale };
+enum class TransformKind {
+    Translate, // static
+    Rotate,    // static: angle_degrees about vector
+    Scale,     // static
+    Spin,      // <rotate time=T>: 360° about vector every `period` seconds
+    Curve      // <translate time=T>: a closed Catmull-Rom loop through `points` every `period`
+};
 
-// One static transform, applied in document order as glTranslate/glRotate/glScale would be.
+// One transform, applied in document order as glTranslate/glRotate/glScale would be.
 struct TransformOp {
     TransformKind kind = TransformKind::Translate;
     glm::vec3 vector{0.0f}; // translation, rotation axis or scale factors
     float angle_degrees = 0.0f;
+    float period = 0.0f;           // seconds, for Spin and Curve
+    bool align = false;            // Curve: the object's X axis follows the tangent
+    std::vector<glm::vec3> points; // Curve: at least 4
     int line = 0;
+
+    bool animated() const { return kind == TransformKind::Spin || kind == TransformKind::Curve; }
 };
 
 struct Group {
@@ -53,11 +65,40 @@ struct Group {
     int line = 0;
 };
 
+// Fixed-function material, colours in 0..1. The defaults are the statement's: diffuse 200,
+// ambient 50, specular 0, emissive 0 (of 255), shininess 0.
+struct MaterialDesc {
+    glm::vec3 diffuse{200.0f / 255.0f};
+    glm::vec3 ambient{50.0f / 255.0f};
+    glm::vec3 specular{0.0f};
+    glm::vec3 emissive{0.0f};
+    float shininess = 0.0f; // 0..128
+};
+
 struct Model {
     int group = 0;    // index into Scene::groups
-    std::string file; // as written in the scene
+    std::string file; // as written in the scene; empty for a primitive="..." model
+    // Our extension: <model primitive="sphere" radius="1" slices="32" stacks="16"/>.
+    std::string primitive;
+    std::vector<std::pair<std::string, std::string>> params; // attribute name, value
+    MaterialDesc material;
+    std::string texture; // image file as written; empty: colour only
+    int texture_line = 0;
     int line = 0;
 };
+
+enum class LightType { Point, Directional, Spot };
+
+struct Light {
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f};               // point and spot
+    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // directional: towards the light; spot: its axis
+    float cutoff_degrees = 180.0f;          // spot: half-angle of the cone
+    int group = -1; // the group it is declared in (our extension); -1: the world
+    int line = 0;
+};
+
+inline constexpr int kMaxLights = 8;
 
 struct Scene {
     std::string path; // the scene file, for diagnostics and resolving relative names
@@ -65,6 +106,7 @@ struct Scene {
     Camera camera;
     std::vector<Group> groups;
     std::vector<Model> models;
+    std::vector<Light> lights;
 };
 
 } // namespace orrery

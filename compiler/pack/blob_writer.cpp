@@ -39,11 +39,20 @@ create_structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items,
 
 // Everything but the big arrays; an estimate of the bytes it will take, so that the size check
 // happens before the builder allocates.
+uint64_t texel_bytes(const CompiledScene& s) {
+    uint64_t total = 0;
+    for (const CookedTexture& t : s.textures)
+        for (const MipLevel& l : t.levels)
+            total += l.rgba.size();
+    return total;
+}
+
 uint64_t estimated_size(const CompiledScene& s) {
-    return uint64_t(s.geometry.vertices.size()) * sizeof(fb::Vertex) +
+    return texel_bytes(s) + uint64_t(s.textures.size()) * 16 * sizeof(fb::TextureLevel) +
+           uint64_t(s.geometry.vertices.size()) * sizeof(fb::Vertex) +
            uint64_t(s.geometry.indices.size()) * 4 +
            uint64_t(s.geometry.meshes.size()) * sizeof(fb::Mesh) +
-           uint64_t(s.nodes.size()) * sizeof(fb::Node) +
+           uint64_t(s.flat.nodes.size()) * (sizeof(fb::Node) + 4 * sizeof(fb::Mat4)) +
            uint64_t(s.materials.size()) * sizeof(fb::Material) +
            uint64_t(s.commands.draws.size()) * (sizeof(fb::Draw) + sizeof(fb::DrawCommand)) +
            uint64_t(s.commands.batches.size()) * sizeof(fb::Batch) + 4096;
@@ -73,9 +82,62 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
         return fb::Mesh(m.first_index, m.index_count, m.base_vertex, m.vertex_count,
                         to_fb(m.bounds));
     });
-    auto nodes = create_structs<fb::Node>(fbb, s.nodes, [](const FlatNode& n) {
-        return fb::Node(n.parent, static_cast<uint32_t>(n.line), to_fb(n.world));
+    // Animated nodes' ops go into three tables: the ops, the static matrices they refer to,
+    // and the curves' points.
+    std::vector<fb::Node> node_table;
+    std::vector<fb::AnimOp> ops;
+    std::vector<fb::Mat4> matrices;
+    std::vector<fb::Vec3> points;
+    for (const FlatNode& n : s.flat.nodes) {
+        const uint32_t first_op = static_cast<uint32_t>(ops.size());
+        for (const AnimOp& op : n.ops) {
+            switch (op.kind) {
+            case AnimKind::Matrix:
+                ops.emplace_back(fb::AnimOpKind::Matrix, false,
+                                 static_cast<uint32_t>(matrices.size()), 1, 0.0f, fb::Vec3());
+                matrices.push_back(to_fb(op.matrix));
+                break;
+            case AnimKind::Spin:
+                ops.emplace_back(fb::AnimOpKind::Spin, false, 0, 0, op.period, to_fb(op.axis));
+                break;
+            case AnimKind::Curve:
+                ops.emplace_back(fb::AnimOpKind::Curve, op.align,
+                                 static_cast<uint32_t>(points.size()),
+                                 static_cast<uint32_t>(op.points.size()), op.period, fb::Vec3());
+                for (const glm::vec3& p : op.points)
+                    points.push_back(to_fb(p));
+                break;
+            }
+        }
+        node_table.emplace_back(n.parent, static_cast<uint32_t>(n.line), first_op,
+                                static_cast<uint32_t>(n.ops.size()), to_fb(n.world));
+    }
+    auto nodes = fbb.CreateVectorOfStructs(node_table);
+    auto anim_ops = fbb.CreateVectorOfStructs(ops);
+    auto anim_matrices = fbb.CreateVectorOfStructs(matrices);
+    auto curve_points = fbb.CreateVectorOfStructs(points);
+    auto lights = create_structs<fb::Light>(fbb, s.lights, [](const FlatLight& l) {
+        return fb::Light(static_cast<fb::LightType>(l.type), l.node, to_fb(l.position),
+                         to_fb(l.direction), l.cutoff_degrees, static_cast<uint32_t>(l.line));
     });
+
+    std::vector<fb::Texture> textures;
+    std::vector<fb::TextureLevel> levels;
+    std::vector<uint8_t> texels;
+    texels.reserve(texel_bytes(s));
+    for (const CookedTexture& t : s.textures) {
+        textures.emplace_back(static_cast<uint32_t>(levels.size()),
+                              static_cast<uint32_t>(t.levels.size()),
+                              static_cast<uint32_t>(t.line));
+        for (const MipLevel& l : t.levels) {
+            levels.emplace_back(static_cast<uint32_t>(texels.size()), l.width, l.height);
+            texels.insert(texels.end(), l.rgba.begin(), l.rgba.end());
+        }
+    }
+    auto texture_table = fbb.CreateVectorOfStructs(textures);
+    auto level_table = fbb.CreateVectorOfStructs(levels);
+    fbb.ForceVectorAlignment(texels.size(), 1, kPayloadAlignment);
+    auto texel_data = fbb.CreateVector(texels);
     auto materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
         return fb::Material(to_fb(m.diffuse), to_fb(m.ambient), to_fb(m.specular),
                             to_fb(m.emissive), m.shininess, m.texture, 0, 0);
@@ -116,6 +178,13 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
     scene.add_commands(commands);
     scene.add_batches(batches);
     scene.add_scene_bounds(&bounds);
+    scene.add_anim_ops(anim_ops);
+    scene.add_matrices(anim_matrices);
+    scene.add_curve_points(curve_points);
+    scene.add_lights(lights);
+    scene.add_textures(texture_table);
+    scene.add_texture_levels(level_table);
+    scene.add_texels(texel_data);
     fbb.Finish(scene.Finish(), fb::SceneIdentifier());
 
     if (fbb.GetSize() > kMaxBlobBytes) {

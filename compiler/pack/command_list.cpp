@@ -6,8 +6,7 @@
 namespace orrery {
 namespace {
 
-// Everything that forces a state change between two draws. Scenes without lights are drawn
-// unlit in wireframe; more pipelines come with lighting.
+// Everything that forces a state change between two draws.
 struct RenderState {
     Pipeline pipeline = Pipeline::Wireframe;
     int texture = -1;
@@ -16,18 +15,19 @@ struct RenderState {
     }
 };
 
-RenderState state_of(const FlatDraw& d, const std::vector<Material>& materials) {
-    return {Pipeline::Wireframe, materials[d.material].texture};
+RenderState state_of(const FlatDraw& d, const std::vector<Material>& materials, Pipeline pipeline) {
+    // Wireframe draws no texture: every wireframe draw shares one state.
+    return {pipeline, pipeline == Pipeline::Wireframe ? -1 : materials[d.material].texture};
 }
 
 } // namespace
 
 CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<MeshRange>& meshes,
-                               const std::vector<Material>& materials) {
+                               const std::vector<Material>& materials, Pipeline pipeline) {
     // Sorting by state first makes each state one batch; by mesh next keeps the same index
     // range together for the vertex cache; by node last keeps the order deterministic.
     auto key = [&](const FlatDraw& d) {
-        const RenderState s = state_of(d, materials);
+        const RenderState s = state_of(d, materials, pipeline);
         return std::make_tuple(static_cast<int>(s.pipeline), s.texture, d.mesh, d.node, d.line);
     };
     std::stable_sort(draws.begin(), draws.end(),
@@ -40,9 +40,9 @@ CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<Me
         const MeshRange& m = meshes[d.mesh];
         out.commands.push_back(
             {m.index_count, 1, m.first_index, static_cast<int32_t>(m.base_vertex), i});
-        const RenderState s = state_of(d, materials);
+        const RenderState s = state_of(d, materials, pipeline);
         if (out.batches.empty() ||
-            !(state_of(out.draws[out.batches.back().first_command], materials) == s))
+            !(state_of(out.draws[out.batches.back().first_command], materials, pipeline) == s))
             out.batches.push_back({s.pipeline, s.texture, i, 0});
         ++out.batches.back().command_count;
     }

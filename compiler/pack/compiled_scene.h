@@ -5,6 +5,7 @@
 // only blob_writer.cpp knows FlatBuffers. Nothing here reads files or touches GL.
 #pragma once
 
+#include "cook/cook.h"
 #include "flatten/flatten.h"
 #include "geometry/mesh.h"
 #include "ir/scene.h"
@@ -25,15 +26,6 @@ struct MeshRange {
     Bounds bounds;
 };
 
-struct Material {
-    glm::vec4 diffuse{200 / 255.0f, 200 / 255.0f, 200 / 255.0f, 1.0f};
-    glm::vec4 ambient{50 / 255.0f, 50 / 255.0f, 50 / 255.0f, 1.0f};
-    glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
-    glm::vec4 emissive{0.0f, 0.0f, 0.0f, 1.0f};
-    float shininess = 0.0f;
-    int texture = -1;
-};
-
 // GL's DrawElementsIndirectCommand.
 struct DrawCommand {
     uint32_t count = 0;
@@ -43,7 +35,9 @@ struct DrawCommand {
     uint32_t base_instance = 0; // = the command's own index: the shaders read draws[] with it
 };
 
-enum class Pipeline : uint8_t { Wireframe = 0 };
+// Scenes without lights draw as the course's references do, white wireframe; scenes with
+// lights are filled and lit.
+enum class Pipeline : uint8_t { Wireframe = 0, Lit = 1 };
 
 struct Batch {
     Pipeline pipeline = Pipeline::Wireframe;
@@ -68,8 +62,10 @@ struct CompiledScene {
     Window window;
     Camera camera; // complete: defaults and framing already applied
     PackedGeometry geometry;
-    std::vector<FlatNode> nodes;
+    FlatScene flat;
     std::vector<Material> materials;
+    std::vector<CookedTexture> textures;
+    std::vector<FlatLight> lights;
     CommandList commands;
     Bounds bounds;
 };
@@ -80,7 +76,7 @@ PackedGeometry pack_geometry(const std::vector<Mesh>& meshes);
 
 // Sorts the draws by render state and mesh and cuts them into batches.
 CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<MeshRange>& meshes,
-                               const std::vector<Material>& materials);
+                               const std::vector<Material>& materials, Pipeline pipeline);
 
 // The blob's bytes. Fails (returns empty, sets `error`) when it would pass FlatBuffers' 2 GiB.
 std::vector<uint8_t> write_blob(const CompiledScene& scene, std::string& error);

@@ -1,8 +1,8 @@
 #include "resolve/model_resolver.h"
 
 #include "geometry/model_file.h"
-#include "geometry/primitives.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -34,24 +34,76 @@ bool read_text_file(const fs::path& path, std::string& text) {
     return true;
 }
 
+bool is_patch_primitive(const std::string& name) {
+    return name == "patch" || name == "bezier";
+}
+
+// The .patch files in `dir`, sorted so that the choice does not depend on the file system.
+std::vector<fs::path> patch_files_in(const fs::path& dir) {
+    std::vector<fs::path> found;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir.empty() ? "." : dir, ec))
+        if (entry.is_regular_file(ec) && entry.path().extension() == ".patch")
+            found.push_back(entry.path());
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
+// What a model asks for: a primitive name and its parameters as the generator takes them.
+struct Request {
+    std::string primitive;
+    std::vector<std::string> args;
+    std::string describe() const {
+        std::string out = primitive;
+        for (const std::string& a : args)
+            out += " " + a;
+        return out;
+    }
+};
+
 } // namespace
 
-bool parse_course_model_name(const std::string& file_name, PrimitiveSpec& spec,
-                             std::string& error) {
+bool parse_course_model_name(const std::string& file_name, const std::string& scene_dir,
+                             PrimitiveSpec& spec, std::string& error) {
     error.clear();
-    fs::path path(file_name);
+    const fs::path path(file_name);
     if (path.extension() != ".3d") return false;
     std::vector<std::string> parts = split(path.stem().string(), '_');
     if (parts.size() < 2) return false;
-    std::vector<std::string> args(parts.begin() + 1, parts.end());
-    std::string parse_error;
-    std::optional<PrimitiveSpec> parsed = parse_primitive(parts[0], args, parse_error);
-    if (!parsed) {
-        // Only a known primitive name makes this a course name with bad parameters.
-        if (parse_error.rfind("unknown primitive", 0) != 0) error = parse_error;
-        return false;
+    Request request{parts[0], std::vector<std::string>(parts.begin() + 1, parts.end())};
+
+    const fs::path dir = (fs::path(scene_dir) / path).parent_path();
+    if (is_patch_primitive(request.primitive) && request.args.size() == 1) {
+        // bezier_10.3d names no patch file: use the one beside the scene, or failing that the
+        // one in the folder above (the course keeps teapot.patch above its test folders).
+        for (const fs::path& where : {dir, dir.parent_path()}) {
+            std::vector<fs::path> patches = patch_files_in(where);
+            if (patches.size() > 1) {
+                error = "several .patch files are in " + where.string() +
+                        "; name one with <model primitive=\"patch\" file=\"...\" "
+                        "tessellation=\"N\"/>";
+                return false;
+            }
+            if (patches.size() == 1) {
+                request.args.insert(request.args.begin(), patches[0].string());
+                break;
+            }
+        }
+        if (request.args.size() == 1) {
+            error = "no .patch file is beside the scene for the Bezier model";
+            return false;
+        }
+    } else if (request.args.size() == 1 && primitive_parameters(request.primitive).empty()) {
+        // teapot_10.3d: a patch file's name and a tessellation.
+        const fs::path patch = dir / (request.primitive + ".patch");
+        std::error_code ec;
+        if (!fs::is_regular_file(patch, ec)) return false;
+        request = {"patch", {patch.string(), request.args[0]}};
     }
-    spec = *parsed;
+    if (primitive_parameters(request.primitive).empty()) return false;
+    std::optional<PrimitiveSpec> parsed = parse_primitive(request.primitive, request.args, error);
+    if (!parsed) return false;
+    spec = std::move(*parsed);
     return true;
 }
 
@@ -67,18 +119,54 @@ ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics) {
         by_key[key] = index;
         return index;
     };
+    // A spec becomes a mesh once, and only within the size limit.
+    auto mesh_for_spec = [&](const Model& model, const PrimitiveSpec& spec) {
+        const std::string key = primitive_key(spec);
+        if (auto found = by_key.find(key); found != by_key.end()) return found->second;
+        const uint64_t triangles = primitive_triangle_count(spec);
+        if (triangles > kMaxTrianglesPerMesh) {
+            diagnostics.error(scene.path, model.line,
+                              "<model> '" + key + "' would have " + std::to_string(triangles) +
+                                  " triangles, more than the limit of " +
+                                  std::to_string(kMaxTrianglesPerMesh));
+            return -1;
+        }
+        if (spec.kind == PrimitiveKind::Patch) out.inputs.push_back(spec.file);
+        return add_mesh(key, tessellate(spec));
+    };
 
     for (const Model& model : scene.models) {
+        int mesh = -1;
+        std::string error;
+        if (!model.primitive.empty()) {
+            // The extension: parameters by name, in the generator's order.
+            Request request{model.primitive, {}};
+            for (const std::string& name : primitive_parameters(model.primitive)) {
+                auto it = std::find_if(model.params.begin(), model.params.end(),
+                                       [&](const auto& p) { return p.first == name; });
+                if (it == model.params.end()) {
+                    error = "<model primitive=\"" + model.primitive + "\"> needs '" + name + "'";
+                    break;
+                }
+                request.args.push_back(name == "file" ? (scene_dir / it->second).string()
+                                                      : it->second);
+            }
+            std::optional<PrimitiveSpec> spec;
+            if (error.empty()) spec = parse_primitive(request.primitive, request.args, error);
+            if (spec) mesh = mesh_for_spec(model, *spec);
+            if (!error.empty()) diagnostics.error(scene.path, model.line, error);
+            out.model_mesh.push_back(mesh);
+            continue;
+        }
+
         const fs::path path = scene_dir / model.file;
         std::error_code ec;
-        int mesh = -1;
         if (fs::is_regular_file(path, ec)) {
             const std::string key = "file " + fs::weakly_canonical(path, ec).string();
-            auto found = by_key.find(key);
-            if (found != by_key.end()) {
+            if (auto found = by_key.find(key); found != by_key.end()) {
                 mesh = found->second;
             } else {
-                std::string text, error;
+                std::string text;
                 int error_line = 0;
                 std::optional<Mesh> parsed;
                 if (!read_text_file(path, text))
@@ -94,35 +182,22 @@ ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics) {
                                       "model '" + model.file + "' could not be read");
                 }
             }
-        } else {
-            PrimitiveSpec spec;
-            std::string error;
-            if (parse_course_model_name(model.file, spec, error)) {
-                const std::string key = primitive_key(spec);
-                auto found = by_key.find(key);
-                if (found != by_key.end())
-                    mesh = found->second;
-                else if (primitive_triangle_count(spec) > kMaxTrianglesPerMesh)
-                    diagnostics.error(scene.path, model.line,
-                                      "model '" + model.file + "' would have " +
-                                          std::to_string(primitive_triangle_count(spec)) +
-                                          " triangles, more than the limit of " +
-                                          std::to_string(kMaxTrianglesPerMesh));
-                else
-                    mesh = add_mesh(key, tessellate(spec));
-            } else if (!error.empty()) {
-                diagnostics.error(scene.path, model.line,
-                                  "model '" + model.file +
-                                      "' is not a file, and as a course "
-                                      "name it is wrong: " +
-                                      error);
-            } else {
-                diagnostics.error(scene.path, model.line,
-                                  "cannot find '" + model.file + "' (looked for " + path.string() +
-                                      "; a course name such as "
-                                      "sphere_1_10_10.3d or box_2_3.3d is made automatically)");
-            }
+            out.model_mesh.push_back(mesh);
+            continue;
         }
+
+        PrimitiveSpec spec;
+        if (parse_course_model_name(model.file, scene_dir.string(), spec, error))
+            mesh = mesh_for_spec(model, spec);
+        else if (!error.empty())
+            diagnostics.error(scene.path, model.line,
+                              "model '" + model.file +
+                                  "' is not a file, and as a course name it is wrong: " + error);
+        else
+            diagnostics.error(scene.path, model.line,
+                              "cannot find '" + model.file + "' (looked for " + path.string() +
+                                  "; a course name such as sphere_1_10_10.3d or box_2_3.3d is "
+                                  "made automatically)");
         out.model_mesh.push_back(mesh);
     }
     return out;

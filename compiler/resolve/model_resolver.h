@@ -2,8 +2,9 @@
 //
 // A name resolves to (a) an existing .3d file beside the scene, read; else (b) a course name
 // such as sphere_1_10_10.3d, tessellated from the parameters in the name; else it is an error
-// at the model's line. Equal sources (the same file, or the same primitive and parameters)
-// share one mesh. Reads files; knows nothing of transforms, GL or the blob.
+// at the model's line. A <model primitive="..."> is tessellated from its attributes. Equal sources
+// (the same file, or the same primitive and parameters) share one mesh. Reads files; knows nothing
+// of transforms, GL or the blob.
 #pragma once
 
 #include "geometry/mesh.h"
@@ -23,10 +24,13 @@ struct ResolvedModels {
     std::vector<std::string> inputs; // every file read, for dependency tracking
 };
 
-// Parses a course model name ("cone_1_2_4_3.3d"). Returns false with `error` empty when the
-// name is not in the course convention at all, or with `error` set when it is but its
-// parameters are wrong.
-bool parse_course_model_name(const std::string& file_name, PrimitiveSpec& spec, std::string& error);
+// Parses a course model name: "cone_1_2_4_3.3d" (any primitive and its parameters),
+// "bezier_10.3d" (the one .patch file beside the scene, or in the folder above, at that
+// tessellation) or "teapot_10.3d" (teapot.patch beside the scene). Returns false with `error`
+// empty when the name is not in the course convention at all, or with `error` set when it is
+// but its parameters are wrong.
+bool parse_course_model_name(const std::string& file_name, const std::string& scene_dir,
+                             PrimitiveSpec& spec, std::string& error);
 
 ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics);
 

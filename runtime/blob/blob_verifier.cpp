@@ -1,5 +1,6 @@
 #include "blob/blob.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -8,6 +9,7 @@ namespace {
 
 constexpr uint32_t kMaxWindowSize = 16384;
 constexpr uintptr_t kPayloadAlignment = 16;
+constexpr uint32_t kMaxLights = 8;
 
 std::string item(const char* what, size_t index) {
     return std::string(what) + " " + std::to_string(index);
@@ -23,8 +25,10 @@ bool finite(const fb::Mat4& m) {
     return true;
 }
 
+// FlatBuffers does not align an empty vector (ForceVectorAlignment ignores it); nothing is
+// read from one, so only non-empty arrays must be aligned.
 template <typename T> bool aligned(const flatbuffers::Vector<T>* v) {
-    return reinterpret_cast<uintptr_t>(v->Data()) % kPayloadAlignment == 0;
+    return v->size() == 0 || reinterpret_cast<uintptr_t>(v->Data()) % kPayloadAlignment == 0;
 }
 
 std::string verify_header(const fb::Scene& s) {
@@ -45,7 +49,8 @@ std::string verify_header(const fb::Scene& s) {
         !(c.fov_y_degrees() > 0 && c.fov_y_degrees() < 180) || !(c.near() > 0) ||
         !(c.far() > c.near()))
         return "the camera is invalid";
-    if (!aligned(s.vertices()) || !aligned(s.indices()) || !aligned(s.commands()))
+    if (!aligned(s.vertices()) || !aligned(s.indices()) || !aligned(s.commands()) ||
+        !aligned(s.texels()))
         return "a GPU buffer is not 16-byte aligned";
     return {};
 }
@@ -68,19 +73,58 @@ std::string verify_meshes(const fb::Scene& s) {
     return {};
 }
 
+bool finite(float v) {
+    return std::isfinite(v);
+}
+
+std::string verify_anim_op(const fb::Scene& s, const fb::AnimOp& op) {
+    switch (op.kind()) {
+    case fb::AnimOpKind::Matrix:
+        if (op.index() >= s.matrices()->size()) return "refers to a matrix that does not exist";
+        if (!finite(*s.matrices()->Get(op.index()))) return "has a non-finite matrix";
+        return {};
+    case fb::AnimOpKind::Spin:
+        if (!(op.period() > 0) || !finite(op.period()) || !finite(op.axis()) ||
+            (op.axis().x() == 0 && op.axis().y() == 0 && op.axis().z() == 0))
+            return "is a rotation with no axis or no positive period";
+        return {};
+    case fb::AnimOpKind::Curve:
+        if (!(op.period() > 0) || !finite(op.period()) || op.count() < 4 ||
+            uint64_t(op.index()) + op.count() > s.curve_points()->size())
+            return "is a curve with fewer than 4 points, points outside the table, or no period";
+        for (uint32_t k = 0; k < op.count(); ++k)
+            if (!finite(*s.curve_points()->Get(op.index() + k))) return "has a non-finite point";
+        return {};
+    }
+    return "has an unknown kind";
+}
+
 std::string verify_nodes_and_draws(const fb::Scene& s) {
     const auto& nodes = *s.nodes();
+    bool animated_seen = false;
     for (uint32_t i = 0; i < nodes.size(); ++i) {
         const fb::Node& n = *nodes.Get(i);
         if (n.parent() < -1 || n.parent() >= static_cast<int64_t>(i))
             return item("node", i) + " has a parent that does not come before it";
         if (!finite(n.world())) return item("node", i) + " has a non-finite matrix";
+        const bool animated = n.op_count() > 0;
+        if (!animated && animated_seen)
+            return item("node", i) + " is static but comes after an animated node";
+        animated_seen = animated_seen || animated;
+        if (uint64_t(n.first_op()) + n.op_count() > s.anim_ops()->size())
+            return item("node", i) + " has animation ops outside the op table";
+        for (uint32_t k = 0; k < n.op_count(); ++k) {
+            std::string error = verify_anim_op(s, *s.anim_ops()->Get(n.first_op() + k));
+            if (!error.empty()) return item("node", i) + ": an animation op " + error;
+        }
     }
+    const auto& textures = *s.textures();
     const auto& materials = *s.materials();
-    for (uint32_t i = 0; i < materials.size(); ++i)
-        if (materials.Get(i)->texture() != -1)
+    for (uint32_t i = 0; i < materials.size(); ++i) {
+        const int texture = materials.Get(i)->texture();
+        if (texture < -1 || texture >= static_cast<int64_t>(textures.size()))
             return item("material", i) + " refers to a texture that does not exist";
-
+    }
     const auto& draws = *s.draws();
     const auto& commands = *s.commands();
     if (commands.size() != draws.size()) return "the draw and command counts differ";
@@ -105,9 +149,10 @@ std::string verify_batches(const fb::Scene& s) {
     uint64_t next = 0;
     for (uint32_t i = 0; i < batches.size(); ++i) {
         const fb::Batch& b = *batches.Get(i);
-        if (b.pipeline() != fb::Pipeline::Wireframe)
+        if (b.pipeline() != fb::Pipeline::Wireframe && b.pipeline() != fb::Pipeline::Lit)
             return item("batch", i) + " uses a pipeline this runtime does not know";
-        if (b.texture() != -1) return item("batch", i) + " refers to a texture that does not exist";
+        if (b.texture() < -1 || b.texture() >= static_cast<int64_t>(s.textures()->size()))
+            return item("batch", i) + " refers to a texture that does not exist";
         if (b.first_command() != next)
             return item("batch", i) + " does not start where the previous batch ends";
         next = uint64_t(b.first_command()) + b.command_count();
@@ -115,6 +160,56 @@ std::string verify_batches(const fb::Scene& s) {
             return item("batch", i) + " has a command range outside the command list";
     }
     if (next != s.commands()->size()) return "some draw commands belong to no batch";
+    return {};
+}
+
+std::string verify_lights(const fb::Scene& s) {
+    const auto& lights = *s.lights();
+    if (lights.size() > kMaxLights)
+        return "the blob has " + std::to_string(lights.size()) + " lights, more than " +
+               std::to_string(kMaxLights);
+    for (uint32_t i = 0; i < lights.size(); ++i) {
+        const fb::Light& l = *lights.Get(i);
+        if (l.type() != fb::LightType::Point && l.type() != fb::LightType::Directional &&
+            l.type() != fb::LightType::Spot)
+            return item("light", i) + " has an unknown type";
+        if (l.node() < -1 || l.node() >= static_cast<int64_t>(s.nodes()->size()))
+            return item("light", i) + " is on a node that does not exist";
+        if (!finite(l.position()) || !finite(l.direction()) ||
+            !(l.cutoff_degrees() > 0 && l.cutoff_degrees() <= 180))
+            return item("light", i) + " has a non-finite position, direction or cutoff";
+    }
+    return {};
+}
+
+// Each texture must be a complete mip chain (what glTextureStorage2D allocates) whose every
+// level lies inside the texel array.
+std::string verify_textures(const fb::Scene& s) {
+    const auto& textures = *s.textures();
+    const auto& levels = *s.texture_levels();
+    const uint64_t texel_total = s.texels()->size();
+    for (uint32_t i = 0; i < textures.size(); ++i) {
+        const fb::Texture& t = *textures.Get(i);
+        if (t.level_count() < 1 || t.level_count() > 15 ||
+            uint64_t(t.first_level()) + t.level_count() > levels.size())
+            return item("texture", i) + " has a level range outside the level table";
+        const fb::TextureLevel& base = *levels.Get(t.first_level());
+        if (base.width() < 1 || base.height() < 1 || base.width() > 16384 || base.height() > 16384)
+            return item("texture", i) + " has an invalid size";
+        uint32_t expected_levels = 1;
+        for (uint32_t size = std::max(base.width(), base.height()); size > 1; size /= 2)
+            ++expected_levels;
+        if (t.level_count() != expected_levels)
+            return item("texture", i) + " does not have a complete mip chain";
+        for (uint32_t k = 0; k < t.level_count(); ++k) {
+            const fb::TextureLevel& l = *levels.Get(t.first_level() + k);
+            if (l.width() != std::max(1u, base.width() >> k) ||
+                l.height() != std::max(1u, base.height() >> k))
+                return item("texture", i) + " has a mip level of the wrong size";
+            if (uint64_t(l.offset()) + uint64_t(l.width()) * l.height() * 4 > texel_total)
+                return item("texture", i) + " has texels outside the texel array";
+        }
+    }
     return {};
 }
 
@@ -132,7 +227,8 @@ std::string verify_blob(const uint8_t* data, size_t size) {
     if (!fb::VerifySceneBuffer(verifier))
         return "the blob is truncated or corrupted (its tables do not verify)";
     const fb::Scene& scene = *fb::GetScene(data);
-    for (auto check : {verify_header, verify_meshes, verify_nodes_and_draws, verify_batches}) {
+    for (auto check : {verify_header, verify_meshes, verify_nodes_and_draws, verify_batches,
+                       verify_lights, verify_textures}) {
         std::string error = check(scene);
         if (!error.empty()) return error;
     }

@@ -3,7 +3,9 @@
 #include "gl/shaders.h"
 
 #include <epoxy/gl.h>
+#include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <numeric>
@@ -13,19 +15,56 @@ namespace {
 
 // Binding points, matching gl/shaders.cpp.
 constexpr GLuint kFrameUniforms = 0;
+constexpr GLuint kLightUniforms = 1;
 constexpr GLuint kWorldStorage = 0;
 constexpr GLuint kDrawStorage = 1;
+constexpr GLuint kMaterialStorage = 2;
 constexpr GLuint kVertexBinding = 0;
 constexpr GLuint kDrawIdBinding = 1;
+constexpr GLint kTexturedUniform = 0;
+constexpr int kMaxLights = 8;
+
+// The Lights uniform block, std140.
+struct LightBlock {
+    glm::vec4 position[kMaxLights * 2]; // position, spot for each light, interleaved
+    int32_t count;
+    int32_t padding[3];
+};
 
 // GL refuses zero-sized buffer storage; an empty scene still gets valid (unused) buffers.
-GLuint make_buffer(const void* data, size_t size) {
-    static const uint8_t zeros[16] = {};
+GLuint make_buffer(const void* data, size_t size, GLbitfield flags = 0) {
+    static const uint8_t zeros[64] = {};
     GLuint buffer = 0;
     glCreateBuffers(1, &buffer);
-    glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(std::max<size_t>(size, 16)),
-                         size ? data : zeros, 0);
+    const bool empty = size == 0;
+    glNamedBufferStorage(buffer, static_cast<GLsizeiptr>(empty ? sizeof zeros : size),
+                         empty || !data ? (empty ? zeros : nullptr) : data, flags);
     return buffer;
+}
+
+glm::vec3 to_glm(const fb::Vec3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+GLuint upload_texture(const fb::Scene& scene, const fb::Texture& t) {
+    const fb::TextureLevel& base = *scene.texture_levels()->Get(t.first_level());
+    GLuint texture = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+    glTextureStorage2D(texture, static_cast<GLsizei>(t.level_count()), GL_RGBA8,
+                       static_cast<GLsizei>(base.width()), static_cast<GLsizei>(base.height()));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Every level straight from the mapping: the compiler made the whole mip chain.
+    for (uint32_t k = 0; k < t.level_count(); ++k) {
+        const fb::TextureLevel& l = *scene.texture_levels()->Get(t.first_level() + k);
+        glTextureSubImage2D(texture, static_cast<GLint>(k), 0, 0, static_cast<GLsizei>(l.width()),
+                            static_cast<GLsizei>(l.height()), GL_RGBA, GL_UNSIGNED_BYTE,
+                            scene.texels()->data() + l.offset());
+    }
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return texture;
 }
 
 } // namespace
@@ -37,11 +76,14 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
                 std::to_string(epoxy_gl_version() % 10);
         return nullptr;
     }
-    std::unique_ptr<Renderer> r(new Renderer());
-    r->wireframe_program_ = build_program(kSceneVertexShader, kWireframeFragmentShader, error);
-    if (!r->wireframe_program_) return nullptr;
-    r->axes_program_ = build_program(kAxesVertexShader, kAxesFragmentShader, error);
-    if (!r->axes_program_) return nullptr;
+    std::unique_ptr<Renderer> r(new Renderer(scene));
+    const std::pair<uint32_t*, ShaderProgram> programs[] = {
+        {&r->wireframe_program_, ShaderProgram::Wireframe},
+        {&r->lit_vertex_program_, ShaderProgram::LitVertex},
+        {&r->lit_fragment_program_, ShaderProgram::LitFragment},
+        {&r->axes_program_, ShaderProgram::Axes}};
+    for (const auto& [id, program] : programs)
+        if (!(*id = build_program(program, error))) return nullptr;
 
     // The big arrays go to GL exactly as they lie in the mapping.
     r->vertex_buffer_ =
@@ -50,20 +92,19 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
     r->command_buffer_ =
         make_buffer(scene.commands()->Data(), scene.commands()->size() * sizeof(fb::DrawCommand));
     r->draw_buffer_ = make_buffer(scene.draws()->Data(), scene.draws()->size() * sizeof(fb::Draw));
-
-    // World matrices: the node table interleaves them with parents and lines, so they are
-    // gathered once here into the tightly packed array the shaders index.
-    std::vector<glm::mat4> worlds(scene.nodes()->size());
-    for (uint32_t i = 0; i < worlds.size(); ++i)
-        worlds[i] = glm::make_mat4(scene.nodes()->Get(i)->world().m()->data());
-    r->world_buffer_ = make_buffer(worlds.data(), worlds.size() * sizeof(glm::mat4));
+    r->material_buffer_ =
+        make_buffer(scene.materials()->Data(), scene.materials()->size() * sizeof(fb::Material));
+    // World matrices: the animator holds them densely packed, as the shaders index them.
+    const std::vector<glm::mat4>& worlds = r->animator_.worlds();
+    r->world_buffer_ =
+        make_buffer(worlds.data(), worlds.size() * sizeof(glm::mat4), GL_DYNAMIC_STORAGE_BIT);
+    r->frame_buffer_ = make_buffer(nullptr, 2 * sizeof(glm::mat4), GL_DYNAMIC_STORAGE_BIT);
+    r->light_buffer_ = make_buffer(nullptr, sizeof(LightBlock), GL_DYNAMIC_STORAGE_BIT);
 
     // draw ids 0..n−1: an instanced attribute offset by each command's base_instance.
     std::vector<uint32_t> ids(scene.draws()->size());
     std::iota(ids.begin(), ids.end(), 0u);
     r->draw_id_buffer_ = make_buffer(ids.data(), ids.size() * sizeof(uint32_t));
-    glCreateBuffers(1, &r->frame_buffer_);
-    glNamedBufferStorage(r->frame_buffer_, 2 * sizeof(glm::mat4), nullptr, GL_DYNAMIC_STORAGE_BIT);
 
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);
@@ -84,21 +125,49 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
     glVertexArrayElementBuffer(vao, r->index_buffer_);
     glCreateVertexArrays(1, &r->empty_vao_);
 
+    for (const fb::Texture* t : *scene.textures())
+        r->textures_.push_back(upload_texture(scene, *t));
     for (const fb::Batch* b : *scene.batches())
-        r->batches_.push_back({b->first_command(), b->command_count()});
+        r->batches_.push_back(
+            {b->pipeline(), b->texture(), b->first_command(), b->command_count()});
     for (const fb::DrawCommand* c : *scene.commands())
         r->triangles_ += c->count() / 3;
     return r;
 }
 
 Renderer::~Renderer() {
-    const GLuint buffers[] = {vertex_buffer_, index_buffer_, draw_id_buffer_, command_buffer_,
-                              world_buffer_,  draw_buffer_,  frame_buffer_};
-    glDeleteBuffers(7, buffers);
+    const GLuint buffers[] = {vertex_buffer_,   index_buffer_, draw_id_buffer_,
+                              command_buffer_,  world_buffer_, draw_buffer_,
+                              material_buffer_, frame_buffer_, light_buffer_};
+    glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
     const GLuint arrays[] = {vao_, empty_vao_};
     glDeleteVertexArrays(2, arrays);
-    glDeleteProgram(wireframe_program_);
-    glDeleteProgram(axes_program_);
+    glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    for (GLuint p : {wireframe_program_, lit_vertex_program_, lit_fragment_program_, axes_program_})
+        glDeleteProgram(p);
+}
+
+// Lights as fixed-function GL sees them after glLightfv under the camera: in eye space.
+void Renderer::upload_lights(const glm::mat4& view) {
+    LightBlock block{};
+    const auto& lights = *scene_.lights();
+    block.count = static_cast<int32_t>(lights.size());
+    const std::vector<glm::mat4>& worlds = animator_.worlds();
+    for (uint32_t i = 0; i < lights.size(); ++i) {
+        const fb::Light& l = *lights.Get(i);
+        const glm::mat4 to_eye = l.node() >= 0 ? view * worlds[l.node()] : view;
+        const glm::vec3 direction = glm::normalize(glm::mat3(to_eye) * to_glm(l.direction()));
+        if (l.type() == fb::LightType::Directional) {
+            block.position[2 * i] = glm::vec4(direction, 0.0f);
+            block.position[2 * i + 1] = glm::vec4(0.0f, 0.0f, 0.0f, -2.0f);
+            continue;
+        }
+        block.position[2 * i] = to_eye * glm::vec4(to_glm(l.position()), 1.0f);
+        const bool spot = l.type() == fb::LightType::Spot;
+        block.position[2 * i + 1] =
+            glm::vec4(direction, spot ? std::cos(glm::radians(l.cutoff_degrees())) : -2.0f);
+    }
+    glNamedBufferSubData(light_buffer_, 0, sizeof block, &block);
 }
 
 FrameStats Renderer::draw_frame(const FrameParams& params) {
@@ -110,11 +179,21 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     glDepthFunc(GL_LESS);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+    // Only what time changes: the animated tail of the world matrices, in one upload.
+    animator_.evaluate(params.time);
+    const std::vector<glm::mat4>& worlds = animator_.worlds();
+    const uint32_t first = animator_.first_animated();
+    if (first < worlds.size())
+        glNamedBufferSubData(world_buffer_, GLintptr(first) * sizeof(glm::mat4),
+                             GLsizeiptr(worlds.size() - first) * sizeof(glm::mat4), &worlds[first]);
+    upload_lights(params.view);
     const glm::mat4 frame[2] = {params.view, params.projection};
     glNamedBufferSubData(frame_buffer_, 0, sizeof frame, frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniforms, frame_buffer_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kLightUniforms, light_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kWorldStorage, world_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawStorage, draw_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialStorage, material_buffer_);
 
     if (params.axes) {
         glUseProgram(axes_program_);
@@ -123,15 +202,25 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         ++stats.draw_calls;
     }
 
-    // The course's look without lights: white edges of front-facing triangles only.
-    glUseProgram(wireframe_program_);
     glBindVertexArray(vao_);
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_buffer_);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    const GLuint lit_program =
+        params.shading == Shading::Vertex ? lit_vertex_program_ : lit_fragment_program_;
     for (const BatchRange& b : batches_) {
+        // The course's look: white edges without lights, filled and lit with them.
+        const bool lit = b.pipeline == fb::Pipeline::Lit;
+        const bool lines = params.polygon == PolygonOverride::Scene
+                               ? !lit
+                               : params.polygon == PolygonOverride::Line;
+        glUseProgram(lit ? lit_program : wireframe_program_);
+        glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
+        if (lit) {
+            glUniform1i(kTexturedUniform, b.texture >= 0);
+            if (b.texture >= 0) glBindTextureUnit(0, textures_[b.texture]);
+        }
         const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
         glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
                                     reinterpret_cast<const void*>(offset),

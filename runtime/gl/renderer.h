@@ -1,11 +1,13 @@
 // Renderer: uploads a verified blob into GL buffers once and replays its command list.
 //
 // Needs a current OpenGL 4.5 core context (window or headless: the renderer does not care).
-// Per frame it updates one small uniform buffer and issues one glMultiDrawElementsIndirect per
-// batch, straight from the uploaded command buffer: no tree walk, no per-object dispatch, no
-// allocation. Must not read files or decode anything: the blob is all it knows.
+// Per frame it evaluates the animated nodes, uploads their matrices and the lights in one call
+// each, and issues one glMultiDrawElementsIndirect per batch straight from the uploaded command
+// buffer: no tree walk, no per-object dispatch, no allocation. Must not read files or decode
+// anything: the blob is all it knows.
 #pragma once
 
+#include "anim/node_animator.h"
 #include "orrery_generated.h"
 
 #include <glm/mat4x4.hpp>
@@ -17,12 +19,18 @@
 
 namespace orrery {
 
+enum class Shading { Vertex, Fragment };
+enum class PolygonOverride { Scene, Fill, Line };
+
 struct FrameParams {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
     int width = 1; // viewport, in pixels
     int height = 1;
+    double time = 0.0; // seconds since the animation started
     bool axes = false; // X, Y, Z from −100 to 100 in red, green, blue
+    Shading shading = Shading::Vertex;
+    PolygonOverride polygon = PolygonOverride::Scene;
 };
 
 struct FrameStats {
@@ -32,8 +40,8 @@ struct FrameStats {
 
 class Renderer {
   public:
-    // Uploads `scene` (which must have passed verify_blob). Returns null with `error` set when
-    // the context lacks what the renderer needs or a shader fails to build.
+    // Uploads `scene` (which must have passed verify_blob and outlive the renderer). Returns
+    // null with `error` set when the context lacks what the renderer needs or a shader fails.
     static std::unique_ptr<Renderer> create(const fb::Scene& scene, std::string& error);
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -42,17 +50,26 @@ class Renderer {
     FrameStats draw_frame(const FrameParams& params);
 
   private:
-    Renderer() = default;
+    explicit Renderer(const fb::Scene& scene) : scene_(scene), animator_(scene) {}
+    void upload_lights(const glm::mat4& view);
+
     struct BatchRange {
+        fb::Pipeline pipeline;
+        int texture;
         uint32_t first_command;
         uint32_t command_count;
     };
+    const fb::Scene& scene_;
+    NodeAnimator animator_;
     std::vector<BatchRange> batches_;
+    std::vector<uint32_t> textures_;
     uint64_t triangles_ = 0;
     uint32_t vao_ = 0, empty_vao_ = 0;
     uint32_t vertex_buffer_ = 0, index_buffer_ = 0, draw_id_buffer_ = 0, command_buffer_ = 0;
-    uint32_t world_buffer_ = 0, draw_buffer_ = 0, frame_buffer_ = 0;
-    uint32_t wireframe_program_ = 0, axes_program_ = 0;
+    uint32_t world_buffer_ = 0, draw_buffer_ = 0, material_buffer_ = 0, frame_buffer_ = 0,
+             light_buffer_ = 0;
+    uint32_t wireframe_program_ = 0, lit_vertex_program_ = 0, lit_fragment_program_ = 0,
+             axes_program_ = 0;
 };
 
 } // namespace orrery

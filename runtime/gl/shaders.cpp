@@ -3,44 +3,118 @@
 #include <epoxy/gl.h>
 
 namespace orrery {
+namespace {
 
 // Bindings shared with renderer.cpp. The draw index arrives as an instanced attribute whose
 // value is the indirect command's base_instance, so per-draw data needs no uniform updates
 // and no GL 4.6 or extension.
-const char* const kSceneVertexShader = R"(#version 450 core
+const char* const kCommon = R"(
+layout(std140, binding = 0) uniform Frame {
+    mat4 view;
+    mat4 projection;
+};
+struct Light {
+    vec4 position;       // eye space; w = 0: a direction towards the light
+    vec4 spot;           // eye-space axis, w = cos(cutoff); w <= -1: not a spot
+};
+layout(std140, binding = 1) uniform Lights {
+    Light lights[8];
+    int light_count;
+};
+struct Material {
+    vec4 diffuse;
+    vec4 ambient;
+    vec4 specular;
+    vec4 emissive;
+    float shininess;
+    int texture;
+    uint reserved0;
+    uint reserved1;
+};
+layout(std430, binding = 0) readonly buffer Worlds { mat4 worlds[]; };
+layout(std430, binding = 1) readonly buffer Draws { uvec4 draws[]; }; // node, mesh, material, line
+layout(std430, binding = 2) readonly buffer Materials { Material materials[]; };
+
+// The fixed-function lighting equation with GL's defaults as the course uses them: global
+// ambient (1, 1, 1), lights with white diffuse and specular and no ambient, no attenuation,
+// an infinite viewer (half vector L + (0, 0, 1)), hard spot cut-off, result clamped to [0, 1].
+vec4 shade(vec3 P, vec3 N, Material m) {
+    vec3 color = m.emissive.rgb + m.ambient.rgb;
+    for (int i = 0; i < light_count; ++i) {
+        vec3 L = lights[i].position.w == 0.0 ? normalize(lights[i].position.xyz)
+                                             : normalize(lights[i].position.xyz - P);
+        if (lights[i].spot.w > -1.0 && dot(-L, lights[i].spot.xyz) < lights[i].spot.w) continue;
+        float diffuse = max(dot(N, L), 0.0);
+        color += diffuse * m.diffuse.rgb;
+        if (diffuse > 0.0) {
+            float nh = max(dot(N, normalize(L + vec3(0.0, 0.0, 1.0))), 0.0);
+            // GL defines x^0 as 1, GLSL leaves pow(0, 0) undefined.
+            float highlight = m.shininess > 0.0 ? pow(nh, m.shininess) : 1.0;
+            color += highlight * m.specular.rgb;
+        }
+    }
+    return vec4(clamp(color, 0.0, 1.0), m.diffuse.a);
+}
+)";
+
+const char* const kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_draw;
 
-layout(std140, binding = 0) uniform Frame {
-    mat4 view;
-    mat4 projection;
-};
-layout(std430, binding = 0) readonly buffer Worlds { mat4 worlds[]; };
-layout(std430, binding = 1) readonly buffer Draws { uvec4 draws[]; }; // node, mesh, material, line
-
-out vec3 v_normal;
+out vec3 v_eye_position;
+out vec3 v_eye_normal;
 out vec2 v_uv;
+out vec4 v_color;
+flat out uint v_material;
 
 void main() {
-    mat4 world = worlds[draws[a_draw].x];
-    v_normal = mat3(world) * a_normal;
+    uvec4 draw = draws[a_draw];
+    mat4 model_view = view * worlds[draw.x];
+    vec4 eye = model_view * vec4(a_position, 1.0);
+    // The inverse transpose keeps normals perpendicular under non-uniform scales; normalising
+    // is what GL_NORMALIZE does.
+    vec3 normal = normalize(transpose(inverse(mat3(model_view))) * a_normal);
+    v_eye_position = eye.xyz;
+    v_eye_normal = normal;
     v_uv = a_uv;
-    gl_Position = projection * view * world * vec4(a_position, 1.0);
+    v_material = draw.z;
+#ifdef SHADE_PER_VERTEX
+    v_color = shade(eye.xyz, normal, materials[draw.z]);
+#else
+    v_color = vec4(1.0);
+#endif
+    gl_Position = projection * eye;
 }
 )";
 
-const char* const kWireframeFragmentShader = R"(#version 450 core
+const char* const kWireframeFragment = R"(
 out vec4 f_color;
 void main() { f_color = vec4(1.0); }
 )";
 
-const char* const kAxesVertexShader = R"(#version 450 core
-layout(std140, binding = 0) uniform Frame {
-    mat4 view;
-    mat4 projection;
-};
+const char* const kLitFragment = R"(
+in vec3 v_eye_position;
+in vec3 v_eye_normal;
+in vec2 v_uv;
+in vec4 v_color;
+flat in uint v_material;
+layout(location = 0) uniform bool u_textured;
+layout(binding = 0) uniform sampler2D u_texture;
+out vec4 f_color;
+void main() {
+#ifdef SHADE_PER_VERTEX
+    vec4 color = v_color;
+#else
+    vec4 color = shade(v_eye_position, normalize(v_eye_normal), materials[v_material]);
+#endif
+    // GL_MODULATE: the texture scales the lit colour.
+    f_color = u_textured ? color * texture(u_texture, v_uv) : color;
+}
+)";
+
+const char* const kAxesVertex = R"(
 out vec3 v_color;
 void main() {
     int axis = gl_VertexID / 2;
@@ -51,17 +125,16 @@ void main() {
 }
 )";
 
-const char* const kAxesFragmentShader = R"(#version 450 core
+const char* const kAxesFragment = R"(
 in vec3 v_color;
 out vec4 f_color;
 void main() { f_color = vec4(v_color, 1.0); }
 )";
 
-namespace {
-
-uint32_t compile_shader(GLenum type, const char* source, std::string& error) {
+uint32_t compile_shader(GLenum type, const char* defines, const char* body, std::string& error) {
+    const char* sources[] = {"#version 450 core\n", defines, kCommon, body};
     GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 1, &source, nullptr);
+    glShaderSource(shader, 4, sources, nullptr);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -75,27 +148,32 @@ uint32_t compile_shader(GLenum type, const char* source, std::string& error) {
 
 } // namespace
 
-uint32_t build_program(const char* vertex, const char* fragment, std::string& error) {
-    GLuint vs = compile_shader(GL_VERTEX_SHADER, vertex, error);
+uint32_t build_program(ShaderProgram program, std::string& error) {
+    const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
+    const char* vertex = program == ShaderProgram::Axes ? kAxesVertex : kSceneVertex;
+    const char* fragment = program == ShaderProgram::Axes        ? kAxesFragment
+                           : program == ShaderProgram::Wireframe ? kWireframeFragment
+                                                                 : kLitFragment;
+    GLuint vs = compile_shader(GL_VERTEX_SHADER, defines, vertex, error);
     if (!vs) return 0;
-    GLuint fs = compile_shader(GL_FRAGMENT_SHADER, fragment, error);
+    GLuint fs = compile_shader(GL_FRAGMENT_SHADER, defines, fragment, error);
     if (!fs) {
         glDeleteShader(vs);
         return 0;
     }
-    GLuint program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
+    GLuint id = glCreateProgram();
+    glAttachShader(id, vs);
+    glAttachShader(id, fs);
+    glLinkProgram(id);
     glDeleteShader(vs);
     glDeleteShader(fs);
     GLint ok = GL_FALSE;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (ok) return program;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (ok) return id;
     char log[2048] = {};
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glGetProgramInfoLog(id, sizeof log, nullptr, log);
     error = std::string("program link failed: ") + log;
-    glDeleteProgram(program);
+    glDeleteProgram(id);
     return 0;
 }
 

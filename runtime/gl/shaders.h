@@ -6,12 +6,11 @@
 
 namespace orrery {
 
-extern const char* const kSceneVertexShader;
-extern const char* const kWireframeFragmentShader;
-extern const char* const kAxesVertexShader;
-extern const char* const kAxesFragmentShader;
+// Programs the renderer builds. Lit comes in two shadings: per vertex (Gouraud, as the
+// course's fixed-function references were made) and per fragment.
+enum class ShaderProgram { Wireframe, LitVertex, LitFragment, Axes };
 
-// Compiles and links; returns 0 with `error` set on failure.
-uint32_t build_program(const char* vertex, const char* fragment, std::string& error);
+// Compiles and links one program; returns 0 with `error` set on failure.
+uint32_t build_program(ShaderProgram program, std::string& error);
 
 } // namespace orrery

@@ -5,6 +5,7 @@
 // an object, current on the thread that made it while it lives.
 #pragma once
 
+#include "gl/renderer.h"
 #include "orrery_generated.h"
 
 #include <cstdint>
@@ -42,6 +43,8 @@ struct RenderRequest {
     int height = 0;
     double time = 0.0; // seconds since the animation started
     bool axes = false;
+    Shading shading = Shading::Vertex;
+    PolygonOverride polygon = PolygonOverride::Scene;
 };
 
 struct RenderResult {

@@ -57,6 +57,9 @@ std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderReq
     params.width = width;
     params.height = height;
     params.axes = request.axes;
+    params.time = request.time;
+    params.shading = request.shading;
+    params.polygon = request.polygon;
     const FrameStats stats = renderer->draw_frame(params);
 
     RenderResult result;

@@ -160,7 +160,8 @@ int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& 
             glfwSetScrollCallback(window, on_scroll);
             print_controls();
 
-            double last = glfwGetTime();
+            const double start = glfwGetTime();
+            double last = start;
             while (!glfwWindowShouldClose(window)) {
                 glfwPollEvents();
                 const double now = glfwGetTime();
@@ -173,6 +174,7 @@ int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& 
                 params.view = view_matrix(s.pose());
                 params.projection = projection_matrix(*scene.camera(), params.width, params.height);
                 params.axes = s.axes;
+                params.time = now - start;
                 renderer->draw_frame(params);
                 glfwSwapBuffers(window);
             }

@@ -1,0 +1,83 @@
+#include "cook/cook.h"
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wshadow"
+#endif
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_PNG
+#define STBI_ONLY_BMP
+#define STBI_ONLY_TGA
+#include <stb_image.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <algorithm>
+#include <cstring>
+
+namespace orrery {
+namespace {
+
+// Larger images than this are refused: 16384² RGBA8 is already 1 GiB with its mips.
+constexpr int kMaxTextureSize = 16384;
+
+} // namespace
+
+MipLevel downsample(const MipLevel& level) {
+    MipLevel out;
+    out.width = std::max(1u, level.width / 2);
+    out.height = std::max(1u, level.height / 2);
+    out.rgba.resize(size_t(out.width) * out.height * 4);
+    for (uint32_t y = 0; y < out.height; ++y) {
+        for (uint32_t x = 0; x < out.width; ++x) {
+            const uint32_t x0 = std::min(2 * x, level.width - 1),
+                           x1 = std::min(2 * x + 1, level.width - 1);
+            const uint32_t y0 = std::min(2 * y, level.height - 1),
+                           y1 = std::min(2 * y + 1, level.height - 1);
+            for (int c = 0; c < 4; ++c) {
+                auto at = [&](uint32_t px, uint32_t py) {
+                    return uint32_t(level.rgba[(size_t(py) * level.width + px) * 4 + c]);
+                };
+                out.rgba[(size_t(y) * out.width + x) * 4 + c] = static_cast<uint8_t>(
+                    (at(x0, y0) + at(x1, y0) + at(x0, y1) + at(x1, y1) + 2) / 4);
+            }
+        }
+    }
+    return out;
+}
+
+CookedTexture cook_texture(const std::string& path, std::string& error) {
+    CookedTexture texture;
+    int width = 0, height = 0, channels = 0;
+    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
+    stbi_set_flip_vertically_on_load_thread(1);
+    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
+    if (!pixels) {
+        error = std::string("cannot decode the image: ") + stbi_failure_reason();
+        return texture;
+    }
+    if (width > kMaxTextureSize || height > kMaxTextureSize) {
+        stbi_image_free(pixels);
+        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                ", larger than the " + std::to_string(kMaxTextureSize) + " pixels a side allowed";
+        return texture;
+    }
+    MipLevel base;
+    base.width = static_cast<uint32_t>(width);
+    base.height = static_cast<uint32_t>(height);
+    base.rgba.assign(pixels, pixels + size_t(width) * height * 4);
+    stbi_image_free(pixels);
+    texture.levels.push_back(std::move(base));
+    while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
+        texture.levels.push_back(downsample(texture.levels.back()));
+    return texture;
+}
+
+} // namespace orrery

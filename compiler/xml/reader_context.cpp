@@ -1,0 +1,147 @@
+#include "xml/reader_context.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <strings.h>
+#include <vector>
+
+namespace orrery::xml {
+namespace {
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diagonal = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            const size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string trimmed(const std::string& text) {
+    const size_t begin = text.find_first_not_of(" \t\r\n");
+    const size_t end = text.find_last_not_of(" \t\r\n");
+    std::string out = text.substr(begin, end - begin + 1);
+    return out.size() > 20 ? out.substr(0, 20) + "..." : out;
+}
+
+std::string suggestion(const std::string& name, std::initializer_list<const char*> known) {
+    const std::string close = closest_name(name, known);
+    return close.empty() ? "" : " (did you mean '" + close + "'?)";
+}
+
+} // namespace
+
+std::string lowercase(std::string s) {
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string closest_name(const std::string& name, std::initializer_list<const char*> known) {
+    std::string best;
+    size_t best_distance = std::string::npos;
+    const std::string needle = lowercase(name);
+    for (const char* k : known) {
+        const size_t d = edit_distance(needle, lowercase(k));
+        if (d < best_distance) {
+            best_distance = d;
+            best = k;
+        }
+    }
+    // A third of the name may be wrong: "trnaslate" is translate, "colour" is color.
+    const size_t allowed = std::max<size_t>(1, needle.size() / 3);
+    return best_distance <= allowed ? best : "";
+}
+
+void ReaderContext::error(const XMLElement* e, const std::string& message) {
+    diagnostics.error(scene.path, e->GetLineNum(), message);
+}
+
+void ReaderContext::warning(const XMLElement* e, const std::string& message) {
+    diagnostics.warning(scene.path, e->GetLineNum(), message);
+}
+
+const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
+        if (strcasecmp(a->Name(), name) == 0) return a->Value();
+    return nullptr;
+}
+
+bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
+    const char* text = attribute(e, name);
+    if (!text) return true;
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(text, &end);
+    while (end && std::isspace(static_cast<unsigned char>(*end)))
+        ++end;
+    if (end != text && errno != ERANGE && *end == '\0' && std::isfinite(value)) {
+        out = static_cast<float>(value);
+        return true;
+    }
+    error(e, std::string("<") + e->Name() + "> attribute '" + name + "' must be a number, not '" +
+                 text + "'");
+    return false;
+}
+
+glm::vec3 ReaderContext::vector(const XMLElement* e, glm::vec3 fallback, const char* x,
+                                const char* y, const char* z) {
+    number(e, x, fallback.x);
+    number(e, y, fallback.y);
+    number(e, z, fallback.z);
+    return fallback;
+}
+
+bool ReaderContext::boolean(const XMLElement* e, const char* name, bool fallback) {
+    const char* text = attribute(e, name);
+    if (!text) return fallback;
+    const std::string value = lowercase(text);
+    if (value == "true" || value == "yes" || value == "1") return true;
+    if (value == "false" || value == "no" || value == "0") return false;
+    error(e, std::string("<") + e->Name() + "> attribute '" + name +
+                 "' must be true or false, not '" + text + "'");
+    return fallback;
+}
+
+void ReaderContext::check_attributes(const XMLElement* e,
+                                     std::initializer_list<const char*> known) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+        const bool found = std::any_of(known.begin(), known.end(), [&](const char* k) {
+            return strcasecmp(a->Name(), k) == 0;
+        });
+        if (!found)
+            warning(e, std::string("unknown attribute '") + a->Name() + "' on <" + e->Name() +
+                           "> is ignored" + suggestion(a->Name(), known));
+    }
+}
+
+void ReaderContext::unknown_element(const XMLElement* e, std::initializer_list<const char*> known) {
+    const XMLElement* parent = e->Parent() ? e->Parent()->ToElement() : nullptr;
+    warning(e, std::string("unknown element <") + e->Name() + ">" +
+                   (parent ? std::string(" inside <") + parent->Name() + ">" : "") + " is ignored" +
+                   suggestion(e->Name(), known));
+}
+
+void ReaderContext::check_text(const XMLElement* parent) {
+    for (const tinyxml2::XMLNode* n = parent->FirstChild(); n; n = n->NextSibling()) {
+        const tinyxml2::XMLText* text = n->ToText();
+        if (!text) continue;
+        const std::string value = text->Value();
+        if (value.find_first_not_of(" \t\r\n") == std::string::npos) continue;
+        diagnostics.warning(scene.path, n->GetLineNum(),
+                            "unexpected text '" + trimmed(value) + "' inside <" + parent->Name() +
+                                "> is ignored");
+    }
+}
+
+} // namespace orrery::xml

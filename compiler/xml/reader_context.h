@@ -1,0 +1,62 @@
+// Internal to xml/: what both dialect readers share. Attribute names are matched without
+// regard to case (the course writes posX in its statement and posx in its tests), unknown
+// names get a warning with the nearest known one, and numbers are checked as they are read.
+#pragma once
+
+#include "ir/diagnostics.h"
+#include "ir/scene.h"
+
+#include <tinyxml2.h>
+
+#include <initializer_list>
+#include <string>
+
+namespace orrery::xml {
+
+using tinyxml2::XMLElement;
+
+std::string lowercase(std::string s);
+
+// The known name nearest to `name` by edit distance, or "" when none is plausibly meant.
+std::string closest_name(const std::string& name, std::initializer_list<const char*> known);
+
+struct ReaderContext {
+    Scene& scene;
+    Diagnostics& diagnostics;
+
+    void error(const XMLElement* e, const std::string& message);
+    void warning(const XMLElement* e, const std::string& message);
+
+    // The value of attribute `name` in any letter case, or null.
+    const char* attribute(const XMLElement* e, const char* name) const;
+    bool has(const XMLElement* e, const char* name) const { return attribute(e, name); }
+    // Reads a number into `out` when the attribute is present. Returns false (after reporting
+    // an error) when it is present but not a finite number.
+    bool number(const XMLElement* e, const char* name, float& out);
+    // x, y, z (or any other three names) with `fallback` for the ones that are absent.
+    glm::vec3 vector(const XMLElement* e, glm::vec3 fallback, const char* x = "x",
+                     const char* y = "y", const char* z = "z");
+    // Reads a boolean: true/false, yes/no, 1/0 in any case.
+    bool boolean(const XMLElement* e, const char* name, bool fallback);
+
+    // Warns about every attribute not in `known`, suggesting the closest known name.
+    void check_attributes(const XMLElement* e, std::initializer_list<const char*> known);
+    // Warns that element `e` is not one of `known` inside its parent and is ignored.
+    void unknown_element(const XMLElement* e, std::initializer_list<const char*> known);
+    // Warns about non-blank text directly inside `parent` (such as a stray '>').
+    void check_text(const XMLElement* parent);
+};
+
+// Elements both dialects share (shared_elements.cpp).
+void read_light_list(ReaderContext& r, const XMLElement* lights, int group);
+// The time, align and <point> children of a Catmull-Rom <translate time=...>.
+void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op);
+// A <rotate>'s angle (static) or time (a spin); the axis must already be in op.vector.
+// Returns false (after reporting) when the rotation is unusable.
+bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
+// A <model>'s file="..." or primitive="..." with its parameters; false after reporting when
+// it has neither. Warns about attributes neither form knows, except those in `also_known`.
+bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
+                       std::initializer_list<const char*> also_known = {});
+
+} // namespace orrery::xml

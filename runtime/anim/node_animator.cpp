@@ -1,0 +1,58 @@
+#include "anim/node_animator.h"
+
+#include "animation.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace orrery {
+namespace {
+
+glm::mat4 to_glm(const fb::Mat4& m) {
+    return glm::make_mat4(m.m()->data());
+}
+
+glm::vec3 to_glm(const fb::Vec3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+} // namespace
+
+NodeAnimator::NodeAnimator(const fb::Scene& scene) : scene_(scene) {
+    const auto& nodes = *scene.nodes();
+    worlds_.resize(nodes.size());
+    first_animated_ = nodes.size();
+    for (uint32_t i = 0; i < nodes.size(); ++i) {
+        worlds_[i] = to_glm(nodes.Get(i)->world());
+        if (nodes.Get(i)->op_count() > 0 && first_animated_ == nodes.size()) first_animated_ = i;
+    }
+}
+
+void NodeAnimator::evaluate(double time) {
+    const auto& nodes = *scene_.nodes();
+    const auto& ops = *scene_.anim_ops();
+    // Curve points are Vec3 structs of three floats, laid out exactly as glm::vec3.
+    static_assert(sizeof(fb::Vec3) == sizeof(glm::vec3));
+    const glm::vec3* points = reinterpret_cast<const glm::vec3*>(scene_.curve_points()->data());
+    for (uint32_t i = first_animated_; i < nodes.size(); ++i) {
+        const fb::Node& node = *nodes.Get(i);
+        glm::mat4 m = node.parent() >= 0 ? worlds_[node.parent()] : glm::mat4(1.0f);
+        for (uint32_t k = 0; k < node.op_count(); ++k) {
+            const fb::AnimOp& op = *ops.Get(node.first_op() + k);
+            switch (op.kind()) {
+            case fb::AnimOpKind::Matrix:
+                m = m * to_glm(*scene_.matrices()->Get(op.index()));
+                break;
+            case fb::AnimOpKind::Spin:
+                m = m * anim::spin_matrix(to_glm(op.axis()), op.period(), time);
+                break;
+            case fb::AnimOpKind::Curve:
+                m = m * anim::curve_matrix(points + op.index(), op.count(), op.period(), op.align(),
+                                           time);
+                break;
+            }
+        }
+        worlds_[i] = m;
+    }
+}
+
+} // namespace orrery
