@@ -1,0 +1,51 @@
+// Helpers shared by the tests: temporary files and running the command-line tools.
+#pragma once
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace orrery::test {
+
+inline std::string tmp_path(const std::string& name) {
+    return std::string(ORRERY_TEST_TMP_DIR) + "/" + name;
+}
+
+inline std::string bin_path(const std::string& tool) {
+    return std::string(ORRERY_BIN_DIR) + "/" + tool;
+}
+
+inline void write_text(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+inline std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+}
+
+inline bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
+
+struct CommandResult {
+    int status = -1;    // the process's exit status
+    std::string output; // stdout and stderr together
+};
+
+// Runs a shell command line, capturing its output and exit status.
+inline CommandResult run(const std::string& command) {
+    CommandResult result;
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    if (!pipe) return result;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+    int raw = pclose(pipe);
+    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return result;
+}
+
+} // namespace orrery::test
