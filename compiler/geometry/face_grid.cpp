@@ -14,8 +14,11 @@ void append_face_grid(Mesh& mesh, const FaceGrid& face, float length, int divisi
         for (int i = 0; i <= divisions; ++i) {
             Vertex v;
             v.position[face.normal_axis] = face.normal_sign * face.offset * half;
-            v.position[face.u_axis] = face.u_sign * static_cast<float>(2 * i - divisions) * step;
-            v.position[face.v_axis] = face.v_sign * static_cast<float>(2 * j - divisions) * step;
+            // + 0.0f turns −0 into +0: faces meeting at an edge must agree bit for bit.
+            v.position[face.u_axis] =
+                face.u_sign * static_cast<float>(2 * i - divisions) * step + 0.0f;
+            v.position[face.v_axis] =
+                face.v_sign * static_cast<float>(2 * j - divisions) * step + 0.0f;
             v.normal = normal;
             v.uv = {static_cast<float>(i) / static_cast<float>(divisions),
                     static_cast<float>(j) / static_cast<float>(divisions)};

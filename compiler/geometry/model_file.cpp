@@ -46,7 +46,8 @@ bool read_floats(const char* begin, const char* stop, float* out, int count) {
         char* next = nullptr;
         errno = 0;
         out[i] = std::strtof(s, &next);
-        if (next == s || errno == ERANGE || !std::isfinite(out[i])) return false;
+        // ERANGE also flags subnormal results, which are fine; only overflow is not.
+        if (next == s || !std::isfinite(out[i])) return false;
         s = next;
     }
     while (*s == ' ' || *s == '\t')
@@ -59,6 +60,7 @@ bool read_count(const char* begin, const char* stop, const char* keyword, uint64
     size_t length = std::strlen(keyword);
     if (line.compare(0, length, keyword) != 0) return false;
     const char* s = line.c_str() + length;
+    while (*s == ' ' || *s == '\t') ++s;
     char* next = nullptr;
     errno = 0;
     unsigned long long value = std::strtoull(s, &next, 10);
@@ -124,9 +126,10 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
         v.normal = {f[3], f[4], f[5]};
         v.uv = {f[6], f[7]};
         const float length = glm::length(v.normal);
-        // A normal that is not unit length is renormalised; one that is zero has no direction.
+        // A normal that is not unit length is renormalised (one that already is keeps its
+        // exact bits, so files round-trip); one that is zero has no direction.
         if (!(length > 1e-12f)) return fail("a vertex normal is zero");
-        v.normal /= length;
+        if (std::abs(length - 1.0f) > 1e-5f) v.normal /= length;
     }
 
     uint64_t triangle_count = 0;

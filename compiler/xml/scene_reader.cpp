@@ -35,8 +35,17 @@ std::string xml_error_reason(const tinyxml2::XMLDocument& doc) {
     case tinyxml2::XML_ERROR_PARSING_DECLARATION:
         reason = "the <?xml ...?> declaration is badly formed";
         break;
+    case tinyxml2::XML_ERROR_PARSING_CDATA:
+        reason = "a <![CDATA[ section is not closed";
+        break;
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
+        reason = "unreadable markup (a '<' that starts no element?)";
+        break;
+    case tinyxml2::XML_ERROR_PARSING:
+        reason = "the XML is not well formed (an element left open?)";
+        break;
     default:
-        reason = doc.ErrorName();
+        reason = "the XML cannot be read";
         break;
     }
     const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
