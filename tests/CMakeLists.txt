@@ -17,6 +17,7 @@ function(orrery_test name)
     # Pixel tests must see Mesa's llvmpipe even on a machine with a GPU: its frames are
     # byte-for-byte repeatable, which the golden comparisons rely on.
     gtest_discover_tests(${name}
+        TEST_PREFIX "${name}."
         PROPERTIES ENVIRONMENT
         "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true"
         DISCOVERY_TIMEOUT 60)
@@ -38,3 +39,18 @@ orrery_test(appearance_test)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)
 add_dependencies(course_scenes_test orreryc orrery generator)
+
+# Conformance: the scoring functions on synthetic images, then the course's 2022/23 tests
+# compiled, rendered and scored against their screenshots. The run fails only when a test does
+# not compile or render; its scores are recorded in conformance/, not asserted. It skips when
+# the course material is absent.
+orrery_test(conformance_scores_test)
+target_link_libraries(conformance_scores_test PRIVATE orrery_conformance_lib)
+add_test(NAME conformance_2022_23
+    COMMAND bash -c "[ -d \"$1\" ] || { echo \"$1: absent, skipping\"; exit 77; }; exec \"$0\" \"$1\" -o \"$2\""
+            $<TARGET_FILE:orrery_conformance> ${ORRERY_SHARED_DIR}/uminho/2022-23
+            ${CMAKE_CURRENT_BINARY_DIR}/conformance)
+set_tests_properties(conformance_2022_23 PROPERTIES
+    SKIP_RETURN_CODE 77
+    TIMEOUT 600
+    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true")

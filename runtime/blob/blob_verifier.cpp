@@ -38,7 +38,9 @@ std::string verify_header(const fb::Scene& s) {
                std::to_string(static_cast<uint32_t>(fb::FormatVersion::Current)) +
                ": compile the scene again with this orreryc";
     if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.meshes() || !s.nodes() ||
-        !s.materials() || !s.draws() || !s.commands() || !s.batches())
+        !s.materials() || !s.draws() || !s.commands() || !s.batches() || !s.anim_ops() ||
+        !s.matrices() || !s.curve_points() || !s.lights() || !s.textures() ||
+        !s.texture_levels() || !s.texels())
         return "a required section is missing";
     const fb::Window& w = *s.window();
     if (w.width() < 1 || w.height() < 1 || w.width() > kMaxWindowSize ||

@@ -1,0 +1,928 @@
+// The blob: compile_scene's output read back through the runtime's loader, and the loader's
+// refusal of blobs that are truncated, corrupted or inconsistent.
+#include "blob/blob.h"
+#include "compile.h"
+#include "geometry/model_file.h"
+#include "geometry/primitives.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <iterator>
+#include <random>
+#include <string>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+namespace fs = std::filesystem;
+using test::read_text;
+using test::tmp_path;
+using test::write_text;
+
+// "Suite_Name" of the running test, for files no other test uses.
+std::string test_name() {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return std::string(info->test_suite_name()) + "_" + info->name();
+}
+
+// A fresh directory under the test tmp folder, for one test's scene and models.
+std::string fresh_dir(const std::string& name) {
+    const std::string dir = tmp_path("blob_" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+struct Compiled {
+    CompileResult result;
+    Diagnostics diagnostics;
+    std::string blob_path;
+};
+
+// Writes `xml` as scene.xml in `dir`, compiles it and writes the blob beside it.
+Compiled compile_text(const std::string& dir, const std::string& xml) {
+    Compiled c;
+    const std::string scene = dir + "/scene.xml";
+    write_text(scene, xml);
+    c.result = compile_scene(scene, c.diagnostics);
+    c.blob_path = dir + "/scene.orb";
+    write_text(c.blob_path, std::string(c.result.blob.begin(), c.result.blob.end()));
+    return c;
+}
+
+// A buffer aligned as verify_blob requires (a mapping is page aligned; so is this, to 16).
+class AlignedBytes {
+  public:
+    explicit AlignedBytes(const std::vector<uint8_t>& bytes)
+        : chunks_((bytes.size() + 15) / 16 + 1), size_(bytes.size()) {
+        if (!bytes.empty()) std::memcpy(data(), bytes.data(), bytes.size());
+    }
+    uint8_t* data() { return chunks_.front().b; }
+    size_t size() const { return size_; }
+
+  private:
+    struct alignas(16) Chunk {
+        uint8_t b[16];
+    };
+    std::vector<Chunk> chunks_;
+    size_t size_;
+};
+
+std::string verify(const std::vector<uint8_t>& bytes) {
+    AlignedBytes aligned(bytes);
+    return verify_blob(aligned.data(), aligned.size());
+}
+
+// What `fn` returned, run in a child process so that a crash fails one check instead of ending
+// the whole test program; `crashed` says the child died (`signal` names how).
+struct Isolated {
+    bool crashed = false;
+    int signal = 0;
+    std::string result;
+};
+
+Isolated run_isolated(const std::function<std::string()>& fn) {
+    Isolated out;
+    int fds[2];
+    if (pipe(fds) != 0) {
+        out.crashed = true;
+        return out;
+    }
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fds[0]);
+        const std::string result = fn();
+        size_t written = 0;
+        while (written < result.size()) {
+            const ssize_t n = write(fds[1], result.data() + written, result.size() - written);
+            if (n <= 0) break;
+            written += static_cast<size_t>(n);
+        }
+        _exit(0);
+    }
+    close(fds[1]);
+    char buffer[4096];
+    ssize_t n;
+    while ((n = read(fds[0], buffer, sizeof buffer)) > 0)
+        out.result.append(buffer, n);
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    out.crashed = !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+    out.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    return out;
+}
+
+// verify_blob's answer, or a failure of the calling test if it crashed.
+std::string verify_isolated(const std::vector<uint8_t>& bytes, const std::string& what) {
+    const Isolated r = run_isolated([&] { return verify(bytes); });
+    EXPECT_FALSE(r.crashed) << "verify_blob crashed (signal " << r.signal << ") on " << what;
+    return r.crashed ? "crashed" : r.result;
+}
+
+std::string load_error(const std::string& path) {
+    std::string error;
+    std::optional<Blob> blob = load_blob(path, error);
+    EXPECT_FALSE(blob) << path << " loaded";
+    EXPECT_FALSE(error.empty()) << path;
+    return error;
+}
+
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes, size_t length) {
+    write_text(path, std::string(bytes.begin(), bytes.begin() + length));
+}
+
+bool contains(const std::string& text, const std::string& piece) {
+    return text.find(piece) != std::string::npos;
+}
+
+// One vertex as its eight floats, as the blob stores it.
+using VertexKey = std::array<float, 8>;
+
+VertexKey key_of(const Vertex& v) {
+    return {v.position.x, v.position.y, v.position.z, v.normal.x,
+            v.normal.y,   v.normal.z,   v.uv.x,       v.uv.y};
+}
+
+VertexKey key_of(const fb::Vertex& v) {
+    return {v.position().x(), v.position().y(), v.position().z(), v.normal().x(),
+            v.normal().y(),   v.normal().z(),   v.uv()->Get(0),   v.uv()->Get(1)};
+}
+
+// The triangles as vertex triples, each turned to start at its smallest corner (keeping its
+// winding), sorted: equal for meshes that draw the same triangles in any order.
+using Triangle = std::array<VertexKey, 3>;
+
+Triangle canonical(Triangle t) {
+    const size_t first = static_cast<size_t>(std::min_element(t.begin(), t.end()) - t.begin());
+    std::rotate(t.begin(), t.begin() + first, t.end());
+    return t;
+}
+
+std::vector<Triangle> triangles_of(const Mesh& mesh) {
+    std::vector<Triangle> out;
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+        out.push_back(canonical({key_of(mesh.vertices[mesh.indices[i]]),
+                                 key_of(mesh.vertices[mesh.indices[i + 1]]),
+                                 key_of(mesh.vertices[mesh.indices[i + 2]])}));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<Triangle> triangles_of(const fb::Scene& s, const fb::Mesh& m) {
+    std::vector<Triangle> out;
+    auto vertex = [&](uint32_t k) {
+        return key_of(*s.vertices()->Get(m.base_vertex() + s.indices()->Get(m.first_index() + k)));
+    };
+    for (uint32_t k = 0; k + 2 < m.index_count(); k += 3)
+        out.push_back(canonical({vertex(k), vertex(k + 1), vertex(k + 2)}));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+glm::vec3 vec(const fb::Vec3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+void expect_bounds_near(const fb::Bounds& b, glm::vec3 min, glm::vec3 max, const char* what) {
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(vec(b.min())[i], min[i], 1e-5f) << what << " min[" << i << "]";
+        EXPECT_NEAR(vec(b.max())[i], max[i], 1e-5f) << what << " max[" << i << "]";
+    }
+}
+
+constexpr uint32_t kVersion = static_cast<uint32_t>(fb::FormatVersion::Current);
+
+const char* kScene = R"(<world>
+    <window width="640" height="480" />
+    <camera><position x="5" y="5" z="5" /><lookAt x="0" y="0" z="0" /></camera>
+    <group>
+        <transform><translate x="3" y="0" z="-1" /></transform>
+        <models>
+            <model file="sphere_1_10_10.3d" />
+            <model file="box_2_3.3d" />
+        </models>
+        <group>
+            <transform><scale x="2" y="2" z="2" /></transform>
+            <models><model file="cone_1_2_4_3.3d" /></models>
+        </group>
+    </group>
+</world>
+)";
+
+// ---- compile and load -----------------------------------------------------------------------
+
+class CompiledBlob : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        compiled_ = compile_text(fresh_dir(test_name()), kScene);
+        ASSERT_FALSE(compiled_.diagnostics.has_errors()) << compiled_.diagnostics.to_string();
+        ASSERT_FALSE(compiled_.result.blob.empty());
+        std::string error;
+        blob_ = load_blob(compiled_.blob_path, error);
+        ASSERT_TRUE(blob_) << error;
+        scene_ = blob_->scene;
+    }
+
+    Compiled compiled_;
+    std::optional<Blob> blob_;
+    const fb::Scene* scene_ = nullptr;
+};
+
+TEST_F(CompiledBlob, Header) {
+    EXPECT_EQ(scene_->format_version(), kVersion);
+    ASSERT_TRUE(scene_->generator());
+    EXPECT_EQ(scene_->generator()->str().rfind("orreryc ", 0), 0u) << scene_->generator()->str();
+    EXPECT_EQ(scene_->window()->width(), 640u);
+    EXPECT_EQ(scene_->window()->height(), 480u);
+    EXPECT_EQ(vec(scene_->camera()->position()), glm::vec3(5.0f));
+    EXPECT_EQ(vec(scene_->camera()->look_at()), glm::vec3(0.0f));
+    EXPECT_EQ(vec(scene_->camera()->up()), glm::vec3(0.0f, 1.0f, 0.0f));
+    EXPECT_EQ(scene_->camera()->fov_y_degrees(), 60.0f);
+    EXPECT_EQ(scene_->camera()->near(), 1.0f);
+    EXPECT_EQ(scene_->camera()->far(), 1000.0f);
+    ASSERT_EQ(scene_->materials()->size(), 1u);
+    EXPECT_EQ(scene_->materials()->Get(0)->texture(), -1);
+}
+
+TEST_F(CompiledBlob, Meshes) {
+    const auto& meshes = *scene_->meshes();
+    ASSERT_EQ(meshes.size(), 3u);
+    // In the order the models first name them: sphere, box, cone.
+    const Mesh expected[] = {make_sphere(1.0f, 10, 10), make_box(2.0f, 3),
+                             make_cone(1.0f, 2.0f, 4, 3)};
+    const uint32_t vertex_counts[] = {2 * 10 + 11 * 9, 6 * 16, 1 + 4 + 5 * 3 + 4};
+    const uint32_t triangle_counts[] = {2 * 10 * 9, 12 * 9, 2 * 4 * 3};
+    uint32_t first_index = 0, base_vertex = 0;
+    for (uint32_t i = 0; i < 3; ++i) {
+        const fb::Mesh& m = *meshes.Get(i);
+        EXPECT_EQ(m.vertex_count(), vertex_counts[i]) << "mesh " << i;
+        EXPECT_EQ(m.index_count(), 3 * triangle_counts[i]) << "mesh " << i;
+        EXPECT_EQ(m.first_index(), first_index) << "mesh " << i;
+        EXPECT_EQ(m.base_vertex(), base_vertex) << "mesh " << i;
+        first_index += m.index_count();
+        base_vertex += m.vertex_count();
+        // The same triangles as the tessellation, whatever order the packer chose.
+        EXPECT_TRUE(triangles_of(*scene_, m) == triangles_of(expected[i])) << "mesh " << i;
+    }
+    EXPECT_EQ(scene_->indices()->size(), first_index);
+    EXPECT_EQ(scene_->vertices()->size(), base_vertex);
+    // Bounds of the positions, in model space.
+    for (uint32_t i = 0; i < 3; ++i) {
+        const Bounds b = mesh_bounds(expected[i]);
+        EXPECT_EQ(vec(meshes.Get(i)->bounds().min()), b.min) << "mesh " << i;
+        EXPECT_EQ(vec(meshes.Get(i)->bounds().max()), b.max) << "mesh " << i;
+    }
+    expect_bounds_near(meshes.Get(1)->bounds(), glm::vec3(-1.0f), glm::vec3(1.0f), "box");
+    expect_bounds_near(meshes.Get(2)->bounds(), {-1, 0, -1}, {1, 2, 1}, "cone");
+    EXPECT_EQ(meshes.Get(0)->bounds().min().y(), -1.0f);
+    EXPECT_EQ(meshes.Get(0)->bounds().max().y(), 1.0f);
+}
+
+TEST_F(CompiledBlob, MatchesCompiledScene) {
+    const CompiledScene& s = compiled_.result.scene;
+    ASSERT_EQ(scene_->vertices()->size(), s.geometry.vertices.size());
+    for (uint32_t i = 0; i < s.geometry.vertices.size(); ++i)
+        ASSERT_EQ(key_of(*scene_->vertices()->Get(i)), key_of(s.geometry.vertices[i])) << i;
+    ASSERT_EQ(scene_->indices()->size(), s.geometry.indices.size());
+    EXPECT_TRUE(std::equal(s.geometry.indices.begin(), s.geometry.indices.end(),
+                           scene_->indices()->begin()));
+    EXPECT_EQ(compiled_.result.inputs.size(), 1u); // course names read no files
+}
+
+TEST_F(CompiledBlob, Nodes) {
+    const auto& nodes = *scene_->nodes();
+    ASSERT_EQ(nodes.size(), 2u);
+    EXPECT_EQ(nodes.Get(0)->parent(), -1);
+    EXPECT_EQ(nodes.Get(0)->source_line(), 4u);
+    EXPECT_EQ(nodes.Get(1)->parent(), 0);
+    EXPECT_EQ(nodes.Get(1)->source_line(), 10u);
+    // Column-major: the translation is in elements 12..14.
+    const float translate[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 3, 0, -1, 1};
+    const float child[16] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 3, 0, -1, 1};
+    for (uint32_t k = 0; k < 16; ++k) {
+        EXPECT_EQ(nodes.Get(0)->world().m()->Get(k), translate[k]) << "node 0 m[" << k << "]";
+        EXPECT_EQ(nodes.Get(1)->world().m()->Get(k), child[k]) << "node 1 m[" << k << "]";
+    }
+    // World-space bounds: the sphere and box at (3, 0, -1), the cone scaled by 2 there.
+    expect_bounds_near(*scene_->scene_bounds(), {1, -1, -3}, {5, 4, 1}, "scene");
+}
+
+TEST_F(CompiledBlob, DrawsCommandsAndBatches) {
+    const auto& draws = *scene_->draws();
+    const auto& commands = *scene_->commands();
+    ASSERT_EQ(draws.size(), 3u);
+    ASSERT_EQ(commands.size(), 3u);
+    const uint32_t nodes[] = {0, 0, 1}, meshes[] = {0, 1, 2}, lines[] = {7, 8, 12};
+    for (uint32_t i = 0; i < 3; ++i) {
+        const fb::Draw& d = *draws.Get(i);
+        EXPECT_EQ(d.node(), nodes[i]) << "draw " << i;
+        EXPECT_EQ(d.mesh(), meshes[i]) << "draw " << i;
+        EXPECT_EQ(d.material(), 0u) << "draw " << i;
+        EXPECT_EQ(d.source_line(), lines[i]) << "draw " << i;
+        const fb::Mesh& m = *scene_->meshes()->Get(d.mesh());
+        const fb::DrawCommand& c = *commands.Get(i);
+        EXPECT_EQ(c.count(), m.index_count()) << "command " << i;
+        EXPECT_EQ(c.first_index(), m.first_index()) << "command " << i;
+        EXPECT_EQ(c.base_vertex(), static_cast<int32_t>(m.base_vertex())) << "command " << i;
+        EXPECT_EQ(c.instance_count(), 1u) << "command " << i;
+        EXPECT_EQ(c.base_instance(), i) << "command " << i;
+    }
+    const auto& batches = *scene_->batches();
+    ASSERT_EQ(batches.size(), 1u);
+    EXPECT_EQ(batches.Get(0)->pipeline(), fb::Pipeline::Wireframe);
+    EXPECT_EQ(batches.Get(0)->texture(), -1);
+    EXPECT_EQ(batches.Get(0)->first_command(), 0u);
+    EXPECT_EQ(batches.Get(0)->command_count(), 3u);
+}
+
+TEST_F(CompiledBlob, GpuArraysAligned) {
+    const uint8_t* base = blob_->file.data();
+    auto offset = [&](const void* p) { return static_cast<const uint8_t*>(p) - base; };
+    EXPECT_EQ(offset(scene_->vertices()->Data()) % 16, 0);
+    EXPECT_EQ(offset(scene_->indices()->Data()) % 16, 0);
+    EXPECT_EQ(offset(scene_->commands()->Data()) % 16, 0);
+}
+
+// The alignment holds whatever the sizes before and after the arrays are.
+TEST(Blob, GpuArraysAlignedForManyScenes) {
+    const std::string dir = fresh_dir("aligned");
+    const char* models[] = {"plane_1_1.3d", "box_1_2.3d", "sphere_1_3_2.3d", "cone_1_1_3_1.3d",
+                            "sphere_2_5_3.3d"};
+    std::string list;
+    for (const char* model : models) {
+        list += std::string("<model file=\"") + model + "\" />";
+        Compiled c =
+            compile_text(dir, "<world><group><models>" + list + "</models></group></world>");
+        ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+        const fb::Scene* s = fb::GetScene(c.result.blob.data());
+        const uint8_t* base = c.result.blob.data();
+        auto offset = [&](const void* p) { return static_cast<const uint8_t*>(p) - base; };
+        EXPECT_EQ(offset(s->vertices()->Data()) % 16, 0) << list;
+        EXPECT_EQ(offset(s->indices()->Data()) % 16, 0) << list;
+        EXPECT_EQ(offset(s->commands()->Data()) % 16, 0) << list;
+        EXPECT_EQ(verify(c.result.blob), "") << list;
+    }
+}
+
+// ---- mesh sharing and model files -----------------------------------------------------------
+
+TEST(Blob, IdenticalCourseNamesStoredOnce) {
+    const std::string dir = fresh_dir("same_name");
+    Compiled c = compile_text(dir, R"(<world>
+    <group><models><model file="sphere_1_10_10.3d" /></models></group>
+    <group><models><model file="sphere_1_10_10.3d" /></models></group>
+</world>)");
+    ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    ASSERT_EQ(s->meshes()->size(), 1u);
+    EXPECT_EQ(s->vertices()->size(), 119u);
+    ASSERT_EQ(s->draws()->size(), 2u);
+    EXPECT_EQ(s->draws()->Get(0)->mesh(), 0u);
+    EXPECT_EQ(s->draws()->Get(1)->mesh(), 0u);
+    EXPECT_NE(s->draws()->Get(0)->node(), s->draws()->Get(1)->node());
+}
+
+TEST(Blob, EqualParametersSpelledDifferentlyStoredOnce) {
+    const std::string dir = fresh_dir("same_shape");
+    Compiled c = compile_text(dir, R"(<world><group><models>
+    <model file="sphere_1_10_10.3d" />
+    <model file="sphere_1.0_10_10.3d" />
+    <model file="sphere_1.5_10_10.3d" />
+</models></group></world>)");
+    ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    EXPECT_EQ(s->meshes()->size(), 2u); // radius 1 once, radius 1.5 once
+    ASSERT_EQ(s->draws()->size(), 3u);
+    EXPECT_EQ(s->draws()->Get(0)->mesh(), s->draws()->Get(1)->mesh());
+}
+
+TEST(Blob, ReadsModelFileBesideScene) {
+    const std::string dir = fresh_dir("model_file");
+    const Mesh cone = make_cone(1.0f, 2.0f, 5, 2);
+    write_text(dir + "/pointy.3d", format_3d(cone, "a cone"));
+    Compiled c = compile_text(dir, R"(<world><group><models>
+    <model file="pointy.3d" />
+    <model file="./pointy.3d" />
+</models></group></world>)");
+    ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    ASSERT_EQ(s->meshes()->size(), 1u); // one file, however it is named
+    EXPECT_EQ(s->meshes()->Get(0)->vertex_count(), cone.vertices.size());
+    EXPECT_EQ(s->meshes()->Get(0)->index_count(), cone.indices.size());
+    EXPECT_EQ(s->draws()->size(), 2u);
+    ASSERT_EQ(c.result.inputs.size(), 2u);
+    EXPECT_EQ(fs::path(c.result.inputs[1]).filename().string(), "pointy.3d");
+    // Up to the normals parse_3d renormalises, the same triangles as the cone.
+    EXPECT_EQ(triangles_of(*s, *s->meshes()->Get(0)).size(), cone.indices.size() / 3);
+}
+
+TEST(Blob, FileBesideSceneWinsOverCourseName) {
+    const std::string dir = fresh_dir("file_wins");
+    write_text(dir + "/box_1_1.3d", format_3d(make_plane(1.0f, 1), "really a plane"));
+    Compiled c = compile_text(dir, R"(<world><group><models>
+    <model file="box_1_1.3d" />
+</models></group></world>)");
+    ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    ASSERT_EQ(s->meshes()->size(), 1u);
+    EXPECT_EQ(s->meshes()->Get(0)->vertex_count(), 4u);
+    EXPECT_EQ(s->meshes()->Get(0)->index_count(), 6u);
+}
+
+TEST(Blob, TwoCompilesAreByteIdentical) {
+    const std::string dir = fresh_dir("deterministic");
+    Compiled a = compile_text(dir, kScene);
+    Compiled b = compile_text(dir, kScene);
+    ASSERT_FALSE(a.result.blob.empty()) << a.diagnostics.to_string();
+    EXPECT_TRUE(a.result.blob == b.result.blob);
+    // A scene with a camera to frame and models from a file, too.
+    write_text(dir + "/m.3d", format_3d(make_sphere(1.0f, 7, 5), ""));
+    const char* framed = R"(<world><group><models><model file="m.3d" /><model file="box_1_2.3d" />
+</models></group></world>)";
+    Compiled c = compile_text(dir, framed);
+    Compiled d = compile_text(dir, framed);
+    ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+    EXPECT_TRUE(c.result.blob == d.result.blob);
+    EXPECT_EQ(read_text(c.blob_path), read_text(d.blob_path));
+}
+
+TEST(Blob, FailedCompileGivesNoBlob) {
+    const std::string dir = fresh_dir("failed");
+    Compiled c = compile_text(dir, "<world><group><models><model file=\"nothing.3d\" />"
+                                   "</models></group></world>");
+    EXPECT_TRUE(c.diagnostics.has_errors());
+    EXPECT_TRUE(c.result.blob.empty());
+}
+
+// ---- the loader's refusals ------------------------------------------------------------------
+
+class BadBlob : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fresh_dir(test_name());
+        Compiled c = compile_text(dir_, kScene);
+        ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
+        bytes_ = c.result.blob;
+        ASSERT_EQ(verify(bytes_), "");
+    }
+    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    // Offset of `p` (a pointer into a verified copy's scene) in the blob.
+    size_t offset_in_blob(const void* p, const uint8_t* base) const {
+        return static_cast<size_t>(static_cast<const uint8_t*>(p) - base);
+    }
+
+    std::string dir_;
+    std::vector<uint8_t> bytes_;
+};
+
+TEST_F(BadBlob, Truncated) {
+    const size_t n = bytes_.size();
+    for (size_t length : {size_t(1), size_t(4), size_t(7), size_t(8), size_t(12), size_t(16),
+                          size_t(64), n / 4, n / 2, n - 64, n - 16, n - 4, n - 1}) {
+        const std::string file = path("truncated.orb");
+        write_bytes(file, bytes_, length);
+        const std::string error = load_error(file);
+        if (length < 8)
+            EXPECT_TRUE(contains(error, "not an Orrery blob")) << length << ": " << error;
+        else
+            EXPECT_TRUE(contains(error, "truncated or corrupted")) << length << ": " << error;
+    }
+}
+
+TEST_F(BadBlob, EveryTruncationRejected) {
+    for (size_t length = 0; length < bytes_.size(); ++length) {
+        const std::vector<uint8_t> prefix(bytes_.begin(), bytes_.begin() + length);
+        EXPECT_NE(verify(prefix), "") << "a blob cut to " << length << " bytes verified";
+    }
+}
+
+TEST_F(BadBlob, HugeRootOffset) {
+    std::vector<uint8_t> bad = bytes_;
+    const uint32_t huge = 0xFFFFFF00u;
+    std::memcpy(bad.data(), &huge, 4);
+    write_bytes(path("root.orb"), bad, bad.size());
+    EXPECT_TRUE(contains(load_error(path("root.orb")), "truncated or corrupted"));
+    // An offset that stays inside the buffer but points at no table.
+    const uint32_t inside = 8;
+    std::memcpy(bad.data(), &inside, 4);
+    EXPECT_NE(verify(bad), "");
+}
+
+TEST_F(BadBlob, HugeVectorLength) {
+    AlignedBytes copy(bytes_);
+    const fb::Scene* s = fb::GetScene(copy.data());
+    // A vector's pointer is its 32-bit length, followed by the elements.
+    for (const void* vector :
+         {static_cast<const void*>(s->indices()), static_cast<const void*>(s->vertices()),
+          static_cast<const void*>(s->commands())}) {
+        std::vector<uint8_t> bad = bytes_;
+        const uint32_t huge = 0x7FFFFFF0u;
+        std::memcpy(bad.data() + offset_in_blob(vector, copy.data()), &huge, 4);
+        write_bytes(path("length.orb"), bad, bad.size());
+        EXPECT_TRUE(contains(load_error(path("length.orb")), "truncated or corrupted"));
+    }
+}
+
+TEST_F(BadBlob, NotABlob) {
+    write_text(path("scene.txt"), "<world>\n  <group/>\n</world>\n");
+    const std::string error = load_error(path("scene.txt"));
+    EXPECT_TRUE(contains(error, "not an Orrery blob")) << error;
+    EXPECT_TRUE(contains(error, "ORB0")) << error;
+}
+
+TEST_F(BadBlob, EmptyFile) {
+    write_text(path("empty.orb"), "");
+    EXPECT_TRUE(contains(load_error(path("empty.orb")), "the file is empty")) << path("empty.orb");
+}
+
+TEST_F(BadBlob, MissingFile) {
+    const std::string error = load_error(path("no_such.orb"));
+    EXPECT_TRUE(contains(error, "cannot open")) << error;
+    EXPECT_TRUE(contains(error, "No such file")) << error;
+}
+
+TEST_F(BadBlob, Directory) {
+    EXPECT_TRUE(contains(load_error(dir_), "not a regular file"));
+}
+
+TEST_F(BadBlob, WrongFormatVersion) {
+    AlignedBytes copy(bytes_);
+    const fb::Scene* s = fb::GetScene(copy.data());
+    const uint8_t* field =
+        reinterpret_cast<const flatbuffers::Table*>(s)->GetAddressOf(fb::Scene::VT_FORMAT_VERSION);
+    ASSERT_NE(field, nullptr); // the writer forces defaults, so the field is stored
+    std::vector<uint8_t> bad = bytes_;
+    const uint32_t version = kVersion + 1;
+    std::memcpy(bad.data() + offset_in_blob(field, copy.data()), &version, 4);
+    write_bytes(path("version.orb"), bad, bad.size());
+    const std::string error = load_error(path("version.orb"));
+    EXPECT_TRUE(contains(error, "format version " + std::to_string(kVersion + 1))) << error;
+    EXPECT_TRUE(contains(error, "reads version " + std::to_string(kVersion))) << error;
+}
+
+TEST_F(BadBlob, RandomByteFlipsNeverCrash) {
+    // The loop runs in a child; the round it is on and that round's flips are kept in shared
+    // memory, so a crash is reported with what caused it.
+    struct Progress {
+        int round;
+        int flips;
+        size_t offset[4];
+    };
+    void* shared =
+        mmap(nullptr, sizeof(Progress), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    ASSERT_NE(shared, MAP_FAILED);
+    Progress* progress = static_cast<Progress*>(shared);
+    const std::vector<uint8_t>& original = bytes_;
+    const Isolated r = run_isolated([&] {
+        std::mt19937 rng(20240601u);
+        AlignedBytes copy(original);
+        int rejected = 0;
+        for (int round = 0; round < 2000; ++round) {
+            std::memcpy(copy.data(), original.data(), original.size());
+            progress->round = round;
+            progress->flips = 1 + static_cast<int>(rng() % 4);
+            for (int f = 0; f < progress->flips; ++f) {
+                progress->offset[f] = rng() % original.size();
+                copy.data()[progress->offset[f]] ^= static_cast<uint8_t>(1 + rng() % 255);
+            }
+            rejected += !verify_blob(copy.data(), copy.size()).empty();
+        }
+        return std::to_string(rejected);
+    });
+    if (r.crashed) {
+        std::string offsets;
+        for (int f = 0; f < progress->flips; ++f)
+            offsets += " " + std::to_string(progress->offset[f]);
+        ADD_FAILURE() << "verify_blob crashed (signal " << r.signal << ") in round "
+                      << progress->round << ", bytes changed at" << offsets;
+    } else {
+        // Flips in vertex data are harmless; flips in offsets and ranges are caught.
+        const int rejected = std::stoi(r.result);
+        EXPECT_GT(rejected, 0);
+        EXPECT_LT(rejected, 2000);
+    }
+    munmap(shared, sizeof(Progress));
+}
+
+// A FlatBuffers table may leave out any field (an older or foreign writer does): the loader
+// must refuse a blob without a section it reads, never read through the missing offset.
+TEST_F(BadBlob, EachSectionAbsent) {
+    const char* names[] = {"format_version", "generator", "window",         "camera",
+                           "vertices",       "indices",   "meshes",         "nodes",
+                           "materials",      "draws",     "commands",       "batches",
+                           "scene_bounds",   "anim_ops",  "matrices",       "curve_points",
+                           "lights",         "textures",  "texture_levels", "texels"};
+    // The root table's vtable: its size, the table's size, then one offset per field.
+    uint32_t root;
+    std::memcpy(&root, bytes_.data(), 4);
+    int32_t to_vtable;
+    std::memcpy(&to_vtable, bytes_.data() + root, 4);
+    const size_t vtable = static_cast<size_t>(static_cast<int64_t>(root) - to_vtable);
+    uint16_t vtable_size;
+    std::memcpy(&vtable_size, bytes_.data() + vtable, 2);
+    const size_t fields = (vtable_size - 4u) / 2;
+    ASSERT_GE(fields, 12u);
+    for (size_t k = 0; k < fields; ++k) {
+        const std::string name = k < std::size(names) ? names[k] : "field " + std::to_string(k);
+        std::vector<uint8_t> bad = bytes_;
+        const size_t entry = vtable + 4 + 2 * k;
+        if (bad[entry] == 0 && bad[entry + 1] == 0) continue; // not written
+        bad[entry] = bad[entry + 1] = 0;
+        const std::string error = verify_isolated(bad, "a blob without " + name);
+        // The sections every blob needs.
+        if (k >= 2 && k <= 11) {
+            EXPECT_NE(error, "") << "a blob without " << name << " verified";
+        }
+    }
+}
+
+// ---- hand-built blobs -----------------------------------------------------------------------
+
+// The sections of a blob as plain structs, so that a test can change one and build it again.
+struct BlobParts {
+    uint32_t format_version = kVersion;
+    fb::Window window;
+    fb::Camera camera;
+    fb::Bounds bounds;
+    std::vector<fb::Vertex> vertices;
+    std::vector<uint32_t> indices;
+    std::vector<fb::Mesh> meshes;
+    std::vector<fb::Node> nodes;
+    std::vector<fb::Material> materials;
+    std::vector<fb::Draw> draws;
+    std::vector<fb::DrawCommand> commands;
+    std::vector<fb::Batch> batches;
+    std::vector<fb::AnimOp> anim_ops;
+    std::vector<fb::Mat4> matrices;
+    std::vector<fb::Vec3> curve_points;
+    std::vector<fb::Light> lights;
+    std::vector<fb::Texture> textures;
+    std::vector<fb::TextureLevel> texture_levels;
+    std::vector<uint8_t> texels;
+    bool with_indices = true;
+    int pad_after_vertices = 0; // 4-byte words the builder puts after the vertex array
+};
+
+template <typename T> std::vector<T> copy_of(const flatbuffers::Vector<const T*>* v) {
+    std::vector<T> out;
+    for (const T* item : *v)
+        out.push_back(*item);
+    return out;
+}
+
+// The parts of a compiled one-plane scene: 4 vertices, 2 triangles, one node, mesh and draw.
+BlobParts valid_parts() {
+    const std::string scene = tmp_path("blob_built_" + test_name() + ".xml");
+    write_text(scene, "<world><group><models><model file=\"plane_1_1.3d\" /></models></group>"
+                      "</world>");
+    Diagnostics diagnostics;
+    const CompileResult compiled = compile_scene(scene, diagnostics);
+    EXPECT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
+    BlobParts p;
+    if (compiled.blob.empty()) return p;
+    const fb::Scene& s = *fb::GetScene(compiled.blob.data());
+    p.format_version = s.format_version();
+    p.window = *s.window();
+    p.camera = *s.camera();
+    p.bounds = *s.scene_bounds();
+    p.vertices = copy_of(s.vertices());
+    p.indices.assign(s.indices()->begin(), s.indices()->end());
+    p.meshes = copy_of(s.meshes());
+    p.nodes = copy_of(s.nodes());
+    p.materials = copy_of(s.materials());
+    p.draws = copy_of(s.draws());
+    p.commands = copy_of(s.commands());
+    p.batches = copy_of(s.batches());
+    p.anim_ops = copy_of(s.anim_ops());
+    p.matrices = copy_of(s.matrices());
+    p.curve_points = copy_of(s.curve_points());
+    p.lights = copy_of(s.lights());
+    p.textures = copy_of(s.textures());
+    p.texture_levels = copy_of(s.texture_levels());
+    p.texels.assign(s.texels()->begin(), s.texels()->end());
+    EXPECT_EQ(p.vertices.size(), 4u);
+    EXPECT_EQ(p.indices.size(), 6u);
+    EXPECT_EQ(p.meshes.size(), 1u);
+    EXPECT_EQ(p.nodes.size(), 1u);
+    EXPECT_EQ(p.draws.size(), 1u);
+    EXPECT_EQ(p.batches.size(), 1u);
+    return p;
+}
+
+template <typename T>
+flatbuffers::Offset<flatbuffers::Vector<const T*>>
+structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items, bool align) {
+    if (align) fbb.ForceVectorAlignment(items.size(), sizeof(T), 16);
+    return fbb.CreateVectorOfStructs(items.data(), items.size());
+}
+
+std::vector<uint8_t> build_blob(const BlobParts& p) {
+    flatbuffers::FlatBufferBuilder fbb;
+    fbb.ForceDefaults(true);
+    for (int k = 0; k < p.pad_after_vertices; ++k)
+        fbb.PushElement<uint32_t>(0);
+    auto vertices = structs(fbb, p.vertices, p.pad_after_vertices == 0);
+    fbb.ForceVectorAlignment(p.indices.size(), sizeof(uint32_t), 16);
+    auto indices = fbb.CreateVector(p.indices);
+    auto meshes = structs(fbb, p.meshes, false);
+    auto nodes = structs(fbb, p.nodes, false);
+    auto materials = structs(fbb, p.materials, false);
+    auto draws = structs(fbb, p.draws, false);
+    auto commands = structs(fbb, p.commands, true);
+    auto batches = structs(fbb, p.batches, false);
+    auto anim_ops = structs(fbb, p.anim_ops, false);
+    auto matrices = structs(fbb, p.matrices, false);
+    auto curve_points = structs(fbb, p.curve_points, false);
+    auto lights = structs(fbb, p.lights, false);
+    auto textures = structs(fbb, p.textures, false);
+    auto texture_levels = structs(fbb, p.texture_levels, false);
+    fbb.ForceVectorAlignment(p.texels.size(), 1, 16);
+    auto texels = fbb.CreateVector(p.texels);
+    auto generator = fbb.CreateString("blob_test");
+    fb::SceneBuilder scene(fbb);
+    scene.add_format_version(p.format_version);
+    scene.add_generator(generator);
+    scene.add_window(&p.window);
+    scene.add_camera(&p.camera);
+    scene.add_vertices(vertices);
+    if (p.with_indices) scene.add_indices(indices);
+    scene.add_meshes(meshes);
+    scene.add_nodes(nodes);
+    scene.add_materials(materials);
+    scene.add_draws(draws);
+    scene.add_commands(commands);
+    scene.add_batches(batches);
+    scene.add_scene_bounds(&p.bounds);
+    scene.add_anim_ops(anim_ops);
+    scene.add_matrices(matrices);
+    scene.add_curve_points(curve_points);
+    scene.add_lights(lights);
+    scene.add_textures(textures);
+    scene.add_texture_levels(texture_levels);
+    scene.add_texels(texels);
+    fbb.Finish(scene.Finish(), fb::SceneIdentifier());
+    return {fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize()};
+}
+
+// Writes the blob and returns load_blob's error, checking that verify_blob says the same.
+// Both run in a child process, so a crash fails the test that found it and no other.
+std::string built_error(const BlobParts& parts) {
+    static int serial = 0;
+    const std::vector<uint8_t> bytes = build_blob(parts);
+    const std::string file =
+        tmp_path("blob_built_" + test_name() + "_" + std::to_string(serial++) + ".orb");
+    write_bytes(file, bytes, bytes.size());
+    const Isolated loaded = run_isolated([&] {
+        std::string error;
+        std::optional<Blob> blob = load_blob(file, error);
+        return std::string(blob ? "loaded:" : "refused:") + error;
+    });
+    EXPECT_FALSE(loaded.crashed) << "load_blob crashed (signal " << loaded.signal << ")";
+    if (loaded.crashed) return "crashed";
+    const std::string error = verify_isolated(bytes, "a built blob");
+    EXPECT_EQ(loaded.result, (error.empty() ? "loaded:" : "refused:") + error);
+    return error;
+}
+
+// A struct with its leading 32-bit field (Node::parent, DrawCommand::count, ...) replaced.
+template <typename T> T with_first_field(T item, int32_t value) {
+    static_assert(sizeof(T) >= 4, "a struct with a 32-bit first field");
+    std::memcpy(reinterpret_cast<uint8_t*>(&item), &value, 4);
+    return item;
+}
+
+TEST(BuiltBlob, ValidOneLoads) {
+    EXPECT_EQ(built_error(valid_parts()), "");
+}
+
+TEST(BuiltBlob, WrongFormatVersion) {
+    BlobParts p = valid_parts();
+    p.format_version = kVersion + 6;
+    const std::string error = built_error(p);
+    EXPECT_TRUE(contains(error, "format version " + std::to_string(kVersion + 6) +
+                                    ", but this runtime reads version " + std::to_string(kVersion)))
+        << error;
+    p.format_version = 0;
+    EXPECT_TRUE(contains(built_error(p), "format version 0"));
+}
+
+TEST(BuiltBlob, MeshIndexRangePastIndexBuffer) {
+    const BlobParts valid = valid_parts();
+    BlobParts p = valid;
+    const fb::Bounds b = p.meshes[0].bounds();
+    p.meshes[0] = fb::Mesh(0, 9, 0, 4, b);
+    p.commands[0] = fb::DrawCommand(9, 1, 0, 0, 0);
+    EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
+    p.meshes[0] = fb::Mesh(3, 6, 0, 4, b);
+    p.commands[0] = fb::DrawCommand(6, 1, 3, 0, 0);
+    EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
+    // A first index so large that first + count wraps around 32 bits.
+    p.meshes[0] = fb::Mesh(0xFFFFFFFDu, 6, 0, 4, b);
+    p.commands[0] = fb::DrawCommand(6, 1, 0xFFFFFFFDu, 0, 0);
+    EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
+    // The index buffer itself cut short under an intact mesh.
+    p = valid;
+    p.indices.resize(3);
+    EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
+}
+
+TEST(BuiltBlob, MeshVertexRangeAndIndicesChecked) {
+    const BlobParts valid = valid_parts();
+    BlobParts p = valid;
+    const fb::Bounds b = p.meshes[0].bounds();
+    p.meshes[0] = fb::Mesh(0, 6, 1, 4, b);
+    p.commands[0] = fb::DrawCommand(6, 1, 0, 1, 0);
+    EXPECT_EQ(built_error(p), "mesh 0 has a vertex range outside the vertex buffer");
+    p = valid;
+    p.indices[4] = 4;
+    EXPECT_EQ(built_error(p), "mesh 0 has an index past its vertices");
+    p = valid;
+    p.meshes[0] = fb::Mesh(0, 5, 0, 4, b);
+    p.commands[0] = fb::DrawCommand(5, 1, 0, 0, 0);
+    EXPECT_TRUE(contains(built_error(p), "mesh 0")); // not whole triangles
+}
+
+TEST(BuiltBlob, CommandMustMatchItsMesh) {
+    const BlobParts valid = valid_parts();
+    BlobParts p = valid;
+    p.commands[0] = fb::DrawCommand(6, 1, 0, 0, 1); // base_instance is not its index
+    EXPECT_EQ(built_error(p), "draw command 0 does not match its mesh");
+    p.commands[0] = fb::DrawCommand(6, 2, 0, 0, 0);
+    EXPECT_EQ(built_error(p), "draw command 0 does not match its mesh");
+    p.commands[0] = fb::DrawCommand(3, 1, 0, 0, 0);
+    EXPECT_EQ(built_error(p), "draw command 0 does not match its mesh");
+    p = valid;
+    const fb::Draw& d = p.draws[0];
+    p.draws[0] = fb::Draw(d.node(), 1, d.material(), d.source_line());
+    EXPECT_TRUE(contains(built_error(p), "draw 0 refers to a node, mesh or material"));
+    p = valid;
+    p.commands.push_back(fb::DrawCommand(6, 1, 0, 0, 1));
+    EXPECT_EQ(built_error(p), "the draw and command counts differ");
+}
+
+TEST(BuiltBlob, NodeParentMustComeFirst) {
+    BlobParts p = valid_parts();
+    ASSERT_EQ(p.nodes[0].parent(), -1);
+    p.nodes[0] = with_first_field(p.nodes[0], 0);
+    ASSERT_EQ(p.nodes[0].parent(), 0);
+    EXPECT_EQ(built_error(p), "node 0 has a parent that does not come before it");
+    p.nodes[0] = with_first_field(p.nodes[0], -2);
+    EXPECT_EQ(built_error(p), "node 0 has a parent that does not come before it");
+}
+
+TEST(BuiltBlob, BatchesMustCoverCommands) {
+    const BlobParts valid = valid_parts();
+    BlobParts p = valid;
+    const fb::Batch& b = valid.batches[0];
+    p.batches[0] = fb::Batch(b.pipeline(), b.texture(), 0, 2);
+    EXPECT_EQ(built_error(p), "batch 0 has a command range outside the command list");
+    p.batches.clear();
+    EXPECT_EQ(built_error(p), "some draw commands belong to no batch");
+    p.batches = {fb::Batch(b.pipeline(), b.texture(), 1, 1)};
+    EXPECT_EQ(built_error(p), "batch 0 does not start where the previous batch ends");
+    p.batches = {fb::Batch(static_cast<fb::Pipeline>(200), b.texture(), 0, 1)};
+    EXPECT_TRUE(contains(built_error(p), "pipeline"));
+}
+
+TEST(BuiltBlob, MissingSectionAndBadWindow) {
+    BlobParts p = valid_parts();
+    p.with_indices = false;
+    EXPECT_EQ(built_error(p), "a required section is missing");
+    p = valid_parts();
+    p.window = fb::Window(0, 600);
+    EXPECT_EQ(built_error(p), "the window size is out of range");
+    p.window = fb::Window(800, 20000);
+    EXPECT_EQ(built_error(p), "the window size is out of range");
+}
+
+TEST(BuiltBlob, UnalignedGpuArrayRejected) {
+    // Without forced alignment, some padding after the vertex array leaves it off 16.
+    const BlobParts valid = valid_parts();
+    for (int pad = 1; pad <= 4; ++pad) {
+        BlobParts p = valid;
+        p.pad_after_vertices = pad;
+        const std::vector<uint8_t> bytes = build_blob(p);
+        const fb::Scene* s = fb::GetScene(bytes.data());
+        const auto offset = reinterpret_cast<const uint8_t*>(s->vertices()->Data()) - bytes.data();
+        if (offset % 16 == 0) continue;
+        EXPECT_EQ(verify(bytes), "a GPU buffer is not 16-byte aligned");
+        return;
+    }
+    FAIL() << "no padding left the vertex array unaligned";
+}
+
+} // namespace
+} // namespace orrery

@@ -1,0 +1,352 @@
+// The command-line tools, run as a user runs them: exit statuses, messages and files.
+#include "blob/blob.h"
+#include "geometry/model_file.h"
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+namespace fs = std::filesystem;
+using test::bin_path;
+using test::file_exists;
+using test::read_text;
+using test::run;
+using test::tmp_path;
+using test::write_text;
+
+std::string quoted(const std::string& s) {
+    return "'" + s + "'";
+}
+
+std::string orreryc(const std::string& args) {
+    return quoted(bin_path("orreryc")) + " " + args;
+}
+std::string orrery_bin(const std::string& args) {
+    return quoted(bin_path("orrery")) + " " + args;
+}
+std::string generator(const std::string& args) {
+    return quoted(bin_path("generator")) + " " + args;
+}
+
+bool contains(const std::string& text, const std::string& piece) {
+    return text.find(piece) != std::string::npos;
+}
+
+// A fresh directory for one test's files.
+class Cli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = tmp_path(std::string("cli_") +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    std::string path(const std::string& name) const { return dir_ + "/" + name; }
+    std::string scene(const std::string& name, const std::string& xml) const {
+        write_text(path(name), xml);
+        return path(name);
+    }
+    // Names in the directory that look like a temporary file.
+    std::vector<std::string> temp_files() const {
+        std::vector<std::string> out;
+        for (const fs::directory_entry& e : fs::directory_iterator(dir_))
+            if (contains(e.path().filename().string(), ".tmp")) out.push_back(e.path().string());
+        return out;
+    }
+
+    std::string dir_;
+};
+
+const char* kGoodScene = R"(<world>
+    <camera><position x="3" y="3" z="3" /><lookAt x="0" y="0" z="0" /></camera>
+    <group>
+        <models><model file="sphere_1_10_10.3d" /><model file="box_1_2.3d" /></models>
+    </group>
+</world>
+)";
+
+const char* kMissingModel = R"(<world>
+    <group>
+        <models>
+            <model file="x.3d" />
+        </models>
+    </group>
+</world>
+)";
+
+// ---- orreryc --------------------------------------------------------------------------------
+
+TEST_F(Cli, OrrerycHelp) {
+    const test::CommandResult r = run(orreryc("--help"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "orreryc")) << r.output;
+    EXPECT_TRUE(contains(r.output, "--output")) << r.output;
+}
+
+TEST_F(Cli, OrrerycVersion) {
+    const test::CommandResult r = run(orreryc("--version"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.rfind("orreryc ", 0), 0u) << r.output;
+}
+
+TEST_F(Cli, OrrerycNoArguments) {
+    const test::CommandResult r = run(orreryc(""));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, "error")) << r.output;
+}
+
+TEST_F(Cli, OrrerycUnknownOption) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    const test::CommandResult r = run(orreryc("--frobnicate " + quoted(s)));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, "frobnicate")) << r.output;
+    EXPECT_FALSE(file_exists(path("scene.orb")));
+}
+
+TEST_F(Cli, MissingModelNamesItsLine) {
+    const std::string s = scene("scene.xml", kMissingModel);
+    const test::CommandResult r = run(orreryc(quoted(s)));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, s + ":4: error: cannot find 'x.3d'")) << r.output;
+}
+
+TEST_F(Cli, MalformedXmlNamesItsLine) {
+    const std::string s =
+        scene("broken.xml", "<world>\n    <group>\n        <models bad>\n    </group>\n</world>\n");
+    const test::CommandResult r = run(orreryc(quoted(s)));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, s + ":3: error: ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "malformed XML")) << r.output;
+    EXPECT_FALSE(file_exists(path("broken.orb")));
+}
+
+TEST_F(Cli, MissingSceneFile) {
+    const test::CommandResult r = run(orreryc(quoted(path("nowhere.xml"))));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, path("nowhere.xml") + ": error: ")) << r.output;
+}
+
+TEST_F(Cli, FailedCompileLeavesNoOutput) {
+    const std::string s = scene("scene.xml", kMissingModel);
+    const test::CommandResult r = run(orreryc(quoted(s) + " -o " + quoted(path("out.orb"))));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_FALSE(file_exists(path("out.orb")));
+    EXPECT_FALSE(file_exists(path("scene.orb")));
+    EXPECT_TRUE(temp_files().empty());
+}
+
+TEST_F(Cli, FailedCompileRemovesStaleOutput) {
+    const std::string s = scene("scene.xml", kMissingModel);
+    write_text(path("out.orb"), "an old blob");
+    write_text(path("scene.orb"), "an old blob");
+    test::CommandResult r = run(orreryc(quoted(s) + " -o " + quoted(path("out.orb"))));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_FALSE(file_exists(path("out.orb"))) << "a stale blob survived a failed compile";
+    // The default output, beside the scene.
+    r = run(orreryc(quoted(s)));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_FALSE(file_exists(path("scene.orb"))) << "a stale blob survived a failed compile";
+    EXPECT_TRUE(temp_files().empty());
+}
+
+TEST_F(Cli, GoodCompileWritesBlob) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    const test::CommandResult r = run(orreryc(quoted(s)));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output, "") << "a clean compile prints nothing";
+    ASSERT_TRUE(file_exists(path("scene.orb")));
+    std::string error;
+    std::optional<Blob> blob = load_blob(path("scene.orb"), error);
+    ASSERT_TRUE(blob) << error;
+    EXPECT_EQ(blob->scene->meshes()->size(), 2u);
+    EXPECT_EQ(blob->scene->draws()->size(), 2u);
+    EXPECT_TRUE(temp_files().empty()) << temp_files().front();
+    // Readable by others, like any other output.
+    const fs::perms perms = fs::status(path("scene.orb")).permissions();
+    EXPECT_NE(perms & fs::perms::others_read, fs::perms::none);
+}
+
+TEST_F(Cli, CompileOverwritesAndIsRepeatable) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    write_text(path("out.orb"), "an old blob");
+    test::CommandResult r = run(orreryc("-o " + quoted(path("out.orb")) + " " + quoted(s)));
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::string first = read_text(path("out.orb"));
+    EXPECT_NE(first, "an old blob");
+    r = run(orreryc(quoted(s) + " --output " + quoted(path("out.orb"))));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(read_text(path("out.orb")), first);
+    EXPECT_TRUE(temp_files().empty());
+}
+
+TEST_F(Cli, VerboseSummary) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    const test::CommandResult r = run(orreryc("-v " + quoted(s)));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "1 nodes, 2 meshes")) << r.output;
+    EXPECT_TRUE(contains(r.output, "2 draws in 1 batches")) << r.output;
+}
+
+TEST_F(Cli, WarningsAndWerror) {
+    const std::string s = scene("scene.xml", "<world>\n<fog />\n</world>\n");
+    test::CommandResult r = run(orreryc(quoted(s)));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, s + ":2: warning: ")) << r.output;
+    EXPECT_TRUE(file_exists(path("scene.orb")));
+    r = run(orreryc("--werror " + quoted(s)));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, s + ":2: error: ")) << r.output;
+    EXPECT_FALSE(file_exists(path("scene.orb")));
+}
+
+TEST_F(Cli, UnwritableOutput) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    const std::string out = path("no_such_dir/out.orb");
+    const test::CommandResult r = run(orreryc(quoted(s) + " -o " + quoted(out)));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, out + ": error: ")) << r.output;
+}
+
+// ---- generator ------------------------------------------------------------------------------
+
+TEST_F(Cli, GeneratorWritesModel) {
+    const test::CommandResult r = run(generator("sphere 1 10 10 " + quoted(path("out.3d"))));
+    EXPECT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(file_exists(path("out.3d")));
+    const std::string text = read_text(path("out.3d"));
+    EXPECT_EQ(text.rfind("# generator sphere 1 10 10\n", 0), 0u) << text.substr(0, 80);
+    int line = 0;
+    std::string error;
+    std::optional<Mesh> mesh = parse_3d(text, line, error);
+    ASSERT_TRUE(mesh) << line << ": " << error;
+    EXPECT_EQ(mesh->vertices.size(), 2u * 10 + 11u * 9);
+    EXPECT_EQ(mesh->indices.size() / 3, 2u * 10 * 9);
+    EXPECT_TRUE(temp_files().empty());
+}
+
+TEST_F(Cli, GeneratorEachPrimitive) {
+    struct Case {
+        const char* args;
+        size_t vertices, triangles;
+    };
+    const Case cases[] = {{"plane 2 3", 16, 18},
+                          {"box 2 3", 96, 108},
+                          {"cone 1 2 4 3", 24, 24},
+                          {"sphere 1.0 3 2", 10, 6}};
+    for (const Case& c : cases) {
+        fs::remove(path("m.3d"));
+        const test::CommandResult r =
+            run(generator(std::string(c.args) + " " + quoted(path("m.3d"))));
+        EXPECT_EQ(r.status, 0) << c.args << ": " << r.output;
+        int line = 0;
+        std::string error;
+        std::optional<Mesh> mesh = parse_3d(read_text(path("m.3d")), line, error);
+        ASSERT_TRUE(mesh) << c.args << ": " << line << ": " << error;
+        EXPECT_EQ(mesh->vertices.size(), c.vertices) << c.args;
+        EXPECT_EQ(mesh->indices.size() / 3, c.triangles) << c.args;
+    }
+}
+
+TEST_F(Cli, GeneratorOutputCompiles) {
+    ASSERT_EQ(run(generator("cone 1 2 8 2 " + quoted(path("cone.3d")))).status, 0);
+    const std::string s =
+        scene("scene.xml", "<world><group><models><model file=\"cone.3d\" /></models></group>"
+                           "</world>");
+    const test::CommandResult r = run(orreryc(quoted(s)));
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::string error;
+    std::optional<Blob> blob = load_blob(path("scene.orb"), error);
+    ASSERT_TRUE(blob) << error;
+    EXPECT_EQ(blob->scene->meshes()->Get(0)->index_count(), 3u * 2 * 8 * 2);
+}
+
+TEST_F(Cli, GeneratorBadParameters) {
+    struct Case {
+        const char* args;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"sphere 1 2 10", "generator: error: sphere slices must be a whole number from 3"},
+        {"sphere 0 10 10", "generator: error: sphere radius must be greater than 0"},
+        {"sphere 1 10", "generator: error: sphere takes 3 parameters"},
+        {"box one 2", "generator: error: box length must be a number, not 'one'"},
+        {"cube 1 2", "generator: error: unknown primitive 'cube'"},
+    };
+    for (const Case& c : cases) {
+        const test::CommandResult r =
+            run(generator(std::string(c.args) + " " + quoted(path("bad.3d"))));
+        EXPECT_EQ(r.status, 2) << c.args << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, c.message)) << c.args << ": " << r.output;
+        EXPECT_FALSE(file_exists(path("bad.3d"))) << c.args;
+    }
+}
+
+TEST_F(Cli, GeneratorBadUsage) {
+    test::CommandResult r = run(generator(""));
+    EXPECT_EQ(r.status, 2) << r.output;
+    r = run(generator("sphere"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    r = run(generator("--help"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "sphere radius slices stacks")) << r.output;
+}
+
+// ---- orrery ---------------------------------------------------------------------------------
+
+TEST_F(Cli, OrreryHelp) {
+    const test::CommandResult r = run(orrery_bin("--help"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "render")) << r.output;
+    EXPECT_TRUE(contains(r.output, "view")) << r.output;
+    EXPECT_EQ(run(orrery_bin("render --help")).status, 0);
+    EXPECT_EQ(run(orrery_bin("--version")).status, 0);
+}
+
+TEST_F(Cli, OrreryBadUsage) {
+    EXPECT_EQ(run(orrery_bin("")).status, 2);
+    EXPECT_EQ(run(orrery_bin("fly")).status, 2);
+    EXPECT_EQ(run(orrery_bin("render " + quoted(path("x.orb")))).status, 2); // no -o
+}
+
+TEST_F(Cli, RenderRefusesNonBlob) {
+    const std::string file = path("notes.txt");
+    write_text(file, "this is not a blob\n");
+    const test::CommandResult r =
+        run(orrery_bin("render " + quoted(file) + " -o " + quoted(path("out.png"))));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, file + ": error: not an Orrery blob")) << r.output;
+    EXPECT_FALSE(file_exists(path("out.png")));
+}
+
+TEST_F(Cli, RenderRefusesMissingAndEmptyFiles) {
+    test::CommandResult r =
+        run(orrery_bin("render " + quoted(path("none.orb")) + " -o " + quoted(path("out.png"))));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, path("none.orb") + ": error: cannot open")) << r.output;
+    write_text(path("empty.orb"), "");
+    r = run(orrery_bin("render " + quoted(path("empty.orb")) + " -o " + quoted(path("out.png"))));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, path("empty.orb") + ": error: the file is empty")) << r.output;
+}
+
+TEST_F(Cli, RenderBadSize) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    ASSERT_EQ(run(orreryc(quoted(s))).status, 0);
+    for (const char* size : {"0x0", "640", "big", "20000x10", "64x-1", "-5x5"}) {
+        const test::CommandResult r =
+            run(orrery_bin("render " + quoted(path("scene.orb")) + " -o " +
+                           quoted(path("out.png")) + " --size=" + size));
+        EXPECT_EQ(r.status, 2) << size << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, "--size")) << size << ": " << r.output;
+        EXPECT_FALSE(file_exists(path("out.png"))) << size;
+    }
+}
+
+} // namespace
+} // namespace orrery
