@@ -1,0 +1,117 @@
+// Conformance: how close our frames come to the course's reference screenshots.
+//
+// Finds the client area inside a window capture, scores our frame against it (line F1 for
+// wireframe scenes, 8×8 block error and silhouette F1 for lit ones) and writes the
+// side-by-side images, index.html, summary.png and summary.json. Scores are measurements to
+// read, never a pass/fail verdict. Must not compile, load or render scenes (the tool's main
+// does that) and must not call GL; the reference images are the course's and are only read.
+#pragma once
+
+#include "headless/headless.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orrery::conformance {
+
+// ---- image files (image_io.cpp) ----
+
+// Decodes a PNG (or any format stb_image reads) as RGBA8, top row first.
+std::optional<Image> read_image(const std::string& path, std::string& error);
+// Encodes `image` as a PNG.
+bool write_image(const std::string& path, const Image& image, std::string& error);
+
+// ---- references (reference_crop.cpp) ----
+
+struct Rect {
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+// The client area of a window capture: below the light title bar and inside the 1-px frame
+// (grey, light or transparent), found by scanning inwards from each edge while a row or column
+// is mostly frame-coloured. A capture with no frame gives the whole image.
+Rect find_client_area(const Image& capture);
+Image crop(const Image& image, const Rect& rect);
+
+// The reference screenshot of a test: NAME.png beside the XML, else the name without its
+// "test_" prefix (4_1.png for test_4_1.xml). Empty when there is none.
+std::string find_reference(const std::string& xml_path);
+
+// ---- scores (image_scores.cpp) ----
+
+// One bit per pixel.
+struct Mask {
+    int width = 0, height = 0;
+    std::vector<uint8_t> on;
+    bool at(int x, int y) const { return on[size_t(y) * width + x] != 0; }
+    size_t count() const;
+};
+
+bool is_geometry_pixel(const uint8_t* rgba);   // white lines: all channels > 90, max−min < 60
+bool is_axis_pixel(const uint8_t* rgba);       // one channel > 90, the other two < 80
+bool is_silhouette_pixel(const uint8_t* rgba); // any channel > 24 and not an axis colour
+
+enum class PixelClass { Geometry, Axes, Silhouette };
+Mask make_mask(const Image& image, PixelClass which);
+
+struct LineScore {
+    double precision = 0.0; // our pixels within `tolerance` of a reference pixel
+    double recall = 0.0;    // reference pixels within `tolerance` of one of ours
+    double f1 = 0.0;        // 1 when both masks are empty, 0 when only one is
+};
+
+// Compares the overlapping area of the two masks, aligned top-left; a pixel matches when the
+// other mask has a pixel within a Euclidean distance of `tolerance`.
+LineScore line_f1(const Mask& ours, const Mask& reference, int tolerance = 2);
+
+struct BlockScore {
+    double error = 0.0;       // mean |ours − reference| per RGB channel of block averages, 0–255
+    double black_error = 0.0; // the same for an all-black frame
+    double score = 0.0;       // 1 − error / black_error, clamped at 0
+};
+
+// Compares the overlapping area aligned top-left in `block`×`block` averages (edge blocks
+// average what they cover).
+BlockScore block_score(const Image& ours, const Image& reference, int block = 8);
+
+// ---- images for people (composite.cpp) ----
+
+// |a − b| × 2 per channel over the overlapping area, opaque.
+Image difference_image(const Image& a, const Image& b);
+// reference | ours | difference, side by side on a dark background.
+Image side_by_side(const Image& reference, const Image& ours);
+// Box-filtered to 1/`factor` of the size.
+Image downscale(const Image& image, int factor);
+// The images in a grid, `columns` per row, each cell as large as the largest image.
+Image contact_sheet(const std::vector<Image>& images, int columns);
+
+// ---- reports (report_writer.cpp) ----
+
+enum class TestKind { Wireframe, Lit };
+
+struct TestResult {
+    std::string name;      // the XML's stem, e.g. test_1_1
+    std::string xml;       // the XML's path
+    std::string reference; // the reference screenshot's path; empty when there is none
+    int phase = 0;         // from test_N_... or the folder's phase_N; 0 when unknown
+    TestKind kind = TestKind::Wireframe;
+    bool compiled = false;
+    bool rendered = false;
+    std::string error; // why it did not compile or render
+    Rect client;       // where the client area was found in the reference
+    std::optional<LineScore> geometry, axes, silhouette;
+    std::optional<BlockScore> block;
+    std::string image; // the side-by-side PNG's file name inside the output folder
+};
+
+// The phase of a test from its name (test_3_2 → 3) or else its folder (test_files_phase_3).
+int test_phase(const std::string& xml_path);
+
+std::string summary_json(const std::vector<TestResult>& results);
+std::string index_html(const std::vector<TestResult>& results, const std::string& summary_png);
+std::string score_table(const std::vector<TestResult>& results); // for stdout
+bool write_text_file(const std::string& path, const std::string& text, std::string& error);
+
+} // namespace orrery::conformance

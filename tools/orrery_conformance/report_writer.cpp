@@ -1,0 +1,254 @@
+// The reports: summary.json for machines, index.html for people, a table for the terminal.
+#include "conformance.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace orrery::conformance {
+namespace {
+
+std::string json_string(const std::string& text) {
+    std::string out = "\"";
+    for (char ch : text) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += ch;
+        }
+    }
+    return out + "\"";
+}
+
+std::string number(double value, int digits = 4) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, value);
+    return buf;
+}
+
+std::string html_escape(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '&': out += "&amp;"; break;
+        case '"': out += "&quot;"; break;
+        default: out += c;
+        }
+    }
+    return out;
+}
+
+const char* kind_name(TestKind kind) { return kind == TestKind::Lit ? "lit" : "wireframe"; }
+
+std::string optional_number(const std::optional<LineScore>& s, double LineScore::*field,
+                            const char* absent) {
+    return s ? number((*s).*field, 3) : absent;
+}
+
+std::string status(const TestResult& r) {
+    if (!r.compiled) return "COMPILE FAILED";
+    if (!r.rendered) return "RENDER FAILED";
+    if (r.reference.empty()) return "ok (no reference)";
+    return "ok";
+}
+
+struct Column {
+    std::string title;
+    std::string (*cell)(const TestResult&);
+};
+
+const std::vector<Column>& columns() {
+    static const std::vector<Column> kColumns{
+        {"test", [](const TestResult& r) { return r.name; }},
+        {"phase", [](const TestResult& r) { return std::to_string(r.phase); }},
+        {"kind", [](const TestResult& r) { return std::string(kind_name(r.kind)); }},
+        {"geometry_f1", [](const TestResult& r) {
+             return optional_number(r.geometry, &LineScore::f1, "-");
+         }},
+        {"axes_f1",
+         [](const TestResult& r) { return optional_number(r.axes, &LineScore::f1, "-"); }},
+        {"block_error",
+         [](const TestResult& r) { return r.block ? number(r.block->error, 2) : "-"; }},
+        {"block_score",
+         [](const TestResult& r) { return r.block ? number(r.block->score, 3) : "-"; }},
+        {"silhouette_f1", [](const TestResult& r) {
+             return optional_number(r.silhouette, &LineScore::f1, "-");
+         }},
+        {"status", status},
+    };
+    return kColumns;
+}
+
+void json_line_score(std::ostringstream& out, const char* name,
+                     const std::optional<LineScore>& s) {
+    out << ", \"" << name << "_f1\": " << (s ? number(s->f1) : "null");
+    out << ", \"" << name << "_precision\": " << (s ? number(s->precision) : "null");
+    out << ", \"" << name << "_recall\": " << (s ? number(s->recall) : "null");
+}
+
+} // namespace
+
+int test_phase(const std::string& xml_path) {
+    namespace fs = std::filesystem;
+    std::smatch m;
+    const std::string stem = fs::path(xml_path).stem().string();
+    static const std::regex by_name(R"(^test_(\d+)_.*)");
+    if (std::regex_match(stem, m, by_name)) return std::stoi(m[1]);
+    const std::string folder = fs::path(xml_path).parent_path().filename().string();
+    static const std::regex by_folder(R"(.*phase_?(\d+).*)");
+    if (std::regex_match(folder, m, by_folder)) return std::stoi(m[1]);
+    return 0;
+}
+
+std::string summary_json(const std::vector<TestResult>& results) {
+    std::ostringstream out;
+    out << "{\"tests\": [";
+    for (size_t i = 0; i < results.size(); ++i) {
+        const TestResult& r = results[i];
+        out << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_string(r.name)
+            << ", \"phase\": " << r.phase << ", \"kind\": " << json_string(kind_name(r.kind));
+        json_line_score(out, "geometry", r.geometry);
+        json_line_score(out, "axes", r.axes);
+        out << ", \"block_error\": " << (r.block ? number(r.block->error) : "null");
+        out << ", \"block_black_error\": " << (r.block ? number(r.block->black_error) : "null");
+        out << ", \"block_score\": " << (r.block ? number(r.block->score) : "null");
+        json_line_score(out, "silhouette", r.silhouette);
+        out << ", \"compiled\": " << (r.compiled ? "true" : "false")
+            << ", \"rendered\": " << (r.rendered ? "true" : "false")
+            << ", \"xml\": " << json_string(r.xml)
+            << ", \"reference\": " << (r.reference.empty() ? "null" : json_string(r.reference))
+            << ", \"reference_client_area\": ";
+        if (r.reference.empty())
+            out << "null";
+        else
+            out << "[" << r.client.x << ", " << r.client.y << ", " << r.client.width << ", "
+                << r.client.height << "]";
+        out << ", \"image\": " << (r.image.empty() ? "null" : json_string(r.image))
+            << ", \"error\": " << (r.error.empty() ? "null" : json_string(r.error)) << "}";
+    }
+    out << "\n]}\n";
+    return out.str();
+}
+
+std::string index_html(const std::vector<TestResult>& results, const std::string& summary_png) {
+    std::ostringstream out;
+    out << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Orrery conformance"
+           "</title>\n<style>body{font-family:sans-serif;background:#222;color:#ddd}"
+           "table{border-collapse:collapse}td,th{border:1px solid #555;padding:4px 8px;"
+           "text-align:right;vertical-align:top}td:first-child{text-align:left}"
+           "img{max-width:100%}.bad{color:#f66}</style></head><body>\n"
+           "<h1>Orrery conformance</h1>\n<p>Each image: reference | ours | |difference| &times; 2."
+           " Wireframe tests: F1 of line pixels matched within 2 px, white geometry and coloured "
+           "axes apart. Lit tests: mean absolute error of 8&times;8 block averages (0&ndash;255), "
+           "the score against an all-black frame (1 identical, 0 no better than black), and the "
+           "silhouette F1.</p>\n<table>\n<tr>";
+    for (const Column& c : columns())
+        out << "<th>" << c.title << "</th>";
+    out << "<th>image</th></tr>\n";
+    for (const TestResult& r : results) {
+        out << "<tr>";
+        for (const Column& c : columns()) {
+            const std::string cell = c.cell(r);
+            const bool bad = &c == &columns().back() && (!r.compiled || !r.rendered);
+            out << "<td" << (bad ? " class=\"bad\"" : "") << ">" << html_escape(cell);
+            if (bad && !r.error.empty()) out << "<br><small>" << html_escape(r.error) << "</small>";
+            out << "</td>";
+        }
+        out << "<td>";
+        if (!r.image.empty())
+            out << "<a href=\"" << html_escape(r.image) << "\"><img src=\"" << html_escape(r.image)
+                << "\" width=\"780\"></a>";
+        out << "</td></tr>\n";
+    }
+    out << "</table>\n";
+    if (!summary_png.empty())
+        out << "<h2>All tests</h2>\n<p><img src=\"" << html_escape(summary_png) << "\"></p>\n";
+    out << "</body></html>\n";
+    return out.str();
+}
+
+std::string score_table(const std::vector<TestResult>& results) {
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> header;
+    for (const Column& c : columns())
+        header.push_back(c.title);
+    rows.push_back(header);
+    for (const TestResult& r : results) {
+        std::vector<std::string> row;
+        for (const Column& c : columns())
+            row.push_back(c.cell(r));
+        rows.push_back(row);
+    }
+    std::vector<size_t> width(header.size(), 0);
+    for (const auto& row : rows)
+        for (size_t i = 0; i < row.size(); ++i)
+            width[i] = std::max(width[i], row[i].size());
+    std::ostringstream out;
+    for (const auto& row : rows) {
+        for (size_t i = 0; i < row.size(); ++i) {
+            out << row[i];
+            if (i + 1 < row.size()) out << std::string(width[i] - row[i].size() + 2, ' ');
+        }
+        out << "\n";
+    }
+
+    size_t compiled = 0, rendered = 0;
+    double geometry = 0, axes = 0, block = 0, silhouette = 0;
+    int wireframe_n = 0, lit_n = 0;
+    for (const TestResult& r : results) {
+        compiled += r.compiled;
+        rendered += r.rendered;
+        if (r.geometry && r.axes) {
+            geometry += r.geometry->f1;
+            axes += r.axes->f1;
+            ++wireframe_n;
+        }
+        if (r.block && r.silhouette) {
+            block += r.block->score;
+            silhouette += r.silhouette->f1;
+            ++lit_n;
+        }
+    }
+    out << results.size() << " tests: " << compiled << " compiled, " << rendered << " rendered";
+    if (wireframe_n)
+        out << "; wireframe mean geometry_f1 " << number(geometry / wireframe_n, 3)
+            << ", axes_f1 " << number(axes / wireframe_n, 3);
+    if (lit_n)
+        out << "; lit mean block_score " << number(block / lit_n, 3) << ", silhouette_f1 "
+            << number(silhouette / lit_n, 3);
+    out << "\n";
+    return out.str();
+}
+
+bool write_text_file(const std::string& path, const std::string& text, std::string& error) {
+    const std::string temp = path + ".tmp";
+    {
+        std::ofstream file(temp, std::ios::binary | std::ios::trunc);
+        file << text;
+        if (!file.flush()) {
+            error = "cannot write the file";
+            std::remove(temp.c_str());
+            return false;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+    if (ec) {
+        error = "cannot write the file: " + ec.message();
+        std::remove(temp.c_str());
+        return false;
+    }
+    return true;
+}
+
+} // namespace orrery::conformance
