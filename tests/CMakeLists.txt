@@ -36,6 +36,7 @@ orrery_test(patch_test)
 orrery_test(animation_test)
 orrery_test(dialect_test)
 orrery_test(appearance_test)
+orrery_test(fidelity_test)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)
 add_dependencies(course_scenes_test orreryc orrery generator)
