@@ -23,6 +23,9 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     if (diagnostics.has_errors()) return result;
 
     CompiledScene& out = result.scene;
+    out.source = scene_path;
+    out.mesh_sources = models.keys;
+    out.texture_sources = appearance.texture_sources;
     out.window = scene.window;
     out.flat = flatten_groups(scene.groups);
     out.lights = flatten_lights(scene.lights, out.flat);

@@ -9,6 +9,7 @@ add_library(orrery_runtime STATIC
     headless/egl_context.cpp
     headless/render_image.cpp
     headless/png_writer.cpp
+    info/blob_info.cpp
     view/camera.cpp
     view/viewer.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 // orrery: draws a compiled .orb blob, in a window (`view`) or headless to a PNG (`render`).
 #include "blob/blob.h"
 #include "headless/headless.h"
+#include "info/blob_info.h"
 #include "view/viewer.h"
 
 #include "cli_main.h"
@@ -71,6 +72,11 @@ int main(int argc, char** argv) {
     render_cmd->add_option("--polygon", polygon, "fill or line (default: the scene's look)")
         ->check(CLI::IsMember({"scene", "fill", "line"}));
 
+    bool json = false;
+    CLI::App* info = app.add_subcommand("info", "print what is inside a blob");
+    info->add_option("scene", input, "compiled scene (.orb)")->required();
+    info->add_flag("--json", json, "as JSON");
+
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
 
     orrery::RenderRequest request;
@@ -92,6 +98,11 @@ int main(int argc, char** argv) {
     if (!blob) {
         std::cerr << input << ": error: " << error << "\n";
         return orrery::kExitBadInput;
+    }
+    if (*info) {
+        std::cout << (json ? orrery::describe_blob_json(*blob->scene, blob->file.size())
+                           : orrery::describe_blob_text(*blob->scene, blob->file.size()));
+        return orrery::kExitOk;
     }
     if (*view) return orrery::run_viewer(*blob, "orrery - " + input, {axes});
     return render(*blob, input, output, request, stats);

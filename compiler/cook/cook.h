@@ -39,6 +39,7 @@ struct CookedTexture {
 struct CookedAppearance {
     std::vector<Material> materials;
     std::vector<CookedTexture> textures;
+    std::vector<std::string> texture_sources; // per texture, the image file as written
     std::vector<int> model_material; // per Scene::models entry
     std::vector<std::string> inputs; // image files read
 };

@@ -50,6 +50,7 @@ CookedAppearance cook_appearance(const Scene& scene, Diagnostics& diagnostics) {
             texture.line = model.texture_line;
             index = static_cast<int>(out.textures.size());
             out.textures.push_back(std::move(texture));
+            out.texture_sources.push_back(model.texture);
             texture_by_content[bytes.str()] = index;
         }
         texture_by_path[canonical] = index;

@@ -157,6 +157,9 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
                          b.command_count);
     });
     auto generator = fbb.CreateString("orreryc " ORRERY_VERSION);
+    auto source = fbb.CreateString(s.source);
+    auto mesh_sources = fbb.CreateVectorOfStrings(s.mesh_sources);
+    auto texture_sources = fbb.CreateVectorOfStrings(s.texture_sources);
 
     const fb::Window window(static_cast<uint32_t>(s.window.width),
                             static_cast<uint32_t>(s.window.height));
@@ -185,6 +188,9 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
     scene.add_textures(texture_table);
     scene.add_texture_levels(level_table);
     scene.add_texels(texel_data);
+    scene.add_source(source);
+    scene.add_mesh_sources(mesh_sources);
+    scene.add_texture_sources(texture_sources);
     fbb.Finish(scene.Finish(), fb::SceneIdentifier());
 
     if (fbb.GetSize() > kMaxBlobBytes) {

@@ -1,0 +1,233 @@
+#include "info/blob_info.h"
+
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+struct Section {
+    const char* name;
+    size_t count;
+    size_t bytes;
+};
+
+template <typename T> size_t count_of(const flatbuffers::Vector<T>* v) { return v ? v->size() : 0; }
+
+std::vector<Section> sections(const fb::Scene& s) {
+    auto structs = [](const char* name, auto* v, size_t item) {
+        return Section{name, count_of(v), count_of(v) * item};
+    };
+    return {
+        structs("vertices", s.vertices(), sizeof(fb::Vertex)),
+        structs("indices", s.indices(), sizeof(uint32_t)),
+        structs("meshes", s.meshes(), sizeof(fb::Mesh)),
+        structs("nodes", s.nodes(), sizeof(fb::Node)),
+        structs("anim_ops", s.anim_ops(), sizeof(fb::AnimOp)),
+        structs("matrices", s.matrices(), sizeof(fb::Mat4)),
+        structs("curve_points", s.curve_points(), sizeof(fb::Vec3)),
+        structs("materials", s.materials(), sizeof(fb::Material)),
+        structs("draws", s.draws(), sizeof(fb::Draw)),
+        structs("commands", s.commands(), sizeof(fb::DrawCommand)),
+        structs("batches", s.batches(), sizeof(fb::Batch)),
+        structs("lights", s.lights(), sizeof(fb::Light)),
+        structs("textures", s.textures(), sizeof(fb::Texture)),
+        structs("texture_levels", s.texture_levels(), sizeof(fb::TextureLevel)),
+        structs("texels", s.texels(), 1),
+    };
+}
+
+std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* v,
+                      uint32_t i) {
+    return v && i < v->size() ? v->Get(i)->str() : "";
+}
+
+const char* op_name(fb::AnimOpKind kind) {
+    switch (kind) {
+    case fb::AnimOpKind::Matrix: return "matrix";
+    case fb::AnimOpKind::Spin: return "spin";
+    case fb::AnimOpKind::Curve: return "curve";
+    }
+    return "?";
+}
+
+const char* light_name(fb::LightType type) {
+    switch (type) {
+    case fb::LightType::Point: return "point";
+    case fb::LightType::Directional: return "directional";
+    case fb::LightType::Spot: return "spot";
+    }
+    return "?";
+}
+
+std::string json_string(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            out += buffer;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+uint64_t triangle_count(const fb::Scene& s) {
+    uint64_t total = 0;
+    for (const fb::DrawCommand* c : *s.commands()) total += c->count() / 3;
+    return total;
+}
+
+// Depth of every node, from its parent's (parents come first).
+std::vector<int> node_depths(const fb::Scene& s) {
+    std::vector<int> depth(s.nodes()->size(), 0);
+    for (uint32_t i = 0; i < depth.size(); ++i) {
+        const int parent = s.nodes()->Get(i)->parent();
+        depth[i] = parent >= 0 ? depth[parent] + 1 : 0;
+    }
+    return depth;
+}
+
+} // namespace
+
+std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
+    std::ostringstream out;
+    out << "format version " << s.format_version() << ", written by "
+        << (s.generator() ? s.generator()->str() : "?") << " from "
+        << (s.source() ? s.source()->str() : "?") << "\n";
+    out << "window " << s.window()->width() << "x" << s.window()->height() << ", camera at ("
+        << s.camera()->position().x() << ", " << s.camera()->position().y() << ", "
+        << s.camera()->position().z() << ") looking at (" << s.camera()->look_at().x() << ", "
+        << s.camera()->look_at().y() << ", " << s.camera()->look_at().z() << "), fov "
+        << s.camera()->fov_y_degrees() << "\n";
+    out << file_size << " bytes, " << triangle_count(s) << " triangles drawn in "
+        << s.batches()->size() << " batches\n\nsections:\n";
+    for (const Section& section : sections(s))
+        out << "  " << section.name << ": " << section.count << " (" << section.bytes << " bytes)\n";
+
+    out << "\nmeshes:\n";
+    for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
+        const fb::Mesh& m = *s.meshes()->Get(i);
+        out << "  " << i << ": " << string_at(s.mesh_sources(), i) << ", " << m.vertex_count()
+            << " vertices, " << m.index_count() / 3 << " triangles\n";
+    }
+    out << "\nmaterials:\n";
+    for (uint32_t i = 0; i < s.materials()->size(); ++i) {
+        const fb::Material& m = *s.materials()->Get(i);
+        out << "  " << i << ": diffuse " << m.diffuse().x() << " " << m.diffuse().y() << " "
+            << m.diffuse().z() << ", emissive " << m.emissive().x() << " " << m.emissive().y()
+            << " " << m.emissive().z() << ", shininess " << m.shininess() << ", texture "
+            << m.texture() << "\n";
+    }
+    out << "\ntextures:\n";
+    for (uint32_t i = 0; i < s.textures()->size(); ++i) {
+        const fb::Texture& t = *s.textures()->Get(i);
+        const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
+        out << "  " << i << ": " << string_at(s.texture_sources(), i) << ", " << base.width()
+            << "x" << base.height() << ", " << t.level_count() << " levels (line "
+            << t.source_line() << ")\n";
+    }
+    out << "\nlights:\n";
+    for (const fb::Light* l : *s.lights())
+        out << "  " << light_name(l->type()) << " at (" << l->position().x() << ", "
+            << l->position().y() << ", " << l->position().z() << ") direction ("
+            << l->direction().x() << ", " << l->direction().y() << ", " << l->direction().z()
+            << ")" << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "")
+            << " (line " << l->source_line() << ")\n";
+
+    out << "\nnodes:\n";
+    const std::vector<int> depth = node_depths(s);
+    std::vector<std::vector<uint32_t>> draws_of(s.nodes()->size());
+    for (uint32_t i = 0; i < s.draws()->size(); ++i) draws_of[s.draws()->Get(i)->node()].push_back(i);
+    for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
+        const fb::Node& n = *s.nodes()->Get(i);
+        const std::string indent(2 + 2 * depth[i], ' ');
+        out << indent << "group " << i << " (line " << n.source_line() << ")";
+        for (uint32_t k = 0; k < n.op_count(); ++k) {
+            const fb::AnimOp& op = *s.anim_ops()->Get(n.first_op() + k);
+            out << (k ? ", " : ": ") << op_name(op.kind());
+            if (op.kind() != fb::AnimOpKind::Matrix) out << " " << op.period() << " s";
+        }
+        out << "\n";
+        for (uint32_t d : draws_of[i]) {
+            const fb::Draw& draw = *s.draws()->Get(d);
+            out << indent << "  model (line " << draw.source_line() << "): mesh " << draw.mesh()
+                << " " << string_at(s.mesh_sources(), draw.mesh()) << ", material "
+                << draw.material() << "\n";
+        }
+    }
+    out << "\nbatches:\n";
+    for (uint32_t i = 0; i < s.batches()->size(); ++i) {
+        const fb::Batch& b = *s.batches()->Get(i);
+        out << "  " << i << ": " << (b.pipeline() == fb::Pipeline::Lit ? "lit" : "wireframe")
+            << ", texture " << b.texture() << ", commands " << b.first_command() << ".."
+            << b.first_command() + b.command_count() << "\n";
+    }
+    return out.str();
+}
+
+std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
+    std::ostringstream out;
+    out << "{\n  \"format_version\": " << s.format_version()
+        << ",\n  \"generator\": " << json_string(s.generator() ? s.generator()->str() : "")
+        << ",\n  \"source\": " << json_string(s.source() ? s.source()->str() : "")
+        << ",\n  \"bytes\": " << file_size << ",\n  \"window\": {\"width\": "
+        << s.window()->width() << ", \"height\": " << s.window()->height()
+        << "},\n  \"triangles\": " << triangle_count(s) << ",\n  \"sections\": {";
+    const std::vector<Section> list = sections(s);
+    for (size_t i = 0; i < list.size(); ++i)
+        out << (i ? ", " : "") << "\"" << list[i].name << "\": {\"count\": " << list[i].count
+            << ", \"bytes\": " << list[i].bytes << "}";
+    out << "},\n  \"meshes\": [";
+    for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
+        const fb::Mesh& m = *s.meshes()->Get(i);
+        out << (i ? ", " : "") << "{\"source\": " << json_string(string_at(s.mesh_sources(), i))
+            << ", \"vertices\": " << m.vertex_count() << ", \"triangles\": " << m.index_count() / 3
+            << "}";
+    }
+    out << "],\n  \"textures\": [";
+    for (uint32_t i = 0; i < s.textures()->size(); ++i) {
+        const fb::Texture& t = *s.textures()->Get(i);
+        const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
+        out << (i ? ", " : "") << "{\"source\": " << json_string(string_at(s.texture_sources(), i))
+            << ", \"width\": " << base.width() << ", \"height\": " << base.height()
+            << ", \"levels\": " << t.level_count() << "}";
+    }
+    out << "],\n  \"lights\": [";
+    for (uint32_t i = 0; i < s.lights()->size(); ++i) {
+        const fb::Light& l = *s.lights()->Get(i);
+        out << (i ? ", " : "") << "{\"type\": \"" << light_name(l.type()) << "\", \"node\": "
+            << l.node() << ", \"line\": " << l.source_line() << "}";
+    }
+    out << "],\n  \"nodes\": [";
+    for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
+        const fb::Node& n = *s.nodes()->Get(i);
+        out << (i ? ",\n    " : "\n    ") << "{\"parent\": " << n.parent()
+            << ", \"line\": " << n.source_line() << ", \"animated\": "
+            << (n.op_count() ? "true" : "false") << "}";
+    }
+    out << "],\n  \"draws\": [";
+    for (uint32_t i = 0; i < s.draws()->size(); ++i) {
+        const fb::Draw& d = *s.draws()->Get(i);
+        out << (i ? ", " : "") << "{\"node\": " << d.node() << ", \"mesh\": " << d.mesh()
+            << ", \"material\": " << d.material() << ", \"line\": " << d.source_line() << "}";
+    }
+    out << "],\n  \"batches\": [";
+    for (uint32_t i = 0; i < s.batches()->size(); ++i) {
+        const fb::Batch& b = *s.batches()->Get(i);
+        out << (i ? ", " : "") << "{\"pipeline\": \""
+            << (b.pipeline() == fb::Pipeline::Lit ? "lit" : "wireframe")
+            << "\", \"texture\": " << b.texture() << ", \"first_command\": " << b.first_command()
+            << ", \"command_count\": " << b.command_count() << "}";
+    }
+    out << "]\n}\n";
+    return out.str();
+}
+
+} // namespace orrery

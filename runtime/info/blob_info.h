@@ -1,0 +1,16 @@
+// Blob inspection: what is inside a verified blob, as text for people or JSON for tools
+// (`orrery info`). Reads the blob only; no GL.
+#pragma once
+
+#include "orrery_generated.h"
+
+#include <cstddef>
+#include <string>
+
+namespace orrery {
+
+// `file_size` is the blob's size in bytes (the mapping's), for the section table.
+std::string describe_blob_text(const fb::Scene& scene, size_t file_size);
+std::string describe_blob_json(const fb::Scene& scene, size_t file_size);
+
+} // namespace orrery
