@@ -6,19 +6,39 @@
 #include "resolve/model_resolver.h"
 #include "xml/scene_reader.h"
 
+#include <chrono>
+
 namespace orrery {
+namespace {
+
+// Records the time since the previous mark as one stage.
+struct Stopwatch {
+    std::vector<StageTime>& stages;
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+    void mark(const char* stage) {
+        const auto now = std::chrono::steady_clock::now();
+        stages.push_back({stage, std::chrono::duration<double, std::milli>(now - last).count()});
+        last = now;
+    }
+};
+
+} // namespace
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics) {
     CompileResult result;
     result.inputs.push_back(scene_path);
+    Stopwatch clock{result.stages};
     const Scene scene = read_scene_file(scene_path, diagnostics);
+    clock.mark("read XML");
     if (diagnostics.has_errors()) return result;
 
     ResolvedModels models = resolve_models(scene, diagnostics);
+    clock.mark("resolve and tessellate models");
     result.inputs.insert(result.inputs.end(), models.inputs.begin(), models.inputs.end());
     if (diagnostics.has_errors()) return result;
 
     CookedAppearance appearance = cook_appearance(scene, diagnostics);
+    clock.mark("cook textures and materials");
     result.inputs.insert(result.inputs.end(), appearance.inputs.begin(), appearance.inputs.end());
     if (diagnostics.has_errors()) return result;
 
@@ -31,7 +51,9 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     out.lights = flatten_lights(scene.lights, out.flat);
     out.materials = std::move(appearance.materials);
     out.textures = std::move(appearance.textures);
+    clock.mark("flatten");
     out.geometry = pack_geometry(models.meshes);
+    clock.mark("optimise and pack geometry");
 
     std::vector<Bounds> bounds;
     for (const MeshRange& m : out.geometry.meshes)
@@ -45,8 +67,10 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     out.commands =
         build_command_list(std::move(draws), out.geometry.meshes, out.materials, pipeline);
 
+    clock.mark("frame camera, build command list");
     std::string error;
     result.blob = write_blob(out, error);
+    clock.mark("serialise blob");
     if (result.blob.empty()) diagnostics.error(scene_path, 0, error);
     return result;
 }

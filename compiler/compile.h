@@ -12,7 +12,13 @@
 
 namespace orrery {
 
+struct StageTime {
+    const char* stage;
+    double milliseconds;
+};
+
 struct CompileResult {
+    std::vector<StageTime> stages;   // how long each stage took, in order
     std::vector<uint8_t> blob;       // empty when the compile failed
     std::vector<std::string> inputs; // every file read: the scene, then the models
     CompiledScene scene;             // what went into the blob, for reporting

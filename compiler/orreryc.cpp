@@ -1,17 +1,121 @@
-// orreryc: compiles a scene XML into an .orb blob.
+// orreryc: compiles a scene XML into an .orb blob, once or whenever its inputs change.
 #include "compile.h"
 
 #include "cli_main.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 namespace {
 
-void print_diagnostics(const orrery::Diagnostics& diagnostics) {
+namespace fs = std::filesystem;
+
+struct Options {
+    std::string input, output, deps;
+    bool verbose = false, werror = false, watch = false;
+};
+
+// A Make rule: "out: in1 in2 ...", spaces in names escaped as Make wants them.
+std::string depfile_text(const std::string& output, const std::vector<std::string>& inputs) {
+    auto escape = [](const std::string& path) {
+        std::string out;
+        for (char c : path) {
+            if (c == ' ' || c == '#') out += '\\';
+            if (c == '$') out += '$';
+            out += c;
+        }
+        return out;
+    };
+    std::string text = escape(output) + ":";
+    for (const std::string& in : inputs) text += " \\\n  " + escape(in);
+    return text + "\n";
+}
+
+void print_report(const Options& o, const orrery::CompileResult& r) {
+    const orrery::CompiledScene& s = r.scene;
+    std::cout << o.output << ": " << r.blob.size() << " bytes\n";
+    for (const orrery::StageTime& t : r.stages)
+        std::printf("  %-32s %8.2f ms\n", t.stage, t.milliseconds);
+    std::cout << "  nodes " << s.flat.nodes.size() << " (" << s.flat.nodes.size() - s.flat.first_animated
+              << " animated), meshes " << s.geometry.meshes.size() << ", vertices "
+              << s.geometry.vertices.size() << ", triangles " << s.geometry.indices.size() / 3
+              << ", draws " << s.commands.draws.size() << ", batches "
+              << s.commands.batches.size() << ", materials " << s.materials.size()
+              << ", textures " << s.textures.size() << ", lights " << s.lights.size() << "\n";
+    size_t texels = 0;
+    for (const orrery::CookedTexture& t : s.textures)
+        for (const orrery::MipLevel& l : t.levels) texels += l.rgba.size();
+    std::cout << "  sections: vertices " << s.geometry.vertices.size() * 32 << " B, indices "
+              << s.geometry.indices.size() * 4 << " B, commands "
+              << s.commands.commands.size() * 20 << " B, texels " << texels << " B\n";
+}
+
+// One compile. Returns the exit status and fills `inputs` with every file it read.
+int compile_once(const Options& o, std::vector<std::string>& inputs) {
+    orrery::Diagnostics diagnostics;
+    orrery::CompileResult result = orrery::compile_scene(o.input, diagnostics);
+    inputs = result.inputs;
+    if (o.werror)
+        for (orrery::Diagnostic& d : diagnostics.items) d.severity = orrery::Severity::Error;
     for (const orrery::Diagnostic& d : diagnostics.items)
         std::cerr << orrery::format_diagnostic(d) << "\n";
+
+    std::string error;
+    const bool ok = !diagnostics.has_errors() &&
+                    orrery::write_file_atomically(o.output, result.blob, error);
+    if (!ok) {
+        if (!error.empty()) std::cerr << o.output << ": error: " << error << "\n";
+        // A failed compile leaves no stale blob that a build or a viewer could mistake for
+        // this scene's.
+        std::remove(o.output.c_str());
+        return orrery::kExitBadInput;
+    }
+    if (!o.deps.empty()) {
+        const std::string text = depfile_text(o.output, result.inputs);
+        if (!orrery::write_file_atomically(o.deps, {text.begin(), text.end()}, error)) {
+            std::cerr << o.deps << ": error: " << error << "\n";
+            return orrery::kExitBadInput;
+        }
+    }
+    if (o.verbose) print_report(o, result);
+    return orrery::kExitOk;
+}
+
+fs::file_time_type modified(const std::string& path) {
+    std::error_code ec;
+    const fs::file_time_type t = fs::last_write_time(path, ec);
+    return ec ? fs::file_time_type::min() : t;
+}
+
+// Recompiles whenever the scene or any file it used changes. Polling a handful of files
+// every 100 ms is cheap and works on every file system, network mounts included.
+[[noreturn]] void watch(const Options& o) {
+    std::vector<std::string> inputs;
+    std::vector<fs::file_time_type> stamps;
+    auto snapshot = [&]() {
+        stamps.clear();
+        for (const std::string& in : inputs) stamps.push_back(modified(in));
+    };
+    auto compile = [&]() {
+        const auto start = std::chrono::steady_clock::now();
+        const int status = compile_once(o, inputs);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        std::cerr << (status == 0 ? "compiled " : "failed ") << o.input << " in "
+                  << static_cast<int>(ms) << " ms; watching " << inputs.size() << " files\n";
+        snapshot();
+    };
+    compile();
+    for (;;) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        bool changed = false;
+        for (size_t i = 0; i < inputs.size(); ++i) changed = changed || modified(inputs[i]) != stamps[i];
+        if (changed) compile();
+    }
 }
 
 } // namespace
@@ -19,38 +123,17 @@ void print_diagnostics(const orrery::Diagnostics& diagnostics) {
 int main(int argc, char** argv) {
     CLI::App app{"orreryc: compiles a scene in the course's XML format into an .orb blob"};
     app.set_version_flag("--version", "orreryc " ORRERY_VERSION);
-    std::string input, output;
-    bool verbose = false, werror = false;
-    app.add_option("scene", input, "scene file (.xml)")->required();
-    app.add_option("-o,--output", output, "blob to write (default: the scene's name with .orb)");
-    app.add_flag("-v,--verbose", verbose, "print what went into the blob");
-    app.add_flag("--werror", werror, "treat warnings as errors");
+    Options o;
+    app.add_option("scene", o.input, "scene file (.xml)")->required();
+    app.add_option("-o,--output", o.output, "blob to write (default: the scene's name with .orb)");
+    app.add_flag("-v,--verbose", o.verbose, "print stage timings, counts and section sizes");
+    app.add_flag("--werror", o.werror, "treat warnings as errors");
+    app.add_option("--deps", o.deps, "write a Make-style depfile of every input used");
+    app.add_flag("--watch", o.watch, "compile again whenever the scene or a file it uses changes");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
 
-    if (output.empty()) output = std::filesystem::path(input).replace_extension(".orb").string();
-
-    orrery::Diagnostics diagnostics;
-    orrery::CompileResult result = orrery::compile_scene(input, diagnostics);
-    if (werror)
-        for (orrery::Diagnostic& d : diagnostics.items)
-            d.severity = orrery::Severity::Error;
-    print_diagnostics(diagnostics);
-
-    std::string error;
-    if (diagnostics.has_errors() || !orrery::write_file_atomically(output, result.blob, error)) {
-        if (!error.empty()) std::cerr << output << ": error: " << error << "\n";
-        // A failed compile leaves no stale blob that a build or a viewer could mistake for
-        // this scene's.
-        std::remove(output.c_str());
-        return orrery::kExitBadInput;
-    }
-    if (verbose) {
-        const orrery::CompiledScene& s = result.scene;
-        std::cout << output << ": " << result.blob.size() << " bytes, " << s.flat.nodes.size()
-                  << " nodes, " << s.geometry.meshes.size() << " meshes, "
-                  << s.geometry.vertices.size() << " vertices, " << s.geometry.indices.size() / 3
-                  << " triangles, " << s.commands.draws.size() << " draws in "
-                  << s.commands.batches.size() << " batches\n";
-    }
-    return orrery::kExitOk;
+    if (o.output.empty()) o.output = fs::path(o.input).replace_extension(".orb").string();
+    if (o.watch) watch(o);
+    std::vector<std::string> inputs;
+    return compile_once(o, inputs);
 }

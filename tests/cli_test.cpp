@@ -189,8 +189,9 @@ TEST_F(Cli, VerboseSummary) {
     const std::string s = scene("scene.xml", kGoodScene);
     const test::CommandResult r = run(orreryc("-v " + quoted(s)));
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_TRUE(contains(r.output, "1 nodes, 2 meshes")) << r.output;
-    EXPECT_TRUE(contains(r.output, "2 draws in 1 batches")) << r.output;
+    EXPECT_TRUE(contains(r.output, "nodes 1 (0 animated), meshes 2")) << r.output;
+    EXPECT_TRUE(contains(r.output, "draws 2, batches 1")) << r.output;
+    EXPECT_TRUE(contains(r.output, "read XML")) << r.output;
 }
 
 TEST_F(Cli, WarningsAndWerror) {
