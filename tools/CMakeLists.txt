@@ -21,10 +21,14 @@ add_library(orrery_conformance_lib STATIC
     orrery_conformance/image_scores.cpp
     orrery_conformance/composite.cpp
     orrery_conformance/report_writer.cpp)
-target_include_directories(orrery_conformance_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/orrery_conformance)
-target_link_libraries(orrery_conformance_lib PUBLIC orrery_runtime PRIVATE orrery_stb orrery_warnings)
+target_include_directories(orrery_conformance_lib
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/orrery_conformance)
+target_link_libraries(orrery_conformance_lib
+    PUBLIC orrery_runtime
+    PRIVATE orrery_stb orrery_warnings)
 
 add_executable(orrery_conformance orrery_conformance/conformance_main.cpp)
 target_compile_definitions(orrery_conformance PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orrery_conformance PRIVATE orrery_conformance_lib orrery_compiler orrery_runtime
-                                                 orrery_stb orrery_cli orrery_warnings)
+target_link_libraries(orrery_conformance
+    PRIVATE orrery_conformance_lib orrery_compiler orrery_runtime orrery_stb orrery_cli
+            orrery_warnings)

@@ -46,7 +46,6 @@ struct Mask {
     int width = 0, height = 0;
     std::vector<uint8_t> on;
     bool at(int x, int y) const { return on[size_t(y) * width + x] != 0; }
-    size_t count() const;
 };
 
 bool is_geometry_pixel(const uint8_t* rgba);   // white lines: all channels > 90, max−min < 60
@@ -67,7 +66,7 @@ struct LineScore {
 LineScore line_f1(const Mask& ours, const Mask& reference, int tolerance = 2);
 
 struct BlockScore {
-    double error = 0.0;       // mean |ours − reference| per RGB channel of block averages, 0–255
+    double error = 0.0; // mean |ours − reference| per RGB channel of block averages, 0–255
     double black_error = 0.0; // the same for an all-black frame
     double score = 0.0;       // 1 − error / black_error, clamped at 0
 };

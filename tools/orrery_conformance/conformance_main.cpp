@@ -26,9 +26,8 @@ std::vector<std::string> find_test_xmls(const fs::path& dir) {
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
         if (!e.is_regular_file()) continue;
         std::string ext = e.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {
-            return static_cast<char>(std::tolower(c));
-        });
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         if (ext == ".xml") xmls.push_back(e.path().string());
     }
     std::sort(xmls.begin(), xmls.end());
@@ -187,8 +186,8 @@ int main(int argc, char** argv) {
     std::set<std::string> used;
     for (const std::string& xml : xmls) {
         orrery::Image side;
-        results.push_back(run_test(xml, output_name(dir, xml, used), output, context.get(),
-                                   context_error, side));
+        results.push_back(
+            run_test(xml, output_name(dir, xml, used), output, context.get(), context_error, side));
         if (side.width > 0) thumbnails.push_back(downscale(side, 3));
     }
 

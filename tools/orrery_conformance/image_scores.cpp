@@ -44,8 +44,6 @@ std::pair<size_t, size_t> matched(const Mask& mask, const std::vector<uint8_t>& 
 
 } // namespace
 
-size_t Mask::count() const { return size_t(std::count(on.begin(), on.end(), uint8_t(1))); }
-
 bool is_geometry_pixel(const uint8_t* p) {
     const int lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
     return lo > 90 && hi - lo < 60;
@@ -84,9 +82,8 @@ LineScore line_f1(const Mask& ours, const Mask& reference, int tolerance) {
     if (our_total == 0 && ref_total == 0) return {1.0, 1.0, 1.0};
     s.precision = our_total ? double(our_hit) / our_total : 0.0;
     s.recall = ref_total ? double(ref_hit) / ref_total : 0.0;
-    s.f1 = s.precision + s.recall > 0.0
-               ? 2.0 * s.precision * s.recall / (s.precision + s.recall)
-               : 0.0;
+    s.f1 = s.precision + s.recall > 0.0 ? 2.0 * s.precision * s.recall / (s.precision + s.recall)
+                                        : 0.0;
     return s;
 }
 

@@ -14,7 +14,9 @@ constexpr int kMaxTitleRows = 64;
 constexpr int kMaxTopEdgeRows = 4;
 constexpr int kMaxBorder = 4;
 
-bool is_light(const uint8_t* p) { return p[3] >= 128 && p[0] > 200 && p[1] > 200 && p[2] > 200; }
+bool is_light(const uint8_t* p) {
+    return p[3] >= 128 && p[0] > 200 && p[1] > 200 && p[2] > 200;
+}
 
 // The frame: transparent (outside the window), or an even grey no darker than 30 (the black
 // client area is darker, the coloured axes are not grey).
@@ -24,8 +26,7 @@ bool is_frame(const uint8_t* p) {
     return lo >= 30 && hi - lo <= 16;
 }
 
-template <typename Test>
-double row_fraction(const Image& image, int y, int x0, int x1, Test test) {
+template <typename Test> double row_fraction(const Image& image, int y, int x0, int x1, Test test) {
     if (x1 <= x0) return 0.0;
     int n = 0;
     for (int x = x0; x < x1; ++x)
@@ -96,7 +97,8 @@ std::string find_reference(const std::string& xml_path) {
     const fs::path xml(xml_path);
     const std::string stem = xml.stem().string();
     std::vector<fs::path> candidates{xml.parent_path() / (stem + ".png")};
-    if (stem.rfind("test_", 0) == 0) candidates.push_back(xml.parent_path() / (stem.substr(5) + ".png"));
+    if (stem.rfind("test_", 0) == 0)
+        candidates.push_back(xml.parent_path() / (stem.substr(5) + ".png"));
     for (const fs::path& p : candidates) {
         std::error_code ec;
         if (fs::is_regular_file(p, ec)) return p.string();

@@ -38,17 +38,28 @@ std::string html_escape(const std::string& text) {
     std::string out;
     for (char c : text) {
         switch (c) {
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '&': out += "&amp;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '&':
+            out += "&amp;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
         }
     }
     return out;
 }
 
-const char* kind_name(TestKind kind) { return kind == TestKind::Lit ? "lit" : "wireframe"; }
+const char* kind_name(TestKind kind) {
+    return kind == TestKind::Lit ? "lit" : "wireframe";
+}
 
 std::string optional_number(const std::optional<LineScore>& s, double LineScore::*field,
                             const char* absent) {
@@ -72,25 +83,22 @@ const std::vector<Column>& columns() {
         {"test", [](const TestResult& r) { return r.name; }},
         {"phase", [](const TestResult& r) { return std::to_string(r.phase); }},
         {"kind", [](const TestResult& r) { return std::string(kind_name(r.kind)); }},
-        {"geometry_f1", [](const TestResult& r) {
-             return optional_number(r.geometry, &LineScore::f1, "-");
-         }},
+        {"geometry_f1",
+         [](const TestResult& r) { return optional_number(r.geometry, &LineScore::f1, "-"); }},
         {"axes_f1",
          [](const TestResult& r) { return optional_number(r.axes, &LineScore::f1, "-"); }},
         {"block_error",
          [](const TestResult& r) { return r.block ? number(r.block->error, 2) : "-"; }},
         {"block_score",
          [](const TestResult& r) { return r.block ? number(r.block->score, 3) : "-"; }},
-        {"silhouette_f1", [](const TestResult& r) {
-             return optional_number(r.silhouette, &LineScore::f1, "-");
-         }},
+        {"silhouette_f1",
+         [](const TestResult& r) { return optional_number(r.silhouette, &LineScore::f1, "-"); }},
         {"status", status},
     };
     return kColumns;
 }
 
-void json_line_score(std::ostringstream& out, const char* name,
-                     const std::optional<LineScore>& s) {
+void json_line_score(std::ostringstream& out, const char* name, const std::optional<LineScore>& s) {
     out << ", \"" << name << "_f1\": " << (s ? number(s->f1) : "null");
     out << ", \"" << name << "_precision\": " << (s ? number(s->precision) : "null");
     out << ", \"" << name << "_recall\": " << (s ? number(s->recall) : "null");
@@ -221,8 +229,8 @@ std::string score_table(const std::vector<TestResult>& results) {
     }
     out << results.size() << " tests: " << compiled << " compiled, " << rendered << " rendered";
     if (wireframe_n)
-        out << "; wireframe mean geometry_f1 " << number(geometry / wireframe_n, 3)
-            << ", axes_f1 " << number(axes / wireframe_n, 3);
+        out << "; wireframe mean geometry_f1 " << number(geometry / wireframe_n, 3) << ", axes_f1 "
+            << number(axes / wireframe_n, 3);
     if (lit_n)
         out << "; lit mean block_score " << number(block / lit_n, 3) << ", silhouette_f1 "
             << number(silhouette / lit_n, 3);
