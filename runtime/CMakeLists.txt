@@ -11,6 +11,7 @@ add_library(orrery_runtime STATIC
     headless/png_writer.cpp
     info/blob_info.cpp
     view/camera.cpp
+    view/viewer_controls.cpp
     view/viewer.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
@@ -20,3 +21,7 @@ target_link_libraries(orrery_runtime
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery PRIVATE orrery_runtime orrery_cli orrery_warnings)
+
+# Install: the viewer in the Orrery package (Orrery::orrery).
+add_executable(Orrery::orrery ALIAS orrery)
+install(TARGETS orrery EXPORT OrreryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     render_cmd->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
     render_cmd->add_flag("--stats", stats, "print draw calls and triangles");
+    bool paths = false, normals = false;
+    render_cmd->add_flag("--paths", paths, "draw the Catmull-Rom curves animated models follow");
+    render_cmd->add_flag("--normals", normals, "draw the vertex normals");
     std::string shading = "vertex", polygon = "scene";
     render_cmd->add_option("--shading", shading, "lighting per vertex (as the course) or fragment")
         ->check(CLI::IsMember({"vertex", "fragment"}));
@@ -82,6 +85,8 @@ int main(int argc, char** argv) {
     orrery::RenderRequest request;
     request.axes = axes;
     request.time = time;
+    request.paths = paths;
+    request.normals = normals;
     request.shading = shading == "fragment" ? orrery::Shading::Fragment : orrery::Shading::Vertex;
     request.polygon = polygon == "fill"   ? orrery::PolygonOverride::Fill
                       : polygon == "line" ? orrery::PolygonOverride::Line

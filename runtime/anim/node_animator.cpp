@@ -27,32 +27,29 @@ NodeAnimator::NodeAnimator(const fb::Scene& scene) : scene_(scene) {
     }
 }
 
-void NodeAnimator::evaluate(double time) {
-    const auto& nodes = *scene_.nodes();
-    const auto& ops = *scene_.anim_ops();
+glm::mat4 NodeAnimator::prefix(uint32_t node_index, uint32_t op_count, double time) const {
+    const fb::Node& node = *scene_.nodes()->Get(node_index);
     // Curve points are Vec3 structs of three floats, laid out exactly as glm::vec3.
     static_assert(sizeof(fb::Vec3) == sizeof(glm::vec3));
     const glm::vec3* points = reinterpret_cast<const glm::vec3*>(scene_.curve_points()->data());
-    for (uint32_t i = first_animated_; i < nodes.size(); ++i) {
-        const fb::Node& node = *nodes.Get(i);
-        glm::mat4 m = node.parent() >= 0 ? worlds_[node.parent()] : glm::mat4(1.0f);
-        for (uint32_t k = 0; k < node.op_count(); ++k) {
-            const fb::AnimOp& op = *ops.Get(node.first_op() + k);
-            switch (op.kind()) {
-            case fb::AnimOpKind::Matrix:
-                m = m * to_glm(*scene_.matrices()->Get(op.index()));
-                break;
-            case fb::AnimOpKind::Spin:
-                m = m * anim::spin_matrix(to_glm(op.axis()), op.period(), time);
-                break;
-            case fb::AnimOpKind::Curve:
-                m = m * anim::curve_matrix(points + op.index(), op.count(), op.period(), op.align(),
-                                           time);
-                break;
-            }
+    glm::mat4 m = node.parent() >= 0 ? worlds_[node.parent()] : glm::mat4(1.0f);
+    for (uint32_t k = 0; k < op_count; ++k) {
+        const fb::AnimOp& op = *scene_.anim_ops()->Get(node.first_op() + k);
+        switch (op.kind()) {
+        case fb::AnimOpKind::Matrix: m = m * to_glm(*scene_.matrices()->Get(op.index())); break;
+        case fb::AnimOpKind::Spin: m = m * anim::spin_matrix(to_glm(op.axis()), op.period(), time); break;
+        case fb::AnimOpKind::Curve:
+            m = m * anim::curve_matrix(points + op.index(), op.count(), op.period(), op.align(), time);
+            break;
         }
-        worlds_[i] = m;
     }
+    return m;
+}
+
+void NodeAnimator::evaluate(double time) {
+    const auto& nodes = *scene_.nodes();
+    for (uint32_t i = first_animated_; i < nodes.size(); ++i)
+        worlds_[i] = prefix(i, nodes.Get(i)->op_count(), time);
 }
 
 } // namespace orrery

@@ -20,6 +20,10 @@ class NodeAnimator {
     // Recomputes nodes [first_animated(), node count) for `time` seconds.
     void evaluate(double time);
 
+    // The parent's world times the node's first `op_count` ops at `time` (the matrix a
+    // node's op number `op_count` is applied under). Uses the parent's current world matrix.
+    glm::mat4 prefix(uint32_t node, uint32_t op_count, double time) const;
+
     const std::vector<glm::mat4>& worlds() const { return worlds_; }
     uint32_t first_animated() const { return first_animated_; }
 

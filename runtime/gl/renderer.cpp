@@ -2,6 +2,8 @@
 
 #include "gl/shaders.h"
 
+#include "animation.h"
+
 #include <epoxy/gl.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -28,8 +30,13 @@ constexpr int kMaxLights = 8;
 struct LightBlock {
     glm::vec4 position[kMaxLights * 2]; // position, spot for each light, interleaved
     int32_t count;
-    int32_t padding[3];
+    int32_t lighting;
+    int32_t padding[2];
 };
+
+constexpr int kPathSamples = 128;
+constexpr GLint kNormalLengthUniform = 1;
+constexpr GLint kModelUniform = 1;
 
 // GL refuses zero-sized buffer storage; an empty scene still gets valid (unused) buffers.
 GLuint make_buffer(const void* data, size_t size, GLbitfield flags = 0) {
@@ -81,7 +88,9 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
         {&r->wireframe_program_, ShaderProgram::Wireframe},
         {&r->lit_vertex_program_, ShaderProgram::LitVertex},
         {&r->lit_fragment_program_, ShaderProgram::LitFragment},
-        {&r->axes_program_, ShaderProgram::Axes}};
+        {&r->axes_program_, ShaderProgram::Axes},
+        {&r->normals_program_, ShaderProgram::Normals},
+        {&r->path_program_, ShaderProgram::Path}};
     for (const auto& [id, program] : programs)
         if (!(*id = build_program(program, error))) return nullptr;
 
@@ -132,29 +141,63 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
             {b->pipeline(), b->texture(), b->first_command(), b->command_count()});
     for (const fb::DrawCommand* c : *scene.commands())
         r->triangles_ += c->count() / 3;
+
+    // Curves are sampled once here, in the space their op applies in; each frame only their
+    // placement matrix changes.
+    std::vector<glm::vec3> samples;
+    static_assert(sizeof(fb::Vec3) == sizeof(glm::vec3));
+    const glm::vec3* points = reinterpret_cast<const glm::vec3*>(scene.curve_points()->data());
+    for (uint32_t n = 0; n < scene.nodes()->size(); ++n) {
+        const fb::Node& node = *scene.nodes()->Get(n);
+        for (uint32_t k = 0; k < node.op_count(); ++k) {
+            const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
+            if (op.kind() != fb::AnimOpKind::Curve) continue;
+            r->paths_.push_back({n, k, static_cast<uint32_t>(samples.size()), kPathSamples});
+            for (int i = 0; i < kPathSamples; ++i)
+                samples.push_back(anim::catmull_rom_loop(points + op.index(), op.count(),
+                                                         double(i) / kPathSamples)
+                                      .position);
+        }
+    }
+    r->path_buffer_ = make_buffer(samples.data(), samples.size() * sizeof(glm::vec3));
+    glCreateVertexArrays(1, &r->path_vao_);
+    glVertexArrayVertexBuffer(r->path_vao_, 0, r->path_buffer_, 0, sizeof(glm::vec3));
+    glEnableVertexArrayAttrib(r->path_vao_, 0);
+    glVertexArrayAttribFormat(r->path_vao_, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(r->path_vao_, 0, 0);
+
+    const fb::Bounds* bounds = scene.scene_bounds();
+    const glm::vec3 extent(bounds->max().x() - bounds->min().x(),
+                           bounds->max().y() - bounds->min().y(),
+                           bounds->max().z() - bounds->min().z());
+    r->normal_length_ = std::max(0.02f * glm::length(extent), 1e-3f);
     return r;
 }
 
 Renderer::~Renderer() {
     const GLuint buffers[] = {vertex_buffer_,   index_buffer_, draw_id_buffer_,
                               command_buffer_,  world_buffer_, draw_buffer_,
-                              material_buffer_, frame_buffer_, light_buffer_};
+                              material_buffer_, frame_buffer_, light_buffer_, path_buffer_};
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
-    const GLuint arrays[] = {vao_, empty_vao_};
-    glDeleteVertexArrays(2, arrays);
+    const GLuint arrays[] = {vao_, empty_vao_, path_vao_};
+    glDeleteVertexArrays(3, arrays);
     glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
-    for (GLuint p : {wireframe_program_, lit_vertex_program_, lit_fragment_program_, axes_program_})
+    for (GLuint p : {wireframe_program_, lit_vertex_program_, lit_fragment_program_, axes_program_,
+                     normals_program_, path_program_})
         glDeleteProgram(p);
 }
 
 // Lights as fixed-function GL sees them after glLightfv under the camera: in eye space.
-void Renderer::upload_lights(const glm::mat4& view) {
+void Renderer::upload_lights(const FrameParams& params) {
     LightBlock block{};
+    const glm::mat4& view = params.view;
+    block.lighting = params.lighting;
     const auto& lights = *scene_.lights();
-    block.count = static_cast<int32_t>(lights.size());
     const std::vector<glm::mat4>& worlds = animator_.worlds();
-    for (uint32_t i = 0; i < lights.size(); ++i) {
-        const fb::Light& l = *lights.Get(i);
+    for (uint32_t light = 0; light < lights.size(); ++light) {
+        if (!(params.light_mask & (1u << light))) continue;
+        const uint32_t i = static_cast<uint32_t>(block.count++);
+        const fb::Light& l = *lights.Get(light);
         const glm::mat4 to_eye = l.node() >= 0 ? view * worlds[l.node()] : view;
         const glm::vec3 direction = glm::normalize(glm::mat3(to_eye) * to_glm(l.direction()));
         if (l.type() == fb::LightType::Directional) {
@@ -186,7 +229,7 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     if (first < worlds.size())
         glNamedBufferSubData(world_buffer_, GLintptr(first) * sizeof(glm::mat4),
                              GLsizeiptr(worlds.size() - first) * sizeof(glm::mat4), &worlds[first]);
-    upload_lights(params.view);
+    upload_lights(params);
     const glm::mat4 frame[2] = {params.view, params.projection};
     glNamedBufferSubData(frame_buffer_, 0, sizeof frame, frame);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniforms, frame_buffer_);
@@ -228,9 +271,34 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         ++stats.draw_calls;
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (params.normals) {
+        glUseProgram(normals_program_);
+        glUniform1f(kNormalLengthUniform, normal_length_);
+        for (const BatchRange& b : batches_) {
+            const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
+            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                        reinterpret_cast<const void*>(offset),
+                                        static_cast<GLsizei>(b.command_count), 0);
+            ++stats.draw_calls;
+        }
+    }
+    if (params.paths && !paths_.empty()) {
+        draw_paths(params.time);
+        stats.draw_calls += static_cast<uint32_t>(paths_.size());
+    }
     glBindVertexArray(0);
     stats.triangles = triangles_;
     return stats;
+}
+
+void Renderer::draw_paths(double time) {
+    glUseProgram(path_program_);
+    glBindVertexArray(path_vao_);
+    for (const Path& p : paths_) {
+        const glm::mat4 model = animator_.prefix(p.node, p.op, time);
+        glUniformMatrix4fv(kModelUniform, 1, GL_FALSE, glm::value_ptr(model));
+        glDrawArrays(GL_LINE_LOOP, static_cast<GLint>(p.first), static_cast<GLsizei>(p.count));
+    }
 }
 
 } // namespace orrery

@@ -31,6 +31,10 @@ struct FrameParams {
     bool axes = false; // X, Y, Z from −100 to 100 in red, green, blue
     Shading shading = Shading::Vertex;
     PolygonOverride polygon = PolygonOverride::Scene;
+    bool lighting = true;        // false: materials' own colours, no lights
+    uint32_t light_mask = 0xFF;  // bit i: light i on
+    bool normals = false;        // a short line along every vertex normal
+    bool paths = false;          // the Catmull-Rom curves animated nodes run along
 };
 
 struct FrameStats {
@@ -51,7 +55,7 @@ class Renderer {
 
   private:
     explicit Renderer(const fb::Scene& scene) : scene_(scene), animator_(scene) {}
-    void upload_lights(const glm::mat4& view);
+    void upload_lights(const FrameParams& params);
 
     struct BatchRange {
         fb::Pipeline pipeline;
@@ -59,17 +63,25 @@ class Renderer {
         uint32_t first_command;
         uint32_t command_count;
     };
+    void draw_paths(double time);
+
+    // A curve to draw: node `node`'s op `op` samples, at path_buffer_[first .. first + count).
+    struct Path {
+        uint32_t node, op, first, count;
+    };
     const fb::Scene& scene_;
     NodeAnimator animator_;
+    std::vector<Path> paths_;
+    float normal_length_ = 0.1f;
     std::vector<BatchRange> batches_;
     std::vector<uint32_t> textures_;
     uint64_t triangles_ = 0;
     uint32_t vao_ = 0, empty_vao_ = 0;
     uint32_t vertex_buffer_ = 0, index_buffer_ = 0, draw_id_buffer_ = 0, command_buffer_ = 0;
     uint32_t world_buffer_ = 0, draw_buffer_ = 0, material_buffer_ = 0, frame_buffer_ = 0,
-             light_buffer_ = 0;
+             light_buffer_ = 0, path_buffer_ = 0, path_vao_ = 0;
     uint32_t wireframe_program_ = 0, lit_vertex_program_ = 0, lit_fragment_program_ = 0,
-             axes_program_ = 0;
+             axes_program_ = 0, normals_program_ = 0, path_program_ = 0;
 };
 
 } // namespace orrery

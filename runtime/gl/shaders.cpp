@@ -20,6 +20,7 @@ struct Light {
 layout(std140, binding = 1) uniform Lights {
     Light lights[8];
     int light_count;
+    int lighting;  // 0: lighting off, the material's own colours
 };
 struct Material {
     vec4 diffuse;
@@ -39,6 +40,7 @@ layout(std430, binding = 2) readonly buffer Materials { Material materials[]; };
 // ambient (1, 1, 1), lights with white diffuse and specular and no ambient, no attenuation,
 // an infinite viewer (half vector L + (0, 0, 1)), hard spot cut-off, result clamped to [0, 1].
 vec4 shade(vec3 P, vec3 N, Material m) {
+    if (lighting == 0) return vec4(clamp(m.diffuse.rgb + m.emissive.rgb, 0.0, 1.0), m.diffuse.a);
     vec3 color = m.emissive.rgb + m.ambient.rgb;
     for (int i = 0; i < light_count; ++i) {
         vec3 L = lights[i].position.w == 0.0 ? normalize(lights[i].position.xyz)
@@ -125,6 +127,35 @@ void main() {
 }
 )";
 
+// Normals: one short line per vertex of every drawn triangle, in eye space.
+const char* const kNormalsGeometry = R"(
+layout(triangles) in;
+layout(line_strip, max_vertices = 6) out;
+in vec3 v_eye_position[];
+in vec3 v_eye_normal[];
+layout(location = 1) uniform float u_normal_length;
+void main() {
+    for (int i = 0; i < 3; ++i) {
+        gl_Position = projection * vec4(v_eye_position[i], 1.0);
+        EmitVertex();
+        gl_Position = projection * vec4(v_eye_position[i] + u_normal_length * v_eye_normal[i], 1.0);
+        EmitVertex();
+        EndPrimitive();
+    }
+}
+)";
+
+const char* const kPathVertex = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) uniform mat4 u_model;
+void main() { gl_Position = projection * view * u_model * vec4(a_position, 1.0); }
+)";
+
+const char* const kNormalsFragment = R"(
+out vec4 f_color;
+void main() { f_color = vec4(1.0, 0.8, 0.1, 1.0); }
+)";
+
 const char* const kAxesFragment = R"(
 in vec3 v_color;
 out vec4 f_color;
@@ -150,22 +181,37 @@ uint32_t compile_shader(GLenum type, const char* defines, const char* body, std:
 
 uint32_t build_program(ShaderProgram program, std::string& error) {
     const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
-    const char* vertex = program == ShaderProgram::Axes ? kAxesVertex : kSceneVertex;
+    const char* vertex = program == ShaderProgram::Axes   ? kAxesVertex
+                         : program == ShaderProgram::Path ? kPathVertex
+                                                          : kSceneVertex;
     const char* fragment = program == ShaderProgram::Axes        ? kAxesFragment
+                           : program == ShaderProgram::Normals   ? kNormalsFragment
                            : program == ShaderProgram::Wireframe ? kWireframeFragment
+                           : program == ShaderProgram::Path      ? kWireframeFragment
                                                                  : kLitFragment;
     GLuint vs = compile_shader(GL_VERTEX_SHADER, defines, vertex, error);
     if (!vs) return 0;
+    GLuint gs = 0;
+    if (program == ShaderProgram::Normals) {
+        gs = compile_shader(GL_GEOMETRY_SHADER, defines, kNormalsGeometry, error);
+        if (!gs) {
+            glDeleteShader(vs);
+            return 0;
+        }
+    }
     GLuint fs = compile_shader(GL_FRAGMENT_SHADER, defines, fragment, error);
     if (!fs) {
         glDeleteShader(vs);
+        glDeleteShader(gs);
         return 0;
     }
     GLuint id = glCreateProgram();
     glAttachShader(id, vs);
+    if (gs) glAttachShader(id, gs);
     glAttachShader(id, fs);
     glLinkProgram(id);
     glDeleteShader(vs);
+    glDeleteShader(gs);
     glDeleteShader(fs);
     GLint ok = GL_FALSE;
     glGetProgramiv(id, GL_LINK_STATUS, &ok);

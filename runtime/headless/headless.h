@@ -45,6 +45,8 @@ struct RenderRequest {
     bool axes = false;
     Shading shading = Shading::Vertex;
     PolygonOverride polygon = PolygonOverride::Scene;
+    bool paths = false;   // draw the Catmull-Rom curves
+    bool normals = false; // draw the vertex normals
 };
 
 struct RenderResult {

@@ -60,6 +60,8 @@ std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderReq
     params.time = request.time;
     params.shading = request.shading;
     params.polygon = request.polygon;
+    params.paths = request.paths;
+    params.normals = request.normals;
     const FrameStats stats = renderer->draw_frame(params);
 
     RenderResult result;

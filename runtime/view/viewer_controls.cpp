@@ -1,0 +1,88 @@
+#include "view/viewer_controls.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+
+namespace orrery {
+
+const std::vector<KeyBinding>& key_bindings() {
+    static const std::vector<KeyBinding> bindings = [] {
+        std::vector<KeyBinding> b = {
+            {GLFW_KEY_F1, Action::ToggleHelp, 0, "F1, H", "help overlay"},
+            {GLFW_KEY_H, Action::ToggleHelp, 0, "", ""},
+            {GLFW_KEY_C, Action::SwitchCamera, 0, "C, Tab", "orbit / FPS camera"},
+            {GLFW_KEY_TAB, Action::SwitchCamera, 0, "", ""},
+            {GLFW_KEY_R, Action::ResetCamera, 0, "R", "reset the camera to the scene's"},
+            {GLFW_KEY_EQUAL, Action::CameraFaster, 0, "+ / -", "camera speed up / down"},
+            {GLFW_KEY_KP_ADD, Action::CameraFaster, 0, "", ""},
+            {GLFW_KEY_MINUS, Action::CameraSlower, 0, "", ""},
+            {GLFW_KEY_KP_SUBTRACT, Action::CameraSlower, 0, "", ""},
+            {GLFW_KEY_Z, Action::ToggleWireframe, 0, "Z", "wireframe / filled"},
+            {GLFW_KEY_X, Action::ToggleAxes, 0, "X", "axes"},
+            {GLFW_KEY_N, Action::ToggleNormals, 0, "N", "normals"},
+            {GLFW_KEY_K, Action::TogglePaths, 0, "K", "Catmull-Rom paths"},
+            {GLFW_KEY_L, Action::ToggleLighting, 0, "L", "lighting on / off"},
+        };
+        for (int i = 0; i < 8; ++i)
+            b.push_back({GLFW_KEY_1 + i, Action::ToggleLight, i, i == 0 ? "1 .. 8" : "",
+                         i == 0 ? "light 1 .. 8 on / off" : ""});
+        const std::vector<KeyBinding> rest = {
+            {GLFW_KEY_G, Action::ToggleShading, 0, "G", "shading per vertex / per fragment"},
+            {GLFW_KEY_P, Action::TogglePause, 0, "P", "pause / resume"},
+            {GLFW_KEY_PERIOD, Action::TimeFaster, 0, ". / ,", "time x2 / /2"},
+            {GLFW_KEY_COMMA, Action::TimeSlower, 0, "", ""},
+            {GLFW_KEY_B, Action::TimeReverse, 0, "B", "run time backwards / forwards"},
+            {GLFW_KEY_T, Action::TimeReset, 0, "T", "time back to 0"},
+            {GLFW_KEY_F12, Action::Screenshot, 0, "F12", "screenshot to PNG"},
+            {GLFW_KEY_V, Action::ToggleVsync, 0, "V", "vsync on / off"},
+            {GLFW_KEY_F11, Action::ToggleFullscreen, 0, "F11", "fullscreen"},
+            {GLFW_KEY_ESCAPE, Action::Quit, 0, "Esc", "quit"},
+        };
+        b.insert(b.end(), rest.begin(), rest.end());
+        return b;
+    }();
+    return bindings;
+}
+
+KeyBinding binding_for_key(int key) {
+    for (const KeyBinding& b : key_bindings())
+        if (b.key == key) return b;
+    return {key, Action::None, 0, "", ""};
+}
+
+std::string controls_help() {
+    std::string out = "mouse: left-drag looks (FPS) or orbits; wheel zooms (orbit)\n"
+                      "WASD move, Space / Shift up / down (FPS camera)\n";
+    char line[128];
+    for (const KeyBinding& b : key_bindings()) {
+        if (!*b.help) continue;
+        std::snprintf(line, sizeof line, "%-8s %s\n", b.keys, b.help);
+        out += line;
+    }
+    return out;
+}
+
+bool apply_action(const KeyBinding& binding, ViewToggles& t, TimeControl& time) {
+    switch (binding.action) {
+    case Action::ToggleHelp: t.help = !t.help; return true;
+    case Action::ToggleWireframe: t.wireframe = !t.wireframe; return true;
+    case Action::ToggleAxes: t.axes = !t.axes; return true;
+    case Action::ToggleNormals: t.normals = !t.normals; return true;
+    case Action::TogglePaths: t.paths = !t.paths; return true;
+    case Action::ToggleLighting: t.lighting = !t.lighting; return true;
+    case Action::ToggleLight: t.light_mask ^= 1u << binding.light; return true;
+    case Action::ToggleShading: t.fragment_shading = !t.fragment_shading; return true;
+    case Action::TogglePause: time.paused = !time.paused; return true;
+    case Action::TimeFaster: time.rate *= 2.0; return true;
+    case Action::TimeSlower: time.rate /= 2.0; return true;
+    case Action::TimeReverse: time.rate = -time.rate; return true;
+    case Action::TimeReset: time.time = 0.0; return true;
+    case Action::ToggleVsync: t.vsync = !t.vsync; return true;
+    case Action::ToggleFullscreen: t.fullscreen = !t.fullscreen; return true;
+    default: return false;
+    }
+}
+
+} // namespace orrery

@@ -1,0 +1,80 @@
+// Viewer controls as plain data: the key map, the toggles they flip and the animation clock.
+// No window and no GL, so every control can be tested without a display; viewer.cpp only
+// feeds keys in and reads the state out.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+enum class Action {
+    None,
+    Quit,
+    ToggleHelp,
+    SwitchCamera,
+    ResetCamera,
+    ToggleWireframe,
+    ToggleAxes,
+    ToggleNormals,
+    TogglePaths,
+    ToggleLighting,
+    ToggleLight, // with a light index 0..7
+    ToggleShading,
+    TogglePause,
+    TimeFaster,
+    TimeSlower,
+    TimeReverse,
+    TimeReset,
+    Screenshot,
+    ToggleVsync,
+    ToggleFullscreen,
+    CameraFaster,
+    CameraSlower,
+};
+
+struct KeyBinding {
+    int key;          // a GLFW key code
+    Action action;
+    int light;        // ToggleLight: which light
+    const char* keys; // as the help shows them
+    const char* help;
+};
+
+// Every binding, in the order the help lists them.
+const std::vector<KeyBinding>& key_bindings();
+// The binding for a pressed key, or one with Action::None.
+KeyBinding binding_for_key(int key);
+// The help text, one binding per line.
+std::string controls_help();
+
+// The animation clock: scene time advances by real time × rate unless paused.
+struct TimeControl {
+    double time = 0.0;
+    double rate = 1.0; // negative runs backwards
+    bool paused = false;
+
+    void advance(double real_seconds) {
+        if (!paused) time += real_seconds * rate;
+    }
+};
+
+struct ViewToggles {
+    bool help = false;
+    bool wireframe = false; // flips the scene's own look (lines ↔ filled)
+    bool axes = false;
+    bool normals = false;
+    bool paths = false;
+    bool lighting = true;
+    uint32_t light_mask = 0xFF; // bit i: light i on
+    bool fragment_shading = false;
+    bool vsync = true;
+    bool fullscreen = false;
+};
+
+// Applies an action that changes only toggles or time; returns false for the ones the
+// viewer itself must carry out (quit, camera, screenshot).
+bool apply_action(const KeyBinding& binding, ViewToggles& toggles, TimeControl& time);
+
+} // namespace orrery
