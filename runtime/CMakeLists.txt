@@ -12,6 +12,7 @@ add_library(orrery_runtime STATIC
     info/blob_info.cpp
     view/camera.cpp
     view/viewer_controls.cpp
+    view/text_overlay.cpp
     view/viewer.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime

@@ -57,6 +57,13 @@ int main(int argc, char** argv) {
     CLI::App* view = app.add_subcommand("view", "open the scene in a window");
     view->add_option("scene", input, "compiled scene (.orb)")->required();
     view->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
+    orrery::ViewerOptions viewer;
+    view->add_flag("--watch", viewer.watch, "reload the blob when it changes, keeping the camera");
+    view->add_option("--time", viewer.start_time, "scene time at the first frame (seconds)");
+    view->add_flag("--paused", viewer.paused, "start with the animation clock stopped");
+    view->add_option("--screenshot", viewer.screenshot_path, "file for F12 screenshots");
+    view->add_option("--screenshot-after", viewer.screenshot_after,
+                     "take a screenshot after N frames and quit (for tests)");
 
     CLI::App* render_cmd = app.add_subcommand("render", "render one frame headless to a PNG");
     render_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
@@ -109,6 +116,9 @@ int main(int argc, char** argv) {
                            : orrery::describe_blob_text(*blob->scene, blob->file.size()));
         return orrery::kExitOk;
     }
-    if (*view) return orrery::run_viewer(*blob, "orrery - " + input, {axes});
+    if (*view) {
+        viewer.axes = axes;
+        return orrery::run_viewer(input, std::move(*blob), viewer);
+    }
     return render(*blob, input, output, request, stats);
 }

@@ -1,7 +1,10 @@
 #include "view/viewer.h"
 
 #include "gl/renderer.h"
+#include "headless/headless.h"
 #include "view/camera.h"
+#include "view/text_overlay.h"
+#include "view/viewer_controls.h"
 
 #include <epoxy/gl.h>
 // epoxy provides the GL declarations; GLFW must not include its own.
@@ -11,28 +14,55 @@
 #include <glm/geometric.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace orrery {
 namespace {
 
-constexpr float kMouseRadiansPerPixel = 0.005f;
+namespace fs = std::filesystem;
 
-enum class CameraMode { Fps, Orbit };
+constexpr float kMouseRadiansPerPixel = 0.005f;
+constexpr double kWatchInterval = 0.25; // seconds between checks of the blob's mtime
+constexpr double kStatsInterval = 0.5;
+
+enum class CameraMode { Orbit, Fps };
 
 // Everything the callbacks touch, reached through the window's user pointer.
 struct ViewerState {
-    const fb::Scene* scene = nullptr;
+    std::string path;
+    ViewerOptions options;
+    std::unique_ptr<Blob> blob;
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<TextOverlay> overlay;
+    GLFWwindow* window = nullptr;
+
     CameraPose home;
     CameraMode mode = CameraMode::Orbit;
     FpsCamera fps;
     OrbitCamera orbit;
     float speed = 1.0f; // FPS units per second
-    bool axes = false;
     bool dragging = false;
     double last_x = 0.0, last_y = 0.0;
 
-    void reset() {
+    ViewToggles toggles;
+    TimeControl clock;
+    bool screenshot_requested = false;
+    int screenshots = 0;
+    std::string message; // the last reload error, shown until the next good reload
+
+    fs::file_time_type blob_time{};
+    double last_watch = 0.0;
+    int frames = 0;
+    double stats_start = 0.0;
+    int stats_frames = 0;
+    std::string stats_line;
+    FrameStats frame_stats;
+    // Windowed placement, restored when leaving fullscreen.
+    int windowed[4] = {0, 0, 0, 0};
+
+    void reset_camera() {
         fps = FpsCamera::from_pose(home);
         orbit = OrbitCamera::from_pose(home);
         // A walking speed that crosses the view distance in about five seconds.
@@ -45,32 +75,55 @@ ViewerState& state_of(GLFWwindow* window) {
     return *static_cast<ViewerState*>(glfwGetWindowUserPointer(window));
 }
 
+void switch_camera(ViewerState& s) {
+    // Switch without a jump: the new camera starts where the old one is.
+    if (s.mode == CameraMode::Fps) {
+        s.orbit = OrbitCamera::from_pose({s.fps.position, s.orbit.target, s.fps.up});
+        s.mode = CameraMode::Orbit;
+    } else {
+        s.fps = FpsCamera::from_pose(s.orbit.pose());
+        s.mode = CameraMode::Fps;
+    }
+    std::cout << (s.mode == CameraMode::Fps ? "camera: FPS\n" : "camera: orbit\n");
+}
+
+void set_fullscreen(ViewerState& s, bool on) {
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    if (on && monitor) {
+        glfwGetWindowPos(s.window, &s.windowed[0], &s.windowed[1]);
+        glfwGetWindowSize(s.window, &s.windowed[2], &s.windowed[3]);
+        const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+        glfwSetWindowMonitor(s.window, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+    } else if (!on) {
+        glfwSetWindowMonitor(s.window, nullptr, s.windowed[0], s.windowed[1],
+                             std::max(s.windowed[2], 64), std::max(s.windowed[3], 64), 0);
+    }
+}
+
 void on_key(GLFWwindow* window, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     ViewerState& s = state_of(window);
-    switch (key) {
-    case GLFW_KEY_ESCAPE:
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
+    const KeyBinding binding = binding_for_key(key);
+    const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
+    if (apply_action(binding, s.toggles, s.clock)) {
+        if (s.toggles.vsync != vsync) glfwSwapInterval(s.toggles.vsync ? 1 : 0);
+        if (s.toggles.fullscreen != fullscreen) set_fullscreen(s, s.toggles.fullscreen);
+        return;
+    }
+    switch (binding.action) {
+    case Action::Quit: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
+    case Action::SwitchCamera: switch_camera(s); break;
+    case Action::ResetCamera: s.reset_camera(); break;
+    case Action::CameraFaster:
+        if (s.mode == CameraMode::Orbit) s.orbit.zoom(1.0f);
+        s.speed *= 1.5f;
         break;
-    case GLFW_KEY_C:
-        // Switch without a jump: the new camera starts where the old one is.
-        if (s.mode == CameraMode::Fps) {
-            s.orbit = OrbitCamera::from_pose({s.fps.position, s.orbit.target, s.fps.up});
-            s.mode = CameraMode::Orbit;
-        } else {
-            s.fps = FpsCamera::from_pose(s.orbit.pose());
-            s.mode = CameraMode::Fps;
-        }
-        std::cout << (s.mode == CameraMode::Fps ? "camera: FPS\n" : "camera: orbit\n");
+    case Action::CameraSlower:
+        if (s.mode == CameraMode::Orbit) s.orbit.zoom(-1.0f);
+        s.speed /= 1.5f;
         break;
-    case GLFW_KEY_R:
-        s.reset();
-        break;
-    case GLFW_KEY_X:
-        s.axes = !s.axes;
-        break;
-    default:
-        break;
+    case Action::Screenshot: s.screenshot_requested = true; break;
+    default: break;
     }
 }
 
@@ -110,15 +163,110 @@ void move_fps(GLFWwindow* window, ViewerState& s, float dt) {
                step * (held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT)));
 }
 
-void print_controls() {
-    std::cout << "controls: C camera FPS/orbit, left-drag look/orbit, WASD move, Space/Shift "
-                 "up/down,\n          wheel zoom (orbit) or speed (FPS), R reset, X axes, Esc "
-                 "quit\n";
+fs::file_time_type modified(const std::string& path) {
+    std::error_code ec;
+    const fs::file_time_type t = fs::last_write_time(path, ec);
+    return ec ? fs::file_time_type::min() : t;
+}
+
+// Reloads the blob if it changed. A bad new blob keeps the old one on screen and says why.
+void watch_blob(ViewerState& s, double now) {
+    if (!s.options.watch || now - s.last_watch < kWatchInterval) return;
+    s.last_watch = now;
+    const fs::file_time_type t = modified(s.path);
+    if (t == s.blob_time) return;
+    s.blob_time = t;
+    std::string error;
+    std::optional<Blob> loaded = load_blob(s.path, error);
+    std::unique_ptr<Blob> blob = loaded ? std::make_unique<Blob>(std::move(*loaded)) : nullptr;
+    std::unique_ptr<Renderer> renderer = blob ? Renderer::create(*blob->scene, error) : nullptr;
+    if (!renderer) {
+        s.message = s.path + ": error: " + error + " (still showing the previous version)";
+        std::cerr << s.message << "\n";
+        return;
+    }
+    s.renderer = std::move(renderer);
+    s.blob = std::move(blob);
+    s.message.clear();
+    std::cout << "reloaded " << s.path << "\n";
+}
+
+std::string next_screenshot_path(ViewerState& s) {
+    if (!s.options.screenshot_path.empty()) return s.options.screenshot_path;
+    std::string path;
+    do {
+        path = "orrery-" + std::to_string(++s.screenshots) + ".png";
+    } while (fs::exists(path));
+    return path;
+}
+
+// Reads the frame just drawn (before the swap) and writes it as a PNG.
+void take_screenshot(ViewerState& s, int width, int height) {
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.rgba.resize(size_t(width) * height * 4);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    const size_t row = size_t(width) * 4;
+    for (int y = 0; y < height / 2; ++y)
+        std::swap_ranges(image.rgba.begin() + y * row, image.rgba.begin() + (y + 1) * row,
+                         image.rgba.begin() + (height - 1 - y) * row);
+    const std::string path = next_screenshot_path(s);
+    std::string error;
+    if (write_png(path, image, error))
+        std::cout << "screenshot: " << path << "\n";
+    else
+        std::cerr << path << ": error: " << error << "\n";
+}
+
+void update_stats(ViewerState& s, double now) {
+    ++s.stats_frames;
+    if (now - s.stats_start < kStatsInterval) return;
+    const double seconds = now - s.stats_start;
+    char line[256];
+    std::snprintf(line, sizeof line, "%.0f fps  %.2f ms  %u draw calls  %llu triangles  t %.2f s x%g%s",
+                  s.stats_frames / seconds, 1000.0 * seconds / s.stats_frames,
+                  s.frame_stats.draw_calls,
+                  static_cast<unsigned long long>(s.frame_stats.triangles), s.clock.time,
+                  s.clock.rate, s.clock.paused ? " (paused)" : "");
+    s.stats_line = line;
+    glfwSetWindowTitle(s.window, ("orrery - " + s.path + " | " + s.stats_line).c_str());
+    s.stats_start = now;
+    s.stats_frames = 0;
+}
+
+void draw_frame(ViewerState& s, int width, int height) {
+    FrameParams params;
+    params.width = width;
+    params.height = height;
+    params.view = view_matrix(s.pose());
+    // The projection follows the framebuffer, so resizing keeps the aspect right.
+    params.projection = projection_matrix(*s.blob->scene->camera(), width, height);
+    params.time = s.clock.time;
+    params.axes = s.toggles.axes;
+    params.shading = s.toggles.fragment_shading ? Shading::Fragment : Shading::Vertex;
+    const bool lit_scene = s.blob->scene->lights()->size() > 0;
+    params.polygon = !s.toggles.wireframe ? PolygonOverride::Scene
+                     : lit_scene          ? PolygonOverride::Line
+                                          : PolygonOverride::Fill;
+    params.lighting = s.toggles.lighting;
+    params.light_mask = s.toggles.light_mask;
+    params.normals = s.toggles.normals;
+    params.paths = s.toggles.paths;
+    s.frame_stats = s.renderer->draw_frame(params);
+
+    std::string text = s.stats_line;
+    if (!s.message.empty()) text += "\n" + s.message;
+    if (s.toggles.help) text += "\n\n" + controls_help();
+    s.overlay->set_text(text, 8.0f, 8.0f, 1.5f);
+    s.overlay->draw(width, height);
 }
 
 } // namespace
 
-int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& options) {
+int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options) {
     if (!glfwInit()) {
         std::cerr << "orrery: error: cannot open a window (no display?); use `orrery render` "
                      "to draw headless\n";
@@ -128,10 +276,10 @@ int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& 
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    const fb::Scene& scene = *blob.scene;
-    GLFWwindow* window = glfwCreateWindow(static_cast<int>(scene.window()->width()),
-                                          static_cast<int>(scene.window()->height()), title.c_str(),
-                                          nullptr, nullptr);
+    const fb::Window& size = *blob.scene->window();
+    GLFWwindow* window = glfwCreateWindow(static_cast<int>(size.width()),
+                                          static_cast<int>(size.height()),
+                                          ("orrery - " + path).c_str(), nullptr, nullptr);
     if (!window) {
         std::cerr << "orrery: error: cannot create an OpenGL 4.5 core window\n";
         glfwTerminate();
@@ -140,43 +288,57 @@ int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& 
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
 
-    std::string error;
     int status = 0;
     {
-        std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
-        if (!renderer) {
+        ViewerState s;
+        s.path = path;
+        s.options = options;
+        s.window = window;
+        s.blob = std::make_unique<Blob>(std::move(blob));
+        s.blob_time = modified(path);
+        std::string error;
+        s.renderer = Renderer::create(*s.blob->scene, error);
+        s.overlay = std::make_unique<TextOverlay>();
+        if (!s.renderer) {
             std::cerr << "orrery: error: " << error << "\n";
             status = 1;
         } else {
-            ViewerState s;
-            s.scene = &scene;
-            s.home = scene_camera_pose(*scene.camera());
-            s.axes = options.axes;
-            s.reset();
+            s.home = scene_camera_pose(*s.blob->scene->camera());
+            s.toggles.axes = options.axes;
+            s.clock.time = options.start_time;
+            s.clock.paused = options.paused;
+            s.reset_camera();
             glfwSetWindowUserPointer(window, &s);
             glfwSetKeyCallback(window, on_key);
             glfwSetMouseButtonCallback(window, on_mouse_button);
             glfwSetCursorPosCallback(window, on_cursor);
             glfwSetScrollCallback(window, on_scroll);
-            print_controls();
+            std::cout << "controls (F1 shows them on screen):\n" << controls_help();
 
-            const double start = glfwGetTime();
-            double last = start;
+            double last = glfwGetTime();
+            s.stats_start = last;
             while (!glfwWindowShouldClose(window)) {
                 glfwPollEvents();
                 const double now = glfwGetTime();
-                if (s.mode == CameraMode::Fps) move_fps(window, s, static_cast<float>(now - last));
+                const double dt = now - last;
                 last = now;
-
-                FrameParams params;
-                // The projection follows the framebuffer, so resizing keeps the aspect right.
-                glfwGetFramebufferSize(window, &params.width, &params.height);
-                params.view = view_matrix(s.pose());
-                params.projection = projection_matrix(*scene.camera(), params.width, params.height);
-                params.axes = s.axes;
-                params.time = now - start;
-                renderer->draw_frame(params);
+                if (s.mode == CameraMode::Fps) move_fps(window, s, static_cast<float>(dt));
+                watch_blob(s, now);
+                int width = 0, height = 0;
+                glfwGetFramebufferSize(window, &width, &height);
+                if (width > 0 && height > 0) {
+                    draw_frame(s, width, height);
+                    ++s.frames;
+                    if (s.frames == options.screenshot_after) {
+                        s.screenshot_requested = true;
+                        glfwSetWindowShouldClose(window, GLFW_TRUE);
+                    }
+                    if (s.screenshot_requested) take_screenshot(s, width, height);
+                    s.screenshot_requested = false;
+                }
                 glfwSwapBuffers(window);
+                s.clock.advance(dt);
+                update_stats(s, now);
             }
         }
     }

@@ -1,8 +1,6 @@
-// The interactive viewer: a GLFW window that draws a blob with FPS and orbit cameras.
-//
-// Controls (printed at start): C switches FPS / orbit, left-drag looks or orbits, WASD moves,
-// Space / Shift rise and sink, wheel zooms (orbit) or changes speed (FPS), R resets the
-// camera to the scene's, X toggles the axes, Esc quits.
+// The interactive viewer: a GLFW window that draws a blob with FPS and orbit cameras, the
+// controls of viewer_controls.h (printed at start, F1 shows them on screen), stats in an
+// overlay and the title, and optional live reload of the blob when it changes on disk.
 #pragma once
 
 #include "blob/blob.h"
@@ -13,9 +11,14 @@ namespace orrery {
 
 struct ViewerOptions {
     bool axes = false;
+    bool watch = false;        // reload the blob when the file changes, keeping the camera
+    double start_time = 0.0;   // scene time at the first frame
+    bool paused = false;       // start with the clock stopped
+    int screenshot_after = -1; // take a screenshot after this many frames and quit (tests)
+    std::string screenshot_path; // where screenshots go; empty: orrery-N.png in the cwd
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.
-int run_viewer(const Blob& blob, const std::string& title, const ViewerOptions& options);
+int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options);
 
 } // namespace orrery
