@@ -13,6 +13,7 @@ add_library(orrery_runtime STATIC
     view/camera.cpp
     view/viewer_controls.cpp
     view/text_overlay.cpp
+    view/blob_watcher.cpp
     view/viewer.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime

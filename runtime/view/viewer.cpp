@@ -2,6 +2,7 @@
 
 #include "gl/renderer.h"
 #include "headless/headless.h"
+#include "view/blob_watcher.h"
 #include "view/camera.h"
 #include "view/text_overlay.h"
 #include "view/viewer_controls.h"
@@ -52,8 +53,7 @@ struct ViewerState {
     int screenshots = 0;
     std::string message; // the last reload error, shown until the next good reload
 
-    fs::file_time_type blob_time{};
-    double last_watch = 0.0;
+    std::unique_ptr<BlobWatcher> watcher; // null unless --watch
     int frames = 0;
     double stats_start = 0.0;
     int stats_frames = 0;
@@ -163,28 +163,27 @@ void move_fps(GLFWwindow* window, ViewerState& s, float dt) {
                step * (held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT)));
 }
 
-fs::file_time_type modified(const std::string& path) {
-    std::error_code ec;
-    const fs::file_time_type t = fs::last_write_time(path, ec);
-    return ec ? fs::file_time_type::min() : t;
-}
-
 // Reloads the blob if it changed. A bad new blob keeps the old one on screen and says why.
 void watch_blob(ViewerState& s, double now) {
-    if (!s.options.watch || now - s.last_watch < kWatchInterval) return;
-    s.last_watch = now;
-    const fs::file_time_type t = modified(s.path);
-    if (t == s.blob_time) return;
-    s.blob_time = t;
+    if (!s.watcher) return;
+    std::unique_ptr<Blob> blob;
     std::string error;
-    std::optional<Blob> loaded = load_blob(s.path, error);
-    std::unique_ptr<Blob> blob = loaded ? std::make_unique<Blob>(std::move(*loaded)) : nullptr;
-    std::unique_ptr<Renderer> renderer = blob ? Renderer::create(*blob->scene, error) : nullptr;
-    if (!renderer) {
-        s.message = s.path + ": error: " + error + " (still showing the previous version)";
-        std::cerr << s.message << "\n";
+    BlobWatcher::Event event = s.watcher->poll(now, blob, error);
+    std::unique_ptr<Renderer> renderer;
+    if (event == BlobWatcher::Event::Reloaded) {
+        renderer = Renderer::create(*blob->scene, error);
+        if (!renderer) {
+            error = s.path + ": error: " + error + " (still showing the previous version)";
+            event = BlobWatcher::Event::Failed;
+        }
+    }
+    if (event == BlobWatcher::Event::Failed) {
+        s.message = error;
+        std::cerr << error << "\n";
         return;
     }
+    if (event != BlobWatcher::Event::Reloaded) return;
+    // The old renderer refers to the old blob: drop it first.
     s.renderer = std::move(renderer);
     s.blob = std::move(blob);
     s.message.clear();
@@ -256,6 +255,9 @@ void draw_frame(ViewerState& s, int width, int height) {
     params.normals = s.toggles.normals;
     params.paths = s.toggles.paths;
     s.frame_stats = s.renderer->draw_frame(params);
+    // Screenshots show the scene, not the overlay.
+    if (s.screenshot_requested) take_screenshot(s, width, height);
+    s.screenshot_requested = false;
 
     std::string text = s.stats_line;
     if (!s.message.empty()) text += "\n" + s.message;
@@ -295,7 +297,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options)
         s.options = options;
         s.window = window;
         s.blob = std::make_unique<Blob>(std::move(blob));
-        s.blob_time = modified(path);
+        if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, kWatchInterval);
         std::string error;
         s.renderer = Renderer::create(*s.blob->scene, error);
         s.overlay = std::make_unique<TextOverlay>();
@@ -327,14 +329,11 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options)
                 int width = 0, height = 0;
                 glfwGetFramebufferSize(window, &width, &height);
                 if (width > 0 && height > 0) {
-                    draw_frame(s, width, height);
-                    ++s.frames;
-                    if (s.frames == options.screenshot_after) {
+                    if (++s.frames == options.screenshot_after) {
                         s.screenshot_requested = true;
                         glfwSetWindowShouldClose(window, GLFW_TRUE);
                     }
-                    if (s.screenshot_requested) take_screenshot(s, width, height);
-                    s.screenshot_requested = false;
+                    draw_frame(s, width, height);
                 }
                 glfwSwapBuffers(window);
                 s.clock.advance(dt);
