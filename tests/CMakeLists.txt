@@ -37,6 +37,8 @@ orrery_test(animation_test)
 orrery_test(dialect_test)
 orrery_test(appearance_test)
 orrery_test(fidelity_test)
+orrery_test(viewer_test)
+add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)
 add_dependencies(course_scenes_test orreryc orrery generator)
@@ -55,3 +57,11 @@ set_tests_properties(conformance_2022_23 PROPERTIES
     SKIP_RETURN_CODE 77
     TIMEOUT 600
     ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true")
+
+# The installed CMake package: this build tree installed into a scratch prefix, then
+# tests/cmake_example built against it (find_package(Orrery), orrery_add_scene()) and rebuilt
+# after touching a model and a texture, and once with no change (docs/build-integration.md).
+add_test(NAME cmake_package_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package_test.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_COMMAND})
+set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180)
