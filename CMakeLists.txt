@@ -46,6 +46,11 @@ if(_glm_inc)
 endif()
 target_compile_definitions(orrery_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
+# Install layout, and orrery_add_scene() for Orrery's own scenes (the installed package gives
+# the same function; see docs/build-integration.md).
+include(GNUInstallDirs)
+include(${PROJECT_SOURCE_DIR}/cmake/OrreryAddScene.cmake)
+
 add_subdirectory(schema)
 add_subdirectory(compiler)
 add_subdirectory(runtime)
@@ -62,3 +67,23 @@ if(ORRERY_BUILD_BENCHMARKS)
         add_subdirectory(bench)
     endif()
 endif()
+
+# The installable CMake package: bin/orreryc, bin/orrery, bin/generator and
+# lib/cmake/Orrery/ (OrreryConfig.cmake, its version file, the exported tools and
+# orrery_add_scene()). Another project: find_package(Orrery REQUIRED), CMAKE_PREFIX_PATH=prefix.
+include(CMakePackageConfigHelpers)
+set(ORRERY_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Orrery)
+configure_package_config_file(cmake/OrreryConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/OrreryConfig.cmake
+    INSTALL_DESTINATION ${ORRERY_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/OrreryConfigVersion.cmake
+    VERSION ${PROJECT_VERSION}
+    COMPATIBILITY SameMinorVersion)
+install(EXPORT OrreryTargets
+    NAMESPACE Orrery::
+    DESTINATION ${ORRERY_INSTALL_CMAKEDIR})
+install(FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/OrreryConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/OrreryConfigVersion.cmake
+    cmake/OrreryAddScene.cmake
+    DESTINATION ${ORRERY_INSTALL_CMAKEDIR})

@@ -38,3 +38,8 @@ target_link_libraries(orrery_compiler
 add_executable(orreryc orreryc.cpp)
 target_compile_definitions(orreryc PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orreryc PRIVATE orrery_compiler orrery_cli orrery_warnings)
+
+# Install: orreryc in the Orrery package (find_package(Orrery) gives Orrery::orreryc); the same
+# name works in-tree for orrery_add_scene() (cmake/OrreryAddScene.cmake).
+add_executable(Orrery::orreryc ALIAS orreryc)
+install(TARGETS orreryc EXPORT OrreryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

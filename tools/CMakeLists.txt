@@ -32,3 +32,7 @@ target_compile_definitions(orrery_conformance PRIVATE ORRERY_VERSION="${PROJECT_
 target_link_libraries(orrery_conformance
     PRIVATE orrery_conformance_lib orrery_compiler orrery_runtime orrery_stb orrery_cli
             orrery_warnings)
+
+# Install: the model tool in the Orrery package (Orrery::generator).
+add_executable(Orrery::generator ALIAS generator)
+install(TARGETS generator EXPORT OrreryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
