@@ -8,8 +8,10 @@
 namespace orrery::anim {
 
 double loop_fraction(double time, double period) {
-    const double f = std::fmod(time / period, 1.0);
-    return f < 0 ? f + 1.0 : (f >= 1.0 ? 0.0 : f);
+    double f = std::fmod(time / period, 1.0);
+    if (f < 0) f += 1.0;
+    // For a tiny negative time f + 1 rounds to exactly 1: that is the start of the loop.
+    return f >= 1.0 ? 0.0 : f;
 }
 
 CurveSample catmull_rom_loop(const glm::vec3* points, size_t count, double s) {

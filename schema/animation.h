@@ -12,7 +12,7 @@ namespace orrery::anim {
 
 struct CurveSample {
     glm::vec3 position;
-    glm::vec3 tangent; // derivative with respect to the loop parameter; not normalised
+    glm::vec3 tangent; // derivative within the segment (d/dt, t ∈ [0,1)); not normalised
 };
 
 // The closed Catmull-Rom loop (tension 0.5) through `count` >= 4 points at loop fraction

@@ -3,10 +3,12 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
+#include <glm/vector_relational.hpp>
 #include <meshoptimizer.h>
 
 #include <cerrno>
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -74,9 +76,14 @@ glm::vec3 combine(const std::array<glm::vec3, 16>& p, const glm::vec4& a, const 
     return sum;
 }
 
-glm::vec3 patch_normal(const std::array<glm::vec3, 16>& p, float u, float v) {
+// ∂B/∂v × ∂B/∂u at (u, v), or zero where either derivative vanishes. "Vanishes" is relative
+// to the patch's size: at a collapsed row of control points rounding leaves a derivative of
+// about 1e-8 pointing anywhere, and its cross product would be a normal in a random direction.
+glm::vec3 patch_normal(const std::array<glm::vec3, 16>& p, float u, float v, float scale) {
     const glm::vec3 du = combine(p, bernstein_derivative(u), bernstein(v));
     const glm::vec3 dv = combine(p, bernstein(u), bernstein_derivative(v));
+    const float tiny = 1e-5f * scale;
+    if (glm::length(du) < tiny || glm::length(dv) < tiny) return glm::vec3(0.0f);
     return glm::cross(dv, du);
 }
 
@@ -92,13 +99,46 @@ float patch_scale(const std::array<glm::vec3, 16>& p) {
 // A unit normal at (u, v). At a degenerate point the derivatives' cross product vanishes;
 // stepping towards the patch's centre finds the surface's direction next to it.
 glm::vec3 unit_normal(const std::array<glm::vec3, 16>& p, float u, float v, float scale) {
-    const float tiny = 1e-10f * scale * scale;
-    for (float step : {0.0f, 1e-4f, 1e-3f, 1e-2f, 1e-1f}) {
-        const glm::vec3 n = patch_normal(p, u + (0.5f - u) * step, v + (0.5f - v) * step);
+    for (float step : {0.0f, 1e-3f, 1e-2f, 1e-1f}) {
+        const glm::vec3 n = patch_normal(p, u + (0.5f - u) * step, v + (0.5f - v) * step, scale);
         const float length = glm::length(n);
-        if (length > tiny && std::isfinite(length)) return n / length;
+        if (length > 1e-12f * scale * scale && std::isfinite(length)) return n / length;
     }
     return {0.0f, 0.0f, 1.0f}; // a patch collapsed to a point or a line has no direction
+}
+
+// A point on a patch's border: sample k of t along border control points q. Two patches that
+// share a border may run it in opposite directions; evaluating it always in one canonical
+// direction (the lexicographically smaller of q and q reversed) makes both compute the same
+// sums in the same order, so their samples are bit-identical and the surface has no cracks.
+glm::vec3 border_point(std::array<glm::vec3, 4> q, int k, int t) {
+    const std::array<glm::vec3, 4> reversed = {q[3], q[2], q[1], q[0]};
+    auto less = [](const glm::vec3& a, const glm::vec3& b) {
+        return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    };
+    if (std::lexicographical_compare(reversed.begin(), reversed.end(), q.begin(), q.end(), less)) {
+        q = reversed;
+        k = t - k;
+    }
+    const glm::vec4 w = bernstein(static_cast<float>(k) / static_cast<float>(t));
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < 4; ++i) sum += w[i] * q[i];
+    return sum;
+}
+
+// The sample at grid (a, b) of a patch tessellated t times: on a border through
+// border_point, inside through the full tensor-product sum.
+glm::vec3 sample_position(const std::array<glm::vec3, 16>& p, int a, int b, int t, float u,
+                          float v) {
+    if (a == 0 || a == t) {
+        const int row = a == 0 ? 0 : 3;
+        return border_point({p[row * 4], p[row * 4 + 1], p[row * 4 + 2], p[row * 4 + 3]}, b, t);
+    }
+    if (b == 0 || b == t) {
+        const int column = b == 0 ? 0 : 3;
+        return border_point({p[column], p[4 + column], p[8 + column], p[12 + column]}, a, t);
+    }
+    return combine(p, bernstein(u), bernstein(v));
 }
 
 } // namespace
@@ -186,7 +226,8 @@ Mesh tessellate_patches(const PatchSet& set, int tessellation) {
             const float u = a == row - 1 ? 1.0f : static_cast<float>(a) * step;
             for (uint32_t b = 0; b < row; ++b) {
                 const float v = b == row - 1 ? 1.0f : static_cast<float>(b) * step;
-                mesh.vertices.push_back({combine(p, bernstein(u), bernstein(v)),
+                mesh.vertices.push_back({sample_position(p, static_cast<int>(a), static_cast<int>(b),
+                                                         tessellation, u, v),
                                          unit_normal(p, u, v, scale),
                                          {v, 1.0f - u}});
             }
@@ -201,6 +242,7 @@ Mesh tessellate_patches(const PatchSet& set, int tessellation) {
             }
         }
     }
+
 
     // Store each distinct vertex once.
     std::vector<uint32_t> remap(mesh.vertices.size());

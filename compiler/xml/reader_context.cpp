@@ -47,11 +47,11 @@ std::string lowercase(std::string s) {
     return s;
 }
 
-std::string closest_name(const std::string& name, std::initializer_list<const char*> known) {
+std::string closest_name(const std::string& name, const std::vector<std::string>& known) {
     std::string best;
     size_t best_distance = std::string::npos;
     const std::string needle = lowercase(name);
-    for (const char* k : known) {
+    for (const std::string& k : known) {
         const size_t d = edit_distance(needle, lowercase(k));
         if (d < best_distance) {
             best_distance = d;
@@ -61,6 +61,10 @@ std::string closest_name(const std::string& name, std::initializer_list<const ch
     // A third of the name may be wrong: "trnaslate" is translate, "colour" is color.
     const size_t allowed = std::max<size_t>(1, needle.size() / 3);
     return best_distance <= allowed ? best : "";
+}
+
+std::string closest_name(const std::string& name, std::initializer_list<const char*> known) {
+    return closest_name(name, std::vector<std::string>(known.begin(), known.end()));
 }
 
 void ReaderContext::error(const XMLElement* e, const std::string& message) {

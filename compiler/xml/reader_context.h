@@ -10,6 +10,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace orrery::xml {
 
@@ -19,6 +20,7 @@ std::string lowercase(std::string s);
 
 // The known name nearest to `name` by edit distance, or "" when none is plausibly meant.
 std::string closest_name(const std::string& name, std::initializer_list<const char*> known);
+std::string closest_name(const std::string& name, const std::vector<std::string>& known);
 
 struct ReaderContext {
     Scene& scene;

@@ -111,9 +111,12 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
                 std::any_of(also_known.begin(), also_known.end(),
                             [&](const char* k) { return strcasecmp(k, a->Name()) == 0; });
             if (is_param) model.params.emplace_back(name, a->Value());
-            if (!known)
+            if (!known) {
+                const std::string close = closest_name(a->Name(), names);
                 r.warning(e, std::string("unknown attribute '") + a->Name() +
-                                 "' on <model primitive=\"" + model.primitive + "\"> is ignored");
+                                 "' on <model primitive=\"" + model.primitive + "\"> is ignored" +
+                                 (close.empty() ? "" : " (did you mean '" + close + "'?)"));
+            }
         }
         return true;
     }
