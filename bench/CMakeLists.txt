@@ -2,5 +2,6 @@
 # docs/BENCHMARKS.md; nothing here is asserted by a test.
 add_executable(orrery_bench pipeline_bench.cpp)
 target_link_libraries(orrery_bench PRIVATE orrery_compiler orrery_runtime benchmark::benchmark
-                                           orrery_warnings)
-target_compile_definitions(orrery_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+                                           PkgConfig::EPOXY orrery_warnings)
+target_compile_definitions(orrery_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                               ORRERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,11 @@
 #include "blob/blob.h"
 #include "compile.h"
 #include "geometry/primitives.h"
+#include "gl/renderer.h"
+#include "headless/headless.h"
+#include "view/camera.h"
+
+#include <epoxy/gl.h>
 
 #include <benchmark/benchmark.h>
 
@@ -58,6 +63,93 @@ void BM_LoadAndVerify(benchmark::State& state) {
     state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(result.blob.size()));
 }
 BENCHMARK(BM_LoadAndVerify)->Arg(100)->Arg(2000)->Unit(benchmark::kMicrosecond);
+
+// The demo: compiled once, then what the runtime does with it.
+const std::string& solar_system_blob() {
+    static const std::string path = [] {
+        const std::string out = std::string(ORRERY_BENCH_TMP_DIR) + "/solar_system.orb";
+        orrery::Diagnostics diagnostics;
+        const orrery::CompileResult r =
+            orrery::compile_scene(ORRERY_SOURCE_DIR "/scenes/solar_system.xml", diagnostics);
+        std::ofstream(out, std::ios::binary)
+            .write(reinterpret_cast<const char*>(r.blob.data()),
+                   static_cast<std::streamsize>(r.blob.size()));
+        return out;
+    }();
+    return path;
+}
+
+void BM_CompileSolarSystem(benchmark::State& state) {
+    for (auto _ : state) {
+        orrery::Diagnostics diagnostics;
+        benchmark::DoNotOptimize(
+            orrery::compile_scene(ORRERY_SOURCE_DIR "/scenes/solar_system.xml", diagnostics));
+    }
+}
+BENCHMARK(BM_CompileSolarSystem)->Unit(benchmark::kMillisecond);
+
+// mmap + full verification of the 5.8 MB demo blob.
+void BM_LoadSolarSystem(benchmark::State& state) {
+    std::string error;
+    for (auto _ : state) benchmark::DoNotOptimize(orrery::load_blob(solar_system_blob(), error));
+}
+BENCHMARK(BM_LoadSolarSystem)->Unit(benchmark::kMicrosecond);
+
+// Load, verify and upload everything to GL (buffers, 13 textures with their mips, programs).
+void BM_LoadAndUploadSolarSystem(benchmark::State& state) {
+    std::string error;
+    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
+    if (!context) {
+        state.SkipWithError(error.c_str());
+        return;
+    }
+    for (auto _ : state) {
+        std::optional<orrery::Blob> blob = orrery::load_blob(solar_system_blob(), error);
+        std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(*blob->scene, error);
+        glFinish();
+    }
+}
+BENCHMARK(BM_LoadAndUploadSolarSystem)->Unit(benchmark::kMillisecond);
+
+// One frame of the demo at 1280×720 on llvmpipe: 2,033 animated nodes evaluated and uploaded,
+// 13 multi-draw batches, 89k triangles.
+void BM_FrameSolarSystem(benchmark::State& state) {
+    std::string error;
+    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
+    std::optional<orrery::Blob> blob =
+        context ? orrery::load_blob(solar_system_blob(), error) : std::nullopt;
+    std::unique_ptr<orrery::Renderer> renderer =
+        blob ? orrery::Renderer::create(*blob->scene, error) : nullptr;
+    if (!renderer) {
+        state.SkipWithError(error.c_str());
+        return;
+    }
+    GLuint fbo = 0, color = 0, depth = 0;
+    glCreateRenderbuffers(1, &color);
+    glNamedRenderbufferStorage(color, GL_RGBA8, 1280, 720);
+    glCreateRenderbuffers(1, &depth);
+    glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT24, 1280, 720);
+    glCreateFramebuffers(1, &fbo);
+    glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    orrery::FrameParams params;
+    params.view = orrery::view_matrix(orrery::scene_camera_pose(*blob->scene->camera()));
+    params.projection = orrery::projection_matrix(*blob->scene->camera(), 1280, 720);
+    params.width = 1280;
+    params.height = 720;
+    double time = 0.0;
+    for (auto _ : state) {
+        params.time = time += 1.0 / 60.0;
+        benchmark::DoNotOptimize(renderer->draw_frame(params));
+        glFinish();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteRenderbuffers(1, &color);
+    glDeleteRenderbuffers(1, &depth);
+}
+BENCHMARK(BM_FrameSolarSystem)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
