@@ -124,15 +124,8 @@ void BM_FrameSolarSystem(benchmark::State& state) {
         state.SkipWithError(error.c_str());
         return;
     }
-    GLuint fbo = 0, color = 0, depth = 0;
-    glCreateRenderbuffers(1, &color);
-    glNamedRenderbufferStorage(color, GL_RGBA8, 1280, 720);
-    glCreateRenderbuffers(1, &depth);
-    glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT24, 1280, 720);
-    glCreateFramebuffers(1, &fbo);
-    glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const orrery::OffscreenTarget target(1280, 720);
+    target.bind();
     orrery::FrameParams params;
     params.view = orrery::view_matrix(orrery::scene_camera_pose(*blob->scene->camera()));
     params.projection = orrery::projection_matrix(*blob->scene->camera(), 1280, 720);
@@ -145,9 +138,6 @@ void BM_FrameSolarSystem(benchmark::State& state) {
         glFinish();
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteRenderbuffers(1, &color);
-    glDeleteRenderbuffers(1, &depth);
 }
 BENCHMARK(BM_FrameSolarSystem)->Unit(benchmark::kMillisecond);
 

@@ -35,11 +35,13 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     ResolvedModels models = resolve_models(scene, diagnostics);
     clock.mark("resolve and tessellate models");
     result.inputs.insert(result.inputs.end(), models.inputs.begin(), models.inputs.end());
+    result.missing = models.missing;
     if (diagnostics.has_errors()) return result;
 
     CookedAppearance appearance = cook_appearance(scene, diagnostics);
     clock.mark("cook textures and materials");
     result.inputs.insert(result.inputs.end(), appearance.inputs.begin(), appearance.inputs.end());
+    result.missing.insert(result.missing.end(), appearance.missing.begin(), appearance.missing.end());
     if (diagnostics.has_errors()) return result;
 
     CompiledScene& out = result.scene;

@@ -53,11 +53,13 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
               << s.commands.commands.size() * 20 << " B, texels " << texels << " B\n";
 }
 
-// One compile. Returns the exit status and fills `inputs` with every file it read.
-int compile_once(const Options& o, std::vector<std::string>& inputs) {
+// One compile. Returns the exit status and fills `watched` with every file it read or looked
+// for.
+int compile_once(const Options& o, std::vector<std::string>& watched) {
     orrery::Diagnostics diagnostics;
     orrery::CompileResult result = orrery::compile_scene(o.input, diagnostics);
-    inputs = result.inputs;
+    watched = result.inputs;
+    watched.insert(watched.end(), result.missing.begin(), result.missing.end());
     if (o.werror)
         for (orrery::Diagnostic& d : diagnostics.items) d.severity = orrery::Severity::Error;
     for (const orrery::Diagnostic& d : diagnostics.items)

@@ -302,32 +302,9 @@ bool write_png_file(const std::string& path, int width, int height,
 // Drawing with one Renderer many times: an offscreen target of our own, read back top row first
 // as render_image does.
 
-struct Target {
-    GLuint fbo = 0, color = 0, depth = 0;
-    Target(int width, int height) {
-        glCreateRenderbuffers(1, &color);
-        glNamedRenderbufferStorage(color, GL_RGBA8, width, height);
-        glCreateRenderbuffers(1, &depth);
-        glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT24, width, height);
-        glCreateFramebuffers(1, &fbo);
-        glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-        glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    }
-    ~Target() {
-        glDeleteFramebuffers(1, &fbo);
-        glDeleteRenderbuffers(1, &color);
-        glDeleteRenderbuffers(1, &depth);
-    }
-    Target(const Target&) = delete;
-    Target& operator=(const Target&) = delete;
-    bool complete() const {
-        return glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    }
-};
-
-Image draw_with(Renderer& renderer, const fb::Scene& scene, const Target& target, int width,
-                int height, double time) {
-    glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+Image draw_with(Renderer& renderer, const fb::Scene& scene, const OffscreenTarget& target,
+                int width, int height, double time) {
+    target.bind();
     FrameParams params;
     params.view = view_matrix(scene_camera_pose(*scene.camera()));
     params.projection = projection_matrix(*scene.camera(), width, height);
@@ -335,18 +312,8 @@ Image draw_with(Renderer& renderer, const fb::Scene& scene, const Target& target
     params.height = height;
     params.time = time;
     renderer.draw_frame(params);
-    Image image;
-    image.width = width;
-    image.height = height;
-    image.rgba.resize(size_t(width) * height * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    Image image = read_pixels(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    std::vector<uint8_t> flipped(image.rgba.size());
-    const size_t row = size_t(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::memcpy(&flipped[size_t(y) * row], &image.rgba[size_t(height - 1 - y) * row], row);
-    image.rgba = std::move(flipped);
     return image;
 }
 
@@ -983,7 +950,7 @@ TEST_F(FidelityTest, SameTimeRendersByteIdenticalWhateverCameBefore) {
     ASSERT_TRUE(renderer) << error;
     Image frames[3];
     {
-        Target target(kW, kH);
+        OffscreenTarget target(kW, kH);
         ASSERT_TRUE(target.complete());
         frames[0] = draw_with(*renderer, scene, target, kW, kH, 3.0);
         frames[1] = draw_with(*renderer, scene, target, kW, kH, 7.0);

@@ -1,2 +1,1660 @@
+// The interactive side of the runtime: the viewer's cameras, key map and clock as plain data,
+// live reload (BlobWatcher), `orrery info`, the compiler's --deps / -v / --watch, and the GLFW
+// window itself under Xvfb, compared with a headless render of the same frame.
+#include "blob/blob.h"
+#include "compile.h"
+#include "geometry/model_file.h"
+#include "geometry/primitives.h"
+#include "test_util.h"
+#include "view/blob_watcher.h"
+#include "view/camera.h"
+#include "view/viewer_controls.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#include <stb/stb_image_write.h>
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Pending) { GTEST_SKIP() << "being written"; }
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <utility>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+namespace fs = std::filesystem;
+using test::bin_path;
+using test::file_exists;
+using test::read_text;
+using test::run;
+using test::tmp_path;
+using test::write_text;
+
+std::string sh_quote(const std::string& s) {
+    return "'" + s + "'";
+}
+
+bool contains(const std::string& text, const std::string& piece) {
+    return text.find(piece) != std::string::npos;
+}
+
+bool on_path(const std::string& tool) {
+    return run("command -v " + tool + " >/dev/null").status == 0;
+}
+
+// A fresh directory for one test, named after it.
+std::string test_dir() {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::string dir =
+        tmp_path(std::string("viewer_") + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// Writes `bytes` to `path` through a rename, so that a reader that has the old file mapped
+// keeps a valid mapping (as orreryc does), with the modification time `stamp`.
+void replace_file(const std::string& path, const std::string& bytes, fs::file_time_type stamp) {
+    const std::string temporary = path + ".new";
+    write_text(temporary, bytes);
+    fs::last_write_time(temporary, stamp);
+    fs::rename(temporary, path);
+}
+
+// Compiles `xml` (written as `scene_path`) in process; the blob's bytes, or "" on errors.
+std::string compile_xml(const std::string& scene_path, const std::string& xml) {
+    write_text(scene_path, xml);
+    Diagnostics diagnostics;
+    const CompileResult result = compile_scene(scene_path, diagnostics);
+    EXPECT_FALSE(diagnostics.has_errors()) << diagnostics.to_string();
+    return std::string(result.blob.begin(), result.blob.end());
+}
+
+std::string window_scene(int width, int height) {
+    return "<world>\n<window width=\"" + std::to_string(width) + "\" height=\"" +
+           std::to_string(height) +
+           "\" />\n<camera><position x=\"3\" y=\"2\" z=\"4\" /><lookAt x=\"0\" y=\"0\" z=\"0\" "
+           "/></camera>\n<group>\n<models><model file=\"sphere_1_8_8.3d\" /></models>\n"
+           "</group>\n</world>\n";
+}
+
+// Polls `condition` every 20 ms for up to `seconds`.
+bool wait_for(const std::function<bool()>& condition, double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    for (;;) {
+        if (condition()) return true;
+        if (std::chrono::steady_clock::now() > end) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+}
+
+// A command run in the background, in a process group of its own, stdout and stderr to a
+// file. The destructor ends the group (only the processes this started).
+class Background {
+  public:
+    Background(const std::string& command, const std::string& log) : log_(log) {
+        pid_ = fork();
+        if (pid_ == 0) {
+            setpgid(0, 0);
+            const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            if (fd >= 0) {
+                dup2(fd, 1);
+                dup2(fd, 2);
+                close(fd);
+            }
+            execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        if (pid_ > 0) setpgid(pid_, pid_);
+    }
+    ~Background() { stop(); }
+    Background(const Background&) = delete;
+    Background& operator=(const Background&) = delete;
+
+    bool started() const { return pid_ > 0; }
+    std::string output() const { return read_text(log_); }
+    // Still running (not exited)?
+    bool running() {
+        if (pid_ <= 0) return false;
+        int raw = 0;
+        const pid_t r = waitpid(pid_, &raw, WNOHANG);
+        if (r == 0) return true;
+        pid_ = -1;
+        return false;
+    }
+    void stop() {
+        if (pid_ <= 0) return;
+        kill(-pid_, SIGTERM);
+        int raw = 0;
+        const bool ended = wait_for([&] { return waitpid(pid_, &raw, WNOHANG) == pid_; }, 3.0);
+        if (!ended) {
+            kill(-pid_, SIGKILL);
+            waitpid(pid_, &raw, 0);
+        }
+        pid_ = -1;
+    }
+
+  private:
+    std::string log_;
+    pid_t pid_ = -1;
+};
+
+// =============================================================================================
+// 1. Camera maths
+
+void expect_near_matrix(const glm::mat4& actual, const glm::mat4& expected, float tolerance) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            EXPECT_NEAR(actual[c][r], expected[c][r], tolerance)
+                << "element [" << c << "][" << r << "]";
+}
+
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+// Poses a few units from their targets, where float rounding stays well under 1e-5.
+std::vector<CameraPose> test_poses() {
+    return {
+        {{3.0f, 3.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}},
+        {{4.0f, -1.0f, 2.5f}, {1.0f, 0.5f, 0.5f}, {0.0f, 1.0f, 0.0f}},
+        // Up not perpendicular to the view and not unit length.
+        {{-3.0f, 1.0f, 2.0f}, {1.0f, 0.5f, -1.0f}, {0.3f, 2.0f, 0.1f}},
+        // Z up, as some course scenes have.
+        {{3.0f, 3.0f, 1.5f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}},
+        // X up, looking down -Z.
+        {{0.0f, 0.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}},
+        // Upside down.
+        {{2.0f, 1.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, -1.0f, 0.0f}},
+        // A steep look-down (85 degrees).
+        {{0.0f, 4.0f, 0.35f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}},
+        // A steep look-up, off-centre target.
+        {{0.5f, -3.5f, 0.6f}, {0.3f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}},
+    };
+}
+
+std::string describe(const CameraPose& p) {
+    char text[256];
+    std::snprintf(text, sizeof text, "pos (%g %g %g) target (%g %g %g) up (%g %g %g)", p.position.x,
+                  p.position.y, p.position.z, p.target.x, p.target.y, p.target.z, p.up.x, p.up.y,
+                  p.up.z);
+    return text;
+}
+
+TEST(ViewerCamera, FpsFromPoseReproducesTheSceneView) {
+    for (const CameraPose& pose : test_poses()) {
+        SCOPED_TRACE(describe(pose));
+        const FpsCamera camera = FpsCamera::from_pose(pose);
+        expect_near_matrix(view_matrix(camera.pose()),
+                           glm::lookAt(pose.position, pose.target, pose.up), 1e-5f);
+        EXPECT_NEAR(glm::length(camera.forward()), 1.0f, 1e-5f);
+    }
+}
+
+TEST(ViewerCamera, OrbitFromPoseReproducesTheSceneView) {
+    for (const CameraPose& pose : test_poses()) {
+        SCOPED_TRACE(describe(pose));
+        const OrbitCamera camera = OrbitCamera::from_pose(pose);
+        expect_near_matrix(view_matrix(camera.pose()),
+                           glm::lookAt(pose.position, pose.target, pose.up), 1e-5f);
+        EXPECT_NEAR(camera.distance, glm::length(pose.position - pose.target), 1e-5f);
+        EXPECT_EQ(camera.pose().target, pose.target);
+    }
+}
+
+TEST(ViewerCamera, SceneCameraPoseAndViewMatrix) {
+    const fb::Camera camera(fb::Vec3(1, 2, 3), fb::Vec3(4, 5, 6), fb::Vec3(0, 0, 1), 60.0f, 0.5f,
+                            200.0f);
+    const CameraPose pose = scene_camera_pose(camera);
+    EXPECT_EQ(pose.position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(pose.target, glm::vec3(4, 5, 6));
+    EXPECT_EQ(pose.up, glm::vec3(0, 0, 1));
+    expect_near_matrix(view_matrix(pose),
+                       glm::lookAt(glm::vec3(1, 2, 3), glm::vec3(4, 5, 6), glm::vec3(0, 0, 1)),
+                       1e-6f);
+}
+
+TEST(ViewerCamera, OrbitKeepsTheDistanceToTheTarget) {
+    for (const CameraPose& pose : test_poses()) {
+        SCOPED_TRACE(describe(pose));
+        OrbitCamera camera = OrbitCamera::from_pose(pose);
+        const float distance = glm::length(pose.position - pose.target);
+        const glm::vec3 before = camera.pose().position;
+        camera.orbit(0.7f, 0.2f);
+        const CameraPose after = camera.pose();
+        EXPECT_EQ(after.target, pose.target) << "orbiting does not move the target";
+        EXPECT_NEAR(glm::length(after.position - pose.target), distance, 1e-4f * distance);
+        EXPECT_GT(glm::length(after.position - before), 0.05f * distance) << "it did move";
+        camera.orbit(-2.5f, -0.4f);
+        EXPECT_NEAR(glm::length(camera.pose().position - pose.target), distance, 1e-4f * distance);
+        // Still looking at the target.
+        const glm::mat4 view = view_matrix(camera.pose());
+        const glm::vec4 target_in_view = view * glm::vec4(pose.target, 1.0f);
+        EXPECT_NEAR(target_in_view.x, 0.0f, 1e-4f * distance);
+        EXPECT_NEAR(target_in_view.y, 0.0f, 1e-4f * distance);
+        EXPECT_NEAR(target_in_view.z, -distance, 1e-4f * distance);
+    }
+}
+
+TEST(ViewerCamera, YawTurnsAboutTheSceneUp) {
+    // Orbiting by yaw alone keeps the height along `up` the same.
+    const CameraPose pose{{5.0f, 5.0f, 2.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+    OrbitCamera camera = OrbitCamera::from_pose(pose);
+    camera.orbit(1.0f, 0.0f);
+    EXPECT_NEAR(camera.pose().position.z, 2.0f, 1e-4f);
+    FpsCamera fps = FpsCamera::from_pose(pose);
+    const float along_up = glm::dot(fps.forward(), glm::vec3(0, 0, 1));
+    fps.turn(0.8f, 0.0f);
+    EXPECT_NEAR(glm::dot(fps.forward(), glm::vec3(0, 0, 1)), along_up, 1e-5f);
+}
+
+TEST(ViewerCamera, ZoomStepsAreTenPercent) {
+    const CameraPose pose{{0.0f, 0.0f, 10.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}};
+    OrbitCamera camera = OrbitCamera::from_pose(pose);
+    camera.zoom(1.0f);
+    EXPECT_NEAR(camera.distance, 9.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(camera.pose().position), 9.0f, 1e-5f);
+    camera.zoom(1.0f);
+    EXPECT_NEAR(camera.distance, 8.1f, 1e-5f);
+    camera.zoom(-2.0f);
+    EXPECT_NEAR(camera.distance, 10.0f, 1e-4f);
+    // The direction stays.
+    expect_near_matrix(view_matrix(camera.pose()), view_matrix(pose), 1e-4f);
+    // Never through the target.
+    camera.zoom(1000.0f);
+    EXPECT_GT(camera.distance, 0.0f);
+    EXPECT_TRUE(finite(view_matrix(camera.pose())));
+}
+
+TEST(ViewerCamera, PitchStopsShortOfThePoles) {
+    for (const float step : {0.1f, -0.1f, 1.0f}) {
+        SCOPED_TRACE(step);
+        const CameraPose pose{{3.0f, 1.0f, 4.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}};
+        OrbitCamera orbit = OrbitCamera::from_pose(pose);
+        FpsCamera fps = FpsCamera::from_pose(pose);
+        for (int i = 0; i < 1000; ++i) {
+            orbit.orbit(0.0f, step);
+            fps.turn(0.0f, step);
+        }
+        EXPECT_LT(std::abs(orbit.pitch), 1.5707963f);
+        EXPECT_LT(std::abs(fps.pitch), 1.5707963f);
+        EXPECT_GT(std::abs(orbit.pitch), 1.4f) << "it went most of the way";
+        EXPECT_TRUE(finite(view_matrix(orbit.pose())));
+        EXPECT_TRUE(finite(view_matrix(fps.pose())));
+        // The view direction is not parallel to up, so lookAt stays well defined.
+        const glm::vec3 orbit_dir = glm::normalize(orbit.pose().target - orbit.pose().position);
+        EXPECT_GT(glm::length(glm::cross(orbit_dir, glm::vec3(0, 1, 0))), 0.01f);
+        EXPECT_GT(glm::length(glm::cross(fps.forward(), glm::vec3(0, 1, 0))), 0.01f);
+        // Turning back comes back.
+        orbit.orbit(0.0f, -orbit.pitch);
+        EXPECT_NEAR(orbit.pitch, 0.0f, 1e-6f);
+    }
+}
+
+TEST(ViewerCamera, FpsMovesAlongForwardRightAndUp) {
+    for (const CameraPose& pose : test_poses()) {
+        SCOPED_TRACE(describe(pose));
+        const glm::mat4 view = glm::lookAt(pose.position, pose.target, pose.up);
+        // The view matrix's rows: right, true up, -forward.
+        const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
+        const glm::vec3 forward = glm::normalize(pose.target - pose.position);
+        const glm::vec3 up = glm::normalize(pose.up);
+
+        FpsCamera camera = FpsCamera::from_pose(pose);
+        camera.move(2.0f, 0.0f, 0.0f);
+        const glm::vec3 moved_forward = camera.position - pose.position;
+        EXPECT_NEAR(glm::length(moved_forward - 2.0f * forward), 0.0f, 1e-4f);
+
+        camera = FpsCamera::from_pose(pose);
+        camera.move(0.0f, 3.0f, 0.0f);
+        EXPECT_NEAR(glm::length(camera.position - pose.position - 3.0f * right), 0.0f, 1e-4f);
+
+        camera = FpsCamera::from_pose(pose);
+        camera.move(0.0f, 0.0f, 1.5f);
+        EXPECT_NEAR(glm::length(camera.position - pose.position - 1.5f * up), 0.0f, 1e-4f);
+
+        // Moving does not turn.
+        camera = FpsCamera::from_pose(pose);
+        const glm::vec3 look = camera.forward();
+        camera.move(1.0f, -2.0f, 0.5f);
+        EXPECT_NEAR(glm::length(camera.forward() - look), 0.0f, 1e-6f);
+    }
+    // The obvious case spelled out: looking down -Z with Y up, right is +X.
+    FpsCamera camera = FpsCamera::from_pose({{0, 0, 5}, {0, 0, 0}, {0, 1, 0}});
+    camera.move(0.0f, 1.0f, 0.0f);
+    EXPECT_NEAR(camera.position.x, 1.0f, 1e-5f);
+    EXPECT_NEAR(camera.position.y, 0.0f, 1e-5f);
+    EXPECT_NEAR(camera.position.z, 5.0f, 1e-5f);
+    camera.move(1.0f, 0.0f, 0.0f);
+    EXPECT_NEAR(camera.position.z, 4.0f, 1e-5f);
+}
+
+TEST(ViewerCamera, ProjectionFollowsTheAspect) {
+    const fb::Camera camera(fb::Vec3(0, 0, 5), fb::Vec3(0, 0, 0), fb::Vec3(0, 1, 0), 60.0f, 1.0f,
+                            1000.0f);
+    const glm::mat4 square = projection_matrix(camera, 400, 400);
+    const glm::mat4 wide = projection_matrix(camera, 800, 400);
+    EXPECT_NEAR(wide[0][0], 0.5f * square[0][0], 1e-6f);
+    EXPECT_NEAR(wide[1][1], square[1][1], 1e-6f);
+    const float f = 1.0f / std::tan(glm::radians(60.0f) / 2.0f);
+    EXPECT_NEAR(square[1][1], f, 1e-5f);
+    EXPECT_NEAR(square[0][0], f, 1e-5f);
+    expect_near_matrix(projection_matrix(camera, 640, 480),
+                       glm::perspective(glm::radians(60.0f), 640.0f / 480.0f, 1.0f, 1000.0f),
+                       1e-6f);
+    // A minimised window (0 high) gives no NaN.
+    EXPECT_TRUE(finite(projection_matrix(camera, 640, 0)));
+    EXPECT_TRUE(finite(projection_matrix(camera, 0, 0)));
+}
+
+// =============================================================================================
+// 2. Key map
+
+TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
+    const std::vector<std::pair<int, Action>> expected = {
+        {GLFW_KEY_F1, Action::ToggleHelp},        {GLFW_KEY_H, Action::ToggleHelp},
+        {GLFW_KEY_C, Action::SwitchCamera},       {GLFW_KEY_TAB, Action::SwitchCamera},
+        {GLFW_KEY_R, Action::ResetCamera},        {GLFW_KEY_Z, Action::ToggleWireframe},
+        {GLFW_KEY_X, Action::ToggleAxes},         {GLFW_KEY_N, Action::ToggleNormals},
+        {GLFW_KEY_K, Action::TogglePaths},        {GLFW_KEY_L, Action::ToggleLighting},
+        {GLFW_KEY_G, Action::ToggleShading},      {GLFW_KEY_P, Action::TogglePause},
+        {GLFW_KEY_PERIOD, Action::TimeFaster},    {GLFW_KEY_COMMA, Action::TimeSlower},
+        {GLFW_KEY_B, Action::TimeReverse},        {GLFW_KEY_T, Action::TimeReset},
+        {GLFW_KEY_F12, Action::Screenshot},       {GLFW_KEY_V, Action::ToggleVsync},
+        {GLFW_KEY_F11, Action::ToggleFullscreen}, {GLFW_KEY_ESCAPE, Action::Quit},
+        {GLFW_KEY_EQUAL, Action::CameraFaster},   {GLFW_KEY_KP_ADD, Action::CameraFaster},
+        {GLFW_KEY_MINUS, Action::CameraSlower},   {GLFW_KEY_KP_SUBTRACT, Action::CameraSlower},
+    };
+    for (const auto& [key, action] : expected) {
+        SCOPED_TRACE("key " + std::to_string(key));
+        const KeyBinding b = binding_for_key(key);
+        EXPECT_EQ(b.key, key);
+        EXPECT_EQ(static_cast<int>(b.action), static_cast<int>(action));
+    }
+    for (int i = 0; i < 8; ++i) {
+        SCOPED_TRACE("light key " + std::to_string(i + 1));
+        const KeyBinding b = binding_for_key(GLFW_KEY_1 + i);
+        EXPECT_EQ(static_cast<int>(b.action), static_cast<int>(Action::ToggleLight));
+        EXPECT_EQ(b.light, i);
+    }
+    // Keys with no binding, WASD and Space (held, not pressed) among them.
+    for (const int key : {GLFW_KEY_9, GLFW_KEY_0, GLFW_KEY_Q, GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S,
+                          GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F2, GLFW_KEY_UNKNOWN}) {
+        SCOPED_TRACE("key " + std::to_string(key));
+        EXPECT_EQ(static_cast<int>(binding_for_key(key).action), static_cast<int>(Action::None));
+    }
+}
+
+TEST(ViewerKeys, NoTwoBindingsShareAKey) {
+    std::map<int, int> seen;
+    for (const KeyBinding& b : key_bindings())
+        ++seen[b.key];
+    for (const auto& [key, n] : seen)
+        EXPECT_EQ(n, 1) << "key " << key << " bound " << n << " times";
+    for (const KeyBinding& b : key_bindings())
+        EXPECT_NE(static_cast<int>(b.action), static_cast<int>(Action::None)) << "key " << b.key;
+}
+
+// How the help shows a key.
+std::string key_label(int key) {
+    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_8) return "1 .. 8";
+    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, char('A' + key - GLFW_KEY_A));
+    switch (key) {
+    case GLFW_KEY_F1:
+        return "F1";
+    case GLFW_KEY_F11:
+        return "F11";
+    case GLFW_KEY_F12:
+        return "F12";
+    case GLFW_KEY_TAB:
+        return "Tab";
+    case GLFW_KEY_ESCAPE:
+        return "Esc";
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+        return "+";
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+        return "-";
+    case GLFW_KEY_PERIOD:
+        return ".";
+    case GLFW_KEY_COMMA:
+        return ",";
+    }
+    return "?";
+}
+
+// The keys column of a help line, split into what it names: "F1, H" → {F1, H}.
+std::set<std::string> key_names(const std::string& keys) {
+    if (keys == "1 .. 8") return {keys};
+    std::set<std::string> names;
+    std::string name;
+    for (const char c : keys + " ") {
+        if (c == ' ' || (c == ',' && !name.empty()) || (c == '/' && !name.empty())) {
+            if (!name.empty()) names.insert(name);
+            name.clear();
+        } else if (c != '/' || !name.empty()) {
+            name += c;
+        }
+    }
+    names.erase("/");
+    return names;
+}
+
+TEST(ViewerKeys, EveryActionHasAHelpLine) {
+    const std::string help = controls_help();
+    // A binding without help text shares the line of the one before it ("F1, H").
+    std::map<int, std::vector<const KeyBinding*>> lines_of; // action → the lines showing it
+    const KeyBinding* line = nullptr;
+    for (const KeyBinding& b : key_bindings()) {
+        if (*b.help) line = &b;
+        ASSERT_NE(line, nullptr) << "the first binding has no help";
+        lines_of[static_cast<int>(b.action)].push_back(line);
+        SCOPED_TRACE(b.help);
+        // Its line shows this key.
+        EXPECT_TRUE(key_names(line->keys).count(key_label(b.key)))
+            << "key " << b.key << " (" << key_label(b.key) << ") is not in '" << line->keys << "'";
+    }
+    for (int a = static_cast<int>(Action::Quit); a <= static_cast<int>(Action::CameraSlower); ++a) {
+        SCOPED_TRACE("action " + std::to_string(a));
+        ASSERT_TRUE(lines_of.count(a)) << "no key for action " << a;
+        for (const KeyBinding* l : lines_of[a]) {
+            char text[128];
+            std::snprintf(text, sizeof text, "\n%-8s %s\n", l->keys, l->help);
+            EXPECT_TRUE(contains(help, text)) << text << "\n" << help;
+        }
+    }
+    // One line per binding with help, after the two about the mouse and WASD.
+    size_t lines = 0;
+    for (const KeyBinding& b : key_bindings())
+        lines += *b.help ? 1 : 0;
+    EXPECT_EQ(static_cast<size_t>(std::count(help.begin(), help.end(), '\n')), lines + 2) << help;
+    for (const char* shown : {"F1, H", "C, Tab", "1 .. 8", ". / ,", "+ / -", "Esc", "WASD"})
+        EXPECT_TRUE(contains(help, shown)) << shown << "\n" << help;
+}
+
+// Every field of the toggles and the clock, named, for comparing before and after.
+std::map<std::string, double> fields(const ViewToggles& t, const TimeControl& c) {
+    return {{"help", t.help},
+            {"wireframe", t.wireframe},
+            {"axes", t.axes},
+            {"normals", t.normals},
+            {"paths", t.paths},
+            {"lighting", t.lighting},
+            {"light_mask", t.light_mask},
+            {"fragment_shading", t.fragment_shading},
+            {"vsync", t.vsync},
+            {"fullscreen", t.fullscreen},
+            {"time", c.time},
+            {"rate", c.rate},
+            {"paused", c.paused}};
+}
+
+TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
+    // What each action changes, from the defaults with time 3.5 and rate 1.
+    const std::map<Action, std::vector<std::string>> changes = {
+        {Action::ToggleHelp, {"help"}},
+        {Action::ToggleWireframe, {"wireframe"}},
+        {Action::ToggleAxes, {"axes"}},
+        {Action::ToggleNormals, {"normals"}},
+        {Action::TogglePaths, {"paths"}},
+        {Action::ToggleLighting, {"lighting"}},
+        {Action::ToggleLight, {"light_mask"}},
+        {Action::ToggleShading, {"fragment_shading"}},
+        {Action::TogglePause, {"paused"}},
+        {Action::TimeFaster, {"rate"}},
+        {Action::TimeSlower, {"rate"}},
+        {Action::TimeReverse, {"rate"}},
+        {Action::TimeReset, {"time"}},
+        {Action::ToggleVsync, {"vsync"}},
+        {Action::ToggleFullscreen, {"fullscreen"}},
+    };
+    const std::set<Action> viewer_only = {Action::Quit,         Action::SwitchCamera,
+                                          Action::ResetCamera,  Action::Screenshot,
+                                          Action::CameraFaster, Action::CameraSlower};
+    std::vector<KeyBinding> all = key_bindings();
+    all.push_back(binding_for_key(GLFW_KEY_Q)); // Action::None
+    for (const KeyBinding& b : all) {
+        SCOPED_TRACE("key " + std::to_string(b.key));
+        ViewToggles toggles;
+        TimeControl clock;
+        clock.time = 3.5;
+        const std::map<std::string, double> before = fields(toggles, clock);
+        const bool handled = apply_action(b, toggles, clock);
+        const std::map<std::string, double> after = fields(toggles, clock);
+        std::set<std::string> changed;
+        for (const auto& [name, value] : before)
+            if (after.at(name) != value) changed.insert(name);
+        const auto it = changes.find(b.action);
+        if (it == changes.end()) {
+            EXPECT_FALSE(handled);
+            EXPECT_TRUE(changed.empty()) << *changed.begin() << " changed";
+            EXPECT_TRUE(viewer_only.count(b.action) || b.action == Action::None);
+            continue;
+        }
+        EXPECT_TRUE(handled);
+        EXPECT_EQ(changed, std::set<std::string>(it->second.begin(), it->second.end()));
+        // Applying it twice (or, for the clock, its opposite) restores the defaults.
+        if (b.action == Action::ToggleLight) {
+            EXPECT_EQ(toggles.light_mask, 0xFFu ^ (1u << b.light));
+        }
+        if (b.action != Action::TimeFaster && b.action != Action::TimeSlower &&
+            b.action != Action::TimeReset) {
+            apply_action(b, toggles, clock);
+            EXPECT_EQ(fields(toggles, clock), before);
+        }
+    }
+    // The viewer-only ones are really bound.
+    for (const Action a : viewer_only) {
+        const bool bound = std::any_of(key_bindings().begin(), key_bindings().end(),
+                                       [&](const KeyBinding& b) { return b.action == a; });
+        EXPECT_TRUE(bound) << static_cast<int>(a);
+    }
+}
+
+TEST(ViewerKeys, LightKeysAreIndependent) {
+    ViewToggles toggles;
+    TimeControl clock;
+    apply_action(binding_for_key(GLFW_KEY_3), toggles, clock);
+    apply_action(binding_for_key(GLFW_KEY_8), toggles, clock);
+    EXPECT_EQ(toggles.light_mask, 0xFFu & ~(1u << 2) & ~(1u << 7));
+    apply_action(binding_for_key(GLFW_KEY_3), toggles, clock);
+    EXPECT_EQ(toggles.light_mask, 0xFFu & ~(1u << 7));
+    EXPECT_TRUE(toggles.lighting) << "a single light is not all lighting";
+}
+
+// =============================================================================================
+// 3. Time control
+
+void press(int key, ViewToggles& toggles, TimeControl& clock) {
+    ASSERT_TRUE(apply_action(binding_for_key(key), toggles, clock)) << key;
+}
+
+TEST(ViewerTime, AdvanceFollowsPauseRateAndDirection) {
+    ViewToggles toggles;
+    TimeControl clock;
+    clock.advance(0.5);
+    EXPECT_DOUBLE_EQ(clock.time, 0.5);
+
+    press(GLFW_KEY_P, toggles, clock);
+    EXPECT_TRUE(clock.paused);
+    clock.advance(10.0);
+    EXPECT_DOUBLE_EQ(clock.time, 0.5) << "paused";
+    press(GLFW_KEY_P, toggles, clock);
+    EXPECT_FALSE(clock.paused);
+
+    press(GLFW_KEY_PERIOD, toggles, clock);
+    EXPECT_DOUBLE_EQ(clock.rate, 2.0);
+    clock.advance(1.0);
+    EXPECT_DOUBLE_EQ(clock.time, 2.5);
+
+    press(GLFW_KEY_B, toggles, clock);
+    EXPECT_DOUBLE_EQ(clock.rate, -2.0);
+    clock.advance(0.5);
+    EXPECT_DOUBLE_EQ(clock.time, 1.5) << "backwards";
+    press(GLFW_KEY_B, toggles, clock);
+    EXPECT_DOUBLE_EQ(clock.rate, 2.0);
+
+    press(GLFW_KEY_T, toggles, clock);
+    EXPECT_EQ(clock.time, 0.0);
+    EXPECT_DOUBLE_EQ(clock.rate, 2.0) << "reset keeps the rate";
+    // Pausing, reversing or resetting while paused: time stays put until resumed.
+    press(GLFW_KEY_P, toggles, clock);
+    press(GLFW_KEY_B, toggles, clock);
+    clock.advance(3.0);
+    EXPECT_EQ(clock.time, 0.0);
+    press(GLFW_KEY_P, toggles, clock);
+    clock.advance(1.0);
+    EXPECT_DOUBLE_EQ(clock.time, -2.0);
+}
+
+TEST(ViewerTime, HalvingAndDoublingRestoreTheRateExactly) {
+    ViewToggles toggles;
+    TimeControl clock;
+    press(GLFW_KEY_COMMA, toggles, clock);
+    press(GLFW_KEY_COMMA, toggles, clock);
+    EXPECT_EQ(clock.rate, 0.25);
+    clock.advance(2.0);
+    EXPECT_EQ(clock.time, 0.5);
+    press(GLFW_KEY_PERIOD, toggles, clock);
+    press(GLFW_KEY_PERIOD, toggles, clock);
+    EXPECT_EQ(clock.rate, 1.0);
+    // Even after many steps each way.
+    for (int i = 0; i < 30; ++i)
+        press(GLFW_KEY_COMMA, toggles, clock);
+    for (int i = 0; i < 30; ++i)
+        press(GLFW_KEY_PERIOD, toggles, clock);
+    EXPECT_EQ(clock.rate, 1.0);
+}
+
+// =============================================================================================
+// 4. BlobWatcher
+
+class Watcher : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = test_dir();
+        blob_path_ = dir_ + "/scene.orb";
+        first_ = compile_xml(dir_ + "/first.xml", window_scene(320, 240));
+        second_ = compile_xml(dir_ + "/second.xml", window_scene(640, 200));
+        ASSERT_FALSE(first_.empty());
+        ASSERT_FALSE(second_.empty());
+        stamp_ = fs::file_time_type::clock::now() - std::chrono::hours(1);
+        replace_file(blob_path_, first_, stamp_);
+        std::string error;
+        std::optional<Blob> loaded = load_blob(blob_path_, error, LoadMode::Copy); // as the viewer does when watching
+        ASSERT_TRUE(loaded) << error;
+        blob_ = std::make_unique<Blob>(std::move(*loaded));
+    }
+    // Replaces the blob's file with `bytes`, a second later than the last version.
+    void rewrite(const std::string& bytes) {
+        stamp_ += std::chrono::seconds(1);
+        replace_file(blob_path_, bytes, stamp_);
+    }
+    uint32_t width() const { return blob_->scene->window()->width(); }
+
+    std::string dir_, blob_path_, first_, second_;
+    fs::file_time_type stamp_;
+    std::unique_ptr<Blob> blob_;
+};
+
+TEST_F(Watcher, NothingChangedIsNone) {
+    BlobWatcher watcher(blob_path_, 0.0);
+    std::string error;
+    Blob* const original = blob_.get();
+    for (double now : {0.0, 0.1, 5.0, 100.0})
+        EXPECT_EQ(watcher.poll(now, blob_, error), BlobWatcher::Event::None) << now;
+    EXPECT_EQ(blob_.get(), original);
+    EXPECT_EQ(error, "");
+}
+
+TEST_F(Watcher, ChangedFileIsReloaded) {
+    BlobWatcher watcher(blob_path_, 0.0);
+    std::string error;
+    EXPECT_EQ(watcher.poll(0.0, blob_, error), BlobWatcher::Event::None);
+    ASSERT_EQ(width(), 320u);
+    rewrite(second_);
+    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_TRUE(blob_);
+    EXPECT_EQ(blob_->scene->window()->width(), 640u);
+    EXPECT_EQ(blob_->scene->window()->height(), 200u);
+    EXPECT_EQ(blob_->file.size(), second_.size());
+    // Once: the next poll sees no change.
+    EXPECT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::None);
+    // And back again.
+    rewrite(first_);
+    ASSERT_EQ(watcher.poll(3.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(width(), 320u);
+}
+
+TEST_F(Watcher, BadNewBlobFailsAndKeepsTheOldOne) {
+    BlobWatcher watcher(blob_path_, 0.0);
+    std::string error;
+    rewrite(second_);
+    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    Blob* const good = blob_.get();
+
+    rewrite("this is not a blob at all, just some garbage bytes in a file\n");
+    ASSERT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::Failed);
+    EXPECT_TRUE(contains(error, blob_path_)) << error;
+    EXPECT_TRUE(contains(error, "still showing the previous version")) << error;
+    EXPECT_TRUE(contains(error, "not an Orrery blob")) << error;
+    EXPECT_EQ(blob_.get(), good) << "the caller's blob was replaced";
+    EXPECT_EQ(width(), 640u) << "the old blob is still readable";
+
+    // It reports a bad version once, not every poll.
+    error.clear();
+    EXPECT_EQ(watcher.poll(3.0, blob_, error), BlobWatcher::Event::None) << error;
+
+    // A truncated real blob fails the same way.
+    rewrite(second_.substr(0, second_.size() / 2));
+    EXPECT_EQ(watcher.poll(4.0, blob_, error), BlobWatcher::Event::Failed);
+    EXPECT_EQ(blob_.get(), good);
+
+    // A good version afterwards is picked up.
+    rewrite(first_);
+    ASSERT_EQ(watcher.poll(5.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(width(), 320u);
+}
+
+// `cp new.orb scene.orb` and `tool > scene.orb` rewrite the watched file in place rather than
+// replacing it. The watcher's promise holds all the same: a bad new version is reported and the
+// caller's blob, the previous version, stays readable (the viewer reads it every frame).
+TEST_F(Watcher, InPlaceOverwriteKeepsTheOldBlobReadable) {
+    EXPECT_EXIT(
+        {
+            BlobWatcher watcher(blob_path_, 0.0);
+            std::string error;
+            write_text(blob_path_, "garbage written in place, as cp or a shell redirection does\n");
+            fs::last_write_time(blob_path_, stamp_ + std::chrono::seconds(1));
+            const bool failed = watcher.poll(1.0, blob_, error) == BlobWatcher::Event::Failed;
+            // Read all of the old blob, as the renderer does frame after frame.
+            const std::string problem = verify_blob(blob_->file.data(), blob_->file.size());
+            const bool intact = problem.empty() && blob_->scene->window()->width() == 320;
+            std::fprintf(stderr, "failed %d, old blob: %s\n", failed,
+                         intact ? "intact" : problem.c_str());
+            std::exit(failed && intact ? 0 : 3);
+        },
+        ::testing::ExitedWithCode(0), "failed 1, old blob: intact");
+}
+
+TEST_F(Watcher, DeletedFileFailsThenRecovers) {
+    BlobWatcher watcher(blob_path_, 0.0);
+    std::string error;
+    Blob* const original = blob_.get();
+    fs::remove(blob_path_);
+    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Failed);
+    EXPECT_TRUE(contains(error, blob_path_)) << error;
+    EXPECT_EQ(blob_.get(), original);
+    EXPECT_EQ(width(), 320u);
+    rewrite(second_);
+    ASSERT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(width(), 640u);
+}
+
+TEST_F(Watcher, IntervalIsRespected) {
+    BlobWatcher watcher(blob_path_, 10.0);
+    std::string error;
+    EXPECT_EQ(watcher.poll(100.0, blob_, error), BlobWatcher::Event::None);
+    rewrite(second_);
+    EXPECT_EQ(watcher.poll(101.0, blob_, error), BlobWatcher::Event::None) << "within 10 s";
+    EXPECT_EQ(watcher.poll(109.9, blob_, error), BlobWatcher::Event::None) << "within 10 s";
+    EXPECT_EQ(width(), 320u);
+    ASSERT_EQ(watcher.poll(110.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(width(), 640u);
+    // The interval counts from the last check, not the last change.
+    rewrite(first_);
+    EXPECT_EQ(watcher.poll(115.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(watcher.poll(120.5, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(width(), 320u);
+}
+
+TEST_F(Watcher, FirstPollChecksAtOnce) {
+    // A change made between loading and the first poll is not missed.
+    BlobWatcher watcher(blob_path_, 0.25);
+    rewrite(second_);
+    std::string error;
+    EXPECT_EQ(watcher.poll(0.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(width(), 640u);
+}
+
+// =============================================================================================
+// 5. orrery info
+
+// A tiny JSON reader: enough to check `orrery info --json` is JSON and to read its values.
+struct Json {
+    enum class Type { Null, Bool, Number, String, Array, Object } type = Type::Null;
+    bool boolean = false;
+    double number = 0.0;
+    std::string text;
+    std::vector<Json> items;
+    std::vector<std::pair<std::string, Json>> members;
+
+    bool has(const std::string& key) const {
+        for (const auto& m : members)
+            if (m.first == key) return true;
+        return false;
+    }
+    const Json& operator[](const std::string& key) const {
+        static const Json none;
+        for (const auto& m : members)
+            if (m.first == key) return m.second;
+        ADD_FAILURE() << "no key '" << key << "'";
+        return none;
+    }
+    const Json& operator[](size_t i) const {
+        static const Json none;
+        if (i < items.size()) return items[i];
+        ADD_FAILURE() << "no item " << i;
+        return none;
+    }
+    size_t size() const { return type == Type::Array ? items.size() : members.size(); }
+    long long integer() const { return static_cast<long long>(number); }
+};
+
+class JsonParser {
+  public:
+    explicit JsonParser(const std::string& text) : s_(text) {}
+    std::optional<Json> parse() {
+        Json value;
+        if (!parse_value(value)) return std::nullopt;
+        skip();
+        if (i_ != s_.size()) {
+            fail("trailing text");
+            return std::nullopt;
+        }
+        return value;
+    }
+    std::string error;
+
+  private:
+    bool fail(const std::string& why) {
+        if (error.empty()) error = why + " at offset " + std::to_string(i_);
+        return false;
+    }
+    void skip() {
+        while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])))
+            ++i_;
+    }
+    bool literal(const char* word) {
+        const size_t n = std::strlen(word);
+        if (s_.compare(i_, n, word) != 0) return false;
+        i_ += n;
+        return true;
+    }
+    bool parse_string(std::string& out) {
+        if (i_ >= s_.size() || s_[i_] != '"') return fail("expected a string");
+        ++i_;
+        while (i_ < s_.size() && s_[i_] != '"') {
+            const char c = s_[i_++];
+            if (static_cast<unsigned char>(c) < 0x20) return fail("control character in a string");
+            if (c != '\\') {
+                out += c;
+                continue;
+            }
+            if (i_ >= s_.size()) break;
+            const char e = s_[i_++];
+            switch (e) {
+            case '"':
+                out += '"';
+                break;
+            case '\\':
+                out += '\\';
+                break;
+            case '/':
+                out += '/';
+                break;
+            case 'n':
+                out += '\n';
+                break;
+            case 't':
+                out += '\t';
+                break;
+            case 'r':
+                out += '\r';
+                break;
+            case 'b':
+                out += '\b';
+                break;
+            case 'f':
+                out += '\f';
+                break;
+            case 'u': {
+                if (i_ + 4 > s_.size()) return fail("short \\u escape");
+                const unsigned long code = std::stoul(s_.substr(i_, 4), nullptr, 16);
+                i_ += 4;
+                if (code > 0x7f) return fail("non-ASCII \\u (not needed here)");
+                out += static_cast<char>(code);
+                break;
+            }
+            default:
+                return fail("bad escape");
+            }
+        }
+        if (i_ >= s_.size()) return fail("unterminated string");
+        ++i_;
+        return true;
+    }
+    bool parse_value(Json& v) {
+        skip();
+        if (i_ >= s_.size()) return fail("unexpected end");
+        const char c = s_[i_];
+        if (c == '{') {
+            v.type = Json::Type::Object;
+            ++i_;
+            skip();
+            if (i_ < s_.size() && s_[i_] == '}') return ++i_, true;
+            for (;;) {
+                skip();
+                std::string key;
+                if (!parse_string(key)) return false;
+                skip();
+                if (i_ >= s_.size() || s_[i_++] != ':') return fail("no ':'");
+                Json member;
+                if (!parse_value(member)) return false;
+                v.members.emplace_back(std::move(key), std::move(member));
+                skip();
+                if (i_ < s_.size() && s_[i_] == ',') {
+                    ++i_;
+                    continue;
+                }
+                if (i_ < s_.size() && s_[i_] == '}') return ++i_, true;
+                return fail("expected ',' or '}'");
+            }
+        }
+        if (c == '[') {
+            v.type = Json::Type::Array;
+            ++i_;
+            skip();
+            if (i_ < s_.size() && s_[i_] == ']') return ++i_, true;
+            for (;;) {
+                Json item;
+                if (!parse_value(item)) return false;
+                v.items.push_back(std::move(item));
+                skip();
+                if (i_ < s_.size() && s_[i_] == ',') {
+                    ++i_;
+                    continue;
+                }
+                if (i_ < s_.size() && s_[i_] == ']') return ++i_, true;
+                return fail("expected ',' or ']'");
+            }
+        }
+        if (c == '"') {
+            v.type = Json::Type::String;
+            return parse_string(v.text);
+        }
+        if (literal("true")) {
+            v.type = Json::Type::Bool;
+            v.boolean = true;
+            return true;
+        }
+        if (literal("false")) {
+            v.type = Json::Type::Bool;
+            return true;
+        }
+        if (literal("null")) return true;
+        const char* start = s_.c_str() + i_;
+        char* end = nullptr;
+        v.number = std::strtod(start, &end);
+        if (end == start || !(c == '-' || std::isdigit(static_cast<unsigned char>(c))))
+            return fail("bad value");
+        v.type = Json::Type::Number;
+        i_ += static_cast<size_t>(end - start);
+        return true;
+    }
+
+    const std::string s_;
+    size_t i_ = 0;
+};
+
+TEST(ViewerJsonParser, ReadsWhatItShould) {
+    JsonParser p(R"({"a": [1, -2.5, true, null], "b": {"c": "x\"y\u0041"}, "d": false})");
+    std::optional<Json> j = p.parse();
+    ASSERT_TRUE(j) << p.error;
+    EXPECT_EQ(j->size(), 3u);
+    EXPECT_EQ((*j)["a"].size(), 4u);
+    EXPECT_EQ((*j)["a"][1].number, -2.5);
+    EXPECT_EQ((*j)["b"]["c"].text, "x\"yA");
+    for (const char* bad : {"{", "[1,]", "{\"a\" 1}", "{} x", "\"a\nb\"", "[01x]"}) {
+        JsonParser q(bad);
+        EXPECT_FALSE(q.parse()) << bad;
+    }
+}
+
+// Writes an 8×4 RGB gradient PNG.
+void write_png_texture(const std::string& path, int width, int height) {
+    std::vector<unsigned char> rgb(size_t(width) * height * 3);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            unsigned char* p = &rgb[(size_t(y) * width + x) * 3];
+            p[0] = static_cast<unsigned char>(255 * x / std::max(width - 1, 1));
+            p[1] = static_cast<unsigned char>(255 * y / std::max(height - 1, 1));
+            p[2] = 128;
+        }
+    ASSERT_TRUE(stbi_write_png(path.c_str(), width, height, 3, rgb.data(), width * 3)) << path;
+}
+
+// Two models sharing one mesh (one textured), a light and an animated child group.
+const char* const kInfoScene = R"(<world>
+<window width="320" height="240" />
+<camera><position x="6" y="4" z="8" /><lookAt x="0" y="0" z="0" /></camera>
+<lights><light type="point" posX="5" posY="10" posZ="5" /></lights>
+<group>
+<models>
+<model file="sphere_1_8_8.3d"><texture file="tex.png" /></model>
+</models>
+<group>
+<transform><rotate time="10" x="0" y="1" z="0" /><translate x="3" y="0" z="0" /></transform>
+<models>
+<model file="sphere_1_8_8.3d" />
+</models>
+</group>
+</group>
+</world>
+)";
+
+class Info : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = test_dir();
+        write_png_texture(dir_ + "/tex.png", 8, 4);
+        write_text(dir_ + "/scene.xml", kInfoScene);
+        blob_path_ = dir_ + "/scene.orb";
+        const test::CommandResult r =
+            run(sh_quote(bin_path("orreryc")) + " " + sh_quote(dir_ + "/scene.xml") + " -o " +
+                sh_quote(blob_path_));
+        ASSERT_EQ(r.status, 0) << r.output;
+        std::string error;
+        blob_ = load_blob(blob_path_, error);
+        ASSERT_TRUE(blob_) << error;
+    }
+    std::string dir_, blob_path_;
+    std::optional<Blob> blob_;
+};
+
+TEST_F(Info, JsonMatchesTheBlob) {
+    // stdout alone: the JSON must be all that is printed there.
+    const test::CommandResult r =
+        run(sh_quote(bin_path("orrery")) + " info --json " + sh_quote(blob_path_) + " 2>/dev/null");
+    ASSERT_EQ(r.status, 0) << r.output;
+    JsonParser parser(r.output);
+    const std::optional<Json> parsed = parser.parse();
+    ASSERT_TRUE(parsed) << parser.error << "\n" << r.output;
+    const Json& j = *parsed;
+    const fb::Scene& s = *blob_->scene;
+
+    EXPECT_EQ(j["format_version"].integer(), static_cast<long long>(s.format_version()));
+    EXPECT_EQ(j["generator"].text, s.generator()->str());
+    EXPECT_TRUE(contains(j["source"].text, "scene.xml")) << j["source"].text;
+    EXPECT_EQ(j["bytes"].integer(), static_cast<long long>(blob_->file.size()));
+    EXPECT_EQ(j["window"]["width"].integer(), 320);
+    EXPECT_EQ(j["window"]["height"].integer(), 240);
+
+    // Meshes: one, shared by both models.
+    ASSERT_EQ(s.meshes()->size(), 1u);
+    ASSERT_EQ(j["meshes"].size(), 1u);
+    EXPECT_EQ(j["meshes"][0]["source"].text, "sphere 1 8 8");
+    EXPECT_EQ(j["meshes"][0]["vertices"].integer(), s.meshes()->Get(0)->vertex_count());
+    EXPECT_EQ(j["meshes"][0]["triangles"].integer(), s.meshes()->Get(0)->index_count() / 3);
+    EXPECT_EQ(j["meshes"][0]["triangles"].integer(), 2 * 8 * (8 - 1)) << "8 slices, 8 stacks";
+    EXPECT_EQ(j["sections"]["meshes"]["count"].integer(), 1);
+    EXPECT_EQ(j["sections"]["vertices"]["count"].integer(), s.vertices()->size());
+    EXPECT_EQ(j["sections"]["vertices"]["bytes"].integer(),
+              static_cast<long long>(s.vertices()->size() * sizeof(fb::Vertex)));
+
+    // The texture: 8×4, with levels 8×4, 4×2, 2×1, 1×1.
+    ASSERT_EQ(j["textures"].size(), 1u);
+    EXPECT_TRUE(contains(j["textures"][0]["source"].text, "tex.png"))
+        << j["textures"][0]["source"].text;
+    EXPECT_EQ(j["textures"][0]["width"].integer(), 8);
+    EXPECT_EQ(j["textures"][0]["height"].integer(), 4);
+    EXPECT_EQ(j["textures"][0]["levels"].integer(), 4);
+    EXPECT_EQ(j["textures"][0]["levels"].integer(), s.textures()->Get(0)->level_count());
+    EXPECT_EQ(j["sections"]["texels"]["count"].integer(), (8 * 4 + 4 * 2 + 2 * 1 + 1) * 4);
+
+    // The light.
+    ASSERT_EQ(j["lights"].size(), 1u);
+    ASSERT_EQ(s.lights()->size(), 1u);
+    EXPECT_EQ(j["lights"][0]["type"].text, "point");
+    EXPECT_EQ(j["lights"][0]["node"].integer(), s.lights()->Get(0)->node());
+    EXPECT_EQ(j["lights"][0]["line"].integer(), 4);
+
+    // Nodes and their parents, as in the blob; the animated one is a child.
+    ASSERT_EQ(j["nodes"].size(), s.nodes()->size());
+    int animated = 0;
+    for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
+        SCOPED_TRACE("node " + std::to_string(i));
+        const fb::Node& n = *s.nodes()->Get(i);
+        EXPECT_EQ(j["nodes"][i]["parent"].integer(), n.parent());
+        EXPECT_EQ(j["nodes"][i]["line"].integer(), n.source_line());
+        EXPECT_EQ(j["nodes"][i]["animated"].boolean, n.op_count() > 0);
+        if (j["nodes"][i]["animated"].boolean) {
+            ++animated;
+            EXPECT_GE(j["nodes"][i]["parent"].integer(), 0) << "the animated group is nested";
+        }
+    }
+    EXPECT_EQ(animated, 1);
+
+    // Draws: two models, one mesh.
+    ASSERT_EQ(j["draws"].size(), 2u);
+    ASSERT_EQ(s.draws()->size(), 2u);
+    std::set<long long> lines;
+    for (uint32_t i = 0; i < 2; ++i) {
+        const fb::Draw& d = *s.draws()->Get(i);
+        EXPECT_EQ(j["draws"][i]["mesh"].integer(), 0);
+        EXPECT_EQ(j["draws"][i]["node"].integer(), d.node());
+        EXPECT_EQ(j["draws"][i]["material"].integer(), d.material());
+        EXPECT_EQ(j["draws"][i]["line"].integer(), d.source_line());
+        lines.insert(j["draws"][i]["line"].integer());
+    }
+    EXPECT_EQ(lines, (std::set<long long>{7, 12}));
+
+    // Batches: lit (the scene has a light), as in the blob.
+    ASSERT_EQ(j["batches"].size(), s.batches()->size());
+    ASSERT_GE(j["batches"].size(), 1u);
+    long long commands = 0;
+    for (uint32_t i = 0; i < s.batches()->size(); ++i) {
+        const fb::Batch& b = *s.batches()->Get(i);
+        EXPECT_EQ(j["batches"][i]["pipeline"].text, "lit");
+        EXPECT_EQ(j["batches"][i]["texture"].integer(), b.texture());
+        EXPECT_EQ(j["batches"][i]["first_command"].integer(), b.first_command());
+        EXPECT_EQ(j["batches"][i]["command_count"].integer(), b.command_count());
+        commands += b.command_count();
+    }
+    EXPECT_EQ(commands, static_cast<long long>(s.commands()->size()));
+    EXPECT_EQ(j["triangles"].integer(), 2 * 2 * 8 * 7) << "two spheres drawn";
+}
+
+TEST_F(Info, JsonEscapesTheSourcePath) {
+    const std::string odd = dir_ + "/a \"quoted\" back\\slash.xml";
+    fs::copy_file(dir_ + "/scene.xml", odd);
+    const std::string out = dir_ + "/odd.orb";
+    test::CommandResult r =
+        run(sh_quote(bin_path("orreryc")) + " " + sh_quote(odd) + " -o " + sh_quote(out));
+    ASSERT_EQ(r.status, 0) << r.output;
+    r = run(sh_quote(bin_path("orrery")) + " info --json " + sh_quote(out) + " 2>/dev/null");
+    ASSERT_EQ(r.status, 0) << r.output;
+    JsonParser parser(r.output);
+    const std::optional<Json> j = parser.parse();
+    ASSERT_TRUE(j) << parser.error << "\n" << r.output;
+    EXPECT_EQ((*j)["source"].text, odd);
+    EXPECT_TRUE(contains((*j)["textures"][0]["source"].text, "tex.png"));
+}
+
+TEST_F(Info, TextMentionsTheModels) {
+    const test::CommandResult r =
+        run(sh_quote(bin_path("orrery")) + " info " + sh_quote(blob_path_));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const fb::Scene& s = *blob_->scene;
+    EXPECT_TRUE(contains(r.output, "format version " + std::to_string(s.format_version())))
+        << r.output;
+    EXPECT_TRUE(contains(r.output, "window 320x240")) << r.output;
+    EXPECT_TRUE(contains(r.output, std::to_string(blob_->file.size()) + " bytes")) << r.output;
+    EXPECT_TRUE(contains(r.output, "0: sphere 1 8 8, ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "tex.png, 8x4, 4 levels")) << r.output;
+    EXPECT_TRUE(contains(r.output, "point at (5, 10, 5)")) << r.output;
+    for (uint32_t i = 0; i < s.draws()->size(); ++i) {
+        const fb::Draw& d = *s.draws()->Get(i);
+        const std::string line = "model (line " + std::to_string(d.source_line()) +
+                                 "): mesh 0 sphere 1 8 8, material " + std::to_string(d.material());
+        EXPECT_TRUE(contains(r.output, line)) << line << "\n" << r.output;
+    }
+    EXPECT_TRUE(contains(r.output, "spin 10 s")) << r.output;
+}
+
+TEST_F(Info, BadFileExitsOne) {
+    write_text(dir_ + "/bad.orb", "definitely not a blob, but long enough to have a header");
+    test::CommandResult r =
+        run(sh_quote(bin_path("orrery")) + " info " + sh_quote(dir_ + "/bad.orb"));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "not an Orrery blob")) << r.output;
+    EXPECT_TRUE(contains(r.output, dir_ + "/bad.orb")) << r.output;
+    r = run(sh_quote(bin_path("orrery")) + " info --json " + sh_quote(dir_ + "/bad.orb"));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "not an Orrery blob")) << r.output;
+    r = run(sh_quote(bin_path("orrery")) + " info " + sh_quote(dir_ + "/nowhere.orb"));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "nowhere.orb")) << r.output;
+}
+
+// =============================================================================================
+// 6. orreryc --deps, -v, --watch
+
+// The words of a Make rule, continuation lines joined and escapes undone.
+std::vector<std::string> make_words(const std::string& text) {
+    std::vector<std::string> words;
+    std::string word;
+    bool in_word = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\\' && i + 1 < text.size() && text[i + 1] == '\n') {
+            ++i;
+            if (in_word) words.push_back(word), word.clear(), in_word = false;
+            continue;
+        }
+        if (c == '\\' && i + 1 < text.size() && (text[i + 1] == ' ' || text[i + 1] == '#')) {
+            word += text[++i];
+            in_word = true;
+            continue;
+        }
+        if (c == '$' && i + 1 < text.size() && text[i + 1] == '$') {
+            word += text[++i];
+            in_word = true;
+            continue;
+        }
+        if (c == ' ' || c == '\t' || c == '\n') {
+            if (in_word) words.push_back(word), word.clear(), in_word = false;
+            continue;
+        }
+        word += c;
+        in_word = true;
+    }
+    if (in_word) words.push_back(word);
+    return words;
+}
+
+std::string canonical(const std::string& path) {
+    std::error_code ec;
+    return fs::weakly_canonical(path, ec).string();
+}
+
+class Orreryc : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = test_dir();
+        // A model file of our own, its name with a space, and a texture.
+        write_text(dir_ + "/my model.3d", format_3d(make_box(1.0f, 2), "a box"));
+        write_png_texture(dir_ + "/tex #1.png", 4, 4);
+        scene_ = dir_ + "/scene.xml";
+        write_text(scene_, scene_xml(320));
+    }
+    static std::string scene_xml(int width) {
+        return "<world>\n<window width=\"" + std::to_string(width) +
+               "\" height=\"200\" />\n"
+               "<lights><light type=\"directional\" dirX=\"1\" dirY=\"1\" dirZ=\"1\" /></lights>\n"
+               "<group>\n<models>\n"
+               "<model file=\"my model.3d\"><texture file=\"tex #1.png\" /></model>\n"
+               "<model file=\"sphere_1_8_8.3d\" />\n"
+               "<model file=\"my model.3d\" />\n"
+               "</models>\n</group>\n</world>\n";
+    }
+    std::string orreryc(const std::string& args) const {
+        return sh_quote(bin_path("orreryc")) + " " + args;
+    }
+    std::string dir_, scene_;
+};
+
+TEST_F(Orreryc, DepsListEveryInput) {
+    const std::string out = dir_ + "/out.orb", deps = dir_ + "/out.d";
+    const test::CommandResult r =
+        run(orreryc(sh_quote(scene_) + " -o " + sh_quote(out) + " --deps " + sh_quote(deps)));
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(file_exists(deps));
+    const std::string text = read_text(deps);
+    EXPECT_EQ(text.rfind(out + ":", 0), 0u) << text;
+    EXPECT_TRUE(contains(text, "my\\ model.3d")) << "a space escaped\n" << text;
+    EXPECT_TRUE(contains(text, "tex\\ \\#1.png")) << "a space and a '#' escaped\n" << text;
+    const std::vector<std::string> words = make_words(text);
+    ASSERT_FALSE(words.empty()) << text;
+    EXPECT_EQ(words[0], out + ":");
+    std::set<std::string> inputs;
+    for (size_t i = 1; i < words.size(); ++i)
+        inputs.insert(canonical(words[i]));
+    EXPECT_EQ(words.size(), 4u) << "the scene, the model (once) and the texture\n" << text;
+    const std::set<std::string> expected = {canonical(scene_), canonical(dir_ + "/my model.3d"),
+                                            canonical(dir_ + "/tex #1.png")};
+    EXPECT_EQ(inputs, expected) << text;
+
+    // Make reads it as meant: each input, the space and the '#' in its name intact, is a
+    // prerequisite that exists (a name cut at the space or the '#' would not) and whose change
+    // makes the blob out of date.
+    if (!on_path("make")) GTEST_SKIP() << "make is not on PATH";
+    write_text(dir_ + "/Makefile", "include out.d\n" + out + ":\n\t@echo remade\n");
+    const std::string make = "make -C " + sh_quote(dir_) + " -f Makefile " + sh_quote(out);
+    test::CommandResult m = run(make);
+    EXPECT_EQ(m.status, 0) << m.output;
+    EXPECT_FALSE(contains(m.output, "remade")) << "up to date\n" << m.output;
+    for (const std::string& input : {scene_, dir_ + "/my model.3d", dir_ + "/tex #1.png"}) {
+        SCOPED_TRACE(input);
+        fs::last_write_time(input, fs::last_write_time(out) + std::chrono::seconds(5));
+        m = run(make);
+        EXPECT_EQ(m.status, 0) << m.output;
+        EXPECT_TRUE(contains(m.output, "remade")) << m.output;
+        fs::last_write_time(out, fs::last_write_time(input) + std::chrono::seconds(5));
+        EXPECT_FALSE(contains(run(make).output, "remade"));
+    }
+}
+
+TEST_F(Orreryc, DepsNotWrittenOnFailure) {
+    write_text(scene_, "<world><group><models><model file=\"nowhere.3d\" /></models></group>"
+                       "</world>\n");
+    const test::CommandResult r =
+        run(orreryc(sh_quote(scene_) + " -o " + sh_quote(dir_ + "/o.orb") + " --deps " +
+                    sh_quote(dir_ + "/o.d")));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_FALSE(file_exists(dir_ + "/o.d"));
+}
+
+TEST_F(Orreryc, VerbosePrintsStagesAndCounts) {
+    const std::string out = dir_ + "/out.orb";
+    const test::CommandResult r = run(orreryc("-v " + sh_quote(scene_) + " -o " + sh_quote(out)));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const size_t size = static_cast<size_t>(fs::file_size(out));
+    EXPECT_TRUE(contains(r.output, out + ": " + std::to_string(size) + " bytes")) << r.output;
+    size_t last = 0;
+    for (const char* stage :
+         {"read XML", "resolve and tessellate models", "cook textures and materials", "flatten",
+          "optimise and pack geometry", "frame camera, build command list", "serialise blob"}) {
+        const size_t at = r.output.find(stage);
+        EXPECT_NE(at, std::string::npos) << stage << "\n" << r.output;
+        if (at == std::string::npos) continue;
+        EXPECT_GE(at, last) << stage << " out of order\n" << r.output;
+        last = at;
+    }
+    EXPECT_TRUE(contains(r.output, " ms")) << r.output;
+    EXPECT_TRUE(contains(r.output, "nodes 1 (0 animated), meshes 2")) << r.output;
+    EXPECT_TRUE(contains(r.output, "draws 3")) << r.output;
+    EXPECT_TRUE(contains(r.output, "textures 1, lights 1")) << r.output;
+    EXPECT_TRUE(contains(r.output, "texels " + std::to_string((16 + 4 + 1) * 4) + " B"))
+        << r.output;
+    // Without -v, nothing.
+    const test::CommandResult quiet = run(orreryc(sh_quote(scene_) + " -o " + sh_quote(out)));
+    EXPECT_EQ(quiet.status, 0);
+    EXPECT_EQ(quiet.output, "");
+}
+
+// The blob's window width, or 0 when there is no valid blob.
+uint32_t blob_width(const std::string& path) {
+    std::string error;
+    std::optional<Blob> blob = load_blob(path, error);
+    return blob ? blob->scene->window()->width() : 0;
+}
+
+uint32_t blob_vertices(const std::string& path) {
+    std::string error;
+    std::optional<Blob> blob = load_blob(path, error);
+    return blob ? blob->scene->vertices()->size() : 0;
+}
+
+// Rewrites `path` with `text` and moves its modification time a second past the old one.
+void touch_with(const std::string& path, const std::string& text) {
+    const fs::file_time_type before = fs::last_write_time(path);
+    write_text(path, text);
+    fs::last_write_time(path,
+                        std::max(before + std::chrono::seconds(1), fs::last_write_time(path)));
+}
+
+TEST_F(Orreryc, WatchRecompilesOnChange) {
+    const std::string out = dir_ + "/out.orb";
+    Background watch(orreryc("--watch " + sh_quote(scene_) + " -o " + sh_quote(out)),
+                     dir_ + "/watch.log");
+    ASSERT_TRUE(watch.started());
+    ASSERT_TRUE(wait_for([&] { return blob_width(out) == 320; }, 10.0)) << watch.output();
+    const uint32_t vertices = blob_vertices(out);
+
+    // The scene changes.
+    touch_with(scene_, scene_xml(400));
+    EXPECT_TRUE(wait_for([&] { return blob_width(out) == 400; }, 5.0))
+        << "width " << blob_width(out) << "\n"
+        << watch.output();
+
+    // A model it uses changes.
+    touch_with(dir_ + "/my model.3d", format_3d(make_box(1.0f, 5), "a finer box"));
+    EXPECT_TRUE(wait_for([&] { return blob_vertices(out) > vertices; }, 5.0))
+        << "vertices " << blob_vertices(out) << "\n"
+        << watch.output();
+
+    // A broken scene: the blob goes, the watch goes on; fixed, the blob comes back.
+    touch_with(scene_, "<world><group>\n");
+    EXPECT_TRUE(wait_for([&] { return !file_exists(out); }, 5.0)) << watch.output();
+    EXPECT_TRUE(watch.running()) << watch.output();
+    touch_with(scene_, scene_xml(500));
+    EXPECT_TRUE(wait_for([&] { return blob_width(out) == 500; }, 5.0)) << watch.output();
+    EXPECT_TRUE(watch.running()) << watch.output();
+    watch.stop();
+    const std::string log = read_text(dir_ + "/watch.log");
+    EXPECT_TRUE(contains(log, "compiled " + scene_)) << log;
+    EXPECT_TRUE(contains(log, "failed " + scene_)) << log;
+}
+
+// =============================================================================================
+// 7. The window, under Xvfb
+
+struct Picture {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgba;
+};
+
+std::optional<Picture> decode(const std::string& path) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    if (!data) return std::nullopt;
+    Picture p;
+    p.width = w;
+    p.height = h;
+    p.rgba.assign(data, data + size_t(w) * h * 4);
+    stbi_image_free(data);
+    return p;
+}
+
+// The start of a command line that runs the rest under a fresh Xvfb with Mesa's GLX (llvmpipe),
+// for at most 60 s. Each call starts looking for a free display at another number, so that
+// tests (or test runs) side by side do not race for the same one.
+std::string xvfb() {
+    static int calls = 0;
+    const int first = 100 + static_cast<int>((getpid() * 37 + 11 * calls++) % 4000);
+    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout 60 xvfb-run -a -n " + std::to_string(first) +
+           " -s \"-screen 0 1280x1024x24\" ";
+}
+
+const char* const kLitScene = R"(<world>
+<window width="320" height="240" />
+<camera><position x="4" y="3" z="5" /><lookAt x="0" y="0" z="0" /></camera>
+<lights><light type="point" posX="5" posY="8" posZ="4" /></lights>
+<group>
+<models>
+<model file="sphere_1_16_12.3d"><texture file="tex.png" /></model>
+</models>
+<group>
+<transform><rotate time="4" x="0" y="1" z="0" /><translate x="2" y="0" z="0" /></transform>
+<models><model file="box_1_1.3d"><color><diffuse R="200" G="60" B="40" /></color></model></models>
+</group>
+</group>
+</world>
+)";
+
+const char* const kWireScene = R"(<world>
+<window width="300" height="200" />
+<camera><position x="3" y="4" z="6" /><lookAt x="0" y="0" z="0" /></camera>
+<group>
+<models><model file="sphere_1_12_8.3d" /><model file="box_2_1.3d" /></models>
+</group>
+</world>
+)";
+
+// Pixels of `a` and `b` (the same size) that differ by more than 2 in some channel.
+struct Difference {
+    size_t pixels = 0, differing = 0;
+    int worst = 0;
+};
+
+Difference compare(const Picture& a, const Picture& b) {
+    Difference d;
+    d.pixels = a.rgba.size() / 4;
+    for (size_t i = 0; i < a.rgba.size(); i += 4) {
+        int most = 0;
+        for (size_t k = 0; k < 4; ++k)
+            most = std::max(most, std::abs(a.rgba[i + k] - b.rgba[i + k]));
+        d.worst = std::max(d.worst, most);
+        d.differing += most > 2;
+    }
+    return d;
+}
+
+// Pixels the same colour as the top-left one.
+size_t background_pixels(const Picture& p) {
+    size_t n = 0;
+    for (size_t i = 0; i < p.rgba.size(); i += 4)
+        n += std::equal(p.rgba.begin() + i, p.rgba.begin() + i + 3, p.rgba.begin());
+    return n;
+}
+
+class Window : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        if (!on_path("xvfb-run")) GTEST_SKIP() << "xvfb-run is not on PATH";
+        dir_ = test_dir();
+    }
+    std::string compile(const std::string& name, const std::string& xml) {
+        write_text(dir_ + "/" + name + ".xml", xml);
+        const std::string blob = dir_ + "/" + name + ".orb";
+        const test::CommandResult r =
+            run(sh_quote(bin_path("orreryc")) + " " + sh_quote(dir_ + "/" + name + ".xml") +
+                " -o " + sh_quote(blob));
+        EXPECT_EQ(r.status, 0) << r.output;
+        return blob;
+    }
+    // The viewer's third frame, through its screenshot.
+    std::optional<Picture> view(const std::string& blob, const std::string& options,
+                                const std::string& shot) {
+        const test::CommandResult v =
+            run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+                " --screenshot " + sh_quote(shot) + " --screenshot-after 3 " + options);
+        EXPECT_EQ(v.status, 0) << v.output;
+        EXPECT_TRUE(contains(v.output, "screenshot: " + shot)) << v.output;
+        EXPECT_TRUE(contains(v.output, "controls")) << v.output;
+        return decode(shot);
+    }
+    std::optional<Picture> render(const std::string& blob, const std::string& options,
+                                  const std::string& png) {
+        const test::CommandResult h = run(sh_quote(bin_path("orrery")) + " render " +
+                                          sh_quote(blob) + " -o " + sh_quote(png) + " " + options);
+        EXPECT_EQ(h.status, 0) << h.output;
+        return decode(png);
+    }
+    void expect_same(const Picture& a, const Picture& b) {
+        ASSERT_EQ(a.width, b.width);
+        ASSERT_EQ(a.height, b.height);
+        const Difference d = compare(a, b);
+        EXPECT_LE(d.differing, d.pixels / 1000)
+            << d.differing << " of " << d.pixels << " pixels differ by more than 2 (worst "
+            << d.worst << ")";
+    }
+    void screenshot_matches_render(const std::string& blob) {
+        const std::optional<Picture> shot = view(blob, "--axes --paused", blob + ".shot.png");
+        const std::optional<Picture> ref = render(blob, "--axes", blob + ".ref.png");
+        ASSERT_TRUE(shot);
+        ASSERT_TRUE(ref);
+        expect_same(*shot, *ref);
+        EXPECT_LT(background_pixels(*shot), shot->rgba.size() / 4 * 98 / 100)
+            << "the screenshot is nearly all background";
+        // The comparison can tell frames apart: without the axes is another picture.
+        const std::optional<Picture> no_axes = render(blob, "", blob + ".noaxes.png");
+        ASSERT_TRUE(no_axes);
+        EXPECT_GT(compare(*shot, *no_axes).differing, shot->rgba.size() / 4 / 1000);
+    }
+    std::string dir_;
+};
+
+TEST_F(Window, LitTexturedScreenshotMatchesHeadlessRender) {
+    write_png_texture(dir_ + "/tex.png", 16, 16);
+    const std::string blob = compile("lit", kLitScene);
+    screenshot_matches_render(blob);
+    // The window had the scene's size.
+    const std::optional<Picture> shot = decode(blob + ".shot.png");
+    ASSERT_TRUE(shot);
+    EXPECT_EQ(shot->width, 320);
+    EXPECT_EQ(shot->height, 240);
+}
+
+TEST_F(Window, WireframeScreenshotMatchesHeadlessRender) {
+    const std::string blob = compile("wire", kWireScene);
+    screenshot_matches_render(blob);
+    const std::optional<Picture> shot = decode(blob + ".shot.png");
+    ASSERT_TRUE(shot);
+    EXPECT_EQ(shot->width, 300);
+    EXPECT_EQ(shot->height, 200);
+}
+
+TEST_F(Window, StartTimeIsTheFrameTime) {
+    write_png_texture(dir_ + "/tex.png", 16, 16);
+    const std::string blob = compile("lit", kLitScene);
+    const std::optional<Picture> shot = view(blob, "--time 1.5 --paused", dir_ + "/shot.png");
+    const std::optional<Picture> ref = render(blob, "--time 1.5", dir_ + "/ref.png");
+    const std::optional<Picture> at_zero = render(blob, "--time 0", dir_ + "/zero.png");
+    ASSERT_TRUE(shot && ref && at_zero);
+    expect_same(*shot, *ref);
+    // The box has gone a third of the way round: another picture.
+    EXPECT_GT(compare(*shot, *at_zero).differing, shot->rgba.size() / 4 / 1000);
+}
+
+TEST_F(Window, BadBlobIsRefusedBeforeOpeningAWindow) {
+    write_text(dir_ + "/bad.orb", "garbage, not a blob, long enough to have a header");
+    const test::CommandResult r =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(dir_ + "/bad.orb"));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "not an Orrery blob")) << r.output;
+}
+
+TEST_F(Window, WatchReloadsAndSurvivesABadBlob) {
+    if (!on_path("stdbuf")) GTEST_SKIP() << "stdbuf is not on PATH";
+    const std::string blob = compile("watched", window_scene(320, 240));
+    const std::string second = compile_xml(dir_ + "/second.xml", window_scene(200, 100));
+    ASSERT_FALSE(second.empty());
+    // stdbuf: the viewer's stdout goes to a file, line by line, so it can be read while it runs.
+    Background viewer(xvfb() + "stdbuf -oL " + sh_quote(bin_path("orrery")) + " view " +
+                          sh_quote(blob) + " --watch --paused --screenshot-after 100000000",
+                      dir_ + "/viewer.log");
+    ASSERT_TRUE(viewer.started());
+    ASSERT_TRUE(wait_for([&] { return contains(viewer.output(), "controls"); }, 30.0))
+        << viewer.output();
+
+    replace_file(blob, second, fs::last_write_time(blob) + std::chrono::seconds(1));
+    EXPECT_TRUE(wait_for([&] { return contains(viewer.output(), "reloaded " + blob); }, 5.0))
+        << viewer.output();
+
+    replace_file(blob, "not a blob at all, and long enough to have a header",
+                 fs::last_write_time(blob) + std::chrono::seconds(1));
+    EXPECT_TRUE(wait_for(
+        [&] { return contains(viewer.output(), "still showing the previous version"); }, 5.0))
+        << viewer.output();
+    const std::string log = viewer.output();
+    EXPECT_TRUE(contains(log, blob + ": error: not an Orrery blob")) << log;
+    // Still running, on the old blob.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_TRUE(viewer.running()) << viewer.output();
+    viewer.stop();
+}
+
+// The same in the viewer: a bad blob written over the watched file in place is reported and
+// the viewer goes on drawing the previous version.
+TEST_F(Window, WatchSurvivesABadBlobWrittenInPlace) {
+    if (!on_path("stdbuf")) GTEST_SKIP() << "stdbuf is not on PATH";
+    const std::string blob =
+        compile("inplace", "<world>\n<window width=\"200\" height=\"150\" />\n<group>\n"
+                           "<models><model file=\"sphere_1_32_32.3d\" /></models>\n"
+                           "</group>\n</world>\n");
+    Background viewer(xvfb() + "stdbuf -oL " + sh_quote(bin_path("orrery")) + " view " +
+                          sh_quote(blob) + " --watch --screenshot-after 100000000",
+                      dir_ + "/viewer.log");
+    ASSERT_TRUE(viewer.started());
+    ASSERT_TRUE(wait_for([&] { return contains(viewer.output(), "controls"); }, 30.0))
+        << viewer.output();
+    const fs::file_time_type stamp = fs::last_write_time(blob);
+    write_text(blob, "garbage written in place, as cp or a shell redirection does\n");
+    fs::last_write_time(blob, stamp + std::chrono::seconds(1));
+    const auto reported = [&] {
+        return contains(viewer.output(), "still showing the previous version");
+    };
+    wait_for([&] { return reported() || !viewer.running(); }, 5.0);
+    EXPECT_TRUE(reported()) << viewer.output();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_TRUE(viewer.running()) << "the viewer died\n" << viewer.output();
+    viewer.stop();
+}
+
+} // namespace
+} // namespace orrery

@@ -28,6 +28,7 @@ CookedAppearance cook_appearance(const Scene& scene, Diagnostics& diagnostics) {
             return found->second;
         std::ifstream in(path, std::ios::binary);
         if (!in || !fs::is_regular_file(path, ec)) {
+            out.missing.push_back(path.string());
             diagnostics.error(scene.path, model.texture_line,
                               "cannot find the texture '" + model.texture + "' (looked for " +
                                   path.string() + ")");

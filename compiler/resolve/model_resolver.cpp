@@ -186,6 +186,8 @@ ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics) {
             continue;
         }
 
+        // A file of this name, created later, would take the place of the course name.
+        out.missing.push_back(path.string());
         PrimitiveSpec spec;
         if (parse_course_model_name(model.file, scene_dir.string(), spec, error))
             mesh = mesh_for_spec(model, spec);

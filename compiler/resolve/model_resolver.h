@@ -22,6 +22,7 @@ struct ResolvedModels {
     std::vector<std::string> keys;   // what each mesh was made from, e.g. "sphere 1 10 10"
     std::vector<int> model_mesh;     // per Scene::models entry; -1 where it failed
     std::vector<std::string> inputs; // every file read, for dependency tracking
+    std::vector<std::string> missing; // files looked for and not found (a watch waits for them)
 };
 
 // Parses a course model name: "cone_1_2_4_3.3d" (any primitive and its parameters),

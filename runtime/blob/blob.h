@@ -18,6 +18,10 @@ namespace orrery {
 class MappedFile {
   public:
     static std::optional<MappedFile> open(const std::string& path, std::string& error);
+    // The file's bytes copied into private, page-aligned memory: for a file that may be
+    // rewritten in place while it is in use (a watched blob), which would change or cut short
+    // a mapping of it under the reader.
+    static std::optional<MappedFile> read_copy(const std::string& path, std::string& error);
     MappedFile(MappedFile&& other) noexcept;
     MappedFile& operator=(MappedFile&& other) noexcept;
     MappedFile(const MappedFile&) = delete;
@@ -43,7 +47,14 @@ struct Blob {
     const fb::Scene* scene = nullptr; // points into `file`; valid while the Blob lives
 };
 
-// Maps and verifies `path`. On failure sets `error` to what is wrong (without the path).
-std::optional<Blob> load_blob(const std::string& path, std::string& error);
+enum class LoadMode {
+    Map, // mmap the file: no copy (the file must not be rewritten in place while in use)
+    Copy // read it into memory: safe against in-place rewrites (live reload)
+};
+
+// Maps (or copies) and verifies `path`. On failure sets `error` to what is wrong (without
+// the path).
+std::optional<Blob> load_blob(const std::string& path, std::string& error,
+                              LoadMode mode = LoadMode::Map);
 
 } // namespace orrery

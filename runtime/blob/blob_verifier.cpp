@@ -237,8 +237,9 @@ std::string verify_blob(const uint8_t* data, size_t size) {
     return {};
 }
 
-std::optional<Blob> load_blob(const std::string& path, std::string& error) {
-    std::optional<MappedFile> file = MappedFile::open(path, error);
+std::optional<Blob> load_blob(const std::string& path, std::string& error, LoadMode mode) {
+    std::optional<MappedFile> file = mode == LoadMode::Map ? MappedFile::open(path, error)
+                                                           : MappedFile::read_copy(path, error);
     if (!file) return std::nullopt;
     error = verify_blob(file->data(), file->size());
     if (!error.empty()) return std::nullopt;

@@ -36,6 +36,46 @@ std::optional<MappedFile> MappedFile::open(const std::string& path, std::string&
     return MappedFile(static_cast<const uint8_t*>(p), static_cast<size_t>(st.st_size));
 }
 
+std::optional<MappedFile> MappedFile::read_copy(const std::string& path, std::string& error) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        error = std::string("cannot open: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        error = "not a regular file";
+        ::close(fd);
+        return std::nullopt;
+    }
+    if (st.st_size == 0) {
+        ::close(fd);
+        error = "the file is empty, not a blob";
+        return std::nullopt;
+    }
+    const size_t size = static_cast<size_t>(st.st_size);
+    void* p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) {
+        ::close(fd);
+        error = std::string("cannot allocate: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    size_t done = 0;
+    while (done < size) {
+        const ssize_t n = ::read(fd, static_cast<uint8_t*>(p) + done, size - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        done += static_cast<size_t>(n);
+    }
+    ::close(fd);
+    if (done != size) {
+        munmap(p, size);
+        error = "the file changed while it was read";
+        return std::nullopt;
+    }
+    return MappedFile(static_cast<const uint8_t*>(p), size);
+}
+
 MappedFile::MappedFile(MappedFile&& other) noexcept : data_(other.data_), size_(other.size_) {
     other.data_ = nullptr;
     other.size_ = 0;

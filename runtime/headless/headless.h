@@ -38,6 +38,23 @@ struct Image {
     const uint8_t* pixel(int x, int y) const { return &rgba[(size_t(y) * width + x) * 4]; }
 };
 
+// An offscreen colour + depth framebuffer for the current context, deleted with the object.
+class OffscreenTarget {
+public:
+    OffscreenTarget(int width, int height);
+    ~OffscreenTarget();
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+    bool complete() const;
+    void bind() const; // as the draw and read framebuffer
+
+private:
+    uint32_t fbo_ = 0, color_ = 0, depth_ = 0;
+};
+
+// Reads the current read framebuffer's width×height pixels, flipped to top row first.
+Image read_pixels(int width, int height);
+
 struct RenderRequest {
     int width = 0; // 0: the blob's window size
     int height = 0;

@@ -8,31 +8,48 @@
 #include <cstring>
 
 namespace orrery {
-namespace {
 
-// An offscreen colour + depth target, deleted with its scope.
-struct Framebuffer {
-    GLuint fbo = 0, color = 0, depth = 0;
-    Framebuffer(int width, int height) {
-        glCreateRenderbuffers(1, &color);
-        glNamedRenderbufferStorage(color, GL_RGBA8, width, height);
-        glCreateRenderbuffers(1, &depth);
-        glNamedRenderbufferStorage(depth, GL_DEPTH_COMPONENT24, width, height);
-        glCreateFramebuffers(1, &fbo);
-        glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-        glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    }
-    ~Framebuffer() {
-        glDeleteFramebuffers(1, &fbo);
-        glDeleteRenderbuffers(1, &color);
-        glDeleteRenderbuffers(1, &depth);
-    }
-    bool complete() const {
-        return glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    }
-};
+OffscreenTarget::OffscreenTarget(int width, int height) {
+    glCreateRenderbuffers(1, &color_);
+    glNamedRenderbufferStorage(color_, GL_RGBA8, width, height);
+    glCreateRenderbuffers(1, &depth_);
+    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, width, height);
+    glCreateFramebuffers(1, &fbo_);
+    glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+    glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+}
 
-} // namespace
+OffscreenTarget::~OffscreenTarget() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &color_);
+    glDeleteRenderbuffers(1, &depth_);
+}
+
+bool OffscreenTarget::complete() const {
+    return glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void OffscreenTarget::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
+
+Image read_pixels(int width, int height) {
+    Image image;
+    image.width = width;
+    image.height = height;
+    image.rgba.resize(size_t(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    // GL's rows run bottom-up; images run top-down.
+    const size_t row = size_t(width) * 4;
+    std::vector<uint8_t> swap(row);
+    for (int y = 0; y < height / 2; ++y) {
+        uint8_t* top = &image.rgba[size_t(y) * row];
+        uint8_t* bottom = &image.rgba[size_t(height - 1 - y) * row];
+        std::memcpy(swap.data(), top, row);
+        std::memcpy(top, bottom, row);
+        std::memcpy(bottom, swap.data(), row);
+    }
+    return image;
+}
 
 std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderRequest& request,
                                          std::string& error) {
@@ -42,13 +59,13 @@ std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderReq
     std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
     if (!renderer) return std::nullopt;
 
-    Framebuffer target(width, height);
+    OffscreenTarget target(width, height);
     if (!target.complete()) {
         error = "cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
                 " offscreen framebuffer";
         return std::nullopt;
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+    target.bind();
 
     const CameraPose pose = scene_camera_pose(*scene.camera());
     FrameParams params;
@@ -67,24 +84,8 @@ std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderReq
     RenderResult result;
     result.draw_calls = stats.draw_calls;
     result.triangles = stats.triangles;
-    Image& image = result.image;
-    image.width = width;
-    image.height = height;
-    image.rgba.resize(size_t(width) * height * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    result.image = read_pixels(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-
-    // GL's rows run bottom-up; images run top-down.
-    const size_t row = size_t(width) * 4;
-    std::vector<uint8_t> swap(row);
-    for (int y = 0; y < height / 2; ++y) {
-        uint8_t* top = &image.rgba[size_t(y) * row];
-        uint8_t* bottom = &image.rgba[size_t(height - 1 - y) * row];
-        std::memcpy(swap.data(), top, row);
-        std::memcpy(top, bottom, row);
-        std::memcpy(bottom, swap.data(), row);
-    }
     return result;
 }
 

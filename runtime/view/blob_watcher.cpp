@@ -21,7 +21,7 @@ BlobWatcher::Event BlobWatcher::poll(double now, std::unique_ptr<Blob>& blob, st
     if (t == stamp_) return Event::None;
     stamp_ = t;
     std::string why;
-    std::optional<Blob> loaded = load_blob(path_, why);
+    std::optional<Blob> loaded = load_blob(path_, why, LoadMode::Copy);
     if (!loaded) {
         error = path_ + ": error: " + why + " (still showing the previous version)";
         return Event::Failed;

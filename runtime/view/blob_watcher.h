@@ -1,5 +1,7 @@
 // Live reload: notices when a blob file changes and loads the new version, verified, without
-// touching GL. A bad new blob is reported and the caller keeps drawing the old one.
+// touching GL. A bad new blob is reported and the caller keeps drawing the old one. Blobs are
+// read into memory rather than mapped, so a file rewritten in place cannot change or cut short
+// the version on screen.
 #pragma once
 
 #include "blob/blob.h"

@@ -26,7 +26,8 @@ glm::vec3 direction(const glm::vec3& up, float yaw, float pitch) {
 
 void angles_of(const glm::vec3& up, const glm::vec3& dir, float& yaw, float& pitch) {
     const glm::vec3 local = glm::inverse(frame_of(up)) * glm::normalize(dir);
-    pitch = std::asin(std::clamp(local.y, -1.0f, 1.0f));
+    // atan2 keeps its precision near the poles, where asin loses it.
+    pitch = std::atan2(local.y, std::hypot(local.x, local.z));
     yaw = std::atan2(local.x, local.z);
 }
 

@@ -78,7 +78,9 @@ ViewerState& state_of(GLFWwindow* window) {
 void switch_camera(ViewerState& s) {
     // Switch without a jump: the new camera starts where the old one is.
     if (s.mode == CameraMode::Fps) {
-        s.orbit = OrbitCamera::from_pose({s.fps.position, s.orbit.target, s.fps.up});
+        // Orbit what the FPS camera looks at, as far ahead as the orbit camera last was.
+        const glm::vec3 target = s.fps.position + s.orbit.distance * s.fps.forward();
+        s.orbit = OrbitCamera::from_pose({s.fps.position, target, s.fps.up});
         s.mode = CameraMode::Orbit;
     } else {
         s.fps = FpsCamera::from_pose(s.orbit.pose());
@@ -87,9 +89,11 @@ void switch_camera(ViewerState& s) {
     std::cout << (s.mode == CameraMode::Fps ? "camera: FPS\n" : "camera: orbit\n");
 }
 
-void set_fullscreen(ViewerState& s, bool on) {
+// Returns false when there is no monitor to go fullscreen on.
+bool set_fullscreen(ViewerState& s, bool on) {
     GLFWmonitor* monitor = glfwGetPrimaryMonitor();
-    if (on && monitor) {
+    if (on && !monitor) return false;
+    if (on) {
         glfwGetWindowPos(s.window, &s.windowed[0], &s.windowed[1]);
         glfwGetWindowSize(s.window, &s.windowed[2], &s.windowed[3]);
         const GLFWvidmode* mode = glfwGetVideoMode(monitor);
@@ -98,6 +102,7 @@ void set_fullscreen(ViewerState& s, bool on) {
         glfwSetWindowMonitor(s.window, nullptr, s.windowed[0], s.windowed[1],
                              std::max(s.windowed[2], 64), std::max(s.windowed[3], 64), 0);
     }
+    return true;
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int) {
@@ -107,7 +112,8 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
     if (apply_action(binding, s.toggles, s.clock)) {
         if (s.toggles.vsync != vsync) glfwSwapInterval(s.toggles.vsync ? 1 : 0);
-        if (s.toggles.fullscreen != fullscreen) set_fullscreen(s, s.toggles.fullscreen);
+        if (s.toggles.fullscreen != fullscreen && !set_fullscreen(s, s.toggles.fullscreen))
+            s.toggles.fullscreen = fullscreen;
         return;
     }
     switch (binding.action) {
@@ -201,17 +207,8 @@ std::string next_screenshot_path(ViewerState& s) {
 
 // Reads the frame just drawn (before the swap) and writes it as a PNG.
 void take_screenshot(ViewerState& s, int width, int height) {
-    Image image;
-    image.width = width;
-    image.height = height;
-    image.rgba.resize(size_t(width) * height * 4);
     glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-    const size_t row = size_t(width) * 4;
-    for (int y = 0; y < height / 2; ++y)
-        std::swap_ranges(image.rgba.begin() + y * row, image.rgba.begin() + (y + 1) * row,
-                         image.rgba.begin() + (height - 1 - y) * row);
+    const Image image = read_pixels(width, height);
     const std::string path = next_screenshot_path(s);
     std::string error;
     if (write_png(path, image, error))

@@ -20,8 +20,6 @@ namespace orrery::conformance {
 
 // Decodes a PNG (or any format stb_image reads) as RGBA8, top row first.
 std::optional<Image> read_image(const std::string& path, std::string& error);
-// Encodes `image` as a PNG.
-bool write_image(const std::string& path, const Image& image, std::string& error);
 
 // ---- references (reference_crop.cpp) ----
 

@@ -140,7 +140,7 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     }
     side = side_by_side(reference, frame->image);
     r.image = name + ".png";
-    if (!write_image((out_dir / r.image).string(), side, error)) {
+    if (!write_png((out_dir / r.image).string(), side, error)) {
         std::cerr << (out_dir / r.image).string() << ": warning: " << error << "\n";
         r.image.clear();
     }
@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     const fs::path out_dir(output);
     std::string summary_png = "summary.png";
     if (thumbnails.empty() ||
-        !write_image((out_dir / summary_png).string(), contact_sheet(thumbnails, 2), error)) {
+        !write_png((out_dir / summary_png).string(), contact_sheet(thumbnails, 2), error)) {
         if (!thumbnails.empty())
             std::cerr << (out_dir / summary_png).string() << ": warning: " << error << "\n";
         summary_png.clear();

@@ -1,5 +1,5 @@
-// The one translation unit with stb_image and stb_image_write compiled in. Both are static
-// here: the compiler (textures) and the runtime (screenshots) have copies of their own.
+// The one translation unit of the tool with stb_image compiled in (static: the compiler's
+// texture cooking has its own). PNGs are written with the runtime's orrery::write_png.
 #include "conformance.h"
 
 #if defined(__GNUC__)
@@ -12,16 +12,11 @@
 #endif
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
 #include <stb_image.h>
-#include <stb_image_write.h>
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
 
-#include <cstdio>
-#include <filesystem>
 
 namespace orrery::conformance {
 
@@ -39,26 +34,6 @@ std::optional<Image> read_image(const std::string& path, std::string& error) {
     image.rgba.assign(pixels, pixels + size_t(width) * height * 4);
     stbi_image_free(pixels);
     return image;
-}
-
-bool write_image(const std::string& path, const Image& image, std::string& error) {
-    // Encode beside the target and rename, so that a failed write leaves no partial image.
-    const std::string temp = path + ".tmp";
-    if (image.width <= 0 || image.height <= 0 ||
-        !stbi_write_png(temp.c_str(), image.width, image.height, 4, image.rgba.data(),
-                        image.width * 4)) {
-        error = "cannot write the PNG";
-        std::remove(temp.c_str());
-        return false;
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        error = "cannot write the PNG: " + ec.message();
-        std::remove(temp.c_str());
-        return false;
-    }
-    return true;
 }
 
 } // namespace orrery::conformance
