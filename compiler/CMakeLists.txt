@@ -1,3 +1,7 @@
+# orrery_stb_image: the one copy of stb_image's decoder (never linked by the runtime).
+add_library(orrery_stb_image STATIC cook/stb_image_impl.cpp)
+target_link_libraries(orrery_stb_image PUBLIC orrery_stb)
+
 # orrery_compiler: XML front-end, geometry, flattening and packing (everything offline).
 add_library(orrery_compiler STATIC
     ir/diagnostics.cpp
@@ -32,7 +36,7 @@ target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
     PUBLIC orrery_glm
-    PRIVATE orrery_schema orrery_animation orrery_stb tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
+    PRIVATE orrery_schema orrery_animation orrery_stb_image tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
             orrery_warnings)
 
 add_executable(orreryc orreryc.cpp)

@@ -41,7 +41,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     CookedAppearance appearance = cook_appearance(scene, diagnostics);
     clock.mark("cook textures and materials");
     result.inputs.insert(result.inputs.end(), appearance.inputs.begin(), appearance.inputs.end());
-    result.missing.insert(result.missing.end(), appearance.missing.begin(), appearance.missing.end());
+    result.missing.insert(result.missing.end(), appearance.missing.begin(),
+                          appearance.missing.end());
     if (diagnostics.has_errors()) return result;
 
     CompiledScene& out = result.scene;

@@ -18,11 +18,11 @@ struct StageTime {
 };
 
 struct CompileResult {
-    std::vector<StageTime> stages;   // how long each stage took, in order
-    std::vector<uint8_t> blob;       // empty when the compile failed
+    std::vector<StageTime> stages;    // how long each stage took, in order
+    std::vector<uint8_t> blob;        // empty when the compile failed
     std::vector<std::string> inputs;  // every file read: the scene, then models and images
     std::vector<std::string> missing; // files looked for and not there (watched, not deps)
-    CompiledScene scene;             // what went into the blob, for reporting
+    CompiledScene scene;              // what went into the blob, for reporting
 };
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics);

@@ -30,7 +30,8 @@ std::string depfile_text(const std::string& output, const std::vector<std::strin
         return out;
     };
     std::string text = escape(output) + ":";
-    for (const std::string& in : inputs) text += " \\\n  " + escape(in);
+    for (const std::string& in : inputs)
+        text += " \\\n  " + escape(in);
     return text + "\n";
 }
 
@@ -39,18 +40,20 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
     std::cout << o.output << ": " << r.blob.size() << " bytes\n";
     for (const orrery::StageTime& t : r.stages)
         std::printf("  %-32s %8.2f ms\n", t.stage, t.milliseconds);
-    std::cout << "  nodes " << s.flat.nodes.size() << " (" << s.flat.nodes.size() - s.flat.first_animated
-              << " animated), meshes " << s.geometry.meshes.size() << ", vertices "
-              << s.geometry.vertices.size() << ", triangles " << s.geometry.indices.size() / 3
-              << ", draws " << s.commands.draws.size() << ", batches "
-              << s.commands.batches.size() << ", materials " << s.materials.size()
-              << ", textures " << s.textures.size() << ", lights " << s.lights.size() << "\n";
+    std::cout << "  nodes " << s.flat.nodes.size() << " ("
+              << s.flat.nodes.size() - s.flat.first_animated << " animated), meshes "
+              << s.geometry.meshes.size() << ", vertices " << s.geometry.vertices.size()
+              << ", triangles " << s.geometry.indices.size() / 3 << ", draws "
+              << s.commands.draws.size() << ", batches " << s.commands.batches.size()
+              << ", materials " << s.materials.size() << ", textures " << s.textures.size()
+              << ", lights " << s.lights.size() << "\n";
     size_t texels = 0;
     for (const orrery::CookedTexture& t : s.textures)
-        for (const orrery::MipLevel& l : t.levels) texels += l.rgba.size();
+        for (const orrery::MipLevel& l : t.levels)
+            texels += l.rgba.size();
     std::cout << "  sections: vertices " << s.geometry.vertices.size() * 32 << " B, indices "
-              << s.geometry.indices.size() * 4 << " B, commands "
-              << s.commands.commands.size() * 20 << " B, texels " << texels << " B\n";
+              << s.geometry.indices.size() * 4 << " B, commands " << s.commands.commands.size() * 20
+              << " B, texels " << texels << " B\n";
 }
 
 // One compile. Returns the exit status and fills `watched` with every file it read or looked
@@ -61,13 +64,14 @@ int compile_once(const Options& o, std::vector<std::string>& watched) {
     watched = result.inputs;
     watched.insert(watched.end(), result.missing.begin(), result.missing.end());
     if (o.werror)
-        for (orrery::Diagnostic& d : diagnostics.items) d.severity = orrery::Severity::Error;
+        for (orrery::Diagnostic& d : diagnostics.items)
+            d.severity = orrery::Severity::Error;
     for (const orrery::Diagnostic& d : diagnostics.items)
         std::cerr << orrery::format_diagnostic(d) << "\n";
 
     std::string error;
-    const bool ok = !diagnostics.has_errors() &&
-                    orrery::write_file_atomically(o.output, result.blob, error);
+    const bool ok =
+        !diagnostics.has_errors() && orrery::write_file_atomically(o.output, result.blob, error);
     if (!ok) {
         if (!error.empty()) std::cerr << o.output << ": error: " << error << "\n";
         // A failed compile leaves no stale blob that a build or a viewer could mistake for
@@ -99,7 +103,8 @@ fs::file_time_type modified(const std::string& path) {
     std::vector<fs::file_time_type> stamps;
     auto snapshot = [&]() {
         stamps.clear();
-        for (const std::string& in : inputs) stamps.push_back(modified(in));
+        for (const std::string& in : inputs)
+            stamps.push_back(modified(in));
     };
     auto compile = [&]() {
         const auto start = std::chrono::steady_clock::now();
@@ -115,7 +120,8 @@ fs::file_time_type modified(const std::string& path) {
     for (;;) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
         bool changed = false;
-        for (size_t i = 0; i < inputs.size(); ++i) changed = changed || modified(inputs[i]) != stamps[i];
+        for (size_t i = 0; i < inputs.size(); ++i)
+            changed = changed || modified(inputs[i]) != stamps[i];
         if (changed) compile();
     }
 }

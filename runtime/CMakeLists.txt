@@ -1,5 +1,9 @@
 # orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
 # windowed front-ends. Links no compiler code, no XML parser and no image decoder.
+# orrery_stb_image_write: the one copy of stb_image_write (PNG output).
+add_library(orrery_stb_image_write STATIC headless/stb_image_write_impl.cpp)
+target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
+
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
     blob/blob_verifier.cpp
@@ -18,7 +22,7 @@ add_library(orrery_runtime STATIC
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm
-    PRIVATE PkgConfig::EPOXY glfw orrery_stb orrery_warnings)
+    PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
 
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

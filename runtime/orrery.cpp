@@ -108,8 +108,8 @@ int main(int argc, char** argv) {
     std::string error;
     // A watched blob may be rewritten in place: the viewer then keeps a copy, not a mapping.
     const bool watching = *view && viewer.watch;
-    std::optional<orrery::Blob> blob = orrery::load_blob(
-        input, error, watching ? orrery::LoadMode::Copy : orrery::LoadMode::Map);
+    std::optional<orrery::Blob> blob =
+        orrery::load_blob(input, error, watching ? orrery::LoadMode::Copy : orrery::LoadMode::Map);
     if (!blob) {
         std::cerr << input << ": error: " << error << "\n";
         return orrery::kExitBadInput;

@@ -65,3 +65,7 @@ add_test(NAME cmake_package_example
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package_test.sh ${CMAKE_BINARY_DIR}
             ${CMAKE_COMMAND})
 set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180)
+
+# The runtime's dependency rule, checked on the binary itself.
+add_test(NAME runtime_links_no_compiler_code
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_test.sh $<TARGET_FILE:orrery>)

@@ -28,7 +28,9 @@ inline std::string read_text(const std::string& path) {
     return out.str();
 }
 
-inline bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
+inline bool file_exists(const std::string& path) {
+    return std::ifstream(path).good();
+}
 
 struct CommandResult {
     int status = -1;    // the process's exit status
@@ -42,7 +44,8 @@ inline CommandResult run(const std::string& command) {
     if (!pipe) return result;
     char buffer[4096];
     size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        result.output.append(buffer, n);
     int raw = pclose(pipe);
     result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     return result;

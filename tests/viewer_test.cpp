@@ -18,20 +18,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#include <stb/stb_image_write.h>
-#define STB_IMAGE_IMPLEMENTATION
-#define STB_IMAGE_STATIC
 #include <stb/stb_image.h>
-#pragma GCC diagnostic pop
+#include <stb/stb_image_write.h>
 
 #include <gtest/gtest.h>
 
@@ -684,7 +672,8 @@ class Watcher : public ::testing::Test {
         stamp_ = fs::file_time_type::clock::now() - std::chrono::hours(1);
         replace_file(blob_path_, first_, stamp_);
         std::string error;
-        std::optional<Blob> loaded = load_blob(blob_path_, error, LoadMode::Copy); // as the viewer does when watching
+        std::optional<Blob> loaded =
+            load_blob(blob_path_, error, LoadMode::Copy); // as the viewer does when watching
         ASSERT_TRUE(loaded) << error;
         blob_ = std::make_unique<Blob>(std::move(*loaded));
     }

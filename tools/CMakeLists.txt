@@ -11,7 +11,7 @@ target_link_libraries(generator PRIVATE orrery_compiler orrery_cli orrery_warnin
 # texgen: the demo's procedural textures (stb_perlin), written into textures/.
 add_executable(texgen texgen.cpp)
 target_compile_definitions(texgen PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(texgen PRIVATE orrery_cli orrery_glm orrery_stb orrery_warnings)
+target_link_libraries(texgen PRIVATE orrery_cli orrery_glm orrery_stb_image_write orrery_warnings)
 
 # orrery_conformance: every course test compiled, rendered and scored against its reference
 # screenshot (tools/conformance runs it). The scoring is a library so that its tests link it.
@@ -25,7 +25,7 @@ target_include_directories(orrery_conformance_lib
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/orrery_conformance)
 target_link_libraries(orrery_conformance_lib
     PUBLIC orrery_runtime
-    PRIVATE orrery_stb orrery_warnings)
+    PRIVATE orrery_stb_image orrery_warnings)
 
 add_executable(orrery_conformance orrery_conformance/conformance_main.cpp)
 target_compile_definitions(orrery_conformance PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

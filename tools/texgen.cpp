@@ -9,20 +9,14 @@
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
 #pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wshadow"
 #endif
 #define STB_PERLIN_IMPLEMENTATION
-#include <stb_perlin.h>
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#include <stb_image_write.h>
+#include <stb_perlin.h> // only texgen uses it
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
+#include <stb_image_write.h>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -50,7 +44,9 @@ float turbulence(const glm::vec3& p, int octaves = 6) {
     return stb_perlin_turbulence_noise3(p.x, p.y, p.z, 2.0f, 0.5f, octaves);
 }
 
-Colour mix(const Colour& a, const Colour& b, float t) { return a + (b - a) * glm::clamp(t, 0.0f, 1.0f); }
+Colour mix(const Colour& a, const Colour& b, float t) {
+    return a + (b - a) * glm::clamp(t, 0.0f, 1.0f);
+}
 
 // Craters as dark floors with bright rims, at fixed pseudo-random places.
 struct Craters {
@@ -70,9 +66,12 @@ struct Craters {
     float relief(const glm::vec3& dir) const {
         float r = 0.0f;
         for (size_t i = 0; i < centres.size(); ++i) {
-            const float d = std::acos(glm::clamp(glm::dot(dir, centres[i]), -1.0f, 1.0f)) / radii[i];
-            if (d < 0.8f) r = std::min(r, -0.6f * (1.0f - d * d));
-            else if (d < 1.2f) r = std::max(r, 0.5f * (1.0f - std::abs(d - 1.0f) / 0.2f));
+            const float d =
+                std::acos(glm::clamp(glm::dot(dir, centres[i]), -1.0f, 1.0f)) / radii[i];
+            if (d < 0.8f)
+                r = std::min(r, -0.6f * (1.0f - d * d));
+            else if (d < 1.2f)
+                r = std::max(r, 0.5f * (1.0f - std::abs(d - 1.0f) / 0.2f));
         }
         return r;
     }
@@ -110,7 +109,8 @@ Colour earth(const glm::vec3& dir, float latitude) {
         c = mix(Colour(0.12f, 0.40f, 0.12f), Colour(0.55f, 0.45f, 0.25f), dry * (1.2f - polar));
     }
     if (polar > 0.78f + 0.05f * fbm(dir * 8.0f, 3)) c = Colour(0.92f, 0.95f, 0.98f);
-    const float cloud = glm::clamp(turbulence(dir * 2.5f + glm::vec3(7.0f), 6) * 1.8f - 0.85f, 0.0f, 1.0f);
+    const float cloud =
+        glm::clamp(turbulence(dir * 2.5f + glm::vec3(7.0f), 6) * 1.8f - 0.85f, 0.0f, 1.0f);
     return mix(c, Colour(1.0f), cloud * 0.85f);
 }
 
@@ -201,17 +201,19 @@ int main(int argc, char** argv) {
         {"moon.png", true, rocky({0.35f, 0.35f, 0.35f}, {0.75f, 0.75f, 0.72f}, 2, 70)},
         {"mars.png", false, mars},
         {"jupiter.png", false,
-         banded({{0.55f, 0.40f, 0.30f}, {0.85f, 0.75f, 0.62f}, {0.95f, 0.90f, 0.82f},
+         banded({{0.55f, 0.40f, 0.30f},
+                 {0.85f, 0.75f, 0.62f},
+                 {0.95f, 0.90f, 0.82f},
                  {0.70f, 0.50f, 0.35f}},
                 9.0f, 0.5f, 1.0f)},
         {"saturn.png", false,
-         banded({{0.75f, 0.65f, 0.45f}, {0.90f, 0.82f, 0.62f}, {0.82f, 0.72f, 0.52f}}, 12.0f,
-                0.25f, 2.0f)},
+         banded({{0.75f, 0.65f, 0.45f}, {0.90f, 0.82f, 0.62f}, {0.82f, 0.72f, 0.52f}}, 12.0f, 0.25f,
+                2.0f)},
         {"uranus.png", true,
          banded({{0.55f, 0.80f, 0.85f}, {0.62f, 0.86f, 0.90f}}, 6.0f, 0.1f, 3.0f)},
         {"neptune.png", true,
-         banded({{0.15f, 0.30f, 0.75f}, {0.25f, 0.45f, 0.90f}, {0.18f, 0.35f, 0.80f}}, 7.0f,
-                0.3f, 4.0f)},
+         banded({{0.15f, 0.30f, 0.75f}, {0.25f, 0.45f, 0.90f}, {0.18f, 0.35f, 0.80f}}, 7.0f, 0.3f,
+                4.0f)},
         {"rock.png", true, rocky({0.25f, 0.22f, 0.20f}, {0.55f, 0.50f, 0.45f}, 3, 40)},
         {"comet.png", true, ice},
     };

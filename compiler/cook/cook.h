@@ -40,9 +40,9 @@ struct CookedAppearance {
     std::vector<Material> materials;
     std::vector<CookedTexture> textures;
     std::vector<std::string> texture_sources; // per texture, the image file as written
-    std::vector<int> model_material; // per Scene::models entry
-    std::vector<std::string> inputs;  // image files read
-    std::vector<std::string> missing; // image files looked for and not found
+    std::vector<int> model_material;          // per Scene::models entry
+    std::vector<std::string> inputs;          // image files read
+    std::vector<std::string> missing;         // image files looked for and not found
 };
 
 // Decodes an image file and builds its mip chain. On failure returns an empty texture and

@@ -6,9 +6,9 @@
 #include <glm/vector_relational.hpp>
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -122,7 +122,8 @@ glm::vec3 border_point(std::array<glm::vec3, 4> q, int k, int t) {
     }
     const glm::vec4 w = bernstein(static_cast<float>(k) / static_cast<float>(t));
     glm::vec3 sum(0.0f);
-    for (int i = 0; i < 4; ++i) sum += w[i] * q[i];
+    for (int i = 0; i < 4; ++i)
+        sum += w[i] * q[i];
     return sum;
 }
 
@@ -226,8 +227,8 @@ Mesh tessellate_patches(const PatchSet& set, int tessellation) {
             const float u = a == row - 1 ? 1.0f : static_cast<float>(a) * step;
             for (uint32_t b = 0; b < row; ++b) {
                 const float v = b == row - 1 ? 1.0f : static_cast<float>(b) * step;
-                mesh.vertices.push_back({sample_position(p, static_cast<int>(a), static_cast<int>(b),
-                                                         tessellation, u, v),
+                mesh.vertices.push_back({sample_position(p, static_cast<int>(a),
+                                                         static_cast<int>(b), tessellation, u, v),
                                          unit_normal(p, u, v, scale),
                                          {v, 1.0f - u}});
             }
@@ -242,7 +243,6 @@ Mesh tessellate_patches(const PatchSet& set, int tessellation) {
             }
         }
     }
-
 
     // Store each distinct vertex once.
     std::vector<uint32_t> remap(mesh.vertices.size());

@@ -60,7 +60,8 @@ bool read_count(const char* begin, const char* stop, const char* keyword, uint64
     size_t length = std::strlen(keyword);
     if (line.compare(0, length, keyword) != 0) return false;
     const char* s = line.c_str() + length;
-    while (*s == ' ' || *s == '\t') ++s;
+    while (*s == ' ' || *s == '\t')
+        ++s;
     char* next = nullptr;
     errno = 0;
     unsigned long long value = std::strtoull(s, &next, 10);

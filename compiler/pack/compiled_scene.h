@@ -59,8 +59,8 @@ struct CommandList {
 };
 
 struct CompiledScene {
-    std::string source;                     // the scene file
-    std::vector<std::string> mesh_sources;  // per mesh, what it was made from
+    std::string source;                    // the scene file
+    std::vector<std::string> mesh_sources; // per mesh, what it was made from
     std::vector<std::string> texture_sources;
     Window window;
     Camera camera; // complete: defaults and framing already applied

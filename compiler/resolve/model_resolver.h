@@ -18,10 +18,10 @@
 namespace orrery {
 
 struct ResolvedModels {
-    std::vector<Mesh> meshes;        // one per distinct source
-    std::vector<std::string> keys;   // what each mesh was made from, e.g. "sphere 1 10 10"
-    std::vector<int> model_mesh;     // per Scene::models entry; -1 where it failed
-    std::vector<std::string> inputs; // every file read, for dependency tracking
+    std::vector<Mesh> meshes;         // one per distinct source
+    std::vector<std::string> keys;    // what each mesh was made from, e.g. "sphere 1 10 10"
+    std::vector<int> model_mesh;      // per Scene::models entry; -1 where it failed
+    std::vector<std::string> inputs;  // every file read, for dependency tracking
     std::vector<std::string> missing; // files looked for and not found (a watch waits for them)
 };
 

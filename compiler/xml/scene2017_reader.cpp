@@ -61,16 +61,6 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
     r.scene.models.push_back(model);
 }
 
-void read_models(ReaderContext& r, const XMLElement* models, int group) {
-    r.check_attributes(models, {});
-    for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        if (std::string(e->Name()) == "model")
-            read_model(r, e, group);
-        else
-            r.unknown_element(e, {"model"});
-    }
-}
-
 bool read_transform(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     const std::string name = e->Name();
     op.line = e->GetLineNum();
@@ -135,7 +125,7 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
                 continue;
             }
             first_models = c;
-            read_models(r, c, index);
+            read_model_list(r, c, index, read_model);
         } else if (name == "group") {
             children.push_back(c);
         } else if (name == "lights") {
@@ -169,7 +159,7 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene) {
             if (name == "model")
                 read_model(r, e, root_models);
             else
-                read_models(r, e, root_models);
+                read_model_list(r, e, root_models, read_model);
         } else {
             r.unknown_element(e, {"group", "lights", "model", "models"});
         }

@@ -91,6 +91,17 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return r.number(e, "angle", op.angle_degrees);
 }
 
+void read_model_list(ReaderContext& r, const XMLElement* models, int group,
+                     ModelReader read_model) {
+    r.check_attributes(models, {});
+    for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
+        if (std::string(e->Name()) == "model")
+            read_model(r, e, group);
+        else
+            r.unknown_element(e, {"model"});
+    }
+}
+
 bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
                        std::initializer_list<const char*> also_known) {
     const char* file = r.attribute(e, "file");

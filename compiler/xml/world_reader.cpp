@@ -152,16 +152,6 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
     r.scene.models.push_back(model);
 }
 
-void read_models(ReaderContext& r, const XMLElement* models, int group) {
-    r.check_attributes(models, {});
-    for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        if (std::string(e->Name()) == "model")
-            read_model(r, e, group);
-        else
-            r.unknown_element(e, {"model"});
-    }
-}
-
 void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     r.check_attributes(e, {});
     const int index = static_cast<int>(r.scene.groups.size());
@@ -178,7 +168,7 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
         if (name == "transform")
             read_transform(r, c, r.scene.groups[index]);
         else if (name == "models")
-            read_models(r, c, index);
+            read_model_list(r, c, index, read_model);
         else if (name == "lights")
             read_light_list(r, c, index);
         else if (name == "group")

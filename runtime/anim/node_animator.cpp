@@ -36,10 +36,15 @@ glm::mat4 NodeAnimator::prefix(uint32_t node_index, uint32_t op_count, double ti
     for (uint32_t k = 0; k < op_count; ++k) {
         const fb::AnimOp& op = *scene_.anim_ops()->Get(node.first_op() + k);
         switch (op.kind()) {
-        case fb::AnimOpKind::Matrix: m = m * to_glm(*scene_.matrices()->Get(op.index())); break;
-        case fb::AnimOpKind::Spin: m = m * anim::spin_matrix(to_glm(op.axis()), op.period(), time); break;
+        case fb::AnimOpKind::Matrix:
+            m = m * to_glm(*scene_.matrices()->Get(op.index()));
+            break;
+        case fb::AnimOpKind::Spin:
+            m = m * anim::spin_matrix(to_glm(op.axis()), op.period(), time);
+            break;
         case fb::AnimOpKind::Curve:
-            m = m * anim::curve_matrix(points + op.index(), op.count(), op.period(), op.align(), time);
+            m = m *
+                anim::curve_matrix(points + op.index(), op.count(), op.period(), op.align(), time);
             break;
         }
     }

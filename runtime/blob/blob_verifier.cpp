@@ -39,8 +39,8 @@ std::string verify_header(const fb::Scene& s) {
                ": compile the scene again with this orreryc";
     if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.meshes() || !s.nodes() ||
         !s.materials() || !s.draws() || !s.commands() || !s.batches() || !s.anim_ops() ||
-        !s.matrices() || !s.curve_points() || !s.lights() || !s.textures() ||
-        !s.texture_levels() || !s.texels())
+        !s.matrices() || !s.curve_points() || !s.lights() || !s.textures() || !s.texture_levels() ||
+        !s.texels())
         return "a required section is missing";
     const fb::Window& w = *s.window();
     if (w.width() < 1 || w.height() < 1 || w.width() > kMaxWindowSize ||
@@ -238,8 +238,8 @@ std::string verify_blob(const uint8_t* data, size_t size) {
 }
 
 std::optional<Blob> load_blob(const std::string& path, std::string& error, LoadMode mode) {
-    std::optional<MappedFile> file = mode == LoadMode::Map ? MappedFile::open(path, error)
-                                                           : MappedFile::read_copy(path, error);
+    std::optional<MappedFile> file =
+        mode == LoadMode::Map ? MappedFile::open(path, error) : MappedFile::read_copy(path, error);
     if (!file) return std::nullopt;
     error = verify_blob(file->data(), file->size());
     if (!error.empty()) return std::nullopt;

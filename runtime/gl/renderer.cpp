@@ -175,9 +175,9 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
 }
 
 Renderer::~Renderer() {
-    const GLuint buffers[] = {vertex_buffer_,   index_buffer_, draw_id_buffer_,
-                              command_buffer_,  world_buffer_, draw_buffer_,
-                              material_buffer_, frame_buffer_, light_buffer_, path_buffer_};
+    const GLuint buffers[] = {vertex_buffer_, index_buffer_, draw_id_buffer_,  command_buffer_,
+                              world_buffer_,  draw_buffer_,  material_buffer_, frame_buffer_,
+                              light_buffer_,  path_buffer_};
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
     const GLuint arrays[] = {vao_, empty_vao_, path_vao_};
     glDeleteVertexArrays(3, arrays);

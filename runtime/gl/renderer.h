@@ -31,10 +31,10 @@ struct FrameParams {
     bool axes = false; // X, Y, Z from −100 to 100 in red, green, blue
     Shading shading = Shading::Vertex;
     PolygonOverride polygon = PolygonOverride::Scene;
-    bool lighting = true;        // false: materials' own colours, no lights
-    uint32_t light_mask = 0xFF;  // bit i: light i on
-    bool normals = false;        // a short line along every vertex normal
-    bool paths = false;          // the Catmull-Rom curves animated nodes run along
+    bool lighting = true;       // false: materials' own colours, no lights
+    uint32_t light_mask = 0xFF; // bit i: light i on
+    bool normals = false;       // a short line along every vertex normal
+    bool paths = false;         // the Catmull-Rom curves animated nodes run along
 };
 
 struct FrameStats {

@@ -40,7 +40,7 @@ struct Image {
 
 // An offscreen colour + depth framebuffer for the current context, deleted with the object.
 class OffscreenTarget {
-public:
+  public:
     OffscreenTarget(int width, int height);
     ~OffscreenTarget();
     OffscreenTarget(const OffscreenTarget&) = delete;
@@ -48,7 +48,7 @@ public:
     bool complete() const;
     void bind() const; // as the draw and read framebuffer
 
-private:
+  private:
     uint32_t fbo_ = 0, color_ = 0, depth_ = 0;
 };
 

@@ -13,7 +13,9 @@ struct Section {
     size_t bytes;
 };
 
-template <typename T> size_t count_of(const flatbuffers::Vector<T>* v) { return v ? v->size() : 0; }
+template <typename T> size_t count_of(const flatbuffers::Vector<T>* v) {
+    return v ? v->size() : 0;
+}
 
 std::vector<Section> sections(const fb::Scene& s) {
     auto structs = [](const char* name, auto* v, size_t item) {
@@ -45,18 +47,24 @@ std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers:
 
 const char* op_name(fb::AnimOpKind kind) {
     switch (kind) {
-    case fb::AnimOpKind::Matrix: return "matrix";
-    case fb::AnimOpKind::Spin: return "spin";
-    case fb::AnimOpKind::Curve: return "curve";
+    case fb::AnimOpKind::Matrix:
+        return "matrix";
+    case fb::AnimOpKind::Spin:
+        return "spin";
+    case fb::AnimOpKind::Curve:
+        return "curve";
     }
     return "?";
 }
 
 const char* light_name(fb::LightType type) {
     switch (type) {
-    case fb::LightType::Point: return "point";
-    case fb::LightType::Directional: return "directional";
-    case fb::LightType::Spot: return "spot";
+    case fb::LightType::Point:
+        return "point";
+    case fb::LightType::Directional:
+        return "directional";
+    case fb::LightType::Spot:
+        return "spot";
     }
     return "?";
 }
@@ -80,7 +88,8 @@ std::string json_string(const std::string& text) {
 
 uint64_t triangle_count(const fb::Scene& s) {
     uint64_t total = 0;
-    for (const fb::DrawCommand* c : *s.commands()) total += c->count() / 3;
+    for (const fb::DrawCommand* c : *s.commands())
+        total += c->count() / 3;
     return total;
 }
 
@@ -109,7 +118,8 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
     out << file_size << " bytes, " << triangle_count(s) << " triangles drawn in "
         << s.batches()->size() << " batches\n\nsections:\n";
     for (const Section& section : sections(s))
-        out << "  " << section.name << ": " << section.count << " (" << section.bytes << " bytes)\n";
+        out << "  " << section.name << ": " << section.count << " (" << section.bytes
+            << " bytes)\n";
 
     out << "\nmeshes:\n";
     for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
@@ -129,22 +139,23 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
     for (uint32_t i = 0; i < s.textures()->size(); ++i) {
         const fb::Texture& t = *s.textures()->Get(i);
         const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
-        out << "  " << i << ": " << string_at(s.texture_sources(), i) << ", " << base.width()
-            << "x" << base.height() << ", " << t.level_count() << " levels (line "
-            << t.source_line() << ")\n";
+        out << "  " << i << ": " << string_at(s.texture_sources(), i) << ", " << base.width() << "x"
+            << base.height() << ", " << t.level_count() << " levels (line " << t.source_line()
+            << ")\n";
     }
     out << "\nlights:\n";
     for (const fb::Light* l : *s.lights())
         out << "  " << light_name(l->type()) << " at (" << l->position().x() << ", "
             << l->position().y() << ", " << l->position().z() << ") direction ("
-            << l->direction().x() << ", " << l->direction().y() << ", " << l->direction().z()
-            << ")" << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "")
-            << " (line " << l->source_line() << ")\n";
+            << l->direction().x() << ", " << l->direction().y() << ", " << l->direction().z() << ")"
+            << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "") << " (line "
+            << l->source_line() << ")\n";
 
     out << "\nnodes:\n";
     const std::vector<int> depth = node_depths(s);
     std::vector<std::vector<uint32_t>> draws_of(s.nodes()->size());
-    for (uint32_t i = 0; i < s.draws()->size(); ++i) draws_of[s.draws()->Get(i)->node()].push_back(i);
+    for (uint32_t i = 0; i < s.draws()->size(); ++i)
+        draws_of[s.draws()->Get(i)->node()].push_back(i);
     for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
         const fb::Node& n = *s.nodes()->Get(i);
         const std::string indent(2 + 2 * depth[i], ' ');
@@ -177,9 +188,9 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
     out << "{\n  \"format_version\": " << s.format_version()
         << ",\n  \"generator\": " << json_string(s.generator() ? s.generator()->str() : "")
         << ",\n  \"source\": " << json_string(s.source() ? s.source()->str() : "")
-        << ",\n  \"bytes\": " << file_size << ",\n  \"window\": {\"width\": "
-        << s.window()->width() << ", \"height\": " << s.window()->height()
-        << "},\n  \"triangles\": " << triangle_count(s) << ",\n  \"sections\": {";
+        << ",\n  \"bytes\": " << file_size << ",\n  \"window\": {\"width\": " << s.window()->width()
+        << ", \"height\": " << s.window()->height() << "},\n  \"triangles\": " << triangle_count(s)
+        << ",\n  \"sections\": {";
     const std::vector<Section> list = sections(s);
     for (size_t i = 0; i < list.size(); ++i)
         out << (i ? ", " : "") << "\"" << list[i].name << "\": {\"count\": " << list[i].count
@@ -202,15 +213,15 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
     out << "],\n  \"lights\": [";
     for (uint32_t i = 0; i < s.lights()->size(); ++i) {
         const fb::Light& l = *s.lights()->Get(i);
-        out << (i ? ", " : "") << "{\"type\": \"" << light_name(l.type()) << "\", \"node\": "
-            << l.node() << ", \"line\": " << l.source_line() << "}";
+        out << (i ? ", " : "") << "{\"type\": \"" << light_name(l.type())
+            << "\", \"node\": " << l.node() << ", \"line\": " << l.source_line() << "}";
     }
     out << "],\n  \"nodes\": [";
     for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
         const fb::Node& n = *s.nodes()->Get(i);
         out << (i ? ",\n    " : "\n    ") << "{\"parent\": " << n.parent()
-            << ", \"line\": " << n.source_line() << ", \"animated\": "
-            << (n.op_count() ? "true" : "false") << "}";
+            << ", \"line\": " << n.source_line()
+            << ", \"animated\": " << (n.op_count() ? "true" : "false") << "}";
     }
     out << "],\n  \"draws\": [";
     for (uint32_t i = 0; i < s.draws()->size(); ++i) {

@@ -13,7 +13,7 @@
 namespace orrery {
 
 class BlobWatcher {
-public:
+  public:
     // Watches `path`, whose current version the caller has already loaded.
     BlobWatcher(std::string path, double interval_seconds);
 
@@ -24,7 +24,7 @@ public:
     // why (with the path) and `blob` is untouched.
     Event poll(double now, std::unique_ptr<Blob>& blob, std::string& error);
 
-private:
+  private:
     std::string path_;
     double interval_;
     double last_check_ = -1e300;

@@ -68,7 +68,8 @@ TextOverlay::TextOverlay() {
     capacity_ = kMaxQuads;
     indices_.reserve(size_t(capacity_) * 6);
     for (uint32_t q = 0; q < capacity_; ++q)
-        for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) indices_.push_back(q * 4 + k);
+        for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u})
+            indices_.push_back(q * 4 + k);
     glCreateBuffers(1, &index_buffer_);
     glNamedBufferStorage(index_buffer_, GLsizeiptr(indices_.size() * 4), indices_.data(), 0);
     glCreateBuffers(1, &vertex_buffer_);

@@ -10,7 +10,7 @@
 namespace orrery {
 
 class TextOverlay {
-public:
+  public:
     TextOverlay();
     ~TextOverlay();
     TextOverlay(const TextOverlay&) = delete;
@@ -21,7 +21,7 @@ public:
     void set_text(const std::string& text, float x, float y, float scale);
     void draw(int viewport_width, int viewport_height);
 
-private:
+  private:
     std::string text_;
     std::vector<uint8_t> quads_; // stb_easy_font output, 16 bytes a vertex
     std::vector<uint32_t> indices_;

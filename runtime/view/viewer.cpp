@@ -117,9 +117,15 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         return;
     }
     switch (binding.action) {
-    case Action::Quit: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    case Action::SwitchCamera: switch_camera(s); break;
-    case Action::ResetCamera: s.reset_camera(); break;
+    case Action::Quit:
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        break;
+    case Action::SwitchCamera:
+        switch_camera(s);
+        break;
+    case Action::ResetCamera:
+        s.reset_camera();
+        break;
     case Action::CameraFaster:
         if (s.mode == CameraMode::Orbit) s.orbit.zoom(1.0f);
         s.speed *= 1.5f;
@@ -128,8 +134,11 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         if (s.mode == CameraMode::Orbit) s.orbit.zoom(-1.0f);
         s.speed /= 1.5f;
         break;
-    case Action::Screenshot: s.screenshot_requested = true; break;
-    default: break;
+    case Action::Screenshot:
+        s.screenshot_requested = true;
+        break;
+    default:
+        break;
     }
 }
 
@@ -222,11 +231,11 @@ void update_stats(ViewerState& s, double now) {
     if (now - s.stats_start < kStatsInterval) return;
     const double seconds = now - s.stats_start;
     char line[256];
-    std::snprintf(line, sizeof line, "%.0f fps  %.2f ms  %u draw calls  %llu triangles  t %.2f s x%g%s",
-                  s.stats_frames / seconds, 1000.0 * seconds / s.stats_frames,
-                  s.frame_stats.draw_calls,
-                  static_cast<unsigned long long>(s.frame_stats.triangles), s.clock.time,
-                  s.clock.rate, s.clock.paused ? " (paused)" : "");
+    std::snprintf(
+        line, sizeof line, "%.0f fps  %.2f ms  %u draw calls  %llu triangles  t %.2f s x%g%s",
+        s.stats_frames / seconds, 1000.0 * seconds / s.stats_frames, s.frame_stats.draw_calls,
+        static_cast<unsigned long long>(s.frame_stats.triangles), s.clock.time, s.clock.rate,
+        s.clock.paused ? " (paused)" : "");
     s.stats_line = line;
     glfwSetWindowTitle(s.window, ("orrery - " + s.path + " | " + s.stats_line).c_str());
     s.stats_start = now;
@@ -276,9 +285,9 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options)
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     const fb::Window& size = *blob.scene->window();
-    GLFWwindow* window = glfwCreateWindow(static_cast<int>(size.width()),
-                                          static_cast<int>(size.height()),
-                                          ("orrery - " + path).c_str(), nullptr, nullptr);
+    GLFWwindow* window =
+        glfwCreateWindow(static_cast<int>(size.width()), static_cast<int>(size.height()),
+                         ("orrery - " + path).c_str(), nullptr, nullptr);
     if (!window) {
         std::cerr << "orrery: error: cannot create an OpenGL 4.5 core window\n";
         glfwTerminate();

@@ -11,10 +11,10 @@ namespace orrery {
 
 struct ViewerOptions {
     bool axes = false;
-    bool watch = false;        // reload the blob when the file changes, keeping the camera
-    double start_time = 0.0;   // scene time at the first frame
-    bool paused = false;       // start with the clock stopped
-    int screenshot_after = -1; // take a screenshot after this many frames and quit (tests)
+    bool watch = false;          // reload the blob when the file changes, keeping the camera
+    double start_time = 0.0;     // scene time at the first frame
+    bool paused = false;         // start with the clock stopped
+    int screenshot_after = -1;   // take a screenshot after this many frames and quit (tests)
     std::string screenshot_path; // where screenshots go; empty: orrery-N.png in the cwd
 };
 

@@ -66,22 +66,53 @@ std::string controls_help() {
 
 bool apply_action(const KeyBinding& binding, ViewToggles& t, TimeControl& time) {
     switch (binding.action) {
-    case Action::ToggleHelp: t.help = !t.help; return true;
-    case Action::ToggleWireframe: t.wireframe = !t.wireframe; return true;
-    case Action::ToggleAxes: t.axes = !t.axes; return true;
-    case Action::ToggleNormals: t.normals = !t.normals; return true;
-    case Action::TogglePaths: t.paths = !t.paths; return true;
-    case Action::ToggleLighting: t.lighting = !t.lighting; return true;
-    case Action::ToggleLight: t.light_mask ^= 1u << binding.light; return true;
-    case Action::ToggleShading: t.fragment_shading = !t.fragment_shading; return true;
-    case Action::TogglePause: time.paused = !time.paused; return true;
-    case Action::TimeFaster: time.rate *= 2.0; return true;
-    case Action::TimeSlower: time.rate /= 2.0; return true;
-    case Action::TimeReverse: time.rate = -time.rate; return true;
-    case Action::TimeReset: time.time = 0.0; return true;
-    case Action::ToggleVsync: t.vsync = !t.vsync; return true;
-    case Action::ToggleFullscreen: t.fullscreen = !t.fullscreen; return true;
-    default: return false;
+    case Action::ToggleHelp:
+        t.help = !t.help;
+        return true;
+    case Action::ToggleWireframe:
+        t.wireframe = !t.wireframe;
+        return true;
+    case Action::ToggleAxes:
+        t.axes = !t.axes;
+        return true;
+    case Action::ToggleNormals:
+        t.normals = !t.normals;
+        return true;
+    case Action::TogglePaths:
+        t.paths = !t.paths;
+        return true;
+    case Action::ToggleLighting:
+        t.lighting = !t.lighting;
+        return true;
+    case Action::ToggleLight:
+        t.light_mask ^= 1u << binding.light;
+        return true;
+    case Action::ToggleShading:
+        t.fragment_shading = !t.fragment_shading;
+        return true;
+    case Action::TogglePause:
+        time.paused = !time.paused;
+        return true;
+    case Action::TimeFaster:
+        time.rate *= 2.0;
+        return true;
+    case Action::TimeSlower:
+        time.rate /= 2.0;
+        return true;
+    case Action::TimeReverse:
+        time.rate = -time.rate;
+        return true;
+    case Action::TimeReset:
+        time.time = 0.0;
+        return true;
+    case Action::ToggleVsync:
+        t.vsync = !t.vsync;
+        return true;
+    case Action::ToggleFullscreen:
+        t.fullscreen = !t.fullscreen;
+        return true;
+    default:
+        return false;
     }
 }
 

@@ -35,7 +35,7 @@ enum class Action {
 };
 
 struct KeyBinding {
-    int key;          // a GLFW key code
+    int key; // a GLFW key code
     Action action;
     int light;        // ToggleLight: which light
     const char* keys; // as the help shows them
