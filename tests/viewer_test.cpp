@@ -1435,8 +1435,8 @@ std::optional<Picture> decode(const std::string& path) {
 std::string xvfb() {
     static int calls = 0;
     const int first = 100 + static_cast<int>((getpid() * 37 + 11 * calls++) % 4000);
-    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout 60 xvfb-run -a -n " + std::to_string(first) +
-           " -s \"-screen 0 1280x1024x24\" ";
+    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout --foreground 60 xvfb-run -a -n " +
+           std::to_string(first) + " -s \"-screen 0 1280x1024x24\" ";
 }
 
 const char* const kLitScene = R"(<world>
