@@ -91,7 +91,8 @@ BENCHMARK(BM_CompileSolarSystem)->Unit(benchmark::kMillisecond);
 // mmap + full verification of the 5.8 MB demo blob.
 void BM_LoadSolarSystem(benchmark::State& state) {
     std::string error;
-    for (auto _ : state) benchmark::DoNotOptimize(orrery::load_blob(solar_system_blob(), error));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(orrery::load_blob(solar_system_blob(), error));
 }
 BENCHMARK(BM_LoadSolarSystem)->Unit(benchmark::kMicrosecond);
 
