@@ -56,6 +56,8 @@ void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // A <rotate>'s angle (static) or time (a spin); the axis must already be in op.vector.
 // Returns false (after reporting) when the rotation is unusable.
 bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
+// Appends an empty group for <group> element `e` under `parent`; returns its index.
+int add_group(ReaderContext& r, const XMLElement* e, int parent);
 // The <model>s of a <models> block, each read by the dialect's `read_model`.
 using ModelReader = void (*)(ReaderContext& r, const XMLElement* model, int group);
 void read_model_list(ReaderContext& r, const XMLElement* models, int group, ModelReader read_model);

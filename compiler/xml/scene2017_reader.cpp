@@ -88,12 +88,7 @@ bool read_transform(ReaderContext& r, const XMLElement* e, TransformOp& op) {
 }
 
 void read_group(ReaderContext& r, const XMLElement* e, int parent) {
-    r.check_attributes(e, {});
-    const int index = static_cast<int>(r.scene.groups.size());
-    Group group;
-    group.parent = parent;
-    group.line = e->GetLineNum();
-    r.scene.groups.push_back(group);
+    const int index = add_group(r, e, parent);
 
     std::vector<const XMLElement*> children;
     const XMLElement* first_models = nullptr;

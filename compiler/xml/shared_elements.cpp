@@ -91,6 +91,15 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return r.number(e, "angle", op.angle_degrees);
 }
 
+int add_group(ReaderContext& r, const XMLElement* e, int parent) {
+    r.check_attributes(e, {});
+    Group group;
+    group.parent = parent;
+    group.line = e->GetLineNum();
+    r.scene.groups.push_back(group);
+    return static_cast<int>(r.scene.groups.size()) - 1;
+}
+
 void read_model_list(ReaderContext& r, const XMLElement* models, int group,
                      ModelReader read_model) {
     r.check_attributes(models, {});

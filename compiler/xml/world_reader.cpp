@@ -153,12 +153,7 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
 }
 
 void read_group(ReaderContext& r, const XMLElement* e, int parent) {
-    r.check_attributes(e, {});
-    const int index = static_cast<int>(r.scene.groups.size());
-    Group group;
-    group.parent = parent;
-    group.line = e->GetLineNum();
-    r.scene.groups.push_back(group);
+    const int index = add_group(r, e, parent);
 
     // Child groups are read after this group's own transforms and models are complete, so
     // the group table stays parent-first.

@@ -8,52 +8,49 @@
 #include <unistd.h>
 
 namespace orrery {
+namespace {
 
-std::optional<MappedFile> MappedFile::open(const std::string& path, std::string& error) {
+// Opens a non-empty regular file for reading; returns -1 with `error` set otherwise.
+int open_blob_file(const std::string& path, size_t& size, std::string& error) {
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) {
         error = std::string("cannot open: ") + std::strerror(errno);
-        return std::nullopt;
+        return -1;
     }
     struct stat st {};
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         error = "not a regular file";
         ::close(fd);
-        return std::nullopt;
+        return -1;
     }
     if (st.st_size == 0) {
-        ::close(fd);
         error = "the file is empty, not a blob";
-        return std::nullopt;
+        ::close(fd);
+        return -1;
     }
-    void* p = mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE,
-                   fd, 0);
+    size = static_cast<size_t>(st.st_size);
+    return fd;
+}
+
+} // namespace
+
+std::optional<MappedFile> MappedFile::open(const std::string& path, std::string& error) {
+    size_t size = 0;
+    const int fd = open_blob_file(path, size, error);
+    if (fd < 0) return std::nullopt;
+    void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     ::close(fd); // the mapping keeps the file alive
     if (p == MAP_FAILED) {
         error = std::string("cannot map: ") + std::strerror(errno);
         return std::nullopt;
     }
-    return MappedFile(static_cast<const uint8_t*>(p), static_cast<size_t>(st.st_size));
+    return MappedFile(static_cast<const uint8_t*>(p), size);
 }
 
 std::optional<MappedFile> MappedFile::read_copy(const std::string& path, std::string& error) {
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        error = std::string("cannot open: ") + std::strerror(errno);
-        return std::nullopt;
-    }
-    struct stat st {};
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        error = "not a regular file";
-        ::close(fd);
-        return std::nullopt;
-    }
-    if (st.st_size == 0) {
-        ::close(fd);
-        error = "the file is empty, not a blob";
-        return std::nullopt;
-    }
-    const size_t size = static_cast<size_t>(st.st_size);
+    size_t size = 0;
+    const int fd = open_blob_file(path, size, error);
+    if (fd < 0) return std::nullopt;
     void* p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) {
         ::close(fd);
