@@ -2,6 +2,7 @@
 // and the parsing of primitive specs.
 #include "geometry/mesh.h"
 #include "geometry/primitives.h"
+#include "mesh_checks.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -18,6 +19,13 @@
 
 namespace orrery {
 namespace {
+
+using test::corner;
+using test::edges_manifold;
+using test::face_normal;
+using test::indices_valid;
+using test::uvs_in_unit_square;
+using test::watertight;
 
 struct GridParams {
     float length;
@@ -46,41 +54,11 @@ std::string describe(const Mesh& mesh, size_t triangle) {
            std::to_string(mesh.indices.size() / 3);
 }
 
-glm::vec3 corner(const Mesh& mesh, size_t triangle, int k) {
-    return mesh.vertices[mesh.indices[triangle * 3 + k]].position;
-}
-
-glm::vec3 face_normal(const Mesh& mesh, size_t t) {
-    return glm::cross(corner(mesh, t, 1) - corner(mesh, t, 0),
-                      corner(mesh, t, 2) - corner(mesh, t, 0));
-}
-
-// Indices in range and a whole number of triangles.
-::testing::AssertionResult indices_valid(const Mesh& mesh) {
-    if (mesh.indices.size() % 3 != 0)
-        return ::testing::AssertionFailure() << mesh.indices.size() << " indices";
-    for (size_t i = 0; i < mesh.indices.size(); ++i)
-        if (mesh.indices[i] >= mesh.vertices.size())
-            return ::testing::AssertionFailure() << "index " << i << " is " << mesh.indices[i]
-                                                 << " of " << mesh.vertices.size() << " vertices";
-    return ::testing::AssertionSuccess();
-}
-
 ::testing::AssertionResult normals_unit(const Mesh& mesh) {
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
         const float length = glm::length(mesh.vertices[i].normal);
         if (!(std::fabs(length - 1.0f) < 1e-5f))
             return ::testing::AssertionFailure() << "vertex " << i << " normal length " << length;
-    }
-    return ::testing::AssertionSuccess();
-}
-
-::testing::AssertionResult uvs_in_unit_square(const Mesh& mesh) {
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const glm::vec2 uv = mesh.vertices[i].uv;
-        if (!(uv.x >= 0.0f && uv.x <= 1.0f && uv.y >= 0.0f && uv.y <= 1.0f))
-            return ::testing::AssertionFailure()
-                   << "vertex " << i << " uv (" << uv.x << ", " << uv.y << ")";
     }
     return ::testing::AssertionSuccess();
 }
@@ -122,48 +100,6 @@ glm::vec3 face_normal(const Mesh& mesh, size_t t) {
             return ::testing::AssertionFailure() << "vertex " << i << " normal points inwards";
     }
     return ::testing::AssertionSuccess();
-}
-
-// Every directed edge (a, b) of welded vertex ids appears once and its reverse (b, a) once:
-// each undirected edge is shared by exactly two triangles that run it in opposite directions.
-::testing::AssertionResult edges_manifold(const std::vector<uint32_t>& welded) {
-    std::map<std::pair<uint32_t, uint32_t>, int> directed;
-    for (size_t t = 0; t + 2 < welded.size(); t += 3) {
-        for (int k = 0; k < 3; ++k) {
-            const uint32_t a = welded[t + k], b = welded[t + (k + 1) % 3];
-            if (a == b)
-                return ::testing::AssertionFailure()
-                       << "triangle " << t / 3 << " has two corners at one position";
-            ++directed[{a, b}];
-        }
-    }
-    for (const auto& [edge, count] : directed) {
-        if (count != 1)
-            return ::testing::AssertionFailure()
-                   << "edge " << edge.first << "-" << edge.second << " is run " << count
-                   << " times in one direction";
-        auto reverse = directed.find({edge.second, edge.first});
-        if (reverse == directed.end())
-            return ::testing::AssertionFailure()
-                   << "edge " << edge.first << "-" << edge.second
-                   << " has no triangle running it the other way (a hole)";
-    }
-    return ::testing::AssertionSuccess();
-}
-
-// Welds by position value (so -0 and +0 are one position) and checks the edges.
-::testing::AssertionResult watertight(const Mesh& mesh) {
-    std::map<std::array<float, 3>, uint32_t> ids;
-    std::vector<uint32_t> remap(mesh.vertices.size());
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const glm::vec3 p = mesh.vertices[i].position + glm::vec3(0.0f); // -0 becomes +0
-        auto inserted = ids.insert({{p.x, p.y, p.z}, static_cast<uint32_t>(ids.size())});
-        remap[i] = inserted.first->second;
-    }
-    std::vector<uint32_t> welded;
-    for (uint32_t index : mesh.indices)
-        welded.push_back(remap[index]);
-    return edges_manifold(welded);
 }
 
 // Welds by the positions' bytes, as meshoptimizer (and any hashing consumer) does.

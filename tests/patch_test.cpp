@@ -4,6 +4,7 @@
 #include "geometry/mesh.h"
 #include "geometry/model_file.h"
 #include "geometry/primitives.h"
+#include "mesh_checks.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>
@@ -25,9 +26,17 @@ namespace orrery {
 namespace {
 
 using test::bin_path;
+using test::corner;
+using test::face_normal;
 using test::file_exists;
+using test::indices_valid;
+using test::key_of;
+using test::Position;
 using test::read_text;
 using test::tmp_path;
+using test::uvs_in_unit_square;
+using test::watertight;
+using test::weld;
 using test::write_text;
 
 const std::string kTeapotPath = ORRERY_SHARED_DIR "/uminho/2022-23/teapot.patch";
@@ -103,25 +112,6 @@ std::optional<PatchSet> load_teapot() {
 
 // ---- mesh checks ----------------------------------------------------------------------------
 
-glm::vec3 corner(const Mesh& mesh, size_t triangle, int k) {
-    return mesh.vertices[mesh.indices[triangle * 3 + k]].position;
-}
-
-glm::vec3 face_normal(const Mesh& mesh, size_t t) {
-    return glm::cross(corner(mesh, t, 1) - corner(mesh, t, 0),
-                      corner(mesh, t, 2) - corner(mesh, t, 0));
-}
-
-::testing::AssertionResult indices_valid(const Mesh& mesh) {
-    if (mesh.indices.size() % 3 != 0)
-        return ::testing::AssertionFailure() << mesh.indices.size() << " indices";
-    for (size_t i = 0; i < mesh.indices.size(); ++i)
-        if (mesh.indices[i] >= mesh.vertices.size())
-            return ::testing::AssertionFailure() << "index " << i << " is " << mesh.indices[i]
-                                                 << " of " << mesh.vertices.size() << " vertices";
-    return ::testing::AssertionSuccess();
-}
-
 // Every normal finite (no NaN) and of unit length; every position finite.
 ::testing::AssertionResult normals_finite_and_unit(const Mesh& mesh) {
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
@@ -135,16 +125,6 @@ glm::vec3 face_normal(const Mesh& mesh, size_t t) {
         const float length = glm::length(n);
         if (!(std::fabs(length - 1.0f) < 1e-5f))
             return ::testing::AssertionFailure() << "vertex " << i << " normal length " << length;
-    }
-    return ::testing::AssertionSuccess();
-}
-
-::testing::AssertionResult uvs_in_unit_square(const Mesh& mesh) {
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const glm::vec2 uv = mesh.vertices[i].uv;
-        if (!(uv.x >= 0.0f && uv.x <= 1.0f && uv.y >= 0.0f && uv.y <= 1.0f))
-            return ::testing::AssertionFailure()
-                   << "vertex " << i << " uv (" << uv.x << ", " << uv.y << ")";
     }
     return ::testing::AssertionSuccess();
 }
@@ -180,53 +160,6 @@ glm::vec3 face_normal(const Mesh& mesh, size_t t) {
     }
     if (checked < mesh.indices.size() / 6)
         return ::testing::AssertionFailure() << "only " << checked << " triangles checked";
-    return ::testing::AssertionSuccess();
-}
-
-using Position = std::array<float, 3>;
-
-Position key_of(glm::vec3 p) {
-    p += glm::vec3(0.0f); // -0 and +0 are one position
-    return {p.x, p.y, p.z};
-}
-
-// The mesh's indices with vertices welded by exact position.
-std::vector<uint32_t> weld(const Mesh& mesh) {
-    std::map<Position, uint32_t> ids;
-    std::vector<uint32_t> remap(mesh.vertices.size());
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        auto inserted =
-            ids.insert({key_of(mesh.vertices[i].position), static_cast<uint32_t>(ids.size())});
-        remap[i] = inserted.first->second;
-    }
-    std::vector<uint32_t> welded;
-    for (uint32_t index : mesh.indices)
-        welded.push_back(remap[index]);
-    return welded;
-}
-
-// Welded by exact position, every directed edge is run once and its reverse once: closed, with
-// consistent winding.
-::testing::AssertionResult watertight(const Mesh& mesh) {
-    const std::vector<uint32_t> welded = weld(mesh);
-    std::map<std::pair<uint32_t, uint32_t>, int> directed;
-    for (size_t t = 0; t + 2 < welded.size(); t += 3) {
-        for (int k = 0; k < 3; ++k) {
-            const uint32_t a = welded[t + k], b = welded[t + (k + 1) % 3];
-            if (a == b)
-                return ::testing::AssertionFailure()
-                       << "triangle " << t / 3 << " has two corners at one position";
-            ++directed[{a, b}];
-        }
-    }
-    for (const auto& [edge, count] : directed) {
-        if (count != 1)
-            return ::testing::AssertionFailure() << "edge " << edge.first << "-" << edge.second
-                                                 << " is run " << count << " times one way";
-        if (!directed.count({edge.second, edge.first}))
-            return ::testing::AssertionFailure() << "edge " << edge.first << "-" << edge.second
-                                                 << " is on a hole (no triangle runs it back)";
-    }
     return ::testing::AssertionSuccess();
 }
 
