@@ -10,6 +10,7 @@
 #include "compile.h"
 #include "gl/renderer.h"
 #include "headless/headless.h"
+#include "render_helpers.h"
 #include "test_util.h"
 #include "view/camera.h"
 
@@ -44,8 +45,9 @@
 namespace orrery {
 namespace {
 
+using test::inside;
+using test::pixel_of;
 using test::tmp_path;
-using test::write_text;
 
 // ---------------------------------------------------------------------------------------------
 // Colours and pixel queries.
@@ -66,10 +68,6 @@ std::string name_of(Rgb c) {
     std::ostringstream out;
     out << "(" << c.r << "," << c.g << "," << c.b << ")";
     return out.str();
-}
-
-bool inside(const Image& image, int x, int y) {
-    return x >= 0 && y >= 0 && x < image.width && y < image.height;
 }
 
 Rgb at(const Image& image, int x, int y) {
@@ -152,14 +150,8 @@ View make_view(glm::vec3 position, glm::vec3 target, glm::vec3 up, float fov_deg
     View v;
     v.width = width;
     v.height = height;
-    v.view_projection =
-        glm::perspective(glm::radians(fov_degrees), float(width) / float(height), 1.0f, 1000.0f) *
-        glm::lookAt(position, target, up);
+    v.view_projection = test::view_projection_of(position, target, up, fov_degrees, width, height);
     return v;
-}
-
-int pixel_of(float coordinate) {
-    return static_cast<int>(std::floor(coordinate));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -328,45 +320,17 @@ class FidelityTest : public ::testing::Test {
     // On failure, every image the test rendered is written beside the other temp files.
     void TearDown() override {
         if (!HasFailure()) return;
-        const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        for (const auto& [name, image] : images_) {
-            const std::string path =
-                tmp_path(std::string("fidelity_") + info->name() + "_" + name + ".png");
-            std::string error;
-            if (write_png(path, image, error))
-                std::cout << "  rendered image written to " << path << "\n";
-            else
-                std::cout << "  cannot write " << path << ": " << error << "\n";
-        }
+        test::write_images_of_failed_test("fidelity_", images_);
     }
 
     std::optional<Blob> compile(const std::string& name, const std::string& xml) {
-        const std::string scene_path = tmp_path("fidelity_" + name + ".xml");
-        const std::string blob_path = tmp_path("fidelity_" + name + ".orb");
-        write_text(scene_path, xml);
-        Diagnostics diagnostics;
-        CompileResult compiled = compile_scene(scene_path, diagnostics);
-        if (diagnostics.has_errors() || compiled.blob.empty()) {
-            ADD_FAILURE() << name << ": the scene does not compile:\n"
-                          << diagnostics.to_string() << "\n"
-                          << xml;
-            return std::nullopt;
-        }
-        write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
-        std::string error;
-        std::optional<Blob> blob = load_blob(blob_path, error);
-        if (!blob) ADD_FAILURE() << name << ": the compiled blob does not load: " << error;
-        return blob;
+        return test::compile_to_blob("fidelity_" + name, name, xml);
     }
 
     std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene,
                                        RenderRequest request) {
-        std::string error;
-        std::optional<RenderResult> result = render_image(scene, request, error);
-        if (!result) {
-            ADD_FAILURE() << name << ": render_image failed: " << error;
-            return std::nullopt;
-        }
+        std::optional<RenderResult> result = test::render_or_fail(name, scene, request);
+        if (!result) return std::nullopt;
         images_.emplace_back(name, result->image);
         return result;
     }

@@ -1,0 +1,89 @@
+// Render helpers shared by the headless pixel tests: compiling scene text to a loaded blob as
+// orreryc and `orrery render` do, rendering it, writing a failed test's images, pixel bounds
+// and the expected view-projection matrix.
+#pragma once
+
+#include "blob/blob.h"
+#include "compile.h"
+#include "headless/headless.h"
+#include "test_util.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace orrery::test {
+
+inline bool inside(const Image& image, int x, int y) {
+    return x >= 0 && y >= 0 && x < image.width && y < image.height;
+}
+
+// The pixel a continuous image coordinate falls in.
+inline int pixel_of(float coordinate) {
+    return static_cast<int>(std::floor(coordinate));
+}
+
+// glm::perspective × glm::lookAt on the scene's camera numbers.
+inline glm::mat4 view_projection_of(glm::vec3 position, glm::vec3 target, glm::vec3 up,
+                                    float fov_degrees, int width, int height,
+                                    float near_plane = 1.0f, float far_plane = 1000.0f) {
+    return glm::perspective(glm::radians(fov_degrees), float(width) / float(height), near_plane,
+                            far_plane) *
+           glm::lookAt(position, target, up);
+}
+
+// Writes `xml` to <stem>.xml, compiles it as orreryc does, writes <stem>.orb and maps it back as
+// `orrery render` does. Reports a failure (and returns nothing) when any step fails.
+inline std::optional<Blob> compile_to_blob(const std::string& stem, const std::string& name,
+                                           const std::string& xml) {
+    const std::string scene_path = tmp_path(stem + ".xml");
+    const std::string blob_path = tmp_path(stem + ".orb");
+    write_text(scene_path, xml);
+    Diagnostics diagnostics;
+    CompileResult compiled = compile_scene(scene_path, diagnostics);
+    if (diagnostics.has_errors() || compiled.blob.empty()) {
+        ADD_FAILURE() << name << ": the scene does not compile:\n"
+                      << diagnostics.to_string() << "\n"
+                      << xml;
+        return std::nullopt;
+    }
+    write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
+    std::string error;
+    std::optional<Blob> blob = load_blob(blob_path, error);
+    if (!blob) ADD_FAILURE() << name << ": the compiled blob does not load: " << error;
+    return blob;
+}
+
+// render_image, reporting a failure when it fails.
+inline std::optional<RenderResult> render_or_fail(const std::string& name, const fb::Scene& scene,
+                                                  const RenderRequest& request) {
+    std::string error;
+    std::optional<RenderResult> result = render_image(scene, request, error);
+    if (!result) ADD_FAILURE() << name << ": render_image failed: " << error;
+    return result;
+}
+
+// Writes each named image to <prefix><test name>_<image name>.png beside the other temp files.
+inline void write_images_of_failed_test(const std::string& prefix,
+                                        const std::vector<std::pair<std::string, Image>>& images) {
+    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    for (const auto& [name, image] : images) {
+        const std::string path = tmp_path(prefix + info->name() + "_" + name + ".png");
+        std::string error;
+        if (write_png(path, image, error))
+            std::cout << "  rendered image written to " << path << "\n";
+        else
+            std::cout << "  cannot write " << path << ": " << error << "\n";
+    }
+}
+
+} // namespace orrery::test
