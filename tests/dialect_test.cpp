@@ -4,6 +4,7 @@
 // IR both must agree on.
 #include "blob/blob.h"
 #include "compile.h"
+#include "scene_helpers.h"
 #include "test_util.h"
 #include "xml/scene_reader.h"
 
@@ -28,28 +29,16 @@ using test::write_text;
 
 constexpr const char* kPath = "course/scene.xml";
 
-struct ReadResult {
-    Scene scene;
-    Diagnostics diagnostics;
-};
+using test::of_severity;
+using test::ReadResult;
 
 ReadResult read(const std::string& text) {
-    ReadResult r;
-    r.scene = read_scene_text(text, kPath, r.diagnostics);
-    return r;
+    return test::read_scene(text, kPath);
 }
 
+// Reads a scene that must have no diagnostics at all.
 Scene read_clean(const std::string& text) {
-    ReadResult r = read(text);
-    EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.to_string();
-    return r.scene;
-}
-
-std::vector<Diagnostic> of_severity(const Diagnostics& d, Severity severity) {
-    std::vector<Diagnostic> out;
-    for (const Diagnostic& item : d.items)
-        if (item.severity == severity) out.push_back(item);
-    return out;
+    return test::read_clean_scene(text, kPath);
 }
 
 // The diagnostics of `severity` on `line` whose message contains `text`.

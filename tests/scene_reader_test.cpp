@@ -1,6 +1,7 @@
 // The XML front-end, flattening and camera framing, on scenes given as inline text.
 #include "flatten/camera_framing.h"
 #include "flatten/flatten.h"
+#include "scene_helpers.h"
 #include "xml/scene_reader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -14,29 +15,16 @@ namespace {
 
 constexpr const char* kPath = "dir/scene.xml";
 
-struct ReadResult {
-    Scene scene;
-    Diagnostics diagnostics;
-};
+using test::of_severity;
+using test::ReadResult;
 
 ReadResult read(const std::string& text) {
-    ReadResult r;
-    r.scene = read_scene_text(text, kPath, r.diagnostics);
-    return r;
+    return test::read_scene(text, kPath);
 }
 
 // Reads a scene that must have no diagnostics at all.
 Scene read_clean(const std::string& text) {
-    ReadResult r = read(text);
-    EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.to_string();
-    return r.scene;
-}
-
-std::vector<Diagnostic> of_severity(const Diagnostics& d, Severity severity) {
-    std::vector<Diagnostic> out;
-    for (const Diagnostic& item : d.items)
-        if (item.severity == severity) out.push_back(item);
-    return out;
+    return test::read_clean_scene(text, kPath);
 }
 
 // The one error a scene must produce, with its line and a piece of its message.
