@@ -26,6 +26,7 @@ namespace orrery {
 namespace {
 
 namespace fs = std::filesystem;
+using test::contains;
 using test::read_text;
 using test::tmp_path;
 using test::write_text;
@@ -142,10 +143,6 @@ std::string load_error(const std::string& path) {
 
 void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes, size_t length) {
     write_text(path, std::string(bytes.begin(), bytes.begin() + length));
-}
-
-bool contains(const std::string& text, const std::string& piece) {
-    return text.find(piece) != std::string::npos;
 }
 
 // One vertex as its eight floats, as the blob stores it.

@@ -14,28 +14,22 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::bin_path;
+using test::contains;
 using test::file_exists;
 using test::read_text;
 using test::run;
+using test::sh_quote;
 using test::tmp_path;
 using test::write_text;
 
-std::string quoted(const std::string& s) {
-    return "'" + s + "'";
-}
-
 std::string orreryc(const std::string& args) {
-    return quoted(bin_path("orreryc")) + " " + args;
+    return sh_quote(bin_path("orreryc")) + " " + args;
 }
 std::string orrery_bin(const std::string& args) {
-    return quoted(bin_path("orrery")) + " " + args;
+    return sh_quote(bin_path("orrery")) + " " + args;
 }
 std::string generator(const std::string& args) {
-    return quoted(bin_path("generator")) + " " + args;
-}
-
-bool contains(const std::string& text, const std::string& piece) {
-    return text.find(piece) != std::string::npos;
+    return sh_quote(bin_path("generator")) + " " + args;
 }
 
 // A fresh directory for one test's files.
@@ -103,7 +97,7 @@ TEST_F(Cli, OrrerycNoArguments) {
 
 TEST_F(Cli, OrrerycUnknownOption) {
     const std::string s = scene("scene.xml", kGoodScene);
-    const test::CommandResult r = run(orreryc("--frobnicate " + quoted(s)));
+    const test::CommandResult r = run(orreryc("--frobnicate " + sh_quote(s)));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(contains(r.output, "frobnicate")) << r.output;
     EXPECT_FALSE(file_exists(path("scene.orb")));
@@ -111,7 +105,7 @@ TEST_F(Cli, OrrerycUnknownOption) {
 
 TEST_F(Cli, MissingModelNamesItsLine) {
     const std::string s = scene("scene.xml", kMissingModel);
-    const test::CommandResult r = run(orreryc(quoted(s)));
+    const test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, s + ":4: error: cannot find 'x.3d'")) << r.output;
 }
@@ -119,7 +113,7 @@ TEST_F(Cli, MissingModelNamesItsLine) {
 TEST_F(Cli, MalformedXmlNamesItsLine) {
     const std::string s =
         scene("broken.xml", "<world>\n    <group>\n        <models bad>\n    </group>\n</world>\n");
-    const test::CommandResult r = run(orreryc(quoted(s)));
+    const test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, s + ":3: error: ")) << r.output;
     EXPECT_TRUE(contains(r.output, "malformed XML")) << r.output;
@@ -127,14 +121,14 @@ TEST_F(Cli, MalformedXmlNamesItsLine) {
 }
 
 TEST_F(Cli, MissingSceneFile) {
-    const test::CommandResult r = run(orreryc(quoted(path("nowhere.xml"))));
+    const test::CommandResult r = run(orreryc(sh_quote(path("nowhere.xml"))));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, path("nowhere.xml") + ": error: ")) << r.output;
 }
 
 TEST_F(Cli, FailedCompileLeavesNoOutput) {
     const std::string s = scene("scene.xml", kMissingModel);
-    const test::CommandResult r = run(orreryc(quoted(s) + " -o " + quoted(path("out.orb"))));
+    const test::CommandResult r = run(orreryc(sh_quote(s) + " -o " + sh_quote(path("out.orb"))));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(file_exists(path("out.orb")));
     EXPECT_FALSE(file_exists(path("scene.orb")));
@@ -145,11 +139,11 @@ TEST_F(Cli, FailedCompileRemovesStaleOutput) {
     const std::string s = scene("scene.xml", kMissingModel);
     write_text(path("out.orb"), "an old blob");
     write_text(path("scene.orb"), "an old blob");
-    test::CommandResult r = run(orreryc(quoted(s) + " -o " + quoted(path("out.orb"))));
+    test::CommandResult r = run(orreryc(sh_quote(s) + " -o " + sh_quote(path("out.orb"))));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(file_exists(path("out.orb"))) << "a stale blob survived a failed compile";
     // The default output, beside the scene.
-    r = run(orreryc(quoted(s)));
+    r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_FALSE(file_exists(path("scene.orb"))) << "a stale blob survived a failed compile";
     EXPECT_TRUE(temp_files().empty());
@@ -157,7 +151,7 @@ TEST_F(Cli, FailedCompileRemovesStaleOutput) {
 
 TEST_F(Cli, GoodCompileWritesBlob) {
     const std::string s = scene("scene.xml", kGoodScene);
-    const test::CommandResult r = run(orreryc(quoted(s)));
+    const test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output, "") << "a clean compile prints nothing";
     ASSERT_TRUE(file_exists(path("scene.orb")));
@@ -175,11 +169,11 @@ TEST_F(Cli, GoodCompileWritesBlob) {
 TEST_F(Cli, CompileOverwritesAndIsRepeatable) {
     const std::string s = scene("scene.xml", kGoodScene);
     write_text(path("out.orb"), "an old blob");
-    test::CommandResult r = run(orreryc("-o " + quoted(path("out.orb")) + " " + quoted(s)));
+    test::CommandResult r = run(orreryc("-o " + sh_quote(path("out.orb")) + " " + sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
     const std::string first = read_text(path("out.orb"));
     EXPECT_NE(first, "an old blob");
-    r = run(orreryc(quoted(s) + " --output " + quoted(path("out.orb"))));
+    r = run(orreryc(sh_quote(s) + " --output " + sh_quote(path("out.orb"))));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(read_text(path("out.orb")), first);
     EXPECT_TRUE(temp_files().empty());
@@ -187,7 +181,7 @@ TEST_F(Cli, CompileOverwritesAndIsRepeatable) {
 
 TEST_F(Cli, VerboseSummary) {
     const std::string s = scene("scene.xml", kGoodScene);
-    const test::CommandResult r = run(orreryc("-v " + quoted(s)));
+    const test::CommandResult r = run(orreryc("-v " + sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(contains(r.output, "nodes 1 (0 animated), meshes 2")) << r.output;
     EXPECT_TRUE(contains(r.output, "draws 2, batches 1")) << r.output;
@@ -196,11 +190,11 @@ TEST_F(Cli, VerboseSummary) {
 
 TEST_F(Cli, WarningsAndWerror) {
     const std::string s = scene("scene.xml", "<world>\n<fog />\n</world>\n");
-    test::CommandResult r = run(orreryc(quoted(s)));
+    test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(contains(r.output, s + ":2: warning: ")) << r.output;
     EXPECT_TRUE(file_exists(path("scene.orb")));
-    r = run(orreryc("--werror " + quoted(s)));
+    r = run(orreryc("--werror " + sh_quote(s)));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, s + ":2: error: ")) << r.output;
     EXPECT_FALSE(file_exists(path("scene.orb")));
@@ -209,7 +203,7 @@ TEST_F(Cli, WarningsAndWerror) {
 TEST_F(Cli, UnwritableOutput) {
     const std::string s = scene("scene.xml", kGoodScene);
     const std::string out = path("no_such_dir/out.orb");
-    const test::CommandResult r = run(orreryc(quoted(s) + " -o " + quoted(out)));
+    const test::CommandResult r = run(orreryc(sh_quote(s) + " -o " + sh_quote(out)));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, out + ": error: ")) << r.output;
 }
@@ -217,7 +211,7 @@ TEST_F(Cli, UnwritableOutput) {
 // ---- generator ------------------------------------------------------------------------------
 
 TEST_F(Cli, GeneratorWritesModel) {
-    const test::CommandResult r = run(generator("sphere 1 10 10 " + quoted(path("out.3d"))));
+    const test::CommandResult r = run(generator("sphere 1 10 10 " + sh_quote(path("out.3d"))));
     EXPECT_EQ(r.status, 0) << r.output;
     ASSERT_TRUE(file_exists(path("out.3d")));
     const std::string text = read_text(path("out.3d"));
@@ -243,7 +237,7 @@ TEST_F(Cli, GeneratorEachPrimitive) {
     for (const Case& c : cases) {
         fs::remove(path("m.3d"));
         const test::CommandResult r =
-            run(generator(std::string(c.args) + " " + quoted(path("m.3d"))));
+            run(generator(std::string(c.args) + " " + sh_quote(path("m.3d"))));
         EXPECT_EQ(r.status, 0) << c.args << ": " << r.output;
         int line = 0;
         std::string error;
@@ -255,11 +249,11 @@ TEST_F(Cli, GeneratorEachPrimitive) {
 }
 
 TEST_F(Cli, GeneratorOutputCompiles) {
-    ASSERT_EQ(run(generator("cone 1 2 8 2 " + quoted(path("cone.3d")))).status, 0);
+    ASSERT_EQ(run(generator("cone 1 2 8 2 " + sh_quote(path("cone.3d")))).status, 0);
     const std::string s =
         scene("scene.xml", "<world><group><models><model file=\"cone.3d\" /></models></group>"
                            "</world>");
-    const test::CommandResult r = run(orreryc(quoted(s)));
+    const test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
     std::string error;
     std::optional<Blob> blob = load_blob(path("scene.orb"), error);
@@ -281,7 +275,7 @@ TEST_F(Cli, GeneratorBadParameters) {
     };
     for (const Case& c : cases) {
         const test::CommandResult r =
-            run(generator(std::string(c.args) + " " + quoted(path("bad.3d"))));
+            run(generator(std::string(c.args) + " " + sh_quote(path("bad.3d"))));
         EXPECT_EQ(r.status, 2) << c.args << ": " << r.output;
         EXPECT_TRUE(contains(r.output, c.message)) << c.args << ": " << r.output;
         EXPECT_FALSE(file_exists(path("bad.3d"))) << c.args;
@@ -312,37 +306,38 @@ TEST_F(Cli, OrreryHelp) {
 TEST_F(Cli, OrreryBadUsage) {
     EXPECT_EQ(run(orrery_bin("")).status, 2);
     EXPECT_EQ(run(orrery_bin("fly")).status, 2);
-    EXPECT_EQ(run(orrery_bin("render " + quoted(path("x.orb")))).status, 2); // no -o
+    EXPECT_EQ(run(orrery_bin("render " + sh_quote(path("x.orb")))).status, 2); // no -o
 }
 
 TEST_F(Cli, RenderRefusesNonBlob) {
     const std::string file = path("notes.txt");
     write_text(file, "this is not a blob\n");
     const test::CommandResult r =
-        run(orrery_bin("render " + quoted(file) + " -o " + quoted(path("out.png"))));
+        run(orrery_bin("render " + sh_quote(file) + " -o " + sh_quote(path("out.png"))));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, file + ": error: not an Orrery blob")) << r.output;
     EXPECT_FALSE(file_exists(path("out.png")));
 }
 
 TEST_F(Cli, RenderRefusesMissingAndEmptyFiles) {
-    test::CommandResult r =
-        run(orrery_bin("render " + quoted(path("none.orb")) + " -o " + quoted(path("out.png"))));
+    test::CommandResult r = run(
+        orrery_bin("render " + sh_quote(path("none.orb")) + " -o " + sh_quote(path("out.png"))));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, path("none.orb") + ": error: cannot open")) << r.output;
     write_text(path("empty.orb"), "");
-    r = run(orrery_bin("render " + quoted(path("empty.orb")) + " -o " + quoted(path("out.png"))));
+    r = run(
+        orrery_bin("render " + sh_quote(path("empty.orb")) + " -o " + sh_quote(path("out.png"))));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(contains(r.output, path("empty.orb") + ": error: the file is empty")) << r.output;
 }
 
 TEST_F(Cli, RenderBadSize) {
     const std::string s = scene("scene.xml", kGoodScene);
-    ASSERT_EQ(run(orreryc(quoted(s))).status, 0);
+    ASSERT_EQ(run(orreryc(sh_quote(s))).status, 0);
     for (const char* size : {"0x0", "640", "big", "20000x10", "64x-1", "-5x5"}) {
         const test::CommandResult r =
-            run(orrery_bin("render " + quoted(path("scene.orb")) + " -o " +
-                           quoted(path("out.png")) + " --size=" + size));
+            run(orrery_bin("render " + sh_quote(path("scene.orb")) + " -o " +
+                           sh_quote(path("out.png")) + " --size=" + size));
         EXPECT_EQ(r.status, 2) << size << ": " << r.output;
         EXPECT_TRUE(contains(r.output, "--size")) << size << ": " << r.output;
         EXPECT_FALSE(file_exists(path("out.png"))) << size;

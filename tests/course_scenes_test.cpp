@@ -26,6 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::bin_path;
 using test::run;
+using test::sh_quote;
 using test::tmp_path;
 
 const std::string kCourseDir = std::string(ORRERY_SHARED_DIR) + "/uminho/2022-23";
@@ -156,10 +157,6 @@ Score score(const Rgba& reference, const Rect& client, const Rgba& ours) {
     return s;
 }
 
-std::string quoted(const std::string& s) {
-    return "'" + s + "'";
-}
-
 bool course_material_present() {
     return fs::is_directory(kCourseDir);
 }
@@ -177,14 +174,14 @@ TEST_P(CourseScene, CompilesRendersAndMatchesTheReference) {
     fs::remove(image);
     ASSERT_TRUE(fs::is_regular_file(scene + ".xml")) << scene << ".xml";
 
-    const test::CommandResult compiled =
-        run(quoted(bin_path("orreryc")) + " " + quoted(scene + ".xml") + " -o " + quoted(blob));
+    const test::CommandResult compiled = run(sh_quote(bin_path("orreryc")) + " " +
+                                             sh_quote(scene + ".xml") + " -o " + sh_quote(blob));
     ASSERT_EQ(compiled.status, 0) << "orreryc failed:\n" << compiled.output;
     ASSERT_TRUE(fs::is_regular_file(blob)) << "orreryc wrote no blob";
     ASSERT_GT(fs::file_size(blob), 0u);
 
-    const test::CommandResult rendered = run(quoted(bin_path("orrery")) + " render " +
-                                             quoted(blob) + " -o " + quoted(image) + " --axes");
+    const test::CommandResult rendered = run(sh_quote(bin_path("orrery")) + " render " +
+                                             sh_quote(blob) + " -o " + sh_quote(image) + " --axes");
     ASSERT_EQ(rendered.status, 0) << "orrery render failed:\n" << rendered.output;
     ASSERT_TRUE(fs::is_regular_file(image)) << "orrery render wrote no PNG";
 

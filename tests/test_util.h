@@ -1,4 +1,5 @@
-// Helpers shared by the tests: temporary files and running the command-line tools.
+// Helpers shared by the tests: temporary files, text searches and running the command-line
+// tools.
 #pragma once
 
 #include <cstdio>
@@ -30,6 +31,16 @@ inline std::string read_text(const std::string& path) {
 
 inline bool file_exists(const std::string& path) {
     return std::ifstream(path).good();
+}
+
+inline bool contains(const std::string& text, const std::string& piece) {
+    return text.find(piece) != std::string::npos;
+}
+
+// `s` in single quotes, for a shell command line (paths with spaces or double quotes). Not
+// named `quoted`: argument-dependent lookup would find std::quoted for std::string arguments.
+inline std::string sh_quote(const std::string& s) {
+    return "'" + s + "'";
 }
 
 struct CommandResult {

@@ -51,19 +51,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::bin_path;
+using test::contains;
 using test::file_exists;
 using test::read_text;
 using test::run;
+using test::sh_quote;
 using test::tmp_path;
 using test::write_text;
-
-std::string sh_quote(const std::string& s) {
-    return "'" + s + "'";
-}
-
-bool contains(const std::string& text, const std::string& piece) {
-    return text.find(piece) != std::string::npos;
-}
 
 bool on_path(const std::string& tool) {
     return run("command -v " + tool + " >/dev/null").status == 0;
