@@ -297,42 +297,25 @@ Image draw_with(Renderer& renderer, const fb::Scene& scene, const OffscreenTarge
 // ---------------------------------------------------------------------------------------------
 // The fixture: one headless context for the whole suite.
 
-class FidelityTest : public ::testing::Test {
+class FidelityTest : public test::HeadlessTest {
   protected:
+    FidelityTest() : HeadlessTest("fidelity_") {}
+
     static void SetUpTestSuite() {
-        context_error_ = new std::string;
-        context_ = HeadlessContext::create(*context_error_).release();
+        HeadlessTest::SetUpTestSuite();
         texture_written_ = write_png_file(tmp_path(kQuadrants), kTextureSize, kTextureSize,
                                           [](int x, int y) { return quadrant_colour(x, y); });
     }
-    static void TearDownTestSuite() {
-        delete context_;
-        context_ = nullptr;
-        delete context_error_;
-        context_error_ = nullptr;
-    }
 
     void SetUp() override {
-        ASSERT_NE(context_, nullptr) << "no headless GL context: " << *context_error_;
+        HeadlessTest::SetUp();
+        if (HasFatalFailure()) return;
         ASSERT_TRUE(texture_written_) << "cannot write " << tmp_path(kQuadrants);
-    }
-
-    // On failure, every image the test rendered is written beside the other temp files.
-    void TearDown() override {
-        if (!HasFailure()) return;
-        test::write_images_of_failed_test("fidelity_", images_);
-    }
-
-    std::optional<Blob> compile(const std::string& name, const std::string& xml) {
-        return test::compile_to_blob("fidelity_" + name, name, xml);
     }
 
     std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene,
                                        RenderRequest request) {
-        std::optional<RenderResult> result = test::render_or_fail(name, scene, request);
-        if (!result) return std::nullopt;
-        images_.emplace_back(name, result->image);
-        return result;
+        return render_and_keep(name, scene, request);
     }
 
     std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene,
@@ -345,18 +328,9 @@ class FidelityTest : public ::testing::Test {
         return render(name, scene, request);
     }
 
-    void keep(const std::string& name, const Image& image) { images_.emplace_back(name, image); }
-
     static constexpr const char* kQuadrants = "fidelity_quadrants.png";
-    static HeadlessContext* context_;
-    static std::string* context_error_;
-    static bool texture_written_;
-    std::vector<std::pair<std::string, Image>> images_;
+    inline static bool texture_written_ = false;
 };
-
-HeadlessContext* FidelityTest::context_ = nullptr;
-std::string* FidelityTest::context_error_ = nullptr;
-bool FidelityTest::texture_written_ = false;
 
 const char* shading_name(Shading s) {
     return s == Shading::Vertex ? "vertex" : "fragment";

@@ -1,6 +1,6 @@
 // Render helpers shared by the headless pixel tests: compiling scene text to a loaded blob as
-// orreryc and `orrery render` do, rendering it, writing a failed test's images, pixel bounds
-// and the expected view-projection matrix.
+// orreryc and `orrery render` do, rendering it, writing a failed test's images, pixel bounds,
+// the expected view-projection matrix, and a fixture base holding one headless context.
 #pragma once
 
 #include "blob/blob.h"
@@ -85,5 +85,57 @@ inline void write_images_of_failed_test(const std::string& prefix,
             std::cout << "  cannot write " << path << ": " << error << "\n";
     }
 }
+
+// A fixture base: one headless context for the whole suite, as `orrery render` has one; the
+// images a test rendered are written out when it fails, named after `prefix`.
+class HeadlessTest : public ::testing::Test {
+  protected:
+    explicit HeadlessTest(std::string prefix) : prefix_(std::move(prefix)) {}
+
+    static void SetUpTestSuite() {
+        context_error_ = new std::string;
+        context_ = HeadlessContext::create(*context_error_).release();
+    }
+    static void TearDownTestSuite() {
+        delete context_;
+        context_ = nullptr;
+        delete context_error_;
+        context_error_ = nullptr;
+    }
+
+    void SetUp() override {
+        ASSERT_NE(context_, nullptr) << "no headless GL context: " << *context_error_;
+    }
+
+    // On failure, every image the test rendered is written beside the other temp files.
+    void TearDown() override {
+        if (!HasFailure()) return;
+        write_images_of_failed_test(prefix_, images_);
+    }
+
+    // Compiles `xml` as orreryc does, writes the blob and maps it back as `orrery render` does.
+    // Reports a failure (and returns nothing) when any step fails.
+    std::optional<Blob> compile(const std::string& name, const std::string& xml) {
+        return compile_to_blob(prefix_ + name, name, xml);
+    }
+
+    // Renders and keeps the image for TearDown; reports a failure when render_image fails.
+    std::optional<RenderResult> render_and_keep(const std::string& name, const fb::Scene& scene,
+                                                const RenderRequest& request) {
+        std::optional<RenderResult> result = render_or_fail(name, scene, request);
+        if (!result) return std::nullopt;
+        keep(name, result->image);
+        return result;
+    }
+
+    void keep(const std::string& name, const Image& image) { images_.emplace_back(name, image); }
+
+    inline static HeadlessContext* context_ = nullptr;
+    inline static std::string* context_error_ = nullptr;
+
+  private:
+    std::string prefix_;
+    std::vector<std::pair<std::string, Image>> images_;
+};
 
 } // namespace orrery::test

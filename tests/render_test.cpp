@@ -167,34 +167,9 @@ std::string model_group(const std::string& model, const std::string& transforms 
 // ---------------------------------------------------------------------------------------------
 // The fixture: one headless context for the whole suite, as `orrery render` has one.
 
-class RenderTest : public ::testing::Test {
+class RenderTest : public test::HeadlessTest {
   protected:
-    static void SetUpTestSuite() {
-        context_error_ = new std::string;
-        context_ = HeadlessContext::create(*context_error_).release();
-    }
-    static void TearDownTestSuite() {
-        delete context_;
-        context_ = nullptr;
-        delete context_error_;
-        context_error_ = nullptr;
-    }
-
-    void SetUp() override {
-        ASSERT_NE(context_, nullptr) << "no headless GL context: " << *context_error_;
-    }
-
-    // On failure, every image the test rendered is written beside the other temp files.
-    void TearDown() override {
-        if (!HasFailure()) return;
-        test::write_images_of_failed_test("render_", images_);
-    }
-
-    // Compiles `xml` as orreryc does, writes the blob and maps it back as `orrery render` does.
-    // Reports a failure (and returns nothing) when any step fails.
-    std::optional<Blob> compile(const std::string& name, const std::string& xml) {
-        return test::compile_to_blob("render_" + name, name, xml);
-    }
+    RenderTest() : HeadlessTest("render_") {}
 
     std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene, int width,
                                        int height, bool axes = false) {
@@ -202,19 +177,9 @@ class RenderTest : public ::testing::Test {
         request.width = width;
         request.height = height;
         request.axes = axes;
-        std::optional<RenderResult> result = test::render_or_fail(name, scene, request);
-        if (!result) return std::nullopt;
-        images_.emplace_back(name, result->image);
-        return result;
+        return render_and_keep(name, scene, request);
     }
-
-    static HeadlessContext* context_;
-    static std::string* context_error_;
-    std::vector<std::pair<std::string, Image>> images_;
 };
-
-HeadlessContext* RenderTest::context_ = nullptr;
-std::string* RenderTest::context_error_ = nullptr;
 
 // Every pixel is exactly black or exactly white and opaque; returns how many are neither.
 int count_other_colours(const Image& image) {
