@@ -108,6 +108,7 @@ fs::file_time_type modified(const std::string& path) {
     };
     auto compile = [&]() {
         const auto start = std::chrono::steady_clock::now();
+        const fs::file_time_type began = fs::file_time_type::clock::now();
         const int status = compile_once(o, inputs);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -115,6 +116,12 @@ fs::file_time_type modified(const std::string& path) {
         std::cerr << (status == 0 ? "compiled " : "failed ") << o.input << " in "
                   << static_cast<int>(ms) << " ms; watching " << inputs.size() << " files\n";
         snapshot();
+        // A file saved while the compile ran may have been read before or after the save:
+        // compile again to be sure the blob is from its latest version.
+        // (A file stamped in the future, by a skewed clock, must not loop forever.)
+        const fs::file_time_type ended = fs::file_time_type::clock::now();
+        for (fs::file_time_type& stamp : stamps)
+            if (stamp >= began && stamp <= ended) stamp = fs::file_time_type::min();
     };
     compile();
     for (;;) {
