@@ -69,23 +69,6 @@ const char* light_name(fb::LightType type) {
     return "?";
 }
 
-std::string json_string(const std::string& text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            out += buffer;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
 uint64_t triangle_count(const fb::Scene& s) {
     uint64_t total = 0;
     for (const fb::DrawCommand* c : *s.commands())
@@ -104,6 +87,23 @@ std::vector<int> node_depths(const fb::Scene& s) {
 }
 
 } // namespace
+
+std::string json_quote(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            out += buffer;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
 
 std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
     std::ostringstream out;
@@ -186,8 +186,8 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
 std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
     std::ostringstream out;
     out << "{\n  \"format_version\": " << s.format_version()
-        << ",\n  \"generator\": " << json_string(s.generator() ? s.generator()->str() : "")
-        << ",\n  \"source\": " << json_string(s.source() ? s.source()->str() : "")
+        << ",\n  \"generator\": " << json_quote(s.generator() ? s.generator()->str() : "")
+        << ",\n  \"source\": " << json_quote(s.source() ? s.source()->str() : "")
         << ",\n  \"bytes\": " << file_size << ",\n  \"window\": {\"width\": " << s.window()->width()
         << ", \"height\": " << s.window()->height() << "},\n  \"triangles\": " << triangle_count(s)
         << ",\n  \"sections\": {";
@@ -198,7 +198,7 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
     out << "},\n  \"meshes\": [";
     for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
         const fb::Mesh& m = *s.meshes()->Get(i);
-        out << (i ? ", " : "") << "{\"source\": " << json_string(string_at(s.mesh_sources(), i))
+        out << (i ? ", " : "") << "{\"source\": " << json_quote(string_at(s.mesh_sources(), i))
             << ", \"vertices\": " << m.vertex_count() << ", \"triangles\": " << m.index_count() / 3
             << "}";
     }
@@ -206,7 +206,7 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
     for (uint32_t i = 0; i < s.textures()->size(); ++i) {
         const fb::Texture& t = *s.textures()->Get(i);
         const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
-        out << (i ? ", " : "") << "{\"source\": " << json_string(string_at(s.texture_sources(), i))
+        out << (i ? ", " : "") << "{\"source\": " << json_quote(string_at(s.texture_sources(), i))
             << ", \"width\": " << base.width() << ", \"height\": " << base.height()
             << ", \"levels\": " << t.level_count() << "}";
     }

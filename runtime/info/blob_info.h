@@ -13,4 +13,7 @@ namespace orrery {
 std::string describe_blob_text(const fb::Scene& scene, size_t file_size);
 std::string describe_blob_json(const fb::Scene& scene, size_t file_size);
 
+// `text` as a JSON string literal, quotes included (also used by tools that write JSON).
+std::string json_quote(const std::string& text);
+
 } // namespace orrery

@@ -109,6 +109,5 @@ int test_phase(const std::string& xml_path);
 std::string summary_json(const std::vector<TestResult>& results);
 std::string index_html(const std::vector<TestResult>& results, const std::string& summary_png);
 std::string score_table(const std::vector<TestResult>& results); // for stdout
-bool write_text_file(const std::string& path, const std::string& text, std::string& error);
 
 } // namespace orrery::conformance

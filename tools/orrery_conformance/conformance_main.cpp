@@ -6,6 +6,7 @@
 #include "blob/blob.h"
 #include "compile.h"
 #include "headless/headless.h"
+#include "pack/compiled_scene.h"
 
 #include "cli_main.h"
 
@@ -203,9 +204,12 @@ int main(int argc, char** argv) {
         summary_png.clear();
     }
     bool ok = true;
-    if (!write_text_file((out_dir / "summary.json").string(), summary_json(results), error) ||
-        !write_text_file((out_dir / "index.html").string(), index_html(results, summary_png),
-                         error)) {
+    auto write_text = [&](const std::string& name, const std::string& text) {
+        return orrery::write_file_atomically((out_dir / name).string(), {text.begin(), text.end()},
+                                             error);
+    };
+    if (!write_text("summary.json", summary_json(results)) ||
+        !write_text("index.html", index_html(results, summary_png))) {
         std::cerr << output << ": error: " << error << "\n";
         ok = false;
     }

@@ -1,6 +1,8 @@
 // The reports: summary.json for machines, index.html for people, a table for the terminal.
 #include "conformance.h"
 
+#include "info/blob_info.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,24 +11,6 @@
 
 namespace orrery::conformance {
 namespace {
-
-std::string json_string(const std::string& text) {
-    std::string out = "\"";
-    for (char ch : text) {
-        const unsigned char c = static_cast<unsigned char>(ch);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += ch;
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += ch;
-        }
-    }
-    return out + "\"";
-}
 
 std::string number(double value, int digits = 4) {
     char buf[32];
@@ -123,8 +107,8 @@ std::string summary_json(const std::vector<TestResult>& results) {
     out << "{\"tests\": [";
     for (size_t i = 0; i < results.size(); ++i) {
         const TestResult& r = results[i];
-        out << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_string(r.name)
-            << ", \"phase\": " << r.phase << ", \"kind\": " << json_string(kind_name(r.kind));
+        out << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_quote(r.name)
+            << ", \"phase\": " << r.phase << ", \"kind\": " << json_quote(kind_name(r.kind));
         json_line_score(out, "geometry", r.geometry);
         json_line_score(out, "axes", r.axes);
         out << ", \"block_error\": " << (r.block ? number(r.block->error) : "null");
@@ -133,16 +117,16 @@ std::string summary_json(const std::vector<TestResult>& results) {
         json_line_score(out, "silhouette", r.silhouette);
         out << ", \"compiled\": " << (r.compiled ? "true" : "false")
             << ", \"rendered\": " << (r.rendered ? "true" : "false")
-            << ", \"xml\": " << json_string(r.xml)
-            << ", \"reference\": " << (r.reference.empty() ? "null" : json_string(r.reference))
+            << ", \"xml\": " << json_quote(r.xml)
+            << ", \"reference\": " << (r.reference.empty() ? "null" : json_quote(r.reference))
             << ", \"reference_client_area\": ";
         if (r.reference.empty())
             out << "null";
         else
             out << "[" << r.client.x << ", " << r.client.y << ", " << r.client.width << ", "
                 << r.client.height << "]";
-        out << ", \"image\": " << (r.image.empty() ? "null" : json_string(r.image))
-            << ", \"error\": " << (r.error.empty() ? "null" : json_string(r.error)) << "}";
+        out << ", \"image\": " << (r.image.empty() ? "null" : json_quote(r.image))
+            << ", \"error\": " << (r.error.empty() ? "null" : json_quote(r.error)) << "}";
     }
     out << "\n]}\n";
     return out.str();
@@ -236,27 +220,6 @@ std::string score_table(const std::vector<TestResult>& results) {
             << number(silhouette / lit_n, 3);
     out << "\n";
     return out.str();
-}
-
-bool write_text_file(const std::string& path, const std::string& text, std::string& error) {
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream file(temp, std::ios::binary | std::ios::trunc);
-        file << text;
-        if (!file.flush()) {
-            error = "cannot write the file";
-            std::remove(temp.c_str());
-            return false;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        error = "cannot write the file: " + ec.message();
-        std::remove(temp.c_str());
-        return false;
-    }
-    return true;
 }
 
 } // namespace orrery::conformance
