@@ -4,6 +4,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
 namespace orrery {
 namespace {
 
@@ -123,21 +125,25 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
 
     std::vector<fb::Texture> textures;
     std::vector<fb::TextureLevel> levels;
-    std::vector<uint8_t> texels;
-    texels.reserve(texel_bytes(s));
+    uint32_t texel_offset = 0;
     for (const CookedTexture& t : s.textures) {
         textures.emplace_back(static_cast<uint32_t>(levels.size()),
                               static_cast<uint32_t>(t.levels.size()),
                               static_cast<uint32_t>(t.line));
         for (const MipLevel& l : t.levels) {
-            levels.emplace_back(static_cast<uint32_t>(texels.size()), l.width, l.height);
-            texels.insert(texels.end(), l.rgba.begin(), l.rgba.end());
+            levels.emplace_back(texel_offset, l.width, l.height);
+            texel_offset += static_cast<uint32_t>(l.rgba.size());
         }
     }
     auto texture_table = fbb.CreateVectorOfStructs(textures);
     auto level_table = fbb.CreateVectorOfStructs(levels);
-    fbb.ForceVectorAlignment(texels.size(), 1, kPayloadAlignment);
-    auto texel_data = fbb.CreateVector(texels);
+    // The texels are most of a textured blob: copied once, straight into the builder.
+    uint8_t* texel_bytes_out = nullptr;
+    fbb.ForceVectorAlignment(texel_offset, 1, kPayloadAlignment);
+    auto texel_data = fbb.CreateUninitializedVector(texel_offset, &texel_bytes_out);
+    for (const CookedTexture& t : s.textures)
+        for (const MipLevel& l : t.levels)
+            texel_bytes_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_bytes_out);
     auto materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
         return fb::Material(to_fb(m.diffuse), to_fb(m.ambient), to_fb(m.specular),
                             to_fb(m.emissive), m.shininess, m.texture, 0, 0);
