@@ -24,21 +24,24 @@ struct Stopwatch {
 
 } // namespace
 
-CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics) {
+CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,
+                            const CompileOptions& options) {
     CompileResult result;
-    result.inputs.push_back(scene_path);
     Stopwatch clock{result.stages};
-    const Scene scene = read_scene_file(scene_path, diagnostics);
+    const Scene scene =
+        read_scene_file(scene_path, diagnostics, ReadOptions{options.search, options.strict});
     clock.mark("read XML");
+    result.inputs = scene.files;
+    result.missing = scene.missing_files;
     if (diagnostics.has_errors()) return result;
 
-    ResolvedModels models = resolve_models(scene, diagnostics);
+    ResolvedModels models = resolve_models(scene, options.search, diagnostics);
     clock.mark("resolve and tessellate models");
     result.inputs.insert(result.inputs.end(), models.inputs.begin(), models.inputs.end());
-    result.missing = models.missing;
+    result.missing.insert(result.missing.end(), models.missing.begin(), models.missing.end());
     if (diagnostics.has_errors()) return result;
 
-    CookedAppearance appearance = cook_appearance(scene, diagnostics);
+    CookedAppearance appearance = cook_appearance(scene, options.search, diagnostics);
     clock.mark("cook textures and materials");
     result.inputs.insert(result.inputs.end(), appearance.inputs.begin(), appearance.inputs.end());
     result.missing.insert(result.missing.end(), appearance.missing.begin(),
@@ -48,12 +51,14 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     CompiledScene& out = result.scene;
     out.source = scene_path;
     out.mesh_sources = models.keys;
+    result.mesh_formats = models.formats;
     out.texture_sources = appearance.texture_sources;
     out.window = scene.window;
     out.flat = flatten_groups(scene.groups);
     out.lights = flatten_lights(scene.lights, out.flat);
     out.materials = std::move(appearance.materials);
     out.textures = std::move(appearance.textures);
+    out.skybox = std::move(appearance.skybox);
     clock.mark("flatten");
     out.geometry = pack_geometry(models.meshes);
     clock.mark("optimise and pack geometry");
@@ -63,6 +68,12 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
         bounds.push_back(m.bounds);
     std::vector<FlatDraw> draws =
         make_draws(scene.models, out.flat, models.model_mesh, appearance.model_material);
+    if (draws.empty())
+        diagnostics.warning(scene_path, 0,
+                            scene.models.empty()
+                                ? "the scene draws nothing: it has no <model> (models belong in "
+                                  "<group><models><model file=\"...\"/></models></group>)"
+                                : "the scene draws nothing: none of its models has triangles");
     const SceneBounds world = scene_bounds(out.flat, draws, bounds);
     out.bounds = world.bounds;
     out.camera = frame_camera(scene.camera, world.bounds, world.valid);

@@ -5,6 +5,7 @@
 
 #include "ir/diagnostics.h"
 #include "pack/compiled_scene.h"
+#include "resolve/file_search.h"
 
 #include <cstdint>
 #include <string>
@@ -18,13 +19,23 @@ struct StageTime {
 };
 
 struct CompileResult {
-    std::vector<StageTime> stages;    // how long each stage took, in order
-    std::vector<uint8_t> blob;        // empty when the compile failed
-    std::vector<std::string> inputs;  // every file read: the scene, then models and images
-    std::vector<std::string> missing; // files looked for and not there (watched, not deps)
-    CompiledScene scene;              // what went into the blob, for reporting
+    std::vector<StageTime> stages;         // how long each stage took, in order
+    std::vector<uint8_t> blob;             // empty when the compile failed
+    std::vector<std::string> inputs;       // every file read: the scene, then models and images
+    std::vector<std::string> missing;      // files looked for and not there (watched, not deps)
+    CompiledScene scene;                   // what went into the blob, for reporting
+    std::vector<std::string> mesh_formats; // per mesh: how it was made ("Orrery .3d", ...)
 };
 
-CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics);
+struct CompileOptions {
+    SearchPaths search; // where names in the scene are looked for besides its own folder
+    // The course statements' rules, not the student engines' leniency: what is otherwise read
+    // with a warning (several transforms of a kind in a 2017 group, an all-zero axis, ...) is
+    // an error.
+    bool strict = false;
+};
+
+CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,
+                            const CompileOptions& options = {});
 
 } // namespace orrery

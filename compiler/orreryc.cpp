@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 struct Options {
     std::string input, output, deps;
     bool verbose = false, werror = false, watch = false;
+    orrery::CompileOptions compile;
 };
 
 // A Make rule: "out: in1 in2 ...", spaces in names escaped as Make wants them.
@@ -40,6 +41,9 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
     std::cout << o.output << ": " << r.blob.size() << " bytes\n";
     for (const orrery::StageTime& t : r.stages)
         std::printf("  %-32s %8.2f ms\n", t.stage, t.milliseconds);
+    for (size_t i = 0; i < s.mesh_sources.size(); ++i)
+        std::cout << "  mesh " << i << ": " << s.mesh_sources[i]
+                  << (i < r.mesh_formats.size() ? " (" + r.mesh_formats[i] + ")" : "") << "\n";
     std::cout << "  nodes " << s.flat.nodes.size() << " ("
               << s.flat.nodes.size() - s.flat.first_animated << " animated), meshes "
               << s.geometry.meshes.size() << ", vertices " << s.geometry.vertices.size()
@@ -60,12 +64,12 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
 // for.
 int compile_once(const Options& o, std::vector<std::string>& watched) {
     orrery::Diagnostics diagnostics;
-    orrery::CompileResult result = orrery::compile_scene(o.input, diagnostics);
+    orrery::CompileResult result = orrery::compile_scene(o.input, diagnostics, o.compile);
     watched = result.inputs;
     watched.insert(watched.end(), result.missing.begin(), result.missing.end());
     if (o.werror)
         for (orrery::Diagnostic& d : diagnostics.items)
-            d.severity = orrery::Severity::Error;
+            if (d.severity == orrery::Severity::Warning) d.severity = orrery::Severity::Error;
     for (const orrery::Diagnostic& d : diagnostics.items)
         std::cerr << orrery::format_diagnostic(d) << "\n";
 
@@ -143,6 +147,15 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", o.output, "blob to write (default: the scene's name with .orb)");
     app.add_flag("-v,--verbose", o.verbose, "print stage timings, counts and section sizes");
     app.add_flag("--werror", o.werror, "treat warnings as errors");
+    app.add_flag("--strict", o.compile.strict,
+                 "the course statements' rules: what student engines accept and orreryc reads "
+                 "with a warning (several transforms of a kind in a group, an all-zero axis, "
+                 "...) is an error");
+    app.add_option("-I,--include-dir", o.compile.search.include_dirs,
+                   "also look for models, textures and included scenes in DIR (repeatable, in "
+                   "order; after the scene's folder, before the current directory)")
+        ->type_name("DIR")
+        ->allow_extra_args(false);
     app.add_option("--deps", o.deps, "write a Make-style depfile of every input used");
     app.add_flag("--watch", o.watch, "compile again whenever the scene or a file it uses changes");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;

@@ -4,6 +4,7 @@
 // IR both must agree on.
 #include "blob/blob.h"
 #include "compile.h"
+#include "flatten/flatten.h"
 #include "scene_helpers.h"
 #include "test_util.h"
 #include "xml/scene_reader.h"
@@ -34,6 +35,15 @@ using test::ReadResult;
 
 ReadResult read(const std::string& text) {
     return test::read_scene(text, kPath);
+}
+
+// Under --strict: the statements' rules, where the default reads students' leniencies.
+ReadResult read_strict(const std::string& text) {
+    ReadResult r;
+    ReadOptions options;
+    options.strict = true;
+    r.scene = read_scene_text(text, kPath, r.diagnostics, options);
+    return r;
 }
 
 // Reads a scene that must have no diagnostics at all.
@@ -276,8 +286,9 @@ TEST(Dialect2017, StatementQuotingIsReadWithAWarning) {
 }
 
 TEST(Dialect2017, StatementInvalidExampleSecondTranslate) {
-    // "A group may not have multiple translations": the statement's text as printed.
-    ReadResult r = read(curly(R"(<scene>
+    // "A group may not have multiple translations": the statement's text as printed. An error
+    // under --strict; by default a warning, read in document order.
+    ReadResult r = read_strict(curly(R"(<scene>
      <group>
           <translate X=5 Y=0 Z=2 />
           <group>
@@ -296,7 +307,8 @@ TEST(Dialect2017, StatementInvalidExampleSecondTranslate) {
      </group>
 </scene>)"));
     const std::vector<Diagnostic> errors = of_severity(r.diagnostics, Severity::Error);
-    ASSERT_EQ(errors.size(), 1u) << r.diagnostics.to_string();
+    // It breaks two rules: a second <translate>, and one after a child group.
+    ASSERT_EQ(errors.size(), 2u) << r.diagnostics.to_string();
     EXPECT_EQ(errors[0].line, 10);
     EXPECT_NE(errors[0].message.find("only one <translate>"), std::string::npos)
         << errors[0].message;
@@ -304,8 +316,39 @@ TEST(Dialect2017, StatementInvalidExampleSecondTranslate) {
     EXPECT_EQ(format_diagnostic(errors[0]).rfind(std::string(kPath) + ":10: error: ", 0), 0u);
 }
 
-TEST(Dialect2017, TransformAfterAChildGroupIsAnError) {
+TEST(Dialect2017, StatementInvalidExampleSecondTranslateIsReadLeniently) {
     ReadResult r = read(R"(<scene>
+     <group>
+          <translate X="5" Y="0" Z="2" />
+          <group>
+               <translate Y="1" />
+               <models><model file="cone.3d" /></models>
+          </group>
+          <translate X="5" Y="0" Z="2" />
+          <group>
+               <translate X="1" />
+               <models><model file="cone.3d" /></models>
+          </group>
+     </group>
+</scene>)");
+    EXPECT_FALSE(r.diagnostics.has_errors()) << r.diagnostics.to_string();
+    EXPECT_EQ(count_on_line(r.diagnostics, Severity::Warning, 8, "only one <translate>"), 1)
+        << r.diagnostics.to_string();
+    // The first cone at (5, 1, 2), the second moved by both translates: (11, 0, 4).
+    const FlatScene flat = flatten_groups(r.scene.groups);
+    std::vector<glm::mat4> worlds;
+    for (const FlatNode& n : flat.nodes)
+        worlds.push_back(evaluate_node(n, worlds, 0.0));
+    ASSERT_EQ(r.scene.models.size(), 2u);
+    auto origin = [&](size_t m) {
+        return glm::vec3(worlds[flat.group_node[r.scene.models[m].group]] * glm::vec4(0, 0, 0, 1));
+    };
+    EXPECT_TRUE(near(origin(0), {5, 1, 2}));
+    EXPECT_TRUE(near(origin(1), {11, 0, 4}));
+}
+
+TEST(Dialect2017, TransformAfterAChildGroupIsAnErrorUnderStrict) {
+    ReadResult r = read_strict(R"(<scene>
     <group>
         <group>
             <models><model file="cone.3d" /></models>
@@ -323,8 +366,8 @@ TEST(Dialect2017, TransformAfterAChildGroupIsAnError) {
 
 TEST(Dialect2017, StatementInvalidExampleSecondModels) {
     // "Each group can have only a single models tag": the statement's text as printed (its
-    // <rotate X=5 Y=0 Z=2 /> has no angle and no axis, an error of its own).
-    ReadResult r = read(curly(R"(<scene>
+    // <rotate X=5 Y=0 Z=2 /> has no angle and no axis, an error of its own under --strict).
+    ReadResult r = read_strict(curly(R"(<scene>
      <group>
           <translate X=5 Y=0 Z=2 />
           <models>
@@ -342,8 +385,6 @@ TEST(Dialect2017, StatementInvalidExampleSecondModels) {
     EXPECT_NE(r.diagnostics.to_string().find("line 4"), std::string::npos);
     EXPECT_GE(count_on_line(r.diagnostics, Severity::Error, 8, "<rotate>"), 1)
         << r.diagnostics.to_string();
-    // The second <models> is not read.
-    EXPECT_EQ(r.scene.models.size(), 2u);
 }
 
 TEST(Dialect2017, StatementValidExamplesHaveNoErrors) {
@@ -565,10 +606,12 @@ TEST(DialectWorld, ZeroPaddedColourValues) {
 }
 
 TEST(DialectWorld, ColourOutOfRangeIsAnError) {
+    // Negative components are always an error; above 255 only under --strict (by default GL's
+    // unclamped material colour, with a warning).
     for (const char* bad :
          {"R=\"256\" G=\"0\" B=\"0\"", "R=\"0\" G=\"-1\" B=\"0\"", "R=\"0\" G=\"0\" B=\"1000\""}) {
         ReadResult r =
-            read(world_model(std::string("<color>\n<diffuse ") + bad + " />\n</color>\n"));
+            read_strict(world_model(std::string("<color>\n<diffuse ") + bad + " />\n</color>\n"));
         EXPECT_EQ(count_on_line(r.diagnostics, Severity::Error, 6, "between 0 and 255"), 1)
             << bad << "\n"
             << r.diagnostics.to_string();
@@ -780,7 +823,7 @@ TEST(DialectWorld, DidYouMeanForPrimitiveParameters) {
 }
 
 TEST(DialectWorld, SeveralErrorsInOneRun) {
-    ReadResult r = read(R"(<world>
+    ReadResult r = read_strict(R"(<world>
     <window width="-5" height="600" />
     <lights><light type="laser" /></lights>
     <group>

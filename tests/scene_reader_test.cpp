@@ -181,7 +181,7 @@ TEST(SceneReader, TransformsInDocumentOrder) {
         </transform>
     </group>
 </world>)");
-    ASSERT_EQ(s.groups.size(), 1u);
+    ASSERT_EQ(s.groups.size(), 1u); // two <transform> blocks: one list, in document order
     const std::vector<TransformOp>& t = s.groups[0].transforms;
     ASSERT_EQ(t.size(), 5u);
     EXPECT_EQ(t[0].kind, TransformKind::Scale);
@@ -368,9 +368,20 @@ TEST(SceneReaderError, RotateWithoutAngle) {
 }
 
 TEST(SceneReaderError, RotateWithZeroAxis) {
-    expect_single_error(
-        "<world>\n<group>\n<transform>\n<rotate angle=\"30\" />\n</transform>\n</group>\n</world>",
-        4, "axis");
+    // glRotatef with a zero axis does nothing: read as no rotation, an error under --strict.
+    const std::string text =
+        "<world>\n<group>\n<transform>\n<rotate angle=\"30\" />\n</transform>\n</group>\n</world>";
+    ReadResult r = read(text);
+    EXPECT_FALSE(r.diagnostics.has_errors()) << r.diagnostics.to_string();
+    ASSERT_EQ(of_severity(r.diagnostics, Severity::Warning).size(), 1u);
+    EXPECT_NE(r.diagnostics.items[0].message.find("axis"), std::string::npos);
+    EXPECT_TRUE(r.scene.groups[0].transforms.empty());
+    Diagnostics strict;
+    ReadOptions options;
+    options.strict = true;
+    read_scene_text(text, "dir/scene.xml", strict, options);
+    ASSERT_EQ(of_severity(strict, Severity::Error).size(), 1u) << strict.to_string();
+    EXPECT_EQ(strict.items[0].line, 4);
 }
 
 TEST(SceneReaderError, ModelWithoutFile) {
@@ -396,7 +407,8 @@ TEST(SceneReaderError, ModelWithoutFile) {
 TEST(SceneReaderError, WrongRootElement) {
     expect_single_error("<html>\n<group/>\n</html>\n", 1,
                         "the root element is <html>; expected <world>");
-    expect_single_error("<?xml version=\"1.0\"?>\n\n<World></World>\n", 3, "expected <world>");
+    expect_single_error("<?xml version=\"1.0\"?>\n\n<Universe></Universe>\n", 3,
+                        "expected <world>");
     ReadResult r = read("<?xml version=\"1.0\"?>\n<!-- only a comment -->\n");
     EXPECT_TRUE(r.diagnostics.has_errors());
 }

@@ -5,7 +5,9 @@ namespace orrery {
 std::string format_diagnostic(const Diagnostic& d) {
     std::string out = d.file;
     if (d.line > 0) out += ":" + std::to_string(d.line);
-    out += d.severity == Severity::Error ? ": error: " : ": warning: ";
+    out += d.severity == Severity::Error     ? ": error: "
+           : d.severity == Severity::Warning ? ": warning: "
+                                             : ": note: ";
     out += d.message;
     return out;
 }

@@ -9,7 +9,9 @@
 
 namespace orrery {
 
-enum class Severity { Warning, Error };
+// A note says something the user may want to know (where a file was found) and is never an
+// error, not even under --werror.
+enum class Severity { Note, Warning, Error };
 
 struct Diagnostic {
     Severity severity = Severity::Error;
@@ -29,6 +31,9 @@ struct Diagnostics {
     }
     void warning(const std::string& file, int line, std::string message) {
         items.push_back({Severity::Warning, file, line, std::move(message)});
+    }
+    void note(const std::string& file, int line, std::string message) {
+        items.push_back({Severity::Note, file, line, std::move(message)});
     }
     bool has_errors() const;
     std::string to_string() const; // every item formatted, one per line

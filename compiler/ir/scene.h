@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,6 +63,10 @@ struct TransformOp {
 struct Group {
     int parent = -1; // index into Scene::groups, always smaller than this group's; -1: root
     std::vector<TransformOp> transforms;
+    // Our extension <color R= G= B=/> directly in a group: colours its models and those of its
+    // descendants that set no colour of their own. 0..1.
+    std::optional<glm::vec3> color;
+    int source_file = 0; // index into Scene::files
     int line = 0;
 };
 
@@ -82,8 +87,15 @@ struct Model {
     std::string primitive;
     std::vector<std::pair<std::string, std::string>> params; // attribute name, value
     MaterialDesc material;
+    bool has_material = false; // a <color> block (or the 2017 colour attributes) was given
+    // Our extension: r g b on <model>, or <color R= G= B=/> with attributes: the colour it is
+    // drawn in (glColor), 0..1. Unset: the nearest enclosing group colour, else white.
+    std::optional<glm::vec3> color;
+    bool lines = false;  // our extension lines="true": drawn as lines
     std::string texture; // image file as written; empty: colour only
     int texture_line = 0;
+    int source_file =
+        0; // index into Scene::files: the file it was written in (names are relative to it)
     int line = 0;
 };
 
@@ -94,7 +106,26 @@ struct Light {
     glm::vec3 position{0.0f};               // point and spot
     glm::vec3 direction{0.0f, 0.0f, -1.0f}; // directional: towards the light; spot: its axis
     float cutoff_degrees = 180.0f;          // spot: half-angle of the cone
+    // Our extension, 0..1: GL's defaults for GL_LIGHT0 (white diffuse and specular, no ambient).
+    glm::vec3 diffuse{1.0f};
+    glm::vec3 specular{1.0f};
+    glm::vec3 ambient{0.0f};
+    // Our extension: GL's attenuation 1 / (constant + linear d + quadratic d^2); none by default.
+    float constant_attenuation = 1.0f;
+    float linear_attenuation = 0.0f;
+    float quadratic_attenuation = 0.0f;
     int group = -1; // the group it is declared in (our extension); -1: the world
+    int source_file = 0;
+    int line = 0;
+};
+
+// Our extension <skybox> in <world>: drawn behind everything, centred on the camera. Either six
+// faces or one image (equirectangular 2:1, or a cube cross 4:3 / 3:4), file names as written.
+struct Skybox {
+    // Cube faces as GL orders them: +X right, -X left, +Y top, -Y bottom, +Z front, -Z back.
+    std::string faces[6];
+    std::string file;    // one image instead of six faces
+    int source_file = 0; // index into Scene::files: names are relative to it
     int line = 0;
 };
 
@@ -102,11 +133,20 @@ inline constexpr int kMaxLights = 8;
 
 struct Scene {
     std::string path; // the scene file, for diagnostics and resolving relative names
+    // Every scene file read: path first, then files included with <group file="...">. Items
+    // point into it, so a name is looked up relative to the file that wrote it.
+    std::vector<std::string> files;
+    std::vector<std::string> missing_files; // included files looked for and not found
     Window window;
     Camera camera;
     std::vector<Group> groups;
     std::vector<Model> models;
     std::vector<Light> lights;
+    std::optional<Skybox> skybox;
+
+    const std::string& file_of(int index) const {
+        return index >= 0 && index < static_cast<int>(files.size()) ? files[index] : path;
+    }
 };
 
 } // namespace orrery

@@ -63,8 +63,33 @@ struct Request {
 
 } // namespace
 
-bool parse_course_model_name(const std::string& file_name, const std::string& scene_dir,
-                             PrimitiveSpec& spec, std::string& error) {
+namespace {
+
+// The folders a course name's .patch file is looked for in, in order: the model's own folder,
+// the folder above it (the course keeps teapot.patch above its test folders), then each -I
+// folder and the current directory.
+std::vector<fs::path> patch_folders(const fs::path& name_folder,
+                                    const std::string& referencing_file,
+                                    const SearchPaths& search) {
+    std::vector<fs::path> out;
+    for (const std::string& folder : search_folders(referencing_file, search)) {
+        const fs::path dir =
+            name_folder.empty() ? fs::path(folder) : fs::path(folder) / name_folder;
+        out.push_back(dir);
+        if (out.size() == 1) {
+            // "scene.xml" run from its own folder has the folder "."; the one above it is
+            // found through the absolute path.
+            std::error_code ec;
+            out.push_back(fs::weakly_canonical(fs::absolute(dir, ec), ec).parent_path());
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+bool parse_course_model_name(const std::string& file_name, const std::string& referencing_file,
+                             const SearchPaths& search, PrimitiveSpec& spec, std::string& error) {
     error.clear();
     const fs::path path(file_name);
     if (path.extension() != ".3d") return false;
@@ -72,11 +97,11 @@ bool parse_course_model_name(const std::string& file_name, const std::string& sc
     if (parts.size() < 2) return false;
     Request request{parts[0], std::vector<std::string>(parts.begin() + 1, parts.end())};
 
-    const fs::path dir = (fs::path(scene_dir) / path).parent_path();
+    const std::vector<fs::path> folders =
+        patch_folders(path.parent_path(), referencing_file, search);
     if (is_patch_primitive(request.primitive) && request.args.size() == 1) {
-        // bezier_10.3d names no patch file: use the one beside the scene, or failing that the
-        // one in the folder above (the course keeps teapot.patch above its test folders).
-        for (const fs::path& where : {dir, dir.parent_path()}) {
+        // bezier_10.3d names no patch file: use the one in the first folder that has any.
+        for (const fs::path& where : folders) {
             std::vector<fs::path> patches = patch_files_in(where);
             if (patches.size() > 1) {
                 error = "several .patch files are in " + where.string() +
@@ -90,14 +115,23 @@ bool parse_course_model_name(const std::string& file_name, const std::string& sc
             }
         }
         if (request.args.size() == 1) {
-            error = "no .patch file is beside the scene for the Bezier model";
+            std::string looked;
+            for (const fs::path& f : folders)
+                looked += (looked.empty() ? "" : ", ") + f.string();
+            error = "no .patch file for the Bezier model is in " + looked;
             return false;
         }
     } else if (request.args.size() == 1 && primitive_parameters(request.primitive).empty()) {
         // teapot_10.3d: a patch file's name and a tessellation.
-        const fs::path patch = dir / (request.primitive + ".patch");
-        std::error_code ec;
-        if (!fs::is_regular_file(patch, ec)) return false;
+        fs::path patch;
+        for (const fs::path& where : folders) {
+            std::error_code ec;
+            if (fs::is_regular_file(where / (request.primitive + ".patch"), ec)) {
+                patch = where / (request.primitive + ".patch");
+                break;
+            }
+        }
+        if (patch.empty()) return false;
         request = {"patch", {patch.string(), request.args[0]}};
     }
     if (primitive_parameters(request.primitive).empty()) return false;
@@ -107,102 +141,182 @@ bool parse_course_model_name(const std::string& file_name, const std::string& sc
     return true;
 }
 
-ResolvedModels resolve_models(const Scene& scene, Diagnostics& diagnostics) {
-    ResolvedModels out;
-    std::map<std::string, int> by_key;
-    const fs::path scene_dir = fs::path(scene.path).parent_path();
+namespace {
 
-    auto add_mesh = [&](const std::string& key, Mesh mesh) {
-        int index = static_cast<int>(out.meshes.size());
-        out.meshes.push_back(std::move(mesh));
-        out.keys.push_back(key);
-        by_key[key] = index;
-        return index;
-    };
-    // A spec becomes a mesh once, and only within the size limit.
-    auto mesh_for_spec = [&](const Model& model, const PrimitiveSpec& spec) {
-        const std::string key = primitive_key(spec);
-        if (auto found = by_key.find(key); found != by_key.end()) return found->second;
-        const uint64_t triangles = primitive_triangle_count(spec);
-        if (triangles > kMaxTrianglesPerMesh) {
-            diagnostics.error(scene.path, model.line,
-                              "<model> '" + key + "' would have " + std::to_string(triangles) +
-                                  " triangles, more than the limit of " +
-                                  std::to_string(kMaxTrianglesPerMesh));
-            return -1;
+// One resolution per distinct (referencing folder, name): the outcome, and the diagnostic
+// that reported its failure, so later uses add their line to it instead of a new error.
+struct Outcome {
+    int mesh = -1;
+    int diagnostic = -1;        // index into Diagnostics::items; -1 when none
+    std::vector<int> more_uses; // lines of later models that hit the same failure
+};
+
+class Resolver {
+  public:
+    Resolver(const Scene& scene, const SearchPaths& search, Diagnostics& diagnostics)
+        : scene_(scene), search_(search), diagnostics_(diagnostics) {}
+
+    ResolvedModels run() {
+        for (const Model& model : scene_.models)
+            out_.model_mesh.push_back(model.primitive.empty() ? from_file(model)
+                                                              : from_primitive(model));
+        // "also used on lines ...": one error per unreadable name, naming every use.
+        for (const auto& [key, outcome] : outcomes_) {
+            if (outcome.diagnostic < 0 || outcome.more_uses.empty()) continue;
+            std::string lines;
+            for (size_t i = 0; i < outcome.more_uses.size(); ++i)
+                lines += (i == 0                              ? ""
+                          : i + 1 == outcome.more_uses.size() ? " and "
+                                                              : ", ") +
+                         std::to_string(outcome.more_uses[i]);
+            diagnostics_.items[outcome.diagnostic].message +=
+                " (also used on line" + std::string(outcome.more_uses.size() > 1 ? "s " : " ") +
+                lines + ")";
         }
-        if (spec.kind == PrimitiveKind::Patch) out.inputs.push_back(spec.file);
-        return add_mesh(key, tessellate(spec));
-    };
-
-    for (const Model& model : scene.models) {
-        int mesh = -1;
-        std::string error;
-        if (!model.primitive.empty()) {
-            // The extension: parameters by name, in the generator's order.
-            Request request{model.primitive, {}};
-            for (const std::string& name : primitive_parameters(model.primitive)) {
-                auto it = std::find_if(model.params.begin(), model.params.end(),
-                                       [&](const auto& p) { return p.first == name; });
-                if (it == model.params.end()) {
-                    error = "<model primitive=\"" + model.primitive + "\"> needs '" + name + "'";
-                    break;
-                }
-                request.args.push_back(name == "file" ? (scene_dir / it->second).string()
-                                                      : it->second);
-            }
-            std::optional<PrimitiveSpec> spec;
-            if (error.empty()) spec = parse_primitive(request.primitive, request.args, error);
-            if (spec) mesh = mesh_for_spec(model, *spec);
-            if (!error.empty()) diagnostics.error(scene.path, model.line, error);
-            out.model_mesh.push_back(mesh);
-            continue;
-        }
-
-        const fs::path path = scene_dir / model.file;
-        std::error_code ec;
-        if (fs::is_regular_file(path, ec)) {
-            const std::string key = "file " + fs::weakly_canonical(path, ec).string();
-            if (auto found = by_key.find(key); found != by_key.end()) {
-                mesh = found->second;
-            } else {
-                std::string text;
-                int error_line = 0;
-                std::optional<Mesh> parsed;
-                if (!read_text_file(path, text))
-                    error = "cannot read the file";
-                else
-                    parsed = parse_3d(text, error_line, error);
-                out.inputs.push_back(path.string());
-                if (parsed) {
-                    mesh = add_mesh(key, std::move(*parsed));
-                } else {
-                    diagnostics.error(path.string(), error_line, error);
-                    diagnostics.error(scene.path, model.line,
-                                      "model '" + model.file + "' could not be read");
-                }
-            }
-            out.model_mesh.push_back(mesh);
-            continue;
-        }
-
-        // A file of this name, created later, would take the place of the course name.
-        out.missing.push_back(path.string());
-        PrimitiveSpec spec;
-        if (parse_course_model_name(model.file, scene_dir.string(), spec, error))
-            mesh = mesh_for_spec(model, spec);
-        else if (!error.empty())
-            diagnostics.error(scene.path, model.line,
-                              "model '" + model.file +
-                                  "' is not a file, and as a course name it is wrong: " + error);
-        else
-            diagnostics.error(scene.path, model.line,
-                              "cannot find '" + model.file + "' (looked for " + path.string() +
-                                  "; a course name such as sphere_1_10_10.3d or box_2_3.3d is "
-                                  "made automatically)");
-        out.model_mesh.push_back(mesh);
+        return std::move(out_);
     }
-    return out;
+
+  private:
+    int add_mesh(const std::string& key, Mesh mesh, std::string format) {
+        const int index = static_cast<int>(out_.meshes.size());
+        out_.meshes.push_back(std::move(mesh));
+        out_.keys.push_back(key);
+        out_.formats.push_back(std::move(format));
+        by_key_[key] = index;
+        return index;
+    }
+
+    int fail(const std::string& file, int line, const std::string& message) {
+        failure_diagnostic_ = static_cast<int>(diagnostics_.items.size());
+        diagnostics_.error(file, line, message);
+        return -1;
+    }
+
+    // A spec becomes a mesh once, and only within the size limit.
+    int mesh_for_spec(const Model& model, const PrimitiveSpec& spec) {
+        const std::string key = primitive_key(spec);
+        if (auto found = by_key_.find(key); found != by_key_.end()) return found->second;
+        const uint64_t triangles = primitive_triangle_count(spec);
+        if (triangles > kMaxTrianglesPerMesh)
+            return fail(scene_.file_of(model.source_file), model.line,
+                        "<model> '" + key + "' would have " + std::to_string(triangles) +
+                            " triangles, more than the limit of " +
+                            std::to_string(kMaxTrianglesPerMesh));
+        if (spec.kind == PrimitiveKind::Patch) out_.inputs.push_back(spec.file);
+        return add_mesh(key, tessellate(spec), "tessellated");
+    }
+
+    int from_primitive(const Model& model) {
+        const std::string& written_in = scene_.file_of(model.source_file);
+        // The extension: parameters by name, in the generator's order.
+        Request request{model.primitive, {}};
+        std::string error;
+        for (const std::string& name : primitive_parameters(model.primitive)) {
+            auto it = std::find_if(model.params.begin(), model.params.end(),
+                                   [&](const auto& p) { return p.first == name; });
+            if (it == model.params.end()) {
+                error = "<model primitive=\"" + model.primitive + "\"> needs '" + name + "'";
+                break;
+            }
+            if (name != "file") {
+                request.args.push_back(it->second);
+                continue;
+            }
+            const FoundFile patch = find_file(it->second, written_in, search_);
+            if (!patch.found()) {
+                out_.missing.insert(out_.missing.end(), patch.tried.begin(), patch.tried.end());
+                error = "cannot find the patch file '" + it->second + "' (looked for " +
+                        list_tried(patch) + ")";
+                break;
+            }
+            note_found_elsewhere(model, it->second, patch);
+            request.args.push_back(patch.path);
+        }
+        std::optional<PrimitiveSpec> spec;
+        if (error.empty()) spec = parse_primitive(request.primitive, request.args, error);
+        if (spec) return mesh_for_spec(model, *spec);
+        return fail(written_in, model.line, error);
+    }
+
+    void note_found_elsewhere(const Model& model, const std::string& name, const FoundFile& f) {
+        if (f.place == 0) return;
+        diagnostics_.note(scene_.file_of(model.source_file), model.line,
+                          "'" + name + "' found as " + f.path + " (not beside " +
+                              scene_.file_of(model.source_file) + ")");
+    }
+
+    int from_file(const Model& model) {
+        const std::string& written_in = scene_.file_of(model.source_file);
+        const std::string request = folder_of(written_in) + "\n" + model.file;
+        if (auto known = outcomes_.find(request); known != outcomes_.end()) {
+            if (known->second.mesh < 0) known->second.more_uses.push_back(model.line);
+            return known->second.mesh;
+        }
+        failure_diagnostic_ = -1;
+        const int mesh = resolve_file(model, written_in);
+        outcomes_[request] = {mesh, mesh < 0 ? failure_diagnostic_ : -1, {}};
+        return mesh;
+    }
+
+    int resolve_file(const Model& model, const std::string& written_in) {
+        const FoundFile where = find_file(model.file, written_in, search_);
+        if (where.found()) {
+            // A file of this name, created beside the scene later, would take its place.
+            for (int i = 0; i < where.place; ++i)
+                out_.missing.push_back(where.tried[i]);
+            note_found_elsewhere(model, model.file, where);
+            return read_file(model, where.path);
+        }
+        // A file of this name, created later, would take the place of the course name.
+        out_.missing.insert(out_.missing.end(), where.tried.begin(), where.tried.end());
+        PrimitiveSpec spec;
+        std::string error;
+        if (parse_course_model_name(model.file, written_in, search_, spec, error))
+            return mesh_for_spec(model, spec);
+        if (!error.empty())
+            return fail(written_in, model.line,
+                        "model '" + model.file +
+                            "' is not a file, and as a course name it is wrong: " + error);
+        return fail(written_in, model.line,
+                    "cannot find '" + model.file + "' (looked for " + list_tried(where) +
+                        "; a course name such as sphere_1_10_10.3d or box_2_3.3d is made "
+                        "automatically; add -I DIR to look in another folder)");
+    }
+
+    int read_file(const Model& model, const std::string& path) {
+        std::error_code ec;
+        const std::string key = "file " + fs::weakly_canonical(path, ec).string();
+        if (auto found = by_key_.find(key); found != by_key_.end()) return found->second;
+        out_.inputs.push_back(path);
+        std::string text;
+        if (!read_text_file(path, text))
+            return fail(scene_.file_of(model.source_file), model.line,
+                        "model '" + model.file + "': cannot read " + path);
+        int error_line = 0;
+        std::string error;
+        std::optional<Mesh> parsed = parse_3d(text, error_line, error);
+        if (!parsed)
+            return fail(path, error_line,
+                        error + " (model '" + model.file + "', " +
+                            scene_.file_of(model.source_file) + " line " +
+                            std::to_string(model.line) + ")");
+        return add_mesh(key, std::move(*parsed), "Orrery .3d");
+    }
+
+    const Scene& scene_;
+    const SearchPaths& search_;
+    Diagnostics& diagnostics_;
+    ResolvedModels out_;
+    std::map<std::string, int> by_key_;
+    std::map<std::string, Outcome> outcomes_;
+    int failure_diagnostic_ = -1;
+};
+
+} // namespace
+
+ResolvedModels resolve_models(const Scene& scene, const SearchPaths& search,
+                              Diagnostics& diagnostics) {
+    return Resolver(scene, search, diagnostics).run();
 }
 
 } // namespace orrery

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <strings.h>
 #include <vector>
 
@@ -68,11 +69,36 @@ std::string closest_name(const std::string& name, std::initializer_list<const ch
 }
 
 void ReaderContext::error(const XMLElement* e, const std::string& message) {
-    diagnostics.error(scene.path, e->GetLineNum(), message);
+    diagnostics.error(path(), e->GetLineNum(), message);
 }
 
 void ReaderContext::warning(const XMLElement* e, const std::string& message) {
-    diagnostics.warning(scene.path, e->GetLineNum(), message);
+    diagnostics.warning(path(), e->GetLineNum(), message);
+}
+
+void ReaderContext::note(const XMLElement* e, const std::string& message) {
+    diagnostics.note(path(), e->GetLineNum(), message);
+}
+
+void ReaderContext::lenient(const XMLElement* e, const std::string& message) {
+    if (options.strict)
+        error(e, message + " [--strict]");
+    else
+        warning(e, message);
+}
+
+std::string ReaderContext::element_name(const XMLElement* e,
+                                        std::initializer_list<const char*> known) {
+    const char* written = e->Name();
+    for (const char* k : known) {
+        if (std::strcmp(written, k) == 0) return k;
+        if (strcasecmp(written, k) != 0) continue;
+        if (case_warned.insert(path() + "\n" + written).second)
+            lenient(e, std::string("<") + written + "> is read as <" + k +
+                           "> (the course's element names are case-sensitive)");
+        return k;
+    }
+    return written;
 }
 
 const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
@@ -84,6 +110,11 @@ const char* ReaderContext::attribute(const XMLElement* e, const char* name) cons
 bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
     const char* text = attribute(e, name);
     if (!text) return true;
+    if (std::string(text).find_first_not_of(" \t\r\n") == std::string::npos) {
+        lenient(e, std::string("<") + e->Name() + "> attribute '" + name +
+                       "' is empty; read as if it were absent");
+        return !options.strict;
+    }
     errno = 0;
     char* end = nullptr;
     const double value = std::strtod(text, &end);
@@ -142,7 +173,7 @@ void ReaderContext::check_text(const XMLElement* parent) {
         if (!text) continue;
         const std::string value = text->Value();
         if (value.find_first_not_of(" \t\r\n") == std::string::npos) continue;
-        diagnostics.warning(scene.path, n->GetLineNum(),
+        diagnostics.warning(path(), n->GetLineNum(),
                             "unexpected text '" + trimmed(value) + "' inside <" + parent->Name() +
                                 "> is ignored");
     }

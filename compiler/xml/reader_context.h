@@ -5,10 +5,12 @@
 
 #include "ir/diagnostics.h"
 #include "ir/scene.h"
+#include "xml/scene_reader.h"
 
 #include <tinyxml2.h>
 
 #include <initializer_list>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,15 +27,31 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
 struct ReaderContext {
     Scene& scene;
     Diagnostics& diagnostics;
+    const ReadOptions& options;
+    int file = 0; // the file being read: index into scene.files
+    std::vector<std::string>
+        include_chain;                 // canonical paths of the files being read, outermost first
+    std::set<std::string> case_warned; // element spellings already warned about
+    bool world_dialect = true;         // the dialect of the file being read
 
+    const std::string& path() const { return scene.file_of(file); }
     void error(const XMLElement* e, const std::string& message);
     void warning(const XMLElement* e, const std::string& message);
+    void note(const XMLElement* e, const std::string& message);
+    // Something the course's statements forbid but students' engines accept: a warning that
+    // says what is done instead, or an error under --strict.
+    void lenient(const XMLElement* e, const std::string& message);
+
+    // The element's name as spelled in `known` when it matches in any letter case (warning,
+    // once per spelling and file, when the case differs); otherwise its name as written.
+    std::string element_name(const XMLElement* e, std::initializer_list<const char*> known);
 
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;
     bool has(const XMLElement* e, const char* name) const { return attribute(e, name); }
     // Reads a number into `out` when the attribute is present. Returns false (after reporting
-    // an error) when it is present but not a finite number.
+    // an error) when it is present but not a finite number. An empty value (y="") keeps `out`,
+    // with a warning.
     bool number(const XMLElement* e, const char* name, float& out);
     // x, y, z (or any other three names) with `fallback` for the ones that are absent.
     glm::vec3 vector(const XMLElement* e, glm::vec3 fallback, const char* x = "x",
@@ -51,6 +69,12 @@ struct ReaderContext {
 
 // Elements both dialects share (shared_elements.cpp).
 void read_light_list(ReaderContext& r, const XMLElement* lights, int group);
+// Our colour extension: r g b (or R G B) attributes, all <= 1 read as 0..1, else as 0..255.
+// Returns nothing when none of the three is present.
+std::optional<glm::vec3> read_color_attributes(ReaderContext& r, const XMLElement* e);
+// <group file="part.xml">: the top-level groups (and models) of another scene file, read as
+// children of `group` (scene_reader.cpp).
+void read_included_file(ReaderContext& r, const XMLElement* e, const char* file, int group);
 // The time, align and <point> children of a Catmull-Rom <translate time=...>.
 void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // A <rotate>'s angle (static) or time (a spin); the axis must already be in op.vector.
@@ -58,11 +82,20 @@ void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op);
 bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // Appends an empty group for <group> element `e` under `parent`; returns its index.
 int add_group(ReaderContext& r, const XMLElement* e, int parent);
-// The <model>s of a <models> block, each read by the dialect's `read_model`.
+// Appends an empty group with no element of its own (document-order transforms, models
+// written straight into <world> or <scene>) under `parent` at `line`; returns its index.
+int add_implicit_group(ReaderContext& r, int parent, int line);
+// Our extension <color R= G= B=/> directly in a group.
+void read_group_color(ReaderContext& r, const XMLElement* e, Group& group);
+// A <color> or <texture> element of a model; false when `e` is neither.
+bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model);
+// The <model>s of a <models> block, each read by the dialect's `read_model`. A <color> or
+// <texture> written after a self-closed <model/> is applied to it, with a warning.
 using ModelReader = void (*)(ReaderContext& r, const XMLElement* model, int group);
 void read_model_list(ReaderContext& r, const XMLElement* models, int group, ModelReader read_model);
-// A <model>'s file="..." or primitive="..." with its parameters; false after reporting when
-// it has neither. Warns about attributes neither form knows, except those in `also_known`.
+// A <model>'s file="..." or primitive="..." with its parameters, and our extensions r g b and
+// lines; false after reporting when it has neither. Warns about attributes neither form knows,
+// except those in `also_known`.
 bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
                        std::initializer_list<const char*> also_known = {});
 

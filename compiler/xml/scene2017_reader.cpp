@@ -1,10 +1,13 @@
 // The 2017/18 <scene> dialect: transforms directly inside <group> with X= Y= Z= and axisX=,
 // colours and texture as <model> attributes in 0..1, lights as <light type="POINT" posX=...>.
-// The statement's "invalid examples" are errors here.
+// The statement's "invalid examples" (several transforms of one kind in a group, transforms
+// after child groups, several <models>) are read as an engine running the file top to bottom
+// draws them, with a warning; they are errors under --strict.
 #include "xml/dialects.h"
 
 #include <glm/vector_relational.hpp>
 
+#include <cstring>
 #include <strings.h>
 
 namespace orrery::xml {
@@ -54,6 +57,10 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
         "ambB",      "ambientR",  "ambientG",  "ambientB"};
     if (!read_model_source(r, e, model, kColourAttributes)) return;
     read_model_colours(r, e, model.material);
+    for (const char* a : kColourAttributes)
+        model.has_material = model.has_material || (r.has(e, a) && std::strcmp(a, "texture") != 0);
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (!read_model_part(r, c, model)) r.unknown_element(c, {"color", "texture"});
     if (const char* texture = r.attribute(e, "texture"); texture && *texture) {
         model.texture = texture;
         model.texture_line = model.line;
@@ -61,8 +68,8 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
     r.scene.models.push_back(model);
 }
 
-bool read_transform(ReaderContext& r, const XMLElement* e, TransformOp& op) {
-    const std::string name = e->Name();
+bool read_transform(ReaderContext& r, const XMLElement* e, const std::string& name,
+                    TransformOp& op) {
     op.line = e->GetLineNum();
     if (name == "translate") {
         if (r.has(e, "time")) {
@@ -87,70 +94,93 @@ bool read_transform(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return true;
 }
 
+const std::initializer_list<const char*> kGroupParts = {"translate", "rotate", "scale", "models",
+                                                        "group",     "lights", "color", "model"};
+
+// A group's elements in document order, as an engine executing the file top to bottom applies
+// them: a transform written after a model or a child group moves only what follows it. Such a
+// transform starts an implicit group below the current one, so everything written before it
+// keeps the matrix it saw.
 void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     const int index = add_group(r, e, parent);
-
-    std::vector<const XMLElement*> children;
+    int current = index; // the group that items read now belong to
+    bool used = false;   // a model, light or child group already belongs to `current`
+    const XMLElement* first_used = nullptr;
+    std::vector<std::pair<const XMLElement*, int>> children; // element, parent group
     const XMLElement* first_models = nullptr;
     const XMLElement* seen[3] = {nullptr, nullptr, nullptr}; // translate, rotate, scale
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string name = c->Name();
+        const std::string name = r.element_name(c, kGroupParts);
         const int kind = name == "translate" ? 0 : name == "rotate" ? 1 : name == "scale" ? 2 : -1;
         if (kind >= 0) {
-            if (seen[kind]) {
-                r.error(c, "a group may have only one <" + name + "> (the first is on line " +
-                               std::to_string(seen[kind]->GetLineNum()) + ")");
-                continue;
-            }
-            seen[kind] = c;
-            if (!children.empty()) {
-                r.error(c, "<" + name +
-                               "> must come before the group's child groups (they "
-                               "inherit it), not after the <group> on line " +
-                               std::to_string(children.front()->GetLineNum()));
-                continue;
-            }
             TransformOp op;
-            if (read_transform(r, c, op)) r.scene.groups[index].transforms.push_back(op);
-        } else if (name == "models") {
-            if (first_models) {
-                r.error(c, "a group may have only one <models> (the first is on line " +
-                               std::to_string(first_models->GetLineNum()) +
-                               "); put every <model> in it");
-                continue;
+            if (!read_transform(r, c, name, op)) continue;
+            if (seen[kind])
+                r.lenient(c, "a group may have only one <" + name + "> (the first is on line " +
+                                 std::to_string(seen[kind]->GetLineNum()) +
+                                 "); applied in document order, after what comes before it");
+            seen[kind] = seen[kind] ? seen[kind] : c;
+            if (used) {
+                r.lenient(c, "<" + name +
+                                 "> must come before the group's models and child groups "
+                                 "(the <" +
+                                 std::string(first_used->Name()) + "> on line " +
+                                 std::to_string(first_used->GetLineNum()) +
+                                 "); applied in document order, it moves only what follows it");
+                current = add_implicit_group(r, current, c->GetLineNum());
+                used = false;
             }
-            first_models = c;
-            read_model_list(r, c, index, read_model);
+            r.scene.groups[current].transforms.push_back(op);
+            continue;
+        }
+        if (name == "models" || name == "model" || name == "group" || name == "lights") {
+            first_used = used ? first_used : c;
+            used = true;
+        }
+        if (name == "models") {
+            if (first_models)
+                r.lenient(c, "a group may have only one <models> (the first is on line " +
+                                 std::to_string(first_models->GetLineNum()) +
+                                 "); its models are read as well");
+            first_models = first_models ? first_models : c;
+            read_model_list(r, c, current, read_model);
+        } else if (name == "model") {
+            r.lenient(c, "<model> belongs inside <models>; read as if it were");
+            read_model(r, c, current);
         } else if (name == "group") {
-            children.push_back(c);
+            children.emplace_back(c, current);
         } else if (name == "lights") {
-            read_light_list(r, c, index);
+            read_light_list(r, c, current);
+        } else if (name == "color") {
+            read_group_color(r, c, r.scene.groups[index]);
         } else {
-            r.unknown_element(c, {"translate", "rotate", "scale", "models", "group", "lights"});
+            r.unknown_element(c, kGroupParts);
         }
     }
-    for (const XMLElement* c : children)
-        read_group(r, c, index);
+    for (const auto& [c, group] : children)
+        read_group(r, c, group);
+    if (const char* file = r.attribute(e, "file")) read_included_file(r, e, file, index);
 }
 
 } // namespace
 
-void read_scene2017(ReaderContext& r, const XMLElement* scene) {
+void read_scene2017_group(ReaderContext& r, const XMLElement* group, int parent) {
+    read_group(r, group, parent);
+}
+
+void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
     r.check_attributes(scene, {});
     int root_models = -1; // phase 1 puts <model>s straight into <scene>: give them a group
     for (const XMLElement* e = scene->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = e->Name();
+        const std::string name = r.element_name(e, {"group", "lights", "model", "models"});
         if (name == "group") {
-            read_group(r, e, -1);
+            read_group(r, e, parent);
+        } else if (name == "lights" && parent >= 0) {
+            r.note(e, "<lights> of an included file are ignored: the including scene's count");
         } else if (name == "lights") {
             read_light_list(r, e, -1);
         } else if (name == "model" || name == "models") {
-            if (root_models < 0) {
-                root_models = static_cast<int>(r.scene.groups.size());
-                Group group;
-                group.line = e->GetLineNum();
-                r.scene.groups.push_back(group);
-            }
+            if (root_models < 0) root_models = add_implicit_group(r, parent, e->GetLineNum());
             if (name == "model")
                 read_model(r, e, root_models);
             else

@@ -1,6 +1,10 @@
 #include "xml/scene_reader.h"
 
 #include "xml/dialects.h"
+#include "xml/tag_balance.h"
+
+#include <algorithm>
+#include <filesystem>
 
 #include <fstream>
 #include <regex>
@@ -85,54 +89,161 @@ std::string mend_statement_quotes(const std::string& text) {
     return mended;
 }
 
-} // namespace
+bool read_file_text(const std::string& path, std::string& text) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+    return true;
+}
 
-Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics) {
-    Scene scene;
-    scene.path = path;
-    tinyxml2::XMLDocument doc;
-    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-        const int line = doc.ErrorLineNum();
-        const std::string reason = xml_error_reason(doc);
-        const std::string mended = mend_statement_quotes(text);
-        tinyxml2::XMLDocument retry;
-        if (mended == text || retry.Parse(mended.data(), mended.size()) != tinyxml2::XML_SUCCESS) {
-            diagnostics.error(path, line, "malformed XML: " + reason);
-            return scene;
-        }
+// Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
+// reporting why the document cannot be read.
+bool parse_document(const std::string& text, const std::string& path, tinyxml2::XMLDocument& doc,
+                    Diagnostics& diagnostics) {
+    if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS) return true;
+    const tinyxml2::XMLError id = doc.ErrorID();
+    const int line = doc.ErrorLineNum();
+    const std::string reason = xml_error_reason(doc);
+    const std::string mended = mend_statement_quotes(text);
+    if (mended != text && doc.Parse(mended.data(), mended.size()) == tinyxml2::XML_SUCCESS) {
         diagnostics.warning(path, line,
                             "attribute values should be in straight quotes (X=\"5\"); read as "
                             "if they were");
-        doc.Parse(mended.data(), mended.size());
+        return true;
     }
+    // tinyxml2 names the element it gave up in, often at the end of the file; our own scan
+    // names the element that was left open and where it began.
+    const bool nesting = id == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT ||
+                         id == tinyxml2::XML_ERROR_PARSING_ELEMENT ||
+                         id == tinyxml2::XML_ERROR_PARSING;
+    const xml::TagProblem problem = nesting ? xml::find_unbalanced_tag(text) : xml::TagProblem{};
+    if (problem.line > 0)
+        diagnostics.error(path, problem.line, "malformed XML: " + problem.message);
+    else
+        diagnostics.error(path, line, "malformed XML: " + reason);
+    return false;
+}
+
+// Reads a parsed file's root element into the scene, under `parent` (-1: the scene itself).
+void read_root(xml::ReaderContext& r, const tinyxml2::XMLElement* root, int parent) {
+    const std::string name = r.element_name(root, {"world", "scene", "group"});
+    if (name == "world") {
+        r.world_dialect = true;
+        xml::read_world(r, root, parent);
+    } else if (name == "scene") {
+        r.world_dialect = false;
+        xml::read_scene2017(r, root, parent);
+    } else if (name == "group" && parent >= 0) {
+        // An included file that is one group: read in the including file's dialect.
+        if (r.world_dialect)
+            xml::read_world_group(r, root, parent);
+        else
+            xml::read_scene2017_group(r, root, parent);
+    } else {
+        r.error(root, "the root element is <" + std::string(root->Name()) +
+                          ">; expected <world> (2021 onwards) or <scene> (2017)" +
+                          (parent >= 0 ? " (or <group>, in an included file)" : ""));
+    }
+}
+
+// Included files deeper than this are refused: no scene needs it, and recursion must end.
+constexpr size_t kMaxIncludeDepth = 32;
+
+std::string chain_text(const std::vector<std::string>& chain, const std::string& last) {
+    std::string out;
+    for (const std::string& c : chain)
+        out += c + " -> ";
+    return out + last;
+}
+
+} // namespace
+
+namespace xml {
+
+void read_included_file(ReaderContext& r, const XMLElement* e, const char* file, int group) {
+    if (!*file) {
+        r.error(e, "<group> attribute 'file' is empty; name the scene file to include");
+        return;
+    }
+    const FoundFile where = find_file(file, r.path(), r.options.search);
+    if (!where.found()) {
+        r.scene.missing_files.insert(r.scene.missing_files.end(), where.tried.begin(),
+                                     where.tried.end());
+        r.error(e, std::string("cannot find the included scene '") + file + "' (looked for " +
+                       list_tried(where) + ")");
+        return;
+    }
+    std::error_code ec;
+    const std::string canonical = std::filesystem::weakly_canonical(where.path, ec).string();
+    if (std::find(r.include_chain.begin(), r.include_chain.end(), canonical) !=
+        r.include_chain.end()) {
+        r.error(e, "include cycle: " + chain_text(r.include_chain, canonical));
+        return;
+    }
+    if (r.include_chain.size() >= kMaxIncludeDepth) {
+        r.error(e, "included files are nested more than " + std::to_string(kMaxIncludeDepth) +
+                       " deep");
+        return;
+    }
+    if (where.place > 0)
+        r.note(e, std::string("included scene '") + file + "' found as " + where.path +
+                      " (not beside " + r.path() + ")");
+    std::string text;
+    if (!read_file_text(where.path, text)) {
+        r.error(e, "cannot read the included scene " + where.path);
+        return;
+    }
+    tinyxml2::XMLDocument doc;
+    if (!parse_document(text, where.path, doc, r.diagnostics)) return;
+    if (!doc.RootElement()) {
+        r.diagnostics.error(where.path, 0, "the included file has no root element");
+        return;
+    }
+    const int saved_file = r.file;
+    const bool saved_dialect = r.world_dialect;
+    r.scene.files.push_back(where.path);
+    r.file = static_cast<int>(r.scene.files.size()) - 1;
+    r.include_chain.push_back(canonical);
+    read_root(r, doc.RootElement(), group);
+    r.include_chain.pop_back();
+    r.file = saved_file;
+    r.world_dialect = saved_dialect;
+}
+
+} // namespace xml
+
+Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics,
+                      const ReadOptions& options) {
+    Scene scene;
+    scene.path = path;
+    scene.files.push_back(path);
+    tinyxml2::XMLDocument doc;
+    if (!parse_document(text, path, doc, diagnostics)) return scene;
     const tinyxml2::XMLElement* root = doc.RootElement();
     if (!root) {
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
-    xml::ReaderContext r{scene, diagnostics};
-    const std::string name = root->Name();
-    if (name == "world")
-        xml::read_world(r, root);
-    else if (name == "scene")
-        xml::read_scene2017(r, root);
-    else
-        r.error(root, "the root element is <" + name +
-                          ">; expected <world> (2021 onwards) or <scene> (2017)");
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true};
+    std::error_code ec;
+    r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
+    read_root(r, root, -1);
     return scene;
 }
 
-Scene read_scene_file(const std::string& path, Diagnostics& diagnostics) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+Scene read_scene_file(const std::string& path, Diagnostics& diagnostics,
+                      const ReadOptions& options) {
+    std::string text;
+    if (!read_file_text(path, text)) {
         diagnostics.error(path, 0, "cannot open the scene file");
         Scene scene;
         scene.path = path;
+        scene.files.push_back(path);
         return scene;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return read_scene_text(text.str(), path, diagnostics);
+    return read_scene_text(text, path, diagnostics, options);
 }
 
 } // namespace orrery

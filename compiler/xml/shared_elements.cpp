@@ -2,49 +2,121 @@
 #include "geometry/primitives.h"
 #include "xml/reader_context.h"
 
+#include <glm/vector_relational.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <strings.h>
 
 namespace orrery::xml {
 
+std::optional<glm::vec3> read_color_attributes(ReaderContext& r, const XMLElement* e) {
+    if (!r.has(e, "r") && !r.has(e, "g") && !r.has(e, "b")) return std::nullopt;
+    glm::vec3 rgb(0.0f);
+    if (!(r.number(e, "r", rgb.x) && r.number(e, "g", rgb.y) && r.number(e, "b", rgb.z)))
+        return std::nullopt;
+    if (glm::any(glm::lessThan(rgb, glm::vec3(0.0f)))) {
+        r.error(e, std::string("<") + e->Name() + "> colour components must not be negative");
+        return std::nullopt;
+    }
+    // Student engines take glColor3f's 0..1 and the statement's 0..255 alike: a colour whose
+    // components are all at most 1 can only have meant 0..1.
+    if (glm::all(glm::lessThanEqual(rgb, glm::vec3(1.0f)))) return rgb;
+    return rgb / 255.0f;
+}
+
+namespace {
+
+// Our light colour children: <diffuse R= G= B=/>, <specular .../>, <ambient .../>.
+void read_light_colours(ReaderContext& r, const XMLElement* light, Light& out) {
+    for (const XMLElement* c = light->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string name = r.element_name(c, {"diffuse", "specular", "ambient"});
+        glm::vec3* target = name == "diffuse"    ? &out.diffuse
+                            : name == "specular" ? &out.specular
+                            : name == "ambient"  ? &out.ambient
+                                                 : nullptr;
+        if (!target) {
+            r.unknown_element(c, {"diffuse", "specular", "ambient"});
+            continue;
+        }
+        r.check_attributes(c, {"R", "G", "B"});
+        if (std::optional<glm::vec3> rgb = read_color_attributes(r, c)) *target = *rgb;
+    }
+}
+
+bool read_light_kind(ReaderContext& r, const XMLElement* e, Light& light) {
+    const char* type = r.attribute(e, "type");
+    const std::string kind = lowercase(type ? type : "");
+    if (kind == "point") {
+        light.type = LightType::Point;
+    } else if (kind == "directional") {
+        light.type = LightType::Directional;
+    } else if (kind == "spot" || kind == "spotlight") {
+        light.type = LightType::Spot;
+    } else {
+        r.error(e, std::string("<light> type must be point, directional or spot, not '") +
+                       (type ? type : "") + "'");
+        return false;
+    }
+    return true;
+}
+
+bool read_attenuation(ReaderContext& r, const XMLElement* e, Light& light) {
+    if (!(r.number(e, "constant", light.constant_attenuation) &&
+          r.number(e, "linear", light.linear_attenuation) &&
+          r.number(e, "quadratic", light.quadratic_attenuation)))
+        return false;
+    if (light.constant_attenuation < 0 || light.linear_attenuation < 0 ||
+        light.quadratic_attenuation < 0) {
+        r.error(e, "<light> attenuation constant, linear and quadratic must not be negative");
+        return false;
+    }
+    if (light.constant_attenuation == 0 && light.linear_attenuation == 0 &&
+        light.quadratic_attenuation == 0) {
+        r.error(e, "<light> attenuation constant, linear and quadratic must not all be 0");
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
 void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
     r.check_attributes(lights, {});
     for (const XMLElement* e = lights->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        if (std::string(e->Name()) != "light") {
+        if (r.element_name(e, {"light"}) != "light") {
             r.unknown_element(e, {"light"});
             continue;
         }
-        r.check_attributes(
-            e, {"type", "posX", "posY", "posZ", "dirX", "dirY", "dirZ", "cutoff", "angle"});
+        r.check_attributes(e, {"type", "posX", "posY", "posZ", "dirX", "dirY", "dirZ", "cutoff",
+                               "angle", "r", "g", "b", "constant", "linear", "quadratic"});
         Light light;
         light.line = e->GetLineNum();
+        light.source_file = r.file;
         light.group = group;
-        const char* type = r.attribute(e, "type");
-        const std::string kind = lowercase(type ? type : "");
-        if (kind == "point")
-            light.type = LightType::Point;
-        else if (kind == "directional")
-            light.type = LightType::Directional;
-        else if (kind == "spot" || kind == "spotlight")
-            light.type = LightType::Spot;
-        else {
-            r.error(e, std::string("<light> type must be point, directional or spot, not '") +
-                           (type ? type : "") + "'");
-            continue;
-        }
+        if (!read_light_kind(r, e, light)) continue;
         light.position = r.vector(e, light.position, "posX", "posY", "posZ");
         light.direction = r.vector(e, light.direction, "dirX", "dirY", "dirZ");
         if (light.type == LightType::Spot) {
             light.cutoff_degrees = 45.0f;
             r.number(e, r.has(e, "cutoff") ? "cutoff" : "angle", light.cutoff_degrees);
-            if (!(light.cutoff_degrees > 0 && light.cutoff_degrees <= 90))
-                r.error(e, "<light> spot cutoff must be between 0 and 90 degrees");
+            if (!(light.cutoff_degrees >= 0 && light.cutoff_degrees <= 90)) {
+                // glLightf refuses such a cutoff and keeps its default, 180: a point light.
+                r.lenient(e, "<light> spot cutoff must be between 0 and 90 degrees; " +
+                                 std::to_string(light.cutoff_degrees) +
+                                 " is drawn as GL would, as a point light");
+                light.type = LightType::Point;
+                light.cutoff_degrees = 180.0f;
+            }
         }
         if (light.type != LightType::Point && light.direction == glm::vec3(0.0f)) {
             r.error(e, "<light> direction dirX, dirY, dirZ must not be all zero");
             continue;
         }
+        if (std::optional<glm::vec3> rgb = read_color_attributes(r, e))
+            light.diffuse = light.specular = *rgb;
+        read_light_colours(r, e, light);
+        if (!read_attenuation(r, e, light)) continue;
         if (r.scene.lights.size() == kMaxLights) {
             r.error(e, "a scene can have at most " + std::to_string(kMaxLights) + " lights");
             continue;
@@ -56,9 +128,8 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
 void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     r.number(e, "time", op.period);
     op.align = r.boolean(e, "align", false);
-    if (!(op.period > 0)) r.error(e, "<translate> time must be a number of seconds above 0");
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
-        if (std::string(p->Name()) != "point") {
+        if (r.element_name(p, {"point"}) != "point") {
             r.unknown_element(p, {"point"});
             continue;
         }
@@ -68,17 +139,37 @@ void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     if (op.points.size() < 4)
         r.error(e, "<translate time=...> needs at least 4 <point>s for a Catmull-Rom curve, not " +
                        std::to_string(op.points.size()));
+    if (op.period < 0) {
+        // Students write a negative time to run an orbit backwards. The same loop through
+        // P0, Pn-1, ..., P1 is the curve run backwards from P0: a uniform Catmull-Rom segment
+        // is symmetric in its four points, so C'(u) = C(1 - u) exactly.
+        r.lenient(e, "<translate> time must be above 0; " + std::to_string(op.period) +
+                         " runs the curve backwards, once every " + std::to_string(-op.period) +
+                         " s");
+        op.period = -op.period;
+        if (op.points.size() > 1) std::reverse(op.points.begin() + 1, op.points.end());
+    }
+    if (!(op.period > 0)) r.error(e, "<translate> time must be a number of seconds above 0");
 }
 
 bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     if (op.vector == glm::vec3(0.0f)) {
-        r.error(e, "<rotate> axis must not be all zero");
+        // glRotatef with a zero axis leaves the matrix as it was.
+        r.lenient(e, "<rotate> axis must not be all zero; read as no rotation");
         return false;
     }
     if (r.has(e, "time")) {
         op.kind = TransformKind::Spin;
         r.number(e, "time", op.period);
         if (r.has(e, "angle")) r.warning(e, "<rotate> has both time and angle; angle is ignored");
+        if (op.period < 0) {
+            // A turn by -a about the axis is a turn by a about its opposite.
+            r.lenient(e, "<rotate> time must be above 0; " + std::to_string(op.period) +
+                             " turns the other way, once every " + std::to_string(-op.period) +
+                             " s");
+            op.period = -op.period;
+            op.vector = -op.vector;
+        }
         if (op.period > 0) return true;
         r.error(e, "<rotate> time must be a number of seconds above 0");
         return false;
@@ -92,27 +183,148 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
 }
 
 int add_group(ReaderContext& r, const XMLElement* e, int parent) {
-    r.check_attributes(e, {});
+    r.check_attributes(e, {"file"});
+    return add_implicit_group(r, parent, e->GetLineNum());
+}
+
+int add_implicit_group(ReaderContext& r, int parent, int line) {
     Group group;
     group.parent = parent;
-    group.line = e->GetLineNum();
+    group.source_file = r.file;
+    group.line = line;
     r.scene.groups.push_back(group);
     return static_cast<int>(r.scene.groups.size()) - 1;
+}
+
+namespace {
+
+// 0..255 colour components R, G, B (zero-padded values such as "000" are fine).
+glm::vec3 read_rgb(ReaderContext& r, const XMLElement* e, glm::vec3 fallback) {
+    r.check_attributes(e, {"R", "G", "B"});
+    glm::vec3 rgb = fallback * 255.0f;
+    rgb = r.vector(e, rgb, "R", "G", "B");
+    if (glm::any(glm::lessThan(rgb, glm::vec3(0.0f)))) {
+        r.error(e, std::string("<") + e->Name() + "> R, G and B must be between 0 and 255");
+        return fallback;
+    }
+    if (glm::any(glm::greaterThan(rgb, glm::vec3(255.0f))))
+        // GL takes material colours as they are and clamps only the lit sum.
+        r.lenient(e, std::string("<") + e->Name() +
+                         "> R, G and B must be between 0 and 255; read as GL takes them, "
+                         "unclamped (only the lit colour is clamped)");
+    return rgb / 255.0f;
+}
+
+// The statement's <color> block: <diffuse R= G= B=/>, ..., <shininess value=/>; or, our
+// extension, <color R= G= B=/> with attributes: the colour the model is drawn in.
+void read_color(ReaderContext& r, const XMLElement* color, Model& model) {
+    r.check_attributes(color, {"R", "G", "B"});
+    if (std::optional<glm::vec3> rgb = read_color_attributes(r, color)) model.color = rgb;
+    MaterialDesc& m = model.material;
+    static const std::initializer_list<const char*> kParts = {"diffuse", "ambient", "specular",
+                                                              "emissive", "shininess"};
+    for (const XMLElement* e = color->FirstChildElement(); e; e = e->NextSiblingElement()) {
+        const std::string name = r.element_name(e, kParts);
+        model.has_material = true;
+        if (name == "diffuse") {
+            m.diffuse = read_rgb(r, e, m.diffuse);
+        } else if (name == "ambient") {
+            m.ambient = read_rgb(r, e, m.ambient);
+        } else if (name == "specular") {
+            m.specular = read_rgb(r, e, m.specular);
+        } else if (name == "emissive") {
+            m.emissive = read_rgb(r, e, m.emissive);
+        } else if (name == "shininess") {
+            r.check_attributes(e, {"value"});
+            r.number(e, "value", m.shininess);
+            if (!(m.shininess >= 0 && m.shininess <= 128))
+                r.error(e, "<shininess> value must be between 0 and 128");
+        } else {
+            r.unknown_element(e, kParts);
+        }
+    }
+}
+
+void read_texture(ReaderContext& r, const XMLElement* e, Model& model) {
+    r.check_attributes(e, {"file"});
+    const char* file = r.attribute(e, "file");
+    if (!file || !*file) {
+        r.error(e, "<texture> needs a 'file' attribute naming an image");
+        return;
+    }
+    model.texture = file;
+    model.texture_line = e->GetLineNum();
+}
+
+} // namespace
+
+void read_group_color(ReaderContext& r, const XMLElement* e, Group& group) {
+    r.check_attributes(e, {"R", "G", "B"});
+    if (e->FirstChildElement())
+        r.warning(e->FirstChildElement(),
+                  "a group's <color> takes R, G and B attributes; the elements inside it are "
+                  "ignored (a material belongs in <model><color>...</color></model>)");
+    if (std::optional<glm::vec3> rgb = read_color_attributes(r, e))
+        group.color = rgb;
+    else if (!e->FirstChildElement())
+        r.warning(e, "a group's <color> needs R, G and B attributes; this one is ignored");
+}
+
+bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model) {
+    const std::string name = r.element_name(e, {"color", "texture"});
+    if (name == "color")
+        read_color(r, e, model);
+    else if (name == "texture")
+        read_texture(r, e, model);
+    else
+        return false;
+    return true;
 }
 
 void read_model_list(ReaderContext& r, const XMLElement* models, int group,
                      ModelReader read_model) {
     r.check_attributes(models, {});
+    int last = -1; // the model read last from this list, while it was written <model .../>
+    const XMLElement* last_element = nullptr;
     for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        if (std::string(e->Name()) == "model")
+        const std::string name = r.element_name(e, {"model", "color", "texture"});
+        if (name == "model") {
+            const size_t before = r.scene.models.size();
             read_model(r, e, group);
-        else
-            r.unknown_element(e, {"model"});
+            const bool read = r.scene.models.size() > before;
+            last = read && !e->FirstChildElement() ? static_cast<int>(before) : -1;
+            last_element = e;
+            continue;
+        }
+        if ((name == "color" || name == "texture") && last >= 0) {
+            r.lenient(e,
+                      "<" + name +
+                          "> belongs inside <model>...</model>; applied to the <model/> on line " +
+                          std::to_string(last_element->GetLineNum()));
+            read_model_part(r, e, r.scene.models[last]);
+            continue;
+        }
+        r.unknown_element(e, {"model"});
     }
 }
 
+namespace {
+
+// Our extensions on <model>: r g b, the colour it is drawn in, and lines="true".
+constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines"};
+
+bool is_model_extension(const char* name) {
+    return std::any_of(std::begin(kModelExtensions), std::end(kModelExtensions),
+                       [&](const char* k) { return strcasecmp(k, name) == 0; });
+}
+
+} // namespace
+
 bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
                        std::initializer_list<const char*> also_known) {
+    model.source_file = r.file;
+    if (std::optional<glm::vec3> rgb = read_color_attributes(r, e)) model.color = rgb;
+    model.lines = r.boolean(e, "lines", false);
     const char* file = r.attribute(e, "file");
     const char* primitive = r.attribute(e, "primitive");
     if (primitive && *primitive) {
@@ -127,7 +339,7 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
             const std::string name = lowercase(a->Name());
             const bool is_param = std::find(names.begin(), names.end(), name) != names.end();
             const bool known =
-                is_param || name == "primitive" ||
+                is_param || name == "primitive" || is_model_extension(a->Name()) ||
                 std::any_of(also_known.begin(), also_known.end(),
                             [&](const char* k) { return strcasecmp(k, a->Name()) == 0; });
             if (is_param) model.params.emplace_back(name, a->Value());
@@ -146,7 +358,7 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
     }
     model.file = file;
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const bool known = strcasecmp(a->Name(), "file") == 0 ||
+        const bool known = strcasecmp(a->Name(), "file") == 0 || is_model_extension(a->Name()) ||
                            std::any_of(also_known.begin(), also_known.end(), [&](const char* k) {
                                return strcasecmp(k, a->Name()) == 0;
                            });

@@ -24,8 +24,10 @@ void read_window(ReaderContext& r, const XMLElement* e) {
 void read_camera(ReaderContext& r, const XMLElement* camera) {
     r.check_attributes(camera, {});
     Camera& c = r.scene.camera;
+    static const std::initializer_list<const char*> kParts = {"position", "lookAt", "up",
+                                                              "projection"};
     for (const XMLElement* e = camera->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = e->Name();
+        const std::string name = r.element_name(e, kParts);
         if (name == "position" || name == "lookAt" || name == "up") {
             r.check_attributes(e, {"x", "y", "z"});
             glm::vec3& target = name == "position" ? c.position
@@ -45,7 +47,7 @@ void read_camera(ReaderContext& r, const XMLElement* camera) {
                 r.error(e, "<projection> fov must be between 0 and 180 degrees");
             if (!(c.near > 0 && c.far > c.near)) r.error(e, "<projection> needs 0 < near < far");
         } else {
-            r.unknown_element(e, {"position", "lookAt", "up", "projection"});
+            r.unknown_element(e, kParts);
         }
     }
 }
@@ -72,7 +74,7 @@ void read_transform(ReaderContext& r, const XMLElement* transform, Group& group)
     r.check_attributes(transform, {});
     r.check_text(transform);
     for (const XMLElement* e = transform->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = e->Name();
+        const std::string name = r.element_name(e, {"translate", "rotate", "scale"});
         TransformOp op;
         op.line = e->GetLineNum();
         bool ok = true;
@@ -92,105 +94,119 @@ void read_transform(ReaderContext& r, const XMLElement* transform, Group& group)
     }
 }
 
-// 0..255 colour components R, G, B (zero-padded values such as "000" are fine).
-glm::vec3 read_rgb(ReaderContext& r, const XMLElement* e, glm::vec3 fallback) {
-    r.check_attributes(e, {"R", "G", "B"});
-    glm::vec3 rgb = fallback * 255.0f;
-    rgb = r.vector(e, rgb, "R", "G", "B");
-    if (glm::any(glm::lessThan(rgb, glm::vec3(0.0f))) ||
-        glm::any(glm::greaterThan(rgb, glm::vec3(255.0f)))) {
-        r.error(e, std::string("<") + e->Name() + "> R, G and B must be between 0 and 255");
-        return fallback;
-    }
-    return rgb / 255.0f;
-}
-
-void read_color(ReaderContext& r, const XMLElement* color, MaterialDesc& m) {
-    r.check_attributes(color, {});
-    for (const XMLElement* e = color->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = e->Name();
-        if (name == "diffuse")
-            m.diffuse = read_rgb(r, e, m.diffuse);
-        else if (name == "ambient")
-            m.ambient = read_rgb(r, e, m.ambient);
-        else if (name == "specular")
-            m.specular = read_rgb(r, e, m.specular);
-        else if (name == "emissive")
-            m.emissive = read_rgb(r, e, m.emissive);
-        else if (name == "shininess") {
-            r.check_attributes(e, {"value"});
-            r.number(e, "value", m.shininess);
-            if (!(m.shininess >= 0 && m.shininess <= 128))
-                r.error(e, "<shininess> value must be between 0 and 128");
-        } else
-            r.unknown_element(e, {"diffuse", "ambient", "specular", "emissive", "shininess"});
-    }
-}
-
 void read_model(ReaderContext& r, const XMLElement* e, int group) {
     Model model;
     model.group = group;
     model.line = e->GetLineNum();
     if (!read_model_source(r, e, model)) return;
-    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string name = c->Name();
-        if (name == "color") {
-            read_color(r, c, model.material);
-        } else if (name == "texture") {
-            r.check_attributes(c, {"file"});
-            const char* file = r.attribute(c, "file");
-            if (!file || !*file) {
-                r.error(c, "<texture> needs a 'file' attribute naming an image");
-                continue;
-            }
-            model.texture = file;
-            model.texture_line = c->GetLineNum();
-        } else {
-            r.unknown_element(c, {"color", "texture"});
-        }
-    }
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (!read_model_part(r, c, model)) r.unknown_element(c, {"color", "texture"});
     r.scene.models.push_back(model);
 }
 
-void read_group(ReaderContext& r, const XMLElement* e, int parent) {
-    const int index = add_group(r, e, parent);
+void read_group(ReaderContext& r, const XMLElement* e, int parent);
 
+// What a <group> may hold, for suggestions.
+const std::initializer_list<const char*> kGroupParts = {"transform", "models", "group",
+                                                        "lights",    "color",  "model"};
+
+// A group's elements. The statement applies the group's <transform> to all of its models and
+// subgroups wherever it is written, as every engine that looks the element up does.
+void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
     // Child groups are read after this group's own transforms and models are complete, so
     // the group table stays parent-first.
     std::vector<const XMLElement*> children;
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string name = c->Name();
-        if (name == "transform")
+        const std::string name = r.element_name(c, kGroupParts);
+        if (name == "transform") {
+            // Several blocks read as one list, in document order.
             read_transform(r, c, r.scene.groups[index]);
-        else if (name == "models")
+        } else if (name == "models") {
             read_model_list(r, c, index, read_model);
-        else if (name == "lights")
+        } else if (name == "model") {
+            r.lenient(c, "<model> belongs inside <models>; read as if it were");
+            read_model(r, c, index);
+        } else if (name == "lights") {
             read_light_list(r, c, index);
-        else if (name == "group")
+        } else if (name == "color") {
+            read_group_color(r, c, r.scene.groups[index]);
+        } else if (name == "group") {
             children.push_back(c);
-        else
-            r.unknown_element(c, {"transform", "models", "group", "lights"});
+        } else {
+            r.unknown_element(c, kGroupParts);
+        }
     }
     for (const XMLElement* c : children)
         read_group(r, c, index);
 }
 
+void read_group(ReaderContext& r, const XMLElement* e, int parent) {
+    const int index = add_group(r, e, parent);
+    read_group_parts(r, e, index);
+    if (const char* file = r.attribute(e, "file")) read_included_file(r, e, file, index);
+}
+
+void read_skybox(ReaderContext& r, const XMLElement* e) {
+    static const char* const kFaces[6] = {"right", "left", "top", "bottom", "front", "back"};
+    r.check_attributes(e, {"right", "left", "top", "bottom", "front", "back", "file"});
+    if (r.scene.skybox) {
+        r.error(e, "a scene can have only one <skybox> (the first is on line " +
+                       std::to_string(r.scene.skybox->line) + ")");
+        return;
+    }
+    Skybox sky;
+    sky.line = e->GetLineNum();
+    sky.source_file = r.file;
+    int faces = 0;
+    for (int i = 0; i < 6; ++i) {
+        const char* face = r.attribute(e, kFaces[i]);
+        if (face && *face) sky.faces[i] = face, ++faces;
+    }
+    const char* file = r.attribute(e, "file");
+    if (file && *file) sky.file = file;
+    if (sky.file.empty() == (faces == 0) || (faces != 0 && faces != 6)) {
+        r.error(e, "<skybox> needs either all six faces (right, left, top, bottom, front, back) "
+                   "or one 'file' (an equirectangular image or a cube cross)");
+        return;
+    }
+    r.scene.skybox = sky;
+}
+
+const std::initializer_list<const char*> kWorldParts = {"window", "camera", "lights",
+                                                        "group",  "skybox", "models"};
+
 } // namespace
 
-void read_world(ReaderContext& r, const XMLElement* world) {
+void read_world_group(ReaderContext& r, const XMLElement* group, int parent) {
+    read_group(r, group, parent);
+}
+
+void read_world(ReaderContext& r, const XMLElement* world, int parent) {
     r.check_attributes(world, {});
+    const bool included = parent >= 0;
+    int root_models = -1; // <models> straight in <world>: given a group of their own
     for (const XMLElement* e = world->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = e->Name();
-        if (name == "window")
+        const std::string name = r.element_name(e, kWorldParts);
+        if (included &&
+            (name == "window" || name == "camera" || name == "lights" || name == "skybox")) {
+            r.note(e, "<" + name + "> of an included file is ignored: the including scene's count");
+        } else if (name == "window") {
             read_window(r, e);
-        else if (name == "camera")
+        } else if (name == "camera") {
             read_camera(r, e);
-        else if (name == "lights")
+        } else if (name == "lights") {
             read_light_list(r, e, -1);
-        else if (name == "group")
-            read_group(r, e, -1);
-        else
-            r.unknown_element(e, {"window", "camera", "lights", "group"});
+        } else if (name == "skybox") {
+            read_skybox(r, e);
+        } else if (name == "group") {
+            read_group(r, e, parent);
+        } else if (name == "models") {
+            r.lenient(e, "<models> belongs inside a <group>; read as if in one of its own");
+            if (root_models < 0) root_models = add_implicit_group(r, parent, e->GetLineNum());
+            read_model_list(r, e, root_models, read_model);
+        } else {
+            r.unknown_element(e, kWorldParts);
+        }
     }
 }
 
