@@ -288,6 +288,29 @@ TEST(Leniency, The2017StatementsInvalidExamplesStayErrorsUnderStrict) {
     EXPECT_FALSE(read(text).diagnostics.has_errors());
 }
 
+TEST(Leniency, DialectsMixed) {
+    // A <world> scene with a 2017-style transform straight in its group and axisY.
+    const std::string world = R"(<world><group>
+    <translate x="1" />
+    <transform><rotate angle="90" axisZ="1" /><translate x="1" /></transform>
+    <models><model file="a.3d" /></models>
+</group></world>)";
+    expect_lenient(world, 2, "belongs inside <transform>");
+    EXPECT_TRUE(near(origin_of(read(world).scene, 0), {1, 1, 0}));
+    // A <scene> with the later <transform> block, a camera and a window.
+    const std::string scene = R"(<scene>
+    <window width="300" height="200" />
+    <camera><position x="0" y="0" z="9" /></camera>
+    <group><transform><translate x="2" /></transform><models><model file="a.3d" /></models></group>
+</scene>)";
+    expect_lenient(scene, 4, "<transform> is the later statements' form");
+    const ReadResult r = read(scene);
+    EXPECT_EQ(r.scene.window.width, 300);
+    EXPECT_TRUE(near(r.scene.camera.position, {0, 0, 9}));
+    EXPECT_TRUE(near(origin_of(r.scene, 0), {2, 0, 0}));
+    EXPECT_EQ(count(r.diagnostics, Severity::Warning, 3, "not in the 2017 statement"), 1);
+}
+
 // ---- 2. the reader side of the extensions ----------------------------------------------------
 
 TEST(Extensions, GroupColourIn0To1And0To255) {

@@ -10,6 +10,9 @@ namespace orrery::xml {
 // children, and its window, camera and lights are ignored with a note.
 void read_world(ReaderContext& r, const XMLElement* world, int parent);     // world_reader.cpp
 void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent); // scene2017_reader.cpp
+// <window> and <camera>, as the <world> dialect writes them (world_reader.cpp).
+void read_window(ReaderContext& r, const XMLElement* e);
+void read_camera(ReaderContext& r, const XMLElement* camera);
 // One <group> element under `parent`, in each dialect.
 void read_world_group(ReaderContext& r, const XMLElement* group, int parent);
 void read_scene2017_group(ReaderContext& r, const XMLElement* group, int parent);

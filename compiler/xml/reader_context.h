@@ -80,6 +80,11 @@ void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // A <rotate>'s angle (static) or time (a spin); the axis must already be in op.vector.
 // Returns false (after reporting) when the rotation is unusable.
 bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
+// A <translate>, <rotate> or <scale> (`name`, as element_name gave it), static or timed, with
+// the axis as x y z or the 2017 statement's axisX axisY axisZ. False (after reporting) when it
+// is unusable or, for an all-zero axis, read as nothing.
+bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string& name,
+                       TransformOp& op);
 // Appends an empty group for <group> element `e` under `parent`; returns its index.
 int add_group(ReaderContext& r, const XMLElement* e, int parent);
 // Appends an empty group with no element of its own (document-order transforms, models

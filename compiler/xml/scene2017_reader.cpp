@@ -68,32 +68,6 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
     r.scene.models.push_back(model);
 }
 
-bool read_transform(ReaderContext& r, const XMLElement* e, const std::string& name,
-                    TransformOp& op) {
-    op.line = e->GetLineNum();
-    if (name == "translate") {
-        if (r.has(e, "time")) {
-            r.check_attributes(e, {"time", "align"});
-            op.kind = TransformKind::Curve;
-            read_curve(r, e, op);
-            return op.points.size() >= 4;
-        }
-        r.check_attributes(e, {"X", "Y", "Z"});
-        op.kind = TransformKind::Translate;
-        op.vector = r.vector(e, glm::vec3(0.0f), "X", "Y", "Z");
-        return true;
-    }
-    if (name == "rotate") {
-        r.check_attributes(e, {"angle", "time", "axisX", "axisY", "axisZ"});
-        op.vector = r.vector(e, glm::vec3(0.0f), "axisX", "axisY", "axisZ");
-        return read_rotation(r, e, op);
-    }
-    r.check_attributes(e, {"X", "Y", "Z"});
-    op.kind = TransformKind::Scale;
-    op.vector = r.vector(e, glm::vec3(1.0f), "X", "Y", "Z");
-    return true;
-}
-
 const std::initializer_list<const char*> kGroupParts = {"translate", "rotate", "scale", "models",
                                                         "group",     "lights", "color", "model"};
 
@@ -109,12 +83,25 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     std::vector<std::pair<const XMLElement*, int>> children; // element, parent group
     const XMLElement* first_models = nullptr;
     const XMLElement* seen[3] = {nullptr, nullptr, nullptr}; // translate, rotate, scale
+    // The later dialect's <transform> block, met in a 2017 scene: its children are read in
+    // its place, in order.
+    std::vector<const XMLElement*> items;
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (r.element_name(c, kGroupParts) != "transform") {
+            items.push_back(c);
+            continue;
+        }
+        r.lenient(c, "<transform> is the later statements' form; in a <scene> transforms sit "
+                     "directly in the <group>; read as if they did");
+        for (const XMLElement* t = c->FirstChildElement(); t; t = t->NextSiblingElement())
+            items.push_back(t);
+    }
+    for (const XMLElement* c : items) {
         const std::string name = r.element_name(c, kGroupParts);
         const int kind = name == "translate" ? 0 : name == "rotate" ? 1 : name == "scale" ? 2 : -1;
         if (kind >= 0) {
             TransformOp op;
-            if (!read_transform(r, c, name, op)) continue;
+            if (!read_transform_op(r, c, name, op)) continue;
             if (seen[kind])
                 r.lenient(c, "a group may have only one <" + name + "> (the first is on line " +
                                  std::to_string(seen[kind]->GetLineNum()) +
@@ -172,8 +159,21 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
     r.check_attributes(scene, {});
     int root_models = -1; // phase 1 puts <model>s straight into <scene>: give them a group
     for (const XMLElement* e = scene->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, {"group", "lights", "model", "models"});
-        if (name == "group") {
+        const std::string name =
+            r.element_name(e, {"group", "lights", "model", "models", "camera", "window"});
+        if ((name == "camera" || name == "window") && parent >= 0) {
+            r.note(e, "<" + name + "> of an included file is ignored: the including scene's count");
+        } else if (name == "camera" || name == "window") {
+            // The 2017 statement has neither; engines that added them wrote them as the later
+            // statements do.
+            r.lenient(e, "<" + name +
+                             "> is not in the 2017 statement; read as the later "
+                             "statements write it");
+            if (name == "camera")
+                read_camera(r, e);
+            else
+                read_window(r, e);
+        } else if (name == "group") {
             read_group(r, e, parent);
         } else if (name == "lights" && parent >= 0) {
             r.note(e, "<lights> of an included file are ignored: the including scene's count");
@@ -186,7 +186,7 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
             else
                 read_model_list(r, e, root_models, read_model);
         } else {
-            r.unknown_element(e, {"group", "lights", "model", "models"});
+            r.unknown_element(e, {"group", "lights", "model", "models", "camera", "window"});
         }
     }
 }

@@ -182,6 +182,35 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return r.number(e, "angle", op.angle_degrees);
 }
 
+bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string& name,
+                       TransformOp& op) {
+    op.line = e->GetLineNum();
+    if (name == "translate") {
+        if (r.has(e, "time")) {
+            r.check_attributes(e, {"time", "align"});
+            op.kind = TransformKind::Curve;
+            read_curve(r, e, op);
+            return op.points.size() >= 4 && op.period > 0;
+        }
+        r.check_attributes(e, {"x", "y", "z"});
+        op.kind = TransformKind::Translate;
+        op.vector = r.vector(e, glm::vec3(0.0f));
+        return true;
+    }
+    if (name == "rotate") {
+        r.check_attributes(e, {"angle", "time", "x", "y", "z", "axisX", "axisY", "axisZ"});
+        // The 2017 statement names the axis axisX..., the later ones x...; scenes mix them.
+        const bool axis_named = r.has(e, "axisX") || r.has(e, "axisY") || r.has(e, "axisZ");
+        op.vector = axis_named ? r.vector(e, glm::vec3(0.0f), "axisX", "axisY", "axisZ")
+                               : r.vector(e, glm::vec3(0.0f));
+        return read_rotation(r, e, op);
+    }
+    r.check_attributes(e, {"x", "y", "z"});
+    op.kind = TransformKind::Scale;
+    op.vector = r.vector(e, glm::vec3(1.0f));
+    return true;
+}
+
 int add_group(ReaderContext& r, const XMLElement* e, int parent) {
     r.check_attributes(e, {"file"});
     return add_implicit_group(r, parent, e->GetLineNum());

@@ -9,88 +9,17 @@
 namespace orrery::xml {
 namespace {
 
-void read_window(ReaderContext& r, const XMLElement* e) {
-    r.check_attributes(e, {"width", "height"});
-    float width = static_cast<float>(r.scene.window.width);
-    float height = static_cast<float>(r.scene.window.height);
-    if (!r.number(e, "width", width) || !r.number(e, "height", height)) return;
-    if (width < 1 || height < 1 || width > 16384 || height > 16384) {
-        r.error(e, "<window> width and height must be between 1 and 16384 pixels");
-        return;
-    }
-    r.scene.window = {static_cast<int>(width), static_cast<int>(height)};
-}
-
-void read_camera(ReaderContext& r, const XMLElement* camera) {
-    r.check_attributes(camera, {});
-    Camera& c = r.scene.camera;
-    static const std::initializer_list<const char*> kParts = {"position", "lookAt", "up",
-                                                              "projection"};
-    for (const XMLElement* e = camera->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, kParts);
-        if (name == "position" || name == "lookAt" || name == "up") {
-            r.check_attributes(e, {"x", "y", "z"});
-            glm::vec3& target = name == "position" ? c.position
-                                : name == "lookAt" ? c.look_at
-                                                   : c.up;
-            target = r.vector(e, target);
-            if (name == "position") c.has_position = true;
-            if (name == "lookAt") c.has_look_at = true;
-            if (name == "up" && c.up == glm::vec3(0.0f))
-                r.error(e, "<up> must not be the zero vector");
-        } else if (name == "projection") {
-            r.check_attributes(e, {"fov", "near", "far"});
-            r.number(e, "fov", c.fov_degrees);
-            r.number(e, "near", c.near);
-            r.number(e, "far", c.far);
-            if (!(c.fov_degrees > 0 && c.fov_degrees < 180))
-                r.error(e, "<projection> fov must be between 0 and 180 degrees");
-            if (!(c.near > 0 && c.far > c.near)) r.error(e, "<projection> needs 0 < near < far");
-        } else {
-            r.unknown_element(e, kParts);
-        }
-    }
-}
-
-void read_translate(ReaderContext& r, const XMLElement* e, TransformOp& op) {
-    op.kind = TransformKind::Translate;
-    if (!r.has(e, "time")) {
-        r.check_attributes(e, {"x", "y", "z"});
-        op.vector = r.vector(e, glm::vec3(0.0f));
-        return;
-    }
-    r.check_attributes(e, {"time", "align"});
-    op.kind = TransformKind::Curve;
-    read_curve(r, e, op);
-}
-
-void read_rotate(ReaderContext& r, const XMLElement* e, TransformOp& op, bool& ok) {
-    r.check_attributes(e, {"angle", "time", "x", "y", "z"});
-    op.vector = r.vector(e, glm::vec3(0.0f));
-    ok = read_rotation(r, e, op);
-}
-
 void read_transform(ReaderContext& r, const XMLElement* transform, Group& group) {
     r.check_attributes(transform, {});
     r.check_text(transform);
     for (const XMLElement* e = transform->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string name = r.element_name(e, {"translate", "rotate", "scale"});
-        TransformOp op;
-        op.line = e->GetLineNum();
-        bool ok = true;
-        if (name == "translate") {
-            read_translate(r, e, op);
-        } else if (name == "rotate") {
-            read_rotate(r, e, op, ok);
-        } else if (name == "scale") {
-            r.check_attributes(e, {"x", "y", "z"});
-            op.kind = TransformKind::Scale;
-            op.vector = r.vector(e, glm::vec3(1.0f));
-        } else {
+        if (name != "translate" && name != "rotate" && name != "scale") {
             r.unknown_element(e, {"translate", "rotate", "scale"});
             continue;
         }
-        if (ok) group.transforms.push_back(op);
+        TransformOp op;
+        if (read_transform_op(r, e, name, op)) group.transforms.push_back(op);
     }
 }
 
@@ -107,8 +36,8 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
 void read_group(ReaderContext& r, const XMLElement* e, int parent);
 
 // What a <group> may hold, for suggestions.
-const std::initializer_list<const char*> kGroupParts = {"transform", "models", "group",
-                                                        "lights",    "color",  "model"};
+const std::initializer_list<const char*> kGroupParts = {
+    "transform", "models", "group", "lights", "color", "model", "translate", "rotate", "scale"};
 
 // A group's elements. The statement applies the group's <transform> to all of its models and
 // subgroups wherever it is written, as every engine that looks the element up does.
@@ -132,6 +61,12 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
             read_group_color(r, c, r.scene.groups[index]);
         } else if (name == "group") {
             children.push_back(c);
+        } else if (name == "translate" || name == "rotate" || name == "scale") {
+            r.lenient(c, "<" + name +
+                             "> belongs inside <transform> in this dialect; read as if "
+                             "it were");
+            TransformOp op;
+            if (read_transform_op(r, c, name, op)) r.scene.groups[index].transforms.push_back(op);
         } else {
             r.unknown_element(c, kGroupParts);
         }
@@ -176,6 +111,49 @@ const std::initializer_list<const char*> kWorldParts = {"window", "camera", "lig
                                                         "group",  "skybox", "models"};
 
 } // namespace
+
+void read_window(ReaderContext& r, const XMLElement* e) {
+    r.check_attributes(e, {"width", "height"});
+    float width = static_cast<float>(r.scene.window.width);
+    float height = static_cast<float>(r.scene.window.height);
+    if (!r.number(e, "width", width) || !r.number(e, "height", height)) return;
+    if (width < 1 || height < 1 || width > 16384 || height > 16384) {
+        r.error(e, "<window> width and height must be between 1 and 16384 pixels");
+        return;
+    }
+    r.scene.window = {static_cast<int>(width), static_cast<int>(height)};
+}
+
+void read_camera(ReaderContext& r, const XMLElement* camera) {
+    r.check_attributes(camera, {});
+    Camera& c = r.scene.camera;
+    static const std::initializer_list<const char*> kParts = {"position", "lookAt", "up",
+                                                              "projection"};
+    for (const XMLElement* e = camera->FirstChildElement(); e; e = e->NextSiblingElement()) {
+        const std::string name = r.element_name(e, kParts);
+        if (name == "position" || name == "lookAt" || name == "up") {
+            r.check_attributes(e, {"x", "y", "z"});
+            glm::vec3& target = name == "position" ? c.position
+                                : name == "lookAt" ? c.look_at
+                                                   : c.up;
+            target = r.vector(e, target);
+            if (name == "position") c.has_position = true;
+            if (name == "lookAt") c.has_look_at = true;
+            if (name == "up" && c.up == glm::vec3(0.0f))
+                r.error(e, "<up> must not be the zero vector");
+        } else if (name == "projection") {
+            r.check_attributes(e, {"fov", "near", "far"});
+            r.number(e, "fov", c.fov_degrees);
+            r.number(e, "near", c.near);
+            r.number(e, "far", c.far);
+            if (!(c.fov_degrees > 0 && c.fov_degrees < 180))
+                r.error(e, "<projection> fov must be between 0 and 180 degrees");
+            if (!(c.near > 0 && c.far > c.near)) r.error(e, "<projection> needs 0 < near < far");
+        } else {
+            r.unknown_element(e, kParts);
+        }
+    }
+}
 
 void read_world_group(ReaderContext& r, const XMLElement* group, int parent) {
     read_group(r, group, parent);
