@@ -258,6 +258,32 @@ TEST_F(SceneFiles, StrictRefusesWhatIsReadLeniently) {
     EXPECT_FALSE(file_exists(path("s/out.orb")));
 }
 
+TEST_F(SceneFiles, WindowsNamesBackslashesAndLetterCase) {
+    write("w/Models/Tri.3D", kTriangle3d);
+    write("w/scene.xml", R"(<world><group><models>
+<model file="models\tri.3d" />
+</models></group></world>)");
+    const test::CommandResult r = orreryc("w", "scene.xml -o out.orb");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "scene.xml:2: note: 'models\\tri.3d' found as Models/Tri.3D"))
+        << r.output;
+    EXPECT_TRUE(contains(r.output, "differs in letter case")) << r.output;
+}
+
+TEST_F(SceneFiles, ModelFilesAreReadByContentAndVSaysTheFormat) {
+    // An OBJ quad under a .3d name, and a headerless triangle soup under .txt.
+    write("f/quad.3d", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    write("f/soup.txt", "0 0 0\n1 0 0\n0 1 0\n");
+    write("f/scene.xml", R"(<world><group><models>
+<model file="quad.3d" /><model file="soup.txt" />
+</models></group></world>)");
+    const test::CommandResult r = orreryc("f", "scene.xml -o out.orb -v");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "(Wavefront OBJ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "triangle soup")) << r.output;
+    EXPECT_TRUE(contains(r.output, "triangles 3")) << r.output;
+}
+
 TEST_F(SceneFiles, CourseTest32FromItsOwnFolder) {
     const fs::path phase3 = fs::path(ORRERY_SHARED_DIR) / "uminho/2022-23/test_files_phase_3";
     if (!fs::is_directory(phase3)) GTEST_SKIP() << phase3 << " is absent";

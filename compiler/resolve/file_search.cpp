@@ -1,9 +1,39 @@
 #include "resolve/file_search.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <strings.h>
 
 namespace orrery {
 namespace fs = std::filesystem;
+namespace {
+
+bool is_file(const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+}
+
+// `relative` below `base`, each component matched in any letter case; empty when none is.
+fs::path match_ignoring_case(const fs::path& base, const fs::path& relative) {
+    fs::path at = base;
+    for (const fs::path& part : relative) {
+        std::error_code ec;
+        const fs::path exact = at / part;
+        if (part == "." || part == ".." || fs::exists(exact, ec)) {
+            at = exact;
+            continue;
+        }
+        std::vector<fs::path> matches;
+        for (const auto& entry : fs::directory_iterator(at.empty() ? "." : at, ec))
+            if (strcasecmp(entry.path().filename().c_str(), part.c_str()) == 0)
+                matches.push_back(entry.path().filename());
+        if (matches.empty()) return {};
+        at /= *std::min_element(matches.begin(), matches.end());
+    }
+    return is_file(at) ? at : fs::path();
+}
+
+} // namespace
 
 std::string folder_of(const std::string& file) {
     const fs::path folder = fs::path(file).parent_path();
@@ -33,24 +63,39 @@ std::vector<std::string> search_folders(const std::string& referencing_file,
 FoundFile find_file(const std::string& name, const std::string& referencing_file,
                     const SearchPaths& paths) {
     FoundFile out;
-    const fs::path written(name);
-    std::vector<std::string> candidates;
-    if (written.is_absolute()) {
-        candidates.push_back(name);
-    } else {
-        for (const std::string& folder : search_folders(referencing_file, paths))
-            candidates.push_back(folder == "." ? name : (fs::path(folder) / written).string());
-    }
-    for (const std::string& c : candidates) {
-        out.tried.push_back(c);
-        std::error_code ec;
-        if (fs::is_regular_file(c, ec)) {
-            out.path = c;
-            out.place = static_cast<int>(out.tried.size()) - 1;
+    std::string slashed = name;
+    std::replace(slashed.begin(), slashed.end(), '\\', '/');
+    const fs::path written(slashed);
+    std::vector<std::string> folders;
+    if (!written.is_absolute()) folders = search_folders(referencing_file, paths);
+    if (written.is_absolute()) folders.push_back("");
+    for (const std::string& folder : folders) {
+        const fs::path candidate = folder.empty() || folder == "." ? written : folder / written;
+        out.tried.push_back(candidate.string());
+        out.place = static_cast<int>(out.tried.size()) - 1;
+        if (is_file(candidate)) {
+            out.path = candidate.string();
+            if (slashed != name) out.differs = "written with backslashes";
+            return out;
+        }
+        const fs::path folded = match_ignoring_case(folder == "." ? "" : folder, written);
+        if (!folded.empty()) {
+            out.path = folded.string();
+            out.differs = "the name on disk differs in letter case, which Windows ignores";
             return out;
         }
     }
+    out.place = 0;
     return out;
+}
+
+std::string found_elsewhere_note(const std::string& name, const std::string& referencing_file,
+                                 const FoundFile& f) {
+    if (!f.found() || (f.place == 0 && f.differs.empty())) return "";
+    std::string note = "'" + name + "' found as " + f.path;
+    if (f.place > 0) note += " (not beside " + referencing_file + ")";
+    if (!f.differs.empty()) note += " (" + f.differs + ")";
+    return note;
 }
 
 std::string list_tried(const FoundFile& f) {

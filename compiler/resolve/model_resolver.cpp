@@ -1,6 +1,6 @@
 #include "resolve/model_resolver.h"
 
-#include "geometry/model_file.h"
+#include "geometry/model_formats.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -239,10 +239,9 @@ class Resolver {
     }
 
     void note_found_elsewhere(const Model& model, const std::string& name, const FoundFile& f) {
-        if (f.place == 0) return;
-        diagnostics_.note(scene_.file_of(model.source_file), model.line,
-                          "'" + name + "' found as " + f.path + " (not beside " +
-                              scene_.file_of(model.source_file) + ")");
+        const std::string& written_in = scene_.file_of(model.source_file);
+        const std::string note = found_elsewhere_note(name, written_in, f);
+        if (!note.empty()) diagnostics_.note(written_in, model.line, note);
     }
 
     int from_file(const Model& model) {
@@ -292,15 +291,16 @@ class Resolver {
         if (!read_text_file(path, text))
             return fail(scene_.file_of(model.source_file), model.line,
                         "model '" + model.file + "': cannot read " + path);
-        int error_line = 0;
-        std::string error;
-        std::optional<Mesh> parsed = parse_3d(text, error_line, error);
-        if (!parsed)
-            return fail(path, error_line,
-                        error + " (model '" + model.file + "', " +
+        // By content, whatever the extension: students' generators write many formats.
+        ModelFileResult parsed = read_model_text(text);
+        if (!parsed.mesh)
+            return fail(path, parsed.error_line,
+                        parsed.error + " (model '" + model.file + "', " +
                             scene_.file_of(model.source_file) + " line " +
                             std::to_string(model.line) + ")");
-        return add_mesh(key, std::move(*parsed), "Orrery .3d");
+        std::string format = model_format_name(parsed.format);
+        if (!parsed.note.empty()) format += "; " + parsed.note;
+        return add_mesh(key, std::move(*parsed.mesh), format);
     }
 
     const Scene& scene_;

@@ -187,9 +187,8 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
                        " deep");
         return;
     }
-    if (where.place > 0)
-        r.note(e, std::string("included scene '") + file + "' found as " + where.path +
-                      " (not beside " + r.path() + ")");
+    if (const std::string note = found_elsewhere_note(file, r.path(), where); !note.empty())
+        r.note(e, "included scene " + note);
     std::string text;
     if (!read_file_text(where.path, text)) {
         r.error(e, "cannot read the included scene " + where.path);
