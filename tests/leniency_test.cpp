@@ -237,6 +237,19 @@ TEST(Leniency, SpotCutoffOutside0To90IsAPointLight) {
     EXPECT_TRUE(near(r.scene.lights[0].position, {1, 0, 0}));
 }
 
+TEST(Leniency, LightPositionSpellings) {
+    const std::string text = R"(<scene><lights>
+    <light type="DIRECTIONAL" posX="1" posY="2" posZ="0" />
+    <light type="POINT" X="3" Y="4" Z="5" />
+</lights><group><models><model file="a.3d" /></models></group></scene>)";
+    expect_lenient(text, 2, "read as the direction towards the light");
+    expect_lenient(text, 3, "x, y, z read as it");
+    const ReadResult r = read(text);
+    ASSERT_EQ(r.scene.lights.size(), 2u);
+    EXPECT_TRUE(near(r.scene.lights[0].direction, {1, 2, 0}));
+    EXPECT_TRUE(near(r.scene.lights[1].position, {3, 4, 5}));
+}
+
 TEST(Leniency, ModelWithoutModelsBlock) {
     std::string text = "<world><group>\n";
     for (int i = 0; i < 5; ++i)

@@ -61,6 +61,29 @@ bool read_light_kind(ReaderContext& r, const XMLElement* e, Light& light) {
     return true;
 }
 
+bool has_any(const ReaderContext& r, const XMLElement* e, const char* a, const char* b,
+             const char* c) {
+    return r.has(e, a) || r.has(e, b) || r.has(e, c);
+}
+
+void read_light_vectors(ReaderContext& r, const XMLElement* e, Light& light) {
+    light.position = r.vector(e, light.position, "posX", "posY", "posZ");
+    light.direction = r.vector(e, light.direction, "dirX", "dirY", "dirZ");
+    const bool pos = has_any(r, e, "posX", "posY", "posZ");
+    const bool dir = has_any(r, e, "dirX", "dirY", "dirZ");
+    if (!pos && has_any(r, e, "x", "y", "z")) {
+        r.lenient(e, "<light> position is posX, posY, posZ; x, y, z read as it");
+        light.position = r.vector(e, light.position);
+    }
+    if (light.type == LightType::Directional && !dir && (pos || has_any(r, e, "x", "y", "z"))) {
+        // glLightfv(GL_POSITION, {x, y, z, 0}) is how GL itself says "directional": the
+        // position is the direction towards the light.
+        r.lenient(e, "a directional <light> takes dirX, dirY, dirZ; its position is read as the "
+                     "direction towards the light, as GL's w = 0 position means");
+        light.direction = light.position;
+    }
+}
+
 bool read_attenuation(ReaderContext& r, const XMLElement* e, Light& light) {
     if (!(r.number(e, "constant", light.constant_attenuation) &&
           r.number(e, "linear", light.linear_attenuation) &&
@@ -89,14 +112,14 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
             continue;
         }
         r.check_attributes(e, {"type", "posX", "posY", "posZ", "dirX", "dirY", "dirZ", "cutoff",
-                               "angle", "r", "g", "b", "constant", "linear", "quadratic"});
+                               "angle", "r", "g", "b", "constant", "linear", "quadratic", "x", "y",
+                               "z"});
         Light light;
         light.line = e->GetLineNum();
         light.source_file = r.file;
         light.group = group;
         if (!read_light_kind(r, e, light)) continue;
-        light.position = r.vector(e, light.position, "posX", "posY", "posZ");
-        light.direction = r.vector(e, light.direction, "dirX", "dirY", "dirZ");
+        read_light_vectors(r, e, light);
         if (light.type == LightType::Spot) {
             light.cutoff_degrees = 45.0f;
             r.number(e, r.has(e, "cutoff") ? "cutoff" : "angle", light.cutoff_degrees);
