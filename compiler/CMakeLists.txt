@@ -2,6 +2,9 @@
 add_library(orrery_stb_image STATIC cook/stb_image_impl.cpp)
 target_link_libraries(orrery_stb_image PUBLIC orrery_stb)
 
+# Wavefront OBJ models (Debian's libtinyobjloader-dev: a shared library and a CMake config).
+find_package(tinyobjloader CONFIG REQUIRED GLOBAL)
+
 # orrery_compiler: XML front-end, geometry, flattening and packing (everything offline).
 add_library(orrery_compiler STATIC
     ir/diagnostics.cpp
@@ -22,6 +25,13 @@ add_library(orrery_compiler STATIC
     geometry/bezier_patch.cpp
     geometry/primitive_spec.cpp
     geometry/model_file.cpp
+    geometry/model_formats.cpp
+    geometry/model_text.cpp
+    geometry/obj_reader.cpp
+    geometry/triangle_soup_reader.cpp
+    geometry/vertexes_faces_reader.cpp
+    geometry/sectioned_reader.cpp
+    geometry/vertex_normals.cpp
     resolve/model_resolver.cpp
     flatten/flatten.cpp
     flatten/camera_framing.cpp
@@ -37,6 +47,7 @@ target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VER
 target_link_libraries(orrery_compiler
     PUBLIC orrery_glm
     PRIVATE orrery_schema orrery_animation orrery_stb_image tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
+            tinyobjloader::tinyobjloader
             orrery_warnings)
 
 add_executable(orreryc orreryc.cpp)

@@ -27,6 +27,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 orrery_test(geometry_test)
 orrery_test(model_file_test)
+orrery_test(model_formats_test)
 orrery_test(scene_reader_test)
 orrery_test(blob_test)
 orrery_test(cli_test)

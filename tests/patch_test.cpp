@@ -913,5 +913,81 @@ TEST(PatchGenerator, NewPrimitivesThroughTheBinary) {
     EXPECT_NE(r.output.find("outer"), std::string::npos) << r.output;
 }
 
+// ---- comments and annotations ---------------------------------------------------------------
+
+// One flat patch over a 4×4 grid of points, written plainly; the annotated versions below must
+// read the same.
+std::string plain_grid_patch() {
+    std::string text = "1\n0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15\n16\n";
+    for (int i = 0; i < 16; ++i)
+        text += std::to_string(i % 4) + ", " + std::to_string(i / 4) + ", 0\n";
+    return text;
+}
+
+TEST(PatchParse, CommentsAndTrailingTextAreIgnored) {
+    const PatchSet reference = parse(plain_grid_patch()).set.value();
+    std::string annotated =
+        "// a flat patch, written by hand\n"
+        "# made for this test\n"
+        "1 <- number of patches\n"
+        "0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15 // the only patch\n"
+        "   // the points\n"
+        "16 # points\n";
+    for (int i = 0; i < 16; ++i)
+        annotated += std::to_string(i % 4) + ", " + std::to_string(i / 4) + ", 0" +
+                     (i == 0   ? " <- control point 0"
+                      : i == 5 ? "  // inside"
+                               : "") +
+                     "\n";
+    annotated += "// end\n";
+    ParseOutcome parsed = parse(annotated);
+    ASSERT_TRUE(parsed.set) << parsed.line << ": " << parsed.error;
+    EXPECT_TRUE(same_set(*parsed.set, reference));
+
+    // Any words after a patch line's 16 indices, with or without a comment marker.
+    for (const char* after : {" first patch", "\tpatch #0", " (rim) 1 2", "; lid", "x"}) {
+        std::string text = plain_grid_patch();
+        text.replace(text.find("15\n"), 3, std::string("15") + after + "\n");
+        ParseOutcome with_words = parse(text);
+        ASSERT_TRUE(with_words.set) << after << ": " << with_words.line << ": " << with_words.error;
+        EXPECT_TRUE(same_set(*with_words.set, reference)) << after;
+    }
+    // CRLF comment lines.
+    ParseOutcome crlf = parse(replace_all(annotated, "\n", "\r\n"));
+    ASSERT_TRUE(crlf.set) << crlf.line << ": " << crlf.error;
+    EXPECT_TRUE(same_set(*crlf.set, reference));
+}
+
+TEST(PatchParseError, CommentsDoNotHideBrokenLines) {
+    const std::string good = plain_grid_patch();
+    // A 17th index is still a 17th index, comment or not; so are 15.
+    std::string text = good;
+    text.replace(text.find("15\n"), 3, "15, 3 // one too many\n");
+    ParseOutcome seventeen = parse(text);
+    EXPECT_FALSE(seventeen.set);
+    EXPECT_EQ(seventeen.line, 2);
+    EXPECT_NE(seventeen.error.find("16"), std::string::npos) << seventeen.error;
+    text = good;
+    text.replace(text.find(", 15\n"), 5, " // 15 is missing\n");
+    ParseOutcome fifteen = parse(text);
+    EXPECT_FALSE(fifteen.set);
+    EXPECT_EQ(fifteen.line, 2);
+    // Words are not allowed on count or point lines, only comments.
+    ParseOutcome count_words = parse(replace_all(good, "16\n0, 0", "16 points\n0, 0"));
+    EXPECT_FALSE(count_words.set);
+    EXPECT_EQ(count_words.line, 3);
+    ParseOutcome point_words = parse(replace_all(good, "1, 1, 0\n", "1, 1, 0 centre\n"));
+    EXPECT_FALSE(point_words.set);
+    EXPECT_EQ(point_words.line, 9);
+    // Comment lines count in the line numbers of errors after them.
+    ParseOutcome after_comments = parse("// one\n# two\n1\n0 1 2\n");
+    EXPECT_FALSE(after_comments.set);
+    EXPECT_EQ(after_comments.line, 4);
+    // A file of nothing but comments has no patch count.
+    ParseOutcome only_comments = parse("// nothing\n# here\n");
+    EXPECT_FALSE(only_comments.set);
+    EXPECT_NE(only_comments.error.find("number of patches"), std::string::npos);
+}
+
 } // namespace
 } // namespace orrery

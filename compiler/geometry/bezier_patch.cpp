@@ -17,17 +17,28 @@ namespace {
 
 constexpr uint64_t kMaxPatchCount = 1u << 20;
 
-// The text's non-blank lines with their 1-based numbers.
+// The text's non-blank lines with their 1-based numbers, comments removed.
 struct Lines {
     std::vector<std::string> text;
     std::vector<int> number;
 };
+
+// Students annotate their files: "// ..." and "# ..." comments, and the statement's own
+// "<- number of patches" arrows. None of those can be part of a number, so each starts a comment
+// wherever it appears; a line that is nothing but a comment is skipped like a blank one.
+void strip_comment(std::string& line) {
+    size_t cut = line.size();
+    for (const char* marker : {"//", "#", "<-"})
+        cut = std::min(cut, line.find(marker));
+    line.erase(cut);
+}
 
 Lines split_lines(const std::string& text) {
     Lines lines;
     std::istringstream in(text);
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {
+        strip_comment(line);
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
         lines.text.push_back(line);
         lines.number.push_back(n);
@@ -35,8 +46,17 @@ Lines split_lines(const std::string& text) {
     return lines;
 }
 
-// Reads every number on a line; commas count as spaces.
-bool read_numbers(std::string line, std::vector<double>& out) {
+// Whether s starts a number ("1", "-2", "+.5", ".5") rather than a word.
+bool starts_number(const char* s) {
+    if (*s == '+' || *s == '-') ++s;
+    if (*s == '.') ++s;
+    return *s >= '0' && *s <= '9';
+}
+
+// Reads every number on a line; commas count as spaces. With `text_may_follow`, a word after
+// the numbers ends them and it and the rest of the line are ignored (a patch line's 16 indices
+// followed by a note); without, any word is an error.
+bool read_numbers(std::string line, std::vector<double>& out, bool text_may_follow = false) {
     out.clear();
     for (char& c : line)
         if (c == ',' || c == '\t' || c == '\r') c = ' ';
@@ -45,6 +65,7 @@ bool read_numbers(std::string line, std::vector<double>& out) {
         while (*s == ' ')
             ++s;
         if (!*s) return true;
+        if (text_may_follow && !starts_number(s)) return true;
         char* end = nullptr;
         errno = 0;
         double v = std::strtod(s, &end);
@@ -174,7 +195,7 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
     set.patches.resize(patch_count);
     for (auto& patch : set.patches) {
         if (at >= lines.text.size()) return fail("the file ends before every patch is given");
-        if (!read_numbers(lines.text[at], numbers) || numbers.size() != 16)
+        if (!read_numbers(lines.text[at], numbers, true) || numbers.size() != 16)
             return fail("a patch needs 16 control point indices");
         for (int k = 0; k < 16; ++k) {
             if (numbers[k] < 0 || numbers[k] != std::floor(numbers[k]) || numbers[k] > 4e9)

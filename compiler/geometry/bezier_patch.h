@@ -18,7 +18,9 @@ struct PatchSet {
 
 // Parses .patch text: a patch count, one line of 16 comma- or space-separated indices per
 // patch, a point count, one "x, y, z" line per point. Tolerates tabs, blank lines, CRLF and a
-// missing final newline. On failure sets `error_line` (1-based) and `error`.
+// missing final newline; "//", "#" and "<-" start a comment anywhere on a line (a line that is
+// only a comment counts as blank), and a patch line's 16 indices may be followed by any words.
+// On failure sets `error_line` (1-based) and `error`.
 std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_line,
                                          std::string& error);
 
