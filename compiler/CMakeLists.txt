@@ -13,6 +13,7 @@ add_library(orrery_compiler STATIC
     xml/shared_elements.cpp
     xml/world_reader.cpp
     xml/scene2017_reader.cpp
+    xml/tag_balance.cpp
     geometry/mesh.cpp
     geometry/face_grid.cpp
     geometry/plane.cpp
@@ -33,6 +34,7 @@ add_library(orrery_compiler STATIC
     geometry/sectioned_reader.cpp
     geometry/vertex_normals.cpp
     resolve/model_resolver.cpp
+    resolve/file_search.cpp
     flatten/flatten.cpp
     flatten/camera_framing.cpp
     pack/geometry_packer.cpp

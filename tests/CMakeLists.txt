@@ -36,6 +36,8 @@ orrery_test(course_scenes_test)
 orrery_test(patch_test)
 orrery_test(animation_test)
 orrery_test(dialect_test)
+orrery_test(leniency_test)
+orrery_test(scene_files_test)
 orrery_test(appearance_test)
 orrery_test(fidelity_test)
 orrery_test(viewer_test)
@@ -43,6 +45,7 @@ orrery_test(course_animation_test)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)
+add_dependencies(scene_files_test orreryc)
 add_dependencies(course_scenes_test orreryc orrery generator)
 
 # Conformance: the scoring functions on synthetic images, then the course's 2022/23 tests
