@@ -3,10 +3,12 @@
 
 #include "cli_main.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <thread>
 
 namespace {
@@ -70,6 +72,17 @@ int compile_once(const Options& o, std::vector<std::string>& watched) {
     if (o.werror)
         for (orrery::Diagnostic& d : diagnostics.items)
             if (d.severity == orrery::Severity::Warning) d.severity = orrery::Severity::Error;
+    // In file and line order, as a compiler lists them: child groups are read after their
+    // parent's own elements, so the reader's order is not the file's. Files keep the order in
+    // which they were first mentioned.
+    std::map<std::string, size_t> file_rank;
+    for (const orrery::Diagnostic& d : diagnostics.items)
+        file_rank.emplace(d.file, file_rank.size());
+    std::stable_sort(diagnostics.items.begin(), diagnostics.items.end(),
+                     [&](const orrery::Diagnostic& a, const orrery::Diagnostic& b) {
+                         const size_t fa = file_rank[a.file], fb = file_rank[b.file];
+                         return fa != fb ? fa < fb : a.line < b.line;
+                     });
     for (const orrery::Diagnostic& d : diagnostics.items)
         std::cerr << orrery::format_diagnostic(d) << "\n";
 
