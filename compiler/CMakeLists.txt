@@ -43,6 +43,7 @@ add_library(orrery_compiler STATIC
     pack/atomic_file.cpp
     cook/textures.cpp
     cook/materials.cpp
+    cook/skybox.cpp
     compile.cpp)
 target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

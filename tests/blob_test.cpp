@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -671,6 +672,13 @@ struct BlobParts {
     std::vector<uint8_t> texels;
     bool with_indices = true;
     int pad_after_vertices = 0; // 4-byte words the builder puts after the vertex array
+    // The skybox table, written only when with_skybox (with_sky_levels: its level vector).
+    bool with_skybox = false;
+    bool with_sky_levels = true;
+    uint32_t sky_face_size = 0;
+    uint32_t sky_level_count = 0;
+    std::vector<fb::TextureLevel> sky_levels;
+    fb::SkyboxLayout sky_layout = fb::SkyboxLayout::Faces;
 };
 
 template <typename T> std::vector<T> copy_of(const flatbuffers::Vector<const T*>* v) {
@@ -749,6 +757,13 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     fbb.ForceVectorAlignment(p.texels.size(), 1, 16);
     auto texels = fbb.CreateVector(p.texels);
     auto generator = fbb.CreateString("blob_test");
+    flatbuffers::Offset<fb::Skybox> skybox;
+    if (p.with_skybox) {
+        flatbuffers::Offset<flatbuffers::Vector<const fb::TextureLevel*>> sky_levels;
+        if (p.with_sky_levels) sky_levels = structs(fbb, p.sky_levels, false);
+        skybox = fb::CreateSkybox(fbb, p.sky_face_size, p.sky_level_count, sky_levels, p.sky_layout,
+                                  0, 1);
+    }
     fb::SceneBuilder scene(fbb);
     scene.add_format_version(p.format_version);
     scene.add_generator(generator);
@@ -770,6 +785,7 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     scene.add_textures(textures);
     scene.add_texture_levels(texture_levels);
     scene.add_texels(texels);
+    if (p.with_skybox) scene.add_skybox(skybox);
     fbb.Finish(scene.Finish(), fb::SceneIdentifier());
     return {fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize()};
 }
@@ -919,6 +935,159 @@ TEST(BuiltBlob, UnalignedGpuArrayRejected) {
         return;
     }
     FAIL() << "no padding left the vertex array unaligned";
+}
+
+// ---- version 3: colours, lights, lines, the skybox --------------------------------------------
+
+// The valid one-plane scene with a 2×2 skybox: six faces of levels 2×2 and 1×1 after the (empty)
+// texture texels.
+BlobParts parts_with_sky() {
+    BlobParts p = valid_parts();
+    p.with_skybox = true;
+    p.sky_face_size = 2;
+    p.sky_level_count = 2;
+    uint32_t offset = static_cast<uint32_t>(p.texels.size());
+    for (int face = 0; face < 6; ++face) {
+        p.sky_levels.emplace_back(offset, 2, 2);
+        offset += 2 * 2 * 4;
+        p.sky_levels.emplace_back(offset, 1, 1);
+        offset += 4;
+    }
+    p.texels.resize(offset, 77);
+    return p;
+}
+
+TEST(BuiltBlob, SkyboxValidOneLoads) {
+    EXPECT_EQ(built_error(parts_with_sky()), "");
+    BlobParts p = parts_with_sky();
+    p.sky_layout = fb::SkyboxLayout::VerticalCross;
+    EXPECT_EQ(built_error(p), "");
+}
+
+TEST(BuiltBlob, SkyboxNeedsSixFacesOfItsLevelCount) {
+    BlobParts p = parts_with_sky();
+    p.sky_levels.pop_back();
+    EXPECT_EQ(built_error(p), "the skybox does not have six faces of 2 levels");
+    p = parts_with_sky();
+    p.sky_levels.push_back(p.sky_levels.back());
+    EXPECT_EQ(built_error(p), "the skybox does not have six faces of 2 levels");
+    p = parts_with_sky();
+    p.sky_levels.resize(2); // one face
+    EXPECT_EQ(built_error(p), "the skybox does not have six faces of 2 levels");
+    p = parts_with_sky();
+    p.with_sky_levels = false;
+    EXPECT_EQ(built_error(p), "the skybox has no level table");
+}
+
+TEST(BuiltBlob, SkyboxNeedsACompleteChainOfHalvingSquares) {
+    BlobParts p = parts_with_sky();
+    p.sky_level_count = 1;
+    EXPECT_EQ(built_error(p), "the skybox does not have a complete mip chain");
+    p.sky_level_count = 3;
+    EXPECT_EQ(built_error(p), "the skybox does not have a complete mip chain");
+    p = parts_with_sky();
+    p.sky_face_size = 0;
+    EXPECT_EQ(built_error(p), "the skybox has an invalid face size");
+    p.sky_face_size = 20000;
+    EXPECT_EQ(built_error(p), "the skybox has an invalid face size");
+    p = parts_with_sky();
+    p.sky_levels[1] = fb::TextureLevel(p.sky_levels[1].offset(), 1, 2);
+    EXPECT_EQ(built_error(p), "skybox face 0 has a mip level of the wrong size");
+    p = parts_with_sky();
+    p.sky_levels[3 * 2] = fb::TextureLevel(p.sky_levels[6].offset(), 2, 1); // face 3, level 0
+    EXPECT_EQ(built_error(p), "skybox face 3 has a mip level of the wrong size");
+    p = parts_with_sky();
+    p.sky_face_size = 4; // the levels say 2
+    p.sky_level_count = 3;
+    p.sky_levels.clear();
+    for (int face = 0; face < 6; ++face)
+        for (uint32_t size : {2u, 1u, 1u})
+            p.sky_levels.emplace_back(0, size, size);
+    EXPECT_EQ(built_error(p), "skybox face 0 has a mip level of the wrong size");
+}
+
+TEST(BuiltBlob, SkyboxTexelsMustLieInsideTheTexelArray) {
+    BlobParts p = parts_with_sky();
+    const uint32_t total = static_cast<uint32_t>(p.texels.size());
+    p.sky_levels[11] = fb::TextureLevel(total - 3, 1, 1); // face 5's last texel, one byte short
+    EXPECT_EQ(built_error(p), "skybox face 5 has texels outside the texel array");
+    p = parts_with_sky();
+    p.sky_levels[4] = fb::TextureLevel(0xFFFFFFF8u, 2, 2); // offset + size wraps 32 bits
+    EXPECT_EQ(built_error(p), "skybox face 2 has texels outside the texel array");
+    p = parts_with_sky();
+    p.texels.resize(p.texels.size() - 1);
+    EXPECT_EQ(built_error(p), "skybox face 5 has texels outside the texel array");
+    // The largest face the verifier allows, with a full chain and no texels behind it: refused,
+    // without a product overflowing.
+    p = parts_with_sky();
+    p.sky_face_size = 16384;
+    p.sky_level_count = 15;
+    p.sky_levels.clear();
+    for (int face = 0; face < 6; ++face)
+        for (uint32_t k = 0; k < 15; ++k)
+            p.sky_levels.emplace_back(0x40000000u, std::max(1u, 16384u >> k),
+                                      std::max(1u, 16384u >> k));
+    EXPECT_EQ(built_error(p), "skybox face 0 has texels outside the texel array");
+}
+
+TEST(BuiltBlob, SkyboxLayoutMustBeKnown) {
+    BlobParts p = parts_with_sky();
+    p.sky_layout = static_cast<fb::SkyboxLayout>(9);
+    EXPECT_EQ(built_error(p), "the skybox has an unknown layout");
+}
+
+TEST(BuiltBlob, LightColoursAndAttenuationChecked) {
+    const BlobParts valid = valid_parts();
+    auto with_light = [&](fb::Vec3 diffuse, float kc, float kl, float kq) {
+        BlobParts p = valid;
+        p.lights = {fb::Light(fb::LightType::Point, -1, fb::Vec3(0, 1, 0), fb::Vec3(0, 0, -1),
+                              180.0f, 1, diffuse, fb::Vec3(1, 1, 1), fb::Vec3(0, 0, 0), kc, kl,
+                              kq)};
+        return p;
+    };
+    const fb::Vec3 white(1, 1, 1);
+    EXPECT_EQ(built_error(with_light(white, 1, 0, 0)), "");
+    EXPECT_EQ(built_error(with_light(white, 0, 0, 0.5f)), "") << "quadratic alone is fine";
+    EXPECT_EQ(built_error(with_light(fb::Vec3(3, 0.5f, 0), 1, 0, 0)), "") << "bright is fine";
+    const std::string attenuation =
+        "light 0 has an attenuation that is negative, not finite or zero at every distance";
+    EXPECT_EQ(built_error(with_light(white, 0, 0, 0)), attenuation);
+    EXPECT_EQ(built_error(with_light(white, 1, -0.1f, 0)), attenuation);
+    EXPECT_EQ(built_error(with_light(white, std::nanf(""), 0, 0)), attenuation);
+    EXPECT_EQ(built_error(with_light(white, 1, 0, INFINITY)), attenuation);
+    EXPECT_EQ(built_error(with_light(fb::Vec3(1, std::nanf(""), 1), 1, 0, 0)),
+              "light 0 has a colour that is not finite");
+}
+
+TEST(BuiltBlob, MaterialColoursMustBeFiniteButMayPassOne) {
+    const BlobParts valid = valid_parts();
+    ASSERT_EQ(valid.materials.size(), 1u);
+    const fb::Material& m = valid.materials[0];
+    BlobParts p = valid;
+    p.materials[0] =
+        fb::Material(m.diffuse(), m.ambient(), m.specular(), fb::Vec4(762 / 255.0f, 0, 0, 1),
+                     m.color(), m.shininess(), m.texture(), 0, 0);
+    EXPECT_EQ(built_error(p), "");
+    p.materials[0] = fb::Material(m.diffuse(), m.ambient(), m.specular(), m.emissive(),
+                                  fb::Vec4(1, INFINITY, 1, 1), m.shininess(), m.texture(), 0, 0);
+    EXPECT_EQ(built_error(p), "material 0 has a colour or shininess that is not finite");
+}
+
+TEST(BuiltBlob, LitLinesIsAKnownPipeline) {
+    BlobParts p = valid_parts();
+    const fb::Batch b = p.batches[0];
+    p.batches = {fb::Batch(fb::Pipeline::LitLines, b.texture(), 0, 1)};
+    EXPECT_EQ(built_error(p), "");
+    p.batches = {fb::Batch(static_cast<fb::Pipeline>(3), b.texture(), 0, 1)};
+    EXPECT_EQ(built_error(p), "batch 0 uses a pipeline this runtime does not know");
+}
+
+TEST(BuiltBlob, VersionTwoBlobsAreRefused) {
+    BlobParts p = valid_parts();
+    p.format_version = 2;
+    EXPECT_EQ(built_error(p),
+              "format version 2, but this runtime reads version 3: compile the scene again with "
+              "this orreryc");
 }
 
 } // namespace

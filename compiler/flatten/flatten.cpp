@@ -135,7 +135,8 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
         if (model_mesh[i] < 0) continue;
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
                          static_cast<uint32_t>(model_mesh[i]),
-                         static_cast<uint32_t>(model_material[i]), models[i].line});
+                         static_cast<uint32_t>(model_material[i]), models[i].line,
+                         models[i].lines});
     }
     return draws;
 }
@@ -143,7 +144,18 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
 std::vector<FlatLight> flatten_lights(const std::vector<Light>& lights, const FlatScene& flat) {
     std::vector<FlatLight> out;
     for (const Light& l : lights) {
-        FlatLight f{l.type, -1, l.position, l.direction, l.cutoff_degrees, l.line};
+        FlatLight f{l.type,
+                    -1,
+                    l.position,
+                    l.direction,
+                    l.cutoff_degrees,
+                    l.line,
+                    l.diffuse,
+                    l.specular,
+                    l.ambient,
+                    l.constant_attenuation,
+                    l.linear_attenuation,
+                    l.quadratic_attenuation};
         const int node = l.group >= 0 ? flat.group_node[l.group] : -1;
         if (node >= 0 && flat.nodes[node].ops.empty()) {
             const glm::mat4& world = flat.nodes[node].world;

@@ -48,6 +48,7 @@ struct FlatDraw {
     uint32_t mesh = 0;
     uint32_t material = 0;
     int line = 0;
+    bool lines = false; // the model asked to be drawn as lines (lines="true")
 };
 
 struct FlatLight {
@@ -57,6 +58,13 @@ struct FlatLight {
     glm::vec3 direction{0.0f, 0.0f, -1.0f};
     float cutoff_degrees = 180.0f;
     int line = 0;
+    // As the IR has them: GL_LIGHT0's defaults unless the scene set them.
+    glm::vec3 diffuse{1.0f};
+    glm::vec3 specular{1.0f};
+    glm::vec3 ambient{0.0f};
+    float constant_attenuation = 1.0f;
+    float linear_attenuation = 0.0f;
+    float quadratic_attenuation = 0.0f;
 };
 
 // The matrix of a run of static transforms, in document order.
@@ -67,12 +75,14 @@ FlatScene flatten_groups(const std::vector<Group>& groups);
 // A node's world matrix at `time`, given the world matrices of the nodes before it.
 glm::mat4 evaluate_node(const FlatNode& node, const std::vector<glm::mat4>& worlds, double time);
 
-// One draw per model whose mesh resolved (model_mesh[i] >= 0) and material model_material[i].
+// One draw per model whose mesh resolved (model_mesh[i] >= 0) and material model_material[i],
+// keeping the model's lines flag.
 std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatScene& flat,
                                  const std::vector<int>& model_mesh,
                                  const std::vector<int>& model_material);
 
 // Lights on static nodes are moved into world space; lights on animated nodes keep the node.
+// Colours and attenuation are carried as they are.
 std::vector<FlatLight> flatten_lights(const std::vector<Light>& lights, const FlatScene& flat);
 
 // World-space bounds of every draw, animated ones sampled along their motion; `valid` is

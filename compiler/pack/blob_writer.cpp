@@ -46,7 +46,25 @@ uint64_t texel_bytes(const CompiledScene& s) {
     for (const CookedTexture& t : s.textures)
         for (const MipLevel& l : t.levels)
             total += l.rgba.size();
+    if (s.skybox)
+        for (const std::vector<MipLevel>& face : s.skybox->faces)
+            for (const MipLevel& l : face)
+                total += l.rgba.size();
     return total;
+}
+
+fb::SkyboxLayout to_fb(SkyboxLayout layout) {
+    switch (layout) {
+    case SkyboxLayout::Faces:
+        return fb::SkyboxLayout::Faces;
+    case SkyboxLayout::Equirectangular:
+        return fb::SkyboxLayout::Equirectangular;
+    case SkyboxLayout::HorizontalCross:
+        return fb::SkyboxLayout::HorizontalCross;
+    case SkyboxLayout::VerticalCross:
+        return fb::SkyboxLayout::VerticalCross;
+    }
+    return fb::SkyboxLayout::Faces;
 }
 
 uint64_t estimated_size(const CompiledScene& s) {
@@ -120,7 +138,9 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
     auto curve_points = fbb.CreateVectorOfStructs(points);
     auto lights = create_structs<fb::Light>(fbb, s.lights, [](const FlatLight& l) {
         return fb::Light(static_cast<fb::LightType>(l.type), l.node, to_fb(l.position),
-                         to_fb(l.direction), l.cutoff_degrees, static_cast<uint32_t>(l.line));
+                         to_fb(l.direction), l.cutoff_degrees, static_cast<uint32_t>(l.line),
+                         to_fb(l.diffuse), to_fb(l.specular), to_fb(l.ambient),
+                         l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation);
     });
 
     std::vector<fb::Texture> textures;
@@ -137,6 +157,17 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
     }
     auto texture_table = fbb.CreateVectorOfStructs(textures);
     auto level_table = fbb.CreateVectorOfStructs(levels);
+    // The sky's faces follow the textures in the texel array, face by face, each face's levels
+    // largest first.
+    std::vector<fb::TextureLevel> sky_levels;
+    if (s.skybox) {
+        for (const std::vector<MipLevel>& face : s.skybox->faces) {
+            for (const MipLevel& l : face) {
+                sky_levels.emplace_back(texel_offset, l.width, l.height);
+                texel_offset += static_cast<uint32_t>(l.rgba.size());
+            }
+        }
+    }
     // The texels are most of a textured blob: copied once, straight into the builder.
     uint8_t* texel_bytes_out = nullptr;
     fbb.ForceVectorAlignment(texel_offset, 1, kPayloadAlignment);
@@ -144,9 +175,22 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
     for (const CookedTexture& t : s.textures)
         for (const MipLevel& l : t.levels)
             texel_bytes_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_bytes_out);
+    if (s.skybox)
+        for (const std::vector<MipLevel>& face : s.skybox->faces)
+            for (const MipLevel& l : face)
+                texel_bytes_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_bytes_out);
+    flatbuffers::Offset<fb::Skybox> skybox;
+    if (s.skybox) {
+        auto sky_level_table = fbb.CreateVectorOfStructs(sky_levels);
+        auto sky_sources = fbb.CreateVectorOfStrings(s.skybox->sources);
+        skybox = fb::CreateSkybox(fbb, s.skybox->face_size(),
+                                  static_cast<uint32_t>(s.skybox->faces[0].size()), sky_level_table,
+                                  to_fb(s.skybox->layout), sky_sources,
+                                  static_cast<uint32_t>(s.skybox->line));
+    }
     auto materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
         return fb::Material(to_fb(m.diffuse), to_fb(m.ambient), to_fb(m.specular),
-                            to_fb(m.emissive), m.shininess, m.texture, 0, 0);
+                            to_fb(m.emissive), to_fb(m.color), m.shininess, m.texture, 0, 0);
     });
     auto draws = create_structs<fb::Draw>(fbb, s.commands.draws, [](const FlatDraw& d) {
         return fb::Draw(d.node, d.mesh, d.material, static_cast<uint32_t>(d.line));
@@ -197,6 +241,7 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
     scene.add_source(source);
     scene.add_mesh_sources(mesh_sources);
     scene.add_texture_sources(texture_sources);
+    if (s.skybox) scene.add_skybox(skybox);
     fbb.Finish(scene.Finish(), fb::SceneIdentifier());
 
     if (fbb.GetSize() > kMaxBlobBytes) {

@@ -15,19 +15,22 @@ struct RenderState {
     }
 };
 
-RenderState state_of(const FlatDraw& d, const std::vector<Material>& materials, Pipeline pipeline) {
-    // Wireframe draws no texture: every wireframe draw shares one state.
-    return {pipeline, pipeline == Pipeline::Wireframe ? -1 : materials[d.material].texture};
+RenderState state_of(const FlatDraw& d, const std::vector<Material>& materials,
+                     Pipeline scene_pipeline) {
+    // Wireframe draws no texture and takes its colour from the material buffer: every
+    // wireframe draw shares one state.
+    if (scene_pipeline == Pipeline::Wireframe) return {Pipeline::Wireframe, -1};
+    return {d.lines ? Pipeline::LitLines : Pipeline::Lit, materials[d.material].texture};
 }
 
 } // namespace
 
 CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<MeshRange>& meshes,
-                               const std::vector<Material>& materials, Pipeline pipeline) {
+                               const std::vector<Material>& materials, Pipeline scene_pipeline) {
     // Sorting by state first makes each state one batch; by mesh next keeps the same index
     // range together for the vertex cache; by node last keeps the order deterministic.
     auto key = [&](const FlatDraw& d) {
-        const RenderState s = state_of(d, materials, pipeline);
+        const RenderState s = state_of(d, materials, scene_pipeline);
         return std::make_tuple(static_cast<int>(s.pipeline), s.texture, d.mesh, d.node, d.line);
     };
     std::stable_sort(draws.begin(), draws.end(),
@@ -40,9 +43,9 @@ CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<Me
         const MeshRange& m = meshes[d.mesh];
         out.commands.push_back(
             {m.index_count, 1, m.first_index, static_cast<int32_t>(m.base_vertex), i});
-        const RenderState s = state_of(d, materials, pipeline);
-        if (out.batches.empty() ||
-            !(state_of(out.draws[out.batches.back().first_command], materials, pipeline) == s))
+        const RenderState s = state_of(d, materials, scene_pipeline);
+        if (out.batches.empty() || !(state_of(out.draws[out.batches.back().first_command],
+                                              materials, scene_pipeline) == s))
             out.batches.push_back({s.pipeline, s.texture, i, 0});
         ++out.batches.back().command_count;
     }

@@ -13,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,10 @@ struct DrawCommand {
     uint32_t base_instance = 0; // = the command's own index: the shaders read draws[] with it
 };
 
-// Scenes without lights draw as the course's references do, white wireframe; scenes with
-// lights are filled and lit.
-enum class Pipeline : uint8_t { Wireframe = 0, Lit = 1 };
+// Scenes without lights draw as the course's references do, wireframe (white unless a colour
+// is set); scenes with lights are filled and lit, or lit and drawn as lines for a model that
+// asks for lines.
+enum class Pipeline : uint8_t { Wireframe = 0, Lit = 1, LitLines = 2 };
 
 struct Batch {
     Pipeline pipeline = Pipeline::Wireframe;
@@ -68,6 +70,7 @@ struct CompiledScene {
     FlatScene flat;
     std::vector<Material> materials;
     std::vector<CookedTexture> textures;
+    std::optional<CookedSkybox> skybox;
     std::vector<FlatLight> lights;
     CommandList commands;
     Bounds bounds;
@@ -77,9 +80,11 @@ struct CompiledScene {
 // the shared buffers. Mesh i of the input is range i of the output.
 PackedGeometry pack_geometry(const std::vector<Mesh>& meshes);
 
-// Sorts the draws by render state and mesh and cuts them into batches.
+// Sorts the draws by render state and mesh and cuts them into batches. `scene_pipeline` is the
+// scene's: Wireframe (no lights) for every draw, or Lit (lights), which a draw with `lines`
+// turns into LitLines.
 CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<MeshRange>& meshes,
-                               const std::vector<Material>& materials, Pipeline pipeline);
+                               const std::vector<Material>& materials, Pipeline scene_pipeline);
 
 // The blob's bytes. Fails (returns empty, sets `error`) when it would pass FlatBuffers' 2 GiB.
 std::vector<uint8_t> write_blob(const CompiledScene& scene, std::string& error);

@@ -10,6 +10,7 @@ namespace {
 constexpr uint32_t kMaxWindowSize = 16384;
 constexpr uintptr_t kPayloadAlignment = 16;
 constexpr uint32_t kMaxLights = 8;
+constexpr uint32_t kMaxTextureSize = 16384;
 
 std::string item(const char* what, size_t index) {
     return std::string(what) + " " + std::to_string(index);
@@ -17,6 +18,11 @@ std::string item(const char* what, size_t index) {
 
 bool finite(const fb::Vec3& v) {
     return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+bool finite(const fb::Vec4& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()) &&
+           std::isfinite(v.w());
 }
 
 bool finite(const fb::Mat4& m) {
@@ -123,9 +129,13 @@ std::string verify_nodes_and_draws(const fb::Scene& s) {
     const auto& textures = *s.textures();
     const auto& materials = *s.materials();
     for (uint32_t i = 0; i < materials.size(); ++i) {
-        const int texture = materials.Get(i)->texture();
-        if (texture < -1 || texture >= static_cast<int64_t>(textures.size()))
+        const fb::Material& m = *materials.Get(i);
+        if (m.texture() < -1 || m.texture() >= static_cast<int64_t>(textures.size()))
             return item("material", i) + " refers to a texture that does not exist";
+        // Lit colours may pass 1 (only the lighting sum is clamped) but must be numbers.
+        if (!finite(m.diffuse()) || !finite(m.ambient()) || !finite(m.specular()) ||
+            !finite(m.emissive()) || !finite(m.color()) || !std::isfinite(m.shininess()))
+            return item("material", i) + " has a colour or shininess that is not finite";
     }
     const auto& draws = *s.draws();
     const auto& commands = *s.commands();
@@ -151,7 +161,8 @@ std::string verify_batches(const fb::Scene& s) {
     uint64_t next = 0;
     for (uint32_t i = 0; i < batches.size(); ++i) {
         const fb::Batch& b = *batches.Get(i);
-        if (b.pipeline() != fb::Pipeline::Wireframe && b.pipeline() != fb::Pipeline::Lit)
+        if (b.pipeline() != fb::Pipeline::Wireframe && b.pipeline() != fb::Pipeline::Lit &&
+            b.pipeline() != fb::Pipeline::LitLines)
             return item("batch", i) + " uses a pipeline this runtime does not know";
         if (b.texture() < -1 || b.texture() >= static_cast<int64_t>(s.textures()->size()))
             return item("batch", i) + " refers to a texture that does not exist";
@@ -180,6 +191,15 @@ std::string verify_lights(const fb::Scene& s) {
         if (!finite(l.position()) || !finite(l.direction()) ||
             !(l.cutoff_degrees() > 0 && l.cutoff_degrees() <= 180))
             return item("light", i) + " has a non-finite position, direction or cutoff";
+        if (!finite(l.diffuse()) || !finite(l.specular()) || !finite(l.ambient()))
+            return item("light", i) + " has a colour that is not finite";
+        // GL refuses negative factors; all three zero would divide by zero.
+        const float k[3] = {l.constant_attenuation(), l.linear_attenuation(),
+                            l.quadratic_attenuation()};
+        if (!std::all_of(k, k + 3, [](float v) { return std::isfinite(v) && v >= 0; }) ||
+            !(k[0] + k[1] + k[2] > 0))
+            return item("light", i) +
+                   " has an attenuation that is negative, not finite or zero at every distance";
     }
     return {};
 }
@@ -196,7 +216,8 @@ std::string verify_textures(const fb::Scene& s) {
             uint64_t(t.first_level()) + t.level_count() > levels.size())
             return item("texture", i) + " has a level range outside the level table";
         const fb::TextureLevel& base = *levels.Get(t.first_level());
-        if (base.width() < 1 || base.height() < 1 || base.width() > 16384 || base.height() > 16384)
+        if (base.width() < 1 || base.height() < 1 || base.width() > kMaxTextureSize ||
+            base.height() > kMaxTextureSize)
             return item("texture", i) + " has an invalid size";
         uint32_t expected_levels = 1;
         for (uint32_t size = std::max(base.width(), base.height()); size > 1; size /= 2)
@@ -215,6 +236,41 @@ std::string verify_textures(const fb::Scene& s) {
     return {};
 }
 
+// The sky, when there is one: six square faces of one size, each a complete mip chain, every
+// level inside the texel array. Counts are multiplied in 64 bits so that no product wraps.
+std::string verify_skybox(const fb::Scene& s) {
+    const fb::Skybox* sky = s.skybox();
+    if (!sky) return {};
+    if (!sky->levels()) return "the skybox has no level table";
+    const uint32_t size = sky->face_size();
+    if (size < 1 || size > kMaxTextureSize) return "the skybox has an invalid face size";
+    uint32_t expected_levels = 1;
+    for (uint32_t n = size; n > 1; n /= 2)
+        ++expected_levels;
+    if (sky->level_count() != expected_levels)
+        return "the skybox does not have a complete mip chain";
+    if (uint64_t(sky->levels()->size()) != 6 * uint64_t(sky->level_count()))
+        return "the skybox does not have six faces of " + std::to_string(sky->level_count()) +
+               " levels";
+    const uint64_t texel_total = s.texels()->size();
+    for (uint32_t f = 0; f < 6; ++f) {
+        for (uint32_t k = 0; k < sky->level_count(); ++k) {
+            const fb::TextureLevel& l = *sky->levels()->Get(f * sky->level_count() + k);
+            const uint32_t expected = std::max(1u, size >> k);
+            if (l.width() != expected || l.height() != expected)
+                return "skybox face " + std::to_string(f) + " has a mip level of the wrong size";
+            if (uint64_t(l.offset()) + uint64_t(l.width()) * l.height() * 4 > texel_total)
+                return "skybox face " + std::to_string(f) + " has texels outside the texel array";
+        }
+    }
+    if (sky->layout() != fb::SkyboxLayout::Faces &&
+        sky->layout() != fb::SkyboxLayout::Equirectangular &&
+        sky->layout() != fb::SkyboxLayout::HorizontalCross &&
+        sky->layout() != fb::SkyboxLayout::VerticalCross)
+        return "the skybox has an unknown layout";
+    return {};
+}
+
 } // namespace
 
 std::string verify_blob(const uint8_t* data, size_t size) {
@@ -230,7 +286,7 @@ std::string verify_blob(const uint8_t* data, size_t size) {
         return "the blob is truncated or corrupted (its tables do not verify)";
     const fb::Scene& scene = *fb::GetScene(data);
     for (auto check : {verify_header, verify_meshes, verify_nodes_and_draws, verify_batches,
-                       verify_lights, verify_textures}) {
+                       verify_lights, verify_textures, verify_skybox}) {
         std::string error = check(scene);
         if (!error.empty()) return error;
     }

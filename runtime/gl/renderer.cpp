@@ -24,15 +24,27 @@ constexpr GLuint kMaterialStorage = 2;
 constexpr GLuint kVertexBinding = 0;
 constexpr GLuint kDrawIdBinding = 1;
 constexpr GLint kTexturedUniform = 0;
+constexpr GLuint kSkyTextureUnit = 1;
 constexpr int kMaxLights = 8;
 
 // The Lights uniform block, std140.
+struct GpuLight {
+    glm::vec4 position; // eye space; w = 0: directional
+    glm::vec4 spot;     // eye-space axis, w = cos(cutoff); -2: not a spot
+    glm::vec4 diffuse;
+    glm::vec4 specular;
+    glm::vec4 ambient;
+    glm::vec4 attenuation; // constant, linear, quadratic; w = 1: attenuate
+};
 struct LightBlock {
-    glm::vec4 position[kMaxLights * 2]; // position, spot for each light, interleaved
+    GpuLight lights[kMaxLights];
     int32_t count;
     int32_t lighting;
     int32_t padding[2];
 };
+static_assert(sizeof(GpuLight) == 96 && sizeof(LightBlock) == 8 * 96 + 16, "std140 layout");
+// std430 Material in gl/shaders.cpp: five vec4, then four 32-bit scalars.
+static_assert(sizeof(fb::Material) == 96, "the shaders read materials with a 96-byte stride");
 
 constexpr int kPathSamples = 128;
 constexpr GLint kNormalLengthUniform = 1;
@@ -51,6 +63,31 @@ GLuint make_buffer(const void* data, size_t size, GLbitfield flags = 0) {
 
 glm::vec3 to_glm(const fb::Vec3& v) {
     return {v.x(), v.y(), v.z()};
+}
+
+// The skybox as a cube map, every face's every level straight from the mapping (verified: six
+// square faces of one size, complete chains, inside the texel array).
+GLuint upload_skybox(const fb::Scene& scene, const fb::Skybox& sky) {
+    GLuint texture = 0;
+    glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &texture);
+    const GLsizei size = static_cast<GLsizei>(sky.face_size());
+    glTextureStorage2D(texture, static_cast<GLsizei>(sky.level_count()), GL_RGBA8, size, size);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (uint32_t face = 0; face < 6; ++face) {
+        for (uint32_t k = 0; k < sky.level_count(); ++k) {
+            const fb::TextureLevel& l = *sky.levels()->Get(face * sky.level_count() + k);
+            // With direct state access a cube map's faces are the layers (z) of its levels.
+            glTextureSubImage3D(texture, static_cast<GLint>(k), 0, 0, static_cast<GLint>(face),
+                                static_cast<GLsizei>(l.width()), static_cast<GLsizei>(l.height()),
+                                1, GL_RGBA, GL_UNSIGNED_BYTE, scene.texels()->data() + l.offset());
+        }
+    }
+    glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    return texture;
 }
 
 GLuint upload_texture(const fb::Scene& scene, const fb::Texture& t) {
@@ -93,6 +130,10 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
         {&r->path_program_, ShaderProgram::Path}};
     for (const auto& [id, program] : programs)
         if (!(*id = build_program(program, error))) return nullptr;
+    if (const fb::Skybox* sky = scene.skybox()) {
+        if (!(r->sky_program_ = build_program(ShaderProgram::Sky, error))) return nullptr;
+        r->sky_texture_ = upload_skybox(scene, *sky);
+    }
 
     // The big arrays go to GL exactly as they lie in the mapping.
     r->vertex_buffer_ =
@@ -182,8 +223,9 @@ Renderer::~Renderer() {
     const GLuint arrays[] = {vao_, empty_vao_, path_vao_};
     glDeleteVertexArrays(3, arrays);
     glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+    glDeleteTextures(1, &sky_texture_);
     for (GLuint p : {wireframe_program_, lit_vertex_program_, lit_fragment_program_, axes_program_,
-                     normals_program_, path_program_})
+                     normals_program_, path_program_, sky_program_})
         glDeleteProgram(p);
 }
 
@@ -196,19 +238,29 @@ void Renderer::upload_lights(const FrameParams& params) {
     const std::vector<glm::mat4>& worlds = animator_.worlds();
     for (uint32_t light = 0; light < lights.size(); ++light) {
         if (!(params.light_mask & (1u << light))) continue;
-        const uint32_t i = static_cast<uint32_t>(block.count++);
+        GpuLight& g = block.lights[block.count++];
         const fb::Light& l = *lights.Get(light);
+        g.diffuse = glm::vec4(to_glm(l.diffuse()), 1.0f);
+        g.specular = glm::vec4(to_glm(l.specular()), 1.0f);
+        g.ambient = glm::vec4(to_glm(l.ambient()), 1.0f);
+        const glm::vec3 attenuation(l.constant_attenuation(), l.linear_attenuation(),
+                                    l.quadratic_attenuation());
         const glm::mat4 to_eye = l.node() >= 0 ? view * worlds[l.node()] : view;
         const glm::vec3 direction = glm::normalize(glm::mat3(to_eye) * to_glm(l.direction()));
         if (l.type() == fb::LightType::Directional) {
-            block.position[2 * i] = glm::vec4(direction, 0.0f);
-            block.position[2 * i + 1] = glm::vec4(0.0f, 0.0f, 0.0f, -2.0f);
+            // As in GL: a light at infinity is never attenuated.
+            g.position = glm::vec4(direction, 0.0f);
+            g.spot = glm::vec4(0.0f, 0.0f, 0.0f, -2.0f);
+            g.attenuation = glm::vec4(attenuation, 0.0f);
             continue;
         }
-        block.position[2 * i] = to_eye * glm::vec4(to_glm(l.position()), 1.0f);
+        g.position = to_eye * glm::vec4(to_glm(l.position()), 1.0f);
         const bool spot = l.type() == fb::LightType::Spot;
-        block.position[2 * i + 1] =
-            glm::vec4(direction, spot ? std::cos(glm::radians(l.cutoff_degrees())) : -2.0f);
+        g.spot = glm::vec4(direction, spot ? std::cos(glm::radians(l.cutoff_degrees())) : -2.0f);
+        // GL's default (1, 0, 0) skips the division: it would be 1, and skipping it keeps the
+        // course scenes' pixels exactly what they were.
+        const bool attenuated = attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+        g.attenuation = glm::vec4(attenuation, attenuated ? 1.0f : 0.0f);
     }
     glNamedBufferSubData(light_buffer_, 0, sizeof block, &block);
 }
@@ -238,6 +290,23 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawStorage, draw_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialStorage, material_buffer_);
 
+    // The sky first, behind everything: it writes no depth, so all that follows (the axes
+    // too) draws over it.
+    if (sky_program_) {
+        glDisable(GL_CULL_FACE);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glDepthMask(GL_FALSE);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        glUseProgram(sky_program_);
+        glBindTextureUnit(kSkyTextureUnit, sky_texture_);
+        glBindVertexArray(empty_vao_);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glEnable(GL_DEPTH_TEST);
+        glDepthMask(GL_TRUE);
+        ++stats.draw_calls;
+    }
+
     if (params.axes) {
         glUseProgram(axes_program_);
         glBindVertexArray(empty_vao_);
@@ -253,10 +322,11 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     const GLuint lit_program =
         params.shading == Shading::Vertex ? lit_vertex_program_ : lit_fragment_program_;
     for (const BatchRange& b : batches_) {
-        // The course's look: white edges without lights, filled and lit with them.
-        const bool lit = b.pipeline == fb::Pipeline::Lit;
+        // The course's look: edges without lights, filled and lit with them; a model that
+        // asks for lines is lit and drawn as edges.
+        const bool lit = b.pipeline != fb::Pipeline::Wireframe;
         const bool lines = params.polygon == PolygonOverride::Scene
-                               ? !lit
+                               ? b.pipeline != fb::Pipeline::Lit
                                : params.polygon == PolygonOverride::Line;
         glUseProgram(lit ? lit_program : wireframe_program_);
         glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);

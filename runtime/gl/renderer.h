@@ -2,9 +2,10 @@
 //
 // Needs a current OpenGL 4.5 core context (window or headless: the renderer does not care).
 // Per frame it evaluates the animated nodes, uploads their matrices and the lights in one call
-// each, and issues one glMultiDrawElementsIndirect per batch straight from the uploaded command
-// buffer: no tree walk, no per-object dispatch, no allocation. Must not read files or decode
-// anything: the blob is all it knows.
+// each, draws the skybox (one triangle) when the blob has one, and issues one
+// glMultiDrawElementsIndirect per batch straight from the uploaded command buffer: no tree
+// walk, no per-object dispatch, no allocation. Must not read files or decode anything: the
+// blob is all it knows.
 #pragma once
 
 #include "anim/node_animator.h"
@@ -82,6 +83,7 @@ class Renderer {
              light_buffer_ = 0, path_buffer_ = 0, path_vao_ = 0;
     uint32_t wireframe_program_ = 0, lit_vertex_program_ = 0, lit_fragment_program_ = 0,
              axes_program_ = 0, normals_program_ = 0, path_program_ = 0;
+    uint32_t sky_program_ = 0, sky_texture_ = 0; // 0: the blob has no skybox
 };
 
 } // namespace orrery

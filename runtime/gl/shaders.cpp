@@ -16,6 +16,10 @@ layout(std140, binding = 0) uniform Frame {
 struct Light {
     vec4 position;       // eye space; w = 0: a direction towards the light
     vec4 spot;           // eye-space axis, w = cos(cutoff); w <= -1: not a spot
+    vec4 diffuse;
+    vec4 specular;
+    vec4 ambient;
+    vec4 attenuation;    // constant, linear, quadratic; w = 0: none (GL's default 1, 0, 0)
 };
 layout(std140, binding = 1) uniform Lights {
     Light lights[8];
@@ -27,6 +31,7 @@ struct Material {
     vec4 ambient;
     vec4 specular;
     vec4 emissive;
+    vec4 color;    // unlit: what the wireframe draws
     float shininess;
     int texture;
     uint reserved0;
@@ -36,23 +41,35 @@ layout(std430, binding = 0) readonly buffer Worlds { mat4 worlds[]; };
 layout(std430, binding = 1) readonly buffer Draws { uvec4 draws[]; }; // node, mesh, material, line
 layout(std430, binding = 2) readonly buffer Materials { Material materials[]; };
 
-// The fixed-function lighting equation with GL's defaults as the course uses them: global
-// ambient (1, 1, 1), lights with white diffuse and specular and no ambient, no attenuation,
-// an infinite viewer (half vector L + (0, 0, 1)), hard spot cut-off, result clamped to [0, 1].
+// The fixed-function lighting equation: emissive + global ambient (1, 1, 1) x the material's
+// ambient + for each light, attenuation x spot x (its ambient x the material's + its diffuse
+// x max(N.L, 0) x the material's + its specular x max(N.H, 0)^shininess x the material's),
+// with an infinite viewer (half vector L + (0, 0, 1)), a hard spot cut-off, and the sum
+// clamped to [0, 1]: the only clamp, since material colours may pass 1. Each term is added on
+// its own, in the order the lights-without-colours version added them, so that GL_LIGHT0's
+// defaults (white, no ambient, no attenuation) give bit-identical results.
 vec4 shade(vec3 P, vec3 N, Material m) {
     if (lighting == 0) return vec4(clamp(m.diffuse.rgb + m.emissive.rgb, 0.0, 1.0), m.diffuse.a);
     vec3 color = m.emissive.rgb + m.ambient.rgb;
     for (int i = 0; i < light_count; ++i) {
-        vec3 L = lights[i].position.w == 0.0 ? normalize(lights[i].position.xyz)
-                                             : normalize(lights[i].position.xyz - P);
+        vec3 to_light = lights[i].position.w == 0.0 ? lights[i].position.xyz
+                                                    : lights[i].position.xyz - P;
+        vec3 L = normalize(to_light);
         if (lights[i].spot.w > -1.0 && dot(-L, lights[i].spot.xyz) < lights[i].spot.w) continue;
+        // Directional lights carry w = 0 here, so only positional ones are attenuated.
+        float attenuation = 1.0;
+        if (lights[i].attenuation.w != 0.0) {
+            float d = length(to_light);
+            attenuation = 1.0 / max(dot(lights[i].attenuation.xyz, vec3(1.0, d, d * d)), 1e-30);
+        }
+        color += (attenuation * lights[i].ambient.rgb) * m.ambient.rgb;
         float diffuse = max(dot(N, L), 0.0);
-        color += diffuse * m.diffuse.rgb;
+        color += ((attenuation * diffuse) * lights[i].diffuse.rgb) * m.diffuse.rgb;
         if (diffuse > 0.0) {
             float nh = max(dot(N, normalize(L + vec3(0.0, 0.0, 1.0))), 0.0);
             // GL defines x^0 as 1, GLSL leaves pow(0, 0) undefined.
             float highlight = m.shininess > 0.0 ? pow(nh, m.shininess) : 1.0;
-            color += highlight * m.specular.rgb;
+            color += ((attenuation * highlight) * lights[i].specular.rgb) * m.specular.rgb;
         }
     }
     return vec4(clamp(color, 0.0, 1.0), m.diffuse.a);
@@ -91,9 +108,38 @@ void main() {
 }
 )";
 
+// The model's unlit colour, as glColor would draw it: white unless the scene set one.
 const char* const kWireframeFragment = R"(
+flat in uint v_material;
+out vec4 f_color;
+void main() { f_color = vec4(materials[v_material].color.rgb, 1.0); }
+)";
+
+const char* const kPathFragment = R"(
 out vec4 f_color;
 void main() { f_color = vec4(1.0); }
+)";
+
+// The sky: one triangle over the whole screen, each pixel looking up the cube map along its
+// view ray turned into world space by the camera's rotation alone (no translation: the sky
+// stays centred on the camera, at any distance). Unlit.
+const char* const kSkyVertex = R"(
+out vec3 v_direction;
+void main() {
+    vec2 corner = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+    // The far plane's point under this corner, in eye space: its w is the same at every
+    // corner, so the direction interpolates linearly across the screen.
+    vec4 eye = inverse(projection) * vec4(corner, 1.0, 1.0);
+    v_direction = inverse(mat3(view)) * (eye.xyz / eye.w);
+    gl_Position = vec4(corner, 1.0, 1.0);
+}
+)";
+
+const char* const kSkyFragment = R"(
+in vec3 v_direction;
+layout(binding = 1) uniform samplerCube u_sky;
+out vec4 f_color;
+void main() { f_color = vec4(texture(u_sky, v_direction).rgb, 1.0); }
 )";
 
 const char* const kLitFragment = R"(
@@ -183,11 +229,13 @@ uint32_t build_program(ShaderProgram program, std::string& error) {
     const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
     const char* vertex = program == ShaderProgram::Axes   ? kAxesVertex
                          : program == ShaderProgram::Path ? kPathVertex
+                         : program == ShaderProgram::Sky  ? kSkyVertex
                                                           : kSceneVertex;
     const char* fragment = program == ShaderProgram::Axes        ? kAxesFragment
                            : program == ShaderProgram::Normals   ? kNormalsFragment
                            : program == ShaderProgram::Wireframe ? kWireframeFragment
-                           : program == ShaderProgram::Path      ? kWireframeFragment
+                           : program == ShaderProgram::Path      ? kPathFragment
+                           : program == ShaderProgram::Sky       ? kSkyFragment
                                                                  : kLitFragment;
     GLuint vs = compile_shader(GL_VERTEX_SHADER, defines, vertex, error);
     if (!vs) return 0;

@@ -37,7 +37,50 @@ std::vector<Section> sections(const fb::Scene& s) {
         structs("textures", s.textures(), sizeof(fb::Texture)),
         structs("texture_levels", s.texture_levels(), sizeof(fb::TextureLevel)),
         structs("texels", s.texels(), 1),
+        structs("skybox_levels", s.skybox() ? s.skybox()->levels() : nullptr,
+                sizeof(fb::TextureLevel)),
     };
+}
+
+const char* pipeline_name(fb::Pipeline pipeline) {
+    switch (pipeline) {
+    case fb::Pipeline::Wireframe:
+        return "wireframe";
+    case fb::Pipeline::Lit:
+        return "lit";
+    case fb::Pipeline::LitLines:
+        return "lit lines";
+    }
+    return "?";
+}
+
+const char* layout_name(fb::SkyboxLayout layout) {
+    switch (layout) {
+    case fb::SkyboxLayout::Faces:
+        return "faces";
+    case fb::SkyboxLayout::Equirectangular:
+        return "equirectangular";
+    case fb::SkyboxLayout::HorizontalCross:
+        return "horizontal cross";
+    case fb::SkyboxLayout::VerticalCross:
+        return "vertical cross";
+    }
+    return "?";
+}
+
+// The skybox's image files, as written, joined by ", ".
+std::string skybox_sources(const fb::Skybox& sky) {
+    std::string out;
+    if (sky.sources())
+        for (uint32_t i = 0; i < sky.sources()->size(); ++i)
+            out += (i ? ", " : "") + sky.sources()->Get(i)->str();
+    return out;
+}
+
+std::string rgb(const fb::Vec3& v) {
+    std::ostringstream out;
+    out << v.x() << " " << v.y() << " " << v.z();
+    return out.str();
 }
 
 std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* v,
@@ -133,7 +176,8 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
         out << "  " << i << ": diffuse " << m.diffuse().x() << " " << m.diffuse().y() << " "
             << m.diffuse().z() << ", emissive " << m.emissive().x() << " " << m.emissive().y()
             << " " << m.emissive().z() << ", shininess " << m.shininess() << ", texture "
-            << m.texture() << "\n";
+            << m.texture() << ", colour " << m.color().x() << " " << m.color().y() << " "
+            << m.color().z() << "\n";
     }
     out << "\ntextures:\n";
     for (uint32_t i = 0; i < s.textures()->size(); ++i) {
@@ -143,12 +187,22 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
             << base.height() << ", " << t.level_count() << " levels (line " << t.source_line()
             << ")\n";
     }
+    out << "\nskybox: ";
+    if (const fb::Skybox* sky = s.skybox())
+        out << layout_name(sky->layout()) << " " << skybox_sources(*sky) << ", 6 faces of "
+            << sky->face_size() << "x" << sky->face_size() << ", " << sky->level_count()
+            << " levels (line " << sky->source_line() << ")\n";
+    else
+        out << "none\n";
     out << "\nlights:\n";
     for (const fb::Light* l : *s.lights())
         out << "  " << light_name(l->type()) << " at (" << l->position().x() << ", "
             << l->position().y() << ", " << l->position().z() << ") direction ("
             << l->direction().x() << ", " << l->direction().y() << ", " << l->direction().z() << ")"
-            << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "") << " (line "
+            << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "") << ", diffuse "
+            << rgb(l->diffuse()) << ", specular " << rgb(l->specular()) << ", ambient "
+            << rgb(l->ambient()) << ", attenuation " << l->constant_attenuation() << " "
+            << l->linear_attenuation() << " " << l->quadratic_attenuation() << " (line "
             << l->source_line() << ")\n";
 
     out << "\nnodes:\n";
@@ -176,9 +230,9 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
     out << "\nbatches:\n";
     for (uint32_t i = 0; i < s.batches()->size(); ++i) {
         const fb::Batch& b = *s.batches()->Get(i);
-        out << "  " << i << ": " << (b.pipeline() == fb::Pipeline::Lit ? "lit" : "wireframe")
-            << ", texture " << b.texture() << ", commands " << b.first_command() << ".."
-            << b.first_command() + b.command_count() << "\n";
+        out << "  " << i << ": " << pipeline_name(b.pipeline()) << ", texture " << b.texture()
+            << ", commands " << b.first_command() << ".." << b.first_command() + b.command_count()
+            << "\n";
     }
     return out.str();
 }
@@ -210,11 +264,32 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
             << ", \"width\": " << base.width() << ", \"height\": " << base.height()
             << ", \"levels\": " << t.level_count() << "}";
     }
-    out << "],\n  \"lights\": [";
+    out << "],\n  \"skybox\": ";
+    if (const fb::Skybox* sky = s.skybox()) {
+        out << "{\"layout\": \"" << layout_name(sky->layout())
+            << "\", \"face_size\": " << sky->face_size() << ", \"levels\": " << sky->level_count()
+            << ", \"sources\": [";
+        if (sky->sources())
+            for (uint32_t i = 0; i < sky->sources()->size(); ++i)
+                out << (i ? ", " : "") << json_quote(sky->sources()->Get(i)->str());
+        out << "], \"line\": " << sky->source_line() << "}";
+    } else {
+        out << "null";
+    }
+    out << ",\n  \"lights\": [";
+    auto json_rgb = [](const fb::Vec3& v) {
+        std::ostringstream text;
+        text << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+        return text.str();
+    };
     for (uint32_t i = 0; i < s.lights()->size(); ++i) {
         const fb::Light& l = *s.lights()->Get(i);
         out << (i ? ", " : "") << "{\"type\": \"" << light_name(l.type())
-            << "\", \"node\": " << l.node() << ", \"line\": " << l.source_line() << "}";
+            << "\", \"node\": " << l.node() << ", \"diffuse\": " << json_rgb(l.diffuse())
+            << ", \"specular\": " << json_rgb(l.specular())
+            << ", \"ambient\": " << json_rgb(l.ambient()) << ", \"attenuation\": ["
+            << l.constant_attenuation() << ", " << l.linear_attenuation() << ", "
+            << l.quadratic_attenuation() << "], \"line\": " << l.source_line() << "}";
     }
     out << "],\n  \"nodes\": [";
     for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
@@ -232,8 +307,7 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
     out << "],\n  \"batches\": [";
     for (uint32_t i = 0; i < s.batches()->size(); ++i) {
         const fb::Batch& b = *s.batches()->Get(i);
-        out << (i ? ", " : "") << "{\"pipeline\": \""
-            << (b.pipeline() == fb::Pipeline::Lit ? "lit" : "wireframe")
+        out << (i ? ", " : "") << "{\"pipeline\": \"" << pipeline_name(b.pipeline())
             << "\", \"texture\": " << b.texture() << ", \"first_command\": " << b.first_command()
             << ", \"command_count\": " << b.command_count() << "}";
     }
