@@ -12,6 +12,7 @@
         <up x="0" y="1" z="0" />
         <projection fov="55" near="0.5" far="2000" />
     </camera>
+    <skybox file="../textures/starfield.png" /> <!-- tools/texgen's stars, behind everything -->
     <lights>
         <light type="point" posx="0" posy="0" posz="0" /> <!-- the Sun -->
     </lights>

@@ -1,10 +1,11 @@
 // texgen: the project's procedural textures for the solar-system demo (no downloaded images).
 //
-//   texgen OUTDIR [--size WIDTH]      writes sun.png, mercury.png, ..., ring.png
+//   texgen OUTDIR [--size WIDTH]      writes sun.png, mercury.png, ..., ring.png, starfield.png
 //
 // Every body is sampled as 3-D noise on the unit sphere (stb_perlin), so the equirectangular
-// images wrap without a seam and do not pinch at the poles. Output is deterministic: the
-// same command writes the same bytes.
+// images wrap without a seam and do not pinch at the poles. The starfield is the sky's
+// equirectangular panorama (4 × WIDTH wide), stars placed on the sphere and drawn round at any
+// latitude. Output is deterministic: the same command writes the same bytes.
 #include "cli_main.h"
 
 #if defined(__GNUC__)
@@ -172,6 +173,77 @@ bool write_ring(const std::filesystem::path& path, int width) {
     return stbi_write_png(path.c_str(), width, height, 3, rgb.data(), width * 3) != 0;
 }
 
+// The sky's panorama as orreryc reads an equirectangular <skybox>: the middle column looks
+// along -Z, +X a quarter of the width to its right, the top row straight up.
+glm::vec3 sky_direction(float column, float row, int width, int height) {
+    const float longitude = 2.0f * float(M_PI) * (column / width - 0.5f);
+    const float latitude = float(M_PI) * (0.5f - row / height);
+    return {std::cos(latitude) * std::sin(longitude), std::sin(latitude),
+            -std::cos(latitude) * std::cos(longitude)};
+}
+
+// Stars: a few thousand points on the sphere, most faint and a few bright, white, blue-white or
+// orange, each a small Gaussian splat measured as an angle so that it stays round near the
+// poles; under them a faint, mottled band of the Milky Way. Mostly black, so the PNG is small.
+bool write_starfield(const std::filesystem::path& path, int width) {
+    const int height = width / 2;
+    std::vector<Colour> sky(size_t(width) * height, Colour(0.0f));
+    const float pixel_angle = 2.0f * float(M_PI) / width;
+
+    const glm::vec3 galactic_pole = glm::normalize(glm::vec3(0.35f, 1.0f, 0.45f));
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const glm::vec3 d = sky_direction(x + 0.5f, y + 0.5f, width, height);
+            const float off_plane = glm::dot(d, galactic_pole);
+            const float band = std::exp(-off_plane * off_plane / (2.0f * 0.10f * 0.10f));
+            const float mottle =
+                glm::clamp(0.55f + 0.9f * fbm(d * 5.0f + glm::vec3(21.0f), 3), 0.0f, 1.0f);
+            sky[size_t(y) * width + x] = Colour(0.075f, 0.07f, 0.09f) * band * mottle;
+        }
+    }
+
+    std::mt19937 rng(20240901u);
+    std::normal_distribution<float> gauss(0.0f, 1.0f);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const Colour tints[] = {
+        {1.0f, 1.0f, 1.0f}, {0.75f, 0.85f, 1.0f}, {1.0f, 0.85f, 0.6f}, {1.0f, 0.95f, 0.85f}};
+    const int count = width * 2;
+    for (int i = 0; i < count; ++i) {
+        const glm::vec3 star = glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng)));
+        const float magnitude = unit(rng);
+        const float brightness = 0.15f + 0.85f * std::pow(magnitude, 8.0f);
+        const float sigma = (0.4f + 0.5f * std::pow(magnitude, 12.0f)) * pixel_angle;
+        const Colour tint = tints[static_cast<size_t>(unit(rng) * 4.0f) % 4];
+        // The star's pixel, and a window of 4 sigma around it, wider near the poles.
+        const float longitude = std::atan2(star.x, -star.z);
+        const float latitude = std::asin(glm::clamp(star.y, -1.0f, 1.0f));
+        const float cx = (longitude / (2.0f * float(M_PI)) + 0.5f) * width;
+        const float cy = (0.5f - latitude / float(M_PI)) * height;
+        const int reach = static_cast<int>(std::ceil(4.0f * sigma / pixel_angle));
+        const int reach_x = std::min(
+            width / 2, static_cast<int>(std::ceil(reach / std::max(std::cos(latitude), 0.02f))));
+        for (int y = int(cy) - reach; y <= int(cy) + reach; ++y) {
+            if (y < 0 || y >= height) continue;
+            for (int x = int(cx) - reach_x; x <= int(cx) + reach_x; ++x) {
+                const int wrapped = ((x % width) + width) % width;
+                const glm::vec3 d = sky_direction(x + 0.5f, y + 0.5f, width, height);
+                const float angle = std::acos(glm::clamp(glm::dot(d, star), -1.0f, 1.0f));
+                const float glow = brightness * std::exp(-angle * angle / (2.0f * sigma * sigma));
+                if (glow < 1.0f / 512.0f) continue;
+                sky[size_t(y) * width + wrapped] += tint * glow;
+            }
+        }
+    }
+
+    std::vector<uint8_t> rgb(size_t(width) * height * 3);
+    for (size_t i = 0; i < sky.size(); ++i) {
+        const Colour c = glm::clamp(sky[i], 0.0f, 1.0f);
+        for (int k = 0; k < 3; ++k)
+            rgb[i * 3 + k] = static_cast<uint8_t>(c[k] * 255.0f + 0.5f);
+    }
+    return stbi_write_png(path.c_str(), width, height, 3, rgb.data(), width * 3) != 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -225,6 +297,11 @@ int main(int argc, char** argv) {
     }
     if (!write_ring(dir / "ring.png", 256)) {
         std::cerr << (dir / "ring.png").string() << ": error: cannot write the PNG\n";
+        return orrery::kExitBadInput;
+    }
+    // The sky: 2048×1024 at the default size, resampled by orreryc into six 512² cube faces.
+    if (!write_starfield(dir / "starfield.png", 4 * size)) {
+        std::cerr << (dir / "starfield.png").string() << ": error: cannot write the PNG\n";
         return orrery::kExitBadInput;
     }
     return orrery::kExitOk;
