@@ -301,6 +301,26 @@ TEST(Leniency, The2017StatementsInvalidExamplesStayErrorsUnderStrict) {
     EXPECT_FALSE(read(text).diagnostics.has_errors());
 }
 
+TEST(Leniency, WorldModelWith2017Attributes) {
+    const std::string text =
+        R"(<world><lights><light type="point" posX="3" /></lights><group><models>
+    <model file="a.3d" texture="earth.jpg" diffR="0.5" diffG="0.25" diffB="1" />
+</models></group></world>)";
+    expect_lenient(text, 2, "the 2017 statement's form");
+    const ReadResult r = read(text);
+    ASSERT_EQ(r.scene.models.size(), 1u);
+    EXPECT_EQ(r.scene.models[0].texture, "earth.jpg");
+    EXPECT_TRUE(r.scene.models[0].has_material);
+    EXPECT_TRUE(near(r.scene.models[0].material.diffuse, {0.5f, 0.25f, 1}));
+}
+
+TEST(Leniency, ADecimalCommaSaysWhatToWrite) {
+    const ReadResult r = read("<world><group><transform>\n<translate x=\"1,5\" />\n"
+                              "</transform></group></world>");
+    EXPECT_EQ(count(r.diagnostics, Severity::Error, 2, "write '1.5': a decimal point"), 1)
+        << r.diagnostics.to_string();
+}
+
 TEST(Leniency, DialectsMixed) {
     // A <world> scene with a 2017-style transform straight in its group and axisY.
     const std::string world = R"(<world><group>

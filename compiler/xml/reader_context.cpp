@@ -124,8 +124,15 @@ bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
         out = static_cast<float>(value);
         return true;
     }
+    std::string hint;
+    std::string dotted = text;
+    std::replace(dotted.begin(), dotted.end(), ',', '.');
+    char* dotted_end = nullptr;
+    std::strtod(dotted.c_str(), &dotted_end);
+    if (dotted != text && dotted_end && *dotted_end == '\0')
+        hint = " (write '" + dotted + "': a decimal point, not a comma)";
     error(e, std::string("<") + e->Name() + "> attribute '" + name + "' must be a number, not '" +
-                 text + "'");
+                 text + "'" + hint);
     return false;
 }
 

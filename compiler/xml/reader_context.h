@@ -92,6 +92,17 @@ int add_group(ReaderContext& r, const XMLElement* e, int parent);
 int add_implicit_group(ReaderContext& r, int parent, int line);
 // Our extension <color R= G= B=/> directly in a group.
 void read_group_color(ReaderContext& r, const XMLElement* e, Group& group);
+// The 2017 statement's <model> attributes: texture, shininess and the colours in 0..1 in the
+// spellings groups used (diffR/diffuseR, specR/specularR, emisR/emissR/emissiveR/emissionR,
+// ambR/ambientR).
+inline constexpr std::initializer_list<const char*> kModelAttributes2017 = {
+    "texture",   "shininess", "diffR",     "diffG",     "diffB",     "diffuseR",  "diffuseG",
+    "diffuseB",  "specR",     "specG",     "specB",     "specularR", "specularG", "specularB",
+    "emisR",     "emisG",     "emisB",     "emissR",    "emissG",    "emissB",    "emissiveR",
+    "emissiveG", "emissiveB", "emissionR", "emissionG", "emissionB", "ambR",      "ambG",
+    "ambB",      "ambientR",  "ambientG",  "ambientB"};
+// Reads those attributes of `e` into `model`; false when it has none of them.
+bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& model);
 // A <color> or <texture> element of a model; false when `e` is neither.
 bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model);
 // The <model>s of a <models> block, each read by the dialect's `read_model`. A <color> or

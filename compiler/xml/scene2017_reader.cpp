@@ -13,63 +13,19 @@
 namespace orrery::xml {
 namespace {
 
-// The colour attribute spellings groups used: diffR, diffuseR; specR; emisR, emissR,
-// emissiveR, emissionR; ambR, ambientR.
-struct ColourForm {
-    const char* prefixes[4];
-    glm::vec3 MaterialDesc::*member;
-};
-
-const ColourForm kColourForms[] = {
-    {{"diff", "diffuse", nullptr, nullptr}, &MaterialDesc::diffuse},
-    {{"spec", "specular", nullptr, nullptr}, &MaterialDesc::specular},
-    {{"emis", "emiss", "emissive", "emission"}, &MaterialDesc::emissive},
-    {{"amb", "ambient", nullptr, nullptr}, &MaterialDesc::ambient},
-};
-
-void read_model_colours(ReaderContext& r, const XMLElement* e, MaterialDesc& m) {
-    for (const ColourForm& form : kColourForms) {
-        for (const char* prefix : form.prefixes) {
-            if (!prefix) continue;
-            const std::string p = prefix;
-            glm::vec3& colour = m.*form.member;
-            colour = r.vector(e, colour, (p + "R").c_str(), (p + "G").c_str(), (p + "B").c_str());
-        }
-        const glm::vec3& c = m.*form.member;
-        if (glm::any(glm::lessThan(c, glm::vec3(0.0f))) ||
-            glm::any(glm::greaterThan(c, glm::vec3(1.0f))))
-            r.error(e, "<model> colour components in this dialect are between 0 and 1");
-    }
-    r.number(e, "shininess", m.shininess);
-    if (!(m.shininess >= 0 && m.shininess <= 128))
-        r.error(e, "<model> shininess must be between 0 and 128");
-}
-
 void read_model(ReaderContext& r, const XMLElement* e, int group) {
     Model model;
     model.group = group;
     model.line = e->GetLineNum();
-    static const std::initializer_list<const char*> kColourAttributes = {
-        "texture",   "shininess", "diffR",     "diffG",     "diffB",     "diffuseR",  "diffuseG",
-        "diffuseB",  "specR",     "specG",     "specB",     "specularR", "specularG", "specularB",
-        "emisR",     "emisG",     "emisB",     "emissR",    "emissG",    "emissB",    "emissiveR",
-        "emissiveG", "emissiveB", "emissionR", "emissionG", "emissionB", "ambR",      "ambG",
-        "ambB",      "ambientR",  "ambientG",  "ambientB"};
-    if (!read_model_source(r, e, model, kColourAttributes)) return;
-    read_model_colours(r, e, model.material);
-    for (const char* a : kColourAttributes)
-        model.has_material = model.has_material || (r.has(e, a) && std::strcmp(a, "texture") != 0);
+    if (!read_model_source(r, e, model, kModelAttributes2017)) return;
+    read_model_attributes_2017(r, e, model);
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
         if (!read_model_part(r, c, model)) r.unknown_element(c, {"color", "texture"});
-    if (const char* texture = r.attribute(e, "texture"); texture && *texture) {
-        model.texture = texture;
-        model.texture_line = model.line;
-    }
     r.scene.models.push_back(model);
 }
 
-const std::initializer_list<const char*> kGroupParts = {"translate", "rotate", "scale", "models",
-                                                        "group",     "lights", "color", "model"};
+const std::initializer_list<const char*> kGroupParts = {
+    "translate", "rotate", "scale", "models", "group", "lights", "color", "model", "transform"};
 
 // A group's elements in document order, as an engine executing the file top to bottom applies
 // them: a transform written after a model or a child group moves only what follows it. Such a

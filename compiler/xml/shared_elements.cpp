@@ -322,6 +322,53 @@ void read_group_color(ReaderContext& r, const XMLElement* e, Group& group) {
         r.warning(e, "a group's <color> needs R, G and B attributes; this one is ignored");
 }
 
+// The colour attribute spellings groups used: diffR, diffuseR; specR; emisR, emissR,
+// emissiveR, emissionR; ambR, ambientR.
+struct ColourForm {
+    const char* prefixes[4];
+    glm::vec3 MaterialDesc::*member;
+};
+
+static const ColourForm kColourForms[] = {
+    {{"diff", "diffuse", nullptr, nullptr}, &MaterialDesc::diffuse},
+    {{"spec", "specular", nullptr, nullptr}, &MaterialDesc::specular},
+    {{"emis", "emiss", "emissive", "emission"}, &MaterialDesc::emissive},
+    {{"amb", "ambient", nullptr, nullptr}, &MaterialDesc::ambient},
+};
+
+static void read_model_colours(ReaderContext& r, const XMLElement* e, MaterialDesc& m) {
+    for (const ColourForm& form : kColourForms) {
+        for (const char* prefix : form.prefixes) {
+            if (!prefix) continue;
+            const std::string p = prefix;
+            glm::vec3& colour = m.*form.member;
+            colour = r.vector(e, colour, (p + "R").c_str(), (p + "G").c_str(), (p + "B").c_str());
+        }
+        const glm::vec3& c = m.*form.member;
+        if (glm::any(glm::lessThan(c, glm::vec3(0.0f))) ||
+            glm::any(glm::greaterThan(c, glm::vec3(1.0f))))
+            r.error(e, "<model> colour components in this dialect are between 0 and 1");
+    }
+    r.number(e, "shininess", m.shininess);
+    if (!(m.shininess >= 0 && m.shininess <= 128))
+        r.error(e, "<model> shininess must be between 0 and 128");
+}
+
+bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& model) {
+    bool any = false;
+    for (const char* a : kModelAttributes2017)
+        any = any || r.has(e, a);
+    if (!any) return false;
+    read_model_colours(r, e, model.material);
+    for (const char* a : kModelAttributes2017)
+        model.has_material = model.has_material || (r.has(e, a) && strcasecmp(a, "texture") != 0);
+    if (const char* texture = r.attribute(e, "texture"); texture && *texture) {
+        model.texture = texture;
+        model.texture_line = model.line;
+    }
+    return true;
+}
+
 bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model) {
     const std::string name = r.element_name(e, {"color", "texture"});
     if (name == "color")

@@ -27,7 +27,10 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
     Model model;
     model.group = group;
     model.line = e->GetLineNum();
-    if (!read_model_source(r, e, model)) return;
+    if (!read_model_source(r, e, model, kModelAttributes2017)) return;
+    if (read_model_attributes_2017(r, e, model))
+        r.lenient(e, "texture, colour and shininess attributes on <model> are the 2017 "
+                     "statement's form (here: <texture file=...>, <color>); read as it reads them");
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
         if (!read_model_part(r, c, model)) r.unknown_element(c, {"color", "texture"});
     r.scene.models.push_back(model);
