@@ -464,5 +464,26 @@ TEST(MalformedXml, AModelNotSelfClosed) {
         << r.diagnostics.to_string();
 }
 
+// ---- 6. review regressions -------------------------------------------------------------------
+
+TEST(Review, ALongWordInABrokenTagDoesNotOverflowTheStack) {
+    // A malformed tag makes the reader try the statement's unquoted form; that must not recurse
+    // once per character (std::regex did, and a 100,000-character word crashed the compiler).
+    const std::string word(200000, 'A');
+    const ReadResult r = read("<world>\n<group " + word + " x=\"1\n</group>\n</world>\n");
+    EXPECT_TRUE(r.diagnostics.has_errors());
+    // The unquoted form itself still reads, quoted values untouched, lines unchanged.
+    const ReadResult bare =
+        read("<scene>\n<group>\n<translate X=5 Y = 2 Z=\"3\" />\n<models><model "
+             "file=\"a b=c.3d\" /></models></group></scene>");
+    EXPECT_FALSE(bare.diagnostics.has_errors()) << bare.diagnostics.to_string();
+    ASSERT_EQ(bare.scene.groups.size(), 1u);
+    ASSERT_EQ(bare.scene.groups[0].transforms.size(), 1u);
+    EXPECT_TRUE(near(bare.scene.groups[0].transforms[0].vector, {5, 2, 3}));
+    EXPECT_EQ(bare.scene.groups[0].transforms[0].line, 3);
+    ASSERT_EQ(bare.scene.models.size(), 1u);
+    EXPECT_EQ(bare.scene.models[0].file, "a b=c.3d");
+}
+
 } // namespace
 } // namespace orrery

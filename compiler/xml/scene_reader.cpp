@@ -7,7 +7,6 @@
 #include <filesystem>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace orrery {
@@ -58,32 +57,73 @@ std::string xml_error_reason(const tinyxml2::XMLDocument& doc) {
     return reason;
 }
 
+// Puts quotes around the unquoted attribute values of one tag (X=5 -> X="5"), leaving quoted
+// values as they are. A hand-written scan rather than std::regex, whose backtracking recurses
+// once per character matched and overflows the stack on a long word inside a tag.
+std::string quote_bare_values(const std::string& tag) {
+    const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    const auto ends_value = [&](char c) {
+        return is_space(c) || c == '"' || c == '\'' || c == '<' || c == '>' || c == '/' || c == '=';
+    };
+    std::string out;
+    out.reserve(tag.size() + 16);
+    size_t i = 0;
+    while (i < tag.size()) {
+        const char c = tag[i];
+        if (c == '"' || c == '\'') {
+            const size_t close = tag.find(c, i + 1);
+            const size_t end = close == std::string::npos ? tag.size() : close + 1;
+            out.append(tag, i, end - i);
+            i = end;
+            continue;
+        }
+        out += c;
+        ++i;
+        if (c != '=') continue;
+        while (i < tag.size() && is_space(tag[i]))
+            out += tag[i++];
+        size_t end = i;
+        while (end < tag.size() && !ends_value(tag[end]))
+            ++end;
+        if (end == i) continue;
+        out += '"';
+        out.append(tag, i, end - i);
+        out += '"';
+        i = end;
+    }
+    return out;
+}
+
 // The 2017 statement writes attributes unquoted (X=5) and with typographic quotes (”...”),
 // and scenes copied from it are written that way. This quotes such values without moving
 // anything to another line, so diagnostics keep their line numbers. Returns the text
 // unchanged when there was nothing to mend.
 std::string mend_statement_quotes(const std::string& text) {
-    std::string out = text;
-    for (const char* curly : {"\u201d", "\u201c", "\u2033"}) {
-        for (size_t at = out.find(curly); at != std::string::npos; at = out.find(curly, at))
-            out.replace(at, std::string(curly).size(), "\"");
+    // In one pass: replacing in place would move the rest of the text once per quote.
+    std::string out;
+    out.reserve(text.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        const bool curly = text.compare(i, 3, "\u201d") == 0 || text.compare(i, 3, "\u201c") == 0 ||
+                           text.compare(i, 3, "\u2033") == 0;
+        out += curly ? '"' : text[i];
+        if (curly) i += 2;
     }
-    static const std::regex bare(R"((\s[A-Za-z_][\w.-]*)\s*=\s*([^\s"'<>/=]+))");
     std::string mended;
-    // Only inside tags: split on '<' and mend each tag's attribute part.
+    // Only inside tags, and not in comments, declarations or CDATA: split on '<' and mend each
+    // tag's attribute part.
     size_t start = 0;
     while (start < out.size()) {
         const size_t open = out.find('<', start);
         if (open == std::string::npos) {
-            mended += out.substr(start);
+            mended.append(out, start, std::string::npos);
             break;
         }
-        mended += out.substr(start, open - start);
+        mended.append(out, start, open - start);
         const size_t close = out.find('>', open);
         const size_t end = close == std::string::npos ? out.size() : close + 1;
-        std::string tag = out.substr(open, end - open);
-        if (tag.rfind("<!--", 0) != 0) tag = std::regex_replace(tag, bare, "$1=\"$2\"");
-        mended += tag;
+        const std::string tag = out.substr(open, end - open);
+        const bool markup = tag.size() > 1 && (tag[1] == '!' || tag[1] == '?');
+        mended += markup ? tag : quote_bare_values(tag);
         start = end;
     }
     return mended;
