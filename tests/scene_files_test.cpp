@@ -295,5 +295,44 @@ TEST_F(SceneFiles, CourseTest32FromItsOwnFolder) {
     EXPECT_TRUE(file_exists(out));
 }
 
+size_t count_errors(const std::string& output) {
+    size_t errors = 0;
+    for (size_t at = output.find("error:"); at != std::string::npos;
+         at = output.find("error:", at + 1))
+        ++errors;
+    return errors;
+}
+
+TEST_F(SceneFiles, OneErrorPerUnreadableFileUnderEveryName) {
+    // bad.3d reached as bad.3d, ./bad.3d and, from an included scene one folder down, ../bad.3d.
+    write("v/bad.3d", "this is not a model\n");
+    write("v/sub/part.xml", "<world><group><models>\n<model file=\"../bad.3d\" />\n"
+                            "</models></group></world>");
+    write("v/scene.xml", "<world>\n<group file=\"sub/part.xml\" />\n<group><models>\n"
+                         "<model file=\"bad.3d\" />\n<model file=\"./bad.3d\" />\n"
+                         "</models></group>\n</world>");
+    const test::CommandResult r = orreryc("v", "scene.xml -o out.orb");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(count_errors(r.output), 1u) << r.output;
+    EXPECT_TRUE(contains(r.output, "(model '../bad.3d', sub/part.xml line 2) (also used on lines "
+                                   "4 and 5 of scene.xml)"))
+        << r.output;
+}
+
+TEST_F(SceneFiles, AlsoUsedLinesInAnotherFileNameIt) {
+    // scene.xml and the part it includes are in one folder, so 'gone.3d' is one lookup and one
+    // error; the line of the other file's use must say which file it is in.
+    write("g/part.xml", "<world><group><models>\n\n<model file=\"gone.3d\" />\n"
+                        "<model file=\"gone.3d\" />\n</models></group></world>");
+    write("g/scene.xml", "<world>\n<group><models>\n<model file=\"gone.3d\" />\n<model "
+                         "file=\"gone.3d\" />\n</models></group>\n<group file=\"part.xml\" "
+                         "/>\n</world>");
+    const test::CommandResult r = orreryc("g", "scene.xml -o out.orb");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(count_errors(r.output), 1u) << r.output;
+    EXPECT_TRUE(contains(r.output, "scene.xml:3: error: cannot find 'gone.3d'")) << r.output;
+    EXPECT_TRUE(contains(r.output, "(also used on line 4; lines 3 and 4 of part.xml)")) << r.output;
+}
+
 } // namespace
 } // namespace orrery

@@ -143,12 +143,20 @@ bool parse_course_model_name(const std::string& file_name, const std::string& re
 
 namespace {
 
+// A model's place in the scene: the file it was written in (index into Scene::files) and line.
+struct Use {
+    int file = 0;
+    int line = 0;
+};
+
 // One resolution per distinct (referencing folder, name): the outcome, and the diagnostic
 // that reported its failure, so later uses add their line to it instead of a new error.
+// Several names can reach one unreadable file (a.3d, ./a.3d, ../a.3d from an included scene):
+// those share one outcome too, so the file is one error.
 struct Outcome {
     int mesh = -1;
     int diagnostic = -1;        // index into Diagnostics::items; -1 when none
-    std::vector<int> more_uses; // lines of later models that hit the same failure
+    std::vector<Use> more_uses; // later models that hit the same failure
 };
 
 class Resolver {
@@ -160,23 +168,40 @@ class Resolver {
         for (const Model& model : scene_.models)
             out_.model_mesh.push_back(model.primitive.empty() ? from_file(model)
                                                               : from_primitive(model));
-        // "also used on lines ...": one error per unreadable name, naming every use.
-        for (const auto& [key, outcome] : outcomes_) {
-            if (outcome.diagnostic < 0 || outcome.more_uses.empty()) continue;
-            std::string lines;
-            for (size_t i = 0; i < outcome.more_uses.size(); ++i)
-                lines += (i == 0                              ? ""
-                          : i + 1 == outcome.more_uses.size() ? " and "
-                                                              : ", ") +
-                         std::to_string(outcome.more_uses[i]);
-            diagnostics_.items[outcome.diagnostic].message +=
-                " (also used on line" + std::string(outcome.more_uses.size() > 1 ? "s " : " ") +
-                lines + ")";
-        }
+        // "also used on lines ...": one error per unreadable name or file, naming every use.
+        for (const Outcome& outcome : outcomes_)
+            if (outcome.diagnostic >= 0 && !outcome.more_uses.empty())
+                diagnostics_.items[outcome.diagnostic].message += also_used(outcome);
         return std::move(out_);
     }
 
   private:
+    // " (also used on lines 3 and 4; line 7 of part.xml)": a line alone is one of the file the
+    // error is reported in; the uses in other files (included scenes, or every use when the
+    // error is in the model file itself) name theirs.
+    std::string also_used(const Outcome& outcome) const {
+        const std::string& reported_in = diagnostics_.items[outcome.diagnostic].file;
+        std::vector<std::pair<int, std::vector<int>>> by_file; // in the order first met
+        std::map<int, size_t> slot;
+        for (const Use& use : outcome.more_uses) {
+            const auto [at, added] = slot.emplace(use.file, by_file.size());
+            if (added) by_file.push_back({use.file, {}});
+            by_file[at->second].second.push_back(use.line);
+        }
+        std::string text;
+        for (const auto& [file, lines] : by_file) {
+            if (!text.empty()) text += "; ";
+            text += lines.size() > 1 ? "lines " : "line ";
+            for (size_t i = 0; i < lines.size(); ++i)
+                text += (i == 0                  ? ""
+                         : i + 1 == lines.size() ? " and "
+                                                 : ", ") +
+                        std::to_string(lines[i]);
+            if (scene_.file_of(file) != reported_in) text += " of " + scene_.file_of(file);
+        }
+        return " (also used on " + text + ")";
+    }
+
     int add_mesh(const std::string& key, Mesh mesh, std::string format) {
         const int index = static_cast<int>(out_.meshes.size());
         out_.meshes.push_back(std::move(mesh));
@@ -247,13 +272,25 @@ class Resolver {
     int from_file(const Model& model) {
         const std::string& written_in = scene_.file_of(model.source_file);
         const std::string request = folder_of(written_in) + "\n" + model.file;
-        if (auto known = outcomes_.find(request); known != outcomes_.end()) {
-            if (known->second.mesh < 0) known->second.more_uses.push_back(model.line);
-            return known->second.mesh;
+        const Use use{model.source_file, model.line};
+        if (auto known = outcome_of_.find(request); known != outcome_of_.end()) {
+            Outcome& outcome = outcomes_[known->second];
+            if (outcome.mesh < 0) outcome.more_uses.push_back(use);
+            return outcome.mesh;
         }
         failure_diagnostic_ = -1;
+        shared_failure_ = kNone;
+        failed_file_.clear();
         const int mesh = resolve_file(model, written_in);
-        outcomes_[request] = {mesh, mesh < 0 ? failure_diagnostic_ : -1, {}};
+        if (shared_failure_ != kNone) {
+            // Another name of a file that already failed: a use of that error.
+            outcomes_[shared_failure_].more_uses.push_back(use);
+            outcome_of_[request] = shared_failure_;
+            return -1;
+        }
+        outcome_of_[request] = outcomes_.size();
+        if (!failed_file_.empty()) outcome_of_file_[failed_file_] = outcomes_.size();
+        outcomes_.push_back({mesh, mesh < 0 ? failure_diagnostic_ : -1, {}});
         return mesh;
     }
 
@@ -286,7 +323,13 @@ class Resolver {
         std::error_code ec;
         const std::string key = "file " + fs::weakly_canonical(path, ec).string();
         if (auto found = by_key_.find(key); found != by_key_.end()) return found->second;
+        if (auto failed = outcome_of_file_.find(key); failed != outcome_of_file_.end()) {
+            shared_failure_ = failed->second;
+            return -1;
+        }
         out_.inputs.push_back(path);
+        // Until it has a mesh, this file is a failure that other names of it share.
+        failed_file_ = key;
         std::string text;
         if (!read_text_file(path, text))
             return fail(scene_.file_of(model.source_file), model.line,
@@ -298,6 +341,7 @@ class Resolver {
                         parsed.error + " (model '" + model.file + "', " +
                             scene_.file_of(model.source_file) + " line " +
                             std::to_string(model.line) + ")");
+        failed_file_.clear();
         std::string format = model_format_name(parsed.format);
         if (!parsed.note.empty()) format += "; " + parsed.note;
         return add_mesh(key, std::move(*parsed.mesh), format);
@@ -308,8 +352,15 @@ class Resolver {
     Diagnostics& diagnostics_;
     ResolvedModels out_;
     std::map<std::string, int> by_key_;
-    std::map<std::string, Outcome> outcomes_;
+    static constexpr size_t kNone = static_cast<size_t>(-1);
+    std::vector<Outcome> outcomes_;
+    std::map<std::string, size_t> outcome_of_;      // request (folder, name) -> outcomes_ index
+    std::map<std::string, size_t> outcome_of_file_; // unreadable file's key -> outcomes_ index
     int failure_diagnostic_ = -1;
+    // Set by read_file for the request being resolved: the key of the file that failed to
+    // read, or the outcome of a file that had already failed under another name.
+    std::string failed_file_;
+    size_t shared_failure_ = kNone;
 };
 
 } // namespace
