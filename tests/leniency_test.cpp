@@ -485,5 +485,29 @@ TEST(Review, ALongWordInABrokenTagDoesNotOverflowTheStack) {
     EXPECT_EQ(bare.scene.models[0].file, "a b=c.3d");
 }
 
+TEST(Review, AnEmptyTimeIsAbsentSoTheTransformIsStatic) {
+    // time="" is read as if absent: the rotate turns by its angle and the translate moves by its
+    // x, where both used to be errors after a warning that said they were read as absent.
+    const std::string text = R"(<scene><group>
+    <rotate time="" angle="90" axisZ="1" />
+    <translate time="" X="1" />
+    <models><model file="a.3d" /></models>
+</group></scene>)";
+    expect_lenient(text, 2, "'time' is empty");
+    expect_lenient(text, 3, "'time' is empty");
+    const ReadResult r = read(text);
+    EXPECT_TRUE(r.diagnostics.items.size() == 2u) << r.diagnostics.to_string();
+    ASSERT_EQ(r.scene.groups.size(), 1u);
+    ASSERT_EQ(r.scene.groups[0].transforms.size(), 2u);
+    EXPECT_EQ(r.scene.groups[0].transforms[0].kind, TransformKind::Rotate);
+    EXPECT_EQ(r.scene.groups[0].transforms[1].kind, TransformKind::Translate);
+    EXPECT_TRUE(near(origin_of(r.scene, 0), {0, 1, 0}));
+    // An empty r g b is no colour at all, not black.
+    const ReadResult colour = read(
+        R"(<world><group><models><model file="a.3d" r="" g="" b="" /></models></group></world>)");
+    ASSERT_EQ(colour.scene.models.size(), 1u);
+    EXPECT_FALSE(colour.scene.models[0].color);
+}
+
 } // namespace
 } // namespace orrery

@@ -107,6 +107,11 @@ const char* ReaderContext::attribute(const XMLElement* e, const char* name) cons
     return nullptr;
 }
 
+bool ReaderContext::given(const XMLElement* e, const char* name) const {
+    const char* text = attribute(e, name);
+    return text && std::string(text).find_first_not_of(" \t\r\n") != std::string::npos;
+}
+
 bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
     const char* text = attribute(e, name);
     if (!text) return true;

@@ -49,6 +49,9 @@ struct ReaderContext {
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;
     bool has(const XMLElement* e, const char* name) const { return attribute(e, name); }
+    // Present with a value. An empty one (time="") is read as if it were absent, so a choice
+    // made on an attribute's presence (a timed or a static rotate) asks this, not has().
+    bool given(const XMLElement* e, const char* name) const;
     // Reads a number into `out` when the attribute is present. Returns false (after reporting
     // an error) when it is present but not a finite number. An empty value (y="") keeps `out`,
     // with a warning.

@@ -11,8 +11,12 @@
 namespace orrery::xml {
 
 std::optional<glm::vec3> read_color_attributes(ReaderContext& r, const XMLElement* e) {
-    if (!r.has(e, "r") && !r.has(e, "g") && !r.has(e, "b")) return std::nullopt;
     glm::vec3 rgb(0.0f);
+    if (!r.given(e, "r") && !r.given(e, "g") && !r.given(e, "b")) {
+        // r="" g="" b="" is no colour (each empty one warned about), not black.
+        r.vector(e, rgb, "r", "g", "b");
+        return std::nullopt;
+    }
     if (!(r.number(e, "r", rgb.x) && r.number(e, "g", rgb.y) && r.number(e, "b", rgb.z)))
         return std::nullopt;
     if (glm::any(glm::lessThan(rgb, glm::vec3(0.0f)))) {
@@ -63,7 +67,7 @@ bool read_light_kind(ReaderContext& r, const XMLElement* e, Light& light) {
 
 bool has_any(const ReaderContext& r, const XMLElement* e, const char* a, const char* b,
              const char* c) {
-    return r.has(e, a) || r.has(e, b) || r.has(e, c);
+    return r.given(e, a) || r.given(e, b) || r.given(e, c);
 }
 
 void read_light_vectors(ReaderContext& r, const XMLElement* e, Light& light) {
@@ -122,7 +126,9 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
         read_light_vectors(r, e, light);
         if (light.type == LightType::Spot) {
             light.cutoff_degrees = 45.0f;
-            r.number(e, r.has(e, "cutoff") ? "cutoff" : "angle", light.cutoff_degrees);
+            // cutoff, else angle; an empty cutoff="" is warned about and the angle read.
+            r.number(e, "cutoff", light.cutoff_degrees);
+            if (!r.given(e, "cutoff")) r.number(e, "angle", light.cutoff_degrees);
             if (!(light.cutoff_degrees >= 0 && light.cutoff_degrees <= 90)) {
                 // glLightf refuses such a cutoff and keeps its default, 180: a point light.
                 r.lenient(e, "<light> spot cutoff must be between 0 and 90 degrees; " +
@@ -181,10 +187,10 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
         r.lenient(e, "<rotate> axis must not be all zero; read as no rotation");
         return false;
     }
-    if (r.has(e, "time")) {
+    if (r.given(e, "time")) {
         op.kind = TransformKind::Spin;
         r.number(e, "time", op.period);
-        if (r.has(e, "angle")) r.warning(e, "<rotate> has both time and angle; angle is ignored");
+        if (r.given(e, "angle")) r.warning(e, "<rotate> has both time and angle; angle is ignored");
         if (op.period < 0) {
             // A turn by -a about the axis is a turn by a about its opposite.
             r.lenient(e, "<rotate> time must be above 0; " + std::to_string(op.period) +
@@ -198,6 +204,8 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
         return false;
     }
     op.kind = TransformKind::Rotate;
+    float ignored = 0.0f;
+    if (!r.number(e, "time", ignored)) return false; // time="": its warning, then static
     if (!r.has(e, "angle")) {
         r.error(e, "<rotate> needs an 'angle' in degrees or a 'time' in seconds");
         return false;
@@ -209,13 +217,20 @@ bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string&
                        TransformOp& op) {
     op.line = e->GetLineNum();
     if (name == "translate") {
-        if (r.has(e, "time")) {
+        if (r.given(e, "time")) {
             r.check_attributes(e, {"time", "align"});
             op.kind = TransformKind::Curve;
             read_curve(r, e, op);
             return op.points.size() >= 4 && op.period > 0;
         }
-        r.check_attributes(e, {"x", "y", "z"});
+        if (r.has(e, "time")) {
+            // time="": as if absent, a static translate (after the empty attribute's warning).
+            float ignored = 0.0f;
+            if (!r.number(e, "time", ignored)) return false;
+            r.check_attributes(e, {"x", "y", "z", "time"});
+        } else {
+            r.check_attributes(e, {"x", "y", "z"});
+        }
         op.kind = TransformKind::Translate;
         op.vector = r.vector(e, glm::vec3(0.0f));
         return true;
@@ -223,7 +238,7 @@ bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string&
     if (name == "rotate") {
         r.check_attributes(e, {"angle", "time", "x", "y", "z", "axisX", "axisY", "axisZ"});
         // The 2017 statement names the axis axisX..., the later ones x...; scenes mix them.
-        const bool axis_named = r.has(e, "axisX") || r.has(e, "axisY") || r.has(e, "axisZ");
+        const bool axis_named = r.given(e, "axisX") || r.given(e, "axisY") || r.given(e, "axisZ");
         op.vector = axis_named ? r.vector(e, glm::vec3(0.0f), "axisX", "axisY", "axisZ")
                                : r.vector(e, glm::vec3(0.0f));
         return read_rotation(r, e, op);
