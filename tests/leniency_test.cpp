@@ -509,5 +509,15 @@ TEST(Review, AnEmptyTimeIsAbsentSoTheTransformIsStatic) {
     EXPECT_FALSE(colour.scene.models[0].color);
 }
 
+TEST(Review, SkyboxInA2017Scene) {
+    // The extensions are accepted in both dialects.
+    const ReadResult r = read("<scene>\n<skybox file=\"stars.png\" />\n<group><models><model "
+                              "file=\"a.3d\" /></models></group>\n</scene>");
+    EXPECT_TRUE(r.diagnostics.items.empty()) << r.diagnostics.to_string();
+    ASSERT_TRUE(r.scene.skybox);
+    EXPECT_EQ(r.scene.skybox->file, "stars.png");
+    EXPECT_EQ(r.scene.skybox->line, 2);
+}
+
 } // namespace
 } // namespace orrery

@@ -13,6 +13,8 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent); // s
 // <window> and <camera>, as the <world> dialect writes them (world_reader.cpp).
 void read_window(ReaderContext& r, const XMLElement* e);
 void read_camera(ReaderContext& r, const XMLElement* camera);
+// Our extension <skybox>, straight in the root element of either dialect (world_reader.cpp).
+void read_skybox(ReaderContext& r, const XMLElement* e);
 // One <group> element under `parent`, in each dialect.
 void read_world_group(ReaderContext& r, const XMLElement* group, int parent);
 void read_scene2017_group(ReaderContext& r, const XMLElement* group, int parent);

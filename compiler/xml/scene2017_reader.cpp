@@ -112,12 +112,13 @@ void read_scene2017_group(ReaderContext& r, const XMLElement* group, int parent)
 }
 
 void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
+    static const std::initializer_list<const char*> kSceneParts = {
+        "group", "lights", "model", "models", "camera", "window", "skybox"};
     r.check_attributes(scene, {});
     int root_models = -1; // phase 1 puts <model>s straight into <scene>: give them a group
     for (const XMLElement* e = scene->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name =
-            r.element_name(e, {"group", "lights", "model", "models", "camera", "window"});
-        if ((name == "camera" || name == "window") && parent >= 0) {
+        const std::string name = r.element_name(e, kSceneParts);
+        if ((name == "camera" || name == "window" || name == "skybox") && parent >= 0) {
             r.note(e, "<" + name + "> of an included file is ignored: the including scene's count");
         } else if (name == "camera" || name == "window") {
             // The 2017 statement has neither; engines that added them wrote them as the later
@@ -129,6 +130,8 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
                 read_camera(r, e);
             else
                 read_window(r, e);
+        } else if (name == "skybox") {
+            read_skybox(r, e); // an extension: both dialects, no warning
         } else if (name == "group") {
             read_group(r, e, parent);
         } else if (name == "lights" && parent >= 0) {
@@ -142,7 +145,7 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
             else
                 read_model_list(r, e, root_models, read_model);
         } else {
-            r.unknown_element(e, {"group", "lights", "model", "models", "camera", "window"});
+            r.unknown_element(e, kSceneParts);
         }
     }
 }

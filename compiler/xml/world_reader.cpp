@@ -84,6 +84,11 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     if (const char* file = r.attribute(e, "file")) read_included_file(r, e, file, index);
 }
 
+const std::initializer_list<const char*> kWorldParts = {"window", "camera", "lights",
+                                                        "group",  "skybox", "models"};
+
+} // namespace
+
 void read_skybox(ReaderContext& r, const XMLElement* e) {
     static const char* const kFaces[6] = {"right", "left", "top", "bottom", "front", "back"};
     r.check_attributes(e, {"right", "left", "top", "bottom", "front", "back", "file"});
@@ -109,11 +114,6 @@ void read_skybox(ReaderContext& r, const XMLElement* e) {
     }
     r.scene.skybox = sky;
 }
-
-const std::initializer_list<const char*> kWorldParts = {"window", "camera", "lights",
-                                                        "group",  "skybox", "models"};
-
-} // namespace
 
 void read_window(ReaderContext& r, const XMLElement* e) {
     r.check_attributes(e, {"width", "height"});
