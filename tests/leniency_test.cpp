@@ -519,5 +519,16 @@ TEST(Review, SkyboxInA2017Scene) {
     EXPECT_EQ(r.scene.skybox->line, 2);
 }
 
+TEST(Review, NestingTooDeepSaysSo) {
+    std::string text = "<world>";
+    for (int i = 0; i < 150; ++i)
+        text += "<group>";
+    for (int i = 0; i < 150; ++i)
+        text += "</group>";
+    const ReadResult r = read(text + "</world>");
+    EXPECT_EQ(count(r.diagnostics, Severity::Error, 1, "nested more than 100 deep"), 1)
+        << r.diagnostics.to_string();
+}
+
 } // namespace
 } // namespace orrery

@@ -47,6 +47,11 @@ std::string xml_error_reason(const tinyxml2::XMLDocument& doc) {
     case tinyxml2::XML_ERROR_PARSING:
         reason = "the XML is not well formed (an element left open?)";
         break;
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+        reason = "elements are nested more than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+                 " deep, more than the XML reader takes (split the scene with <group "
+                 "file=\"...\"/>)";
+        break;
     default:
         reason = "the XML cannot be read";
         break;
