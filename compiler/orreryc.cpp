@@ -57,6 +57,10 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
     for (const orrery::CookedTexture& t : s.textures)
         for (const orrery::MipLevel& l : t.levels)
             texels += l.rgba.size();
+    if (s.skybox)
+        for (const std::vector<orrery::MipLevel>& face : s.skybox->faces)
+            for (const orrery::MipLevel& l : face)
+                texels += l.rgba.size();
     std::cout << "  sections: vertices " << s.geometry.vertices.size() * 32 << " B, indices "
               << s.geometry.indices.size() * 4 << " B, commands " << s.commands.commands.size() * 20
               << " B, texels " << texels << " B\n";
