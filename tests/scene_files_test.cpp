@@ -55,6 +55,13 @@ std::string flat_patch() {
     return text;
 }
 
+size_t occurrences(const std::string& text, const std::string& piece) {
+    size_t n = 0;
+    for (size_t at = text.find(piece); at != std::string::npos; at = text.find(piece, at + 1))
+        ++n;
+    return n;
+}
+
 std::string scene_with_model(const std::string& file) {
     return "<world>\n<group>\n<models>\n<model file=\"" + file +
            "\" />\n</models>\n</group>\n</world>\n";
@@ -162,10 +169,7 @@ TEST_F(SceneFiles, OneErrorPerMissingFileNamingEveryUse) {
 </models></group></world>)");
     const test::CommandResult r = orreryc("m", "scene.xml -o out.orb");
     EXPECT_EQ(r.status, 1);
-    size_t errors = 0;
-    for (size_t at = r.output.find("error:"); at != std::string::npos;
-         at = r.output.find("error:", at + 1))
-        ++errors;
+    const size_t errors = occurrences(r.output, "error:");
     EXPECT_EQ(errors, 2u) << r.output;
     EXPECT_TRUE(contains(r.output, "scene.xml:2: error: cannot find 'gone.3d'")) << r.output;
     EXPECT_TRUE(contains(r.output, "(also used on lines 3 and 4)")) << r.output;
@@ -177,10 +181,7 @@ TEST_F(SceneFiles, OneErrorPerUnreadableModelFile) {
                          "file=\"bad.3d\" />\n</models></group></world>");
     const test::CommandResult r = orreryc("u", "scene.xml -o out.orb");
     EXPECT_EQ(r.status, 1);
-    size_t errors = 0;
-    for (size_t at = r.output.find("error:"); at != std::string::npos;
-         at = r.output.find("error:", at + 1))
-        ++errors;
+    const size_t errors = occurrences(r.output, "error:");
     EXPECT_EQ(errors, 1u) << r.output;
     EXPECT_TRUE(contains(r.output, "bad.3d:1: error:")) << r.output;
     EXPECT_TRUE(contains(r.output, "also used on line 3")) << r.output;

@@ -56,18 +56,16 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
         if (const std::string note = found_elsewhere_note(model.texture, written_in, where);
             !note.empty())
             diagnostics.note(written_in, model.texture_line, "texture " + note);
-        std::ifstream in(path, std::ios::binary);
-        if (!in) {
+        std::string bytes;
+        if (!read_whole_file(path.string(), bytes)) {
             failed[request] = -1;
             diagnostics.error(written_in, model.texture_line,
                               "cannot read the texture " + path.string());
             return -1;
         }
-        std::ostringstream bytes;
-        bytes << in.rdbuf();
         out.inputs.push_back(path.string());
         int index = -1;
-        if (auto same = texture_by_content.find(bytes.str()); same != texture_by_content.end()) {
+        if (auto same = texture_by_content.find(bytes); same != texture_by_content.end()) {
             index = same->second;
         } else {
             std::string error;
@@ -82,7 +80,7 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
             index = static_cast<int>(out.textures.size());
             out.textures.push_back(std::move(texture));
             out.texture_sources.push_back(model.texture);
-            texture_by_content[bytes.str()] = index;
+            texture_by_content[bytes] = index;
         }
         texture_by_path[canonical] = index;
         return index;

@@ -266,16 +266,7 @@ Mesh tessellate_patches(const PatchSet& set, int tessellation) {
     }
 
     // Store each distinct vertex once.
-    std::vector<uint32_t> remap(mesh.vertices.size());
-    const size_t unique =
-        meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
-                                    mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex));
-    std::vector<Vertex> vertices(unique);
-    meshopt_remapVertexBuffer(vertices.data(), mesh.vertices.data(), mesh.vertices.size(),
-                              sizeof(Vertex), remap.data());
-    meshopt_remapIndexBuffer(mesh.indices.data(), mesh.indices.data(), mesh.indices.size(),
-                             remap.data());
-    mesh.vertices = std::move(vertices);
+    weld_identical_vertices(mesh);
     return mesh;
 }
 

@@ -1,5 +1,7 @@
 #include "geometry/mesh.h"
 
+#include <meshoptimizer.h>
+
 #include <glm/common.hpp>
 
 namespace orrery {
@@ -12,6 +14,20 @@ Bounds mesh_bounds(const Mesh& mesh) {
         b.max = glm::max(b.max, v.position);
     }
     return b;
+}
+
+void weld_identical_vertices(Mesh& mesh) {
+    if (mesh.vertices.empty()) return;
+    std::vector<uint32_t> remap(mesh.vertices.size());
+    const size_t unique =
+        meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
+                                    mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex));
+    std::vector<Vertex> vertices(unique);
+    meshopt_remapVertexBuffer(vertices.data(), mesh.vertices.data(), mesh.vertices.size(),
+                              sizeof(Vertex), remap.data());
+    meshopt_remapIndexBuffer(mesh.indices.data(), mesh.indices.data(), mesh.indices.size(),
+                             remap.data());
+    mesh.vertices = std::move(vertices);
 }
 
 } // namespace orrery

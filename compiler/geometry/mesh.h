@@ -32,4 +32,8 @@ struct Bounds {
 // Bounds of the vertex positions; all zero for an empty mesh.
 Bounds mesh_bounds(const Mesh& mesh);
 
+// Stores each distinct vertex (position, normal and uv bit for bit) once, keeping the triangles
+// as they are (meshoptimizer's remap).
+void weld_identical_vertices(Mesh& mesh);
+
 } // namespace orrery

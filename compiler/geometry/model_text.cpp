@@ -137,18 +137,7 @@ Mesh assemble_mesh(const std::vector<glm::vec3>& positions, const std::vector<gl
         if (!uvs.empty()) v.uv = uvs[i];
     }
     mesh.indices = std::move(indices);
-    if (weld && !mesh.vertices.empty()) {
-        std::vector<uint32_t> remap(mesh.vertices.size());
-        const size_t unique =
-            meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
-                                        mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex));
-        std::vector<Vertex> vertices(unique);
-        meshopt_remapVertexBuffer(vertices.data(), mesh.vertices.data(), mesh.vertices.size(),
-                                  sizeof(Vertex), remap.data());
-        meshopt_remapIndexBuffer(mesh.indices.data(), mesh.indices.data(), mesh.indices.size(),
-                                 remap.data());
-        mesh.vertices = std::move(vertices);
-    }
+    if (weld) weld_identical_vertices(mesh);
     return mesh;
 }
 

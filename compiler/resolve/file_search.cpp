@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <strings.h>
 
 namespace orrery {
@@ -96,6 +98,15 @@ std::string found_elsewhere_note(const std::string& name, const std::string& ref
     if (f.place > 0) note += " (not beside " + referencing_file + ")";
     if (!f.differs.empty()) note += " (" + f.differs + ")";
     return note;
+}
+
+bool read_whole_file(const std::string& path, std::string& bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    bytes = buffer.str();
+    return true;
 }
 
 std::string list_tried(const FoundFile& f) {

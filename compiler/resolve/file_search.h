@@ -45,6 +45,9 @@ FoundFile find_file(const std::string& name, const std::string& referencing_file
 std::string found_elsewhere_note(const std::string& name, const std::string& referencing_file,
                                  const FoundFile& f);
 
+// The whole file's bytes into `bytes`; false when it cannot be opened.
+bool read_whole_file(const std::string& path, std::string& bytes);
+
 // "a, b or c": the places looked at, for an error message.
 std::string list_tried(const FoundFile& f);
 

@@ -25,15 +25,6 @@ std::vector<std::string> split(const std::string& text, char separator) {
     return parts;
 }
 
-bool read_text_file(const fs::path& path, std::string& text) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-    return true;
-}
-
 bool is_patch_primitive(const std::string& name) {
     return name == "patch" || name == "bezier";
 }
@@ -331,7 +322,7 @@ class Resolver {
         // Until it has a mesh, this file is a failure that other names of it share.
         failed_file_ = key;
         std::string text;
-        if (!read_text_file(path, text))
+        if (!read_whole_file(path, text))
             return fail(scene_.file_of(model.source_file), model.line,
                         "model '" + model.file + "': cannot read " + path);
         // By content, whatever the extension: students' generators write many formats.
