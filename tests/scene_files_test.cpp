@@ -335,5 +335,26 @@ TEST_F(SceneFiles, AlsoUsedLinesInAnotherFileNameIt) {
     EXPECT_TRUE(contains(r.output, "(also used on line 4; lines 3 and 4 of part.xml)")) << r.output;
 }
 
+TEST_F(SceneFiles, AFileIncludedManyTimesIsListedAndReportedOnce) {
+    // An asteroid belt: one rock, with a problem of its own, included five times.
+    write("b/rock.xml", "<group>\n<transform><translate x=\"1\" bogus=\"2\" /></transform>\n"
+                        "<models><model file=\"sphere_1_4_4.3d\" /></models>\n</group>\n");
+    std::string scene = "<world>\n";
+    for (int i = 0; i < 5; ++i)
+        scene += "<group file=\"rock.xml\"><transform><translate x=\"" + std::to_string(i) +
+                 "\" /></transform></group>\n";
+    write("b/scene.xml", scene + "</world>\n");
+    const test::CommandResult r = orreryc("b", "scene.xml -o out.orb --deps out.d -v");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "draws 5")) << r.output;
+    size_t warnings = 0;
+    for (size_t at = r.output.find("unknown attribute 'bogus'"); at != std::string::npos;
+         at = r.output.find("unknown attribute 'bogus'", at + 1))
+        ++warnings;
+    EXPECT_EQ(warnings, 1u) << r.output;
+    const std::string deps = test::read_text(path("b/out.d"));
+    EXPECT_EQ(deps.find("rock.xml"), deps.rfind("rock.xml")) << deps;
+}
+
 } // namespace
 } // namespace orrery

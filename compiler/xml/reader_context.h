@@ -10,6 +10,8 @@
 #include <tinyxml2.h>
 
 #include <initializer_list>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -33,6 +35,20 @@ struct ReaderContext {
         include_chain;                 // canonical paths of the files being read, outermost first
     std::set<std::string> case_warned; // element spellings already warned about
     bool world_dialect = true;         // the dialect of the file being read
+    // Included files, read again for every <group file="..."> that names them (an asteroid
+    // belt includes one rock 2,000 times) but looked up, read from disk, listed in
+    // Scene::files and reported once: see read_included_file.
+    struct IncludeLookup {
+        FoundFile where;
+        std::string canonical;
+    };
+    struct IncludedFile {
+        int file = -1; // index into Scene::files; -1: unreadable or malformed, reported once
+        std::unique_ptr<tinyxml2::XMLDocument> doc;
+        std::set<std::string> reported; // the diagnostics its first reading gave, formatted
+    };
+    std::map<std::string, IncludeLookup> include_lookups; // "folder\nname as written"
+    std::map<std::string, IncludedFile> included;         // by canonical path
 
     const std::string& path() const { return scene.file_of(file); }
     void error(const XMLElement* e, const std::string& message);

@@ -134,15 +134,6 @@ std::string mend_statement_quotes(const std::string& text) {
     return mended;
 }
 
-bool read_file_text(const std::string& path, std::string& text) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-    return true;
-}
-
 // Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
 // reporting why the document cannot be read.
 bool parse_document(const std::string& text, const std::string& path, tinyxml2::XMLDocument& doc,
@@ -212,16 +203,25 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
         r.error(e, "<group> attribute 'file' is empty; name the scene file to include");
         return;
     }
-    const FoundFile where = find_file(file, r.path(), r.options.search);
+    // Looked up once per folder and name, as model names are.
+    auto [lookup, first_lookup] = r.include_lookups.try_emplace(folder_of(r.path()) + "\n" + file);
+    if (first_lookup) {
+        lookup->second.where = find_file(file, r.path(), r.options.search);
+        std::error_code ec;
+        if (lookup->second.where.found())
+            lookup->second.canonical =
+                std::filesystem::weakly_canonical(lookup->second.where.path, ec).string();
+    }
+    const FoundFile& where = lookup->second.where;
+    const std::string& canonical = lookup->second.canonical;
     if (!where.found()) {
-        r.scene.missing_files.insert(r.scene.missing_files.end(), where.tried.begin(),
-                                     where.tried.end());
+        if (first_lookup)
+            r.scene.missing_files.insert(r.scene.missing_files.end(), where.tried.begin(),
+                                         where.tried.end());
         r.error(e, std::string("cannot find the included scene '") + file + "' (looked for " +
                        list_tried(where) + ")");
         return;
     }
-    std::error_code ec;
-    const std::string canonical = std::filesystem::weakly_canonical(where.path, ec).string();
     if (std::find(r.include_chain.begin(), r.include_chain.end(), canonical) !=
         r.include_chain.end()) {
         r.error(e, "include cycle: " + chain_text(r.include_chain, canonical));
@@ -232,25 +232,51 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
                        " deep");
         return;
     }
-    if (const std::string note = found_elsewhere_note(file, r.path(), where); !note.empty())
-        r.note(e, "included scene " + note);
-    std::string text;
-    if (!read_file_text(where.path, text)) {
-        r.error(e, "cannot read the included scene " + where.path);
-        return;
+    if (first_lookup)
+        if (const std::string note = found_elsewhere_note(file, r.path(), where); !note.empty())
+            r.note(e, "included scene " + note);
+    auto [entry, first_read] = r.included.try_emplace(canonical);
+    ReaderContext::IncludedFile& included = entry->second;
+    if (first_read) {
+        std::string text;
+        if (!read_whole_file(where.path, text)) {
+            r.error(e, "cannot read the included scene " + where.path);
+            return;
+        }
+        auto doc = std::make_unique<tinyxml2::XMLDocument>();
+        if (!parse_document(text, where.path, *doc, r.diagnostics)) return;
+        if (!doc->RootElement()) {
+            r.diagnostics.error(where.path, 0, "the included file has no root element");
+            return;
+        }
+        included.doc = std::move(doc);
+        r.scene.files.push_back(where.path);
+        included.file = static_cast<int>(r.scene.files.size()) - 1;
     }
-    tinyxml2::XMLDocument doc;
-    if (!parse_document(text, where.path, doc, r.diagnostics)) return;
-    if (!doc.RootElement()) {
-        r.diagnostics.error(where.path, 0, "the included file has no root element");
-        return;
-    }
+    if (included.file < 0) return; // unreadable or malformed: reported at its first use
     const int saved_file = r.file;
     const bool saved_dialect = r.world_dialect;
-    r.scene.files.push_back(where.path);
-    r.file = static_cast<int>(r.scene.files.size()) - 1;
+    r.file = included.file;
     r.include_chain.push_back(canonical);
-    read_root(r, doc.RootElement(), group);
+    const size_t before = r.diagnostics.items.size();
+    read_root(r, included.doc->RootElement(), group);
+    // Its problems are reported once, not once per <group file> that names it. (Those of the
+    // files it includes were kept or dropped by their own reading, and any that differ, when
+    // a <group> root is read in another dialect, are kept.)
+    const std::string& path = r.path();
+    if (first_read) {
+        for (size_t i = before; i < r.diagnostics.items.size(); ++i)
+            if (r.diagnostics.items[i].file == path)
+                included.reported.insert(format_diagnostic(r.diagnostics.items[i]));
+    } else {
+        auto& items = r.diagnostics.items;
+        items.erase(std::remove_if(items.begin() + static_cast<std::ptrdiff_t>(before), items.end(),
+                                   [&](const Diagnostic& d) {
+                                       return d.file == path &&
+                                              included.reported.count(format_diagnostic(d));
+                                   }),
+                    items.end());
+    }
     r.include_chain.pop_back();
     r.file = saved_file;
     r.world_dialect = saved_dialect;
@@ -270,7 +296,7 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
-    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true};
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     read_root(r, root, -1);
@@ -280,7 +306,7 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
 Scene read_scene_file(const std::string& path, Diagnostics& diagnostics,
                       const ReadOptions& options) {
     std::string text;
-    if (!read_file_text(path, text)) {
+    if (!read_whole_file(path, text)) {
         diagnostics.error(path, 0, "cannot open the scene file");
         Scene scene;
         scene.path = path;
