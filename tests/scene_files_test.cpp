@@ -1,10 +1,12 @@
 // Where the compiler finds what a scene names, run as users run it: from the scene's folder
 // and from elsewhere, with -I folders, with files that live where their engine's working
 // directory was. Also <group file="..."> includes, and one error per unreadable file.
+#include "compile.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -354,6 +356,21 @@ TEST_F(SceneFiles, AFileIncludedManyTimesIsListedAndReportedOnce) {
     EXPECT_EQ(warnings, 1u) << r.output;
     const std::string deps = test::read_text(path("b/out.d"));
     EXPECT_EQ(deps.find("rock.xml"), deps.rfind("rock.xml")) << deps;
+}
+
+TEST_F(SceneFiles, AnIncludeFoundInAnIncludeDirWatchesTheFolderBeforeIt) {
+    // part.xml found through -I: one written beside the scene later would be used instead, so
+    // --watch must look for it there (it does for models).
+    write("i/inc/part.xml", "<world><group><models><model file=\"sphere_1_4_4.3d\" "
+                            "/></models></group></world>");
+    write("i/scene.xml", "<world><group file=\"part.xml\" /></world>");
+    Diagnostics diagnostics;
+    CompileOptions options;
+    options.search.include_dirs = {path("i/inc")};
+    const CompileResult r = compile_scene(path("i/scene.xml"), diagnostics, options);
+    EXPECT_FALSE(diagnostics.has_errors()) << diagnostics.to_string();
+    EXPECT_NE(std::find(r.missing.begin(), r.missing.end(), path("i/part.xml")), r.missing.end());
+    EXPECT_NE(std::find(r.inputs.begin(), r.inputs.end(), path("i/inc/part.xml")), r.inputs.end());
 }
 
 } // namespace

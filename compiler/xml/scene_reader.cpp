@@ -208,9 +208,14 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
     if (first_lookup) {
         lookup->second.where = find_file(file, r.path(), r.options.search);
         std::error_code ec;
-        if (lookup->second.where.found())
-            lookup->second.canonical =
-                std::filesystem::weakly_canonical(lookup->second.where.path, ec).string();
+        const FoundFile& found = lookup->second.where;
+        if (found.found()) {
+            lookup->second.canonical = std::filesystem::weakly_canonical(found.path, ec).string();
+            // Found past the first place: a file created in an earlier one would take its
+            // place, so --watch waits for those too, as it does for models.
+            r.scene.missing_files.insert(r.scene.missing_files.end(), found.tried.begin(),
+                                         found.tried.begin() + found.place);
+        }
     }
     const FoundFile& where = lookup->second.where;
     const std::string& canonical = lookup->second.canonical;
