@@ -530,5 +530,14 @@ TEST(Review, NestingTooDeepSaysSo) {
         << r.diagnostics.to_string();
 }
 
+TEST(Review, ABadAttributeNamesItsElementInTheScenesWords) {
+    const ReadResult r = read("<world><group><models>\n<model file=\"a.3d\" lines />\n"
+                              "</models></group></world>");
+    const std::string text = r.diagnostics.to_string();
+    EXPECT_EQ(count(r.diagnostics, Severity::Error, 2, "an attribute is badly formed"), 1) << text;
+    EXPECT_NE(text.find("in <model>"), std::string::npos) << text;
+    EXPECT_EQ(text.find("XMLElement"), std::string::npos) << text;
+}
+
 } // namespace
 } // namespace orrery

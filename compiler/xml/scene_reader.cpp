@@ -58,8 +58,13 @@ std::string xml_error_reason(const tinyxml2::XMLDocument& doc) {
     }
     const std::string full = doc.ErrorStr() ? doc.ErrorStr() : "";
     const size_t colon = full.find(": ");
-    if (colon != std::string::npos) reason += " (" + full.substr(colon + 2) + ")";
-    return reason;
+    if (colon == std::string::npos) return reason;
+    // "XMLElement name=model" is tinyxml2's way of naming the element: say it in the scene's.
+    static const std::string kElement = "XMLElement name=";
+    const std::string detail = full.substr(colon + 2);
+    if (detail.rfind(kElement, 0) == 0)
+        return reason + " in <" + detail.substr(kElement.size()) + ">";
+    return reason + " (" + detail + ")";
 }
 
 // Puts quotes around the unquoted attribute values of one tag (X=5 -> X="5"), leaving quoted
