@@ -5,6 +5,7 @@
 #include "compile.h"
 #include "flatten/flatten.h"
 #include "scene_helpers.h"
+#include "test_util.h"
 #include "xml/scene_reader.h"
 
 #include <glm/geometric.hpp>
@@ -136,6 +137,39 @@ TEST(DocumentOrder, ATransformAfterAChildGroupLeavesThatGroupAlone) {
     EXPECT_TRUE(near(origin_of(r.scene, 1), {0, 3, 0}));
     for (size_t g = 0; g < r.scene.groups.size(); ++g)
         EXPECT_LT(r.scene.groups[g].parent, static_cast<int>(g)) << "parent-first order";
+}
+
+TEST(DocumentOrder, IncludedContentSeesEveryTransformOfA2017Group) {
+    test::write_text(test::tmp_path("lenient_part.xml"),
+                     "<scene><group><models><model file=\"b.3d\" /></models></group></scene>");
+    const std::string scene_path = test::tmp_path("lenient_includer.xml");
+    test::write_text(scene_path, R"(<scene><group file="lenient_part.xml">
+    <models><model file="a.3d" /></models>
+    <translate X="5" />
+</group></scene>)");
+    Diagnostics diagnostics;
+    const Scene scene = read_scene_file(scene_path, diagnostics);
+    EXPECT_FALSE(diagnostics.has_errors()) << diagnostics.to_string();
+    ASSERT_EQ(scene.models.size(), 2u);
+    EXPECT_TRUE(near(origin_of(scene, 0), {0, 0, 0}));
+    EXPECT_TRUE(near(origin_of(scene, 1), {5, 0, 0})) << "the included model, after the translate";
+}
+
+TEST(DocumentOrder, WorldStatementsOneOfEachTypeUnderStrict) {
+    // "There can only be one transformation of each type": engines apply them all, in order;
+    // only --strict holds a scene to it.
+    const std::string text = R"(<world><group>
+    <transform><rotate angle="10" y="1" /><translate x="1" /></transform>
+    <transform><rotate time="4" y="1" /></transform>
+    <models><model file="a.3d" /></models>
+</group></world>)";
+    EXPECT_TRUE(read(text).diagnostics.items.empty()) << read(text).diagnostics.to_string();
+    const ReadResult strict = read(text, true);
+    EXPECT_EQ(count(strict.diagnostics, Severity::Error, 3,
+                    "only one <rotate> (the first is on "
+                    "line 2)"),
+              1)
+        << strict.diagnostics.to_string();
 }
 
 TEST(DocumentOrder, WorldTransformAppliesToTheWholeGroupWhereverWritten) {

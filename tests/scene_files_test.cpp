@@ -213,7 +213,8 @@ TEST_F(SceneFiles, IncludeCycleIsAnErrorNamingTheChain) {
     write("c/b.xml", "<world><group file=\"a.xml\" /></world>");
     const test::CommandResult r = orreryc("c", "a.xml -o out.orb");
     EXPECT_EQ(r.status, 1);
-    EXPECT_TRUE(contains(r.output, "include cycle: ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "b.xml:1: error: include cycle: a.xml -> b.xml -> a.xml"))
+        << r.output;
     EXPECT_TRUE(contains(r.output, "a.xml -> ")) << r.output;
     EXPECT_TRUE(contains(r.output, "b.xml -> ")) << r.output;
     EXPECT_FALSE(file_exists(path("c/out.orb")));
@@ -285,6 +286,22 @@ TEST_F(SceneFiles, ModelFilesAreReadByContentAndVSaysTheFormat) {
     EXPECT_TRUE(contains(r.output, "(Wavefront OBJ")) << r.output;
     EXPECT_TRUE(contains(r.output, "triangle soup")) << r.output;
     EXPECT_TRUE(contains(r.output, "triangles 3")) << r.output;
+}
+
+TEST_F(SceneFiles, StrictAcceptsEveryOfficialCourseTest) {
+    const fs::path course = fs::path(ORRERY_SHARED_DIR) / "uminho/2022-23";
+    if (!fs::is_directory(course)) GTEST_SKIP() << course << " is absent";
+    int scenes = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(course)) {
+        if (entry.path().extension() != ".xml") continue;
+        ++scenes;
+        const test::CommandResult r =
+            run("cd " + sh_quote(entry.path().parent_path().string()) + " && " +
+                sh_quote(bin_path("orreryc")) + " --strict " +
+                sh_quote(entry.path().filename().string()) + " -o " + sh_quote(path("s.orb")));
+        EXPECT_EQ(r.status, 0) << entry.path() << "\n" << r.output;
+    }
+    EXPECT_GE(scenes, 17);
 }
 
 TEST_F(SceneFiles, CourseTest32FromItsOwnFolder) {

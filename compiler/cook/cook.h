@@ -78,9 +78,14 @@ CookedTexture cook_texture(const std::string& path, std::string& error);
 // texel), as glGenerateMipmap would.
 MipLevel downsample(const MipLevel& level);
 
-// The colour `model` is drawn in: its own, else that of the nearest group above it that sets
-// one, else none (white).
-std::optional<glm::vec3> drawn_color(const Scene& scene, const Model& model);
+// The colour each group passes down: its own, else its nearest coloured ancestor's (one pass,
+// parents first, so deep chains of implicit groups cost no more than flat ones).
+std::vector<std::optional<glm::vec3>> group_colors(const Scene& scene);
+
+// The colour a model is drawn in: its own, else its group's from group_colors, else none
+// (white).
+std::optional<glm::vec3> drawn_color(const Model& model,
+                                     const std::vector<std::optional<glm::vec3>>& group_colors);
 
 // Which single-image skybox a width×height image is: an equirectangular panorama (about 2:1),
 // a horizontal cross (4:3, faces width/4) or a vertical cross (3:4, faces width/3). False

@@ -15,17 +15,45 @@ bool Material::operator==(const Material& o) const {
            texture == o.texture;
 }
 
-std::optional<glm::vec3> drawn_color(const Scene& scene, const Model& model) {
-    if (model.color) return model.color;
-    const int groups = static_cast<int>(scene.groups.size());
-    // Parents come before their children, so the walk up always ends.
-    for (int g = model.group; g >= 0 && g < groups;) {
-        if (scene.groups[g].color) return scene.groups[g].color;
+std::vector<std::optional<glm::vec3>> group_colors(const Scene& scene) {
+    std::vector<std::optional<glm::vec3>> out(scene.groups.size());
+    for (size_t g = 0; g < scene.groups.size(); ++g) {
         const int parent = scene.groups[g].parent;
-        g = parent < g ? parent : -1;
+        out[g] = scene.groups[g].color;
+        // Parents come before their children: the parent's entry is already final.
+        if (!out[g] && parent >= 0 && size_t(parent) < g) out[g] = out[parent];
     }
+    return out;
+}
+
+std::optional<glm::vec3> drawn_color(const Model& model,
+                                     const std::vector<std::optional<glm::vec3>>& group_colors) {
+    if (model.color) return model.color;
+    if (model.group >= 0 && size_t(model.group) < group_colors.size())
+        return group_colors[model.group];
     return std::nullopt;
 }
+
+namespace {
+
+// A material's bytes: equal materials have equal keys (the colours are compared bit for bit,
+// as operator== compares them for all but -0 and NaN, which no reader produces).
+std::string material_key(const Material& m) {
+    std::string key;
+    auto add = [&](const void* data, size_t size) {
+        key.append(static_cast<const char*>(data), size);
+    };
+    add(&m.diffuse, sizeof m.diffuse);
+    add(&m.ambient, sizeof m.ambient);
+    add(&m.specular, sizeof m.specular);
+    add(&m.emissive, sizeof m.emissive);
+    add(&m.color, sizeof m.color);
+    add(&m.shininess, sizeof m.shininess);
+    add(&m.texture, sizeof m.texture);
+    return key;
+}
+
+} // namespace
 
 CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
                                  Diagnostics& diagnostics) {
@@ -33,45 +61,37 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
     std::map<std::string, int> texture_by_path;    // canonical path → texture
     std::map<std::string, int> texture_by_content; // file bytes → texture
 
-    std::map<std::string, int> failed; // "file\nname" already reported → -1
-    auto texture_for = [&](const Model& model) {
-        const std::string& written_in = scene.file_of(model.source_file);
-        const std::string request = written_in + "\n" + model.texture;
-        if (failed.count(request)) return -1;
+    // A texture named in `written_in`, found, read and decoded; -1 after reporting why not.
+    auto find_texture = [&](const Model& model, const std::string& written_in) {
         const FoundFile where = find_file(model.texture, written_in, search);
         if (!where.found()) {
-            // One error per missing file, not one per model that uses it.
-            failed[request] = -1;
             out.missing.insert(out.missing.end(), where.tried.begin(), where.tried.end());
             diagnostics.error(written_in, model.texture_line,
                               "cannot find the texture '" + model.texture + "' (looked for " +
                                   list_tried(where) + ")");
             return -1;
         }
-        const fs::path path = where.path;
         std::error_code ec;
-        const std::string canonical = fs::weakly_canonical(path, ec).string();
+        const std::string canonical = fs::weakly_canonical(where.path, ec).string();
         if (auto found = texture_by_path.find(canonical); found != texture_by_path.end())
             return found->second;
         if (const std::string note = found_elsewhere_note(model.texture, written_in, where);
             !note.empty())
             diagnostics.note(written_in, model.texture_line, "texture " + note);
         std::string bytes;
-        if (!read_whole_file(path.string(), bytes)) {
-            failed[request] = -1;
+        if (!read_whole_file(where.path, bytes)) {
             diagnostics.error(written_in, model.texture_line,
-                              "cannot read the texture " + path.string());
+                              "cannot read the texture " + where.path);
             return -1;
         }
-        out.inputs.push_back(path.string());
+        out.inputs.push_back(where.path);
         int index = -1;
         if (auto same = texture_by_content.find(bytes); same != texture_by_content.end()) {
             index = same->second;
         } else {
             std::string error;
-            CookedTexture texture = cook_texture(path.string(), error);
+            CookedTexture texture = cook_texture(where.path, error);
             if (texture.levels.empty()) {
-                failed[request] = -1;
                 diagnostics.error(written_in, model.texture_line,
                                   "texture '" + model.texture + "': " + error);
                 return -1;
@@ -85,7 +105,20 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
         texture_by_path[canonical] = index;
         return index;
     };
+    // Each name is looked up once per file that writes it: one error for a missing file,
+    // however many models use it, and no search for the models that follow.
+    std::map<std::string, int> by_request; // "file\nname" → texture, or -1
+    auto texture_for = [&](const Model& model) {
+        const std::string& written_in = scene.file_of(model.source_file);
+        const std::string request = written_in + "\n" + model.texture;
+        if (auto known = by_request.find(request); known != by_request.end()) return known->second;
+        const int index = find_texture(model, written_in);
+        by_request[request] = index;
+        return index;
+    };
 
+    const std::vector<std::optional<glm::vec3>> colors = group_colors(scene);
+    std::map<std::string, int> material_index; // material_key → index into out.materials
     for (const Model& model : scene.models) {
         Material m;
         m.diffuse = glm::vec4(model.material.diffuse, 1.0f);
@@ -93,7 +126,7 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
         m.specular = glm::vec4(model.material.specular, 1.0f);
         m.emissive = glm::vec4(model.material.emissive, 1.0f);
         m.shininess = model.material.shininess;
-        if (const std::optional<glm::vec3> color = drawn_color(scene, model)) {
+        if (const std::optional<glm::vec3> color = drawn_color(model, colors)) {
             m.color = glm::vec4(*color, 1.0f);
             // Lit, a colour without a material of its own stands for the statement's default
             // material in that colour: diffuse the colour, ambient a quarter of it (200:50).
@@ -103,11 +136,11 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
             }
         }
         if (!model.texture.empty()) m.texture = texture_for(model);
-        // A handful of materials at most in course scenes: a linear search keeps the table in
-        // first-use order, which keeps blobs byte-identical across runs.
-        auto found = std::find(out.materials.begin(), out.materials.end(), m);
-        out.model_material.push_back(static_cast<int>(found - out.materials.begin()));
-        if (found == out.materials.end()) out.materials.push_back(m);
+        // The table stays in first-use order, which keeps blobs byte-identical across runs.
+        const auto [entry, fresh] =
+            material_index.try_emplace(material_key(m), static_cast<int>(out.materials.size()));
+        if (fresh) out.materials.push_back(m);
+        out.model_material.push_back(entry->second);
     }
     if (scene.skybox) out.skybox = cook_skybox(scene, search, diagnostics, out.inputs, out.missing);
     return out;

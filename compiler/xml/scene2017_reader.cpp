@@ -102,7 +102,9 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     }
     for (const auto& [c, group] : children)
         read_group(r, c, group);
-    if (const char* file = r.attribute(e, "file")) read_included_file(r, e, file, index);
+    // The included content is the group's content after its own: it sees every transform the
+    // group wrote.
+    if (const char* file = r.attribute(e, "file")) read_included_file(r, e, file, current);
 }
 
 } // namespace

@@ -192,11 +192,18 @@ void read_root(xml::ReaderContext& r, const tinyxml2::XMLElement* root, int pare
 // Included files deeper than this are refused: no scene needs it, and recursion must end.
 constexpr size_t kMaxIncludeDepth = 32;
 
+// The chain as the user would write it: each file relative to the current directory (the
+// chain holds canonical paths, so that one file reached two ways is recognised).
 std::string chain_text(const std::vector<std::string>& chain, const std::string& last) {
+    auto shown = [](const std::string& canonical) {
+        std::error_code ec;
+        const std::string relative = std::filesystem::relative(canonical, ec).string();
+        return ec || relative.empty() ? canonical : relative;
+    };
     std::string out;
     for (const std::string& c : chain)
-        out += c + " -> ";
-    return out + last;
+        out += shown(c) + " -> ";
+    return out + shown(last);
 }
 
 } // namespace

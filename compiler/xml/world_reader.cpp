@@ -9,15 +9,24 @@
 namespace orrery::xml {
 namespace {
 
-void read_transform(ReaderContext& r, const XMLElement* transform, Group& group) {
+// `seen` holds the first translate, rotate and scale of the group, across its <transform>
+// blocks: the statement allows one of each, which only --strict enforces (engines apply them
+// all, in order, and so does Orrery).
+void read_transform(ReaderContext& r, const XMLElement* transform, Group& group,
+                    const XMLElement* (&seen)[3]) {
     r.check_attributes(transform, {});
     r.check_text(transform);
     for (const XMLElement* e = transform->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string name = r.element_name(e, {"translate", "rotate", "scale"});
-        if (name != "translate" && name != "rotate" && name != "scale") {
+        const int kind = name == "translate" ? 0 : name == "rotate" ? 1 : name == "scale" ? 2 : -1;
+        if (kind < 0) {
             r.unknown_element(e, {"translate", "rotate", "scale"});
             continue;
         }
+        if (seen[kind] && r.options.strict)
+            r.error(e, "a group may have only one <" + name + "> (the first is on line " +
+                           std::to_string(seen[kind]->GetLineNum()) + ") [--strict]");
+        seen[kind] = seen[kind] ? seen[kind] : e;
         TransformOp op;
         if (read_transform_op(r, e, name, op)) group.transforms.push_back(op);
     }
@@ -48,11 +57,12 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
     // Child groups are read after this group's own transforms and models are complete, so
     // the group table stays parent-first.
     std::vector<const XMLElement*> children;
+    const XMLElement* seen[3] = {nullptr, nullptr, nullptr}; // translate, rotate, scale
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string name = r.element_name(c, kGroupParts);
         if (name == "transform") {
             // Several blocks read as one list, in document order.
-            read_transform(r, c, r.scene.groups[index]);
+            read_transform(r, c, r.scene.groups[index], seen);
         } else if (name == "models") {
             read_model_list(r, c, index, read_model);
         } else if (name == "model") {
