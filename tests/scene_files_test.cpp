@@ -29,7 +29,8 @@ class SceneFiles : public ::testing::Test {
         root_ = tmp_path(std::string("files_") +
                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(root_);
-        fs::create_directories(root_);
+        // A project of its own, as a student's repository is: the search by name stops here.
+        fs::create_directories(root_ + "/.git");
     }
     std::string path(const std::string& name) const { return root_ + "/" + name; }
     void write(const std::string& name, const std::string& text) const {
@@ -126,17 +127,52 @@ TEST_F(SceneFiles, IncludeBesideTheIncludingFileBothWays) {
 TEST_F(SceneFiles, IncludeDirFindsAModelWithANote) {
     write("proj/models/tri.3d", kTriangle3d);
     write("proj/scenes/scene.xml", scene_with_model("tri.3d"));
+    // Not where the scene says: found by its name in the project, with a warning that says
+    // how to make it exact.
+    const test::CommandResult guessed = orreryc("proj", "scenes/scene.xml -o out.orb");
+    EXPECT_EQ(guessed.status, 0) << guessed.output;
+    EXPECT_TRUE(contains(guessed.output,
+                         "scenes/scene.xml:4: warning: model 'tri.3d' is not where the scene says "
+                         "(looked for scenes/tri.3d and tri.3d); using models/tri.3d, found by its "
+                         "name; write its path relative to scenes/scene.xml, or add -I models"))
+        << guessed.output;
+    EXPECT_EQ(orreryc("proj", "scenes/scene.xml -o out.orb --werror").status, 1);
+    const test::CommandResult found = orreryc("proj", "scenes/scene.xml -I models -o out.orb");
+    EXPECT_EQ(found.status, 0) << found.output;
+    EXPECT_TRUE(
+        contains(found.output, "scenes/scene.xml:4: note: model 'tri.3d' found as models/tri.3d"))
+        << found.output;
+}
+
+TEST_F(SceneFiles, AFileNowhereIsOneErrorListingThePlacesLooked) {
+    write("proj/scenes/scene.xml", scene_with_model("tri.3d"));
     const test::CommandResult missing = orreryc("proj", "scenes/scene.xml -o out.orb");
     EXPECT_EQ(missing.status, 1) << missing.output;
-    // The error lists every place looked, in order.
     EXPECT_TRUE(contains(missing.output, "scenes/scene.xml:4: error: cannot find 'tri.3d' (looked "
                                          "for scenes/tri.3d and tri.3d"))
         << missing.output;
     EXPECT_FALSE(file_exists(path("proj/out.orb")));
-    const test::CommandResult found = orreryc("proj", "scenes/scene.xml -I models -o out.orb");
-    EXPECT_EQ(found.status, 0) << found.output;
-    EXPECT_TRUE(contains(found.output, "scenes/scene.xml:4: note: 'tri.3d' found as models/tri.3d"))
-        << found.output;
+}
+
+TEST_F(SceneFiles, FoundByNameTheNearestWinsAndTexturesToo) {
+    // The engine prefixed "../models/" and "../textures/" to every name.
+    write("repo/models/tri.3d", kTriangle3d);
+    write("repo/models/old/deep/tri.3d", "not a model\n");
+    const unsigned char png[] = {
+        0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+        0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x02, 0x00, 0x00,
+        0x00, 0x90, 0x77, 0x53, 0xde, 0x00, 0x00, 0x00, 0x0c, 0x49, 0x44, 0x41, 0x54, 0x08,
+        0xd7, 0x63, 0xf8, 0xcf, 0xc0, 0x00, 0x00, 0x03, 0x01, 0x01, 0x00, 0x18, 0xdd, 0x8d,
+        0xb0, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+    write("repo/textures/Red.png", std::string(reinterpret_cast<const char*>(png), sizeof png));
+    write("repo/scenes/phase4/scene.xml",
+          "<world><lights><light type=\"point\" posX=\"3\" /></lights><group><models>\n"
+          "<model file=\"tri.3d\"><texture file=\"red.png\" /></model>\n</models></group></world>");
+    const test::CommandResult r = orreryc("repo/scenes/phase4", "scene.xml -o out.orb");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "using ../../models/tri.3d, found by its name")) << r.output;
+    EXPECT_TRUE(contains(r.output, "texture 'red.png' is not where the scene says")) << r.output;
+    EXPECT_TRUE(contains(r.output, "using ../../textures/Red.png")) << r.output;
 }
 
 TEST_F(SceneFiles, IncludeDirsAreSearchedInOrder) {
@@ -156,10 +192,14 @@ TEST_F(SceneFiles, WorkingDirectoryIsSearchedLast) {
     write("scenes/scene.xml", scene_with_model("models/tri.3d"));
     const test::CommandResult r = orreryc("build", "../scenes/scene.xml -o out.orb");
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_TRUE(contains(r.output, "note: 'models/tri.3d' found as models/tri.3d (not beside "))
+    EXPECT_TRUE(
+        contains(r.output, "note: model 'models/tri.3d' found as models/tri.3d (not beside "))
         << r.output;
+    // From elsewhere, the model is only found by its name, with a warning.
     const test::CommandResult elsewhere = orreryc(".", "scenes/scene.xml -o out.orb");
-    EXPECT_EQ(elsewhere.status, 1) << elsewhere.output;
+    EXPECT_TRUE(contains(elsewhere.output, "warning: model 'models/tri.3d' is not where the scene "
+                                           "says"))
+        << elsewhere.output;
 }
 
 TEST_F(SceneFiles, OneErrorPerMissingFileNamingEveryUse) {
@@ -269,7 +309,8 @@ TEST_F(SceneFiles, WindowsNamesBackslashesAndLetterCase) {
 </models></group></world>)");
     const test::CommandResult r = orreryc("w", "scene.xml -o out.orb");
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_TRUE(contains(r.output, "scene.xml:2: note: 'models\\tri.3d' found as Models/Tri.3D"))
+    EXPECT_TRUE(
+        contains(r.output, "scene.xml:2: note: model 'models\\tri.3d' found as Models/Tri.3D"))
         << r.output;
     EXPECT_TRUE(contains(r.output, "differs in letter case")) << r.output;
 }

@@ -75,9 +75,7 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
         const std::string canonical = fs::weakly_canonical(where.path, ec).string();
         if (auto found = texture_by_path.find(canonical); found != texture_by_path.end())
             return found->second;
-        if (const std::string note = found_elsewhere_note(model.texture, written_in, where);
-            !note.empty())
-            diagnostics.note(written_in, model.texture_line, "texture " + note);
+        report_found(diagnostics, written_in, model.texture_line, "texture", model.texture, where);
         std::string bytes;
         if (!read_whole_file(where.path, bytes)) {
             diagnostics.error(written_in, model.texture_line,

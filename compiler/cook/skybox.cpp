@@ -194,8 +194,7 @@ std::optional<CookedSkybox> cook_skybox(const Scene& scene, const SearchPaths& s
                                   list_tried(where) + ")");
             return nullptr;
         }
-        if (const std::string note = found_elsewhere_note(name, written_in, where); !note.empty())
-            diagnostics.note(written_in, sky.line, "skybox image " + note);
+        report_found(diagnostics, written_in, sky.line, "skybox image", name, where);
         inputs.push_back(where.path);
         MipLevel image;
         std::string error;

@@ -63,7 +63,7 @@ std::vector<std::string> search_folders(const std::string& referencing_file,
 }
 
 FoundFile find_file(const std::string& name, const std::string& referencing_file,
-                    const SearchPaths& paths) {
+                    const SearchPaths& paths, bool by_name) {
     FoundFile out;
     std::string slashed = name;
     std::replace(slashed.begin(), slashed.end(), '\\', '/');
@@ -88,7 +88,92 @@ FoundFile find_file(const std::string& name, const std::string& referencing_file
         }
     }
     out.place = 0;
+    return by_name ? find_by_name(name, referencing_file, out) : out;
+}
+
+namespace {
+
+constexpr int kProjectLevels = 3;
+constexpr int kNameSearchDepth = 6;
+constexpr size_t kNameSearchEntries = 20000;
+
+fs::path project_root(const std::string& referencing_file) {
+    std::error_code ec;
+    fs::path folder = fs::weakly_canonical(fs::absolute(folder_of(referencing_file), ec), ec);
+    fs::path highest = folder;
+    for (int level = 0; level <= kProjectLevels; ++level) {
+        if (fs::exists(folder / ".git", ec)) return folder;
+        highest = folder;
+        const fs::path up = folder.parent_path();
+        if (up == folder || up == folder.root_path()) break; // never the whole file system
+        folder = up;
+    }
+    return highest;
+}
+
+} // namespace
+
+FoundFile find_by_name(const std::string& name, const std::string& referencing_file,
+                       const FoundFile& not_found) {
+    FoundFile out = not_found;
+    std::string slashed = name;
+    std::replace(slashed.begin(), slashed.end(), '\\', '/');
+    const std::string wanted = fs::path(slashed).filename().string();
+    if (wanted.empty() || wanted == "." || wanted == "..") return out;
+    const fs::path root = project_root(referencing_file);
+    std::vector<fs::path> level{root};
+    size_t entries = 0;
+    for (int depth = 0; depth <= kNameSearchDepth && !level.empty(); ++depth) {
+        std::vector<fs::path> matches, next;
+        for (const fs::path& folder : level) {
+            std::error_code ec;
+            std::vector<fs::path> children;
+            for (const auto& entry : fs::directory_iterator(folder, ec)) {
+                if (++entries > kNameSearchEntries) break;
+                children.push_back(entry.path());
+            }
+            std::sort(children.begin(), children.end());
+            for (const fs::path& child : children) {
+                const std::string leaf = child.filename().string();
+                if (leaf.empty() || leaf[0] == '.') continue;
+                if (fs::is_directory(child, ec))
+                    next.push_back(child);
+                else if (strcasecmp(leaf.c_str(), wanted.c_str()) == 0 && is_file(child))
+                    matches.push_back(child);
+            }
+        }
+        if (!matches.empty()) {
+            std::error_code ec;
+            const fs::path shown = fs::relative(matches.front(), ec);
+            out.path = ec || shown.empty() ? matches.front().string() : shown.string();
+            out.by_name = true;
+            out.place = static_cast<int>(out.tried.size());
+            if (matches.size() > 1)
+                out.differs = std::to_string(matches.size()) +
+                              " files of that name are as near; the first in sorted order";
+            return out;
+        }
+        if (entries > kNameSearchEntries) break;
+        level = std::move(next);
+    }
     return out;
+}
+
+void report_found(Diagnostics& diagnostics, const std::string& referencing_file, int line,
+                  const std::string& what, const std::string& name, const FoundFile& f) {
+    if (!f.by_name) {
+        const std::string note = found_elsewhere_note(name, referencing_file, f);
+        if (!note.empty()) diagnostics.note(referencing_file, line, what + " " + note);
+        return;
+    }
+    std::error_code ec;
+    const std::string folder = fs::path(f.path).parent_path().string();
+    diagnostics.warning(referencing_file, line,
+                        what + " '" + name + "' is not where the scene says (looked for " +
+                            list_tried(f) + "); using " + f.path + ", found by its name" +
+                            (f.differs.empty() ? "" : " (" + f.differs + ")") +
+                            "; write its path relative to " + referencing_file + ", or add -I " +
+                            (folder.empty() ? "." : folder));
 }
 
 std::string found_elsewhere_note(const std::string& name, const std::string& referencing_file,

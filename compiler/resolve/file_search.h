@@ -10,6 +10,8 @@
 // whether a path is a regular file and to list folders for the letter-case match.
 #pragma once
 
+#include "ir/diagnostics.h"
+
 #include <string>
 #include <vector>
 
@@ -24,6 +26,9 @@ struct FoundFile {
     std::vector<std::string> tried; // every path looked at, in order
     int place = 0;                  // index of `path` in `tried`: 0 is beside the referencing file
     std::string differs;            // how the name on disk differs from the one written, or empty
+    // Found by its file name alone, in the project around the scene (find_by_name): a guess,
+    // worth a warning.
+    bool by_name = false;
     bool found() const { return !path.empty(); }
 };
 
@@ -36,9 +41,25 @@ std::string folder_of(const std::string& file);
 std::vector<std::string> search_folders(const std::string& referencing_file,
                                         const SearchPaths& paths);
 
-// Looks for `name` as written in `referencing_file`.
+// Looks for `name` as written in `referencing_file`; when it is nowhere it should be and
+// `by_name` is set, by its file name alone in the project around the scene (find_by_name).
 FoundFile find_file(const std::string& name, const std::string& referencing_file,
-                    const SearchPaths& paths);
+                    const SearchPaths& paths, bool by_name = true);
+
+// The last resort for engines that added a folder of their own to every name (the scene says
+// "sphere.3d", the engine opened "../models/sphere.3d"): the file named like `name`'s last
+// component, in any letter case, in the folder tree around `referencing_file`: the nearest of its
+// folder and up to 3 folders above that holds .git, else the one 3 above (never the file system's
+// root), searched breadth first in sorted order, skipping hidden folders, at most 6 deep and
+// 20,000 entries, so the nearest match wins and the result does not depend on the file system.
+// `not_found` is what the ordinary search tried; it is kept in `tried`.
+FoundFile find_by_name(const std::string& name, const std::string& referencing_file,
+                       const FoundFile& not_found);
+
+// Reports where a found file was found when it is not exactly where it was written: a note, or
+// for a file found by its name alone a warning that says how to make it exact.
+void report_found(Diagnostics& diagnostics, const std::string& referencing_file, int line,
+                  const std::string& what, const std::string& name, const FoundFile& f);
 
 // A note for a file found anywhere but exactly where it was written ("" when it was): where it
 // was found and how its name differs.

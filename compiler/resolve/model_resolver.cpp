@@ -245,7 +245,7 @@ class Resolver {
                         list_tried(patch) + ")";
                 break;
             }
-            note_found_elsewhere(model, it->second, patch);
+            note_found_elsewhere(model, "patch file", it->second, patch);
             request.args.push_back(patch.path);
         }
         std::optional<PrimitiveSpec> spec;
@@ -254,10 +254,9 @@ class Resolver {
         return fail(written_in, model.line, error);
     }
 
-    void note_found_elsewhere(const Model& model, const std::string& name, const FoundFile& f) {
-        const std::string& written_in = scene_.file_of(model.source_file);
-        const std::string note = found_elsewhere_note(name, written_in, f);
-        if (!note.empty()) diagnostics_.note(written_in, model.line, note);
+    void note_found_elsewhere(const Model& model, const std::string& what, const std::string& name,
+                              const FoundFile& f) {
+        report_found(diagnostics_, scene_.file_of(model.source_file), model.line, what, name, f);
     }
 
     int from_file(const Model& model) {
@@ -286,12 +285,14 @@ class Resolver {
     }
 
     int resolve_file(const Model& model, const std::string& written_in) {
-        const FoundFile where = find_file(model.file, written_in, search_);
+        // Found by its name alone only after the course names: a missing sphere_1_10_10.3d is
+        // made, not looked for all over the project.
+        const FoundFile where = find_file(model.file, written_in, search_, false);
         if (where.found()) {
             // A file of this name, created beside the scene later, would take its place.
             for (int i = 0; i < where.place; ++i)
                 out_.missing.push_back(where.tried[i]);
-            note_found_elsewhere(model, model.file, where);
+            note_found_elsewhere(model, "model", model.file, where);
             return read_file(model, where.path);
         }
         // A file of this name, created later, would take the place of the course name.
@@ -300,6 +301,13 @@ class Resolver {
         std::string error;
         if (parse_course_model_name(model.file, written_in, search_, spec, error))
             return mesh_for_spec(model, spec);
+        if (error.empty()) {
+            const FoundFile guess = find_by_name(model.file, written_in, where);
+            if (guess.found()) {
+                note_found_elsewhere(model, "model", model.file, guess);
+                return read_file(model, guess.path);
+            }
+        }
         if (!error.empty())
             return fail(written_in, model.line,
                         "model '" + model.file +

@@ -250,8 +250,7 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
         return;
     }
     if (first_lookup)
-        if (const std::string note = found_elsewhere_note(file, r.path(), where); !note.empty())
-            r.note(e, "included scene " + note);
+        report_found(r.diagnostics, r.path(), e->GetLineNum(), "included scene", file, where);
     auto [entry, first_read] = r.included.try_emplace(canonical);
     ReaderContext::IncludedFile& included = entry->second;
     if (first_read) {
