@@ -5,15 +5,43 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <malloc.h>
 #include <map>
+#include <sys/mman.h>
 #include <thread>
+#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// The compiler's time on a large scene goes mostly to the first touch of fresh memory (perf:
+// 60% of reading 100,000 groups is page faults, one per 4 KiB the XML tree takes), not to
+// parsing. Growing the heap once by `reserve` bytes of address space, marked for transparent
+// huge pages, makes that a fault per 2 MiB where the kernel allows it; where it does not,
+// nothing changes. Untouched reserve costs no memory.
+void prefer_huge_pages(size_t reserve) {
+    // Blocks up to glibc's largest threshold (32 MiB) come from the heap too, not from a
+    // mapping of their own, so the scene text and the tree share the huge pages.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TOP_PAD, static_cast<int>(reserve));
+    mallopt(M_TRIM_THRESHOLD, static_cast<int>(reserve));
+    char* const start = static_cast<char*>(sbrk(0));
+    char* volatile grow = static_cast<char*>(std::malloc(1 << 20)); // volatile: not elided
+    grow[0] = 1;
+    std::free(grow);
+    char* const end = static_cast<char*>(sbrk(0));
+    constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+    const uintptr_t first = (reinterpret_cast<uintptr_t>(start) + kHuge - 1) & ~(kHuge - 1);
+    if (reinterpret_cast<uintptr_t>(end) > first)
+        madvise(reinterpret_cast<void*>(first), reinterpret_cast<uintptr_t>(end) - first,
+                MADV_HUGEPAGE);
+}
 
 struct Options {
     std::string input, output, deps;
@@ -157,6 +185,7 @@ fs::file_time_type modified(const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
+    prefer_huge_pages(size_t(512) << 20);
     CLI::App app{"orreryc: compiles a scene in the course's XML format into an .orb blob"};
     app.set_version_flag("--version", "orreryc " ORRERY_VERSION);
     Options o;

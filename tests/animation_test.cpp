@@ -782,5 +782,80 @@ TEST(AnimCompiled, SpinBoundsIncludeTheWholeTurn) {
     EXPECT_GE(b.max().z(), 6.0f - 1e-2f);
 }
 
+// Bounds of a spinning node are computed from the circles its corners run round, in one pass;
+// they must hold every sampled position, and be no larger than the motion needs.
+TEST(SceneBounds, ASpinUnderAStaticParentIsBoundedExactly) {
+    FlatScene flat;
+    FlatNode parent;
+    parent.world = glm::rotate(glm::translate(glm::mat4(1.0f), {3, 1, -2}), 0.7f,
+                               glm::normalize(glm::vec3(1, 2, 0.5f))) *
+                   glm::scale(glm::mat4(1.0f), {2, 0.5f, 1});
+    flat.nodes.push_back(parent);
+    FlatNode child;
+    child.parent = 0;
+    AnimOp before, spin, after;
+    before.matrix = glm::translate(glm::mat4(1.0f), {0.5f, 0, 0});
+    spin.kind = AnimKind::Spin;
+    spin.axis = {0.3f, 1, -0.2f};
+    spin.period = 7;
+    after.matrix = glm::translate(glm::mat4(1.0f), {4, 0.5f, 1});
+    child.ops = {before, spin, after};
+    flat.nodes.push_back(child);
+    flat.first_animated = 1;
+    const std::vector<FlatDraw> draws = {{1, 0, 0, 0}};
+    const std::vector<Bounds> meshes = {{{-1, -1, -1}, {1, 2, 1}}};
+    const SceneBounds exact = scene_bounds(flat, draws, meshes);
+    ASSERT_TRUE(exact.valid);
+
+    Bounds sampled{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    std::vector<glm::mat4> worlds(2);
+    worlds[0] = flat.nodes[0].world;
+    for (int s = 0; s < 20000; ++s) {
+        worlds[1] = evaluate_node(flat.nodes[1], worlds, 7.0 * s / 20000);
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 p(c & 1 ? 1 : -1, c & 2 ? 2 : -1, c & 4 ? 1 : -1);
+            const glm::vec3 w = glm::vec3(worlds[1] * glm::vec4(p, 1.0f));
+            sampled.min = glm::min(sampled.min, w);
+            sampled.max = glm::max(sampled.max, w);
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_LE(exact.bounds.min[k], sampled.min[k] + 1e-4f) << k;
+        EXPECT_GE(exact.bounds.max[k], sampled.max[k] - 1e-4f) << k;
+        EXPECT_NEAR(exact.bounds.min[k], sampled.min[k], 1e-3f) << k;
+        EXPECT_NEAR(exact.bounds.max[k], sampled.max[k], 1e-3f) << k;
+    }
+}
+
+TEST(SceneBounds, CurvesAndNestedSpinsAreStillSampled) {
+    // A spin inside a spin has no single circle: its box comes from sampling, and holds the
+    // positions at the sampled times.
+    FlatScene flat;
+    FlatNode outer;
+    AnimOp spin;
+    spin.kind = AnimKind::Spin;
+    spin.axis = {0, 1, 0};
+    spin.period = 4;
+    AnimOp offset;
+    offset.matrix = glm::translate(glm::mat4(1.0f), {5, 0, 0});
+    outer.ops = {spin, offset};
+    FlatNode inner;
+    inner.parent = 0;
+    AnimOp tilt = spin;
+    tilt.axis = {1, 0, 0};
+    tilt.period = 2;
+    AnimOp lift;
+    lift.matrix = glm::translate(glm::mat4(1.0f), {0, 1, 0});
+    inner.ops = {tilt, lift};
+    flat.nodes = {outer, inner};
+    flat.first_animated = 0;
+    const SceneBounds b = scene_bounds(flat, {{1, 0, 0, 0}}, {{{0, 0, 0}, {0, 0, 0}}});
+    ASSERT_TRUE(b.valid);
+    // At t = 0 the point is at (5, 1, 0); a quarter turn of the outer spin takes it to z = -5.
+    EXPECT_LE(b.bounds.min.z, -4.99f);
+    EXPECT_GE(b.bounds.max.x, 4.99f);
+    EXPECT_GE(b.bounds.max.y, 0.99f);
+}
+
 } // namespace
 } // namespace orrery

@@ -3,6 +3,8 @@
 #include "animation.h"
 
 #include <glm/common.hpp>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -169,37 +171,116 @@ std::vector<FlatLight> flatten_lights(const std::vector<Light>& lights, const Fl
     return out;
 }
 
+namespace {
+
+struct BoundsBuilder {
+    SceneBounds out;
+    void add(const glm::vec3& p) {
+        out.bounds.min = out.valid ? glm::min(out.bounds.min, p) : p;
+        out.bounds.max = out.valid ? glm::max(out.bounds.max, p) : p;
+        out.valid = true;
+    }
+};
+
+glm::vec3 corner(const Bounds& b, int i) {
+    return {i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z};
+}
+
+// The world-space box of every point of `b` under `m`, corner by corner.
+void add_box(BoundsBuilder& builder, const glm::mat4& m, const Bounds& b) {
+    for (int c = 0; c < 8; ++c)
+        builder.add(glm::vec3(m * glm::vec4(corner(b, c), 1.0f)));
+}
+
+// A node whose only motion is one spin, under a static parent: world(t) = before · R(t) ·
+// after. Each corner p of a box (after `after`) runs round a circle about the axis; under the
+// affine `before` the circle is an ellipse with centre c and radius vectors u, v, whose box is
+// c ± sqrt(u² + v²) per coordinate: exact for the whole turn, at the cost of one static node.
+bool add_spinning_box(BoundsBuilder& builder, const FlatNode& node, const glm::mat4& parent,
+                      const Bounds& b) {
+    glm::mat4 before = parent, after(1.0f);
+    const AnimOp* spin = nullptr;
+    for (const AnimOp& op : node.ops) {
+        if (op.kind == AnimKind::Curve || (op.kind == AnimKind::Spin && spin)) return false;
+        if (op.kind == AnimKind::Spin)
+            spin = &op;
+        else
+            (spin ? after : before) = (spin ? after : before) * op.matrix;
+    }
+    if (!spin) return false;
+    const glm::vec3 axis = glm::normalize(spin->axis);
+    const glm::mat3 linear(before);
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec3 p = glm::vec3(after * glm::vec4(corner(b, c), 1.0f));
+        const glm::vec3 centre = glm::dot(p, axis) * axis;
+        const glm::vec3 u = linear * (p - centre);
+        const glm::vec3 v = linear * glm::cross(axis, p - centre);
+        const glm::vec3 mid = glm::vec3(before * glm::vec4(centre, 1.0f));
+        const glm::vec3 half = glm::sqrt(u * u + v * v);
+        builder.add(mid - half);
+        builder.add(mid + half);
+    }
+    return true;
+}
+
+} // namespace
+
 SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& draws,
                          const std::vector<Bounds>& mesh_bounds) {
-    // Animated nodes are sampled over the longest period in the scene: every motion then
-    // shows all of its path at least once.
+    // Each node's distinct meshes: a model drawn twice on one node is bounded once.
+    std::vector<std::vector<uint32_t>> node_meshes(flat.nodes.size());
+    for (const FlatDraw& d : draws) {
+        std::vector<uint32_t>& meshes = node_meshes[d.node];
+        if (std::find(meshes.begin(), meshes.end(), d.mesh) == meshes.end())
+            meshes.push_back(d.mesh);
+    }
+    BoundsBuilder builder;
+    std::vector<glm::mat4> worlds(flat.nodes.size());
+    for (size_t i = 0; i < flat.nodes.size(); ++i)
+        worlds[i] = flat.nodes[i].world;
+    // Static nodes once; single spins under a static parent exactly, in one pass; the rest
+    // (curves, spins within spins) sampled along their motion.
+    std::vector<uint32_t> sampled;
+    for (uint32_t i = 0; i < flat.nodes.size(); ++i) {
+        const FlatNode& node = flat.nodes[i];
+        if (node_meshes[i].empty()) continue; // its children are reached on their own
+        if (node.ops.empty()) {
+            for (uint32_t m : node_meshes[i])
+                add_box(builder, node.world, mesh_bounds[m]);
+            continue;
+        }
+        const bool static_parent = node.parent < 0 || flat.nodes[node.parent].ops.empty();
+        const glm::mat4 parent = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
+        bool exact = static_parent;
+        for (uint32_t m : node_meshes[i])
+            exact = exact && add_spinning_box(builder, node, parent, mesh_bounds[m]);
+        if (!exact) sampled.push_back(i);
+    }
+    // Sampled nodes are evaluated with their animated ancestors (parents come first, so a
+    // node's parent is ready when it is reached), over the longest period in the scene: every
+    // motion then shows all of its path at least once.
+    std::vector<bool> needed(flat.nodes.size(), false);
+    for (uint32_t i : sampled)
+        for (int n = static_cast<int>(i); n >= 0 && !flat.nodes[n].ops.empty() && !needed[n];
+             n = flat.nodes[n].parent)
+            needed[n] = true;
+    std::vector<uint32_t> chain;
+    for (uint32_t i = flat.first_animated; i < flat.nodes.size(); ++i)
+        if (needed[i]) chain.push_back(i);
     float longest = 0.0f;
     for (const FlatNode& n : flat.nodes)
         for (const AnimOp& op : n.ops)
             longest = std::max(longest, op.period);
     const int samples = longest > 0 ? 256 : 1;
-
-    SceneBounds out;
-    std::vector<glm::mat4> worlds(flat.nodes.size());
-    for (int s = 0; s < samples; ++s) {
+    for (int s = 0; s < samples && !chain.empty(); ++s) {
         const double time = longest * s / samples;
-        for (size_t i = 0; i < flat.nodes.size(); ++i)
+        for (uint32_t i : chain) {
             worlds[i] = evaluate_node(flat.nodes[i], worlds, time);
-        for (const FlatDraw& d : draws) {
-            if (s > 0 && flat.nodes[d.node].ops.empty()) continue;
-            const Bounds& b = mesh_bounds[d.mesh];
-            for (int corner = 0; corner < 8; ++corner) {
-                const glm::vec3 local(corner & 1 ? b.max.x : b.min.x,
-                                      corner & 2 ? b.max.y : b.min.y,
-                                      corner & 4 ? b.max.z : b.min.z);
-                const glm::vec3 p = glm::vec3(worlds[d.node] * glm::vec4(local, 1.0f));
-                out.bounds.min = out.valid ? glm::min(out.bounds.min, p) : p;
-                out.bounds.max = out.valid ? glm::max(out.bounds.max, p) : p;
-                out.valid = true;
-            }
+            for (uint32_t m : node_meshes[i])
+                add_box(builder, worlds[i], mesh_bounds[m]);
         }
     }
-    return out;
+    return builder.out;
 }
 
 } // namespace orrery

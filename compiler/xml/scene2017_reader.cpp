@@ -21,7 +21,7 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
     read_model_attributes_2017(r, e, model);
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
         if (!read_model_part(r, c, model)) r.unknown_element(c, {"color", "texture"});
-    r.scene.models.push_back(model);
+    r.scene.models.push_back(std::move(model));
 }
 
 const std::initializer_list<const char*> kGroupParts = {
@@ -73,7 +73,7 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
                 current = add_implicit_group(r, current, c->GetLineNum());
                 used = false;
             }
-            r.scene.groups[current].transforms.push_back(op);
+            r.scene.groups[current].transforms.push_back(std::move(op));
             continue;
         }
         if (name == "models" || name == "model" || name == "group" || name == "lights") {

@@ -4,6 +4,7 @@
 #include "xml/tag_balance.h"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 
 #include <fstream>
@@ -189,6 +190,16 @@ void read_root(xml::ReaderContext& r, const tinyxml2::XMLElement* root, int pare
     }
 }
 
+// How many times `tag` appears in `text`: an upper bound on the elements to come, for
+// reserving (a miscount only costs a reallocation).
+size_t count_tags(const std::string& text, const char* tag) {
+    size_t n = 0;
+    const size_t length = std::strlen(tag);
+    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + length))
+        ++n;
+    return n;
+}
+
 // Included files deeper than this are refused: no scene needs it, and recursion must end.
 constexpr size_t kMaxIncludeDepth = 32;
 
@@ -312,6 +323,11 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
+    // Room for every group and model at once: a 100,000-group scene otherwise moves its
+    // tables a dozen times as they grow (a tenth of the read, profiled).
+    scene.groups.reserve(count_tags(text, "<group") + count_tags(text, "<Group"));
+    scene.models.reserve(count_tags(text, "<model ") + count_tags(text, "<model>") +
+                         count_tags(text, "<model\n") + count_tags(text, "<model\t"));
     xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());

@@ -259,7 +259,7 @@ int add_implicit_group(ReaderContext& r, int parent, int line) {
     group.parent = parent;
     group.source_file = r.file;
     group.line = line;
-    r.scene.groups.push_back(group);
+    r.scene.groups.push_back(std::move(group));
     return static_cast<int>(r.scene.groups.size()) - 1;
 }
 

@@ -28,7 +28,7 @@ void read_transform(ReaderContext& r, const XMLElement* transform, Group& group,
                            std::to_string(seen[kind]->GetLineNum()) + ") [--strict]");
         seen[kind] = seen[kind] ? seen[kind] : e;
         TransformOp op;
-        if (read_transform_op(r, e, name, op)) group.transforms.push_back(op);
+        if (read_transform_op(r, e, name, op)) group.transforms.push_back(std::move(op));
     }
 }
 
@@ -42,7 +42,7 @@ void read_model(ReaderContext& r, const XMLElement* e, int group) {
                      "statement's form (here: <texture file=...>, <color>); read as it reads them");
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
         if (!read_model_part(r, c, model)) r.unknown_element(c, {"color", "texture"});
-    r.scene.models.push_back(model);
+    r.scene.models.push_back(std::move(model));
 }
 
 void read_group(ReaderContext& r, const XMLElement* e, int parent);
@@ -79,7 +79,7 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
                              "> belongs inside <transform> in this dialect; read as if "
                              "it were");
             TransformOp op;
-            if (read_transform_op(r, c, name, op)) r.scene.groups[index].transforms.push_back(op);
+            if (read_transform_op(r, c, name, op)) r.scene.groups[index].transforms.push_back(std::move(op));
         } else {
             r.unknown_element(c, kGroupParts);
         }
