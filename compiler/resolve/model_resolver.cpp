@@ -261,7 +261,7 @@ class Resolver {
 
     int from_file(const Model& model) {
         const std::string& written_in = scene_.file_of(model.source_file);
-        const std::string request = folder_of(written_in) + "\n" + model.file;
+        const std::string request = folder_of_file(model.source_file) + "\n" + model.file;
         const Use use{model.source_file, model.line};
         if (auto known = outcome_of_.find(request); known != outcome_of_.end()) {
             Outcome& outcome = outcomes_[known->second];
@@ -346,7 +346,16 @@ class Resolver {
         return add_mesh(key, std::move(*parsed.mesh), format);
     }
 
+    // The folder of scene file `index`, worked out once per file, not once per model.
+    const std::string& folder_of_file(int index) {
+        if (folders_.empty())
+            for (size_t f = 0; f < std::max<size_t>(scene_.files.size(), 1); ++f)
+                folders_.push_back(folder_of(scene_.file_of(static_cast<int>(f))));
+        return folders_[index >= 0 && size_t(index) < folders_.size() ? index : 0];
+    }
+
     const Scene& scene_;
+    std::vector<std::string> folders_;
     const SearchPaths& search_;
     Diagnostics& diagnostics_;
     ResolvedModels out_;

@@ -115,7 +115,10 @@ bool ReaderContext::given(const XMLElement* e, const char* name) const {
 bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
     const char* text = attribute(e, name);
     if (!text) return true;
-    if (std::string(text).find_first_not_of(" \t\r\n") == std::string::npos) {
+    const char* first = text;
+    while (*first == ' ' || *first == '\t' || *first == '\r' || *first == '\n')
+        ++first;
+    if (*first == '\0') {
         lenient(e, std::string("<") + e->Name() + "> attribute '" + name +
                        "' is empty; read as if it were absent");
         return !options.strict;

@@ -325,9 +325,8 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
     }
     // Room for every group and model at once: a 100,000-group scene otherwise moves its
     // tables a dozen times as they grow (a tenth of the read, profiled).
-    scene.groups.reserve(count_tags(text, "<group") + count_tags(text, "<Group"));
-    scene.models.reserve(count_tags(text, "<model ") + count_tags(text, "<model>") +
-                         count_tags(text, "<model\n") + count_tags(text, "<model\t"));
+    scene.groups.reserve(count_tags(text, "<group"));
+    scene.models.reserve(count_tags(text, "<model"));
     xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());

@@ -370,9 +370,17 @@ static void read_model_colours(ReaderContext& r, const XMLElement* e, MaterialDe
 }
 
 bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& model) {
+    // One look at the attributes the element has (usually only file=), not one search of them
+    // per name the 2017 statement allows.
     bool any = false;
-    for (const char* a : kModelAttributes2017)
-        any = any || r.has(e, a);
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a && !any; a = a->Next())
+        for (const char* name : kModelAttributes2017)
+            if (std::tolower(static_cast<unsigned char>(a->Name()[0])) ==
+                    std::tolower(static_cast<unsigned char>(name[0])) &&
+                strcasecmp(a->Name(), name) == 0) {
+                any = true;
+                break;
+            }
     if (!any) return false;
     read_model_colours(r, e, model.material);
     for (const char* a : kModelAttributes2017)

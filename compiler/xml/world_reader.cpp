@@ -79,7 +79,8 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
                              "> belongs inside <transform> in this dialect; read as if "
                              "it were");
             TransformOp op;
-            if (read_transform_op(r, c, name, op)) r.scene.groups[index].transforms.push_back(std::move(op));
+            if (read_transform_op(r, c, name, op))
+                r.scene.groups[index].transforms.push_back(std::move(op));
         } else {
             r.unknown_element(c, kGroupParts);
         }
