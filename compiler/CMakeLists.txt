@@ -15,6 +15,9 @@ add_library(orrery_compiler STATIC
     xml/scene2017_reader.cpp
     xml/tag_balance.cpp
     geometry/mesh.cpp
+    geometry/fresh_memory.cpp
+    geometry/vertex_cache.cpp
+    geometry/vertex_welder.cpp
     geometry/face_grid.cpp
     geometry/plane.cpp
     geometry/box.cpp

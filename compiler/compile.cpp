@@ -60,7 +60,7 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     out.textures = std::move(appearance.textures);
     out.skybox = std::move(appearance.skybox);
     clock.mark("flatten");
-    out.geometry = pack_geometry(models.meshes);
+    out.geometry = pack_geometry(std::move(models.meshes));
     clock.mark("optimise and pack geometry");
 
     std::vector<Bounds> bounds;

@@ -1,8 +1,13 @@
 // Geometry: the course primitives' counts, bounds, normals, winding, UVs and watertightness,
-// and the parsing of primitive specs.
+// the parsing of primitive specs, and the order they are emitted in.
+#include "compile.h"
+#include "geometry/grid_strips.h"
 #include "geometry/mesh.h"
+#include "geometry/model_formats.h"
 #include "geometry/primitives.h"
+#include "geometry/vertex_cache.h"
 #include "mesh_checks.h"
+#include "test_util.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -13,6 +18,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -552,6 +558,281 @@ TEST(PrimitiveSpec, ZeroRadius) {
     parse_error("sphere", {"-1", "10", "10"});
     parse_error("cone", {"1", "0", "4", "3"}); // zero height
     parse_error("box", {"0.0", "1"});
+}
+
+// ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
+// Primitives come out of tessellation in the vertex cache's order (geometry/grid_strips.h),
+// written straight into the blob, and are not reordered by meshoptimizer any more. The order may
+// change; the triangles (their corners and winding: which diagonal splits each quad), the cache's
+// efficiency and the model files' optimisation may not.
+
+// A mesh's triangles as a set, by content: each triangle's three corners (position, normal and
+// uv, bit for bit) turned so that the smallest comes first, which keeps its winding; the
+// triangles sorted; FNV-1a of it all. Equal for two orders of the same triangles.
+uint64_t triangle_set_digest(const Mesh& mesh) {
+    using Corner = std::array<uint32_t, 8>;
+    using Triangle = std::array<Corner, 3>;
+    std::vector<Triangle> triangles;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        Triangle triangle;
+        for (int k = 0; k < 3; ++k)
+            std::memcpy(triangle[k].data(), &mesh.vertices[mesh.indices[t + k]], sizeof(Vertex));
+        std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()),
+                    triangle.end());
+        triangles.push_back(triangle);
+    }
+    std::sort(triangles.begin(), triangles.end());
+    uint64_t hash = 1469598103934665603ull;
+    for (const Triangle& triangle : triangles)
+        for (const Corner& corner : triangle)
+            for (uint32_t word : corner)
+                for (int byte = 0; byte < 4; ++byte) {
+                    hash ^= (word >> (8 * byte)) & 0xffu;
+                    hash *= 1099511628211ull;
+                }
+    return hash;
+}
+
+PrimitiveSpec spec_of(const std::string& text) {
+    std::vector<std::string> words;
+    std::string word;
+    for (std::istringstream in(text); in >> word;)
+        words.push_back(word);
+    return parse_ok(words[0], std::vector<std::string>(words.begin() + 1, words.end()));
+}
+
+struct Before {
+    const char* spec;
+    size_t vertices, triangles;
+    uint64_t digest;
+};
+
+// Recorded from the tessellation before the order changed (rows one after another, then
+// meshoptimizer's reordering, which keeps the set): same counts, same triangles.
+constexpr Before kBefore[] = {
+    {"plane 2 1", 4, 2, 0xbe38631f4893d873ull},
+    {"plane 2 7", 64, 98, 0x5d3e69753bc06097ull},
+    {"plane 3 64", 4225, 8192, 0xb294f616501a341full},
+    {"box 2 1", 24, 12, 0xc71d0b7b0e5aac63ull},
+    {"box 2 5", 216, 300, 0xf5794f441f64ebe7ull},
+    {"box 1 33", 6936, 13068, 0xbfb06e7154f1a373ull},
+    {"sphere 1 3 2", 10, 6, 0xc9f36979705b892aull},
+    {"sphere 1 10 10", 119, 180, 0x81fcd1b855eeee33ull},
+    {"sphere 1 64 32", 2143, 3968, 0x161d61c48f283477ull},
+    {"sphere 2 100 77", 7876, 15200, 0x90210f687c388742ull},
+    {"cone 1 2 8 1", 26, 16, 0xa1c4abd1879c2ad7ull},
+    {"cone 1 2 33 9", 373, 594, 0x441f9ea43248cb9cull},
+    {"torus 2 0.5 12 6", 91, 144, 0x8d954aa918a36fbbull},
+    {"torus 3 1 40 17", 738, 1360, 0x1c19f6e2c895a1baull},
+    {"cylinder 1 2 8 1", 36, 32, 0x1823e89a72509fd2ull},
+    {"cylinder 1 2 33 9", 408, 660, 0x1b05f8b3a74b46b7ull},
+    {"ring 0.5 1 16", 68, 64, 0x51824215c129ce3full},
+    {"disc 1 16", 68, 32, 0x1b9d2c66c45a99d3ull},
+};
+
+TEST(EmittedOrder, SameTrianglesAsBefore) {
+    for (const Before& before : kBefore) {
+        const Mesh mesh = tessellate(spec_of(before.spec));
+        EXPECT_EQ(mesh.vertices.size(), before.vertices) << before.spec;
+        EXPECT_EQ(mesh.indices.size(), 3 * before.triangles) << before.spec;
+        EXPECT_EQ(triangle_set_digest(mesh), before.digest) << before.spec;
+    }
+}
+
+TEST(EmittedOrder, DigestSeesWindingAndDiagonals) {
+    const Mesh mesh = make_plane(2.0f, 3);
+    Mesh reordered = mesh; // the same triangles, last first, each turned once
+    const size_t n = mesh.indices.size() / 3;
+    for (size_t t = 0; t < n; ++t)
+        for (int k = 0; k < 3; ++k)
+            reordered.indices[3 * t + k] = mesh.indices[3 * (n - 1 - t) + (k + 1) % 3];
+    EXPECT_EQ(triangle_set_digest(reordered), triangle_set_digest(mesh));
+    Mesh flipped = mesh;
+    std::swap(flipped.indices[0], flipped.indices[1]);
+    EXPECT_NE(triangle_set_digest(flipped), triangle_set_digest(mesh));
+    // The plane's first cell is a b d, b c d (split b–d); split a–c instead.
+    const uint32_t a = mesh.indices[0], b = mesh.indices[1], d = mesh.indices[2],
+                   c = mesh.indices[4];
+    ASSERT_EQ(mesh.indices[3], b);
+    ASSERT_EQ(mesh.indices[5], d);
+    Mesh other_diagonal = mesh;
+    const std::array<uint32_t, 6> split = {a, b, c, a, c, d};
+    std::copy(split.begin(), split.end(), other_diagonal.indices.begin());
+    EXPECT_NE(triangle_set_digest(other_diagonal), triangle_set_digest(mesh));
+}
+
+float cache_acmr(const std::vector<uint32_t>& indices, size_t vertex_count) {
+    return meshopt_analyzeVertexCache(indices.data(), indices.size(), vertex_count, 16, 0, 0).acmr;
+}
+
+// ACMR (a FIFO cache of 16) of the emitted order, and of meshopt_optimizeVertexCache's order of
+// the same mesh.
+std::pair<float, float> emitted_and_optimised_acmr(const Mesh& mesh) {
+    std::vector<uint32_t> optimised(mesh.indices.size());
+    meshopt_optimizeVertexCache(optimised.data(), mesh.indices.data(), mesh.indices.size(),
+                                mesh.vertices.size());
+    return {cache_acmr(mesh.indices, mesh.vertices.size()),
+            cache_acmr(optimised, mesh.vertices.size())};
+}
+
+TEST(EmittedOrder, VertexCacheWithinFivePercentOfMeshoptimizer) {
+    // Small and large, square and long in both directions (a grid's strips run down its columns
+    // or along its rows), with and without caps.
+    const char* const specs[] = {"plane 2 1",         "plane 2 2",
+                                 "plane 2 3",         "plane 2 6",
+                                 "plane 2 7",         "plane 2 16",
+                                 "plane 2 33",        "plane 2 200",
+                                 "box 2 1",           "box 2 3",
+                                 "box 2 7",           "box 2 40",
+                                 "sphere 1 3 2",      "sphere 1 4 3",
+                                 "sphere 1 6 4",      "sphere 1 9 2",
+                                 "sphere 1 10 10",    "sphere 1 16 8",
+                                 "sphere 1 64 2",     "sphere 1 64 32",
+                                 "sphere 1 100 20",   "sphere 1 33 97",
+                                 "sphere 1 256 256",  "cone 1 2 3 1",
+                                 "cone 1 2 4 3",      "cone 1 2 8 1",
+                                 "cone 1 2 16 4",     "cone 1 2 64 16",
+                                 "cone 1 2 100 100",  "torus 2 0.5 3 3",
+                                 "torus 2 0.5 8 7",   "torus 2 0.5 12 6",
+                                 "torus 2 0.5 40 17", "torus 2 0.5 256 64",
+                                 "cylinder 1 2 3 1",  "cylinder 1 2 8 1",
+                                 "cylinder 1 2 16 4", "cylinder 1 2 64 64",
+                                 "ring 0.5 1 3",      "ring 0.5 1 16",
+                                 "ring 0.5 1 200",    "disc 1 16",
+                                 "disc 1 200"};
+    for (const char* text : specs) {
+        const auto [emitted, optimised] = emitted_and_optimised_acmr(tessellate(spec_of(text)));
+        EXPECT_LE(emitted, 1.05f * optimised)
+            << text << ": " << emitted << " against " << optimised;
+    }
+}
+
+TEST(EmittedOrder, PlanAndInPlaceTessellationMatchTessellate) {
+    for (const Before& before : kBefore) {
+        const PrimitiveSpec spec = spec_of(before.spec);
+        const Mesh mesh = tessellate(spec);
+        const TessellationPlan plan = plan_tessellation(spec);
+        ASSERT_EQ(plan.vertices, mesh.vertices.size()) << before.spec;
+        ASSERT_EQ(3 * plan.triangles, mesh.indices.size()) << before.spec;
+        const Bounds bounds = mesh_bounds(mesh);
+        EXPECT_EQ(std::memcmp(&plan.bounds, &bounds, sizeof bounds), 0) << before.spec;
+        std::vector<Vertex> vertices(mesh.vertices.size());
+        std::vector<uint32_t> indices(mesh.indices.size());
+        tessellate_into(spec, vertices.data(), indices.data());
+        EXPECT_EQ(
+            std::memcmp(vertices.data(), mesh.vertices.data(), vertices.size() * sizeof(Vertex)), 0)
+            << before.spec;
+        EXPECT_EQ(indices, mesh.indices) << before.spec;
+    }
+}
+
+TEST(EmittedOrder, StripGridsNumberEveryVertexOnceAndVisitEveryCellOnce) {
+    for (const auto& [columns, rows] : std::vector<std::pair<uint32_t, uint32_t>>{
+             {1, 1}, {1, 2}, {5, 1}, {6, 7}, {7, 7}, {13, 4}, {16, 5}, {64, 31}, {3, 40}}) {
+        const StripGrid grid = strip_grid(columns, rows);
+        const std::string name = std::to_string(columns) + "x" + std::to_string(rows) +
+                                 (grid.along_rows ? " along rows" : " down columns");
+        // Numbered in the order visited, each index once.
+        uint32_t next = 0;
+        for_each_strip_vertex(grid, [&](uint32_t column, uint32_t row) {
+            EXPECT_EQ(grid_vertex(grid, column, row), next++) << name;
+        });
+        EXPECT_EQ(next, grid.vertex_count()) << name;
+        // Every cell once, its corners where grid_vertex says; each cap once per column.
+        std::vector<int> cells(columns * (rows - 1)), south(columns), north(columns);
+        for_each_strip_cell(
+            grid,
+            [&](uint32_t column, uint32_t row, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+                ++cells[row * columns + column];
+                EXPECT_EQ(a, grid_vertex(grid, column, row)) << name;
+                EXPECT_EQ(b, grid_vertex(grid, column + 1, row)) << name;
+                EXPECT_EQ(c, grid_vertex(grid, column + 1, row + 1)) << name;
+                EXPECT_EQ(d, grid_vertex(grid, column, row + 1)) << name;
+            },
+            [&](uint32_t column, uint32_t a, uint32_t b) {
+                ++south[column];
+                EXPECT_EQ(a, grid_vertex(grid, column, 0)) << name;
+                EXPECT_EQ(b, grid_vertex(grid, column + 1, 0)) << name;
+            },
+            [&](uint32_t column, uint32_t d, uint32_t c) {
+                ++north[column];
+                EXPECT_EQ(d, grid_vertex(grid, column, rows - 1)) << name;
+                EXPECT_EQ(c, grid_vertex(grid, column + 1, rows - 1)) << name;
+            });
+        EXPECT_TRUE(std::all_of(cells.begin(), cells.end(), [](int n) { return n == 1; })) << name;
+        EXPECT_TRUE(std::all_of(south.begin(), south.end(), [](int n) { return n == 1; })) << name;
+        EXPECT_TRUE(std::all_of(north.begin(), north.end(), [](int n) { return n == 1; })) << name;
+    }
+}
+
+// A 24 x 24 grid of quads as OBJ, its triangles in a shuffled order: far from any cache order.
+std::string shuffled_grid_obj() {
+    std::string text;
+    for (int j = 0; j <= 24; ++j)
+        for (int i = 0; i <= 24; ++i)
+            text += "v " + std::to_string(i) + " 0 " + std::to_string(-j) + "\n";
+    std::vector<std::array<int, 3>> faces;
+    for (int j = 0; j < 24; ++j)
+        for (int i = 0; i < 24; ++i) {
+            const int a = 1 + j * 25 + i, b = a + 1, d = a + 25, c = d + 1;
+            faces.push_back({a, b, c});
+            faces.push_back({a, c, d});
+        }
+    uint32_t seed = 9;
+    for (size_t k = faces.size() - 1; k > 0; --k) {
+        seed = seed * 1664525u + 1013904223u;
+        std::swap(faces[k], faces[seed % (k + 1)]);
+    }
+    for (const auto& f : faces)
+        text += "f " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
+                std::to_string(f[2]) + "\n";
+    return text;
+}
+
+TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
+    const std::string obj = shuffled_grid_obj();
+    test::write_text(test::tmp_path("order_grid.obj"), obj);
+    const std::string scene = test::tmp_path("order_scene.xml");
+    test::write_text(scene, "<world><group><models><model file=\"sphere_1_40_20.3d\"/>"
+                            "<model file=\"order_grid.obj\"/></models></group></world>");
+    Diagnostics diagnostics;
+    const CompileResult result = compile_scene(scene, diagnostics);
+    ASSERT_FALSE(diagnostics.has_errors()) << diagnostics.to_string();
+    const PackedGeometry& g = result.scene.geometry;
+    ASSERT_EQ(g.meshes.size(), 2u);
+    auto vertices_of = [&](const MeshRange& r) {
+        return std::vector<Vertex>(g.vertices.begin() + r.base_vertex,
+                                   g.vertices.begin() + r.base_vertex + r.vertex_count);
+    };
+    auto indices_of = [&](const MeshRange& r) {
+        return std::vector<uint32_t>(g.indices.begin() + r.first_index,
+                                     g.indices.begin() + r.first_index + r.index_count);
+    };
+    // The sphere as tessellate writes it, not reordered.
+    const Mesh sphere = make_sphere(1.0f, 40, 20);
+    const std::vector<Vertex> sphere_vertices = vertices_of(g.meshes[0]);
+    ASSERT_EQ(sphere_vertices.size(), sphere.vertices.size());
+    EXPECT_EQ(std::memcmp(sphere_vertices.data(), sphere.vertices.data(),
+                          sphere.vertices.size() * sizeof(Vertex)),
+              0);
+    EXPECT_EQ(indices_of(g.meshes[0]), sphere.indices);
+    // The model file as meshoptimizer orders it (optimize_vertex_order: cache, then fetch).
+    ModelFileResult read = read_model_text(obj);
+    ASSERT_TRUE(read.mesh) << read.error;
+    Mesh expected = *read.mesh;
+    optimize_vertex_order(expected);
+    const std::vector<Vertex> grid_vertices = vertices_of(g.meshes[1]);
+    ASSERT_EQ(grid_vertices.size(), expected.vertices.size());
+    EXPECT_EQ(std::memcmp(grid_vertices.data(), expected.vertices.data(),
+                          expected.vertices.size() * sizeof(Vertex)),
+              0);
+    EXPECT_EQ(indices_of(g.meshes[1]), expected.indices);
+    EXPECT_LT(cache_acmr(indices_of(g.meshes[1]), expected.vertices.size()),
+              0.8f * cache_acmr(read.mesh->indices, read.mesh->vertices.size()))
+        << "the shuffled file was reordered";
+    // Written straight into the blob, deterministically.
+    Diagnostics again;
+    EXPECT_EQ(compile_scene(scene, again).blob, result.blob);
 }
 
 } // namespace

@@ -9,11 +9,13 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <meshoptimizer.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <set>
@@ -987,6 +989,152 @@ TEST(PatchParseError, CommentsDoNotHideBrokenLines) {
     ParseOutcome only_comments = parse("// nothing\n# here\n");
     EXPECT_FALSE(only_comments.set);
     EXPECT_NE(only_comments.error.find("number of patches"), std::string::npos);
+}
+
+// ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
+// Patches come out in the vertex cache's order (each a strip grid, geometry/grid_strips.h),
+// welded as they are made and written straight into the blob; meshoptimizer no longer reorders
+// them. The order may change; the triangles and the cache's efficiency may not.
+
+// A mesh's triangles as a set, by content (as in geometry_test.cpp): each triangle's corners,
+// bit for bit, turned so that the smallest comes first (which keeps its winding), sorted, hashed.
+uint64_t triangle_set_digest(const Mesh& mesh) {
+    using Corner = std::array<uint32_t, 8>;
+    using Triangle = std::array<Corner, 3>;
+    std::vector<Triangle> triangles;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        Triangle triangle;
+        for (int k = 0; k < 3; ++k)
+            std::memcpy(triangle[k].data(), &mesh.vertices[mesh.indices[t + k]], sizeof(Vertex));
+        std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()),
+                    triangle.end());
+        triangles.push_back(triangle);
+    }
+    std::sort(triangles.begin(), triangles.end());
+    uint64_t hash = 1469598103934665603ull;
+    for (const Triangle& triangle : triangles)
+        for (const Corner& corner : triangle)
+            for (uint32_t word : corner)
+                for (int byte = 0; byte < 4; ++byte) {
+                    hash ^= (word >> (8 * byte)) & 0xffu;
+                    hash *= 1099511628211ull;
+                }
+    return hash;
+}
+
+PatchSet example_set() {
+    ParseOutcome parsed = parse(kExample);
+    EXPECT_TRUE(parsed.set) << parsed.error;
+    return parsed.set ? *parsed.set : PatchSet{};
+}
+
+// The example with its first patch listed again at the end.
+PatchSet example_twice() {
+    PatchSet set = example_set();
+    set.patches.push_back(set.patches[0]);
+    return set;
+}
+
+struct PatchBefore {
+    int tessellation;
+    size_t vertices, triangles;
+    uint64_t digest;
+};
+
+// Recorded from the tessellation before the order changed (rows one after another, welded by
+// meshoptimizer, then reordered by it): same counts, same triangles.
+constexpr PatchBefore kExampleBefore[] = {{1, 8, 4, 0xdc2a4f1d5c70d6cfull},
+                                          {3, 32, 36, 0xab95381d41eba85bull},
+                                          {8, 162, 256, 0xc6bdd94e959bb13bull}};
+constexpr PatchBefore kTwiceBefore[] = {{2, 18, 24, 0xca83156ca5e13f9cull},
+                                        {5, 72, 150, 0x0ccd23b9a26483d3ull}};
+constexpr PatchBefore kTeapotBefore[] = {{1, 124, 64, 0xf9ba189090862b8full},
+                                         {4, 794, 1024, 0xd93274355553f77aull},
+                                         {10, 3866, 6400, 0xcf54d70986193380ull},
+                                         {17, 10364, 18496, 0xb976e01cd3b5a681ull},
+                                         {64, 135194, 262144, 0x98f21850447eefb7ull}};
+
+void expect_before(const PatchSet& set, const PatchBefore& before, const char* name) {
+    const Mesh mesh = tessellate_patches(set, before.tessellation);
+    EXPECT_EQ(mesh.vertices.size(), before.vertices) << name << " " << before.tessellation;
+    EXPECT_EQ(mesh.indices.size(), 3 * before.triangles) << name << " " << before.tessellation;
+    EXPECT_EQ(triangle_set_digest(mesh), before.digest) << name << " " << before.tessellation;
+}
+
+TEST(PatchOrder, SameTrianglesAsBefore) {
+    for (const PatchBefore& before : kExampleBefore)
+        expect_before(example_set(), before, "example");
+    for (const PatchBefore& before : kTwiceBefore)
+        expect_before(example_twice(), before, "example with a patch twice");
+}
+
+TEST(PatchOrder, TeapotSameTrianglesAsBefore) {
+    SKIP_WITHOUT_TEAPOT(teapot);
+    for (const PatchBefore& before : kTeapotBefore)
+        expect_before(*teapot, before, "teapot");
+}
+
+TEST(PatchOrder, APatchListedTwiceSharesItsTwinsVertices) {
+    const PatchSet set = example_twice();
+    const Mesh mesh = tessellate_patches(set, 4);
+    const size_t per_patch = 6 * 4 * 4;
+    ASSERT_EQ(mesh.indices.size(), 3 * per_patch);
+    EXPECT_TRUE(std::equal(mesh.indices.begin(), mesh.indices.begin() + per_patch,
+                           mesh.indices.begin() + 2 * per_patch));
+    EXPECT_EQ(mesh.vertices.size(), tessellate_patches(example_set(), 4).vertices.size());
+}
+
+float cache_acmr(const std::vector<uint32_t>& indices, size_t vertex_count) {
+    return meshopt_analyzeVertexCache(indices.data(), indices.size(), vertex_count, 16, 0, 0).acmr;
+}
+
+void expect_cache_order(const PatchSet& set, int tessellation, const char* name) {
+    const Mesh mesh = tessellate_patches(set, tessellation);
+    std::vector<uint32_t> optimised(mesh.indices.size());
+    meshopt_optimizeVertexCache(optimised.data(), mesh.indices.data(), mesh.indices.size(),
+                                mesh.vertices.size());
+    const float emitted = cache_acmr(mesh.indices, mesh.vertices.size());
+    const float best = cache_acmr(optimised, mesh.vertices.size());
+    EXPECT_LE(emitted, 1.05f * best)
+        << name << " " << tessellation << ": " << emitted << " against meshoptimizer's " << best;
+}
+
+TEST(PatchOrder, VertexCacheWithinFivePercentOfMeshoptimizer) {
+    for (int t = 1; t <= 16; ++t)
+        expect_cache_order(example_set(), t, "example");
+    expect_cache_order(example_set(), 64, "example");
+}
+
+TEST(PatchOrder, TeapotVertexCacheWithinFivePercentOfMeshoptimizer) {
+    SKIP_WITHOUT_TEAPOT(teapot);
+    for (int t : {1, 2, 3, 4, 7, 8, 10, 16, 64})
+        expect_cache_order(*teapot, t, "teapot");
+}
+
+void expect_plan_and_in_place(const PatchSet& set, int tessellation, const char* name) {
+    const Mesh mesh = tessellate_patches(set, tessellation);
+    const PatchPlan plan = plan_patches(set, tessellation);
+    ASSERT_EQ(plan.vertex_count, mesh.vertices.size()) << name << " " << tessellation;
+    const Bounds bounds = mesh_bounds(mesh);
+    EXPECT_EQ(std::memcmp(&plan.bounds, &bounds, sizeof bounds), 0) << name << " " << tessellation;
+    std::vector<Vertex> vertices(mesh.vertices.size());
+    std::vector<uint32_t> indices(mesh.indices.size());
+    tessellate_patches_into(set, tessellation, vertices.data(), indices.data());
+    EXPECT_EQ(std::memcmp(vertices.data(), mesh.vertices.data(), vertices.size() * sizeof(Vertex)),
+              0)
+        << name << " " << tessellation;
+    EXPECT_EQ(indices, mesh.indices) << name << " " << tessellation;
+}
+
+TEST(PatchOrder, PlanAndInPlaceTessellationMatchTessellate) {
+    for (int t : {1, 2, 3, 4, 5, 9})
+        expect_plan_and_in_place(example_twice(), t, "example with a patch twice");
+}
+
+TEST(PatchOrder, TeapotPlanAndInPlaceTessellationMatchTessellate) {
+    SKIP_WITHOUT_TEAPOT(teapot);
+    for (int t : {1, 2, 3, 4, 5, 6, 7, 8, 13, 64})
+        expect_plan_and_in_place(*teapot, t, "teapot");
 }
 
 } // namespace

@@ -33,6 +33,19 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
 // same control points in the same order and are bit-identical, so the surface has no cracks.
 Mesh tessellate_patches(const PatchSet& set, int tessellation);
 
+// What tessellate_patches will make, found without storing it: its vertex count once identical
+// vertices are welded, and the bounds of its positions.
+struct PatchPlan {
+    uint64_t vertex_count = 0;
+    Bounds bounds;
+};
+PatchPlan plan_patches(const PatchSet& set, int tessellation);
+
+// Writes tessellate_patches' mesh into vertices[0 .. plan_patches().vertex_count) and
+// indices[0 .. 3 · patch_triangle_count()): the packer hands it the blob's own arrays.
+void tessellate_patches_into(const PatchSet& set, int tessellation, Vertex* vertices,
+                             uint32_t* indices);
+
 // Triangles tessellate_patches will make.
 uint64_t patch_triangle_count(const PatchSet& set, int tessellation);
 

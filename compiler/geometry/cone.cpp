@@ -1,7 +1,11 @@
+#include "geometry/grid_primitives.h"
+#include "geometry/grid_strips.h"
 #include "geometry/primitives.h"
 #include "geometry/ring_angle.h"
 
 #include <glm/geometric.hpp>
+
+#include <vector>
 
 namespace orrery {
 
@@ -14,48 +18,70 @@ namespace orrery {
 // centre of the image seen from below; the side has u = slice / slices from +Z towards +X and
 // v = height fraction, like the sphere.
 Mesh make_cone(float radius, float height, int slices, int stacks) {
-    Mesh mesh;
+    return make_grid_mesh(ConeGrid{radius, height, slices, stacks});
+}
+
+uint64_t ConeGrid::vertex_count() const {
+    return 1 + 2 * uint64_t(slices) + uint64_t(slices + 1) * uint64_t(stacks);
+}
+
+uint64_t ConeGrid::triangle_count() const {
+    return 2 * uint64_t(slices) * uint64_t(stacks);
+}
+
+// Vertex order: the base (centre, rim), the side's rings as a strip grid (slices across, rings
+// from the base up), the apex vertices. Triangle order: the base as a fan, then the side's
+// strips, with the triangles at the apex as the grid's north ones.
+void ConeGrid::tessellate(const GridTarget& target) const {
+    const StripGrid grid = strip_grid(static_cast<uint32_t>(slices), static_cast<uint32_t>(stacks));
     auto side_normal = [&](glm::vec2 around) {
         return glm::normalize(glm::vec3(height * around.x, radius, height * around.y));
     };
-
-    mesh.vertices.push_back({{0.0f, 0.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, {0.5f, 0.5f}});
-    for (int i = 0; i < slices; ++i) {
-        const glm::vec2 around = ring_direction(i, slices);
-        mesh.vertices.push_back({{radius * around.x, 0.0f, radius * around.y},
-                                 {0.0f, -1.0f, 0.0f},
-                                 {0.5f + 0.5f * around.x, 0.5f + 0.5f * around.y}});
+    std::vector<glm::vec2> around(slices + 1);
+    std::vector<glm::vec3> normal(slices + 1);
+    for (int i = 0; i <= slices; ++i) {
+        around[i] = ring_direction(i, slices);
+        normal[i] = side_normal(around[i]);
     }
-    const uint32_t side = static_cast<uint32_t>(mesh.vertices.size());
-    for (int j = 0; j < stacks; ++j) {
-        const float t = static_cast<float>(j) / static_cast<float>(stacks);
-        for (int i = 0; i <= slices; ++i) {
-            const glm::vec2 around = ring_direction(i, slices);
-            const float r = radius * (1.0f - t);
-            mesh.vertices.push_back({{r * around.x, height * t, r * around.y},
-                                     side_normal(around),
-                                     {static_cast<float>(i) / slices, t}});
-        }
-    }
-    const uint32_t apex = static_cast<uint32_t>(mesh.vertices.size());
-    for (int i = 0; i < slices; ++i)
-        mesh.vertices.push_back({{0.0f, height, 0.0f},
-                                 side_normal(ring_mid_direction(i, slices)),
-                                 {(static_cast<float>(i) + 0.5f) / slices, 1.0f}});
 
     const uint32_t n = static_cast<uint32_t>(slices);
-    const uint32_t row = n + 1;
-    for (uint32_t i = 0; i < n; ++i) {
-        // Base, counter-clockwise seen from below: centre, next rim vertex, this one.
-        mesh.indices.insert(mesh.indices.end(), {0, 1 + (i + 1) % n, 1 + i});
-        for (uint32_t j = 0; j + 1 < static_cast<uint32_t>(stacks); ++j) {
-            uint32_t a = side + j * row + i, b = a + 1, d = a + row, c = d + 1;
-            mesh.indices.insert(mesh.indices.end(), {a, b, d, b, c, d});
-        }
-        uint32_t a = side + (static_cast<uint32_t>(stacks) - 1) * row + i;
-        mesh.indices.insert(mesh.indices.end(), {a, a + 1, apex + i});
-    }
-    return mesh;
+    const uint32_t side = 1 + n, apex = side + grid.vertex_count();
+    fill_grid(
+        target,
+        [&](auto& put) {
+            put({{0.0f, 0.0f, 0.0f}, {0.0f, -1.0f, 0.0f}, {0.5f, 0.5f}});
+            for (int i = 0; i < slices; ++i)
+                put({{radius * around[i].x, 0.0f, radius * around[i].y},
+                     {0.0f, -1.0f, 0.0f},
+                     {0.5f + 0.5f * around[i].x, 0.5f + 0.5f * around[i].y}});
+            for_each_strip_vertex(grid, [&](uint32_t i, uint32_t j) {
+                const float t = static_cast<float>(j) / static_cast<float>(stacks);
+                const float r = radius * (1.0f - t);
+                put({{r * around[i].x, height * t, r * around[i].y},
+                     normal[i],
+                     {static_cast<float>(i) / slices, t}});
+            });
+            for (int i = 0; i < slices; ++i)
+                put({{0.0f, height, 0.0f},
+                     side_normal(ring_mid_direction(i, slices)),
+                     {(static_cast<float>(i) + 0.5f) / slices, 1.0f}});
+        },
+        [&](uint32_t* out) {
+            // Base, counter-clockwise seen from below: centre, next rim vertex, this one.
+            for (uint32_t i = 0; i < n; ++i)
+                out = put_indices(out, {0, 1 + (i + 1) % n, 1 + i});
+            for_each_strip_cell(
+                grid,
+                [&](uint32_t, uint32_t, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+                    out = put_indices(out,
+                                      {side + a, side + b, side + d, side + b, side + c, side + d});
+                },
+                [](uint32_t, uint32_t, uint32_t) {}, // the base is its own fan
+                // The last ring's left and right corners, then the apex.
+                [&](uint32_t i, uint32_t d, uint32_t c) {
+                    out = put_indices(out, {side + d, side + c, apex + i});
+                });
+        });
 }
 
 } // namespace orrery

@@ -1,5 +1,7 @@
 #include "geometry/mesh.h"
 
+#include "geometry/fresh_memory.h"
+
 #include <meshoptimizer.h>
 
 #include <glm/common.hpp>
@@ -22,7 +24,8 @@ void weld_identical_vertices(Mesh& mesh) {
     const size_t unique =
         meshopt_generateVertexRemap(remap.data(), mesh.indices.data(), mesh.indices.size(),
                                     mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex));
-    std::vector<Vertex> vertices(unique);
+    std::vector<Vertex> vertices;
+    resize_fresh(vertices, unique);
     meshopt_remapVertexBuffer(vertices.data(), mesh.vertices.data(), mesh.vertices.size(),
                               sizeof(Vertex), remap.data());
     meshopt_remapIndexBuffer(mesh.indices.data(), mesh.indices.data(), mesh.indices.size(),

@@ -1,5 +1,7 @@
 #include "geometry/primitives.h"
 
+#include "geometry/grid_primitives.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -183,55 +185,64 @@ parse_primitive(const std::string& name, const std::vector<std::string>& args, s
     return spec;
 }
 
-uint64_t primitive_triangle_count(const PrimitiveSpec& spec) {
-    auto n = [&](size_t i) { return static_cast<uint64_t>(spec.params[i]); };
-    switch (spec.kind) {
-    case PrimitiveKind::Plane:
-        return 2 * n(1) * n(1);
-    case PrimitiveKind::Box:
-        return 12 * n(1) * n(1);
-    case PrimitiveKind::Sphere:
-        return 2 * n(1) * (n(2) - 1);
-    case PrimitiveKind::Cone:
-        return 2 * n(2) * n(3);
-    case PrimitiveKind::Torus:
-        return 2 * n(2) * n(3);
-    case PrimitiveKind::Cylinder:
-        return 2 * n(2) * (n(3) + 1);
-    case PrimitiveKind::Ring:
-        return (spec.params[0] > 0 ? 4 : 2) * n(2);
-    case PrimitiveKind::Disc:
-        return 2 * n(1);
-    case PrimitiveKind::Patch:
-        return patch_triangle_count(spec.patches, static_cast<int>(spec.params[0]));
-    }
-    return 0;
-}
+namespace {
 
-Mesh tessellate(const PrimitiveSpec& spec) {
-    auto f = [&](size_t i) { return static_cast<float>(spec.params[i]); };
+// Calls f with the spec's grid (grid_primitives.h); not for a patch.
+template <typename F> auto with_grid(const PrimitiveSpec& spec, F&& f) {
+    auto x = [&](size_t i) { return static_cast<float>(spec.params[i]); };
     auto n = [&](size_t i) { return static_cast<int>(spec.params[i]); };
     switch (spec.kind) {
     case PrimitiveKind::Plane:
-        return make_plane(f(0), n(1));
+        return f(PlaneGrid{x(0), n(1)});
     case PrimitiveKind::Box:
-        return make_box(f(0), n(1));
+        return f(BoxGrid{x(0), n(1)});
     case PrimitiveKind::Sphere:
-        return make_sphere(f(0), n(1), n(2));
+        return f(SphereGrid{x(0), n(1), n(2)});
     case PrimitiveKind::Cone:
-        return make_cone(f(0), f(1), n(2), n(3));
+        return f(ConeGrid{x(0), x(1), n(2), n(3)});
     case PrimitiveKind::Torus:
-        return make_torus(f(0), f(1), n(2), n(3));
+        return f(TorusGrid{x(0), x(1), n(2), n(3)});
     case PrimitiveKind::Cylinder:
-        return make_cylinder(f(0), f(1), n(2), n(3));
+        return f(CylinderGrid{x(0), x(1), n(2), n(3)});
     case PrimitiveKind::Ring:
-        return make_ring(f(0), f(1), n(2));
+        return f(RingGrid{x(0), x(1), n(2)});
     case PrimitiveKind::Disc:
-        return make_ring(0.0f, f(0), n(1));
     case PrimitiveKind::Patch:
-        return tessellate_patches(spec.patches, n(0));
+        break;
     }
-    return {};
+    return f(RingGrid{0.0f, x(0), n(1)}); // the disc
+}
+
+} // namespace
+
+uint64_t primitive_triangle_count(const PrimitiveSpec& spec) {
+    if (spec.kind == PrimitiveKind::Patch)
+        return patch_triangle_count(spec.patches, static_cast<int>(spec.params[0]));
+    return with_grid(spec, [](const auto& grid) { return grid.triangle_count(); });
+}
+
+Mesh tessellate(const PrimitiveSpec& spec) {
+    if (spec.kind == PrimitiveKind::Patch)
+        return tessellate_patches(spec.patches, static_cast<int>(spec.params[0]));
+    return with_grid(spec, [](const auto& grid) { return make_grid_mesh(grid); });
+}
+
+TessellationPlan plan_tessellation(const PrimitiveSpec& spec) {
+    if (spec.kind == PrimitiveKind::Patch) {
+        const int tessellation = static_cast<int>(spec.params[0]);
+        const PatchPlan plan = plan_patches(spec.patches, tessellation);
+        return {plan.vertex_count, patch_triangle_count(spec.patches, tessellation), plan.bounds};
+    }
+    return with_grid(spec, [](const auto& grid) {
+        return TessellationPlan{grid.vertex_count(), grid.triangle_count(), grid_bounds(grid)};
+    });
+}
+
+void tessellate_into(const PrimitiveSpec& spec, Vertex* vertices, uint32_t* indices) {
+    if (spec.kind == PrimitiveKind::Patch)
+        return tessellate_patches_into(spec.patches, static_cast<int>(spec.params[0]), vertices,
+                                       indices);
+    with_grid(spec, [&](const auto& grid) { grid.tessellate({vertices, indices, nullptr}); });
 }
 
 std::string primitive_key(const PrimitiveSpec& spec) {

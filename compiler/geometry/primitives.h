@@ -59,7 +59,32 @@ parse_primitive(const std::string& name, const std::vector<std::string>& args, s
 // Triangles the spec will produce, computed without tessellating (for limits).
 uint64_t primitive_triangle_count(const PrimitiveSpec& spec);
 
+// The mesh, in the order the GPU's vertex cache wants it (every primitive is a grid of cells,
+// written in strips: grid_strips.h), which needs no reordering afterwards. Reordering triangles
+// and vertices keeps which diagonal splits each quad and every triangle's winding.
 Mesh tessellate(const PrimitiveSpec& spec);
+
+// What tessellate will make, found without storing it: its counts and the bounds of its
+// positions (mesh_bounds), from the same arithmetic. A patch set's vertex count is the one left
+// once identical vertices are welded.
+struct TessellationPlan {
+    uint64_t vertices = 0;
+    uint64_t triangles = 0;
+    Bounds bounds;
+};
+TessellationPlan plan_tessellation(const PrimitiveSpec& spec);
+
+// Writes what tessellate returns into vertices[0 .. plan.vertices) and
+// indices[0 .. 3 · plan.triangles): the packer hands it the blob's own arrays, so that a dense
+// mesh is written once, where it stays.
+void tessellate_into(const PrimitiveSpec& spec, Vertex* vertices, uint32_t* indices);
+
+// A mesh as model resolution hands it to the packer: read from a model file, or a primitive
+// that the packer tessellates straight into the blob.
+struct MeshSource {
+    Mesh mesh;                              // when `primitive` is empty
+    std::optional<PrimitiveSpec> primitive; // not tessellated yet
+};
 
 // A canonical text for the spec, equal for equal shapes ("sphere 1 10 10").
 std::string primitive_key(const PrimitiveSpec& spec);

@@ -1,5 +1,9 @@
+#include "geometry/grid_primitives.h"
+#include "geometry/grid_strips.h"
 #include "geometry/primitives.h"
 #include "geometry/ring_angle.h"
+
+#include <vector>
 
 namespace orrery {
 
@@ -9,26 +13,43 @@ namespace orrery {
 // the outer equator and rising. Normals point from the tube's centre circle. UV: u = slice /
 // slices, v = stack / stacks.
 Mesh make_torus(float radius, float tube_radius, int slices, int stacks) {
-    Mesh mesh;
-    const uint32_t row = static_cast<uint32_t>(slices) + 1;
-    for (int j = 0; j <= stacks; ++j) {
-        const glm::vec2 tube = ring_direction(j, stacks); // (sin φ, cos φ)
-        for (int i = 0; i <= slices; ++i) {
-            const glm::vec2 around = ring_direction(i, slices);
-            const glm::vec3 normal(tube.y * around.x, tube.x, tube.y * around.y);
-            const glm::vec3 centre(radius * around.x, 0.0f, radius * around.y);
-            mesh.vertices.push_back(
-                {centre + tube_radius * normal,
-                 normal,
-                 {static_cast<float>(i) / slices, static_cast<float>(j) / stacks}});
-        }
-    }
-    for (uint32_t j = 0; j < static_cast<uint32_t>(stacks); ++j)
-        for (uint32_t i = 0; i < static_cast<uint32_t>(slices); ++i) {
-            uint32_t a = j * row + i, b = a + 1, d = a + row, c = d + 1;
-            mesh.indices.insert(mesh.indices.end(), {a, b, d, b, c, d});
-        }
-    return mesh;
+    return make_grid_mesh(TorusGrid{radius, tube_radius, slices, stacks});
+}
+
+uint64_t TorusGrid::vertex_count() const {
+    return uint64_t(slices + 1) * uint64_t(stacks + 1);
+}
+
+uint64_t TorusGrid::triangle_count() const {
+    return 2 * uint64_t(slices) * uint64_t(stacks);
+}
+
+// One strip grid: slices across, stacks down.
+void TorusGrid::tessellate(const GridTarget& target) const {
+    const StripGrid grid =
+        strip_grid(static_cast<uint32_t>(slices), static_cast<uint32_t>(stacks) + 1);
+    std::vector<glm::vec2> around(slices + 1), tube(stacks + 1); // tube: (sin φ, cos φ)
+    for (int i = 0; i <= slices; ++i)
+        around[i] = ring_direction(i, slices);
+    for (int j = 0; j <= stacks; ++j)
+        tube[j] = ring_direction(j, stacks);
+    fill_grid(
+        target,
+        [&](auto& put) {
+            for_each_strip_vertex(grid, [&](uint32_t i, uint32_t j) {
+                const glm::vec3 normal(tube[j].y * around[i].x, tube[j].x, tube[j].y * around[i].y);
+                const glm::vec3 centre(radius * around[i].x, 0.0f, radius * around[i].y);
+                put({centre + tube_radius * normal,
+                     normal,
+                     {static_cast<float>(i) / slices, static_cast<float>(j) / stacks}});
+            });
+        },
+        [&](uint32_t* out) {
+            for_each_strip_cell(
+                grid, [&](uint32_t, uint32_t, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+                    out = put_indices(out, {a, b, d, b, c, d});
+                });
+        });
 }
 
 } // namespace orrery

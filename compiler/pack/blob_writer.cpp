@@ -1,10 +1,12 @@
 #include "pack/compiled_scene.h"
 
+#include "geometry/fresh_memory.h"
 #include "orrery_generated.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cstddef>
 
 namespace orrery {
 namespace {
@@ -67,10 +69,18 @@ fb::SkyboxLayout to_fb(SkyboxLayout layout) {
     return fb::SkyboxLayout::Faces;
 }
 
+uint64_t string_bytes(const std::vector<std::string>& strings) {
+    uint64_t total = 0;
+    for (const std::string& text : strings)
+        total += text.size() + 12; // the offset to it, its length, terminator and padding
+    return total;
+}
+
 uint64_t estimated_size(const CompiledScene& s) {
     return texel_bytes(s) + uint64_t(s.textures.size()) * 16 * sizeof(fb::TextureLevel) +
-           uint64_t(s.geometry.vertices.size()) * sizeof(fb::Vertex) +
-           uint64_t(s.geometry.indices.size()) * 4 +
+           s.geometry.vertex_count * sizeof(fb::Vertex) + s.geometry.index_count * 4 +
+           s.source.size() + string_bytes(s.mesh_sources) + string_bytes(s.texture_sources) +
+           (s.skybox ? string_bytes(s.skybox->sources) : 0) +
            uint64_t(s.geometry.meshes.size()) * sizeof(fb::Mesh) +
            uint64_t(s.flat.nodes.size()) * (sizeof(fb::Node) + 4 * sizeof(fb::Mat4)) +
            uint64_t(s.materials.size()) * sizeof(fb::Material) +
@@ -78,26 +88,60 @@ uint64_t estimated_size(const CompiledScene& s) {
            uint64_t(s.commands.batches.size()) * sizeof(fb::Batch) + 4096;
 }
 
+// Where a big array's elements will lie in the blob, counted from its end (as the builder
+// counts), and how many bytes they take.
+struct Payload {
+    flatbuffers::uoffset_t from_end = 0;
+    size_t bytes = 0;
+};
+
+// An uninitialised vector of `count` elements for the builder to lay out; its elements are
+// written into the blob itself afterwards (write_blob), never into the builder, whose pages for
+// them are never touched.
+flatbuffers::uoffset_t reserve_payload(flatbuffers::FlatBufferBuilder& fbb, size_t count,
+                                       size_t element_size, Payload& payload) {
+    uint8_t* unused = nullptr;
+    fbb.ForceVectorAlignment(count, element_size, kPayloadAlignment);
+    const flatbuffers::uoffset_t vector =
+        fbb.CreateUninitializedVector(count, element_size, &unused);
+    // The elements follow the vector's length.
+    payload = {static_cast<flatbuffers::uoffset_t>(vector - sizeof(flatbuffers::uoffset_t)),
+               count * element_size};
+    return vector;
+}
+
+// The vertices are written into the blob as orrery::Vertex: the two must be the same bytes.
+static_assert(sizeof(fb::Vertex) == sizeof(Vertex) && sizeof(fb::Vec3) == sizeof(glm::vec3) &&
+                  offsetof(Vertex, normal) == sizeof(fb::Vec3) &&
+                  offsetof(Vertex, uv) == 2 * sizeof(fb::Vec3),
+              "fb::Vertex and orrery::Vertex differ");
+static_assert(FLATBUFFERS_LITTLEENDIAN, "the blob is little-endian, and so must the host be");
+
+// Builder room to spare past the estimate, so that it never grows: growing would copy all it
+// holds, the big arrays' untouched pages included.
+constexpr size_t kBuilderSlack = size_t(1) << 16;
+
 } // namespace
 
-std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
+std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     if (estimated_size(s) > kMaxBlobBytes) {
         error = "the scene needs about " + std::to_string(estimated_size(s) >> 20) +
                 " MiB, more than the 2 GiB a blob can hold";
         return {};
     }
-    flatbuffers::FlatBufferBuilder fbb(1 << 16);
+    flatbuffers::FlatBufferBuilder fbb(static_cast<size_t>(estimated_size(s)) + kBuilderSlack);
     fbb.ForceDefaults(true); // every field present: byte layout does not depend on values
 
-    auto vertices = create_structs<fb::Vertex>(
-        fbb, s.geometry.vertices,
-        [](const Vertex& v) {
-            return fb::Vertex(to_fb(v.position), to_fb(v.normal),
-                              flatbuffers::span<const float, 2>(glm::value_ptr(v.uv), 2));
-        },
-        kPayloadAlignment);
-    fbb.ForceVectorAlignment(s.geometry.indices.size(), sizeof(uint32_t), kPayloadAlignment);
-    auto indices = fbb.CreateVector(s.geometry.indices);
+    // The big arrays first, so that they lie at the end of the blob; the builder only lays them
+    // out. They are written once, straight into the blob (below): a copy in the builder and
+    // another into the blob cost 4x the blob's size in fresh memory, and seconds on these VMs.
+    Payload vertex_payload, index_payload, texel_payload;
+    const flatbuffers::Offset<flatbuffers::Vector<const fb::Vertex*>> vertices(reserve_payload(
+        fbb, static_cast<size_t>(s.geometry.vertex_count), sizeof(fb::Vertex), vertex_payload));
+    const flatbuffers::Offset<flatbuffers::Vector<uint32_t>> indices(reserve_payload(
+        fbb, static_cast<size_t>(s.geometry.index_count), sizeof(uint32_t), index_payload));
+    const flatbuffers::Offset<flatbuffers::Vector<uint8_t>> texel_data(
+        reserve_payload(fbb, static_cast<size_t>(texel_bytes(s)), 1, texel_payload));
     auto meshes = create_structs<fb::Mesh>(fbb, s.geometry.meshes, [](const MeshRange& m) {
         return fb::Mesh(m.first_index, m.index_count, m.base_vertex, m.vertex_count,
                         to_fb(m.bounds));
@@ -168,17 +212,6 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
             }
         }
     }
-    // The texels are most of a textured blob: copied once, straight into the builder.
-    uint8_t* texel_bytes_out = nullptr;
-    fbb.ForceVectorAlignment(texel_offset, 1, kPayloadAlignment);
-    auto texel_data = fbb.CreateUninitializedVector(texel_offset, &texel_bytes_out);
-    for (const CookedTexture& t : s.textures)
-        for (const MipLevel& l : t.levels)
-            texel_bytes_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_bytes_out);
-    if (s.skybox)
-        for (const std::vector<MipLevel>& face : s.skybox->faces)
-            for (const MipLevel& l : face)
-                texel_bytes_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_bytes_out);
     flatbuffers::Offset<fb::Skybox> skybox;
     if (s.skybox) {
         auto sky_level_table = fbb.CreateVectorOfStructs(sky_levels);
@@ -248,7 +281,36 @@ std::vector<uint8_t> write_blob(const CompiledScene& s, std::string& error) {
         error = "the blob would be larger than the 2 GiB FlatBuffers can address";
         return {};
     }
-    return {fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize()};
+
+    // What the builder wrote (tables, small arrays, the big arrays' lengths and padding) is
+    // copied; the big arrays' elements are written in place.
+    const size_t size = fbb.GetSize();
+    const uint8_t* built = fbb.GetBufferPointer();
+    std::vector<uint8_t> blob;
+    resize_fresh(blob, size);
+    auto place = [&](const Payload& p) { return blob.data() + (size - p.from_end); };
+    size_t copied = 0;
+    for (const Payload* p : {&texel_payload, &index_payload, &vertex_payload}) { // front to back
+        const size_t start = size - p->from_end;
+        std::copy(built + copied, built + start, blob.data() + copied);
+        copied = start + p->bytes;
+    }
+    std::copy(built + copied, built + size, blob.data() + copied);
+
+    Vertex* vertex_out = reinterpret_cast<Vertex*>(place(vertex_payload));
+    uint32_t* index_out = reinterpret_cast<uint32_t*>(place(index_payload));
+    write_geometry(s.geometry, vertex_out, index_out);
+    s.geometry.vertices = {vertex_out, static_cast<size_t>(s.geometry.vertex_count)};
+    s.geometry.indices = {index_out, static_cast<size_t>(s.geometry.index_count)};
+    uint8_t* texel_out = place(texel_payload);
+    for (const CookedTexture& t : s.textures)
+        for (const MipLevel& l : t.levels)
+            texel_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_out);
+    if (s.skybox)
+        for (const std::vector<MipLevel>& face : s.skybox->faces)
+            for (const MipLevel& l : face)
+                texel_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_out);
+    return blob;
 }
 
 } // namespace orrery

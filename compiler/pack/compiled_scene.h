@@ -8,6 +8,7 @@
 #include "cook/cook.h"
 #include "flatten/flatten.h"
 #include "geometry/mesh.h"
+#include "geometry/primitives.h"
 #include "ir/scene.h"
 
 #include <glm/vec4.hpp>
@@ -48,10 +49,36 @@ struct Batch {
     uint32_t command_count = 0;
 };
 
+// A read-only view of one of the blob's arrays.
+template <typename T> class BlobArray {
+  public:
+    BlobArray() = default;
+    BlobArray(const T* data, size_t size) : data_(data), size_(size) {}
+    const T* data() const { return data_; }
+    size_t size() const { return size_; }
+    bool empty() const { return size_ == 0; }
+    const T& operator[](size_t i) const { return data_[i]; }
+    const T* begin() const { return data_; }
+    const T* end() const { return data_ + size_; }
+
+  private:
+    const T* data_ = nullptr;
+    size_t size_ = 0;
+};
+
+// The geometry is written once, straight into the blob: a dense mesh is the blob, and a copy of
+// it beside the blob would double the compiler's memory (and the time it takes to touch it).
 struct PackedGeometry {
-    std::vector<Vertex> vertices;
-    std::vector<uint32_t> indices;
     std::vector<MeshRange> meshes;
+    // What each range is made from, until write_blob writes it into the blob and empties this:
+    // a primitive is tessellated there, in place; a made mesh (already reordered) is copied.
+    std::vector<MeshSource> pending;
+    // The blob's vertex and index arrays once write_blob has written them. They point into the
+    // blob it returned, so they stay valid while that vector's storage does (a move keeps it).
+    BlobArray<Vertex> vertices;
+    BlobArray<uint32_t> indices;
+    uint64_t vertex_count = 0; // of all the ranges
+    uint64_t index_count = 0;
 };
 
 struct CommandList {
@@ -76,9 +103,16 @@ struct CompiledScene {
     Bounds bounds;
 };
 
-// Optimises each mesh for the vertex cache and vertex fetch (meshoptimizer) and appends it to
-// the shared buffers. Mesh i of the input is range i of the output.
-PackedGeometry pack_geometry(const std::vector<Mesh>& meshes);
+// Lays the meshes out one after another in the shared buffers (mesh i of the input is range i
+// of the output) with their bounds, and reorders each mesh read from a model file for the vertex
+// cache and vertex fetch (meshoptimizer); primitives are tessellated in that order already
+// (grid_strips.h). Nothing is written yet: write_blob writes each mesh into the blob.
+PackedGeometry pack_geometry(std::vector<MeshSource> meshes);
+
+// Writes every pending mesh into `vertices` and `indices` (geometry.vertex_count and
+// index_count of them, the blob's arrays), tessellating primitives in place, and empties
+// geometry.pending.
+void write_geometry(PackedGeometry& geometry, Vertex* vertices, uint32_t* indices);
 
 // Sorts the draws by render state and mesh and cuts them into batches. `scene_pipeline` is the
 // scene's: Wireframe (no lights) for every draw, or Lit (lights), which a draw with `lines`
@@ -87,7 +121,9 @@ CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<Me
                                const std::vector<Material>& materials, Pipeline scene_pipeline);
 
 // The blob's bytes. Fails (returns empty, sets `error`) when it would pass FlatBuffers' 2 GiB.
-std::vector<uint8_t> write_blob(const CompiledScene& scene, std::string& error);
+// Writes the pending geometry straight into the blob (write_geometry) and points
+// scene.geometry.vertices and indices at it there.
+std::vector<uint8_t> write_blob(CompiledScene& scene, std::string& error);
 
 // Writes to a temporary file beside `path` and renames it over `path`, so readers see the old
 // file or the new one, never half of one.

@@ -1,41 +1,55 @@
 #include "pack/compiled_scene.h"
 
-#include <meshoptimizer.h>
+#include "geometry/vertex_cache.h"
+
+#include <algorithm>
 
 namespace orrery {
 
-PackedGeometry pack_geometry(const std::vector<Mesh>& meshes) {
+PackedGeometry pack_geometry(std::vector<MeshSource> meshes) {
     PackedGeometry out;
-    size_t vertex_total = 0, index_total = 0;
-    for (const Mesh& m : meshes) {
-        vertex_total += m.vertices.size();
-        index_total += m.indices.size();
-    }
-    out.vertices.reserve(vertex_total);
-    out.indices.reserve(index_total);
-
-    std::vector<uint32_t> indices;
-    for (const Mesh& m : meshes) {
+    for (MeshSource& m : meshes) {
         MeshRange range;
-        range.first_index = static_cast<uint32_t>(out.indices.size());
-        range.index_count = static_cast<uint32_t>(m.indices.size());
-        range.base_vertex = static_cast<uint32_t>(out.vertices.size());
-        range.vertex_count = static_cast<uint32_t>(m.vertices.size());
-        range.bounds = mesh_bounds(m);
-
-        // Reordering triangles keeps each one's corners and winding, so what is drawn (and
-        // which diagonal splits each quad) does not change; only the order it is drawn in.
-        indices.resize(m.indices.size());
-        meshopt_optimizeVertexCache(indices.data(), m.indices.data(), m.indices.size(),
-                                    m.vertices.size());
-        const size_t base = out.vertices.size();
-        out.vertices.resize(base + m.vertices.size());
-        meshopt_optimizeVertexFetch(out.vertices.data() + base, indices.data(), indices.size(),
-                                    m.vertices.data(), m.vertices.size(), sizeof(Vertex));
-        out.indices.insert(out.indices.end(), indices.begin(), indices.end());
+        // Past 2^32 the blob is far past its 2 GiB, which write_blob refuses from the totals.
+        range.first_index = static_cast<uint32_t>(out.index_count);
+        range.base_vertex = static_cast<uint32_t>(out.vertex_count);
+        if (m.primitive) {
+            // Counted and bounded from the positions it will write, so that the camera can be
+            // framed before the blob (and its vertex array) exists.
+            const TessellationPlan plan = plan_tessellation(*m.primitive);
+            range.index_count = static_cast<uint32_t>(3 * plan.triangles);
+            range.vertex_count = static_cast<uint32_t>(plan.vertices);
+            range.bounds = plan.bounds;
+        } else {
+            // A model file's triangles come in whatever order its writer chose. (Its bounds
+            // are of every vertex it has, as read: the reordering drops unused ones.)
+            range.bounds = mesh_bounds(m.mesh);
+            optimize_vertex_order(m.mesh);
+            range.index_count = static_cast<uint32_t>(m.mesh.indices.size());
+            range.vertex_count = static_cast<uint32_t>(m.mesh.vertices.size());
+        }
+        out.vertex_count += range.vertex_count;
+        out.index_count += range.index_count;
         out.meshes.push_back(range);
     }
+    out.pending = std::move(meshes);
     return out;
+}
+
+void write_geometry(PackedGeometry& geometry, Vertex* vertices, uint32_t* indices) {
+    for (size_t i = 0; i < geometry.pending.size(); ++i) {
+        const MeshRange& range = geometry.meshes[i];
+        MeshSource& m = geometry.pending[i];
+        if (m.primitive) {
+            tessellate_into(*m.primitive, vertices + range.base_vertex,
+                            indices + range.first_index);
+        } else {
+            std::copy(m.mesh.vertices.begin(), m.mesh.vertices.end(), vertices + range.base_vertex);
+            std::copy(m.mesh.indices.begin(), m.mesh.indices.end(), indices + range.first_index);
+        }
+        m = {}; // its memory goes back as soon as it is in the blob
+    }
+    geometry.pending.clear();
 }
 
 } // namespace orrery

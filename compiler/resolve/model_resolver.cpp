@@ -193,7 +193,7 @@ class Resolver {
         return " (also used on " + text + ")";
     }
 
-    int add_mesh(const std::string& key, Mesh mesh, std::string format) {
+    int add_mesh(const std::string& key, MeshSource mesh, std::string format) {
         const int index = static_cast<int>(out_.meshes.size());
         out_.meshes.push_back(std::move(mesh));
         out_.keys.push_back(key);
@@ -219,7 +219,8 @@ class Resolver {
                             " triangles, more than the limit of " +
                             std::to_string(kMaxTrianglesPerMesh));
         if (spec.kind == PrimitiveKind::Patch) out_.inputs.push_back(spec.file);
-        return add_mesh(key, tessellate(spec), "tessellated");
+        // Tessellated by the packer, straight into the blob.
+        return add_mesh(key, MeshSource{{}, spec}, "tessellated");
     }
 
     int from_primitive(const Model& model) {
@@ -343,7 +344,7 @@ class Resolver {
         failed_file_.clear();
         std::string format = model_format_name(parsed.format);
         if (!parsed.note.empty()) format += "; " + parsed.note;
-        return add_mesh(key, std::move(*parsed.mesh), format);
+        return add_mesh(key, MeshSource{std::move(*parsed.mesh), std::nullopt}, format);
     }
 
     // The folder of scene file `index`, worked out once per file, not once per model.

@@ -22,7 +22,7 @@
 namespace orrery {
 
 struct ResolvedModels {
-    std::vector<Mesh> meshes;         // one per distinct source
+    std::vector<MeshSource> meshes;   // one per distinct source; primitives not yet tessellated
     std::vector<std::string> keys;    // what each mesh was made from, e.g. "sphere 1 10 10"
     std::vector<std::string> formats; // per mesh: how it was made ("Wavefront OBJ, ...")
     std::vector<int> model_mesh;      // per Scene::models entry; -1 where it failed
