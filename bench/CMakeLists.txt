@@ -5,3 +5,7 @@ target_link_libraries(orrery_bench PRIVATE orrery_compiler orrery_runtime benchm
                                            PkgConfig::EPOXY orrery_warnings)
 target_compile_definitions(orrery_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                                                ORRERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Vertex-cache quality of the emitted meshes against meshoptimizer's (bench/dense_geometry).
+add_executable(orrery_geometry_quality geometry_quality.cpp)
+target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_warnings)
