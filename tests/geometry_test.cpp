@@ -30,6 +30,7 @@ using test::corner;
 using test::edges_manifold;
 using test::face_normal;
 using test::indices_valid;
+using test::triangle_set_digest;
 using test::uvs_in_unit_square;
 using test::watertight;
 
@@ -565,33 +566,6 @@ TEST(PrimitiveSpec, ZeroRadius) {
 // written straight into the blob, and are not reordered by meshoptimizer any more. The order may
 // change; the triangles (their corners and winding: which diagonal splits each quad), the cache's
 // efficiency and the model files' optimisation may not.
-
-// A mesh's triangles as a set, by content: each triangle's three corners (position, normal and
-// uv, bit for bit) turned so that the smallest comes first, which keeps its winding; the
-// triangles sorted; FNV-1a of it all. Equal for two orders of the same triangles.
-uint64_t triangle_set_digest(const Mesh& mesh) {
-    using Corner = std::array<uint32_t, 8>;
-    using Triangle = std::array<Corner, 3>;
-    std::vector<Triangle> triangles;
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        Triangle triangle;
-        for (int k = 0; k < 3; ++k)
-            std::memcpy(triangle[k].data(), &mesh.vertices[mesh.indices[t + k]], sizeof(Vertex));
-        std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()),
-                    triangle.end());
-        triangles.push_back(triangle);
-    }
-    std::sort(triangles.begin(), triangles.end());
-    uint64_t hash = 1469598103934665603ull;
-    for (const Triangle& triangle : triangles)
-        for (const Corner& corner : triangle)
-            for (uint32_t word : corner)
-                for (int byte = 0; byte < 4; ++byte) {
-                    hash ^= (word >> (8 * byte)) & 0xffu;
-                    hash *= 1099511628211ull;
-                }
-    return hash;
-}
 
 PrimitiveSpec spec_of(const std::string& text) {
     std::vector<std::string> words;

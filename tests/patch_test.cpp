@@ -36,6 +36,7 @@ using test::key_of;
 using test::Position;
 using test::read_text;
 using test::tmp_path;
+using test::triangle_set_digest;
 using test::uvs_in_unit_square;
 using test::watertight;
 using test::weld;
@@ -995,32 +996,6 @@ TEST(PatchParseError, CommentsDoNotHideBrokenLines) {
 // Patches come out in the vertex cache's order (each a strip grid, geometry/grid_strips.h),
 // welded as they are made and written straight into the blob; meshoptimizer no longer reorders
 // them. The order may change; the triangles and the cache's efficiency may not.
-
-// A mesh's triangles as a set, by content (as in geometry_test.cpp): each triangle's corners,
-// bit for bit, turned so that the smallest comes first (which keeps its winding), sorted, hashed.
-uint64_t triangle_set_digest(const Mesh& mesh) {
-    using Corner = std::array<uint32_t, 8>;
-    using Triangle = std::array<Corner, 3>;
-    std::vector<Triangle> triangles;
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        Triangle triangle;
-        for (int k = 0; k < 3; ++k)
-            std::memcpy(triangle[k].data(), &mesh.vertices[mesh.indices[t + k]], sizeof(Vertex));
-        std::rotate(triangle.begin(), std::min_element(triangle.begin(), triangle.end()),
-                    triangle.end());
-        triangles.push_back(triangle);
-    }
-    std::sort(triangles.begin(), triangles.end());
-    uint64_t hash = 1469598103934665603ull;
-    for (const Triangle& triangle : triangles)
-        for (const Corner& corner : triangle)
-            for (uint32_t word : corner)
-                for (int byte = 0; byte < 4; ++byte) {
-                    hash ^= (word >> (8 * byte)) & 0xffu;
-                    hash *= 1099511628211ull;
-                }
-    return hash;
-}
 
 PatchSet example_set() {
     ParseOutcome parsed = parse(kExample);
