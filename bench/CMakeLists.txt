@@ -6,6 +6,19 @@ target_link_libraries(orrery_bench PRIVATE orrery_compiler orrery_runtime benchm
 target_compile_definitions(orrery_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                                                ORRERY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Start-up against its floor (docs/BENCHMARKS.md, loading and frame cost): runs orrery itself.
+add_executable(orrery_start_floor start_floor.cpp)
+target_link_libraries(orrery_start_floor PRIVATE orrery_runtime PkgConfig::EPOXY orrery_warnings)
+target_compile_definitions(orrery_start_floor PRIVATE ORRERY_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                                                      ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(orrery_start_floor orrery)
+
+# CPU per frame against static models and animated nodes, and GPU culling (docs/BENCHMARKS.md).
+add_executable(orrery_frame_bench frame_cost_bench.cpp)
+target_link_libraries(orrery_frame_bench PRIVATE orrery_compiler orrery_runtime benchmark::benchmark
+                                                 PkgConfig::EPOXY orrery_warnings)
+target_compile_definitions(orrery_frame_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
 # Vertex-cache quality of the emitted meshes against meshoptimizer's (bench/dense_geometry).
 add_executable(orrery_geometry_quality geometry_quality.cpp)
 target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_warnings)

@@ -7,11 +7,13 @@ target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
     blob/blob_verifier.cpp
+    memory/huge_pages.cpp
     anim/node_animator.cpp
     gl/shaders.cpp
     gl/renderer.cpp
     headless/egl_context.cpp
     headless/render_image.cpp
+    headless/frame_bench.cpp
     headless/png_writer.cpp
     info/blob_info.cpp
     view/camera.cpp

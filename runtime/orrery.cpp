@@ -1,11 +1,15 @@
 // orrery: draws a compiled .orb blob, in a window (`view`) or headless to a PNG (`render`).
 #include "blob/blob.h"
+#include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "info/blob_info.h"
+#include "memory/huge_pages.h"
+#include "stage_clock.h"
 #include "view/viewer.h"
 
 #include "cli_main.h"
 
+#include <cstdio>
 #include <iostream>
 #include <regex>
 
@@ -20,15 +24,18 @@ bool parse_size(const std::string& text, int& width, int& height) {
     return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
 }
 
+// `stages` is null unless -v asked for the stage timings.
 int render(const orrery::Blob& blob, const std::string& input, const std::string& output,
-           const orrery::RenderRequest& request, bool stats) {
+           const orrery::RenderRequest& request, bool stats, orrery::StageClock* stages) {
     std::string error;
     std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
     if (!context) {
         std::cerr << "orrery: error: " << error << "\n";
         return orrery::kExitBadInput;
     }
-    std::optional<orrery::RenderResult> result = orrery::render_image(*blob.scene, request, error);
+    if (stages) stages->mark("context");
+    std::optional<orrery::RenderResult> result =
+        orrery::render_image(*blob.scene, request, error, stages);
     if (!result) {
         std::cerr << input << ": error: " << error << "\n";
         return orrery::kExitBadInput;
@@ -36,6 +43,14 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
     if (!orrery::write_png(output, result->image, error)) {
         std::cerr << output << ": error: " << error << "\n";
         return orrery::kExitBadInput;
+    }
+    if (stages) {
+        stages->mark("encode");
+        std::printf("%s: %dx%d, %u draw calls, %llu triangles\n", output.c_str(),
+                    result->image.width, result->image.height, result->draw_calls,
+                    static_cast<unsigned long long>(result->triangles));
+        stages->print(stdout);
+        std::fflush(stdout);
     }
     if (stats)
         std::cout << "draw calls: " << result->draw_calls << "\ntriangles: " << result->triangles
@@ -46,12 +61,16 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
 } // namespace
 
 int main(int argc, char** argv) {
+    // Before anything allocates much: the driver's copies of the arrays and llvmpipe's bins
+    // are most of the start-up's memory, and on these VMs their page faults were most of its
+    // time (docs/BENCHMARKS.md, loading and frame cost).
+    orrery::tune_malloc_for_large_buffers(argv);
     CLI::App app{"orrery: draws a compiled scene (.orb)"};
     app.set_version_flag("--version", "orrery " ORRERY_VERSION);
     app.require_subcommand(1);
 
     std::string input, output, size;
-    bool axes = false, stats = false;
+    bool axes = false, stats = false, verbose = false;
     double time = 0.0;
 
     CLI::App* view = app.add_subcommand("view", "open the scene in a window");
@@ -64,6 +83,8 @@ int main(int argc, char** argv) {
     view->add_option("--screenshot", viewer.screenshot_path, "file for F12 screenshots");
     view->add_option("--screenshot-after", viewer.screenshot_after,
                      "take a screenshot after N frames and quit (for tests)");
+    view->add_flag("-v,--verbose", verbose, "print the start-up stages and their timings");
+    view->add_flag("--cull", viewer.cull, "frustum-cull on the GPU (a compute pass)");
 
     CLI::App* render_cmd = app.add_subcommand("render", "render one frame headless to a PNG");
     render_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
@@ -73,6 +94,9 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     render_cmd->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
     render_cmd->add_flag("--stats", stats, "print draw calls and triangles");
+    render_cmd->add_flag("-v,--verbose", verbose, "print each stage and its timing");
+    bool cull = false;
+    render_cmd->add_flag("--cull", cull, "frustum-cull on the GPU (the same picture)");
     bool paths = false, normals = false;
     render_cmd->add_flag("--paths", paths, "draw the Catmull-Rom curves animated models follow");
     render_cmd->add_flag("--normals", normals, "draw the vertex normals");
@@ -82,7 +106,18 @@ int main(int argc, char** argv) {
     render_cmd->add_option("--polygon", polygon, "fill or line (default: the scene's look)")
         ->check(CLI::IsMember({"scene", "fill", "line"}));
 
+    orrery::BenchRequest bench_request;
+    CLI::App* bench = app.add_subcommand("bench", "time N headless frames: CPU and GPU per frame");
+    bench->add_option("scene", input, "compiled scene (.orb)")->required();
+    bench->add_option("--frames", bench_request.frames, "frames to time (default 100)")
+        ->check(CLI::Range(1, 1000000));
+    bench->add_option("--size", size, "frame size WxH (default: the scene's <window>)");
+    bench->add_option("--time", bench_request.start_time, "scene time of the first frame")
+        ->check(CLI::NonNegativeNumber);
+    bench->add_flag("--cull", bench_request.cull, "frustum-cull on the GPU (a compute pass)");
+
     bool json = false;
+    bench->add_flag("--json", json, "as JSON");
     CLI::App* info = app.add_subcommand("info", "print what is inside a blob");
     info->add_option("scene", input, "compiled scene (.orb)")->required();
     info->add_flag("--json", json, "as JSON");
@@ -94,6 +129,7 @@ int main(int argc, char** argv) {
     request.time = time;
     request.paths = paths;
     request.normals = normals;
+    request.cull = cull;
     request.shading = shading == "fragment" ? orrery::Shading::Fragment : orrery::Shading::Vertex;
     request.polygon = polygon == "fill"   ? orrery::PolygonOverride::Fill
                       : polygon == "line" ? orrery::PolygonOverride::Line
@@ -106,10 +142,20 @@ int main(int argc, char** argv) {
     }
 
     std::string error;
+    // Map and verify are timed apart for -v; together they are load_blob.
+    orrery::StageClock clock;
+    orrery::StageClock* stages = verbose ? &clock : nullptr;
     // A watched blob may be rewritten in place: the viewer then keeps a copy, not a mapping.
     const bool watching = *view && viewer.watch;
-    std::optional<orrery::Blob> blob =
-        orrery::load_blob(input, error, watching ? orrery::LoadMode::Copy : orrery::LoadMode::Map);
+    std::optional<orrery::MappedFile> file = watching ? orrery::MappedFile::read_copy(input, error)
+                                                      : orrery::MappedFile::open(input, error);
+    if (!file) {
+        std::cerr << input << ": error: " << error << "\n";
+        return orrery::kExitBadInput;
+    }
+    clock.mark("map");
+    std::optional<orrery::Blob> blob = orrery::verify_file(std::move(*file), error);
+    clock.mark("verify");
     if (!blob) {
         std::cerr << input << ": error: " << error << "\n";
         return orrery::kExitBadInput;
@@ -119,9 +165,26 @@ int main(int argc, char** argv) {
                            : orrery::describe_blob_text(*blob->scene, blob->file.size()));
         return orrery::kExitOk;
     }
+    if (*bench) {
+        bench_request.width = request.width;
+        bench_request.height = request.height;
+        std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
+        if (!context) {
+            std::cerr << "orrery: error: " << error << "\n";
+            return orrery::kExitBadInput;
+        }
+        std::optional<orrery::BenchResult> result =
+            orrery::bench_frames(*blob->scene, bench_request, error);
+        if (!result) {
+            std::cerr << input << ": error: " << error << "\n";
+            return orrery::kExitBadInput;
+        }
+        std::cout << (json ? orrery::bench_json(*result) : orrery::bench_text(*result));
+        return orrery::kExitOk;
+    }
     if (*view) {
         viewer.axes = axes;
-        return orrery::run_viewer(input, std::move(*blob), viewer);
+        return orrery::run_viewer(input, std::move(*blob), viewer, stages);
     }
-    return render(*blob, input, output, request, stats);
+    return render(*blob, input, output, request, stats, stages);
 }

@@ -3,6 +3,7 @@
 // from the scene's numbers through glm::lookAt and glm::perspective.
 #include "blob/blob.h"
 #include "compile.h"
+#include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "render_helpers.h"
 #include "test_util.h"
@@ -633,6 +634,158 @@ TEST_F(RenderTest, EmptySceneRendersBlack) {
         EXPECT_EQ(with_axes->draw_calls, 1u);
         EXPECT_EQ(with_axes->triangles, 0u);
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Frustum culling on the GPU (FrameParams::cull): the same pixels, fewer triangles drawn.
+
+// A rows x columns grid of groups spaced `spacing` apart on the XZ plane, alternating a sphere
+// and a box (two meshes), every `lit_every`-th drawn as lines in a lit scene (another batch),
+// every `spin_every`-th spinning about Y; `lights` adds a point light (the Lit pipelines).
+std::string grid_scene(int rows, int columns, float spacing, const std::string& camera, bool lights,
+                       int spin_every = 0) {
+    std::ostringstream xml;
+    xml << "<world>\n<window width=\"200\" height=\"150\" />\n" << camera << "\n";
+    if (lights)
+        xml << "<lights><light type=\"point\" posX=\"5\" posY=\"20\" posZ=\"5\" /></lights>\n";
+    xml << "<group>\n";
+    for (int i = 0; i < rows * columns; ++i) {
+        const float x = (i % columns) * spacing - columns * spacing / 2;
+        const float z = (i / columns) * spacing - rows * spacing / 2;
+        xml << "<group><transform><translate x=\"" << x << "\" y=\"0\" z=\"" << z << "\" />";
+        if (spin_every && i % spin_every == 0)
+            xml << "<rotate time=\"" << 2 + i % 5 << "\" x=\"0\" y=\"1\" z=\"0\" />"
+                << "<translate x=\"0.7\" y=\"0\" z=\"0\" />";
+        xml << "</transform><models><model file=\"" << (i % 2 ? "box_1_2.3d" : "sphere_1_10_8.3d")
+            << "\"" << (lights && i % 7 == 0 ? " lines=\"true\"" : "") << " /></models></group>\n";
+    }
+    xml << "</group>\n</world>\n";
+    return xml.str();
+}
+
+// Looks at one corner of the grid from close by: most of it is behind or beside the camera.
+const char* const kCornerCamera =
+    "<camera><position x=\"-2\" y=\"3\" z=\"-2\" /><lookAt x=\"6\" y=\"0\" z=\"6\" />"
+    "<projection fov=\"50\" near=\"0.5\" far=\"200\" /></camera>";
+
+class CullTest : public test::HeadlessTest {
+  protected:
+    CullTest() : HeadlessTest("cull_") {}
+
+    // Renders `scene` at `time` with and without culling and expects the same bytes.
+    void expect_same_picture(const std::string& name, const fb::Scene& scene, double time) {
+        RenderRequest request;
+        request.time = time;
+        std::optional<RenderResult> all = render_and_keep(name + "_all", scene, request);
+        request.cull = true;
+        std::optional<RenderResult> culled = render_and_keep(name + "_culled", scene, request);
+        ASSERT_TRUE(all && culled);
+        EXPECT_EQ(all->image.width, culled->image.width);
+        EXPECT_TRUE(all->image.rgba == culled->image.rgba)
+            << name << " at t = " << time << ": culling changed the picture";
+        lit_pixels_ = 0;
+        for (size_t i = 0; i < all->image.rgba.size(); i += 4)
+            lit_pixels_ += all->image.rgba[i] | all->image.rgba[i + 1] | all->image.rgba[i + 2];
+    }
+    size_t lit_pixels_ = 0; // pixels not black in the last expect_same_picture
+    // Triangles the GPU was given per frame (orrery bench's count), with or without culling.
+    uint64_t triangles_drawn(const fb::Scene& scene, bool cull, double time = 0.0) {
+        BenchRequest request;
+        request.frames = 2;
+        request.cull = cull;
+        request.start_time = time;
+        std::string error;
+        std::optional<BenchResult> r = bench_frames(scene, request, error);
+        EXPECT_TRUE(r) << error;
+        return r ? r->triangles_drawn : 0;
+    }
+    uint64_t triangles_in(const fb::Scene& scene) {
+        uint64_t n = 0;
+        for (const fb::DrawCommand* c : *scene.commands())
+            n += c->count() / 3;
+        return n;
+    }
+};
+
+TEST_F(CullTest, MostlyOffScreenGridKeepsItsPictureAndDrawsFewerTriangles) {
+    std::optional<Blob> blob = compile("grid", grid_scene(40, 40, 3.0f, kCornerCamera, false));
+    ASSERT_TRUE(blob);
+    expect_same_picture("grid", *blob->scene, 0.0);
+    EXPECT_GT(lit_pixels_, 1000u);
+    const uint64_t total = triangles_in(*blob->scene);
+    EXPECT_EQ(triangles_drawn(*blob->scene, false), total);
+    const uint64_t drawn = triangles_drawn(*blob->scene, true);
+    EXPECT_GT(drawn, 0u);
+    EXPECT_LT(drawn, total / 4) << drawn << " of " << total;
+}
+
+TEST_F(CullTest, LitBatchesAndAnimatedNodesKeepTheirPictures) {
+    std::optional<Blob> blob =
+        compile("lit_grid", grid_scene(24, 24, 3.0f, kCornerCamera, true, 3));
+    ASSERT_TRUE(blob);
+    ASSERT_GT(blob->scene->batches()->size(), 1u) << "lit and lit-lines batches";
+    for (double t : {0.0, 0.7, 1.9, 3.3}) {
+        expect_same_picture("lit_grid", *blob->scene, t);
+        EXPECT_GT(lit_pixels_, 1000u);
+    }
+    EXPECT_LT(triangles_drawn(*blob->scene, true, 1.9), triangles_in(*blob->scene));
+}
+
+// Models all round the camera, one enclosing it, some crossing the near plane: nothing on
+// screen is lost, including what the camera stands inside.
+TEST_F(CullTest, ModelsAroundAndAcrossTheNearPlaneStay) {
+    const std::string camera =
+        "<camera><position x=\"0.3\" y=\"0.2\" z=\"0.1\" /><lookAt x=\"5\" y=\"0\" z=\"1\" />"
+        "<projection fov=\"70\" near=\"0.4\" far=\"60\" /></camera>";
+    std::string xml = grid_scene(8, 8, 1.5f, camera, false);
+    // A big box round the camera, drawn as its inside faces would be: its front faces are
+    // the ones behind the camera, so only the far walls show.
+    xml.insert(xml.find("<group>\n") + 8,
+               "<group><transform><scale x=\"-30\" y=\"30\" z=\"30\" /></transform>"
+               "<models><model file=\"box_1_4.3d\" /></models></group>\n");
+    std::optional<Blob> blob = compile("around", xml);
+    ASSERT_TRUE(blob);
+    expect_same_picture("around", *blob->scene, 0.0);
+    EXPECT_GT(lit_pixels_, 1000u);
+}
+
+TEST_F(CullTest, NothingOnScreenDrawsNothing) {
+    const std::string away =
+        "<camera><position x=\"0\" y=\"50\" z=\"0\" /><lookAt x=\"0\" y=\"100\" z=\"1\" />"
+        "</camera>";
+    std::optional<Blob> blob = compile("away", grid_scene(10, 10, 3.0f, away, false));
+    ASSERT_TRUE(blob);
+    expect_same_picture("away", *blob->scene, 0.0);
+    EXPECT_EQ(lit_pixels_, 0u);
+    EXPECT_EQ(triangles_drawn(*blob->scene, true), 0u);
+    EXPECT_EQ(triangles_drawn(*blob->scene, false), triangles_in(*blob->scene));
+}
+
+// More draws in a batch than one workgroup's 256, kept ones between culled ones: the prefix
+// sum carries across rounds and the kept draws stay in their order. The kept boxes lie exactly
+// on one another, each in its own colour, so the first drawn wins the depth test (GL_LESS)
+// everywhere: a kept draw out of order would show another colour.
+TEST_F(CullTest, BatchesLongerThanAWorkgroupCompactInOrder) {
+    std::ostringstream xml;
+    xml << "<world>\n<window width=\"120\" height=\"90\" />\n"
+           "<camera><position x=\"3\" y=\"2\" z=\"4\" /><lookAt x=\"0\" y=\"0\" z=\"0\" />"
+           "</camera>\n<group>\n";
+    for (int i = 0; i < 700; ++i) {
+        // Every third draw on screen, the others far to the side.
+        const int x = i % 3 == 1 ? 0 : 500 + i;
+        xml << "<group><transform><translate x=\"" << x << "\" y=\"0\" z=\"0\" /></transform>"
+            << "<models><model file=\"box_2_2.3d\" r=\"" << (i * 37) % 256 << "\" g=\""
+            << (i * 91) % 256 << "\" b=\"" << 40 + i % 200 << "\" /></models></group>\n";
+    }
+    xml << "</group>\n</world>\n";
+    std::optional<Blob> blob = compile("long", xml.str());
+    ASSERT_TRUE(blob);
+    ASSERT_EQ(blob->scene->batches()->size(), 1u);
+    ASSERT_EQ(blob->scene->commands()->size(), 700u);
+    expect_same_picture("long", *blob->scene, 0.0);
+    EXPECT_GT(lit_pixels_, 100u);
+    EXPECT_EQ(triangles_drawn(*blob->scene, true), triangles_in(*blob->scene) / 700 * 233)
+        << "233 of 700 boxes on screen";
 }
 
 } // namespace

@@ -38,6 +38,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -1637,6 +1638,254 @@ TEST_F(Window, WatchSurvivesABadBlobWrittenInPlace) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     EXPECT_TRUE(viewer.running()) << "the viewer died\n" << viewer.output();
     viewer.stop();
+}
+
+// =============================================================================================
+// 8. Where the start goes (-v) and what a frame costs (orrery bench)
+
+// The "  NAME   12.34 ms" lines of a -v report, in order: name and milliseconds.
+std::vector<std::pair<std::string, double>> stage_lines(const std::string& output) {
+    std::vector<std::pair<std::string, double>> stages;
+    std::istringstream in(output);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.size() < 8 || line.compare(0, 2, "  ") != 0 ||
+            line.compare(line.size() - 3, 3, " ms") != 0)
+            continue;
+        const std::string body = line.substr(2, line.size() - 5);
+        const size_t cut = body.find_last_of(' ');
+        std::string name = body.substr(0, cut);
+        name.erase(name.find_last_not_of(' ') + 1);
+        stages.emplace_back(name, std::atof(body.c_str() + cut + 1));
+    }
+    return stages;
+}
+
+std::vector<std::string> names_of(const std::vector<std::pair<std::string, double>>& stages) {
+    std::vector<std::string> names;
+    for (const auto& s : stages)
+        names.push_back(s.first);
+    return names;
+}
+
+// Every stage took a time that is a number, at least 0, and the total is their sum.
+void expect_sane_times(const std::vector<std::pair<std::string, double>>& stages) {
+    ASSERT_FALSE(stages.empty());
+    double sum = 0.0;
+    for (size_t i = 0; i + 1 < stages.size(); ++i) {
+        EXPECT_TRUE(std::isfinite(stages[i].second) && stages[i].second >= 0.0) << stages[i].first;
+        sum += stages[i].second;
+    }
+    EXPECT_EQ(stages.back().first, "total");
+    EXPECT_NEAR(stages.back().second, sum, 0.05 * stages.size());
+}
+
+// An animated wireframe scene: one static group, one spinning, one on a curve.
+const char* const kAnimatedScene = R"(<world>
+<window width="160" height="120" />
+<camera><position x="6" y="4" z="8" /><lookAt x="0" y="0" z="0" /></camera>
+<group>
+<models><model file="sphere_1_16_12.3d" /></models>
+<group>
+<transform><rotate time="4" x="0" y="1" z="0" /><translate x="2" y="0" z="0" /></transform>
+<models><model file="box_1_2.3d" /><model file="sphere_1_8_8.3d" /></models>
+</group>
+<group>
+<transform><translate time="5"><point x="3" y="0" z="0" /><point x="0" y="0" z="3" />
+<point x="-3" y="0" z="0" /><point x="0" y="0" z="-3" /></translate></transform>
+<models><model file="cone_1_2_8_2.3d" /></models>
+</group>
+</group>
+</world>
+)";
+
+class Stages : public ::testing::Test {
+  protected:
+    void SetUp() override { dir_ = test_dir(); }
+    std::string compile(const std::string& name, const std::string& xml) {
+        write_text(dir_ + "/" + name + ".xml", xml);
+        const std::string blob = dir_ + "/" + name + ".orb";
+        const test::CommandResult r =
+            run(sh_quote(bin_path("orreryc")) + " " + sh_quote(dir_ + "/" + name + ".xml") +
+                " -o " + sh_quote(blob));
+        EXPECT_EQ(r.status, 0) << r.output;
+        return blob;
+    }
+    std::string dir_;
+};
+
+TEST_F(Stages, RenderVerboseListsEveryStageInOrder) {
+    const std::string blob = compile("animated", kAnimatedScene);
+    const std::string png = dir_ + "/frame.png";
+    const test::CommandResult r = run(sh_quote(bin_path("orrery")) + " render -v " +
+                                      sh_quote(blob) + " -o " + sh_quote(png) + " --size 64x48");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto stages = stage_lines(r.output);
+    const std::vector<std::string> expected = {"map",         "verify",   "context", "upload",
+                                               "first frame", "readback", "encode",  "total"};
+    EXPECT_EQ(names_of(stages), expected) << r.output;
+    expect_sane_times(stages);
+    // The frame it describes: its size, draw calls and triangles.
+    EXPECT_TRUE(contains(r.output, png + ": 64x48, ")) << r.output;
+    EXPECT_TRUE(file_exists(png));
+    // Without -v, nothing of it.
+    const test::CommandResult quiet =
+        run(sh_quote(bin_path("orrery")) + " render " + sh_quote(blob) + " -o " + sh_quote(png));
+    EXPECT_EQ(quiet.status, 0) << quiet.output;
+    EXPECT_TRUE(stage_lines(quiet.output).empty()) << quiet.output;
+}
+
+// The malloc set-up (huge pages through a re-execution, no trimming) changes no pixel: a
+// render with the re-execution switched off is byte-identical.
+TEST_F(Stages, MallocSetUpChangesNoPixel) {
+    const std::string blob = compile("animated", kAnimatedScene);
+    const std::string tuned = dir_ + "/tuned.png", plain = dir_ + "/plain.png";
+    ASSERT_EQ(run(sh_quote(bin_path("orrery")) + " render " + sh_quote(blob) + " -o " +
+                  sh_quote(tuned) + " --time 1.25")
+                  .status,
+              0);
+    ASSERT_EQ(run("GLIBC_TUNABLES=glibc.malloc.hugetlb=0 " + sh_quote(bin_path("orrery")) +
+                  " render " + sh_quote(blob) + " -o " + sh_quote(plain) + " --time 1.25")
+                  .status,
+              0);
+    const std::optional<Picture> a = decode(tuned), b = decode(plain);
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->rgba, b->rgba);
+}
+
+// A blob of 2 MiB or more is read into huge pages where the machine has them (mapped where
+// not): either way the bytes are the file's, and it loads and draws.
+TEST_F(Stages, LargeBlobReadsBackByteForByte) {
+    const std::string blob = compile(
+        "large", "<world><group><models><model file=\"sphere_1_300_300.3d\" /></models></group>"
+                 "</world>");
+    const std::string bytes = read_text(blob);
+    ASSERT_GT(bytes.size(), size_t(2) << 20);
+    std::string error;
+    for (const bool copy : {false, true}) {
+        std::optional<MappedFile> file =
+            copy ? MappedFile::read_copy(blob, error) : MappedFile::open(blob, error);
+        ASSERT_TRUE(file) << error;
+        ASSERT_EQ(file->size(), bytes.size());
+        EXPECT_EQ(reinterpret_cast<uintptr_t>(file->data()) % 4096, 0u);
+        EXPECT_EQ(std::memcmp(file->data(), bytes.data(), bytes.size()), 0) << copy;
+        std::optional<Blob> loaded = verify_file(std::move(*file), error);
+        EXPECT_TRUE(loaded) << error;
+    }
+}
+
+TEST_F(Window, ViewVerboseListsEveryStageInOrder) {
+    const std::string blob = compile("wire", kWireScene);
+    const std::string shot = dir_ + "/shot.png";
+    const test::CommandResult r =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view -v " + sh_quote(blob) +
+            " --screenshot " + sh_quote(shot) + " --screenshot-after 1");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto stages = stage_lines(r.output);
+    const std::vector<std::string> expected = {"map",    "verify",      "context",
+                                               "upload", "first frame", "readback",
+                                               "encode", "present",     "total"};
+    EXPECT_EQ(names_of(stages), expected) << r.output;
+    expect_sane_times(stages);
+    EXPECT_TRUE(contains(r.output, "screenshot: " + shot)) << r.output;
+}
+
+TEST_F(Window, ViewVerboseTimesALaterScreenshotOnItsOwn) {
+    const std::string blob = compile("wire", kWireScene);
+    const std::string shot = dir_ + "/shot.png";
+    const test::CommandResult r =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view -v " + sh_quote(blob) +
+            " --screenshot " + sh_quote(shot) + " --screenshot-after 3");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::vector<std::string> expected = {"map",         "verify",  "context", "upload",
+                                               "first frame", "present", "total",   "readback",
+                                               "encode",      "total"};
+    EXPECT_EQ(names_of(stage_lines(r.output)), expected) << r.output;
+}
+
+// What the blob holds, read in process, to compare orrery bench's counts with.
+struct BlobCounts {
+    uint64_t triangles = 0;
+    uint32_t nodes = 0, animated = 0, models = 0, batches = 0;
+};
+
+BlobCounts counts_of(const std::string& path) {
+    BlobCounts c;
+    std::string error;
+    std::optional<Blob> blob = load_blob(path, error);
+    EXPECT_TRUE(blob) << error;
+    if (!blob) return c;
+    for (const fb::DrawCommand* command : *blob->scene->commands())
+        c.triangles += command->count() / 3;
+    c.nodes = blob->scene->nodes()->size();
+    for (const fb::Node* n : *blob->scene->nodes())
+        c.animated += n->op_count() > 0;
+    c.models = blob->scene->draws()->size();
+    c.batches = blob->scene->batches()->size();
+    return c;
+}
+
+TEST_F(Stages, BenchJsonHasEveryFieldWithSaneValues) {
+    const std::string blob = compile("animated", kAnimatedScene);
+    const test::CommandResult r = run(sh_quote(bin_path("orrery")) + " bench " + sh_quote(blob) +
+                                      " --frames 7 --size 96x64 --json 2>/dev/null");
+    ASSERT_EQ(r.status, 0) << r.output;
+    JsonParser parser(r.output);
+    const std::optional<Json> json = parser.parse();
+    ASSERT_TRUE(json) << parser.error << "\n" << r.output;
+    const Json& j = *json;
+    const BlobCounts c = counts_of(blob);
+    ASSERT_GT(c.triangles, 0u);
+    EXPECT_EQ(j["frames"].integer(), 7);
+    EXPECT_EQ(j["width"].integer(), 96);
+    EXPECT_EQ(j["height"].integer(), 64);
+    EXPECT_EQ(j["triangles"].integer(), static_cast<long long>(c.triangles));
+    // Without culling every triangle is drawn, as the GPU counted them.
+    EXPECT_EQ(j["triangles_drawn"].integer(), static_cast<long long>(c.triangles));
+    EXPECT_EQ(j["nodes"].integer(), c.nodes);
+    EXPECT_EQ(j["animated_nodes"].integer(), c.animated);
+    EXPECT_EQ(c.animated, 2u);
+    EXPECT_EQ(j["models"].integer(), c.models);
+    EXPECT_EQ(j["batches"].integer(), c.batches);
+    // One multi-draw per batch.
+    EXPECT_EQ(j["draw_calls"].integer(), c.batches);
+    const Json& cpu = j["cpu_ms"];
+    double sum = 0.0;
+    for (const char* part : {"animate", "upload", "submit"}) {
+        ASSERT_EQ(cpu[part].type, Json::Type::Number) << part;
+        EXPECT_TRUE(std::isfinite(cpu[part].number) && cpu[part].number >= 0.0) << part;
+        sum += cpu[part].number;
+    }
+    EXPECT_NEAR(cpu["total"].number, sum, 1e-5);
+    EXPECT_GT(cpu["submit"].number, 0.0);
+    EXPECT_EQ(j["gpu_timer"].type, Json::Type::Bool);
+    EXPECT_GE(j["gpu_ms"].number, 0.0);
+    if (j["gpu_timer"].boolean) {
+        EXPECT_GT(j["gpu_ms"].number, 0.0);
+    }
+    EXPECT_GT(j["frame_ms"].number, 0.0);
+    EXPECT_GT(j["upload_ms"].number, 0.0);
+    EXPECT_GT(j["first_frame_ms"].number, 0.0);
+}
+
+TEST_F(Stages, BenchTextAndUsage) {
+    const std::string blob = compile("animated", kAnimatedScene);
+    const test::CommandResult r =
+        run(sh_quote(bin_path("orrery")) + " bench " + sh_quote(blob) + " --frames 3");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(contains(r.output, "3 frames at 160x120")) << r.output;
+    for (const char* line : {"draw calls per frame", "triangles", "CPU per frame", "animate",
+                             "upload", "submit", "GPU per frame", "wall per frame"})
+        EXPECT_TRUE(contains(r.output, line)) << line << "\n" << r.output;
+    EXPECT_EQ(run(sh_quote(bin_path("orrery")) + " bench " + sh_quote(blob) + " --frames 0").status,
+              2);
+    EXPECT_EQ(run(sh_quote(bin_path("orrery")) + " bench " + sh_quote(blob) + " --size 0x5").status,
+              2);
+    write_text(dir_ + "/bad.orb", "garbage, not a blob, long enough to have a header");
+    const test::CommandResult bad =
+        run(sh_quote(bin_path("orrery")) + " bench " + sh_quote(dir_ + "/bad.orb"));
+    EXPECT_EQ(bad.status, 1) << bad.output;
+    EXPECT_TRUE(contains(bad.output, "not an Orrery blob")) << bad.output;
 }
 
 } // namespace

@@ -14,9 +14,16 @@
 
 namespace orrery {
 
-// A read-only memory mapping of a whole file. Move-only; unmaps on destruction.
+// A whole file's bytes in read-only memory, page aligned. Move-only; unmaps on destruction.
 class MappedFile {
   public:
+    // The fastest way to the bytes on this machine. A file of 2 MiB or more is read into
+    // private memory on 2 MiB pages where transparent huge pages are enabled: on the project's
+    // VMs the first touch of every 4 KiB page of a file mapping costs 1.2-1.9 us even after
+    // MAP_POPULATE (scans of a fresh mapping run at 2.5 GB/s), while read() into huge pages
+    // runs at about 4 GB/s and every later pass over the copy (verification, the driver's
+    // upload) at 25 GB/s. Smaller files, and any file where huge pages are off (fresh 4 KiB
+    // pages cost 12-19 us each), are mapped with MAP_POPULATE instead.
     static std::optional<MappedFile> open(const std::string& path, std::string& error);
     // The file's bytes copied into private, page-aligned memory: for a file that may be
     // rewritten in place while it is in use (a watched blob), which would change or cut short
@@ -32,9 +39,13 @@ class MappedFile {
     size_t size() const { return size_; }
 
   private:
-    MappedFile(const uint8_t* data, size_t size) : data_(data), size_(size) {}
+    MappedFile(const uint8_t* data, size_t size, void* mapping, size_t mapping_size)
+        : data_(data), size_(size), mapping_(mapping), mapping_size_(mapping_size) {}
+    void release();
     const uint8_t* data_ = nullptr;
     size_t size_ = 0;
+    void* mapping_ = nullptr; // what munmap takes: data_ may start inside it (2 MiB aligned)
+    size_t mapping_size_ = 0;
 };
 
 // Checks that `size` bytes at `data` are a complete, consistent blob this runtime can draw.
@@ -56,5 +67,9 @@ enum class LoadMode {
 // the path).
 std::optional<Blob> load_blob(const std::string& path, std::string& error,
                               LoadMode mode = LoadMode::Map);
+
+// The second half of load_blob, for callers that time the two halves apart (`orrery -v`):
+// verifies `file` and returns it as a Blob, or nothing with `error` set.
+std::optional<Blob> verify_file(MappedFile file, std::string& error);
 
 } // namespace orrery

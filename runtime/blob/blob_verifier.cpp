@@ -63,6 +63,21 @@ std::string verify_header(const fb::Scene& s) {
     return {};
 }
 
+// The largest of `count` indices (0 for none). Branch-free, so the compiler vectorises it
+// (pmaxud, eight lanes with AVX2 where the CPU has it): the 6.3 million indices of a
+// 1024x1024 sphere are checked at memory speed, where a compare and early exit per index ran
+// at 2.6 GB/s.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+uint32_t
+max_index(const uint32_t* indices, size_t count) {
+    uint32_t largest = 0;
+    for (size_t k = 0; k < count; ++k)
+        largest = std::max(largest, indices[k]);
+    return largest;
+}
+
 std::string verify_meshes(const fb::Scene& s) {
     const auto& meshes = *s.meshes();
     const uint64_t index_total = s.indices()->size();
@@ -74,9 +89,9 @@ std::string verify_meshes(const fb::Scene& s) {
             return item("mesh", i) + " has an index range outside the index buffer";
         if (uint64_t(m.base_vertex()) + m.vertex_count() > vertex_total)
             return item("mesh", i) + " has a vertex range outside the vertex buffer";
-        for (uint32_t k = 0; k < m.index_count(); ++k)
-            if (indices[m.first_index() + k] >= m.vertex_count())
-                return item("mesh", i) + " has an index past its vertices";
+        if (m.index_count() > 0 &&
+            max_index(indices + m.first_index(), m.index_count()) >= m.vertex_count())
+            return item("mesh", i) + " has an index past its vertices";
     }
     return {};
 }
@@ -297,10 +312,14 @@ std::optional<Blob> load_blob(const std::string& path, std::string& error, LoadM
     std::optional<MappedFile> file =
         mode == LoadMode::Map ? MappedFile::open(path, error) : MappedFile::read_copy(path, error);
     if (!file) return std::nullopt;
-    error = verify_blob(file->data(), file->size());
+    return verify_file(std::move(*file), error);
+}
+
+std::optional<Blob> verify_file(MappedFile file, std::string& error) {
+    error = verify_blob(file.data(), file.size());
     if (!error.empty()) return std::nullopt;
-    const fb::Scene* scene = fb::GetScene(file->data());
-    return Blob{std::move(*file), scene};
+    const fb::Scene* scene = fb::GetScene(file.data());
+    return Blob{std::move(file), scene};
 }
 
 } // namespace orrery

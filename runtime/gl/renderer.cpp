@@ -10,6 +10,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 namespace orrery {
@@ -121,19 +122,19 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
         return nullptr;
     }
     std::unique_ptr<Renderer> r(new Renderer(scene));
-    const std::pair<uint32_t*, ShaderProgram> programs[] = {
-        {&r->wireframe_program_, ShaderProgram::Wireframe},
-        {&r->lit_vertex_program_, ShaderProgram::LitVertex},
-        {&r->lit_fragment_program_, ShaderProgram::LitFragment},
-        {&r->axes_program_, ShaderProgram::Axes},
-        {&r->normals_program_, ShaderProgram::Normals},
-        {&r->path_program_, ShaderProgram::Path}};
-    for (const auto& [id, program] : programs)
-        if (!(*id = build_program(program, error))) return nullptr;
-    if (const fb::Skybox* sky = scene.skybox()) {
-        if (!(r->sky_program_ = build_program(ShaderProgram::Sky, error))) return nullptr;
-        r->sky_texture_ = upload_skybox(scene, *sky);
-    }
+    // Only the programs this blob draws with; the debug views may never be asked for and are
+    // built on first use. On the project's VMs the six took 36 ms without Mesa's shader cache
+    // (a first run, or the tests) and 7 ms with it, most of that the first program's.
+    bool wireframe = false, lit = false;
+    for (const fb::Batch* b : *scene.batches())
+        (b->pipeline() == fb::Pipeline::Wireframe ? wireframe : lit) = true;
+    const std::pair<bool, ShaderProgram> needed[] = {{wireframe, ShaderProgram::Wireframe},
+                                                     {lit, ShaderProgram::LitVertex},
+                                                     {scene.skybox(), ShaderProgram::Sky}};
+    for (const auto& [wanted, program] : needed)
+        if (wanted && !(r->programs_[size_t(program)] = build_program(program, error)))
+            return nullptr;
+    if (const fb::Skybox* sky = scene.skybox()) r->sky_texture_ = upload_skybox(scene, *sky);
 
     // The big arrays go to GL exactly as they lie in the mapping.
     r->vertex_buffer_ =
@@ -224,9 +225,51 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(3, arrays);
     glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
     glDeleteTextures(1, &sky_texture_);
-    for (GLuint p : {wireframe_program_, lit_vertex_program_, lit_fragment_program_, axes_program_,
-                     normals_program_, path_program_, sky_program_})
+    for (GLuint p : programs_)
         glDeleteProgram(p);
+    const GLuint cull_buffers[] = {mesh_buffer_, batch_buffer_, visible_buffer_, count_buffer_};
+    glDeleteBuffers(4, cull_buffers);
+}
+
+uint32_t Renderer::program(ShaderProgram which) {
+    const size_t i = size_t(which);
+    if (!programs_[i] && !program_failed_[i]) {
+        std::string why;
+        programs_[i] = build_program(which, why);
+        program_failed_[i] = programs_[i] == 0;
+        if (!programs_[i]) error_ = why;
+    }
+    return programs_[i];
+}
+
+bool Renderer::can_cull() {
+    if (cull_state_ != 0) return cull_state_ > 0;
+    cull_state_ = -1;
+    if (!epoxy_has_gl_extension("GL_ARB_indirect_parameters") || !program(ShaderProgram::Cull))
+        return false;
+    // The bounds are read where the blob keeps them: Mesh is ten 32-bit words, which std430
+    // lays out the same way.
+    static_assert(sizeof(fb::Mesh) == 40 && sizeof(fb::Batch) == 16 &&
+                  sizeof(fb::DrawCommand) == 20);
+    mesh_buffer_ = make_buffer(scene_.meshes()->Data(), scene_.meshes()->size() * sizeof(fb::Mesh));
+    batch_buffer_ =
+        make_buffer(scene_.batches()->Data(), scene_.batches()->size() * sizeof(fb::Batch));
+    visible_buffer_ = make_buffer(nullptr, scene_.commands()->size() * sizeof(fb::DrawCommand));
+    count_buffer_ = make_buffer(nullptr, scene_.batches()->size() * sizeof(uint32_t));
+    cull_state_ = 1;
+    return true;
+}
+
+void Renderer::cull() {
+    glUseProgram(programs_[size_t(ShaderProgram::Cull)]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullMeshStorage, mesh_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullCommandStorage, command_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullVisibleStorage, visible_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullCountStorage, count_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullBatchStorage, batch_buffer_);
+    glDispatchCompute(static_cast<GLuint>(batches_.size()), 1, 1);
+    // The draws read what the pass wrote as commands and counts.
+    glMemoryBarrier(GL_COMMAND_BARRIER_BIT);
 }
 
 // Lights as fixed-function GL sees them after glLightfv under the camera: in eye space.
@@ -265,17 +308,25 @@ void Renderer::upload_lights(const FrameParams& params) {
     glNamedBufferSubData(light_buffer_, 0, sizeof block, &block);
 }
 
-FrameStats Renderer::draw_frame(const FrameParams& params) {
-    FrameStats stats;
-    glViewport(0, 0, params.width, params.height);
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClearDepth(1.0);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+namespace {
 
-    // Only what time changes: the animated tail of the world matrices, in one upload.
+double milliseconds_between(std::chrono::steady_clock::time_point from,
+                            std::chrono::steady_clock::time_point to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+} // namespace
+
+FrameStats Renderer::draw_frame(const FrameParams& params) {
+    using Clock = std::chrono::steady_clock;
+    FrameStats stats;
+    const Clock::time_point start = Clock::now();
+    // Only what time changes: the animated tail of the world matrices.
     animator_.evaluate(params.time);
+    const Clock::time_point animated = Clock::now();
+    stats.animate_ms = milliseconds_between(start, animated);
+
+    // The animated matrices in one upload.
     const std::vector<glm::mat4>& worlds = animator_.worlds();
     const uint32_t first = animator_.first_animated();
     if (first < worlds.size())
@@ -284,6 +335,15 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     upload_lights(params);
     const glm::mat4 frame[2] = {params.view, params.projection};
     glNamedBufferSubData(frame_buffer_, 0, sizeof frame, frame);
+    const Clock::time_point uploaded = Clock::now();
+    stats.upload_ms = milliseconds_between(animated, uploaded);
+
+    glViewport(0, 0, params.width, params.height);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClearDepth(1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniforms, frame_buffer_);
     glBindBufferBase(GL_UNIFORM_BUFFER, kLightUniforms, light_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kWorldStorage, world_buffer_);
@@ -292,13 +352,13 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
 
     // The sky first, behind everything: it writes no depth, so all that follows (the axes
     // too) draws over it.
-    if (sky_program_) {
+    if (sky_texture_) {
         glDisable(GL_CULL_FACE);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         glDepthMask(GL_FALSE);
         glDisable(GL_DEPTH_TEST);
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-        glUseProgram(sky_program_);
+        glUseProgram(programs_[size_t(ShaderProgram::Sky)]);
         glBindTextureUnit(kSkyTextureUnit, sky_texture_);
         glBindVertexArray(empty_vao_);
         glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -307,42 +367,58 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         ++stats.draw_calls;
     }
 
-    if (params.axes) {
-        glUseProgram(axes_program_);
+    if (params.axes && program(ShaderProgram::Axes)) {
+        glUseProgram(program(ShaderProgram::Axes));
         glBindVertexArray(empty_vao_);
         glDrawArrays(GL_LINES, 0, 6);
         ++stats.draw_calls;
     }
 
+    // With culling, the batches draw the commands the pass kept, as many as it counted.
+    const bool culled = params.cull && !batches_.empty() && can_cull();
+    if (culled) cull();
     glBindVertexArray(vao_);
-    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_buffer_);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, culled ? visible_buffer_ : command_buffer_);
+    if (culled) glBindBuffer(GL_PARAMETER_BUFFER_ARB, count_buffer_);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    const GLuint lit_program =
-        params.shading == Shading::Vertex ? lit_vertex_program_ : lit_fragment_program_;
-    for (const BatchRange& b : batches_) {
+    const GLuint lit_program = program(
+        params.shading == Shading::Vertex ? ShaderProgram::LitVertex : ShaderProgram::LitFragment);
+    const GLuint wireframe_program = program(ShaderProgram::Wireframe);
+    for (size_t i = 0; i < batches_.size(); ++i) {
+        const BatchRange& b = batches_[i];
         // The course's look: edges without lights, filled and lit with them; a model that
         // asks for lines is lit and drawn as edges.
         const bool lit = b.pipeline != fb::Pipeline::Wireframe;
         const bool lines = params.polygon == PolygonOverride::Scene
                                ? b.pipeline != fb::Pipeline::Lit
                                : params.polygon == PolygonOverride::Line;
-        glUseProgram(lit ? lit_program : wireframe_program_);
+        const GLuint id = lit ? lit_program : wireframe_program;
+        if (!id) continue; // a program that did not build (error() says why)
+        glUseProgram(id);
         glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
         if (lit) {
             glUniform1i(kTexturedUniform, b.texture >= 0);
             if (b.texture >= 0) glBindTextureUnit(0, textures_[b.texture]);
         }
         const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
-        glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
-                                    reinterpret_cast<const void*>(offset),
-                                    static_cast<GLsizei>(b.command_count), 0);
+        if (culled)
+            glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                                reinterpret_cast<const void*>(offset),
+                                                static_cast<GLintptr>(i * sizeof(uint32_t)),
+                                                static_cast<GLsizei>(b.command_count), 0);
+        else
+            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+                                        reinterpret_cast<const void*>(offset),
+                                        static_cast<GLsizei>(b.command_count), 0);
         ++stats.draw_calls;
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    if (params.normals) {
-        glUseProgram(normals_program_);
+    // The debug views draw every command: they are for looking at the whole scene.
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_buffer_);
+    if (params.normals && program(ShaderProgram::Normals)) {
+        glUseProgram(program(ShaderProgram::Normals));
         glUniform1f(kNormalLengthUniform, normal_length_);
         for (const BatchRange& b : batches_) {
             const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
@@ -352,17 +428,18 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
             ++stats.draw_calls;
         }
     }
-    if (params.paths && !paths_.empty()) {
+    if (params.paths && !paths_.empty() && program(ShaderProgram::Path)) {
         draw_paths(params.time);
         stats.draw_calls += static_cast<uint32_t>(paths_.size());
     }
     glBindVertexArray(0);
     stats.triangles = triangles_;
+    stats.submit_ms = milliseconds_between(uploaded, Clock::now());
     return stats;
 }
 
 void Renderer::draw_paths(double time) {
-    glUseProgram(path_program_);
+    glUseProgram(programs_[size_t(ShaderProgram::Path)]);
     glBindVertexArray(path_vao_);
     for (const Path& p : paths_) {
         const glm::mat4 model = animator_.prefix(p.node, p.op, time);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "anim/node_animator.h"
+#include "gl/shaders.h"
 #include "orrery_generated.h"
 
 #include <glm/mat4x4.hpp>
@@ -36,17 +37,28 @@ struct FrameParams {
     uint32_t light_mask = 0xFF; // bit i: light i on
     bool normals = false;       // a short line along every vertex normal
     bool paths = false;         // the Catmull-Rom curves animated nodes run along
+    bool cull = false;          // GPU frustum culling: a compute pass keeps visible draws only
 };
 
 struct FrameStats {
     uint32_t draw_calls = 0; // GL draw calls issued, axes included
-    uint64_t triangles = 0;
+    uint64_t triangles = 0;  // in the scene's draw commands (what the blob holds)
+    // CPU time of the frame's three parts on the calling thread, in milliseconds: evaluating
+    // the animated nodes; uploading what changed (their matrices, lights, camera); issuing the
+    // state changes and draw calls. A driver that draws in software (llvmpipe) does its
+    // geometry work inside the draw calls, so there submit holds the GPU's vertex work too.
+    double animate_ms = 0.0;
+    double upload_ms = 0.0;
+    double submit_ms = 0.0;
 };
 
 class Renderer {
   public:
-    // Uploads `scene` (which must have passed verify_blob and outlive the renderer). Returns
-    // null with `error` set when the context lacks what the renderer needs or a shader fails.
+    // Uploads `scene` (which must have passed verify_blob and outlive the renderer) and builds
+    // the programs its batches and sky need; the debug views' programs (axes, normals, paths,
+    // per-fragment shading) and the culling pass are built the first time a frame asks for
+    // them. Returns null with `error` set when the context lacks what the renderer needs or a
+    // shader fails.
     static std::unique_ptr<Renderer> create(const fb::Scene& scene, std::string& error);
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -54,9 +66,20 @@ class Renderer {
 
     FrameStats draw_frame(const FrameParams& params);
 
+    // Whether FrameParams::cull can take effect: the context has ARB_indirect_parameters
+    // (glMultiDrawElementsIndirectCount) and the culling program built. Without it a frame
+    // asking for culling draws everything, which gives the same picture.
+    bool can_cull();
+    // Why a program built on first use failed ("" when none did); that view is then skipped.
+    const std::string& error() const { return error_; }
+
   private:
     explicit Renderer(const fb::Scene& scene) : scene_(scene), animator_(scene) {}
     void upload_lights(const FrameParams& params);
+    // The program, built on first use; 0 (and error_ set) when it does not build.
+    uint32_t program(ShaderProgram which);
+    // The culling pass: writes the visible commands and their count per batch.
+    void cull();
 
     struct BatchRange {
         fb::Pipeline pipeline;
@@ -81,9 +104,15 @@ class Renderer {
     uint32_t vertex_buffer_ = 0, index_buffer_ = 0, draw_id_buffer_ = 0, command_buffer_ = 0;
     uint32_t world_buffer_ = 0, draw_buffer_ = 0, material_buffer_ = 0, frame_buffer_ = 0,
              light_buffer_ = 0, path_buffer_ = 0, path_vao_ = 0;
-    uint32_t wireframe_program_ = 0, lit_vertex_program_ = 0, lit_fragment_program_ = 0,
-             axes_program_ = 0, normals_program_ = 0, path_program_ = 0;
-    uint32_t sky_program_ = 0, sky_texture_ = 0; // 0: the blob has no skybox
+    static constexpr size_t kPrograms = size_t(ShaderProgram::Cull) + 1;
+    uint32_t programs_[kPrograms] = {};
+    bool program_failed_[kPrograms] = {};
+    std::string error_;
+    uint32_t sky_texture_ = 0; // 0: the blob has no skybox
+    // Culling, made on first use: the blob's meshes and batches as storage buffers, the
+    // visible commands and one count per batch. cull_state_: 0 not tried, 1 ready, -1 absent.
+    int cull_state_ = 0;
+    uint32_t mesh_buffer_ = 0, batch_buffer_ = 0, visible_buffer_ = 0, count_buffer_ = 0;
 };
 
 } // namespace orrery

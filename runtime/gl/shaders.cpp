@@ -208,6 +208,69 @@ out vec4 f_color;
 void main() { f_color = vec4(v_color, 1.0); }
 )";
 
+// Frustum culling on the GPU: one workgroup per batch walks its commands 256 at a time, tests
+// each draw's mesh bounds (model space, straight from the blob) against the clip volume under
+// the same matrices the vertex shader uses, and writes the visible commands, in their order,
+// to the front of the batch's range, with their count for glMultiDrawElementsIndirectCount.
+// The order is kept by a prefix sum, not atomics, so that the draws that remain are drawn in
+// the same order and the picture is byte-identical. A draw is culled only when all eight
+// corners of its box are outside one clip plane, by a margin, so that no draw with a pixel on
+// screen is lost to rounding; NaN bounds fail every test and are drawn.
+const char* const kCullCompute = R"(
+layout(local_size_x = 256) in;
+struct MeshRange {
+    uint first_index, index_count, base_vertex, vertex_count;
+    float min_x, min_y, min_z, max_x, max_y, max_z;
+};
+struct Command { uint count, instance_count, first_index; int base_vertex; uint base_instance; };
+layout(std430, binding = 3) readonly buffer Meshes { MeshRange meshes[]; };
+layout(std430, binding = 4) readonly buffer Commands { Command commands[]; };
+layout(std430, binding = 5) writeonly buffer Visible { Command visible[]; };
+layout(std430, binding = 6) writeonly buffer Counts { uint counts[]; };
+layout(std430, binding = 7) readonly buffer Batches { uvec4 batches[]; }; // z first, w count
+
+shared uint scan[256];
+
+bool on_screen(uint d) {
+    uvec4 draw = draws[d];
+    MeshRange m = meshes[draw.y];
+    mat4 clip = projection * (view * worlds[draw.x]);
+    // Per clip plane, 1 while every corner so far is outside it.
+    vec3 low = vec3(1.0), high = vec3(1.0);
+    for (int k = 0; k < 8; ++k) {
+        vec3 corner = vec3((k & 1) != 0 ? m.max_x : m.min_x, (k & 2) != 0 ? m.max_y : m.min_y,
+                           (k & 4) != 0 ? m.max_z : m.min_z);
+        vec4 p = clip * vec4(corner, 1.0);
+        float margin = 1e-4 * (abs(p.x) + abs(p.y) + abs(p.z) + abs(p.w));
+        low = min(low, vec3(lessThan(p.xyz, vec3(-p.w - margin))));
+        high = min(high, vec3(greaterThan(p.xyz, vec3(p.w + margin))));
+    }
+    return max(max(low.x, max(low.y, low.z)), max(high.x, max(high.y, high.z))) == 0.0;
+}
+
+void main() {
+    uint batch = gl_WorkGroupID.x, lane = gl_LocalInvocationID.x;
+    uint first = batches[batch].z, n = batches[batch].w, written = 0u;
+    for (uint base = 0u; base < n; base += 256u) {
+        uint i = base + lane;
+        bool keep = i < n && on_screen(first + i);
+        scan[lane] = keep ? 1u : 0u;
+        barrier();
+        // Inclusive prefix sum (Hillis-Steele): scan[lane] = kept draws up to this lane.
+        for (uint step = 1u; step < 256u; step <<= 1) {
+            uint add = lane >= step ? scan[lane - step] : 0u;
+            barrier();
+            scan[lane] += add;
+            barrier();
+        }
+        if (keep) visible[first + written + scan[lane] - 1u] = commands[first + i];
+        written += scan[255];
+        barrier(); // every lane has read scan[255] before the next round writes it
+    }
+    if (lane == 0u) counts[batch] = written;
+}
+)";
+
 uint32_t compile_shader(GLenum type, const char* defines, const char* body, std::string& error) {
     const char* sources[] = {"#version 450 core\n", defines, kCommon, body};
     GLuint shader = glCreateShader(type);
@@ -223,9 +286,29 @@ uint32_t compile_shader(GLenum type, const char* defines, const char* body, std:
     return 0;
 }
 
+uint32_t link_program(GLuint id, std::string& error) {
+    glLinkProgram(id);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (ok) return id;
+    char log[2048] = {};
+    glGetProgramInfoLog(id, sizeof log, nullptr, log);
+    error = std::string("program link failed: ") + log;
+    glDeleteProgram(id);
+    return 0;
+}
+
 } // namespace
 
 uint32_t build_program(ShaderProgram program, std::string& error) {
+    if (program == ShaderProgram::Cull) {
+        GLuint cs = compile_shader(GL_COMPUTE_SHADER, "", kCullCompute, error);
+        if (!cs) return 0;
+        GLuint id = glCreateProgram();
+        glAttachShader(id, cs);
+        glDeleteShader(cs);
+        return link_program(id, error);
+    }
     const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
     const char* vertex = program == ShaderProgram::Axes   ? kAxesVertex
                          : program == ShaderProgram::Path ? kPathVertex
@@ -257,18 +340,10 @@ uint32_t build_program(ShaderProgram program, std::string& error) {
     glAttachShader(id, vs);
     if (gs) glAttachShader(id, gs);
     glAttachShader(id, fs);
-    glLinkProgram(id);
     glDeleteShader(vs);
     glDeleteShader(gs);
     glDeleteShader(fs);
-    GLint ok = GL_FALSE;
-    glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    if (ok) return id;
-    char log[2048] = {};
-    glGetProgramInfoLog(id, sizeof log, nullptr, log);
-    error = std::string("program link failed: ") + log;
-    glDeleteProgram(id);
-    return 0;
+    return link_program(id, error);
 }
 
 } // namespace orrery

@@ -7,6 +7,7 @@
 
 #include "gl/renderer.h"
 #include "orrery_generated.h"
+#include "stage_clock.h"
 
 #include <cstdint>
 #include <memory>
@@ -64,6 +65,7 @@ struct RenderRequest {
     PolygonOverride polygon = PolygonOverride::Scene;
     bool paths = false;   // draw the Catmull-Rom curves
     bool normals = false; // draw the vertex normals
+    bool cull = false;    // frustum-cull on the GPU (the same picture, fewer triangles drawn)
 };
 
 struct RenderResult {
@@ -74,8 +76,10 @@ struct RenderResult {
 
 // Renders one frame of `scene` (already verified) from its own camera into an offscreen
 // framebuffer and reads it back. Needs a current context (a HeadlessContext or a window's).
+// With `stages`, marks "upload", "first frame" and "readback" on it, waiting for GL to finish
+// each so that the time lands on the stage that caused it.
 std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderRequest& request,
-                                         std::string& error);
+                                         std::string& error, StageClock* stages = nullptr);
 
 // Writes `image` as a PNG; returns false with `error` set on failure.
 bool write_png(const std::string& path, const Image& image, std::string& error);

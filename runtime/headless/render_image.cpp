@@ -54,12 +54,17 @@ Image read_pixels(int width, int height) {
 }
 
 std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderRequest& request,
-                                         std::string& error) {
+                                         std::string& error, StageClock* stages) {
     const int width = request.width > 0 ? request.width : static_cast<int>(scene.window()->width());
     const int height =
         request.height > 0 ? request.height : static_cast<int>(scene.window()->height());
     std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
     if (!renderer) return std::nullopt;
+    // glFinish only when timing: the readback waits for everything anyway.
+    if (stages) {
+        glFinish();
+        stages->mark("upload");
+    }
 
     OffscreenTarget target(width, height);
     if (!target.complete()) {
@@ -81,12 +86,18 @@ std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderReq
     params.polygon = request.polygon;
     params.paths = request.paths;
     params.normals = request.normals;
+    params.cull = request.cull;
     const FrameStats stats = renderer->draw_frame(params);
+    if (stages) {
+        glFinish();
+        stages->mark("first frame");
+    }
 
     RenderResult result;
     result.draw_calls = stats.draw_calls;
     result.triangles = stats.triangles;
     result.image = read_pixels(width, height);
+    if (stages) stages->mark("readback");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return result;
 }

@@ -54,6 +54,8 @@ struct ViewerState {
     std::string message; // the last reload error, shown until the next good reload
 
     std::unique_ptr<BlobWatcher> watcher; // null unless --watch
+    StageClock* startup = nullptr;        // -v until the first frame is shown, then null
+    bool verbose = false;
     int frames = 0;
     double stats_start = 0.0;
     int stats_frames = 0;
@@ -214,16 +216,23 @@ std::string next_screenshot_path(ViewerState& s) {
     return path;
 }
 
-// Reads the frame just drawn (before the swap) and writes it as a PNG.
+// Reads the frame just drawn (before the swap) and writes it as a PNG. With -v, the two halves
+// are timed: on the start-up clock for the first frame, on their own clock after it.
 void take_screenshot(ViewerState& s, int width, int height) {
+    StageClock own;
+    StageClock* clock = s.startup ? s.startup : s.verbose ? &own : nullptr;
     glReadBuffer(GL_BACK);
     const Image image = read_pixels(width, height);
+    if (clock) clock->mark("readback");
     const std::string path = next_screenshot_path(s);
     std::string error;
-    if (write_png(path, image, error))
+    const bool written = write_png(path, image, error);
+    if (clock) clock->mark("encode");
+    if (written)
         std::cout << "screenshot: " << path << "\n";
     else
         std::cerr << path << ": error: " << error << "\n";
+    if (clock == &own) own.print(stdout);
 }
 
 void update_stats(ViewerState& s, double now) {
@@ -260,7 +269,12 @@ void draw_frame(ViewerState& s, int width, int height) {
     params.light_mask = s.toggles.light_mask;
     params.normals = s.toggles.normals;
     params.paths = s.toggles.paths;
+    params.cull = s.options.cull;
     s.frame_stats = s.renderer->draw_frame(params);
+    if (s.startup) {
+        glFinish(); // so that the frame's time is the frame's, not the swap's
+        s.startup->mark("first frame");
+    }
     // Screenshots show the scene, not the overlay.
     if (s.screenshot_requested) take_screenshot(s, width, height);
     s.screenshot_requested = false;
@@ -274,7 +288,8 @@ void draw_frame(ViewerState& s, int width, int height) {
 
 } // namespace
 
-int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options) {
+int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
+               StageClock* stages) {
     if (!glfwInit()) {
         std::cerr << "orrery: error: cannot open a window (no display?); use `orrery render` "
                      "to draw headless\n";
@@ -295,6 +310,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options)
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
+    if (stages) stages->mark("context");
 
     int status = 0;
     {
@@ -307,6 +323,12 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options)
         std::string error;
         s.renderer = Renderer::create(*s.blob->scene, error);
         s.overlay = std::make_unique<TextOverlay>();
+        if (stages) {
+            glFinish();
+            stages->mark("upload");
+        }
+        s.startup = stages;
+        s.verbose = stages != nullptr;
         if (!s.renderer) {
             std::cerr << "orrery: error: " << error << "\n";
             status = 1;
@@ -342,6 +364,12 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options)
                     draw_frame(s, width, height);
                 }
                 glfwSwapBuffers(window);
+                if (s.startup) {
+                    s.startup->mark("present");
+                    s.startup->print(stdout);
+                    std::fflush(stdout);
+                    s.startup = nullptr;
+                }
                 s.clock.advance(dt);
                 update_stats(s, now);
             }

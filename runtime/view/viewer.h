@@ -4,6 +4,7 @@
 #pragma once
 
 #include "blob/blob.h"
+#include "stage_clock.h"
 
 #include <string>
 
@@ -16,9 +17,14 @@ struct ViewerOptions {
     bool paused = false;         // start with the clock stopped
     int screenshot_after = -1;   // take a screenshot after this many frames and quit (tests)
     std::string screenshot_path; // where screenshots go; empty: orrery-N.png in the cwd
+    bool cull = false;           // frustum-cull on the GPU
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.
-int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options);
+// With `stages` (-v), marks "context", "upload", "first frame" (and "readback" and "encode"
+// when the first frame is screenshot) and "present" on it, then prints them after the first
+// frame is on screen; later screenshots print their own readback and encode times.
+int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
+               StageClock* stages = nullptr);
 
 } // namespace orrery

@@ -1,0 +1,263 @@
+// Start-up against its floor, measured in one run (issue 9, goal 3; docs/BENCHMARKS.md).
+//
+//   orrery_start_floor BLOB EMPTY_BLOB [--runs N] [--size WxH] [--view]
+//
+// Runs `orrery render -v` (or, with --view, `orrery view -v --screenshot-after 1`, which needs
+// a display) on BLOB and on EMPTY_BLOB N times each, alternately, and reads their stage times;
+// times, in a fresh process of its own, N times, the driver's copy of BLOB's vertex and index
+// arrays and one draw of their triangles with the simplest program; and, for reference, a warm
+// frame of BLOB from `orrery bench`. Prints the medians, the floor (empty start + the copy +
+// the draw) and the ratios. Start to first frame is map + verify + context + upload + first
+// frame.
+#include "blob/blob.h"
+#include "headless/headless.h"
+#include "memory/huge_pages.h"
+#include "view/camera.h"
+
+#include <epoxy/gl.h>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string run_command(const std::string& command) {
+    std::string output;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return output;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        output.append(buffer, n);
+    pclose(pipe);
+    return output;
+}
+
+// "  first frame     12.34 ms" lines of orrery -v, by stage name.
+std::map<std::string, double> parse_stages(const std::string& text) {
+    std::map<std::string, double> stages;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.size() < 6 || line.compare(0, 2, "  ") != 0 ||
+            line.compare(line.size() - 3, 3, " ms") != 0)
+            continue;
+        const std::string body = line.substr(2, line.size() - 5);
+        const size_t cut = body.find_last_of(' ');
+        if (cut == std::string::npos) continue;
+        std::string name = body.substr(0, cut);
+        name.erase(name.find_last_not_of(' ') + 1);
+        stages[name] = std::atof(body.c_str() + cut + 1);
+    }
+    return stages;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+double json_number(const std::string& json, const std::string& key) {
+    const size_t at = json.find("\"" + key + "\":");
+    return at == std::string::npos ? 0.0 : std::atof(json.c_str() + at + key.size() + 3);
+}
+
+const char* const kStartStages[] = {"map", "verify", "context", "upload", "first frame"};
+
+double start_to_first_frame(const std::map<std::string, double>& stages) {
+    double total = 0.0;
+    for (const char* s : kStartStages)
+        total += stages.count(s) ? stages.at(s) : 0.0;
+    return total;
+}
+
+GLuint compile(GLenum type, const char* source) {
+    const GLuint shader = glCreateShader(type);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    return shader;
+}
+
+// The simplest program that draws the triangles: position times one matrix, white.
+GLuint minimal_program() {
+    const GLuint vs = compile(GL_VERTEX_SHADER, R"(#version 450 core
+layout(location = 0) in vec3 position;
+layout(location = 0) uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); })");
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, R"(#version 450 core
+out vec4 color;
+void main() { color = vec4(1.0); })");
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    return program;
+}
+
+// The child: a fresh process that makes a context, gives the driver the two arrays and draws
+// their triangles once as the scene's look draws them (edges of front faces, depth tested),
+// with the simplest program, into a width x height framebuffer: the floor's second and third
+// terms. Prints both times (each finished).
+int measure_copy_and_draw(const char* path, int width, int height) {
+    std::string error;
+    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
+    std::optional<orrery::Blob> blob = context ? orrery::load_blob(path, error) : std::nullopt;
+    if (!blob) {
+        std::fprintf(stderr, "%s: error: %s\n", path, error.c_str());
+        return 1;
+    }
+    const orrery::fb::Scene& s = *blob->scene;
+    const GLuint program = minimal_program();
+    orrery::OffscreenTarget target(width, height);
+    target.bind();
+    glFinish();
+
+    const Clock::time_point start = Clock::now();
+    GLuint buffers[2] = {0, 0};
+    glCreateBuffers(2, buffers);
+    glNamedBufferStorage(buffers[0], GLsizeiptr(s.vertices()->size() * sizeof(orrery::fb::Vertex)),
+                         s.vertices()->Data(), 0);
+    glNamedBufferStorage(buffers[1], GLsizeiptr(s.indices()->size() * sizeof(uint32_t)),
+                         s.indices()->Data(), 0);
+    glFinish();
+    const Clock::time_point copied = Clock::now();
+
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    glVertexArrayVertexBuffer(vao, 0, buffers[0], 0, sizeof(orrery::fb::Vertex));
+    glEnableVertexArrayAttrib(vao, 0);
+    glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, 0, 0);
+    glVertexArrayElementBuffer(vao, buffers[1]);
+    glViewport(0, 0, width, height);
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_CULL_FACE);
+    glPolygonMode(GL_FRONT_AND_BACK, s.lights()->size() ? GL_FILL : GL_LINE);
+    glUseProgram(program);
+    glBindVertexArray(vao);
+    const glm::mat4 view_projection = orrery::projection_matrix(*s.camera(), width, height) *
+                                      orrery::view_matrix(orrery::scene_camera_pose(*s.camera()));
+    for (const orrery::fb::Draw* d : *s.draws()) {
+        const orrery::fb::Mesh& m = *s.meshes()->Get(d->mesh());
+        const glm::mat4 mvp =
+            view_projection * glm::make_mat4(s.nodes()->Get(d->node())->world().m()->data());
+        glUniformMatrix4fv(0, 1, GL_FALSE, glm::value_ptr(mvp));
+        glDrawElementsBaseVertex(GL_TRIANGLES, GLsizei(m.index_count()), GL_UNSIGNED_INT,
+                                 reinterpret_cast<const void*>(uintptr_t(m.first_index()) * 4),
+                                 GLint(m.base_vertex()));
+    }
+    glFinish();
+    const Clock::time_point drawn = Clock::now();
+    std::printf("copy %.3f ms\ndraw %.3f ms\n",
+                std::chrono::duration<double, std::milli>(copied - start).count(),
+                std::chrono::duration<double, std::milli>(drawn - copied).count());
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // The same memory set-up as orrery, so that the copy measured is the copy orrery makes.
+    orrery::tune_malloc_for_large_buffers(argv);
+    if (argc == 5 && std::strcmp(argv[1], "--copy-and-draw") == 0)
+        return measure_copy_and_draw(argv[2], std::atoi(argv[3]), std::atoi(argv[4]));
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: %s BLOB EMPTY_BLOB [--runs N] [--size WxH] [--view]\n",
+                     argv[0]);
+        return 2;
+    }
+    const std::string blob = argv[1], empty = argv[2];
+    int runs = 7;
+    std::string size = "512x512";
+    bool view = false;
+    for (int i = 3; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+            runs = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+            size = argv[++i];
+        else if (!std::strcmp(argv[i], "--view"))
+            view = true;
+    }
+    const std::string orrery = ORRERY_BIN_DIR "/orrery";
+    const std::string self = argv[0];
+    const std::string png = std::string(ORRERY_BENCH_TMP_DIR) + "/start_floor.png";
+    auto start_command = [&](const std::string& path) {
+        return view ? orrery + " view -v '" + path + "' --screenshot-after 1 --screenshot '" + png +
+                          "' 2>/dev/null"
+                    : orrery + " render -v '" + path + "' -o '" + png + "' --size " + size +
+                          " 2>/dev/null";
+    };
+
+    std::map<std::string, std::vector<double>> full, bare;
+    std::vector<double> full_start, bare_start, copies, draws, full_wall, bare_wall;
+    int width = 512, height = 512;
+    std::sscanf(size.c_str(), "%dx%d", &width, &height);
+    for (int r = 0; r < runs; ++r) {
+        for (int which = 0; which < 2; ++which) {
+            const Clock::time_point t0 = Clock::now();
+            const std::map<std::string, double> stages =
+                parse_stages(run_command(start_command(which ? empty : blob)));
+            const double wall =
+                std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            for (const auto& [name, ms] : stages)
+                (which ? bare : full)[name].push_back(ms);
+            (which ? bare_start : full_start).push_back(start_to_first_frame(stages));
+            (which ? bare_wall : full_wall).push_back(wall);
+        }
+        const std::map<std::string, double> floor = parse_stages(
+            run_command(self + " --copy-and-draw '" + blob + "' " + std::to_string(width) + " " +
+                        std::to_string(height) + " 2>/dev/null | sed 's/^/  /'"));
+        if (floor.count("copy") && floor.count("draw")) {
+            copies.push_back(floor.at("copy"));
+            draws.push_back(floor.at("draw"));
+        }
+    }
+    const std::string bench =
+        run_command(orrery + " bench '" + blob + "' --frames 5 --size " + size + " --json");
+    const double warm_frame = json_number(bench, "frame_ms");
+
+    std::printf("%s, %d runs each, medians (ms):\n", view ? "orrery view -v" : "orrery render -v",
+                runs);
+    std::printf("  %-14s %10s %10s\n", "stage", "blob", "empty");
+    for (const auto& [name, values] : full)
+        std::printf("  %-14s %10.2f %10.2f\n", name.c_str(), median(values), median(bare[name]));
+    const double full_ms = median(full_start), bare_ms = median(bare_start);
+    const double copy_ms = median(copies), draw_ms = median(draws);
+    const double floor_ms = bare_ms + copy_ms + draw_ms;
+    std::printf("  %-14s %10.2f %10.2f\n", "start to first frame", full_ms, bare_ms);
+    std::printf("  %-14s %10.2f %10.2f\n", "process wall", median(full_wall), median(bare_wall));
+    std::printf("driver's copy of the arrays (fresh process): %.2f ms\n", copy_ms);
+    std::printf("llvmpipe drawing the same triangles (there, first draw): %.2f ms\n", draw_ms);
+    std::printf("a warm frame of the scene (orrery bench): %.2f ms\n", warm_frame);
+    std::printf("floor = empty start %.2f + copy %.2f + draw %.2f = %.2f ms\n", bare_ms, copy_ms,
+                draw_ms, floor_ms);
+    std::printf("start to first frame / floor: %.2f\n", floor_ms > 0 ? full_ms / floor_ms : 0.0);
+    const double map_verify = median(full["map"]) + median(full["verify"]);
+    std::printf("map + verify: %.2f ms (the course engine's 1.88 s parse / %.0f; target 1/50)\n",
+                map_verify, map_verify > 0 ? 1880.0 / map_verify : 0.0);
+    std::string error;
+    if (std::optional<orrery::Blob> b = orrery::load_blob(blob, error)) {
+        const double bytes = double(b->scene->indices()->size()) * sizeof(uint32_t);
+        const double verify = median(full["verify"]);
+        std::printf("indices: %.1f MB, verify %.2f ms: checked at %.1f GB/s or faster\n",
+                    bytes / 1e6, verify, verify > 0 ? bytes / verify / 1e6 : 0.0);
+    }
+    std::printf("start to first frame: %.2f ms (target 240 ms, 10x faster than the engine)\n",
+                full_ms);
+    return 0;
+}
