@@ -32,6 +32,15 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# libsquish (Debian's libsquish-dev): BC1/BC3 texture compression, in the compiler only.
+# Debian's libsquish.pc has an empty prefix (Cflags -I/include), which makes pkg-config's
+# IMPORTED_TARGET fail to generate ("non-existent path"): the library is pkg-config's full
+# path, the header is found where it lies and included as SYSTEM.
+pkg_check_modules(SQUISH REQUIRED libsquish)
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+add_library(orrery_squish INTERFACE)
+target_include_directories(orrery_squish SYSTEM INTERFACE ${SQUISH_INCLUDE_DIR})
+target_link_libraries(orrery_squish INTERFACE ${SQUISH_LINK_LIBRARIES})
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
 add_library(orrery_stb INTERFACE)

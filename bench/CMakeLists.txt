@@ -22,3 +22,7 @@ target_compile_definitions(orrery_frame_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CM
 # Vertex-cache quality of the emitted meshes against meshoptimizer's (bench/dense_geometry).
 add_executable(orrery_geometry_quality geometry_quality.cpp)
 target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_warnings)
+
+# BC1/BC3 compression, range fit against cluster fit, on any images (docs/BENCHMARKS.md).
+add_executable(orrery_texture_bench texture_compression_bench.cpp)
+target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_warnings)

@@ -47,13 +47,14 @@ add_library(orrery_compiler STATIC
     cook/textures.cpp
     cook/materials.cpp
     cook/skybox.cpp
+    cook/texture_compression.cpp
     compile.cpp)
 target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
     PUBLIC orrery_glm
     PRIVATE orrery_schema orrery_animation orrery_stb_image tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
-            tinyobjloader::tinyobjloader
+            tinyobjloader::tinyobjloader orrery_squish
             orrery_warnings)
 
 add_executable(orreryc orreryc.cpp)

@@ -44,6 +44,8 @@ orrery_test(fidelity_test)
 orrery_test(viewer_test)
 orrery_test(course_animation_test)
 orrery_test(extensions_render_test)
+orrery_test(texture_compression_test)
+target_link_libraries(texture_compression_test PRIVATE orrery_squish)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)

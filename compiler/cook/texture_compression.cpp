@@ -1,0 +1,89 @@
+#include "cook/texture_compression.h"
+
+#include <squish.h>
+
+#include <cmath>
+#include <limits>
+
+namespace orrery {
+namespace {
+
+int squish_flags(TexelFormat format, CompressionQuality quality) {
+    const int kind = format == TexelFormat::BC1 ? squish::kDxt1 : squish::kDxt5;
+    const int fit =
+        quality == CompressionQuality::Range ? squish::kColourRangeFit : squish::kColourClusterFit;
+    return kind | fit;
+}
+
+} // namespace
+
+const char* texel_format_name(TexelFormat format) {
+    switch (format) {
+    case TexelFormat::RGBA8:
+        return "RGBA8";
+    case TexelFormat::BC1:
+        return "BC1";
+    case TexelFormat::BC3:
+        return "BC3";
+    }
+    return "?";
+}
+
+size_t level_byte_size(TexelFormat format, uint32_t width, uint32_t height) {
+    if (format == TexelFormat::RGBA8) return size_t(width) * height * 4;
+    const size_t blocks = size_t((width + 3) / 4) * ((height + 3) / 4);
+    return blocks * (format == TexelFormat::BC1 ? 8 : 16);
+}
+
+bool is_opaque(const std::vector<MipLevel>& levels) {
+    for (const MipLevel& level : levels)
+        for (size_t i = 3; i < level.rgba.size(); i += 4)
+            if (level.rgba[i] != 255) return false;
+    return true;
+}
+
+TexelFormat compressed_format_for(const std::vector<MipLevel>& levels) {
+    return is_opaque(levels) ? TexelFormat::BC1 : TexelFormat::BC3;
+}
+
+void compress_level(const MipLevel& level, TexelFormat format, CompressionQuality quality,
+                    uint8_t* out) {
+    // Each block is fitted on its own (libsquish may spread the blocks over threads), from the
+    // texels alone: the same input gives the same bytes. Blocks past the right or top edge of
+    // an odd-sized level are masked, so their padding texels never count.
+    squish::CompressImage(level.rgba.data(), static_cast<int>(level.width),
+                          static_cast<int>(level.height), out, squish_flags(format, quality));
+}
+
+double compressed_psnr(const MipLevel& level, TexelFormat format, const uint8_t* blocks) {
+    std::vector<uint8_t> decoded(level.rgba.size());
+    squish::DecompressImage(decoded.data(), static_cast<int>(level.width),
+                            static_cast<int>(level.height), blocks,
+                            format == TexelFormat::BC1 ? squish::kDxt1 : squish::kDxt5);
+    const int channels = format == TexelFormat::BC1 ? 3 : 4;
+    double squared = 0.0;
+    for (size_t i = 0; i < decoded.size(); i += 4)
+        for (int c = 0; c < channels; ++c) {
+            const double d = double(decoded[i + c]) - double(level.rgba[i + c]);
+            squared += d * d;
+        }
+    const double samples = double(decoded.size() / 4) * channels;
+    if (squared == 0.0 || samples == 0.0) return std::numeric_limits<double>::infinity();
+    return 10.0 * std::log10(255.0 * 255.0 / (squared / samples));
+}
+
+CompressedChain compress_chain(const std::vector<MipLevel>& levels, CompressionQuality quality) {
+    CompressedChain chain;
+    chain.format = compressed_format_for(levels);
+    chain.levels.reserve(levels.size());
+    for (const MipLevel& level : levels) {
+        CompressedLevel& out = chain.levels.emplace_back();
+        out.width = level.width;
+        out.height = level.height;
+        out.bytes.resize(level_byte_size(chain.format, level.width, level.height));
+        compress_level(level, chain.format, quality, out.bytes.data());
+    }
+    return chain;
+}
+
+} // namespace orrery
