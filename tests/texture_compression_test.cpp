@@ -146,6 +146,34 @@ TEST(TextureCompression, GradientDecodesClose) {
     }
 }
 
+TEST(TextureCompression, CookedTextureAndSkyboxCompressInPlace) {
+    CookedTexture texture;
+    texture.levels = gradient_chain(40, 24);
+    compress_texture(texture);
+    EXPECT_EQ(texture.format, TexelFormat::BC1);
+    for (const MipLevel& level : texture.levels)
+        EXPECT_EQ(level.rgba.size(), level_byte_size(TexelFormat::BC1, level.width, level.height));
+    const std::vector<uint8_t> once = texture.levels[0].rgba;
+    compress_texture(texture); // already compressed: unchanged
+    EXPECT_EQ(texture.levels[0].rgba, once);
+
+    CookedSkybox sky;
+    for (auto& face : sky.faces)
+        face = gradient_chain(16, 16);
+    CookedSkybox translucent = sky;
+    compress_skybox(sky);
+    EXPECT_EQ(sky.format, TexelFormat::BC1);
+    EXPECT_EQ(sky.face_size(), 16u);
+    translucent.faces[5][0].rgba[3] = 7; // one texel of one face: all six BC3
+    compress_skybox(translucent);
+    EXPECT_EQ(translucent.format, TexelFormat::BC3);
+    for (const auto& face : translucent.faces) {
+        ASSERT_EQ(face.size(), 5u);
+        EXPECT_EQ(face[0].rgba.size(), 16u * 16);
+        EXPECT_EQ(face[4].rgba.size(), 16u);
+    }
+}
+
 TEST(TextureCompression, CourseTexturesDecodeClose) {
     if (!std::filesystem::exists(kPhase4))
         GTEST_SKIP() << "the course material is not here (" << kPhase4 << ")";

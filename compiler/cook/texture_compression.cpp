@@ -86,4 +86,33 @@ CompressedChain compress_chain(const std::vector<MipLevel>& levels, CompressionQ
     return chain;
 }
 
+namespace {
+
+void compress_levels_in_place(std::vector<MipLevel>& levels, TexelFormat format,
+                              CompressionQuality quality) {
+    for (MipLevel& level : levels) {
+        std::vector<uint8_t> blocks(level_byte_size(format, level.width, level.height));
+        compress_level(level, format, quality, blocks.data());
+        level.rgba = std::move(blocks);
+    }
+}
+
+} // namespace
+
+void compress_texture(CookedTexture& texture, CompressionQuality quality) {
+    if (texture.format != TexelFormat::RGBA8) return;
+    texture.format = compressed_format_for(texture.levels);
+    compress_levels_in_place(texture.levels, texture.format, quality);
+}
+
+void compress_skybox(CookedSkybox& skybox, CompressionQuality quality) {
+    if (skybox.format != TexelFormat::RGBA8) return;
+    bool opaque = true;
+    for (const std::vector<MipLevel>& face : skybox.faces)
+        opaque = opaque && is_opaque(face);
+    skybox.format = opaque ? TexelFormat::BC1 : TexelFormat::BC3;
+    for (std::vector<MipLevel>& face : skybox.faces)
+        compress_levels_in_place(face, skybox.format, quality);
+}
+
 } // namespace orrery

@@ -15,8 +15,6 @@
 
 namespace orrery {
 
-enum class TexelFormat : uint8_t { RGBA8, BC1, BC3 };
-
 // How hard libsquish fits each block's two end-point colours. Range is the default: on the
 // course's phase-4 textures (21.6 MB of RGBA8 mip chains) it takes about 0.2 s against cluster
 // fit's 4.8-6.9 s (25-33× more, several times the rest of the compile) for 1.8-2.9 dB less
@@ -63,5 +61,13 @@ double compressed_psnr(const MipLevel& level, TexelFormat format, const uint8_t*
 // The whole chain in the format compressed_format_for picks.
 CompressedChain compress_chain(const std::vector<MipLevel>& levels,
                                CompressionQuality quality = CompressionQuality::Range);
+
+// A cooked texture's chain compressed in place (its levels' bytes become blocks, its format BC1
+// or BC3); a compressed one is left as it is.
+void compress_texture(CookedTexture& texture,
+                      CompressionQuality quality = CompressionQuality::Range);
+
+// The six faces compressed in place, in one format: BC1 when all six are opaque, else BC3.
+void compress_skybox(CookedSkybox& skybox, CompressionQuality quality = CompressionQuality::Range);
 
 } // namespace orrery
