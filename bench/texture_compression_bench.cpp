@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
         const std::string name = path.substr(path.find_last_of('/') + 1);
         const std::string size = std::to_string(base.width) + "x" + std::to_string(base.height);
         std::printf("%-28s %-10s %-4s %10zu %10zu %10.1f %9.2f %10.1f %9.2f\n", name.c_str(),
-                    size.c_str(), texel_format_name(range.format), raw, packed, range_ms,
+                    size.c_str(), texture_format_name(range.format), raw, packed, range_ms,
                     compressed_psnr(base, range.format, range.levels[0].bytes.data()), cluster_ms,
                     compressed_psnr(base, cluster.format, cluster.levels[0].bytes.data()));
     }

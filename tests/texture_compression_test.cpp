@@ -44,18 +44,18 @@ std::vector<MipLevel> gradient_chain(uint32_t width, uint32_t height, uint8_t al
 }
 
 TEST(TextureCompression, LevelSizesRoundUpToWholeBlocks) {
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 1, 1), 8u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC3, 1, 1), 16u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 2, 2), 8u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC3, 2, 1), 16u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 4, 4), 8u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 5, 4), 16u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 3, 5), 16u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC3, 3, 5), 32u);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 1000, 600), 250u * 150 * 8);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC3, 1000, 600), 250u * 150 * 16);
-    EXPECT_EQ(level_byte_size(TexelFormat::BC1, 1001, 601), 251u * 151 * 8);
-    EXPECT_EQ(level_byte_size(TexelFormat::RGBA8, 3, 5), 60u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 1, 1), 8u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC3, 1, 1), 16u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 2, 2), 8u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC3, 2, 1), 16u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 4, 4), 8u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 5, 4), 16u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 3, 5), 16u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC3, 3, 5), 32u);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 1000, 600), 250u * 150 * 8);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC3, 1000, 600), 250u * 150 * 16);
+    EXPECT_EQ(level_byte_size(TextureFormat::BC1, 1001, 601), 251u * 151 * 8);
+    EXPECT_EQ(level_byte_size(TextureFormat::RGBA8, 3, 5), 60u);
 }
 
 TEST(TextureCompression, EveryLevelOfAnOddChainHasItsSize) {
@@ -76,19 +76,19 @@ TEST(TextureCompression, EveryLevelOfAnOddChainHasItsSize) {
 
 TEST(TextureCompression, OpaqueIsBc1AndAnyAlphaIsBc3) {
     std::vector<MipLevel> levels = gradient_chain(64, 32);
-    EXPECT_EQ(compressed_format_for(levels), TexelFormat::BC1);
-    EXPECT_EQ(compress_chain(levels).format, TexelFormat::BC1);
+    EXPECT_EQ(compressed_format_for(levels), TextureFormat::BC1);
+    EXPECT_EQ(compress_chain(levels).format, TextureFormat::BC1);
 
     levels[0].rgba[4 * 100 + 3] = 254; // one texel of the base, barely translucent
-    EXPECT_EQ(compressed_format_for(levels), TexelFormat::BC3);
+    EXPECT_EQ(compressed_format_for(levels), TextureFormat::BC3);
     const CompressedChain chain = compress_chain(levels);
-    EXPECT_EQ(chain.format, TexelFormat::BC3);
+    EXPECT_EQ(chain.format, TextureFormat::BC3);
     EXPECT_EQ(chain.levels[0].bytes.size(), 16u * 8 * 16);
 
     std::vector<MipLevel> small = gradient_chain(8, 8);
     small.back().rgba[3] = 0; // only the 1×1 level
-    EXPECT_EQ(compressed_format_for(small), TexelFormat::BC3);
-    EXPECT_EQ(compressed_format_for(gradient_chain(8, 8, 128)), TexelFormat::BC3);
+    EXPECT_EQ(compressed_format_for(small), TextureFormat::BC3);
+    EXPECT_EQ(compressed_format_for(gradient_chain(8, 8, 128)), TextureFormat::BC3);
 }
 
 TEST(TextureCompression, OutputIsRepeatable) {
@@ -118,8 +118,8 @@ TEST(TextureCompression, BlockRowsFollowTheStoredRowOrder) {
             p[2] = y < 4 ? 0 : 255;
             p[3] = 255;
         }
-    std::vector<uint8_t> blocks(level_byte_size(TexelFormat::BC1, 8, 8));
-    compress_level(level, TexelFormat::BC1, CompressionQuality::Range, blocks.data());
+    std::vector<uint8_t> blocks(level_byte_size(TextureFormat::BC1, 8, 8));
+    compress_level(level, TextureFormat::BC1, CompressionQuality::Range, blocks.data());
     uint8_t texels[16 * 4];
     squish::Decompress(texels, blocks.data(), squish::kDxt1); // block (0, 0)
     EXPECT_GT(texels[0], 240);
@@ -141,7 +141,7 @@ TEST(TextureCompression, GradientDecodesClose) {
             for (size_t i = 0; i < levels.size() && levels[i].height >= 16; ++i)
                 EXPECT_GT(compressed_psnr(levels[i], chain.format, chain.levels[i].bytes.data()),
                           kGradientPsnr)
-                    << texel_format_name(chain.format) << " level " << i;
+                    << texture_format_name(chain.format) << " level " << i;
         }
     }
 }
@@ -150,9 +150,10 @@ TEST(TextureCompression, CookedTextureAndSkyboxCompressInPlace) {
     CookedTexture texture;
     texture.levels = gradient_chain(40, 24);
     compress_texture(texture);
-    EXPECT_EQ(texture.format, TexelFormat::BC1);
+    EXPECT_EQ(texture.format, TextureFormat::BC1);
     for (const MipLevel& level : texture.levels)
-        EXPECT_EQ(level.rgba.size(), level_byte_size(TexelFormat::BC1, level.width, level.height));
+        EXPECT_EQ(level.rgba.size(),
+                  level_byte_size(TextureFormat::BC1, level.width, level.height));
     const std::vector<uint8_t> once = texture.levels[0].rgba;
     compress_texture(texture); // already compressed: unchanged
     EXPECT_EQ(texture.levels[0].rgba, once);
@@ -162,11 +163,11 @@ TEST(TextureCompression, CookedTextureAndSkyboxCompressInPlace) {
         face = gradient_chain(16, 16);
     CookedSkybox translucent = sky;
     compress_skybox(sky);
-    EXPECT_EQ(sky.format, TexelFormat::BC1);
+    EXPECT_EQ(sky.format, TextureFormat::BC1);
     EXPECT_EQ(sky.face_size(), 16u);
     translucent.faces[5][0].rgba[3] = 7; // one texel of one face: all six BC3
     compress_skybox(translucent);
-    EXPECT_EQ(translucent.format, TexelFormat::BC3);
+    EXPECT_EQ(translucent.format, TextureFormat::BC3);
     for (const auto& face : translucent.faces) {
         ASSERT_EQ(face.size(), 5u);
         EXPECT_EQ(face[0].rgba.size(), 16u * 16);
@@ -182,7 +183,7 @@ TEST(TextureCompression, CourseTexturesDecodeClose) {
         const CookedTexture texture = cook_texture(kPhase4 + "/" + name, error);
         ASSERT_FALSE(texture.levels.empty()) << name << ": " << error;
         const CompressedChain chain = compress_chain(texture.levels);
-        EXPECT_EQ(chain.format, TexelFormat::BC1) << name;
+        EXPECT_EQ(chain.format, TextureFormat::BC1) << name;
         EXPECT_GT(compressed_psnr(texture.levels[0], chain.format, chain.levels[0].bytes.data()),
                   kCoursePsnr)
             << name;

@@ -35,22 +35,20 @@ struct Material {
     bool operator==(const Material& o) const;
 };
 
-// How a level's bytes hold its texels: RGBA8 as cooked, or S3TC blocks once compressed
-// (cook/texture_compression.h: BC1 for opaque chains, BC3 with alpha).
-enum class TexelFormat : uint8_t { RGBA8, BC1, BC3 };
-
 struct MipLevel {
     uint32_t width = 0;
     uint32_t height = 0;
-    // Rows bottom-up. RGBA8 texels, or, in a compressed chain, the level's 4×4 blocks in the
-    // same row order (the first block row is the first four rows).
-    std::vector<uint8_t> rgba;
+    std::vector<uint8_t> rgba; // rows bottom-up; in the texture's format (RGBA8 unless cooked)
 };
+
+// How a cooked texture's levels hold their texels (schema/orrery.fbs TextureFormat): RGBA8 as
+// cooked, or S3TC 4×4 blocks in the rows' order once compressed (cook/texture_compression.h).
+enum class TextureFormat : uint8_t { RGBA8 = 0, BC1 = 1, BC3 = 2 };
 
 struct CookedTexture {
     std::vector<MipLevel> levels; // full chain, largest first, down to 1×1
     int line = 0;                 // the first <texture> that named it
-    TexelFormat format = TexelFormat::RGBA8;
+    TextureFormat format = TextureFormat::RGBA8;
 };
 
 enum class SkyboxLayout { Faces, Equirectangular, HorizontalCross, VerticalCross };
@@ -64,7 +62,7 @@ struct CookedSkybox {
     SkyboxLayout layout = SkyboxLayout::Faces;
     std::vector<std::string> sources; // the files as written: six faces or one
     int line = 0;
-    TexelFormat format = TexelFormat::RGBA8; // of every face's levels
+    TextureFormat format = TextureFormat::RGBA8;
     uint32_t face_size() const { return faces[0].empty() ? 0 : faces[0][0].width; }
 };
 

@@ -8,8 +8,8 @@
 namespace orrery {
 namespace {
 
-int squish_flags(TexelFormat format, CompressionQuality quality) {
-    const int kind = format == TexelFormat::BC1 ? squish::kDxt1 : squish::kDxt5;
+int squish_flags(TextureFormat format, CompressionQuality quality) {
+    const int kind = format == TextureFormat::BC1 ? squish::kDxt1 : squish::kDxt5;
     const int fit =
         quality == CompressionQuality::Range ? squish::kColourRangeFit : squish::kColourClusterFit;
     return kind | fit;
@@ -17,22 +17,22 @@ int squish_flags(TexelFormat format, CompressionQuality quality) {
 
 } // namespace
 
-const char* texel_format_name(TexelFormat format) {
+const char* texture_format_name(TextureFormat format) {
     switch (format) {
-    case TexelFormat::RGBA8:
+    case TextureFormat::RGBA8:
         return "RGBA8";
-    case TexelFormat::BC1:
+    case TextureFormat::BC1:
         return "BC1";
-    case TexelFormat::BC3:
+    case TextureFormat::BC3:
         return "BC3";
     }
     return "?";
 }
 
-size_t level_byte_size(TexelFormat format, uint32_t width, uint32_t height) {
-    if (format == TexelFormat::RGBA8) return size_t(width) * height * 4;
+size_t level_byte_size(TextureFormat format, uint32_t width, uint32_t height) {
+    if (format == TextureFormat::RGBA8) return size_t(width) * height * 4;
     const size_t blocks = size_t((width + 3) / 4) * ((height + 3) / 4);
-    return blocks * (format == TexelFormat::BC1 ? 8 : 16);
+    return blocks * (format == TextureFormat::BC1 ? 8 : 16);
 }
 
 bool is_opaque(const std::vector<MipLevel>& levels) {
@@ -42,11 +42,11 @@ bool is_opaque(const std::vector<MipLevel>& levels) {
     return true;
 }
 
-TexelFormat compressed_format_for(const std::vector<MipLevel>& levels) {
-    return is_opaque(levels) ? TexelFormat::BC1 : TexelFormat::BC3;
+TextureFormat compressed_format_for(const std::vector<MipLevel>& levels) {
+    return is_opaque(levels) ? TextureFormat::BC1 : TextureFormat::BC3;
 }
 
-void compress_level(const MipLevel& level, TexelFormat format, CompressionQuality quality,
+void compress_level(const MipLevel& level, TextureFormat format, CompressionQuality quality,
                     uint8_t* out) {
     // Each block is fitted on its own (libsquish may spread the blocks over threads), from the
     // texels alone: the same input gives the same bytes. Blocks past the right or top edge of
@@ -55,12 +55,12 @@ void compress_level(const MipLevel& level, TexelFormat format, CompressionQualit
                           static_cast<int>(level.height), out, squish_flags(format, quality));
 }
 
-double compressed_psnr(const MipLevel& level, TexelFormat format, const uint8_t* blocks) {
+double compressed_psnr(const MipLevel& level, TextureFormat format, const uint8_t* blocks) {
     std::vector<uint8_t> decoded(level.rgba.size());
     squish::DecompressImage(decoded.data(), static_cast<int>(level.width),
                             static_cast<int>(level.height), blocks,
-                            format == TexelFormat::BC1 ? squish::kDxt1 : squish::kDxt5);
-    const int channels = format == TexelFormat::BC1 ? 3 : 4;
+                            format == TextureFormat::BC1 ? squish::kDxt1 : squish::kDxt5);
+    const int channels = format == TextureFormat::BC1 ? 3 : 4;
     double squared = 0.0;
     for (size_t i = 0; i < decoded.size(); i += 4)
         for (int c = 0; c < channels; ++c) {
@@ -88,7 +88,7 @@ CompressedChain compress_chain(const std::vector<MipLevel>& levels, CompressionQ
 
 namespace {
 
-void compress_levels_in_place(std::vector<MipLevel>& levels, TexelFormat format,
+void compress_levels_in_place(std::vector<MipLevel>& levels, TextureFormat format,
                               CompressionQuality quality) {
     for (MipLevel& level : levels) {
         std::vector<uint8_t> blocks(level_byte_size(format, level.width, level.height));
@@ -100,17 +100,17 @@ void compress_levels_in_place(std::vector<MipLevel>& levels, TexelFormat format,
 } // namespace
 
 void compress_texture(CookedTexture& texture, CompressionQuality quality) {
-    if (texture.format != TexelFormat::RGBA8) return;
+    if (texture.format != TextureFormat::RGBA8) return;
     texture.format = compressed_format_for(texture.levels);
     compress_levels_in_place(texture.levels, texture.format, quality);
 }
 
 void compress_skybox(CookedSkybox& skybox, CompressionQuality quality) {
-    if (skybox.format != TexelFormat::RGBA8) return;
+    if (skybox.format != TextureFormat::RGBA8) return;
     bool opaque = true;
     for (const std::vector<MipLevel>& face : skybox.faces)
         opaque = opaque && is_opaque(face);
-    skybox.format = opaque ? TexelFormat::BC1 : TexelFormat::BC3;
+    skybox.format = opaque ? TextureFormat::BC1 : TextureFormat::BC3;
     for (std::vector<MipLevel>& face : skybox.faces)
         compress_levels_in_place(face, skybox.format, quality);
 }

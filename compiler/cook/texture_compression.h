@@ -26,21 +26,21 @@ enum class CompressionQuality : uint8_t {
 };
 
 // "BC1", "BC3", "RGBA8".
-const char* texel_format_name(TexelFormat format);
+const char* texture_format_name(TextureFormat format);
 
 // Bytes in one level of `format` at width×height: ceil(w/4)·ceil(h/4) blocks of 8 (BC1) or
 // 16 (BC3) bytes, so 1×1 and 2×2 are one block; w·h·4 for RGBA8.
-size_t level_byte_size(TexelFormat format, uint32_t width, uint32_t height);
+size_t level_byte_size(TextureFormat format, uint32_t width, uint32_t height);
 
 // True when every texel of every level has alpha 255.
 bool is_opaque(const std::vector<MipLevel>& levels);
 
 // BC1 for an opaque chain, BC3 otherwise.
-TexelFormat compressed_format_for(const std::vector<MipLevel>& levels);
+TextureFormat compressed_format_for(const std::vector<MipLevel>& levels);
 
 // Compresses one level into `out`, which holds level_byte_size(format, width, height) bytes.
 // `format` is BC1 or BC3.
-void compress_level(const MipLevel& level, TexelFormat format, CompressionQuality quality,
+void compress_level(const MipLevel& level, TextureFormat format, CompressionQuality quality,
                     uint8_t* out);
 
 struct CompressedLevel {
@@ -50,13 +50,13 @@ struct CompressedLevel {
 };
 
 struct CompressedChain {
-    TexelFormat format = TexelFormat::BC1;
+    TextureFormat format = TextureFormat::BC1;
     std::vector<CompressedLevel> levels; // as the input's, largest first
 };
 
 // How close `blocks` (one level of `format`, BC1 or BC3) decode to `level`: the PSNR in dB of
 // the channels the format carries (RGB for BC1, RGBA for BC3) over 255; infinity when exact.
-double compressed_psnr(const MipLevel& level, TexelFormat format, const uint8_t* blocks);
+double compressed_psnr(const MipLevel& level, TextureFormat format, const uint8_t* blocks);
 
 // The whole chain in the format compressed_format_for picks.
 CompressedChain compress_chain(const std::vector<MipLevel>& levels,
