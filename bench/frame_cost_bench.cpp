@@ -99,7 +99,7 @@ void time_frames(benchmark::State& state, const orrery::Blob* blob, int items_pe
         return;
     }
     std::string error;
-    std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(*blob->scene, error);
+    std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(blob->view, error);
     if (!renderer) {
         state.SkipWithError(error.c_str());
         return;
@@ -217,7 +217,7 @@ void BM_OffScreenGridFrame(benchmark::State& state) {
     std::string error;
     double gpu = 0, drawn = 0, total = 0;
     for (auto _ : state) {
-        std::optional<orrery::BenchResult> r = orrery::bench_frames(*blob->scene, request, error);
+        std::optional<orrery::BenchResult> r = orrery::bench_frames(blob->view, request, error);
         if (!r) {
             state.SkipWithError(error.c_str());
             return;
@@ -256,7 +256,7 @@ void BM_MapAndVerifySphere1024(benchmark::State& state) {
     std::string error;
     for (auto _ : state)
         benchmark::DoNotOptimize(orrery::load_blob(path, error));
-    state.SetBytesProcessed(state.iterations() * int64_t(blob->scene->indices()->size()) * 4);
+    state.SetBytesProcessed(state.iterations() * int64_t(blob->view.indices.bytes()));
 }
 BENCHMARK(BM_MapAndVerifySphere1024)->Unit(benchmark::kMillisecond);
 
@@ -268,7 +268,7 @@ void BM_VerifySphere1024(benchmark::State& state) {
     }
     for (auto _ : state)
         benchmark::DoNotOptimize(orrery::verify_blob(blob->file.data(), blob->file.size()));
-    state.SetBytesProcessed(state.iterations() * int64_t(blob->scene->indices()->size()) * 4);
+    state.SetBytesProcessed(state.iterations() * int64_t(blob->view.indices.bytes()));
 }
 BENCHMARK(BM_VerifySphere1024)->Unit(benchmark::kMillisecond);
 

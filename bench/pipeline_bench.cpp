@@ -106,7 +106,7 @@ void BM_LoadAndUploadSolarSystem(benchmark::State& state) {
     }
     for (auto _ : state) {
         std::optional<orrery::Blob> blob = orrery::load_blob(solar_system_blob(), error);
-        std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(*blob->scene, error);
+        std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(blob->view, error);
         glFinish();
     }
 }
@@ -120,7 +120,7 @@ void BM_FrameSolarSystem(benchmark::State& state) {
     std::optional<orrery::Blob> blob =
         context ? orrery::load_blob(solar_system_blob(), error) : std::nullopt;
     std::unique_ptr<orrery::Renderer> renderer =
-        blob ? orrery::Renderer::create(*blob->scene, error) : nullptr;
+        blob ? orrery::Renderer::create(blob->view, error) : nullptr;
     if (!renderer) {
         state.SkipWithError(error.c_str());
         return;

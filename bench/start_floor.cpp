@@ -129,10 +129,10 @@ int measure_copy_and_draw(const char* path, int width, int height) {
     const Clock::time_point start = Clock::now();
     GLuint buffers[2] = {0, 0};
     glCreateBuffers(2, buffers);
-    glNamedBufferStorage(buffers[0], GLsizeiptr(s.vertices()->size() * sizeof(orrery::fb::Vertex)),
-                         s.vertices()->Data(), 0);
-    glNamedBufferStorage(buffers[1], GLsizeiptr(s.indices()->size() * sizeof(uint32_t)),
-                         s.indices()->Data(), 0);
+    glNamedBufferStorage(buffers[0], GLsizeiptr(blob->view.vertices.bytes()),
+                         blob->view.vertices.data, 0);
+    glNamedBufferStorage(buffers[1], GLsizeiptr(blob->view.indices.bytes()),
+                         blob->view.indices.data, 0);
     glFinish();
     const Clock::time_point copied = Clock::now();
 
@@ -252,7 +252,7 @@ int main(int argc, char** argv) {
                 map_verify, map_verify > 0 ? 1880.0 / map_verify : 0.0);
     std::string error;
     if (std::optional<orrery::Blob> b = orrery::load_blob(blob, error)) {
-        const double bytes = double(b->scene->indices()->size()) * sizeof(uint32_t);
+        const double bytes = double(b->view.indices.bytes());
         const double verify = median(full["verify"]);
         std::printf("indices: %.1f MB, verify %.2f ms: checked at %.1f GB/s or faster\n",
                     bytes / 1e6, verify, verify > 0 ? bytes / verify / 1e6 : 0.0);

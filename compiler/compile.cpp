@@ -78,8 +78,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     out.bounds = world.bounds;
     out.camera = frame_camera(scene.camera, world.bounds, world.valid);
     const Pipeline pipeline = scene.lights.empty() ? Pipeline::Wireframe : Pipeline::Lit;
-    out.commands =
-        build_command_list(std::move(draws), out.geometry.meshes, out.materials, pipeline);
+    out.commands = build_command_list(std::move(draws), out.geometry.meshes, out.geometry.chunks,
+                                      out.materials, pipeline);
 
     clock.mark("frame camera, build command list");
     std::string error;

@@ -35,7 +35,7 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
     }
     if (stages) stages->mark("context");
     std::optional<orrery::RenderResult> result =
-        orrery::render_image(*blob.scene, request, error, stages);
+        orrery::render_image(blob.view, request, error, stages);
     if (!result) {
         std::cerr << input << ": error: " << error << "\n";
         return orrery::kExitBadInput;
@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
             return orrery::kExitBadInput;
         }
         std::optional<orrery::BenchResult> result =
-            orrery::bench_frames(*blob->scene, bench_request, error);
+            orrery::bench_frames(blob->view, bench_request, error);
         if (!result) {
             std::cerr << input << ": error: " << error << "\n";
             return orrery::kExitBadInput;

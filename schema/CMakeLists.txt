@@ -12,7 +12,8 @@ add_custom_target(orrery_schema_generate DEPENDS ${_generated})
 
 add_library(orrery_schema INTERFACE)
 add_dependencies(orrery_schema orrery_schema_generate)
-target_include_directories(orrery_schema INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_include_directories(orrery_schema INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/include
+                                                   ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_schema INTERFACE flatbuffers::flatbuffers)
 
 # orrery_animation: the meaning of the blob's animation ops, linked by compiler and runtime.

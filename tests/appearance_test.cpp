@@ -102,6 +102,7 @@ struct Compiled {
     CompileResult result;
     std::optional<Blob> blob;
     const fb::Scene& scene() const { return *blob->scene; }
+    const BlobView& view() const { return blob->view; }
 };
 
 // Compiles `xml` as dir/scene.xml and, when that succeeds, maps the blob back.
@@ -149,10 +150,10 @@ struct Level {
     }
 };
 
-Level level_of(const fb::Scene& scene, uint32_t texture, uint32_t level) {
-    const fb::Texture* t = scene.textures()->Get(texture);
-    const fb::TextureLevel* l = scene.texture_levels()->Get(t->first_level() + level);
-    return {l->width(), l->height(), scene.texels()->data() + l->offset()};
+Level level_of(const BlobView& blob, uint32_t texture, uint32_t level) {
+    const fb::Texture* t = blob.scene->textures()->Get(texture);
+    const fb::TextureLevel* l = blob.scene->texture_levels()->Get(t->first_level() + level);
+    return {l->width(), l->height(), blob.texels.data + l->offset()};
 }
 
 bool same(Rgba a, Rgba b) {
@@ -194,7 +195,7 @@ TEST(AppearTextures, OnePerDistinctImage) {
                               kOneLight));
     ASSERT_COMPILED(two);
     ASSERT_EQ(two->scene().textures()->size(), 2u);
-    EXPECT_EQ(level_of(two->scene(), 1, 0).width, 8u);
+    EXPECT_EQ(level_of(two->view(), 1, 0).width, 8u);
     // The texture records the first <texture> that named it (line 5 and 6: one model a line).
     EXPECT_EQ(two->scene().textures()->Get(0)->source_line(), 5u);
     EXPECT_EQ(two->scene().textures()->Get(1)->source_line(), 6u);
@@ -230,7 +231,7 @@ TEST(AppearTextures, FullMipChain) {
             scene.texture_levels()->Get(scene.textures()->Get(0)->first_level() + count - 1);
         EXPECT_EQ(last->width(), 1u);
         EXPECT_EQ(last->height(), 1u);
-        EXPECT_EQ(scene.texels()->size(), offset);
+        EXPECT_EQ(c->view().texels.size, offset);
     }
 }
 
@@ -241,7 +242,7 @@ TEST(AppearTextures, TexelsBottomUp) {
     std::unique_ptr<Compiled> c =
         compile_in(dir, world(model_xml("plane_1_1.3d", texture_xml("t.png")), kOneLight));
     ASSERT_COMPILED(c);
-    const Level base = level_of(c->scene(), 0, 0);
+    const Level base = level_of(c->view(), 0, 0);
     ASSERT_EQ(base.width, 3u);
     ASSERT_EQ(base.height, 5u);
     // The source's top-left pixel is the first texel of the last row.
@@ -293,14 +294,14 @@ TEST(AppearTextures, BoxFilterOfLevelOne) {
     ASSERT_COMPILED(c);
     ASSERT_EQ(c->scene().textures()->size(), 2u);
 
-    const Level two1 = level_of(c->scene(), 0, 1);
+    const Level two1 = level_of(c->view(), 0, 1);
     ASSERT_EQ(two1.width, 1u);
     // (10 + 20 + 30 + 41 + 2) / 4 = 25, (0 + 1 + 2 + 4 + 2) / 4 = 2, (510 + 2) / 4 = 128,
     // (255·3 + 251 + 2) / 4 = 254.
     EXPECT_TRUE(same(two1.at(0, 0), {25, 2, 128, 254})) << str(two1.at(0, 0));
     EXPECT_TRUE(same(two1.at(0, 0), box_filter(two)[0]));
 
-    const Level four1 = level_of(c->scene(), 1, 1);
+    const Level four1 = level_of(c->view(), 1, 1);
     ASSERT_EQ(four1.width, 2u);
     ASSERT_EQ(four1.height, 2u);
     const std::vector<Rgba> expected = box_filter(four);
@@ -313,7 +314,7 @@ TEST(AppearTextures, BoxFilterOfLevelOne) {
     // Pixels 8, 9, 12, 13: r = 16·(8 + 9 + 12 + 13) / 4 = 168.
     EXPECT_EQ(four1.at(0, 0).r, 168);
     // Level 2 (1×1) is the box filter of level 1.
-    const Level four2 = level_of(c->scene(), 1, 2);
+    const Level four2 = level_of(c->view(), 1, 2);
     ASSERT_EQ(four2.width, 1u);
     int r = 0;
     for (const Rgba& e : expected)
@@ -335,7 +336,7 @@ TEST(AppearTextures, PngBmpAndTgaDecodeAlike) {
     ASSERT_COMPILED(c);
     ASSERT_EQ(c->scene().textures()->size(), 3u) << "three files with different bytes";
     for (uint32_t t = 0; t < 3; ++t) {
-        const Level l = level_of(c->scene(), t, 0);
+        const Level l = level_of(c->view(), t, 0);
         ASSERT_EQ(l.width, 6u);
         ASSERT_EQ(l.height, 4u);
         for (uint32_t y = 0; y < 4; ++y)
@@ -558,7 +559,7 @@ class AppearRender : public ::testing::Test {
         request.height = height;
         request.shading = shading;
         std::string error;
-        std::optional<RenderResult> result = render_image(compiled_->scene(), request, error);
+        std::optional<RenderResult> result = render_image(compiled_->view(), request, error);
         if (!result) {
             ADD_FAILURE() << name << ": " << error;
             return std::nullopt;
@@ -725,7 +726,7 @@ TEST_F(AppearRender, TextureQuadrantsOnThePlane) {
     request.height = 200;
     request.shading = Shading::Fragment;
     std::string error;
-    std::optional<RenderResult> result = render_image(compiled_->scene(), request, error);
+    std::optional<RenderResult> result = render_image(compiled_->view(), request, error);
     ASSERT_TRUE(result) << error;
     images_.push_back(result->image);
     const Image& image = result->image;

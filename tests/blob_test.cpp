@@ -1,6 +1,7 @@
 // The blob: compile_scene's output read back through the runtime's loader, and the loader's
 // refusal of blobs that are truncated, corrupted or inconsistent.
 #include "blob/blob.h"
+#include "blob_layout.h"
 #include "compile.h"
 #include "geometry/model_file.h"
 #include "geometry/primitives.h"
@@ -84,6 +85,15 @@ class AlignedBytes {
 std::string verify(const std::vector<uint8_t>& bytes) {
     AlignedBytes aligned(bytes);
     return verify_blob(aligned.data(), aligned.size());
+}
+
+// The parts of a compiled blob (its bytes must outlive the view), failing the test if it does
+// not verify.
+BlobView view_of(const std::vector<uint8_t>& bytes) {
+    std::string error;
+    std::optional<BlobView> view = view_blob(bytes.data(), bytes.size(), error);
+    EXPECT_TRUE(view) << error;
+    return view ? *view : BlobView{};
 }
 
 // What `fn` returned, run in a child process so that a crash fails one check instead of ending
@@ -179,10 +189,11 @@ std::vector<Triangle> triangles_of(const Mesh& mesh) {
     return out;
 }
 
-std::vector<Triangle> triangles_of(const fb::Scene& s, const fb::Mesh& m) {
+// A Float32 mesh's triangles, from a verified blob's sections.
+std::vector<Triangle> triangles_of(const BlobView& v, const fb::Mesh& m) {
     std::vector<Triangle> out;
     auto vertex = [&](uint32_t k) {
-        return key_of(*s.vertices()->Get(m.base_vertex() + s.indices()->Get(m.first_index() + k)));
+        return key_of(v.vertices[m.base_vertex() + v.indices[m.first_index() + k]]);
     };
     for (uint32_t k = 0; k + 2 < m.index_count(); k += 3)
         out.push_back(canonical({vertex(k), vertex(k + 1), vertex(k + 2)}));
@@ -273,10 +284,19 @@ TEST_F(CompiledBlob, Meshes) {
         first_index += m.index_count();
         base_vertex += m.vertex_count();
         // The same triangles as the tessellation, whatever order the packer chose.
-        EXPECT_TRUE(triangles_of(*scene_, m) == triangles_of(expected[i])) << "mesh " << i;
+        EXPECT_TRUE(triangles_of(blob_->view, m) == triangles_of(expected[i])) << "mesh " << i;
+        EXPECT_EQ(m.format(), fb::VertexFormat::Float32) << "mesh " << i;
+        ASSERT_EQ(m.chunk_count(), 1u) << "mesh " << i;
+        const fb::MeshChunk& chunk = *scene_->mesh_chunks()->Get(m.first_chunk());
+        EXPECT_EQ(chunk.first_index(), m.first_index()) << "mesh " << i;
+        EXPECT_EQ(chunk.index_count(), m.index_count()) << "mesh " << i;
+        EXPECT_EQ(chunk.base_vertex(), m.base_vertex()) << "mesh " << i;
+        EXPECT_EQ(chunk.vertex_count(), m.vertex_count()) << "mesh " << i;
     }
-    EXPECT_EQ(scene_->indices()->size(), first_index);
-    EXPECT_EQ(scene_->vertices()->size(), base_vertex);
+    EXPECT_EQ(blob_->view.indices.size, first_index);
+    EXPECT_EQ(blob_->view.vertices.size, base_vertex);
+    EXPECT_EQ(blob_->view.quantized_vertices.size, 0u);
+    EXPECT_EQ(blob_->view.indices16.size, 0u);
     // Bounds of the positions, in model space.
     for (uint32_t i = 0; i < 3; ++i) {
         const Bounds b = mesh_bounds(expected[i]);
@@ -291,12 +311,13 @@ TEST_F(CompiledBlob, Meshes) {
 
 TEST_F(CompiledBlob, MatchesCompiledScene) {
     const CompiledScene& s = compiled_.result.scene;
-    ASSERT_EQ(scene_->vertices()->size(), s.geometry.vertices.size());
+    const BlobView& v = blob_->view;
+    ASSERT_EQ(v.vertices.size, s.geometry.vertices.size());
     for (uint32_t i = 0; i < s.geometry.vertices.size(); ++i)
-        ASSERT_EQ(key_of(*scene_->vertices()->Get(i)), key_of(s.geometry.vertices[i])) << i;
-    ASSERT_EQ(scene_->indices()->size(), s.geometry.indices.size());
-    EXPECT_TRUE(std::equal(s.geometry.indices.begin(), s.geometry.indices.end(),
-                           scene_->indices()->begin()));
+        ASSERT_EQ(key_of(v.vertices[i]), key_of(s.geometry.vertices[i])) << i;
+    ASSERT_EQ(v.indices.size, s.geometry.indices.size());
+    EXPECT_TRUE(
+        std::equal(s.geometry.indices.begin(), s.geometry.indices.end(), v.indices.begin()));
     EXPECT_EQ(compiled_.result.inputs.size(), 1u); // course names read no files
 }
 
@@ -349,9 +370,36 @@ TEST_F(CompiledBlob, DrawsCommandsAndBatches) {
 TEST_F(CompiledBlob, GpuArraysAligned) {
     const uint8_t* base = blob_->file.data();
     auto offset = [&](const void* p) { return static_cast<const uint8_t*>(p) - base; };
-    EXPECT_EQ(offset(scene_->vertices()->Data()) % 16, 0);
-    EXPECT_EQ(offset(scene_->indices()->Data()) % 16, 0);
+    EXPECT_EQ(offset(blob_->view.vertices.data) % 64, 0);
+    EXPECT_EQ(offset(blob_->view.indices.data) % 64, 0);
+    EXPECT_EQ(offset(blob_->view.texels.data) % 64, 0);
     EXPECT_EQ(offset(scene_->commands()->Data()) % 16, 0);
+}
+
+// The file is the size-prefixed FlatBuffer, then the sections from the next 64-byte boundary,
+// each where lay_out_sections puts it: the writer and blob_layout.h agree.
+TEST_F(CompiledBlob, SectionsFollowTheFlatBuffer) {
+    const std::vector<uint8_t>& bytes = compiled_.result.blob;
+    uint32_t prefix = 0;
+    std::memcpy(&prefix, bytes.data(), 4);
+    const uint64_t base = blob_layout::section_base(prefix);
+    EXPECT_EQ(base % 64, 0u);
+    EXPECT_GE(base, 4u + prefix);
+    const uint64_t sizes[] = {scene_->vertices()->size(), scene_->indices()->size(),
+                              scene_->quantized_vertices()->size(), scene_->indices16()->size(),
+                              scene_->texels()->size()};
+    uint64_t offsets[5];
+    const uint64_t end = blob_layout::lay_out_sections(sizes, 5, offsets);
+    EXPECT_EQ(offsets[0], 0u);
+    EXPECT_EQ(scene_->vertices()->offset(), offsets[0]);
+    EXPECT_EQ(scene_->indices()->offset(), offsets[1]);
+    EXPECT_EQ(scene_->quantized_vertices()->offset(), offsets[2]);
+    EXPECT_EQ(scene_->indices16()->offset(), offsets[3]);
+    EXPECT_EQ(scene_->texels()->offset(), offsets[4]);
+    EXPECT_EQ(bytes.size(), base + end);
+    // The padding between the FlatBuffer and the sections is zero.
+    for (uint64_t k = 4 + prefix; k < base; ++k)
+        ASSERT_EQ(bytes[k], 0) << k;
 }
 
 // The alignment holds whatever the sizes before and after the arrays are.
@@ -365,12 +413,13 @@ TEST(Blob, GpuArraysAlignedForManyScenes) {
         Compiled c =
             compile_text(dir, "<world><group><models>" + list + "</models></group></world>");
         ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
-        const fb::Scene* s = fb::GetScene(c.result.blob.data());
+        const BlobView v = view_of(c.result.blob);
+        ASSERT_TRUE(v.scene) << list;
         const uint8_t* base = c.result.blob.data();
         auto offset = [&](const void* p) { return static_cast<const uint8_t*>(p) - base; };
-        EXPECT_EQ(offset(s->vertices()->Data()) % 16, 0) << list;
-        EXPECT_EQ(offset(s->indices()->Data()) % 16, 0) << list;
-        EXPECT_EQ(offset(s->commands()->Data()) % 16, 0) << list;
+        EXPECT_EQ(offset(v.vertices.data) % 64, 0) << list;
+        EXPECT_EQ(offset(v.indices.data) % 64, 0) << list;
+        EXPECT_EQ(offset(v.scene->commands()->Data()) % 16, 0) << list;
         EXPECT_EQ(verify(c.result.blob), "") << list;
     }
 }
@@ -384,9 +433,9 @@ TEST(Blob, IdenticalCourseNamesStoredOnce) {
     <group><models><model file="sphere_1_10_10.3d" /></models></group>
 </world>)");
     ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
-    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    const fb::Scene* s = fb::GetSizePrefixedScene(c.result.blob.data());
     ASSERT_EQ(s->meshes()->size(), 1u);
-    EXPECT_EQ(s->vertices()->size(), 119u);
+    EXPECT_EQ(view_of(c.result.blob).vertices.size, 119u);
     ASSERT_EQ(s->draws()->size(), 2u);
     EXPECT_EQ(s->draws()->Get(0)->mesh(), 0u);
     EXPECT_EQ(s->draws()->Get(1)->mesh(), 0u);
@@ -401,7 +450,7 @@ TEST(Blob, EqualParametersSpelledDifferentlyStoredOnce) {
     <model file="sphere_1.5_10_10.3d" />
 </models></group></world>)");
     ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
-    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    const fb::Scene* s = fb::GetSizePrefixedScene(c.result.blob.data());
     EXPECT_EQ(s->meshes()->size(), 2u); // radius 1 once, radius 1.5 once
     ASSERT_EQ(s->draws()->size(), 3u);
     EXPECT_EQ(s->draws()->Get(0)->mesh(), s->draws()->Get(1)->mesh());
@@ -416,7 +465,7 @@ TEST(Blob, ReadsModelFileBesideScene) {
     <model file="./pointy.3d" />
 </models></group></world>)");
     ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
-    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    const fb::Scene* s = fb::GetSizePrefixedScene(c.result.blob.data());
     ASSERT_EQ(s->meshes()->size(), 1u); // one file, however it is named
     EXPECT_EQ(s->meshes()->Get(0)->vertex_count(), cone.vertices.size());
     EXPECT_EQ(s->meshes()->Get(0)->index_count(), cone.indices.size());
@@ -424,7 +473,8 @@ TEST(Blob, ReadsModelFileBesideScene) {
     ASSERT_EQ(c.result.inputs.size(), 2u);
     EXPECT_EQ(fs::path(c.result.inputs[1]).filename().string(), "pointy.3d");
     // Up to the normals parse_3d renormalises, the same triangles as the cone.
-    EXPECT_EQ(triangles_of(*s, *s->meshes()->Get(0)).size(), cone.indices.size() / 3);
+    EXPECT_EQ(triangles_of(view_of(c.result.blob), *s->meshes()->Get(0)).size(),
+              cone.indices.size() / 3);
 }
 
 TEST(Blob, FileBesideSceneWinsOverCourseName) {
@@ -434,7 +484,7 @@ TEST(Blob, FileBesideSceneWinsOverCourseName) {
     <model file="box_1_1.3d" />
 </models></group></world>)");
     ASSERT_FALSE(c.result.blob.empty()) << c.diagnostics.to_string();
-    const fb::Scene* s = fb::GetScene(c.result.blob.data());
+    const fb::Scene* s = fb::GetSizePrefixedScene(c.result.blob.data());
     ASSERT_EQ(s->meshes()->size(), 1u);
     EXPECT_EQ(s->meshes()->Get(0)->vertex_count(), 4u);
     EXPECT_EQ(s->meshes()->Get(0)->index_count(), 6u);
@@ -493,7 +543,7 @@ TEST_F(BadBlob, Truncated) {
         const std::string file = path("truncated.orb");
         write_bytes(file, bytes_, length);
         const std::string error = load_error(file);
-        if (length < 8)
+        if (length < 12)
             EXPECT_TRUE(contains(error, "not an Orrery blob")) << length << ": " << error;
         else
             EXPECT_TRUE(contains(error, "truncated or corrupted")) << length << ": " << error;
@@ -510,21 +560,31 @@ TEST_F(BadBlob, EveryTruncationRejected) {
 TEST_F(BadBlob, HugeRootOffset) {
     std::vector<uint8_t> bad = bytes_;
     const uint32_t huge = 0xFFFFFF00u;
-    std::memcpy(bad.data(), &huge, 4);
+    std::memcpy(bad.data() + 4, &huge, 4); // after the size prefix
     write_bytes(path("root.orb"), bad, bad.size());
     EXPECT_TRUE(contains(load_error(path("root.orb")), "truncated or corrupted"));
     // An offset that stays inside the buffer but points at no table.
     const uint32_t inside = 8;
-    std::memcpy(bad.data(), &inside, 4);
+    std::memcpy(bad.data() + 4, &inside, 4);
     EXPECT_NE(verify(bad), "");
+}
+
+TEST_F(BadBlob, SizePrefixPastTheFile) {
+    std::vector<uint8_t> bad = bytes_;
+    for (uint32_t prefix : {0xFFFFFFF0u, 0x7FFFFFFFu, static_cast<uint32_t>(bad.size())}) {
+        std::memcpy(bad.data(), &prefix, 4);
+        EXPECT_EQ(verify(bad),
+                  "the blob is truncated or corrupted (its FlatBuffer is longer than the file)")
+            << prefix;
+    }
 }
 
 TEST_F(BadBlob, HugeVectorLength) {
     AlignedBytes copy(bytes_);
-    const fb::Scene* s = fb::GetScene(copy.data());
+    const fb::Scene* s = fb::GetSizePrefixedScene(copy.data());
     // A vector's pointer is its 32-bit length, followed by the elements.
     for (const void* vector :
-         {static_cast<const void*>(s->indices()), static_cast<const void*>(s->vertices()),
+         {static_cast<const void*>(s->meshes()), static_cast<const void*>(s->nodes()),
           static_cast<const void*>(s->commands())}) {
         std::vector<uint8_t> bad = bytes_;
         const uint32_t huge = 0x7FFFFFF0u;
@@ -558,7 +618,7 @@ TEST_F(BadBlob, Directory) {
 
 TEST_F(BadBlob, WrongFormatVersion) {
     AlignedBytes copy(bytes_);
-    const fb::Scene* s = fb::GetScene(copy.data());
+    const fb::Scene* s = fb::GetSizePrefixedScene(copy.data());
     const uint8_t* field =
         reinterpret_cast<const flatbuffers::Table*>(s)->GetAddressOf(fb::Scene::VT_FORMAT_VERSION);
     ASSERT_NE(field, nullptr); // the writer forces defaults, so the field is stored
@@ -618,14 +678,16 @@ TEST_F(BadBlob, RandomByteFlipsNeverCrash) {
 // A FlatBuffers table may leave out any field (an older or foreign writer does): the loader
 // must refuse a blob without a section it reads, never read through the missing offset.
 TEST_F(BadBlob, EachSectionAbsent) {
-    const char* names[] = {"format_version", "generator", "window",         "camera",
-                           "vertices",       "indices",   "meshes",         "nodes",
-                           "materials",      "draws",     "commands",       "batches",
-                           "scene_bounds",   "anim_ops",  "matrices",       "curve_points",
-                           "lights",         "textures",  "texture_levels", "texels"};
-    // The root table's vtable: its size, the table's size, then one offset per field.
+    const char* names[] = {
+        "format_version",     "generator",    "window",   "camera",   "vertices",      "indices",
+        "quantized_vertices", "indices16",    "texels",   "meshes",   "mesh_chunks",   "nodes",
+        "materials",          "draws",        "commands", "batches",  "scene_bounds",  "anim_ops",
+        "matrices",           "curve_points", "lights",   "textures", "texture_levels"};
+    // The root table's vtable (after the size prefix): its size, the table's size, then one
+    // offset per field.
     uint32_t root;
-    std::memcpy(&root, bytes_.data(), 4);
+    std::memcpy(&root, bytes_.data() + 4, 4);
+    root += 4;
     int32_t to_vtable;
     std::memcpy(&to_vtable, bytes_.data() + root, 4);
     const size_t vtable = static_cast<size_t>(static_cast<int64_t>(root) - to_vtable);
@@ -640,8 +702,8 @@ TEST_F(BadBlob, EachSectionAbsent) {
         if (bad[entry] == 0 && bad[entry + 1] == 0) continue; // not written
         bad[entry] = bad[entry + 1] = 0;
         const std::string error = verify_isolated(bad, "a blob without " + name);
-        // The sections every blob needs.
-        if (k >= 2 && k <= 11) {
+        // The tables and sections every blob needs.
+        if (k >= 2 && k <= 15) {
             EXPECT_NE(error, "") << "a blob without " << name << " verified";
         }
     }
@@ -657,7 +719,10 @@ struct BlobParts {
     fb::Bounds bounds;
     std::vector<fb::Vertex> vertices;
     std::vector<uint32_t> indices;
+    std::vector<fb::QuantizedVertex> quantized_vertices;
+    std::vector<uint16_t> indices16;
     std::vector<fb::Mesh> meshes;
+    std::vector<fb::MeshChunk> mesh_chunks;
     std::vector<fb::Node> nodes;
     std::vector<fb::Material> materials;
     std::vector<fb::Draw> draws;
@@ -671,7 +736,10 @@ struct BlobParts {
     std::vector<fb::TextureLevel> texture_levels;
     std::vector<uint8_t> texels;
     bool with_indices = true;
-    int pad_after_vertices = 0; // 4-byte words the builder puts after the vertex array
+    // Sections as the Scene table states them, replacing where they were laid out (in the
+    // order vertices, indices, quantized_vertices, indices16, texels).
+    std::optional<fb::Section> section_override[5];
+    uint64_t trailing_bytes = 0; // zeros after the last section
     // The skybox table, written only when with_skybox (with_sky_levels: its level vector).
     bool with_skybox = false;
     bool with_sky_levels = true;
@@ -679,7 +747,15 @@ struct BlobParts {
     uint32_t sky_level_count = 0;
     std::vector<fb::TextureLevel> sky_levels;
     fb::SkyboxLayout sky_layout = fb::SkyboxLayout::Faces;
+    fb::TextureFormat sky_format = fb::TextureFormat::RGBA8;
 };
+
+// A Float32 mesh drawn in one chunk, chunk 0.
+fb::Mesh float_mesh(uint32_t first_index, uint32_t index_count, uint32_t base_vertex,
+                    uint32_t vertex_count, const fb::Bounds& bounds) {
+    return fb::Mesh(first_index, index_count, base_vertex, vertex_count, bounds,
+                    fb::VertexFormat::Float32, 0, 1);
+}
 
 template <typename T> std::vector<T> copy_of(const flatbuffers::Vector<const T*>* v) {
     std::vector<T> out;
@@ -698,14 +774,16 @@ BlobParts valid_parts() {
     EXPECT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
     BlobParts p;
     if (compiled.blob.empty()) return p;
-    const fb::Scene& s = *fb::GetScene(compiled.blob.data());
+    const BlobView v = view_of(compiled.blob);
+    const fb::Scene& s = *v.scene;
     p.format_version = s.format_version();
     p.window = *s.window();
     p.camera = *s.camera();
     p.bounds = *s.scene_bounds();
-    p.vertices = copy_of(s.vertices());
-    p.indices.assign(s.indices()->begin(), s.indices()->end());
+    p.vertices.assign(v.vertices.begin(), v.vertices.end());
+    p.indices.assign(v.indices.begin(), v.indices.end());
     p.meshes = copy_of(s.meshes());
+    p.mesh_chunks = copy_of(s.mesh_chunks());
     p.nodes = copy_of(s.nodes());
     p.materials = copy_of(s.materials());
     p.draws = copy_of(s.draws());
@@ -717,7 +795,7 @@ BlobParts valid_parts() {
     p.lights = copy_of(s.lights());
     p.textures = copy_of(s.textures());
     p.texture_levels = copy_of(s.texture_levels());
-    p.texels.assign(s.texels()->begin(), s.texels()->end());
+    p.texels.assign(v.texels.begin(), v.texels.end());
     EXPECT_EQ(p.vertices.size(), 4u);
     EXPECT_EQ(p.indices.size(), 6u);
     EXPECT_EQ(p.meshes.size(), 1u);
@@ -734,15 +812,23 @@ structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items, bool a
     return fbb.CreateVectorOfStructs(items.data(), items.size());
 }
 
+// The blob's bytes: the size-prefixed FlatBuffer, then the sections as blob_layout.h lays them
+// out (or as the overrides say they are).
 std::vector<uint8_t> build_blob(const BlobParts& p) {
+    const uint64_t sizes[5] = {p.vertices.size() * sizeof(fb::Vertex), p.indices.size() * 4,
+                               p.quantized_vertices.size() * sizeof(fb::QuantizedVertex),
+                               p.indices16.size() * 2, p.texels.size()};
+    uint64_t offsets[5];
+    const uint64_t end = blob_layout::lay_out_sections(sizes, 5, offsets);
+    fb::Section sections[5];
+    for (int i = 0; i < 5; ++i)
+        sections[i] =
+            p.section_override[i] ? *p.section_override[i] : fb::Section(offsets[i], sizes[i]);
+
     flatbuffers::FlatBufferBuilder fbb;
     fbb.ForceDefaults(true);
-    for (int k = 0; k < p.pad_after_vertices; ++k)
-        fbb.PushElement<uint32_t>(0);
-    auto vertices = structs(fbb, p.vertices, p.pad_after_vertices == 0);
-    fbb.ForceVectorAlignment(p.indices.size(), sizeof(uint32_t), 16);
-    auto indices = fbb.CreateVector(p.indices);
     auto meshes = structs(fbb, p.meshes, false);
+    auto chunks = structs(fbb, p.mesh_chunks, false);
     auto nodes = structs(fbb, p.nodes, false);
     auto materials = structs(fbb, p.materials, false);
     auto draws = structs(fbb, p.draws, false);
@@ -754,24 +840,26 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     auto lights = structs(fbb, p.lights, false);
     auto textures = structs(fbb, p.textures, false);
     auto texture_levels = structs(fbb, p.texture_levels, false);
-    fbb.ForceVectorAlignment(p.texels.size(), 1, 16);
-    auto texels = fbb.CreateVector(p.texels);
     auto generator = fbb.CreateString("blob_test");
     flatbuffers::Offset<fb::Skybox> skybox;
     if (p.with_skybox) {
         flatbuffers::Offset<flatbuffers::Vector<const fb::TextureLevel*>> sky_levels;
         if (p.with_sky_levels) sky_levels = structs(fbb, p.sky_levels, false);
         skybox = fb::CreateSkybox(fbb, p.sky_face_size, p.sky_level_count, sky_levels, p.sky_layout,
-                                  0, 1);
+                                  0, 1, p.sky_format);
     }
     fb::SceneBuilder scene(fbb);
     scene.add_format_version(p.format_version);
     scene.add_generator(generator);
     scene.add_window(&p.window);
     scene.add_camera(&p.camera);
-    scene.add_vertices(vertices);
-    if (p.with_indices) scene.add_indices(indices);
+    scene.add_vertices(&sections[0]);
+    if (p.with_indices) scene.add_indices(&sections[1]);
+    scene.add_quantized_vertices(&sections[2]);
+    scene.add_indices16(&sections[3]);
+    scene.add_texels(&sections[4]);
     scene.add_meshes(meshes);
+    scene.add_mesh_chunks(chunks);
     scene.add_nodes(nodes);
     scene.add_materials(materials);
     scene.add_draws(draws);
@@ -784,10 +872,21 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     scene.add_lights(lights);
     scene.add_textures(textures);
     scene.add_texture_levels(texture_levels);
-    scene.add_texels(texels);
     if (p.with_skybox) scene.add_skybox(skybox);
-    fbb.Finish(scene.Finish(), fb::SceneIdentifier());
-    return {fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize()};
+    fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
+
+    const uint64_t base = blob_layout::section_base(fbb.GetSize() - 4);
+    std::vector<uint8_t> bytes(base + end + p.trailing_bytes, 0);
+    std::memcpy(bytes.data(), fbb.GetBufferPointer(), fbb.GetSize());
+    auto put = [&](int i, const void* data) {
+        if (sizes[i]) std::memcpy(bytes.data() + base + offsets[i], data, sizes[i]);
+    };
+    put(0, p.vertices.data());
+    put(1, p.indices.data());
+    put(2, p.quantized_vertices.data());
+    put(3, p.indices16.data());
+    put(4, p.texels.data());
+    return bytes;
 }
 
 // Writes the blob and returns load_blob's error, checking that verify_blob says the same.
@@ -836,14 +935,14 @@ TEST(BuiltBlob, MeshIndexRangePastIndexBuffer) {
     const BlobParts valid = valid_parts();
     BlobParts p = valid;
     const fb::Bounds b = p.meshes[0].bounds();
-    p.meshes[0] = fb::Mesh(0, 9, 0, 4, b);
+    p.meshes[0] = float_mesh(0, 9, 0, 4, b);
     p.commands[0] = fb::DrawCommand(9, 1, 0, 0, 0);
     EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
-    p.meshes[0] = fb::Mesh(3, 6, 0, 4, b);
+    p.meshes[0] = float_mesh(3, 6, 0, 4, b);
     p.commands[0] = fb::DrawCommand(6, 1, 3, 0, 0);
     EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
     // A first index so large that first + count wraps around 32 bits.
-    p.meshes[0] = fb::Mesh(0xFFFFFFFDu, 6, 0, 4, b);
+    p.meshes[0] = float_mesh(0xFFFFFFFDu, 6, 0, 4, b);
     p.commands[0] = fb::DrawCommand(6, 1, 0xFFFFFFFDu, 0, 0);
     EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
     // The index buffer itself cut short under an intact mesh.
@@ -856,14 +955,14 @@ TEST(BuiltBlob, MeshVertexRangeAndIndicesChecked) {
     const BlobParts valid = valid_parts();
     BlobParts p = valid;
     const fb::Bounds b = p.meshes[0].bounds();
-    p.meshes[0] = fb::Mesh(0, 6, 1, 4, b);
+    p.meshes[0] = float_mesh(0, 6, 1, 4, b);
     p.commands[0] = fb::DrawCommand(6, 1, 0, 1, 0);
     EXPECT_EQ(built_error(p), "mesh 0 has a vertex range outside the vertex buffer");
     p = valid;
     p.indices[4] = 4;
-    EXPECT_EQ(built_error(p), "mesh 0 has an index past its vertices");
+    EXPECT_EQ(built_error(p), "mesh 0 has an index past its chunk's vertices");
     p = valid;
-    p.meshes[0] = fb::Mesh(0, 5, 0, 4, b);
+    p.meshes[0] = float_mesh(0, 5, 0, 4, b);
     p.commands[0] = fb::DrawCommand(5, 1, 0, 0, 0);
     EXPECT_TRUE(contains(built_error(p), "mesh 0")); // not whole triangles
 }
@@ -872,11 +971,11 @@ TEST(BuiltBlob, CommandMustMatchItsMesh) {
     const BlobParts valid = valid_parts();
     BlobParts p = valid;
     p.commands[0] = fb::DrawCommand(6, 1, 0, 0, 1); // base_instance is not its index
-    EXPECT_EQ(built_error(p), "draw command 0 does not match its mesh");
+    EXPECT_EQ(built_error(p), "draw command 0 does not match a chunk of its mesh");
     p.commands[0] = fb::DrawCommand(6, 2, 0, 0, 0);
-    EXPECT_EQ(built_error(p), "draw command 0 does not match its mesh");
+    EXPECT_EQ(built_error(p), "draw command 0 does not match a chunk of its mesh");
     p.commands[0] = fb::DrawCommand(3, 1, 0, 0, 0);
-    EXPECT_EQ(built_error(p), "draw command 0 does not match its mesh");
+    EXPECT_EQ(built_error(p), "draw command 0 does not match a chunk of its mesh");
     p = valid;
     const fb::Draw& d = p.draws[0];
     p.draws[0] = fb::Draw(d.node(), 1, d.material(), d.source_line());
@@ -900,13 +999,13 @@ TEST(BuiltBlob, BatchesMustCoverCommands) {
     const BlobParts valid = valid_parts();
     BlobParts p = valid;
     const fb::Batch& b = valid.batches[0];
-    p.batches[0] = fb::Batch(b.pipeline(), b.texture(), 0, 2);
+    p.batches[0] = fb::Batch(b.pipeline(), b.format(), b.texture(), 0, 2);
     EXPECT_EQ(built_error(p), "batch 0 has a command range outside the command list");
     p.batches.clear();
     EXPECT_EQ(built_error(p), "some draw commands belong to no batch");
-    p.batches = {fb::Batch(b.pipeline(), b.texture(), 1, 1)};
+    p.batches = {fb::Batch(b.pipeline(), b.format(), b.texture(), 1, 1)};
     EXPECT_EQ(built_error(p), "batch 0 does not start where the previous batch ends");
-    p.batches = {fb::Batch(static_cast<fb::Pipeline>(200), b.texture(), 0, 1)};
+    p.batches = {fb::Batch(static_cast<fb::Pipeline>(200), b.format(), b.texture(), 0, 1)};
     EXPECT_TRUE(contains(built_error(p), "pipeline"));
 }
 
@@ -921,20 +1020,182 @@ TEST(BuiltBlob, MissingSectionAndBadWindow) {
     EXPECT_EQ(built_error(p), "the window size is out of range");
 }
 
-TEST(BuiltBlob, UnalignedGpuArrayRejected) {
-    // Without forced alignment, some padding after the vertex array leaves it off 16.
+// ---- version 4: sections beside the FlatBuffer, chunks, formats --------------------------------
+
+TEST(BuiltBlob, SectionMustBeAligned) {
+    BlobParts p = valid_parts();
+    p.section_override[1] = fb::Section(p.vertices.size() * sizeof(fb::Vertex) + 4, 24);
+    EXPECT_EQ(built_error(p), "the index section is not 64-byte aligned");
+    p = valid_parts();
+    p.section_override[4] = fb::Section(16, 0);
+    EXPECT_EQ(built_error(p), "the texel section is not 64-byte aligned");
+}
+
+TEST(BuiltBlob, SectionMustLieInsideTheFile) {
     const BlobParts valid = valid_parts();
-    for (int pad = 1; pad <= 4; ++pad) {
-        BlobParts p = valid;
-        p.pad_after_vertices = pad;
-        const std::vector<uint8_t> bytes = build_blob(p);
-        const fb::Scene* s = fb::GetScene(bytes.data());
-        const auto offset = reinterpret_cast<const uint8_t*>(s->vertices()->Data()) - bytes.data();
-        if (offset % 16 == 0) continue;
-        EXPECT_EQ(verify(bytes), "a GPU buffer is not 16-byte aligned");
-        return;
+    BlobParts p = valid;
+    // The vertices' 128 bytes start at 0 and the indices at 128: the file ends after them.
+    p.section_override[1] = fb::Section(128, 24 + 4);
+    EXPECT_EQ(built_error(p),
+              "the blob is truncated or corrupted (its index section lies outside the file)");
+    p.section_override[1] = fb::Section(0xFFFFFFFFFFFFFFC0ull, 128); // offset + size wraps
+    EXPECT_EQ(built_error(p),
+              "the blob is truncated or corrupted (its index section lies outside the file)");
+    p.section_override[1] = fb::Section(128, 0xFFFFFFFFFFFFFFF8ull);
+    EXPECT_EQ(built_error(p),
+              "the blob is truncated or corrupted (its index section lies outside the file)");
+    // A blob cut inside its last section.
+    const std::vector<uint8_t> whole = build_blob(valid);
+    const std::vector<uint8_t> cut(whole.begin(), whole.end() - 1);
+    EXPECT_EQ(verify(cut),
+              "the blob is truncated or corrupted (its index section lies outside the file)");
+}
+
+TEST(BuiltBlob, SectionMustHoldWholeElements) {
+    BlobParts p = valid_parts();
+    p.section_override[0] = fb::Section(0, 4 * sizeof(fb::Vertex) - 4);
+    EXPECT_EQ(built_error(p), "the vertex section is not a whole number of elements");
+    p = valid_parts();
+    p.section_override[3] = fb::Section(192, 3);
+    p.trailing_bytes = 64;
+    EXPECT_EQ(built_error(p), "the 16-bit index section is not a whole number of elements");
+}
+
+TEST(BuiltBlob, SectionsMustNotOverlap) {
+    BlobParts p = valid_parts();
+    p.section_override[1] = fb::Section(64, 24); // inside the vertices' 128 bytes
+    EXPECT_EQ(built_error(p), "two sections of the blob overlap");
+    p = valid_parts();
+    p.trailing_bytes = 128;
+    p.section_override[2] = fb::Section(192, 32);
+    p.section_override[3] = fb::Section(192, 16);
+    EXPECT_EQ(built_error(p), "two sections of the blob overlap");
+    // Empty sections overlap nothing.
+    p = valid_parts();
+    p.section_override[2] = fb::Section(0, 0);
+    EXPECT_EQ(built_error(p), "");
+}
+
+// The valid one-plane scene, its mesh quantised: four 16-byte vertices at the corners of its
+// bounds, 16-bit indices, in two chunks of one triangle each.
+BlobParts quantized_parts() {
+    BlobParts p = valid_parts();
+    const fb::Bounds b = p.meshes[0].bounds();
+    for (const fb::Vertex& v : p.vertices) {
+        auto fraction = [](float x, float lo, float hi) {
+            return static_cast<uint16_t>(hi > lo ? std::lround((x - lo) / (hi - lo) * 65535) : 0);
+        };
+        const uint16_t position[4] = {fraction(v.position().x(), b.min().x(), b.max().x()),
+                                      fraction(v.position().y(), b.min().y(), b.max().y()),
+                                      fraction(v.position().z(), b.min().z(), b.max().z()), 0};
+        const int16_t normal[2] = {0, 0};
+        const uint16_t uv[2] = {0, 0};
+        p.quantized_vertices.emplace_back(flatbuffers::make_span(position),
+                                          flatbuffers::make_span(normal),
+                                          flatbuffers::make_span(uv));
     }
-    FAIL() << "no padding left the vertex array unaligned";
+    p.indices16.assign(p.indices.begin(), p.indices.end());
+    p.vertices.clear();
+    p.indices.clear();
+    p.meshes[0] = fb::Mesh(0, 6, 0, 4, b, fb::VertexFormat::Quantized16, 0, 2);
+    p.mesh_chunks = {fb::MeshChunk(0, 3, 0, 4), fb::MeshChunk(3, 3, 0, 4)};
+    const fb::Draw d = p.draws[0];
+    p.draws = {d, d};
+    p.commands = {fb::DrawCommand(3, 1, 0, 0, 0), fb::DrawCommand(3, 1, 3, 0, 1)};
+    const fb::Batch batch = p.batches[0];
+    p.batches = {fb::Batch(batch.pipeline(), fb::VertexFormat::Quantized16, batch.texture(), 0, 2)};
+    return p;
+}
+
+TEST(BuiltBlob, QuantizedMeshInChunksLoads) {
+    EXPECT_EQ(built_error(quantized_parts()), "");
+}
+
+TEST(BuiltBlob, ChunksMustFollowOneAnotherAndCoverTheMesh) {
+    BlobParts p = quantized_parts();
+    p.mesh_chunks[1] = fb::MeshChunk(0, 3, 0, 4);
+    EXPECT_EQ(built_error(p), "mesh 0 has chunks that do not follow one another");
+    p = quantized_parts();
+    p.mesh_chunks[1] = fb::MeshChunk(3, 0x7FFFFFF8u, 0, 4); // would read far past the mesh
+    EXPECT_EQ(built_error(p), "mesh 0 has chunks that run past its indices");
+    p = quantized_parts();
+    p.meshes[0] = fb::Mesh(0, 6, 0, 4, p.meshes[0].bounds(), fb::VertexFormat::Quantized16, 0, 1);
+    p.mesh_chunks.pop_back();
+    p.draws.pop_back();
+    p.commands.pop_back();
+    p.batches[0] = fb::Batch(p.batches[0].pipeline(), fb::VertexFormat::Quantized16, -1, 0, 1);
+    EXPECT_EQ(built_error(p), "mesh 0 has chunks that do not cover its indices");
+    p = quantized_parts();
+    p.meshes[0] = fb::Mesh(0, 6, 0, 4, p.meshes[0].bounds(), fb::VertexFormat::Quantized16, 1, 2);
+    EXPECT_EQ(built_error(p), "mesh 0 has a chunk range outside the chunk table");
+    p = quantized_parts();
+    p.meshes[0] = fb::Mesh(0, 6, 0, 4, p.meshes[0].bounds(), fb::VertexFormat::Quantized16, 0, 0);
+    EXPECT_EQ(built_error(p), "mesh 0 has a chunk range outside the chunk table");
+}
+
+TEST(BuiltBlob, ChunkVerticesAndIndicesChecked) {
+    BlobParts p = quantized_parts();
+    p.mesh_chunks[1] = fb::MeshChunk(3, 3, 1, 4); // vertices 1..5 of the mesh's 0..4
+    EXPECT_EQ(built_error(p), "mesh 0 has a chunk whose vertices are outside the mesh's");
+    p = quantized_parts();
+    p.mesh_chunks[0] = fb::MeshChunk(0, 3, 0, 2); // its triangle uses vertex 2
+    EXPECT_EQ(built_error(p), "mesh 0 has an index past its chunk's vertices");
+    // Past 65536 vertices, 16-bit indices cannot reach a chunk's last ones.
+    p = quantized_parts();
+    p.quantized_vertices.resize(65537, p.quantized_vertices[0]);
+    p.meshes[0] =
+        fb::Mesh(0, 6, 0, 65537, p.meshes[0].bounds(), fb::VertexFormat::Quantized16, 0, 2);
+    p.mesh_chunks[0] = fb::MeshChunk(0, 3, 0, 65537);
+    EXPECT_EQ(built_error(p), "mesh 0 has a chunk of more vertices than 16-bit indices reach");
+}
+
+TEST(BuiltBlob, CommandMustDrawAChunk) {
+    BlobParts p = quantized_parts();
+    p.commands[1] = fb::DrawCommand(6, 1, 0, 0, 1); // the whole mesh: no chunk is that
+    EXPECT_EQ(built_error(p), "draw command 1 does not match a chunk of its mesh");
+    p.commands[1] = fb::DrawCommand(3, 1, 3, 1, 1); // chunk 1's indices, another base
+    EXPECT_EQ(built_error(p), "draw command 1 does not match a chunk of its mesh");
+    p.commands[1] = fb::DrawCommand(3, 1, 3, -1, 1);
+    EXPECT_EQ(built_error(p), "draw command 1 does not match a chunk of its mesh");
+}
+
+TEST(BuiltBlob, MeshFormatMustBeKnownAndMatchItsBatch) {
+    BlobParts p = quantized_parts();
+    p.batches[0] = fb::Batch(p.batches[0].pipeline(), fb::VertexFormat::Float32, -1, 0, 2);
+    EXPECT_EQ(built_error(p), "batch 0 draws a mesh of another vertex format");
+    p = quantized_parts();
+    p.meshes[0] =
+        fb::Mesh(0, 6, 0, 4, p.meshes[0].bounds(), static_cast<fb::VertexFormat>(7), 0, 2);
+    EXPECT_EQ(built_error(p), "mesh 0 has a vertex format this runtime does not know");
+    // A quantised mesh's indices are in indices16, not in the 32-bit section.
+    p = valid_parts();
+    p.meshes[0] = fb::Mesh(0, 6, 0, 4, p.meshes[0].bounds(), fb::VertexFormat::Quantized16, 0, 1);
+    EXPECT_EQ(built_error(p), "mesh 0 has an index range outside the index buffer");
+}
+
+TEST(BuiltBlob, MeshBoundsMustBeFinite) {
+    BlobParts p = quantized_parts();
+    const fb::Bounds b = p.meshes[0].bounds();
+    const fb::Bounds bad(fb::Vec3(b.min().x(), std::nanf(""), b.min().z()), b.max());
+    p.meshes[0] = fb::Mesh(0, 6, 0, 4, bad, fb::VertexFormat::Quantized16, 0, 2);
+    EXPECT_EQ(built_error(p), "mesh 0 has bounds that are not finite");
+}
+
+// A blob of format 3 or older is a plain FlatBuffer: its version is read and named.
+TEST(BuiltBlob, OlderLayoutNamesItsVersion) {
+    for (uint32_t version : {1u, 2u, 3u}) {
+        flatbuffers::FlatBufferBuilder fbb;
+        fbb.ForceDefaults(true);
+        fb::SceneBuilder scene(fbb);
+        scene.add_format_version(version);
+        fbb.Finish(scene.Finish(), fb::SceneIdentifier());
+        const std::vector<uint8_t> bytes(fbb.GetBufferPointer(),
+                                         fbb.GetBufferPointer() + fbb.GetSize());
+        EXPECT_EQ(verify(bytes), "format version " + std::to_string(version) +
+                                     ", but this runtime reads version " +
+                                     std::to_string(kVersion) +
+                                     ": compile the scene again with this orreryc");
+    }
 }
 
 // ---- version 3: colours, lights, lines, the skybox --------------------------------------------
@@ -946,11 +1207,11 @@ BlobParts parts_with_sky() {
     p.with_skybox = true;
     p.sky_face_size = 2;
     p.sky_level_count = 2;
-    uint32_t offset = static_cast<uint32_t>(p.texels.size());
+    uint64_t offset = p.texels.size();
     for (int face = 0; face < 6; ++face) {
-        p.sky_levels.emplace_back(offset, 2, 2);
+        p.sky_levels.emplace_back(offset, 2 * 2 * 4, 2, 2);
         offset += 2 * 2 * 4;
-        p.sky_levels.emplace_back(offset, 1, 1);
+        p.sky_levels.emplace_back(offset, 4, 1, 1);
         offset += 4;
     }
     p.texels.resize(offset, 77);
@@ -991,10 +1252,10 @@ TEST(BuiltBlob, SkyboxNeedsACompleteChainOfHalvingSquares) {
     p.sky_face_size = 20000;
     EXPECT_EQ(built_error(p), "the skybox has an invalid face size");
     p = parts_with_sky();
-    p.sky_levels[1] = fb::TextureLevel(p.sky_levels[1].offset(), 1, 2);
+    p.sky_levels[1] = fb::TextureLevel(p.sky_levels[1].offset(), 8, 1, 2);
     EXPECT_EQ(built_error(p), "skybox face 0 has a mip level of the wrong size");
     p = parts_with_sky();
-    p.sky_levels[3 * 2] = fb::TextureLevel(p.sky_levels[6].offset(), 2, 1); // face 3, level 0
+    p.sky_levels[3 * 2] = fb::TextureLevel(p.sky_levels[6].offset(), 8, 2, 1); // face 3, level 0
     EXPECT_EQ(built_error(p), "skybox face 3 has a mip level of the wrong size");
     p = parts_with_sky();
     p.sky_face_size = 4; // the levels say 2
@@ -1002,21 +1263,29 @@ TEST(BuiltBlob, SkyboxNeedsACompleteChainOfHalvingSquares) {
     p.sky_levels.clear();
     for (int face = 0; face < 6; ++face)
         for (uint32_t size : {2u, 1u, 1u})
-            p.sky_levels.emplace_back(0, size, size);
+            p.sky_levels.emplace_back(0, size * size * 4, size, size);
     EXPECT_EQ(built_error(p), "skybox face 0 has a mip level of the wrong size");
 }
 
 TEST(BuiltBlob, SkyboxTexelsMustLieInsideTheTexelArray) {
     BlobParts p = parts_with_sky();
-    const uint32_t total = static_cast<uint32_t>(p.texels.size());
-    p.sky_levels[11] = fb::TextureLevel(total - 3, 1, 1); // face 5's last texel, one byte short
-    EXPECT_EQ(built_error(p), "skybox face 5 has texels outside the texel array");
+    const uint64_t total = p.texels.size();
+    p.sky_levels[11] = fb::TextureLevel(total - 3, 4, 1, 1); // face 5's last texel, one byte short
+    EXPECT_EQ(built_error(p), "skybox face 5 has texels outside the texel section");
     p = parts_with_sky();
-    p.sky_levels[4] = fb::TextureLevel(0xFFFFFFF8u, 2, 2); // offset + size wraps 32 bits
-    EXPECT_EQ(built_error(p), "skybox face 2 has texels outside the texel array");
+    p.sky_levels[4] = fb::TextureLevel(0xFFFFFFFFFFFFFFF8ull, 16, 2, 2); // offset + size wraps
+    EXPECT_EQ(built_error(p), "skybox face 2 has texels outside the texel section");
     p = parts_with_sky();
     p.texels.resize(p.texels.size() - 1);
-    EXPECT_EQ(built_error(p), "skybox face 5 has texels outside the texel array");
+    EXPECT_EQ(built_error(p), "skybox face 5 has texels outside the texel section");
+    // A level's byte size must be what its size and format take.
+    p = parts_with_sky();
+    p.sky_levels[2] = fb::TextureLevel(p.sky_levels[2].offset(), 15, 2, 2);
+    EXPECT_EQ(built_error(p),
+              "skybox face 1 has a mip level whose byte size does not match its size and format");
+    p = parts_with_sky();
+    p.sky_format = static_cast<fb::TextureFormat>(9);
+    EXPECT_EQ(built_error(p), "the skybox has a format this runtime does not know");
     // The largest face the verifier allows, with a full chain and no texels behind it: refused,
     // without a product overflowing.
     p = parts_with_sky();
@@ -1025,9 +1294,10 @@ TEST(BuiltBlob, SkyboxTexelsMustLieInsideTheTexelArray) {
     p.sky_levels.clear();
     for (int face = 0; face < 6; ++face)
         for (uint32_t k = 0; k < 15; ++k)
-            p.sky_levels.emplace_back(0x40000000u, std::max(1u, 16384u >> k),
-                                      std::max(1u, 16384u >> k));
-    EXPECT_EQ(built_error(p), "skybox face 0 has texels outside the texel array");
+            p.sky_levels.emplace_back(
+                0x40000000u, uint64_t(std::max(1u, 16384u >> k)) * std::max(1u, 16384u >> k) * 4,
+                std::max(1u, 16384u >> k), std::max(1u, 16384u >> k));
+    EXPECT_EQ(built_error(p), "skybox face 0 has texels outside the texel section");
 }
 
 TEST(BuiltBlob, SkyboxLayoutMustBeKnown) {
@@ -1076,17 +1346,17 @@ TEST(BuiltBlob, MaterialColoursMustBeFiniteButMayPassOne) {
 TEST(BuiltBlob, LitLinesIsAKnownPipeline) {
     BlobParts p = valid_parts();
     const fb::Batch b = p.batches[0];
-    p.batches = {fb::Batch(fb::Pipeline::LitLines, b.texture(), 0, 1)};
+    p.batches = {fb::Batch(fb::Pipeline::LitLines, b.format(), b.texture(), 0, 1)};
     EXPECT_EQ(built_error(p), "");
-    p.batches = {fb::Batch(static_cast<fb::Pipeline>(3), b.texture(), 0, 1)};
+    p.batches = {fb::Batch(static_cast<fb::Pipeline>(3), b.format(), b.texture(), 0, 1)};
     EXPECT_EQ(built_error(p), "batch 0 uses a pipeline this runtime does not know");
 }
 
-TEST(BuiltBlob, VersionTwoBlobsAreRefused) {
+TEST(BuiltBlob, VersionThreeInTheNewLayoutIsRefused) {
     BlobParts p = valid_parts();
-    p.format_version = 2;
+    p.format_version = 3;
     EXPECT_EQ(built_error(p),
-              "format version 2, but this runtime reads version 3: compile the scene again with "
+              "format version 3, but this runtime reads version 4: compile the scene again with "
               "this orreryc");
 }
 

@@ -43,8 +43,8 @@ for generator in "${generators[@]}"; do
         >"$work/configure-$tag.log" || { cat "$work/configure-$tag.log"; fail "configure"; }
     "$cmake" --build "$bld" || fail "$generator: first build"
     [ -f "$orb" ] || fail "$generator: no $orb"
-    magic=$(head -c 8 "$orb" | tail -c 4)
-    [ "$magic" = "ORB0" ] || fail "$generator: $orb is not a blob (bytes 4..8: '$magic')"
+    magic=$(head -c 12 "$orb" | tail -c 4)
+    [ "$magic" = "ORB0" ] || fail "$generator: $orb is not a blob (bytes 8..12: '$magic')"
     for input in scene.xml ground.3d checker.png; do
         grep -q "$input" "$orb.d" || fail "$generator: depfile lacks $input"
     done

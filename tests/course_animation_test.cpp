@@ -107,7 +107,7 @@ TEST_F(CourseAnimation, RenderedTeapotSitsOnTheProjectedPoint) {
         const double time = k * kCurvePeriod / 4;
         RenderRequest request;
         request.time = time;
-        std::optional<RenderResult> frame = render_image(*blob_->scene, request, error);
+        std::optional<RenderResult> frame = render_image(blob_->view, request, error);
         ASSERT_TRUE(frame) << error;
         const glm::vec2 centre = to_pixel(expected_position(time, k));
         int near = 0, far = 0;

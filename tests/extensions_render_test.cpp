@@ -208,10 +208,11 @@ TEST(ExtLines, ALinesModelIsItsOwnLitLinesBatchOnlyInALitScene) {
     ASSERT_EQ(draws.size(), 3u);
     EXPECT_FALSE(draws[0].lines);
     EXPECT_TRUE(draws[1].lines);
-    const std::vector<MeshRange> meshes = {MeshRange{0, 6, 0, 4, {}}};
+    const std::vector<MeshRange> meshes = {MeshRange{0, 6, 0, 4, {}, VertexFormat::Float32, 0, 1}};
+    const std::vector<MeshChunk> chunks = {MeshChunk{0, 6, 0, 4}};
     const std::vector<Material> materials(1);
 
-    const CommandList lit = build_command_list(draws, meshes, materials, Pipeline::Lit);
+    const CommandList lit = build_command_list(draws, meshes, chunks, materials, Pipeline::Lit);
     ASSERT_EQ(lit.batches.size(), 2u);
     EXPECT_EQ(lit.batches[0].pipeline, Pipeline::Lit);
     EXPECT_EQ(lit.batches[0].command_count, 2u);
@@ -221,7 +222,8 @@ TEST(ExtLines, ALinesModelIsItsOwnLitLinesBatchOnlyInALitScene) {
     EXPECT_TRUE(lit.draws[2].lines);
 
     // Without lights everything is lines already: one wireframe batch.
-    const CommandList unlit = build_command_list(draws, meshes, materials, Pipeline::Wireframe);
+    const CommandList unlit =
+        build_command_list(draws, meshes, chunks, materials, Pipeline::Wireframe);
     ASSERT_EQ(unlit.batches.size(), 1u);
     EXPECT_EQ(unlit.batches[0].pipeline, Pipeline::Wireframe);
     EXPECT_EQ(unlit.batches[0].command_count, 3u);
@@ -242,7 +244,7 @@ TEST(ExtLights, ColoursAndAttenuationCarriedToTheBlob) {
     Diagnostics diagnostics;
     const CompileResult compiled = compile_scene(dir + "/scene.xml", diagnostics);
     ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
-    const fb::Scene& s = *fb::GetScene(compiled.blob.data());
+    const fb::Scene& s = *fb::GetSizePrefixedScene(compiled.blob.data());
     ASSERT_EQ(s.lights()->size(), 2u);
     const fb::Light& a = *s.lights()->Get(0);
     EXPECT_EQ(glm::vec3(a.diffuse().x(), a.diffuse().y(), a.diffuse().z()), glm::vec3(1, 0, 0));
@@ -481,7 +483,7 @@ class ExtRender : public test::HeadlessTest {
     }
 
     // From the scene's camera.
-    std::optional<Image> render(const std::string& name, const fb::Scene& scene, int size,
+    std::optional<Image> render(const std::string& name, const BlobView& scene, int size,
                                 Shading shading = Shading::Fragment) {
         RenderRequest request;
         request.width = request.height = size;
@@ -500,7 +502,7 @@ struct View {
 class SkyRender : public ExtRender {
   protected:
     // Draws `scene` from each view with one renderer, `size`² pixels, vertical fov `fov`.
-    std::vector<Image> draw_views(const fb::Scene& scene, const std::vector<View>& views, int size,
+    std::vector<Image> draw_views(const BlobView& scene, const std::vector<View>& views, int size,
                                   float fov, bool axes = false) {
         std::vector<Image> images;
         std::string error;
@@ -557,7 +559,7 @@ TEST_F(ExtRender, WireframeLinesInTheirColourNearestGroupWinsOwnWinsWhiteOtherwi
     std::optional<Blob> blob = compile_in(dir, xml);
     ASSERT_TRUE(blob);
     ASSERT_EQ(blob->scene->batches()->size(), 1u) << "colours need no state change";
-    std::optional<Image> image = render("wire_colours", *blob->scene, 256);
+    std::optional<Image> image = render("wire_colours", blob->view, 256);
     ASSERT_TRUE(image);
     // x = -6, -2, 2, 6 at distance 20 with a 60° fov: columns 61, 106, 150, 194 of 256.
     const Rgb orange{255, 153, 0}, green{0, 255, 0}, blue{0, 0, 255}, white{255, 255, 255};
@@ -597,7 +599,7 @@ TEST_F(ExtRender, LitColourWithoutMaterialIsDiffuseAndAQuarterAmbient) {
 )";
         std::optional<Blob> blob = compile_in(dir, xml);
         ASSERT_TRUE(blob);
-        std::optional<Image> image = render("lit_colour", *blob->scene, 128, shading);
+        std::optional<Image> image = render("lit_colour", blob->view, 128, shading);
         ASSERT_TRUE(image);
         // N·L = 1: diffuse (0.4, 0.2, 0) + global ambient × (0.1, 0.05, 0) = (0.5, 0.25, 0).
         // At height 10 with a 60° fov the planes' centres are at ±2 / 5.77 of the half-width.
@@ -625,7 +627,7 @@ TEST_F(ExtRender, MaterialColoursPastOneAreClampedOnlyInTheSum) {
     ASSERT_TRUE(blob);
     EXPECT_FLOAT_EQ(blob->scene->materials()->Get(0)->diffuse().x(), 2.0f);
     for (Shading shading : {Shading::Vertex, Shading::Fragment}) {
-        std::optional<Image> image = render("past_one", *blob->scene, 64, shading);
+        std::optional<Image> image = render("past_one", blob->view, 64, shading);
         ASSERT_TRUE(image);
         // N·L = 0.5: red 2 × 0.5 = 1, green 300/255 × 0.5 = 0.588 (a pre-clamped 1 would give
         // 0.5).
@@ -655,7 +657,7 @@ TEST_F(ExtRender, LinesModelIsLitAndDrawnAsLines) {
     ASSERT_EQ(batches.size(), 2u);
     EXPECT_EQ(batches.Get(0)->pipeline(), fb::Pipeline::Lit);
     EXPECT_EQ(batches.Get(1)->pipeline(), fb::Pipeline::LitLines);
-    std::optional<Image> image = render("lit_lines", *blob->scene, 256);
+    std::optional<Image> image = render("lit_lines", blob->view, 256);
     ASSERT_TRUE(image);
     // The spheres' centres: x = ±2 at distance 10 with a 60° fov, columns 128 ∓ 44.
     const int filled = count_lit_in_columns(*image, 40, 128);
@@ -698,7 +700,7 @@ TEST_F(ExtRender, LightColoursMultiplyTheMaterialsTerms) {
     std::optional<Blob> blob = compile_in(dir, xml);
     ASSERT_TRUE(blob);
     for (Shading shading : {Shading::Vertex, Shading::Fragment}) {
-        std::optional<Image> image = render("light_colours", *blob->scene, 64, shading);
+        std::optional<Image> image = render("light_colours", blob->view, 64, shading);
         ASSERT_TRUE(image);
         // Global ambient 100 everywhere; red: + diffuse 200 (clamped at 255); green: + specular
         // 50 (shininess 0: a highlight of 1 wherever N·L > 0); blue: + the light's ambient 100.
@@ -739,7 +741,7 @@ TEST_F(ExtRender, PointLightsAreAttenuatedDirectionalOnesNever) {
         const bool directional = c.light.find("directional") != std::string::npos;
         for (Shading shading : {Shading::Vertex, Shading::Fragment}) {
             if (shading == Shading::Vertex && !directional) continue;
-            std::optional<Image> image = render("attenuation", *blob->scene, 64, shading);
+            std::optional<Image> image = render("attenuation", blob->view, 64, shading);
             ASSERT_TRUE(image);
             EXPECT_TRUE(near(at_ndc(*image, 0, 0), {c.expected, c.expected, c.expected}, 1))
                 << c.what;
@@ -762,7 +764,7 @@ TEST_F(ExtRender, AttenuationScalesTheLightsAmbientToo) {
 )";
     std::optional<Blob> blob = compile_in(dir, xml);
     ASSERT_TRUE(blob);
-    std::optional<Image> image = render("attenuated_ambient", *blob->scene, 64);
+    std::optional<Image> image = render("attenuated_ambient", blob->view, 64);
     ASSERT_TRUE(image);
     // Global ambient × ambient + ½ × the light's ambient × ambient = 1.5 × (100, 60, 20).
     EXPECT_TRUE(near(at_ndc(*image, 0, 0), {150, 90, 30}, 1));
@@ -805,7 +807,7 @@ TEST_F(SkyRender, SixFacesSeenAlongEachAxisFromTheOriginAndFromElsewhere) {
     EXPECT_EQ(blob->scene->skybox()->layout(), fb::SkyboxLayout::Faces);
     const char* names[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
     for (const glm::vec3 eye : {glm::vec3(0), glm::vec3(50, -20, 300)}) {
-        const std::vector<Image> images = draw_views(*blob->scene, axis_views(eye), 64, 90.0f);
+        const std::vector<Image> images = draw_views(blob->view, axis_views(eye), 64, 90.0f);
         ASSERT_EQ(images.size(), 6u);
         for (int f = 0; f < 6; ++f) {
             SCOPED_TRACE(std::string("looking along ") + names[f] + " from (" +
@@ -838,7 +840,7 @@ TEST_F(SkyRender, FacesFollowGlsCubeMapConventionAcross) {
     std::optional<Blob> blob = compile_in(dir, xml);
     ASSERT_TRUE(blob);
     const std::vector<Image> images = draw_views(
-        *blob->scene, {{glm::vec3(0), {0, 0, 1}, {0, 1, 0}}, {glm::vec3(0), {1, 0, 0}, {0, 1, 0}}},
+        blob->view, {{glm::vec3(0), {0, 0, 1}, {0, 1, 0}}, {glm::vec3(0), {1, 0, 0}, {0, 1, 0}}},
         64, 90.0f);
     ASSERT_EQ(images.size(), 2u);
     EXPECT_TRUE(near(at_ndc(images[0], 0.9f, 0), marker, 0)) << "front: its left column, right";
@@ -860,7 +862,7 @@ TEST_F(SkyRender, BehindModelsUnlitAndUnderTheAxes) {
     std::optional<Blob> blob = compile_in(dir, xml);
     ASSERT_TRUE(blob);
     const std::vector<Image> images =
-        draw_views(*blob->scene, {{{0, 0, 10}, {0, 0, -1}, {0, 1, 0}}}, 128, 60.0f, true);
+        draw_views(blob->view, {{{0, 0, 10}, {0, 0, -1}, {0, 1, 0}}}, 128, 60.0f, true);
     ASSERT_EQ(images.size(), 1u);
     const Image& image = images[0];
     EXPECT_TRUE(near(at_ndc(image, 0, 0), {255, 0, 0}, 0)) << "the sphere in front of the sky";
@@ -897,7 +899,7 @@ TEST_F(SkyRender, EquirectangularPanorama) {
     EXPECT_EQ(blob->scene->skybox()->layout(), fb::SkyboxLayout::Equirectangular);
     EXPECT_EQ(blob->scene->skybox()->face_size(), 16u) << "width / 4";
     for (const glm::vec3 eye : {glm::vec3(0), glm::vec3(-40, 7, 12)}) {
-        const std::vector<Image> images = draw_views(*blob->scene, axis_views(eye), 64, 90.0f);
+        const std::vector<Image> images = draw_views(blob->view, axis_views(eye), 64, 90.0f);
         ASSERT_EQ(images.size(), 6u);
         EXPECT_TRUE(near(at_ndc(images[0], 0, 0), stripe[3], 2)) << "+X";
         EXPECT_TRUE(near(at_ndc(images[1], 0, 0), stripe[1], 2)) << "-X";
@@ -908,7 +910,7 @@ TEST_F(SkyRender, EquirectangularPanorama) {
     }
     // Not mirrored: looking along -Z with a wide view, +X (u > 0.5) is on the right.
     const std::vector<Image> wide =
-        draw_views(*blob->scene, {{glm::vec3(0), {0, 0, -1}, {0, 1, 0}}}, 64, 120.0f);
+        draw_views(blob->view, {{glm::vec3(0), {0, 0, -1}, {0, 1, 0}}}, 64, 120.0f);
     ASSERT_EQ(wide.size(), 1u);
     EXPECT_TRUE(near(at_ndc(wide[0], 0.9f, 0), stripe[3], 2)) << "+X on the right";
     EXPECT_TRUE(near(at_ndc(wide[0], -0.9f, 0), stripe[1], 2)) << "-X on the left";
@@ -948,7 +950,7 @@ TEST_F(SkyRender, HorizontalAndVerticalCubeCrosses) {
                                                                : fb::SkyboxLayout::HorizontalCross);
         EXPECT_EQ(blob->scene->skybox()->face_size(), 16u);
         const std::vector<Image> images =
-            draw_views(*blob->scene, axis_views(glm::vec3(3, 1, -2)), 64, 90.0f);
+            draw_views(blob->view, axis_views(glm::vec3(3, 1, -2)), 64, 90.0f);
         ASSERT_EQ(images.size(), 6u);
         for (int f = 0; f < 5; ++f)
             EXPECT_TRUE(near(at_ndc(images[f], 0, 0), kFace[f], 0)) << "face " << f;
@@ -975,7 +977,7 @@ TEST_F(SkyRender, InfoAndDeterminism) {
     for (const char* face : kFaceFile)
         EXPECT_EQ(std::count(a.inputs.begin(), a.inputs.end(), dir + "/" + face), 1)
             << face << " is an input (for --deps and --watch)";
-    const fb::Scene& s = *fb::GetScene(a.blob.data());
+    const fb::Scene& s = *fb::GetSizePrefixedScene(a.blob.data());
     const std::string text = describe_blob_text(s, a.blob.size());
     EXPECT_TRUE(contains(text, "skybox: faces right.png, left.png, top.png, bottom.png, front.png, "
                                "back.png, 6 faces of 16x16, 5 levels (line 8)"))

@@ -313,12 +313,12 @@ class FidelityTest : public test::HeadlessTest {
         ASSERT_TRUE(texture_written_) << "cannot write " << tmp_path(kQuadrants);
     }
 
-    std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene,
+    std::optional<RenderResult> render(const std::string& name, const BlobView& scene,
                                        RenderRequest request) {
         return render_and_keep(name, scene, request);
     }
 
-    std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene,
+    std::optional<RenderResult> render(const std::string& name, const BlobView& scene,
                                        Shading shading = Shading::Fragment, double time = 0.0,
                                        PolygonOverride polygon = PolygonOverride::Scene) {
         RenderRequest request;
@@ -400,7 +400,7 @@ TEST_F(FidelityTest, PlaneAndBoxFacesShowTheTextureUpright) {
         for (Shading shading : {Shading::Vertex, Shading::Fragment}) {
             SCOPED_TRACE(shading_name(shading));
             std::optional<RenderResult> result =
-                render(std::string(c.name) + "_" + shading_name(shading), *blob->scene, shading);
+                render(std::string(c.name) + "_" + shading_name(shading), blob->view, shading);
             ASSERT_TRUE(result);
             expect_upright(result->image, view, c.camera, c.centre, 0.5f);
         }
@@ -456,9 +456,8 @@ TEST_F(FidelityTest, SphereWrapsTheTextureFromTheSeamAtPlusZTowardsPlusX) {
         const glm::vec2 middle = view.project(origin);
         for (Shading shading : {Shading::Vertex, Shading::Fragment}) {
             SCOPED_TRACE(shading_name(shading));
-            std::optional<RenderResult> result =
-                render(std::string("sphere_") + c.name + "_" + shading_name(shading), *seen->scene,
-                       shading);
+            std::optional<RenderResult> result = render(
+                std::string("sphere_") + c.name + "_" + shading_name(shading), seen->view, shading);
             ASSERT_TRUE(result);
             for (const Sample& s : c.samples) {
                 const double theta = glm::radians(s.theta), phi = glm::radians(s.phi);
@@ -521,7 +520,7 @@ TEST_F(FidelityTest, PlaneLightingMatchesTheHandComputedEquation) {
         for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
             SCOPED_TRACE(shading_name(shading));
             std::optional<RenderResult> result =
-                render(std::string(c.name) + "_" + shading_name(shading), *blob->scene, shading);
+                render(std::string(c.name) + "_" + shading_name(shading), blob->view, shading);
             ASSERT_TRUE(result);
             const Image& image = result->image;
             std::cout << "  " << c.name << " (" << shading_name(shading) << "): centre "
@@ -548,7 +547,7 @@ TEST_F(FidelityTest, EmissiveOnlyRendersTheEmissiveColourExactly) {
     for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
         SCOPED_TRACE(shading_name(shading));
         std::optional<RenderResult> result =
-            render(std::string("emissive_") + shading_name(shading), *blob->scene, shading);
+            render(std::string("emissive_") + shading_name(shading), blob->view, shading);
         ASSERT_TRUE(result);
         const Rgb centre = at(result->image, kLightSize / 2, kLightSize / 2);
         EXPECT_EQ(centre.r, 30);
@@ -604,8 +603,8 @@ TEST_F(FidelityTest, SpecularHighlightSitsWhereTheHalfVectorSays) {
     // view axis, so the highlight is at the sphere's point (sin 15°, 0, cos 15°).
     std::optional<Blob> off = scene_with("specular_30", 30, 64);
     ASSERT_TRUE(head_on && off);
-    std::optional<RenderResult> a = render("specular_0", *head_on->scene);
-    std::optional<RenderResult> b = render("specular_30", *off->scene);
+    std::optional<RenderResult> a = render("specular_0", head_on->view);
+    std::optional<RenderResult> b = render("specular_30", off->view);
     ASSERT_TRUE(a && b);
     const Highlight ha = highlight_of(a->image), hb = highlight_of(b->image);
     const glm::vec2 expected_a = view.project({0, 0, 1});
@@ -633,7 +632,7 @@ TEST_F(FidelityTest, SpecularHighlightSitsWhereTheHalfVectorSays) {
         const std::string name = "shininess_" + std::to_string(int(shininess));
         std::optional<Blob> blob = scene_with(name, 0, shininess);
         ASSERT_TRUE(blob);
-        std::optional<RenderResult> result = render(name, *blob->scene);
+        std::optional<RenderResult> result = render(name, blob->view);
         ASSERT_TRUE(result);
         const Highlight h = highlight_of(result->image);
         const double alpha = std::acos(std::pow(128.5 / 255.0, 1.0 / shininess));
@@ -666,7 +665,7 @@ TEST_F(FidelityTest, SpotLightLightsADiscOfRadiusHeightTimesTanCutoff) {
             compile(name, world_xml(kSize, kSize, camera, spot({0, height, 0}, {0, -1, 0}, cutoff),
                                     group_xml(model_xml("plane_8_1.3d", m))));
         ASSERT_TRUE(blob);
-        std::optional<RenderResult> result = render(name, *blob->scene);
+        std::optional<RenderResult> result = render(name, blob->view);
         ASSERT_TRUE(result);
         const Image& image = result->image;
         const double radius = height * std::tan(glm::radians(cutoff));
@@ -716,7 +715,7 @@ TEST_F(FidelityTest, NonUniformScaleKeepsNormalsRight) {
     for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
         SCOPED_TRACE(shading_name(shading));
         std::optional<RenderResult> result =
-            render(std::string("flattened_") + shading_name(shading), *blob->scene, shading);
+            render(std::string("flattened_") + shading_name(shading), blob->view, shading);
         ASSERT_TRUE(result);
         const Image& image = result->image;
 
@@ -799,7 +798,7 @@ TEST_F(FidelityTest, CatmullRomLoopPassesThroughItsPointsOnTime) {
     for (const auto& [time, point] : stops) {
         SCOPED_TRACE("t = " + std::to_string(time));
         std::optional<RenderResult> result =
-            render("loop_" + std::to_string(time), *blob->scene, Shading::Fragment, time);
+            render("loop_" + std::to_string(time), blob->view, Shading::Fragment, time);
         ASSERT_TRUE(result);
         const Centroid c = centroid_if(result->image, [](Rgb p) { return p.r > 0; });
         const glm::vec2 expected = view.project(point);
@@ -828,7 +827,7 @@ TEST_F(FidelityTest, TimedRotationTurnsOnceAPeriod) {
     for (const auto& [time, point] : stops) {
         SCOPED_TRACE("t = " + std::to_string(time));
         std::optional<RenderResult> result =
-            render("spin_" + std::to_string(time), *blob->scene, Shading::Fragment, time);
+            render("spin_" + std::to_string(time), blob->view, Shading::Fragment, time);
         ASSERT_TRUE(result);
         images.push_back(result->image);
         const Centroid c = centroid_if(result->image, [](Rgb p) { return p.r > 0; });
@@ -869,7 +868,7 @@ TEST_F(FidelityTest, SameTimeRendersByteIdenticalWhateverCameBefore) {
     const fb::Scene& scene = *blob->scene;
 
     std::string error;
-    std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
+    std::unique_ptr<Renderer> renderer = Renderer::create(blob->view, error);
     ASSERT_TRUE(renderer) << error;
     Image frames[3];
     {
@@ -893,13 +892,13 @@ TEST_F(FidelityTest, SameTimeRendersByteIdenticalWhateverCameBefore) {
     request.height = kH;
     request.shading = Shading::Vertex; // what draw_with used: FrameParams' default
     request.time = 7.0;
-    std::optional<RenderResult> fresh7 = render("fresh_7", scene, request);
+    std::optional<RenderResult> fresh7 = render("fresh_7", blob->view, request);
     request.time = 3.0;
-    std::optional<RenderResult> fresh3 = render("fresh_3", scene, request);
+    std::optional<RenderResult> fresh3 = render("fresh_3", blob->view, request);
     request.time = 11.5;
-    std::optional<RenderResult> other = render("fresh_11.5", scene, request);
+    std::optional<RenderResult> other = render("fresh_11.5", blob->view, request);
     request.time = 3.0;
-    std::optional<RenderResult> fresh3_again = render("fresh_3_again", scene, request);
+    std::optional<RenderResult> fresh3_again = render("fresh_3_again", blob->view, request);
     ASSERT_TRUE(fresh7 && fresh3 && other && fresh3_again);
     EXPECT_TRUE(fresh3->image.rgba == fresh3_again->image.rgba);
     EXPECT_TRUE(fresh3->image.rgba == frames[0].rgba) << "a fresh renderer and a used one";
@@ -970,7 +969,7 @@ TEST_F(FidelityTest, FiftyModelsTwoTexturesOneColourAreThreeBatches) {
         ASSERT_TRUE(blob);
         EXPECT_EQ(blob->scene->draws()->size(), 50u);
         EXPECT_EQ(blob->scene->textures()->size(), 2u);
-        std::optional<RenderResult> result = render(name, *blob->scene);
+        std::optional<RenderResult> result = render(name, blob->view);
         ASSERT_TRUE(result);
         std::cout << "  " << name << ": " << result->draw_calls << " draw calls, "
                   << result->triangles << " triangles (expected " << (lights ? 3 : 1) << ", "
@@ -1031,11 +1030,11 @@ TEST_F(FidelityTest, PolygonOverrideDrawsLinesOrFills) {
     ASSERT_TRUE(lit && unlit);
 
     // Lit: filled by default; Line draws the edges alone, black inside.
-    std::optional<RenderResult> lit_scene = render("lit_scene", *lit->scene);
+    std::optional<RenderResult> lit_scene = render("lit_scene", lit->view);
     std::optional<RenderResult> lit_line =
-        render("lit_line", *lit->scene, Shading::Fragment, 0.0, PolygonOverride::Line);
+        render("lit_line", lit->view, Shading::Fragment, 0.0, PolygonOverride::Line);
     std::optional<RenderResult> lit_fill =
-        render("lit_fill", *lit->scene, Shading::Fragment, 0.0, PolygonOverride::Fill);
+        render("lit_fill", lit->view, Shading::Fragment, 0.0, PolygonOverride::Fill);
     ASSERT_TRUE(lit_scene && lit_line && lit_fill);
     const int filled = count_lit(lit_scene->image), lined = count_lit(lit_line->image);
     std::cout << "  lit: " << filled << " lit pixels filled, " << lined << " as lines; the face is "
@@ -1057,11 +1056,11 @@ TEST_F(FidelityTest, PolygonOverrideDrawsLinesOrFills) {
     EXPECT_TRUE(lit_fill->image.rgba == lit_scene->image.rgba) << "Fill is the lit scene's look";
 
     // Unlit: white edges by default; Fill makes the inside solid white.
-    std::optional<RenderResult> unlit_scene = render("unlit_scene", *unlit->scene);
+    std::optional<RenderResult> unlit_scene = render("unlit_scene", unlit->view);
     std::optional<RenderResult> unlit_fill =
-        render("unlit_fill", *unlit->scene, Shading::Fragment, 0.0, PolygonOverride::Fill);
+        render("unlit_fill", unlit->view, Shading::Fragment, 0.0, PolygonOverride::Fill);
     std::optional<RenderResult> unlit_line =
-        render("unlit_line", *unlit->scene, Shading::Fragment, 0.0, PolygonOverride::Line);
+        render("unlit_line", unlit->view, Shading::Fragment, 0.0, PolygonOverride::Line);
     ASSERT_TRUE(unlit_scene && unlit_fill && unlit_line);
     const int white_scene = count_exact(unlit_scene->image, {255, 255, 255});
     const int white_fill = count_exact(unlit_fill->image, {255, 255, 255});

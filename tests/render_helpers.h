@@ -64,7 +64,7 @@ inline std::optional<Blob> compile_to_blob(const std::string& stem, const std::s
 }
 
 // render_image, reporting a failure when it fails.
-inline std::optional<RenderResult> render_or_fail(const std::string& name, const fb::Scene& scene,
+inline std::optional<RenderResult> render_or_fail(const std::string& name, const BlobView& scene,
                                                   const RenderRequest& request) {
     std::string error;
     std::optional<RenderResult> result = render_image(scene, request, error);
@@ -120,7 +120,7 @@ class HeadlessTest : public ::testing::Test {
     }
 
     // Renders and keeps the image for TearDown; reports a failure when render_image fails.
-    std::optional<RenderResult> render_and_keep(const std::string& name, const fb::Scene& scene,
+    std::optional<RenderResult> render_and_keep(const std::string& name, const BlobView& scene,
                                                 const RenderRequest& request) {
         std::optional<RenderResult> result = render_or_fail(name, scene, request);
         if (!result) return std::nullopt;

@@ -172,7 +172,7 @@ class RenderTest : public test::HeadlessTest {
   protected:
     RenderTest() : HeadlessTest("render_") {}
 
-    std::optional<RenderResult> render(const std::string& name, const fb::Scene& scene, int width,
+    std::optional<RenderResult> render(const std::string& name, const BlobView& scene, int width,
                                        int height, bool axes = false) {
         RenderRequest request;
         request.width = width;
@@ -202,7 +202,7 @@ TEST_F(RenderTest, BoxFrontFaceOutlineFallsOnProjectedEdges) {
     std::optional<Blob> blob =
         compile("box_front", world_xml(kSize, kSize, eye, target, up, model_group("box_2_1.3d")));
     ASSERT_TRUE(blob);
-    std::optional<RenderResult> result = render("box_front", *blob->scene, kSize, kSize);
+    std::optional<RenderResult> result = render("box_front", blob->view, kSize, kSize);
     ASSERT_TRUE(result);
     const Image& image = result->image;
     ASSERT_EQ(image.width, kSize);
@@ -274,7 +274,7 @@ TEST_F(RenderTest, BackgroundIsExactlyOpaqueBlack) {
         compile("background",
                 world_xml(64, 64, {0, 0, 5}, {0, 0, 0}, {0, 1, 0}, model_group("box_2_1.3d")));
     ASSERT_TRUE(blob);
-    std::optional<RenderResult> result = render("background", *blob->scene, 64, 64);
+    std::optional<RenderResult> result = render("background", blob->view, 64, 64);
     ASSERT_TRUE(result);
     for (auto [x, y] : {std::pair{0, 0}, {63, 0}, {0, 63}, {63, 63}, {32, 5}, {5, 32}})
         EXPECT_TRUE(is(result->image, x, y, kBlack))
@@ -294,8 +294,8 @@ TEST_F(RenderTest, AxesAreRedGreenBlueAlongTheirProjections) {
         "axes", world_xml(kSize, kSize, eye, target, up,
                           model_group("box_1_1.3d", R"(<translate x="20" y="20" z="20" />)")));
     ASSERT_TRUE(blob);
-    std::optional<RenderResult> with = render("axes_on", *blob->scene, kSize, kSize, true);
-    std::optional<RenderResult> without = render("axes_off", *blob->scene, kSize, kSize, false);
+    std::optional<RenderResult> with = render("axes_on", blob->view, kSize, kSize, true);
+    std::optional<RenderResult> without = render("axes_off", blob->view, kSize, kSize, false);
     ASSERT_TRUE(with && without);
     const Image& image = with->image;
     EXPECT_EQ(with->draw_calls, blob->scene->batches()->size() + 1) << "the axes: one more call";
@@ -353,8 +353,8 @@ TEST_F(RenderTest, BackFacesAreCulled) {
     std::optional<Blob> below =
         compile("plane_below", world_xml(kSize, kSize, {0, -5, 0}, {0, 0, 0}, {0, 0, 1}, plane));
     ASSERT_TRUE(above && below);
-    std::optional<RenderResult> from_above = render("above", *above->scene, kSize, kSize);
-    std::optional<RenderResult> from_below = render("below", *below->scene, kSize, kSize);
+    std::optional<RenderResult> from_above = render("above", above->view, kSize, kSize);
+    std::optional<RenderResult> from_below = render("below", below->view, kSize, kSize);
     ASSERT_TRUE(from_above && from_below);
 
     EXPECT_EQ(count(from_below->image, kBlack), kSize * kSize)
@@ -408,7 +408,7 @@ TEST_F(RenderTest, TransformOrderPutsTheObjectWhereTheMatricesSay) {
             compile(c.name, world_xml(kSize, kSize, eye, target, up,
                                       model_group("plane_2_1.3d", c.transforms)));
         ASSERT_TRUE(blob);
-        std::optional<RenderResult> result = render(c.name, *blob->scene, kSize, kSize);
+        std::optional<RenderResult> result = render(c.name, blob->view, kSize, kSize);
         ASSERT_TRUE(result);
         images[i] = result->image;
 
@@ -476,7 +476,7 @@ TEST_F(RenderTest, ChildGroupsInheritTheirParentsTransform) {
 )";
     std::optional<Blob> blob = compile("nested", world_xml(kSize, kSize, eye, target, up, groups));
     ASSERT_TRUE(blob);
-    std::optional<RenderResult> result = render("nested", *blob->scene, kSize, kSize);
+    std::optional<RenderResult> result = render("nested", blob->view, kSize, kSize);
     ASSERT_TRUE(result);
     const View view = make_view(eye, target, up, 60.0f, kSize, kSize);
     // Corners (±1, 0, ±1) scaled by 0.5 in x, z and moved to (−2, 0, 2).
@@ -501,7 +501,7 @@ TEST_F(RenderTest, RequestedSizeSetsTheImageAndKeepsTheAspect) {
          {std::pair{0, 0}, {256, 256}, {320, 160}, {160, 320}, {97, 61}, {400, 300}}) {
         SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
         std::optional<RenderResult> result =
-            render("size_" + std::to_string(width) + "x" + std::to_string(height), *blob->scene,
+            render("size_" + std::to_string(width) + "x" + std::to_string(height), blob->view,
                    width, height);
         ASSERT_TRUE(result);
         const int w = width ? width : 200, h = height ? height : 100; // 0: the scene's window
@@ -534,9 +534,9 @@ TEST_F(RenderTest, TwoRendersOfOneSceneAreByteIdentical) {
         compile("repeat_other",
                 world_xml(160, 120, {0, 5, 0}, {0, 0, 0}, {0, 0, -1}, model_group("plane_2_2.3d")));
     ASSERT_TRUE(blob && other);
-    std::optional<RenderResult> first = render("first", *blob->scene, 0, 0, true);
-    std::optional<RenderResult> between = render("between", *other->scene, 0, 0, false);
-    std::optional<RenderResult> second = render("second", *blob->scene, 0, 0, true);
+    std::optional<RenderResult> first = render("first", blob->view, 0, 0, true);
+    std::optional<RenderResult> between = render("between", other->view, 0, 0, false);
+    std::optional<RenderResult> second = render("second", blob->view, 0, 0, true);
     ASSERT_TRUE(first && between && second);
     EXPECT_GT(count(first->image, kWhite), 100);
     EXPECT_EQ(first->image.width, second->image.width);
@@ -559,9 +559,11 @@ TEST_F(RenderTest, BlobInMemoryAndFromFileRenderAlike) {
     std::memcpy(storage.data(), compiled.blob.data(), compiled.blob.size());
     const uint8_t* bytes = reinterpret_cast<const uint8_t*>(storage.data());
     ASSERT_EQ(verify_blob(bytes, compiled.blob.size()), "");
-    const fb::Scene* scene = fb::GetScene(bytes);
+    std::string error;
+    std::optional<BlobView> scene = view_blob(bytes, compiled.blob.size(), error);
+    ASSERT_TRUE(scene) << error;
     std::optional<RenderResult> from_memory = render("memory", *scene, 0, 0, true);
-    std::optional<RenderResult> from_file = render("file", *blob->scene, 0, 0, true);
+    std::optional<RenderResult> from_file = render("file", blob->view, 0, 0, true);
     ASSERT_TRUE(from_memory && from_file);
     EXPECT_GT(count(from_file->image, kWhite), 50);
     EXPECT_TRUE(from_memory->image.rgba == from_file->image.rgba);
@@ -589,8 +591,8 @@ TEST_F(RenderTest, StatsCountBatchesAndTriangles) {
     EXPECT_EQ(in_blob, expected) << "the blob's commands";
     EXPECT_EQ(scene.draws()->size(), 5u);
 
-    std::optional<RenderResult> plain = render("stats", scene, 0, 0, false);
-    std::optional<RenderResult> axes = render("stats_axes", scene, 0, 0, true);
+    std::optional<RenderResult> plain = render("stats", blob->view, 0, 0, false);
+    std::optional<RenderResult> axes = render("stats_axes", blob->view, 0, 0, true);
     ASSERT_TRUE(plain && axes);
     ASSERT_GE(scene.batches()->size(), 1u);
     EXPECT_LE(scene.batches()->size(), scene.draws()->size());
@@ -622,14 +624,14 @@ TEST_F(RenderTest, EmptySceneRendersBlack) {
         std::optional<Blob> blob = compile(name, xml);
         if (!blob) continue; // compile() has reported why; try the other cases
         EXPECT_EQ(blob->scene->commands()->size(), 0u);
-        std::optional<RenderResult> result = render(name, *blob->scene, 0, 0, false);
+        std::optional<RenderResult> result = render(name, blob->view, 0, 0, false);
         ASSERT_TRUE(result);
         EXPECT_EQ(result->image.width, 64);
         EXPECT_EQ(result->image.height, 48);
         EXPECT_EQ(count(result->image, kBlack), 64 * 48);
         EXPECT_EQ(result->draw_calls, 0u);
         EXPECT_EQ(result->triangles, 0u);
-        std::optional<RenderResult> with_axes = render(name + "_axes", *blob->scene, 0, 0, true);
+        std::optional<RenderResult> with_axes = render(name + "_axes", blob->view, 0, 0, true);
         ASSERT_TRUE(with_axes);
         EXPECT_EQ(with_axes->draw_calls, 1u);
         EXPECT_EQ(with_axes->triangles, 0u);
@@ -673,7 +675,7 @@ class CullTest : public test::HeadlessTest {
     CullTest() : HeadlessTest("cull_") {}
 
     // Renders `scene` at `time` with and without culling and expects the same bytes.
-    void expect_same_picture(const std::string& name, const fb::Scene& scene, double time) {
+    void expect_same_picture(const std::string& name, const BlobView& scene, double time) {
         RenderRequest request;
         request.time = time;
         std::optional<RenderResult> all = render_and_keep(name + "_all", scene, request);
@@ -689,7 +691,7 @@ class CullTest : public test::HeadlessTest {
     }
     size_t lit_pixels_ = 0; // pixels not black in the last expect_same_picture
     // Triangles the GPU was given per frame (orrery bench's count), with or without culling.
-    uint64_t triangles_drawn(const fb::Scene& scene, bool cull, double time = 0.0) {
+    uint64_t triangles_drawn(const BlobView& scene, bool cull, double time = 0.0) {
         BenchRequest request;
         request.frames = 2;
         request.cull = cull;
@@ -710,11 +712,11 @@ class CullTest : public test::HeadlessTest {
 TEST_F(CullTest, MostlyOffScreenGridKeepsItsPictureAndDrawsFewerTriangles) {
     std::optional<Blob> blob = compile("grid", grid_scene(40, 40, 3.0f, kCornerCamera, false));
     ASSERT_TRUE(blob);
-    expect_same_picture("grid", *blob->scene, 0.0);
+    expect_same_picture("grid", blob->view, 0.0);
     EXPECT_GT(lit_pixels_, 1000u);
     const uint64_t total = triangles_in(*blob->scene);
-    EXPECT_EQ(triangles_drawn(*blob->scene, false), total);
-    const uint64_t drawn = triangles_drawn(*blob->scene, true);
+    EXPECT_EQ(triangles_drawn(blob->view, false), total);
+    const uint64_t drawn = triangles_drawn(blob->view, true);
     EXPECT_GT(drawn, 0u);
     EXPECT_LT(drawn, total / 4) << drawn << " of " << total;
 }
@@ -725,10 +727,10 @@ TEST_F(CullTest, LitBatchesAndAnimatedNodesKeepTheirPictures) {
     ASSERT_TRUE(blob);
     ASSERT_GT(blob->scene->batches()->size(), 1u) << "lit and lit-lines batches";
     for (double t : {0.0, 0.7, 1.9, 3.3}) {
-        expect_same_picture("lit_grid", *blob->scene, t);
+        expect_same_picture("lit_grid", blob->view, t);
         EXPECT_GT(lit_pixels_, 1000u);
     }
-    EXPECT_LT(triangles_drawn(*blob->scene, true, 1.9), triangles_in(*blob->scene));
+    EXPECT_LT(triangles_drawn(blob->view, true, 1.9), triangles_in(*blob->scene));
 }
 
 // Models all round the camera, one enclosing it, some crossing the near plane: nothing on
@@ -745,7 +747,7 @@ TEST_F(CullTest, ModelsAroundAndAcrossTheNearPlaneStay) {
                "<models><model file=\"box_1_4.3d\" /></models></group>\n");
     std::optional<Blob> blob = compile("around", xml);
     ASSERT_TRUE(blob);
-    expect_same_picture("around", *blob->scene, 0.0);
+    expect_same_picture("around", blob->view, 0.0);
     EXPECT_GT(lit_pixels_, 1000u);
 }
 
@@ -755,10 +757,10 @@ TEST_F(CullTest, NothingOnScreenDrawsNothing) {
         "</camera>";
     std::optional<Blob> blob = compile("away", grid_scene(10, 10, 3.0f, away, false));
     ASSERT_TRUE(blob);
-    expect_same_picture("away", *blob->scene, 0.0);
+    expect_same_picture("away", blob->view, 0.0);
     EXPECT_EQ(lit_pixels_, 0u);
-    EXPECT_EQ(triangles_drawn(*blob->scene, true), 0u);
-    EXPECT_EQ(triangles_drawn(*blob->scene, false), triangles_in(*blob->scene));
+    EXPECT_EQ(triangles_drawn(blob->view, true), 0u);
+    EXPECT_EQ(triangles_drawn(blob->view, false), triangles_in(*blob->scene));
 }
 
 // More draws in a batch than one workgroup's 256, kept ones between culled ones: the prefix
@@ -782,9 +784,9 @@ TEST_F(CullTest, BatchesLongerThanAWorkgroupCompactInOrder) {
     ASSERT_TRUE(blob);
     ASSERT_EQ(blob->scene->batches()->size(), 1u);
     ASSERT_EQ(blob->scene->commands()->size(), 700u);
-    expect_same_picture("long", *blob->scene, 0.0);
+    expect_same_picture("long", blob->view, 0.0);
     EXPECT_GT(lit_pixels_, 100u);
-    EXPECT_EQ(triangles_drawn(*blob->scene, true), triangles_in(*blob->scene) / 700 * 233)
+    EXPECT_EQ(triangles_drawn(blob->view, true), triangles_in(*blob->scene) / 700 * 233)
         << "233 of 700 boxes on screen";
 }
 

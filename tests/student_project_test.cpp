@@ -123,7 +123,7 @@ TEST_F(StudentProject, DrawsAsTheirEngineDid) {
     RenderRequest request;
     request.width = 200;
     request.height = 200;
-    std::optional<RenderResult> frame = render_and_keep("solar", *blob->scene, request);
+    std::optional<RenderResult> frame = render_and_keep("solar", blob->view, request);
     ASSERT_TRUE(frame);
     // The camera is 20 away with a 60° field of view: x = ±6 lands 52 pixels from the centre.
     EXPECT_GT(coloured_pixels(frame->image, 100, 100, 12, 0), 20) << "the orange sun";

@@ -1085,9 +1085,11 @@ TEST_F(Info, JsonMatchesTheBlob) {
     EXPECT_EQ(j["meshes"][0]["triangles"].integer(), s.meshes()->Get(0)->index_count() / 3);
     EXPECT_EQ(j["meshes"][0]["triangles"].integer(), 2 * 8 * (8 - 1)) << "8 slices, 8 stacks";
     EXPECT_EQ(j["sections"]["meshes"]["count"].integer(), 1);
-    EXPECT_EQ(j["sections"]["vertices"]["count"].integer(), s.vertices()->size());
+    EXPECT_EQ(j["sections"]["vertices"]["count"].integer(), blob_->view.vertices.size);
     EXPECT_EQ(j["sections"]["vertices"]["bytes"].integer(),
-              static_cast<long long>(s.vertices()->size() * sizeof(fb::Vertex)));
+              static_cast<long long>(s.vertices()->size()));
+    EXPECT_EQ(j["sections"]["vertices"]["bytes"].integer(),
+              static_cast<long long>(blob_->view.vertices.size * sizeof(fb::Vertex)));
 
     // The texture: 8×4, with levels 8×4, 4×2, 2×1, 1×1.
     ASSERT_EQ(j["textures"].size(), 1u);

@@ -38,12 +38,16 @@ struct Material {
 struct MipLevel {
     uint32_t width = 0;
     uint32_t height = 0;
-    std::vector<uint8_t> rgba; // rows bottom-up
+    std::vector<uint8_t> rgba; // rows bottom-up; in the texture's format (RGBA8 unless cooked)
 };
+
+// How a cooked texture's levels hold their texels (schema/orrery.fbs TextureFormat).
+enum class TextureFormat : uint8_t { RGBA8 = 0, BC1 = 1, BC3 = 2 };
 
 struct CookedTexture {
     std::vector<MipLevel> levels; // full chain, largest first, down to 1×1
     int line = 0;                 // the first <texture> that named it
+    TextureFormat format = TextureFormat::RGBA8;
 };
 
 enum class SkyboxLayout { Faces, Equirectangular, HorizontalCross, VerticalCross };
@@ -57,6 +61,7 @@ struct CookedSkybox {
     SkyboxLayout layout = SkyboxLayout::Faces;
     std::vector<std::string> sources; // the files as written: six faces or one
     int line = 0;
+    TextureFormat format = TextureFormat::RGBA8;
     uint32_t face_size() const { return faces[0].empty() ? 0 : faces[0][0].width; }
 };
 

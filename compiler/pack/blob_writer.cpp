@@ -1,5 +1,6 @@
 #include "pack/compiled_scene.h"
 
+#include "blob_layout.h"
 #include "geometry/fresh_memory.h"
 #include "orrery_generated.h"
 
@@ -7,14 +8,16 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
 
 namespace orrery {
 namespace {
 
-// FlatBuffers offsets are signed 32-bit: a buffer must stay below 2 GiB.
-constexpr uint64_t kMaxBlobBytes = (uint64_t(1) << 31) - 1;
-// Large arrays are aligned so the runtime can hand them to GL straight from the mapping.
-constexpr size_t kPayloadAlignment = 16;
+// The command list is read as structs straight from the mapping.
+constexpr size_t kCommandAlignment = 16;
+// GL's DrawElementsIndirectCommand has a signed 32-bit base_vertex and an unsigned first_index.
+constexpr uint64_t kMaxVertices = (uint64_t(1) << 31) - 1;
+constexpr uint64_t kMaxIndices = (uint64_t(1) << 32) - 1;
 
 fb::Vec3 to_fb(const glm::vec3& v) {
     return {v.x, v.y, v.z};
@@ -41,8 +44,6 @@ create_structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items,
     return fbb.CreateVectorOfStructs(converted);
 }
 
-// Everything but the big arrays; an estimate of the bytes it will take, so that the size check
-// happens before the builder allocates.
 uint64_t texel_bytes(const CompiledScene& s) {
     uint64_t total = 0;
     for (const CookedTexture& t : s.textures)
@@ -76,75 +77,78 @@ uint64_t string_bytes(const std::vector<std::string>& strings) {
     return total;
 }
 
-uint64_t estimated_size(const CompiledScene& s) {
-    return texel_bytes(s) + uint64_t(s.textures.size()) * 16 * sizeof(fb::TextureLevel) +
-           s.geometry.vertex_count * sizeof(fb::Vertex) + s.geometry.index_count * 4 +
-           s.source.size() + string_bytes(s.mesh_sources) + string_bytes(s.texture_sources) +
-           (s.skybox ? string_bytes(s.skybox->sources) : 0) +
+// An upper bound of the FlatBuffer's size (everything but the sections), so that the 2 GiB
+// check happens before the builder allocates.
+uint64_t estimated_table_size(const CompiledScene& s) {
+    return uint64_t(s.textures.size()) * 16 * sizeof(fb::TextureLevel) + s.source.size() +
+           string_bytes(s.mesh_sources) + string_bytes(s.texture_sources) +
+           (s.skybox ? string_bytes(s.skybox->sources) + 6 * 16 * sizeof(fb::TextureLevel) : 0) +
            uint64_t(s.geometry.meshes.size()) * sizeof(fb::Mesh) +
+           uint64_t(s.geometry.chunks.size()) * sizeof(fb::MeshChunk) +
            uint64_t(s.flat.nodes.size()) * (sizeof(fb::Node) + 4 * sizeof(fb::Mat4)) +
            uint64_t(s.materials.size()) * sizeof(fb::Material) +
            uint64_t(s.commands.draws.size()) * (sizeof(fb::Draw) + sizeof(fb::DrawCommand)) +
            uint64_t(s.commands.batches.size()) * sizeof(fb::Batch) + 4096;
 }
 
-// Where a big array's elements will lie in the blob, counted from its end (as the builder
-// counts), and how many bytes they take.
-struct Payload {
-    flatbuffers::uoffset_t from_end = 0;
-    size_t bytes = 0;
-};
-
-// An uninitialised vector of `count` elements for the builder to lay out; its elements are
-// written into the blob itself afterwards (write_blob), never into the builder, whose pages for
-// them are never touched.
-flatbuffers::uoffset_t reserve_payload(flatbuffers::FlatBufferBuilder& fbb, size_t count,
-                                       size_t element_size, Payload& payload) {
-    uint8_t* unused = nullptr;
-    fbb.ForceVectorAlignment(count, element_size, kPayloadAlignment);
-    const flatbuffers::uoffset_t vector =
-        fbb.CreateUninitializedVector(count, element_size, &unused);
-    // The elements follow the vector's length.
-    payload = {static_cast<flatbuffers::uoffset_t>(vector - sizeof(flatbuffers::uoffset_t)),
-               count * element_size};
-    return vector;
+// What does not fit the blob's 32-bit counts or FlatBuffers' 2 GiB, in one sentence; "" if all do.
+std::string too_large(const CompiledScene& s) {
+    const PackedGeometry& g = s.geometry;
+    const uint64_t mib = estimated_table_size(s) >> 20;
+    if (estimated_table_size(s) > blob_layout::kMaxFlatBufferBytes)
+        return "the scene's tables (nodes, draws, materials) need about " + std::to_string(mib) +
+               " MiB, more than the 2 GiB FlatBuffers can address";
+    if (g.vertex_count > kMaxVertices || g.quantized_vertices.size() > kMaxVertices)
+        return "the scene has " + std::to_string(g.vertex_count) +
+               " vertices, more than the 2^31 - 1 that GL's draw commands can address";
+    if (g.index_count > kMaxIndices || g.indices16.size() > kMaxIndices)
+        return "the scene has " + std::to_string(g.index_count / 3) +
+               " triangles, more than the 2^32 - 1 indices that GL's draw commands can address";
+    return {};
 }
 
-// The vertices are written into the blob as orrery::Vertex: the two must be the same bytes.
+// The vertices are written into the blob as orrery::Vertex and QuantizedVertex: the pairs must
+// be the same bytes.
 static_assert(sizeof(fb::Vertex) == sizeof(Vertex) && sizeof(fb::Vec3) == sizeof(glm::vec3) &&
                   offsetof(Vertex, normal) == sizeof(fb::Vec3) &&
                   offsetof(Vertex, uv) == 2 * sizeof(fb::Vec3),
               "fb::Vertex and orrery::Vertex differ");
+static_assert(sizeof(fb::QuantizedVertex) == sizeof(QuantizedVertex) &&
+                  offsetof(QuantizedVertex, normal) == 8 && offsetof(QuantizedVertex, uv) == 12,
+              "fb::QuantizedVertex and orrery::QuantizedVertex differ");
 static_assert(FLATBUFFERS_LITTLEENDIAN, "the blob is little-endian, and so must the host be");
 
-// Builder room to spare past the estimate, so that it never grows: growing would copy all it
-// holds, the big arrays' untouched pages included.
-constexpr size_t kBuilderSlack = size_t(1) << 16;
+// The sections, in file order.
+enum SectionIndex { kVertices, kIndices, kQuantizedVertices, kIndices16, kTexels, kSectionCount };
 
 } // namespace
 
 std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
-    if (estimated_size(s) > kMaxBlobBytes) {
-        error = "the scene needs about " + std::to_string(estimated_size(s) >> 20) +
-                " MiB, more than the 2 GiB a blob can hold";
-        return {};
-    }
-    flatbuffers::FlatBufferBuilder fbb(static_cast<size_t>(estimated_size(s)) + kBuilderSlack);
+    error = too_large(s);
+    if (!error.empty()) return {};
+    flatbuffers::FlatBufferBuilder fbb(static_cast<size_t>(estimated_table_size(s)));
     fbb.ForceDefaults(true); // every field present: byte layout does not depend on values
 
-    // The big arrays first, so that they lie at the end of the blob; the builder only lays them
-    // out. They are written once, straight into the blob (below): a copy in the builder and
-    // another into the blob cost 4x the blob's size in fresh memory, and seconds on these VMs.
-    Payload vertex_payload, index_payload, texel_payload;
-    const flatbuffers::Offset<flatbuffers::Vector<const fb::Vertex*>> vertices(reserve_payload(
-        fbb, static_cast<size_t>(s.geometry.vertex_count), sizeof(fb::Vertex), vertex_payload));
-    const flatbuffers::Offset<flatbuffers::Vector<uint32_t>> indices(reserve_payload(
-        fbb, static_cast<size_t>(s.geometry.index_count), sizeof(uint32_t), index_payload));
-    const flatbuffers::Offset<flatbuffers::Vector<uint8_t>> texel_data(
-        reserve_payload(fbb, static_cast<size_t>(texel_bytes(s)), 1, texel_payload));
+    // The sections' places are known before anything is written: their sizes are.
+    const PackedGeometry& g = s.geometry;
+    uint64_t section_size[kSectionCount] = {};
+    section_size[kVertices] = g.vertex_count * sizeof(fb::Vertex);
+    section_size[kIndices] = g.index_count * sizeof(uint32_t);
+    section_size[kQuantizedVertices] = g.quantized_vertices.size() * sizeof(fb::QuantizedVertex);
+    section_size[kIndices16] = g.indices16.size() * sizeof(uint16_t);
+    section_size[kTexels] = texel_bytes(s);
+    uint64_t section_offset[kSectionCount] = {};
+    const uint64_t sections_end =
+        blob_layout::lay_out_sections(section_size, kSectionCount, section_offset);
+    auto section = [&](SectionIndex i) { return fb::Section(section_offset[i], section_size[i]); };
+
     auto meshes = create_structs<fb::Mesh>(fbb, s.geometry.meshes, [](const MeshRange& m) {
         return fb::Mesh(m.first_index, m.index_count, m.base_vertex, m.vertex_count,
-                        to_fb(m.bounds));
+                        to_fb(m.bounds), static_cast<fb::VertexFormat>(m.format), m.first_chunk,
+                        m.chunk_count);
+    });
+    auto chunks = create_structs<fb::MeshChunk>(fbb, s.geometry.chunks, [](const MeshChunk& c) {
+        return fb::MeshChunk(c.first_index, c.index_count, c.base_vertex, c.vertex_count);
     });
     // Animated nodes' ops go into three tables: the ops, the static matrices they refer to,
     // and the curves' points.
@@ -189,14 +193,14 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
 
     std::vector<fb::Texture> textures;
     std::vector<fb::TextureLevel> levels;
-    uint32_t texel_offset = 0;
+    uint64_t texel_offset = 0;
     for (const CookedTexture& t : s.textures) {
         textures.emplace_back(static_cast<uint32_t>(levels.size()),
-                              static_cast<uint32_t>(t.levels.size()),
-                              static_cast<uint32_t>(t.line));
+                              static_cast<uint32_t>(t.levels.size()), static_cast<uint32_t>(t.line),
+                              static_cast<fb::TextureFormat>(t.format));
         for (const MipLevel& l : t.levels) {
-            levels.emplace_back(texel_offset, l.width, l.height);
-            texel_offset += static_cast<uint32_t>(l.rgba.size());
+            levels.emplace_back(texel_offset, l.rgba.size(), l.width, l.height);
+            texel_offset += l.rgba.size();
         }
     }
     auto texture_table = fbb.CreateVectorOfStructs(textures);
@@ -207,8 +211,8 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     if (s.skybox) {
         for (const std::vector<MipLevel>& face : s.skybox->faces) {
             for (const MipLevel& l : face) {
-                sky_levels.emplace_back(texel_offset, l.width, l.height);
-                texel_offset += static_cast<uint32_t>(l.rgba.size());
+                sky_levels.emplace_back(texel_offset, l.rgba.size(), l.width, l.height);
+                texel_offset += l.rgba.size();
             }
         }
     }
@@ -219,7 +223,8 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
         skybox = fb::CreateSkybox(fbb, s.skybox->face_size(),
                                   static_cast<uint32_t>(s.skybox->faces[0].size()), sky_level_table,
                                   to_fb(s.skybox->layout), sky_sources,
-                                  static_cast<uint32_t>(s.skybox->line));
+                                  static_cast<uint32_t>(s.skybox->line),
+                                  static_cast<fb::TextureFormat>(s.skybox->format));
     }
     auto materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
         return fb::Material(to_fb(m.diffuse), to_fb(m.ambient), to_fb(m.specular),
@@ -234,9 +239,10 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
             return fb::DrawCommand(c.count, c.instance_count, c.first_index, c.base_vertex,
                                    c.base_instance);
         },
-        kPayloadAlignment);
+        kCommandAlignment);
     auto batches = create_structs<fb::Batch>(fbb, s.commands.batches, [](const Batch& b) {
-        return fb::Batch(static_cast<fb::Pipeline>(b.pipeline), b.texture, b.first_command,
+        return fb::Batch(static_cast<fb::Pipeline>(b.pipeline),
+                         static_cast<fb::VertexFormat>(b.format), b.texture, b.first_command,
                          b.command_count);
     });
     auto generator = fbb.CreateString("orreryc " ORRERY_VERSION);
@@ -249,15 +255,22 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     const fb::Camera camera(to_fb(s.camera.position), to_fb(s.camera.look_at), to_fb(s.camera.up),
                             s.camera.fov_degrees, s.camera.near, s.camera.far);
     const fb::Bounds bounds = to_fb(s.bounds);
+    const fb::Section vertex_section = section(kVertices), index_section = section(kIndices),
+                      quantized_section = section(kQuantizedVertices),
+                      index16_section = section(kIndices16), texel_section = section(kTexels);
 
     fb::SceneBuilder scene(fbb);
     scene.add_format_version(static_cast<uint32_t>(fb::FormatVersion::Current));
     scene.add_generator(generator);
     scene.add_window(&window);
     scene.add_camera(&camera);
-    scene.add_vertices(vertices);
-    scene.add_indices(indices);
+    scene.add_vertices(&vertex_section);
+    scene.add_indices(&index_section);
+    scene.add_quantized_vertices(&quantized_section);
+    scene.add_indices16(&index16_section);
+    scene.add_texels(&texel_section);
     scene.add_meshes(meshes);
+    scene.add_mesh_chunks(chunks);
     scene.add_nodes(nodes);
     scene.add_materials(materials);
     scene.add_draws(draws);
@@ -270,39 +283,34 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     scene.add_lights(lights);
     scene.add_textures(texture_table);
     scene.add_texture_levels(level_table);
-    scene.add_texels(texel_data);
     scene.add_source(source);
     scene.add_mesh_sources(mesh_sources);
     scene.add_texture_sources(texture_sources);
     if (s.skybox) scene.add_skybox(skybox);
-    fbb.Finish(scene.Finish(), fb::SceneIdentifier());
-
-    if (fbb.GetSize() > kMaxBlobBytes) {
-        error = "the blob would be larger than the 2 GiB FlatBuffers can address";
+    fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
+    if (fbb.GetSize() - blob_layout::kPrefixBytes > blob_layout::kMaxFlatBufferBytes) {
+        error = "the scene's tables would be larger than the 2 GiB FlatBuffers can address";
         return {};
     }
 
-    // What the builder wrote (tables, small arrays, the big arrays' lengths and padding) is
-    // copied; the big arrays' elements are written in place.
-    const size_t size = fbb.GetSize();
-    const uint8_t* built = fbb.GetBufferPointer();
+    // The FlatBuffer, zero padding, then each section written once in place (the padding
+    // between them stays zero: value-initialised memory).
+    const uint64_t base = blob_layout::section_base(fbb.GetSize() - blob_layout::kPrefixBytes);
     std::vector<uint8_t> blob;
-    resize_fresh(blob, size);
-    auto place = [&](const Payload& p) { return blob.data() + (size - p.from_end); };
-    size_t copied = 0;
-    for (const Payload* p : {&texel_payload, &index_payload, &vertex_payload}) { // front to back
-        const size_t start = size - p->from_end;
-        std::copy(built + copied, built + start, blob.data() + copied);
-        copied = start + p->bytes;
-    }
-    std::copy(built + copied, built + size, blob.data() + copied);
+    resize_fresh(blob, static_cast<size_t>(base + sections_end));
+    std::memcpy(blob.data(), fbb.GetBufferPointer(), fbb.GetSize());
+    auto place = [&](SectionIndex i) { return blob.data() + base + section_offset[i]; };
 
-    Vertex* vertex_out = reinterpret_cast<Vertex*>(place(vertex_payload));
-    uint32_t* index_out = reinterpret_cast<uint32_t*>(place(index_payload));
+    Vertex* vertex_out = reinterpret_cast<Vertex*>(place(kVertices));
+    uint32_t* index_out = reinterpret_cast<uint32_t*>(place(kIndices));
     write_geometry(s.geometry, vertex_out, index_out);
     s.geometry.vertices = {vertex_out, static_cast<size_t>(s.geometry.vertex_count)};
     s.geometry.indices = {index_out, static_cast<size_t>(s.geometry.index_count)};
-    uint8_t* texel_out = place(texel_payload);
+    std::copy(g.quantized_vertices.begin(), g.quantized_vertices.end(),
+              reinterpret_cast<QuantizedVertex*>(place(kQuantizedVertices)));
+    std::copy(g.indices16.begin(), g.indices16.end(),
+              reinterpret_cast<uint16_t*>(place(kIndices16)));
+    uint8_t* texel_out = place(kTexels);
     for (const CookedTexture& t : s.textures)
         for (const MipLevel& l : t.levels)
             texel_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_out);

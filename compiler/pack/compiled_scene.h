@@ -20,12 +20,34 @@
 
 namespace orrery {
 
+enum class VertexFormat : uint8_t { Float32 = 0, Quantized16 = 1 };
+
+// What one draw command draws of a mesh: absolute ranges of its format's arrays.
+struct MeshChunk {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    uint32_t base_vertex = 0;
+    uint32_t vertex_count = 0;
+};
+
+// The 16-byte vertex of a Quantized16 mesh (schema/orrery.fbs QuantizedVertex): position in
+// 1/65535ths of the mesh's bounds, the normal octahedral in signed 1/32767ths, UVs as halves.
+struct QuantizedVertex {
+    uint16_t position[4] = {};
+    int16_t normal[2] = {};
+    uint16_t uv[2] = {};
+};
+
+// A mesh's span of its format's arrays, and the chunks it is drawn in (one for Float32).
 struct MeshRange {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
     uint32_t base_vertex = 0;
     uint32_t vertex_count = 0;
     Bounds bounds;
+    VertexFormat format = VertexFormat::Float32;
+    uint32_t first_chunk = 0;
+    uint32_t chunk_count = 0;
 };
 
 // GL's DrawElementsIndirectCommand.
@@ -44,6 +66,7 @@ enum class Pipeline : uint8_t { Wireframe = 0, Lit = 1, LitLines = 2 };
 
 struct Batch {
     Pipeline pipeline = Pipeline::Wireframe;
+    VertexFormat format = VertexFormat::Float32;
     int texture = -1;
     uint32_t first_command = 0;
     uint32_t command_count = 0;
@@ -70,6 +93,7 @@ template <typename T> class BlobArray {
 // it beside the blob would double the compiler's memory (and the time it takes to touch it).
 struct PackedGeometry {
     std::vector<MeshRange> meshes;
+    std::vector<MeshChunk> chunks; // every mesh's, in mesh order
     // What each range is made from, until write_blob writes it into the blob and empties this:
     // a primitive is tessellated there, in place; a made mesh (already reordered) is copied.
     std::vector<MeshSource> pending;
@@ -77,8 +101,12 @@ struct PackedGeometry {
     // blob it returned, so they stay valid while that vector's storage does (a move keeps it).
     BlobArray<Vertex> vertices;
     BlobArray<uint32_t> indices;
-    uint64_t vertex_count = 0; // of all the ranges
+    uint64_t vertex_count = 0; // of all the Float32 ranges
     uint64_t index_count = 0;
+    // The Quantized16 meshes' arrays, whole (quantize_geometry makes them); copied into the
+    // blob's own sections.
+    std::vector<QuantizedVertex> quantized_vertices;
+    std::vector<uint16_t> indices16;
 };
 
 struct CommandList {
@@ -114,15 +142,18 @@ PackedGeometry pack_geometry(std::vector<MeshSource> meshes);
 // geometry.pending.
 void write_geometry(PackedGeometry& geometry, Vertex* vertices, uint32_t* indices);
 
-// Sorts the draws by render state and mesh and cuts them into batches. `scene_pipeline` is the
+// Sorts the draws by render state and mesh, gives each chunk of a draw's mesh its own command
+// (and its own copy of the draw), and cuts them into batches. `scene_pipeline` is the
 // scene's: Wireframe (no lights) for every draw, or Lit (lights), which a draw with `lines`
 // turns into LitLines.
 CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<MeshRange>& meshes,
+                               const std::vector<MeshChunk>& chunks,
                                const std::vector<Material>& materials, Pipeline scene_pipeline);
 
-// The blob's bytes. Fails (returns empty, sets `error`) when it would pass FlatBuffers' 2 GiB.
-// Writes the pending geometry straight into the blob (write_geometry) and points
-// scene.geometry.vertices and indices at it there.
+// The blob's bytes (schema/blob_layout.h: the FlatBuffer, then the big arrays in sections).
+// Fails (returns empty, sets `error`) when its tables would pass FlatBuffers' 2 GiB or a count
+// would pass what GL's draw commands can address. Writes the pending geometry straight into the
+// blob (write_geometry) and points scene.geometry.vertices and indices at it there.
 std::vector<uint8_t> write_blob(CompiledScene& scene, std::string& error);
 
 // Writes to a temporary file beside `path` and renames it over `path`, so readers see the old

@@ -10,7 +10,7 @@ PackedGeometry pack_geometry(std::vector<MeshSource> meshes) {
     PackedGeometry out;
     for (MeshSource& m : meshes) {
         MeshRange range;
-        // Past 2^32 the blob is far past its 2 GiB, which write_blob refuses from the totals.
+        // Past 2^32 the counts wrap; write_blob refuses such a scene from the 64-bit totals.
         range.first_index = static_cast<uint32_t>(out.index_count);
         range.base_vertex = static_cast<uint32_t>(out.vertex_count);
         if (m.primitive) {
@@ -30,6 +30,11 @@ PackedGeometry pack_geometry(std::vector<MeshSource> meshes) {
         }
         out.vertex_count += range.vertex_count;
         out.index_count += range.index_count;
+        // A Float32 mesh is drawn whole: 32-bit indices reach all its vertices.
+        range.first_chunk = static_cast<uint32_t>(out.chunks.size());
+        range.chunk_count = 1;
+        out.chunks.push_back(
+            {range.first_index, range.index_count, range.base_vertex, range.vertex_count});
         out.meshes.push_back(range);
     }
     out.pending = std::move(meshes);

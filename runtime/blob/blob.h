@@ -1,8 +1,9 @@
 // Blob loading: maps an .orb file and proves it safe to read before anything else touches it.
 //
-// A blob is untrusted input. load_blob runs the FlatBuffers Verifier and then checks every
-// offset, count and index against the array it points into, so that the GL upload and the
-// per-frame replay can read the mapping without another check. Must not call GL.
+// A blob is untrusted input. load_blob runs the FlatBuffers Verifier over the size-prefixed
+// FlatBuffer, checks that every section lies inside the file (schema/blob_layout.h), and then
+// checks every offset, count and index against the array it points into, so that the GL upload
+// and the per-frame replay can read the mapping without another check. Must not call GL.
 #pragma once
 
 #include "orrery_generated.h"
@@ -48,14 +49,40 @@ class MappedFile {
     size_t mapping_size_ = 0;
 };
 
+// A read-only run of a blob's elements.
+template <typename T> struct BlobSpan {
+    const T* data = nullptr;
+    size_t size = 0; // elements
+    const T& operator[](size_t i) const { return data[i]; }
+    const T* begin() const { return data; }
+    const T* end() const { return data + size; }
+    size_t bytes() const { return size * sizeof(T); }
+};
+
+// A verified blob's parts, pointing into the bytes it was verified from.
+struct BlobView {
+    const fb::Scene* scene = nullptr;
+    BlobSpan<fb::Vertex> vertices;
+    BlobSpan<uint32_t> indices;
+    BlobSpan<fb::QuantizedVertex> quantized_vertices;
+    BlobSpan<uint16_t> indices16;
+    BlobSpan<uint8_t> texels;
+    size_t flatbuffer_bytes = 0; // the size prefix and the FlatBuffer
+};
+
 // Checks that `size` bytes at `data` are a complete, consistent blob this runtime can draw.
 // Returns an empty string when they are, otherwise what is wrong, in one sentence. `data`
-// must be aligned to at least 16 bytes (a mapping is page aligned).
+// must be aligned to at least 16 bytes (a mapping is page aligned; so is a large
+// std::vector's storage).
 std::string verify_blob(const uint8_t* data, size_t size);
+
+// verify_blob, returning the blob's parts when it passes.
+std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string& error);
 
 struct Blob {
     MappedFile file;
     const fb::Scene* scene = nullptr; // points into `file`; valid while the Blob lives
+    BlobView view;                    // the same
 };
 
 enum class LoadMode {

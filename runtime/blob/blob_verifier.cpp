@@ -1,5 +1,7 @@
 #include "blob/blob.h"
 
+#include "blob_layout.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -8,7 +10,9 @@ namespace orrery {
 namespace {
 
 constexpr uint32_t kMaxWindowSize = 16384;
-constexpr uintptr_t kPayloadAlignment = 16;
+constexpr uintptr_t kCommandAlignment = 16;
+// 16-bit indices reach this many vertices from a chunk's base.
+constexpr uint32_t kMaxChunkVertices = 65536;
 constexpr uint32_t kMaxLights = 8;
 constexpr uint32_t kMaxTextureSize = 16384;
 
@@ -31,23 +35,17 @@ bool finite(const fb::Mat4& m) {
     return true;
 }
 
-// FlatBuffers does not align an empty vector (ForceVectorAlignment ignores it); nothing is
-// read from one, so only non-empty arrays must be aligned.
-template <typename T> bool aligned(const flatbuffers::Vector<T>* v) {
-    return v->size() == 0 || reinterpret_cast<uintptr_t>(v->Data()) % kPayloadAlignment == 0;
+bool finite(const fb::Bounds& b) {
+    return finite(b.min()) && finite(b.max());
 }
 
-std::string verify_header(const fb::Scene& s) {
-    if (s.format_version() != static_cast<uint32_t>(fb::FormatVersion::Current))
-        return "format version " + std::to_string(s.format_version()) +
-               ", but this runtime reads version " +
-               std::to_string(static_cast<uint32_t>(fb::FormatVersion::Current)) +
-               ": compile the scene again with this orreryc";
-    if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.meshes() || !s.nodes() ||
+std::string verify_header(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.quantized_vertices() ||
+        !s.indices16() || !s.texels() || !s.meshes() || !s.mesh_chunks() || !s.nodes() ||
         !s.materials() || !s.draws() || !s.commands() || !s.batches() || !s.anim_ops() ||
-        !s.matrices() || !s.curve_points() || !s.lights() || !s.textures() || !s.texture_levels() ||
-        !s.texels())
-        return "a required section is missing";
+        !s.matrices() || !s.curve_points() || !s.lights() || !s.textures() || !s.texture_levels())
+        return "a required table is missing";
     const fb::Window& w = *s.window();
     if (w.width() < 1 || w.height() < 1 || w.width() > kMaxWindowSize ||
         w.height() > kMaxWindowSize)
@@ -57,9 +55,10 @@ std::string verify_header(const fb::Scene& s) {
         !(c.fov_y_degrees() > 0 && c.fov_y_degrees() < 180) || !(c.near() > 0) ||
         !(c.far() > c.near()))
         return "the camera is invalid";
-    if (!aligned(s.vertices()) || !aligned(s.indices()) || !aligned(s.commands()) ||
-        !aligned(s.texels()))
-        return "a GPU buffer is not 16-byte aligned";
+    // FlatBuffers does not align an empty vector (ForceVectorAlignment ignores it).
+    if (s.commands()->size() &&
+        reinterpret_cast<uintptr_t>(s.commands()->Data()) % kCommandAlignment)
+        return "the command list is not 16-byte aligned";
     return {};
 }
 
@@ -78,20 +77,75 @@ max_index(const uint32_t* indices, size_t count) {
     return largest;
 }
 
-std::string verify_meshes(const fb::Scene& s) {
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+uint32_t
+max_index(const uint16_t* indices, size_t count) {
+    uint16_t largest = 0;
+    for (size_t k = 0; k < count; ++k)
+        largest = std::max(largest, indices[k]);
+    return largest;
+}
+
+// The index and vertex counts of a mesh's format's arrays, and the largest index of a range.
+struct FormatArrays {
+    uint64_t indices = 0, vertices = 0;
+    const uint32_t* indices32 = nullptr;
+    const uint16_t* indices16 = nullptr;
+    uint32_t largest(uint32_t first, uint32_t count) const {
+        return indices32 ? max_index(indices32 + first, count)
+                         : max_index(indices16 + first, count);
+    }
+};
+
+// Each chunk draws whole triangles inside its mesh's ranges, one after another, with indices
+// below its own vertex count; together they are the mesh.
+std::string verify_chunks(const fb::Scene& s, const fb::Mesh& m, const FormatArrays& a,
+                          uint32_t i) {
+    const auto& chunks = *s.mesh_chunks();
+    if (m.chunk_count() < 1 || uint64_t(m.first_chunk()) + m.chunk_count() > chunks.size())
+        return item("mesh", i) + " has a chunk range outside the chunk table";
+    uint64_t next_index = m.first_index();
+    for (uint32_t k = 0; k < m.chunk_count(); ++k) {
+        const fb::MeshChunk& c = *chunks.Get(m.first_chunk() + k);
+        if (c.first_index() != next_index || c.index_count() % 3)
+            return item("mesh", i) + " has chunks that do not follow one another";
+        next_index += c.index_count();
+        if (next_index > uint64_t(m.first_index()) + m.index_count())
+            return item("mesh", i) + " has chunks that run past its indices";
+        if (c.base_vertex() < m.base_vertex() || uint64_t(c.base_vertex()) + c.vertex_count() >
+                                                     uint64_t(m.base_vertex()) + m.vertex_count())
+            return item("mesh", i) + " has a chunk whose vertices are outside the mesh's";
+        if (m.format() == fb::VertexFormat::Quantized16 && c.vertex_count() > kMaxChunkVertices)
+            return item("mesh", i) + " has a chunk of more vertices than 16-bit indices reach";
+        if (c.index_count() > 0 && a.largest(c.first_index(), c.index_count()) >= c.vertex_count())
+            return item("mesh", i) + " has an index past its chunk's vertices";
+    }
+    if (next_index != uint64_t(m.first_index()) + m.index_count())
+        return item("mesh", i) + " has chunks that do not cover its indices";
+    return {};
+}
+
+std::string verify_meshes(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
     const auto& meshes = *s.meshes();
-    const uint64_t index_total = s.indices()->size();
-    const uint64_t vertex_total = s.vertices()->size();
-    const uint32_t* indices = s.indices()->data();
+    const FormatArrays float32{v.indices.size, v.vertices.size, v.indices.data, nullptr};
+    const FormatArrays quantized16{v.indices16.size, v.quantized_vertices.size, nullptr,
+                                   v.indices16.data};
     for (uint32_t i = 0; i < meshes.size(); ++i) {
         const fb::Mesh& m = *meshes.Get(i);
-        if (uint64_t(m.first_index()) + m.index_count() > index_total || m.index_count() % 3)
+        if (m.format() != fb::VertexFormat::Float32 && m.format() != fb::VertexFormat::Quantized16)
+            return item("mesh", i) + " has a vertex format this runtime does not know";
+        const FormatArrays& a = m.format() == fb::VertexFormat::Float32 ? float32 : quantized16;
+        if (uint64_t(m.first_index()) + m.index_count() > a.indices || m.index_count() % 3)
             return item("mesh", i) + " has an index range outside the index buffer";
-        if (uint64_t(m.base_vertex()) + m.vertex_count() > vertex_total)
+        if (uint64_t(m.base_vertex()) + m.vertex_count() > a.vertices)
             return item("mesh", i) + " has a vertex range outside the vertex buffer";
-        if (m.index_count() > 0 &&
-            max_index(indices + m.first_index(), m.index_count()) >= m.vertex_count())
-            return item("mesh", i) + " has an index past its vertices";
+        // The bounds place a quantised mesh's vertices and bound every mesh for culling.
+        if (!finite(m.bounds())) return item("mesh", i) + " has bounds that are not finite";
+        std::string error = verify_chunks(s, m, a, i);
+        if (!error.empty()) return error;
     }
     return {};
 }
@@ -122,7 +176,25 @@ std::string verify_anim_op(const fb::Scene& s, const fb::AnimOp& op) {
     return "has an unknown kind";
 }
 
-std::string verify_nodes_and_draws(const fb::Scene& s) {
+// Whether `c` draws exactly one of mesh `m`'s chunks (the chunks are in index order).
+bool draws_a_chunk(const fb::Scene& s, const fb::Mesh& m, const fb::DrawCommand& c) {
+    const auto& chunks = *s.mesh_chunks();
+    uint32_t lo = m.first_chunk(), hi = m.first_chunk() + m.chunk_count();
+    while (lo < hi) {
+        const uint32_t mid = lo + (hi - lo) / 2;
+        if (chunks.Get(mid)->first_index() < c.first_index())
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (lo == m.first_chunk() + m.chunk_count()) return false;
+    const fb::MeshChunk& chunk = *chunks.Get(lo);
+    return chunk.first_index() == c.first_index() && chunk.index_count() == c.count() &&
+           c.base_vertex() >= 0 && static_cast<uint32_t>(c.base_vertex()) == chunk.base_vertex();
+}
+
+std::string verify_nodes_and_draws(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
     const auto& nodes = *s.nodes();
     bool animated_seen = false;
     for (uint32_t i = 0; i < nodes.size(); ++i) {
@@ -160,18 +232,17 @@ std::string verify_nodes_and_draws(const fb::Scene& s) {
         if (d.node() >= nodes.size() || d.mesh() >= s.meshes()->size() ||
             d.material() >= materials.size())
             return item("draw", i) + " refers to a node, mesh or material that does not exist";
-        // The command must draw exactly its mesh: that is what verify_meshes proved safe.
+        // The command must draw exactly a chunk of its mesh: what verify_meshes proved safe.
         const fb::Mesh& m = *s.meshes()->Get(d.mesh());
         const fb::DrawCommand& c = *commands.Get(i);
-        if (c.count() != m.index_count() || c.first_index() != m.first_index() ||
-            c.base_vertex() != static_cast<int32_t>(m.base_vertex()) || c.instance_count() != 1 ||
-            c.base_instance() != i)
-            return item("draw command", i) + " does not match its mesh";
+        if (!draws_a_chunk(s, m, c) || c.instance_count() != 1 || c.base_instance() != i)
+            return item("draw command", i) + " does not match a chunk of its mesh";
     }
     return {};
 }
 
-std::string verify_batches(const fb::Scene& s) {
+std::string verify_batches(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
     const auto& batches = *s.batches();
     uint64_t next = 0;
     for (uint32_t i = 0; i < batches.size(); ++i) {
@@ -186,12 +257,17 @@ std::string verify_batches(const fb::Scene& s) {
         next = uint64_t(b.first_command()) + b.command_count();
         if (next > s.commands()->size())
             return item("batch", i) + " has a command range outside the command list";
+        // One batch is one vertex layout and one index type.
+        for (uint32_t k = b.first_command(); k < next; ++k)
+            if (s.meshes()->Get(s.draws()->Get(k)->mesh())->format() != b.format())
+                return item("batch", i) + " draws a mesh of another vertex format";
     }
     if (next != s.commands()->size()) return "some draw commands belong to no batch";
     return {};
 }
 
-std::string verify_lights(const fb::Scene& s) {
+std::string verify_lights(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
     const auto& lights = *s.lights();
     if (lights.size() > kMaxLights)
         return "the blob has " + std::to_string(lights.size()) + " lights, more than " +
@@ -211,7 +287,7 @@ std::string verify_lights(const fb::Scene& s) {
         // GL refuses negative factors; all three zero would divide by zero.
         const float k[3] = {l.constant_attenuation(), l.linear_attenuation(),
                             l.quadratic_attenuation()};
-        if (!std::all_of(k, k + 3, [](float v) { return std::isfinite(v) && v >= 0; }) ||
+        if (!std::all_of(k, k + 3, [](float f) { return std::isfinite(f) && f >= 0; }) ||
             !(k[0] + k[1] + k[2] > 0))
             return item("light", i) +
                    " has an attenuation that is negative, not finite or zero at every distance";
@@ -219,14 +295,53 @@ std::string verify_lights(const fb::Scene& s) {
     return {};
 }
 
+// The bytes a level of `width` x `height` takes in `format`, or 0 for an unknown format.
+uint64_t level_bytes(fb::TextureFormat format, uint32_t width, uint32_t height) {
+    const uint64_t blocks = uint64_t((width + 3) / 4) * ((height + 3) / 4);
+    switch (format) {
+    case fb::TextureFormat::RGBA8:
+        return uint64_t(width) * height * 4;
+    case fb::TextureFormat::BC1:
+        return blocks * 8;
+    case fb::TextureFormat::BC3:
+        return blocks * 16;
+    }
+    return 0;
+}
+
+bool known(fb::TextureFormat format) {
+    return format == fb::TextureFormat::RGBA8 || format == fb::TextureFormat::BC1 ||
+           format == fb::TextureFormat::BC3;
+}
+
+// The number of levels of a full chain from `size` down to 1.
+uint32_t full_chain(uint32_t size) {
+    uint32_t levels = 1;
+    for (; size > 1; size /= 2)
+        ++levels;
+    return levels;
+}
+
+// What is wrong with one level (its size in `format`, its place in the texel section), or "".
+std::string verify_level(const fb::TextureLevel& l, fb::TextureFormat format,
+                         uint64_t texel_total) {
+    if (l.size() != level_bytes(format, l.width(), l.height()))
+        return " has a mip level whose byte size does not match its size and format";
+    if (l.offset() > texel_total || l.size() > texel_total - l.offset())
+        return " has texels outside the texel section";
+    return {};
+}
+
 // Each texture must be a complete mip chain (what glTextureStorage2D allocates) whose every
-// level lies inside the texel array.
-std::string verify_textures(const fb::Scene& s) {
+// level lies inside the texel section.
+std::string verify_textures(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
     const auto& textures = *s.textures();
     const auto& levels = *s.texture_levels();
-    const uint64_t texel_total = s.texels()->size();
     for (uint32_t i = 0; i < textures.size(); ++i) {
         const fb::Texture& t = *textures.Get(i);
+        if (!known(t.format()))
+            return item("texture", i) + " has a format this runtime does not know";
         if (t.level_count() < 1 || t.level_count() > 15 ||
             uint64_t(t.first_level()) + t.level_count() > levels.size())
             return item("texture", i) + " has a level range outside the level table";
@@ -234,48 +349,42 @@ std::string verify_textures(const fb::Scene& s) {
         if (base.width() < 1 || base.height() < 1 || base.width() > kMaxTextureSize ||
             base.height() > kMaxTextureSize)
             return item("texture", i) + " has an invalid size";
-        uint32_t expected_levels = 1;
-        for (uint32_t size = std::max(base.width(), base.height()); size > 1; size /= 2)
-            ++expected_levels;
-        if (t.level_count() != expected_levels)
+        if (t.level_count() != full_chain(std::max(base.width(), base.height())))
             return item("texture", i) + " does not have a complete mip chain";
         for (uint32_t k = 0; k < t.level_count(); ++k) {
             const fb::TextureLevel& l = *levels.Get(t.first_level() + k);
             if (l.width() != std::max(1u, base.width() >> k) ||
                 l.height() != std::max(1u, base.height() >> k))
                 return item("texture", i) + " has a mip level of the wrong size";
-            if (uint64_t(l.offset()) + uint64_t(l.width()) * l.height() * 4 > texel_total)
-                return item("texture", i) + " has texels outside the texel array";
+            std::string error = verify_level(l, t.format(), v.texels.size);
+            if (!error.empty()) return item("texture", i) + error;
         }
     }
     return {};
 }
 
 // The sky, when there is one: six square faces of one size, each a complete mip chain, every
-// level inside the texel array. Counts are multiplied in 64 bits so that no product wraps.
-std::string verify_skybox(const fb::Scene& s) {
-    const fb::Skybox* sky = s.skybox();
+// level inside the texel section. Counts are multiplied in 64 bits so that no product wraps.
+std::string verify_skybox(const BlobView& v) {
+    const fb::Skybox* sky = v.scene->skybox();
     if (!sky) return {};
     if (!sky->levels()) return "the skybox has no level table";
+    if (!known(sky->format())) return "the skybox has a format this runtime does not know";
     const uint32_t size = sky->face_size();
     if (size < 1 || size > kMaxTextureSize) return "the skybox has an invalid face size";
-    uint32_t expected_levels = 1;
-    for (uint32_t n = size; n > 1; n /= 2)
-        ++expected_levels;
-    if (sky->level_count() != expected_levels)
+    if (sky->level_count() != full_chain(size))
         return "the skybox does not have a complete mip chain";
     if (uint64_t(sky->levels()->size()) != 6 * uint64_t(sky->level_count()))
         return "the skybox does not have six faces of " + std::to_string(sky->level_count()) +
                " levels";
-    const uint64_t texel_total = s.texels()->size();
     for (uint32_t f = 0; f < 6; ++f) {
         for (uint32_t k = 0; k < sky->level_count(); ++k) {
             const fb::TextureLevel& l = *sky->levels()->Get(f * sky->level_count() + k);
             const uint32_t expected = std::max(1u, size >> k);
             if (l.width() != expected || l.height() != expected)
                 return "skybox face " + std::to_string(f) + " has a mip level of the wrong size";
-            if (uint64_t(l.offset()) + uint64_t(l.width()) * l.height() * 4 > texel_total)
-                return "skybox face " + std::to_string(f) + " has texels outside the texel array";
+            std::string error = verify_level(l, sky->format(), v.texels.size);
+            if (!error.empty()) return "skybox face " + std::to_string(f) + error;
         }
     }
     if (sky->layout() != fb::SkyboxLayout::Faces &&
@@ -286,26 +395,122 @@ std::string verify_skybox(const fb::Scene& s) {
     return {};
 }
 
+std::string version_mismatch(uint32_t version) {
+    return "format version " + std::to_string(version) + ", but this runtime reads version " +
+           std::to_string(static_cast<uint32_t>(fb::FormatVersion::Current)) +
+           ": compile the scene again with this orreryc";
+}
+
+// A blob of format 3 or older: a plain FlatBuffer, identifier at byte 4. Its version is the
+// root table's first field in every format.
+std::string old_layout(const uint8_t* data, size_t size) {
+    flatbuffers::Verifier verifier(data, std::min<size_t>(size, blob_layout::kMaxFlatBufferBytes));
+    const auto* root = flatbuffers::GetRoot<flatbuffers::Table>(data);
+    constexpr flatbuffers::voffset_t kFormatVersion = 4; // fb::Scene::VT_FORMAT_VERSION
+    if (!root->VerifyTableStart(verifier) ||
+        !root->VerifyField<uint32_t>(verifier, kFormatVersion, sizeof(uint32_t)))
+        return "the blob is truncated or corrupted (an older layout whose tables do not verify)";
+    return version_mismatch(root->GetField<uint32_t>(kFormatVersion, 0));
+}
+
+// Where each section lies, once it is proved to lie inside the file, aligned for its elements,
+// apart from the others.
+template <typename T>
+std::string place_section(const fb::Section* section, const char* name, const uint8_t* data,
+                          uint64_t base, uint64_t size, BlobSpan<T>& out) {
+    if (section->offset() % blob_layout::kSectionAlignment)
+        return std::string("the ") + name + " section is not 64-byte aligned";
+    if (!blob_layout::section_fits(section->offset(), section->size(), base, size))
+        return std::string("the blob is truncated or corrupted (its ") + name +
+               " section lies outside the file)";
+    if (section->size() % sizeof(T))
+        return std::string("the ") + name + " section is not a whole number of elements";
+    out = {reinterpret_cast<const T*>(data + base + section->offset()),
+           static_cast<size_t>(section->size() / sizeof(T))};
+    return {};
+}
+
+std::string place_sections(const uint8_t* data, uint64_t size, BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.vertices() || !s.indices() || !s.quantized_vertices() || !s.indices16() || !s.texels())
+        return "a required section is missing";
+    const uint64_t base = blob_layout::section_base(v.flatbuffer_bytes - blob_layout::kPrefixBytes);
+    for (std::string error :
+         {place_section(s.vertices(), "vertex", data, base, size, v.vertices),
+          place_section(s.indices(), "index", data, base, size, v.indices),
+          place_section(s.quantized_vertices(), "quantised vertex", data, base, size,
+                        v.quantized_vertices),
+          place_section(s.indices16(), "16-bit index", data, base, size, v.indices16),
+          place_section(s.texels(), "texel", data, base, size, v.texels)})
+        if (!error.empty()) return error;
+    const fb::Section* all[] = {s.vertices(), s.indices(), s.quantized_vertices(), s.indices16(),
+                                s.texels()};
+    for (size_t a = 0; a < 5; ++a)
+        for (size_t b = a + 1; b < 5; ++b)
+            if (blob_layout::sections_overlap(all[a]->offset(), all[a]->size(), all[b]->offset(),
+                                              all[b]->size()))
+                return "two sections of the blob overlap";
+    return {};
+}
+
 } // namespace
 
-std::string verify_blob(const uint8_t* data, size_t size) {
-    if (size < 8 || !fb::SceneBufferHasIdentifier(data))
-        return std::string("not an Orrery blob (the file identifier '") + fb::SceneIdentifier() +
-               "' is missing)";
+std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string& error) {
+    const char* id = fb::SceneIdentifier();
+    if (size >= 8 && !flatbuffers::BufferHasIdentifier(data, id, true) &&
+        flatbuffers::BufferHasIdentifier(data, id, false)) {
+        error = old_layout(data, size);
+        return std::nullopt;
+    }
+    if (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true)) {
+        error = std::string("not an Orrery blob (the file identifier '") + id + "' is missing)";
+        return std::nullopt;
+    }
+    if (reinterpret_cast<uintptr_t>(data) % kCommandAlignment) {
+        error = "the blob is not 16-byte aligned in memory";
+        return std::nullopt;
+    }
+    const uint64_t flatbuffer = flatbuffers::GetPrefixedSize(data);
+    if (flatbuffer > blob_layout::kMaxFlatBufferBytes ||
+        blob_layout::kPrefixBytes + flatbuffer > size) {
+        error = "the blob is truncated or corrupted (its FlatBuffer is longer than the file)";
+        return std::nullopt;
+    }
+    BlobView v;
+    v.flatbuffer_bytes = static_cast<size_t>(blob_layout::kPrefixBytes + flatbuffer);
     flatbuffers::Verifier::Options options;
     options.max_depth = 16;        // the schema nests three deep
     options.max_tables = 1u << 30; // one table per blob; vectors of structs are not counted
     options.check_alignment = true;
-    flatbuffers::Verifier verifier(data, size, options);
-    if (!fb::VerifySceneBuffer(verifier))
-        return "the blob is truncated or corrupted (its tables do not verify)";
-    const fb::Scene& scene = *fb::GetScene(data);
+    // The version first: a blob of another format need not verify against this schema.
+    v.scene = fb::GetSizePrefixedScene(data);
+    const auto* root = reinterpret_cast<const flatbuffers::Table*>(v.scene);
+    flatbuffers::Verifier header(data, v.flatbuffer_bytes, options);
+    if (root->VerifyTableStart(header) &&
+        root->VerifyField<uint32_t>(header, fb::Scene::VT_FORMAT_VERSION, sizeof(uint32_t)) &&
+        v.scene->format_version() != static_cast<uint32_t>(fb::FormatVersion::Current)) {
+        error = version_mismatch(v.scene->format_version());
+        return std::nullopt;
+    }
+    flatbuffers::Verifier verifier(data, v.flatbuffer_bytes, options);
+    if (!fb::VerifySizePrefixedSceneBuffer(verifier)) {
+        error = "the blob is truncated or corrupted (its tables do not verify)";
+        return std::nullopt;
+    }
+    error = place_sections(data, size, v);
+    if (!error.empty()) return std::nullopt;
     for (auto check : {verify_header, verify_meshes, verify_nodes_and_draws, verify_batches,
                        verify_lights, verify_textures, verify_skybox}) {
-        std::string error = check(scene);
-        if (!error.empty()) return error;
+        error = check(v);
+        if (!error.empty()) return std::nullopt;
     }
-    return {};
+    return v;
+}
+
+std::string verify_blob(const uint8_t* data, size_t size) {
+    std::string error;
+    view_blob(data, size, error);
+    return error;
 }
 
 std::optional<Blob> load_blob(const std::string& path, std::string& error, LoadMode mode) {
@@ -316,10 +521,9 @@ std::optional<Blob> load_blob(const std::string& path, std::string& error, LoadM
 }
 
 std::optional<Blob> verify_file(MappedFile file, std::string& error) {
-    error = verify_blob(file.data(), file.size());
-    if (!error.empty()) return std::nullopt;
-    const fb::Scene* scene = fb::GetScene(file.data());
-    return Blob{std::move(file), scene};
+    std::optional<BlobView> view = view_blob(file.data(), file.size(), error);
+    if (!view) return std::nullopt;
+    return Blob{std::move(file), view->scene, *view};
 }
 
 } // namespace orrery

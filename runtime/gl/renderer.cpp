@@ -22,9 +22,11 @@ constexpr GLuint kLightUniforms = 1;
 constexpr GLuint kWorldStorage = 0;
 constexpr GLuint kDrawStorage = 1;
 constexpr GLuint kMaterialStorage = 2;
+constexpr GLuint kMeshStorage = 3;
 constexpr GLuint kVertexBinding = 0;
 constexpr GLuint kDrawIdBinding = 1;
 constexpr GLint kTexturedUniform = 0;
+constexpr GLint kQuantizedUniform = 3;
 constexpr GLuint kSkyTextureUnit = 1;
 constexpr int kMaxLights = 8;
 
@@ -68,7 +70,7 @@ glm::vec3 to_glm(const fb::Vec3& v) {
 
 // The skybox as a cube map, every face's every level straight from the mapping (verified: six
 // square faces of one size, complete chains, inside the texel array).
-GLuint upload_skybox(const fb::Scene& scene, const fb::Skybox& sky) {
+GLuint upload_skybox(const BlobView& blob, const fb::Skybox& sky) {
     GLuint texture = 0;
     glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &texture);
     const GLsizei size = static_cast<GLsizei>(sky.face_size());
@@ -80,7 +82,7 @@ GLuint upload_skybox(const fb::Scene& scene, const fb::Skybox& sky) {
             // With direct state access a cube map's faces are the layers (z) of its levels.
             glTextureSubImage3D(texture, static_cast<GLint>(k), 0, 0, static_cast<GLint>(face),
                                 static_cast<GLsizei>(l.width()), static_cast<GLsizei>(l.height()),
-                                1, GL_RGBA, GL_UNSIGNED_BYTE, scene.texels()->data() + l.offset());
+                                1, GL_RGBA, GL_UNSIGNED_BYTE, blob.texels.data + l.offset());
         }
     }
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -91,7 +93,8 @@ GLuint upload_skybox(const fb::Scene& scene, const fb::Skybox& sky) {
     return texture;
 }
 
-GLuint upload_texture(const fb::Scene& scene, const fb::Texture& t) {
+GLuint upload_texture(const BlobView& blob, const fb::Texture& t) {
+    const fb::Scene& scene = *blob.scene;
     const fb::TextureLevel& base = *scene.texture_levels()->Get(t.first_level());
     GLuint texture = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &texture);
@@ -103,7 +106,7 @@ GLuint upload_texture(const fb::Scene& scene, const fb::Texture& t) {
         const fb::TextureLevel& l = *scene.texture_levels()->Get(t.first_level() + k);
         glTextureSubImage2D(texture, static_cast<GLint>(k), 0, 0, static_cast<GLsizei>(l.width()),
                             static_cast<GLsizei>(l.height()), GL_RGBA, GL_UNSIGNED_BYTE,
-                            scene.texels()->data() + l.offset());
+                            blob.texels.data + l.offset());
     }
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -112,9 +115,49 @@ GLuint upload_texture(const fb::Scene& scene, const fb::Texture& t) {
     return texture;
 }
 
+// A vertex array for one vertex format: its attributes 0-2 from `vertices`, the draw index
+// (attribute 3) from `draw_ids`, its indices from `indices`.
+GLuint make_vertex_array(fb::VertexFormat format, GLuint vertices, GLuint indices,
+                         GLuint draw_ids) {
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    struct Attribute {
+        GLint size;
+        GLenum type;
+        GLboolean normalized;
+        GLuint offset;
+    };
+    // Float32: position, normal, uv as floats. Quantized16: position as unsigned fractions of
+    // the mesh's bounds, the octahedral normal as signed fractions, uv as halves; the vertex
+    // shader places and decodes them.
+    const Attribute float32[3] = {
+        {3, GL_FLOAT, GL_FALSE, 0}, {3, GL_FLOAT, GL_FALSE, 12}, {2, GL_FLOAT, GL_FALSE, 24}};
+    const Attribute quantized16[3] = {{3, GL_UNSIGNED_SHORT, GL_TRUE, 0},
+                                      {2, GL_SHORT, GL_TRUE, 8},
+                                      {2, GL_HALF_FLOAT, GL_FALSE, 12}};
+    const bool quantized = format == fb::VertexFormat::Quantized16;
+    const Attribute* attributes = quantized ? quantized16 : float32;
+    glVertexArrayVertexBuffer(vao, kVertexBinding, vertices, 0,
+                              quantized ? sizeof(fb::QuantizedVertex) : sizeof(fb::Vertex));
+    for (GLuint a = 0; a < 3; ++a) {
+        glEnableVertexArrayAttrib(vao, a);
+        glVertexArrayAttribFormat(vao, a, attributes[a].size, attributes[a].type,
+                                  attributes[a].normalized, attributes[a].offset);
+        glVertexArrayAttribBinding(vao, a, kVertexBinding);
+    }
+    glVertexArrayVertexBuffer(vao, kDrawIdBinding, draw_ids, 0, sizeof(uint32_t));
+    glVertexArrayBindingDivisor(vao, kDrawIdBinding, 1);
+    glEnableVertexArrayAttrib(vao, 3);
+    glVertexArrayAttribIFormat(vao, 3, 1, GL_UNSIGNED_INT, 0);
+    glVertexArrayAttribBinding(vao, 3, kDrawIdBinding);
+    glVertexArrayElementBuffer(vao, indices);
+    return vao;
+}
+
 } // namespace
 
-std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& error) {
+std::unique_ptr<Renderer> Renderer::create(const BlobView& blob, std::string& error) {
+    const fb::Scene& scene = *blob.scene;
     if (epoxy_gl_version() < 45) {
         error = "OpenGL 4.5 is required, the context offers " +
                 std::to_string(epoxy_gl_version() / 10) + "." +
@@ -134,12 +177,18 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
     for (const auto& [wanted, program] : needed)
         if (wanted && !(r->programs_[size_t(program)] = build_program(program, error)))
             return nullptr;
-    if (const fb::Skybox* sky = scene.skybox()) r->sky_texture_ = upload_skybox(scene, *sky);
+    if (const fb::Skybox* sky = scene.skybox()) r->sky_texture_ = upload_skybox(blob, *sky);
 
     // The big arrays go to GL exactly as they lie in the mapping.
-    r->vertex_buffer_ =
-        make_buffer(scene.vertices()->Data(), scene.vertices()->size() * sizeof(fb::Vertex));
-    r->index_buffer_ = make_buffer(scene.indices()->Data(), scene.indices()->size() * 4);
+    r->vertex_buffers_[0] = make_buffer(blob.vertices.data, blob.vertices.bytes());
+    r->index_buffers_[0] = make_buffer(blob.indices.data, blob.indices.bytes());
+    r->vertex_buffers_[1] =
+        make_buffer(blob.quantized_vertices.data, blob.quantized_vertices.bytes());
+    r->index_buffers_[1] = make_buffer(blob.indices16.data, blob.indices16.bytes());
+    // Mesh is 13 32-bit words (its format a byte and padding), which std430 lays out alike.
+    static_assert(sizeof(fb::Mesh) == 52);
+    r->mesh_buffer_ =
+        make_buffer(scene.meshes()->Data(), scene.meshes()->size() * sizeof(fb::Mesh));
     r->command_buffer_ =
         make_buffer(scene.commands()->Data(), scene.commands()->size() * sizeof(fb::DrawCommand));
     r->draw_buffer_ = make_buffer(scene.draws()->Data(), scene.draws()->size() * sizeof(fb::Draw));
@@ -157,30 +206,18 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
     std::iota(ids.begin(), ids.end(), 0u);
     r->draw_id_buffer_ = make_buffer(ids.data(), ids.size() * sizeof(uint32_t));
 
-    GLuint vao = 0;
-    glCreateVertexArrays(1, &vao);
-    r->vao_ = vao;
-    glVertexArrayVertexBuffer(vao, kVertexBinding, r->vertex_buffer_, 0, sizeof(fb::Vertex));
-    const GLuint offsets[3] = {0, 12, 24}, sizes[3] = {3, 3, 2};
-    for (GLuint a = 0; a < 3; ++a) {
-        glEnableVertexArrayAttrib(vao, a);
-        glVertexArrayAttribFormat(vao, a, static_cast<GLint>(sizes[a]), GL_FLOAT, GL_FALSE,
-                                  offsets[a]);
-        glVertexArrayAttribBinding(vao, a, kVertexBinding);
+    for (fb::VertexFormat format : {fb::VertexFormat::Float32, fb::VertexFormat::Quantized16}) {
+        const size_t f = size_t(format);
+        r->vaos_[f] = make_vertex_array(format, r->vertex_buffers_[f], r->index_buffers_[f],
+                                        r->draw_id_buffer_);
     }
-    glVertexArrayVertexBuffer(vao, kDrawIdBinding, r->draw_id_buffer_, 0, sizeof(uint32_t));
-    glVertexArrayBindingDivisor(vao, kDrawIdBinding, 1);
-    glEnableVertexArrayAttrib(vao, 3);
-    glVertexArrayAttribIFormat(vao, 3, 1, GL_UNSIGNED_INT, 0);
-    glVertexArrayAttribBinding(vao, 3, kDrawIdBinding);
-    glVertexArrayElementBuffer(vao, r->index_buffer_);
     glCreateVertexArrays(1, &r->empty_vao_);
 
     for (const fb::Texture* t : *scene.textures())
-        r->textures_.push_back(upload_texture(scene, *t));
+        r->textures_.push_back(upload_texture(blob, *t));
     for (const fb::Batch* b : *scene.batches())
         r->batches_.push_back(
-            {b->pipeline(), b->texture(), b->first_command(), b->command_count()});
+            {b->pipeline(), b->format(), b->texture(), b->first_command(), b->command_count()});
     for (const fb::DrawCommand* c : *scene.commands())
         r->triangles_ += c->count() / 3;
 
@@ -217,18 +254,20 @@ std::unique_ptr<Renderer> Renderer::create(const fb::Scene& scene, std::string& 
 }
 
 Renderer::~Renderer() {
-    const GLuint buffers[] = {vertex_buffer_, index_buffer_, draw_id_buffer_,  command_buffer_,
-                              world_buffer_,  draw_buffer_,  material_buffer_, frame_buffer_,
-                              light_buffer_,  path_buffer_};
+    const GLuint buffers[] = {vertex_buffers_[0], vertex_buffers_[1], index_buffers_[0],
+                              index_buffers_[1],  draw_id_buffer_,    command_buffer_,
+                              world_buffer_,      draw_buffer_,       material_buffer_,
+                              frame_buffer_,      light_buffer_,      path_buffer_,
+                              mesh_buffer_};
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
-    const GLuint arrays[] = {vao_, empty_vao_, path_vao_};
-    glDeleteVertexArrays(3, arrays);
+    const GLuint arrays[] = {vaos_[0], vaos_[1], empty_vao_, path_vao_};
+    glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
     glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
     glDeleteTextures(1, &sky_texture_);
     for (GLuint p : programs_)
         glDeleteProgram(p);
-    const GLuint cull_buffers[] = {mesh_buffer_, batch_buffer_, visible_buffer_, count_buffer_};
-    glDeleteBuffers(4, cull_buffers);
+    const GLuint cull_buffers[] = {batch_buffer_, visible_buffer_, count_buffer_};
+    glDeleteBuffers(3, cull_buffers);
 }
 
 uint32_t Renderer::program(ShaderProgram which) {
@@ -247,11 +286,8 @@ bool Renderer::can_cull() {
     cull_state_ = -1;
     if (!epoxy_has_gl_extension("GL_ARB_indirect_parameters") || !program(ShaderProgram::Cull))
         return false;
-    // The bounds are read where the blob keeps them: Mesh is ten 32-bit words, which std430
-    // lays out the same way.
-    static_assert(sizeof(fb::Mesh) == 40 && sizeof(fb::Batch) == 16 &&
-                  sizeof(fb::DrawCommand) == 20);
-    mesh_buffer_ = make_buffer(scene_.meshes()->Data(), scene_.meshes()->size() * sizeof(fb::Mesh));
+    // Batch is four 32-bit words (pipeline and format two bytes and padding) for the shader.
+    static_assert(sizeof(fb::Batch) == 16 && sizeof(fb::DrawCommand) == 20);
     batch_buffer_ =
         make_buffer(scene_.batches()->Data(), scene_.batches()->size() * sizeof(fb::Batch));
     visible_buffer_ = make_buffer(nullptr, scene_.commands()->size() * sizeof(fb::DrawCommand));
@@ -262,7 +298,6 @@ bool Renderer::can_cull() {
 
 void Renderer::cull() {
     glUseProgram(programs_[size_t(ShaderProgram::Cull)]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullMeshStorage, mesh_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullCommandStorage, command_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullVisibleStorage, visible_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCullCountStorage, count_buffer_);
@@ -349,6 +384,7 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kWorldStorage, world_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawStorage, draw_buffer_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialStorage, material_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMeshStorage, mesh_buffer_);
 
     // The sky first, behind everything: it writes no depth, so all that follows (the axes
     // too) draws over it.
@@ -377,7 +413,6 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     // With culling, the batches draw the commands the pass kept, as many as it counted.
     const bool culled = params.cull && !batches_.empty() && can_cull();
     if (culled) cull();
-    glBindVertexArray(vao_);
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, culled ? visible_buffer_ : command_buffer_);
     if (culled) glBindBuffer(GL_PARAMETER_BUFFER_ARB, count_buffer_);
     glEnable(GL_CULL_FACE);
@@ -397,19 +432,23 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         const GLuint id = lit ? lit_program : wireframe_program;
         if (!id) continue; // a program that did not build (error() says why)
         glUseProgram(id);
+        const bool quantized = b.format == fb::VertexFormat::Quantized16;
+        glBindVertexArray(vaos_[size_t(b.format)]);
+        glUniform1i(kQuantizedUniform, quantized);
         glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
         if (lit) {
             glUniform1i(kTexturedUniform, b.texture >= 0);
             if (b.texture >= 0) glBindTextureUnit(0, textures_[b.texture]);
         }
         const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
+        const GLenum index_type = quantized ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
         if (culled)
-            glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, GL_UNSIGNED_INT,
+            glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, index_type,
                                                 reinterpret_cast<const void*>(offset),
                                                 static_cast<GLintptr>(i * sizeof(uint32_t)),
                                                 static_cast<GLsizei>(b.command_count), 0);
         else
-            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
+            glMultiDrawElementsIndirect(GL_TRIANGLES, index_type,
                                         reinterpret_cast<const void*>(offset),
                                         static_cast<GLsizei>(b.command_count), 0);
         ++stats.draw_calls;
@@ -421,10 +460,13 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         glUseProgram(program(ShaderProgram::Normals));
         glUniform1f(kNormalLengthUniform, normal_length_);
         for (const BatchRange& b : batches_) {
+            const bool quantized = b.format == fb::VertexFormat::Quantized16;
+            glBindVertexArray(vaos_[size_t(b.format)]);
+            glUniform1i(kQuantizedUniform, quantized);
             const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
-            glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT,
-                                        reinterpret_cast<const void*>(offset),
-                                        static_cast<GLsizei>(b.command_count), 0);
+            glMultiDrawElementsIndirect(
+                GL_TRIANGLES, quantized ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+                reinterpret_cast<const void*>(offset), static_cast<GLsizei>(b.command_count), 0);
             ++stats.draw_calls;
         }
     }

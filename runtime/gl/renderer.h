@@ -9,6 +9,7 @@
 #pragma once
 
 #include "anim/node_animator.h"
+#include "blob/blob.h"
 #include "gl/shaders.h"
 #include "orrery_generated.h"
 
@@ -54,12 +55,13 @@ struct FrameStats {
 
 class Renderer {
   public:
-    // Uploads `scene` (which must have passed verify_blob and outlive the renderer) and builds
+    // Uploads `blob` (which must come from view_blob or load_blob and outlive the renderer: the
+    // renderer keeps its Scene) and builds
     // the programs its batches and sky need; the debug views' programs (axes, normals, paths,
     // per-fragment shading) and the culling pass are built the first time a frame asks for
     // them. Returns null with `error` set when the context lacks what the renderer needs or a
     // shader fails.
-    static std::unique_ptr<Renderer> create(const fb::Scene& scene, std::string& error);
+    static std::unique_ptr<Renderer> create(const BlobView& blob, std::string& error);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -83,6 +85,7 @@ class Renderer {
 
     struct BatchRange {
         fb::Pipeline pipeline;
+        fb::VertexFormat format;
         int texture;
         uint32_t first_command;
         uint32_t command_count;
@@ -100,8 +103,10 @@ class Renderer {
     std::vector<BatchRange> batches_;
     std::vector<uint32_t> textures_;
     uint64_t triangles_ = 0;
-    uint32_t vao_ = 0, empty_vao_ = 0;
-    uint32_t vertex_buffer_ = 0, index_buffer_ = 0, draw_id_buffer_ = 0, command_buffer_ = 0;
+    // Per vertex format (fb::VertexFormat): its vertex array (layout, vertex and index buffers).
+    uint32_t vaos_[2] = {}, empty_vao_ = 0;
+    uint32_t vertex_buffers_[2] = {}, index_buffers_[2] = {}, draw_id_buffer_ = 0,
+             command_buffer_ = 0;
     uint32_t world_buffer_ = 0, draw_buffer_ = 0, material_buffer_ = 0, frame_buffer_ = 0,
              light_buffer_ = 0, path_buffer_ = 0, path_vao_ = 0;
     static constexpr size_t kPrograms = size_t(ShaderProgram::Cull) + 1;
@@ -109,10 +114,13 @@ class Renderer {
     bool program_failed_[kPrograms] = {};
     std::string error_;
     uint32_t sky_texture_ = 0; // 0: the blob has no skybox
-    // Culling, made on first use: the blob's meshes and batches as storage buffers, the
-    // visible commands and one count per batch. cull_state_: 0 not tried, 1 ready, -1 absent.
+    // The blob's meshes, as a storage buffer: their bounds place quantised vertices and bound
+    // draws for culling.
+    uint32_t mesh_buffer_ = 0;
+    // Culling, made on first use: the blob's batches as a storage buffer, the visible commands
+    // and one count per batch. cull_state_: 0 not tried, 1 ready, -1 absent.
     int cull_state_ = 0;
-    uint32_t mesh_buffer_ = 0, batch_buffer_ = 0, visible_buffer_ = 0, count_buffer_ = 0;
+    uint32_t batch_buffer_ = 0, visible_buffer_ = 0, count_buffer_ = 0;
 };
 
 } // namespace orrery

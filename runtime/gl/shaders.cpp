@@ -40,6 +40,13 @@ struct Material {
 layout(std430, binding = 0) readonly buffer Worlds { mat4 worlds[]; };
 layout(std430, binding = 1) readonly buffer Draws { uvec4 draws[]; }; // node, mesh, material, line
 layout(std430, binding = 2) readonly buffer Materials { Material materials[]; };
+// The blob's Mesh, 13 32-bit words: ranges, model-space bounds, format (a byte), chunks.
+struct MeshRange {
+    uint first_index, index_count, base_vertex, vertex_count;
+    float min_x, min_y, min_z, max_x, max_y, max_z;
+    uint format, first_chunk, chunk_count;
+};
+layout(std430, binding = 3) readonly buffer Meshes { MeshRange meshes[]; };
 
 // The fixed-function lighting equation: emissive + global ambient (1, 1, 1) x the material's
 // ambient + for each light, attenuation x spot x (its ambient x the material's + its diffuse
@@ -81,6 +88,9 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_draw;
+// The batch's meshes are Quantized16: a_position is a fraction of the mesh's bounds and
+// a_normal.xy the octahedral encoding of the normal.
+layout(location = 3) uniform bool u_quantized;
 
 out vec3 v_eye_position;
 out vec3 v_eye_normal;
@@ -88,13 +98,27 @@ out vec2 v_uv;
 out vec4 v_color;
 flat out uint v_material;
 
+vec3 octahedral_normal(vec2 e) {
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    float fold = max(-n.z, 0.0);
+    n.xy += vec2(n.x >= 0.0 ? -fold : fold, n.y >= 0.0 ? -fold : fold);
+    return n;
+}
+
 void main() {
     uvec4 draw = draws[a_draw];
+    vec3 position = a_position, model_normal = a_normal;
+    if (u_quantized) {
+        MeshRange m = meshes[draw.y];
+        vec3 low = vec3(m.min_x, m.min_y, m.min_z), high = vec3(m.max_x, m.max_y, m.max_z);
+        position = low + a_position * (high - low);
+        model_normal = octahedral_normal(a_normal.xy);
+    }
     mat4 model_view = view * worlds[draw.x];
-    vec4 eye = model_view * vec4(a_position, 1.0);
+    vec4 eye = model_view * vec4(position, 1.0);
     // The inverse transpose keeps normals perpendicular under non-uniform scales; normalising
     // is what GL_NORMALIZE does.
-    vec3 normal = normalize(transpose(inverse(mat3(model_view))) * a_normal);
+    vec3 normal = normalize(transpose(inverse(mat3(model_view))) * model_normal);
     v_eye_position = eye.xyz;
     v_eye_normal = normal;
     v_uv = a_uv;
@@ -218,12 +242,7 @@ void main() { f_color = vec4(v_color, 1.0); }
 // screen is lost to rounding; NaN bounds fail every test and are drawn.
 const char* const kCullCompute = R"(
 layout(local_size_x = 256) in;
-struct MeshRange {
-    uint first_index, index_count, base_vertex, vertex_count;
-    float min_x, min_y, min_z, max_x, max_y, max_z;
-};
 struct Command { uint count, instance_count, first_index; int base_vertex; uint base_instance; };
-layout(std430, binding = 3) readonly buffer Meshes { MeshRange meshes[]; };
 layout(std430, binding = 4) readonly buffer Commands { Command commands[]; };
 layout(std430, binding = 5) writeonly buffer Visible { Command visible[]; };
 layout(std430, binding = 6) writeonly buffer Counts { uint counts[]; };

@@ -12,8 +12,7 @@ namespace orrery {
 enum class ShaderProgram { Wireframe, LitVertex, LitFragment, Axes, Normals, Path, Sky, Cull };
 
 // Binding points of the Cull program's buffers beyond the common ones (kCommon in shaders.cpp:
-// frame uniforms 0, worlds 0, draws 1, materials 2).
-constexpr uint32_t kCullMeshStorage = 3;
+// frame uniforms 0, worlds 0, draws 1, materials 2, meshes 3).
 constexpr uint32_t kCullCommandStorage = 4;
 constexpr uint32_t kCullVisibleStorage = 5;
 constexpr uint32_t kCullCountStorage = 6;

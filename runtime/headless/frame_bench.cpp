@@ -57,8 +57,9 @@ class FrameQueries {
 
 } // namespace
 
-std::optional<BenchResult> bench_frames(const fb::Scene& scene, const BenchRequest& request,
+std::optional<BenchResult> bench_frames(const BlobView& blob, const BenchRequest& request,
                                         std::string& error) {
+    const fb::Scene& scene = *blob.scene;
     BenchResult r;
     r.width = request.width > 0 ? request.width : static_cast<int>(scene.window()->width());
     r.height = request.height > 0 ? request.height : static_cast<int>(scene.window()->height());
@@ -69,7 +70,7 @@ std::optional<BenchResult> bench_frames(const fb::Scene& scene, const BenchReque
     r.batches = scene.batches()->size();
 
     const Clock::time_point upload_start = Clock::now();
-    std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
+    std::unique_ptr<Renderer> renderer = Renderer::create(blob, error);
     if (!renderer) return std::nullopt;
     glFinish();
     r.upload_ms = milliseconds_since(upload_start);

@@ -44,7 +44,7 @@ struct BenchResult {
 // Uploads `scene` (verified), draws a warm-up frame and then `request.frames` timed frames
 // into an offscreen framebuffer. Returns nothing with `error` set when the renderer or the
 // framebuffer cannot be made.
-std::optional<BenchResult> bench_frames(const fb::Scene& scene, const BenchRequest& request,
+std::optional<BenchResult> bench_frames(const BlobView& blob, const BenchRequest& request,
                                         std::string& error);
 
 // `result` as one JSON object, and as the text `orrery bench` prints.

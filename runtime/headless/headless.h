@@ -78,7 +78,7 @@ struct RenderResult {
 // framebuffer and reads it back. Needs a current context (a HeadlessContext or a window's).
 // With `stages`, marks "upload", "first frame" and "readback" on it, waiting for GL to finish
 // each so that the time lands on the stage that caused it.
-std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderRequest& request,
+std::optional<RenderResult> render_image(const BlobView& blob, const RenderRequest& request,
                                          std::string& error, StageClock* stages = nullptr);
 
 // Writes `image` as a PNG; returns false with `error` set on failure.

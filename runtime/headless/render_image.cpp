@@ -53,12 +53,13 @@ Image read_pixels(int width, int height) {
     return image;
 }
 
-std::optional<RenderResult> render_image(const fb::Scene& scene, const RenderRequest& request,
+std::optional<RenderResult> render_image(const BlobView& blob, const RenderRequest& request,
                                          std::string& error, StageClock* stages) {
+    const fb::Scene& scene = *blob.scene;
     const int width = request.width > 0 ? request.width : static_cast<int>(scene.window()->width());
     const int height =
         request.height > 0 ? request.height : static_cast<int>(scene.window()->height());
-    std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
+    std::unique_ptr<Renderer> renderer = Renderer::create(blob, error);
     if (!renderer) return std::nullopt;
     // glFinish only when timing: the readback waits for everything anyway.
     if (stages) {

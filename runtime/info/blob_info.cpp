@@ -17,14 +17,23 @@ template <typename T> size_t count_of(const flatbuffers::Vector<T>* v) {
     return v ? v->size() : 0;
 }
 
+// The big arrays, beside the FlatBuffer, and the tables inside it.
 std::vector<Section> sections(const fb::Scene& s) {
     auto structs = [](const char* name, auto* v, size_t item) {
         return Section{name, count_of(v), count_of(v) * item};
     };
+    auto beside = [](const char* name, const fb::Section* v, size_t item) {
+        const size_t bytes = v ? static_cast<size_t>(v->size()) : 0;
+        return Section{name, bytes / item, bytes};
+    };
     return {
-        structs("vertices", s.vertices(), sizeof(fb::Vertex)),
-        structs("indices", s.indices(), sizeof(uint32_t)),
+        beside("vertices", s.vertices(), sizeof(fb::Vertex)),
+        beside("indices", s.indices(), sizeof(uint32_t)),
+        beside("quantized_vertices", s.quantized_vertices(), sizeof(fb::QuantizedVertex)),
+        beside("indices16", s.indices16(), sizeof(uint16_t)),
+        beside("texels", s.texels(), 1),
         structs("meshes", s.meshes(), sizeof(fb::Mesh)),
+        structs("mesh_chunks", s.mesh_chunks(), sizeof(fb::MeshChunk)),
         structs("nodes", s.nodes(), sizeof(fb::Node)),
         structs("anim_ops", s.anim_ops(), sizeof(fb::AnimOp)),
         structs("matrices", s.matrices(), sizeof(fb::Mat4)),
@@ -36,7 +45,6 @@ std::vector<Section> sections(const fb::Scene& s) {
         structs("lights", s.lights(), sizeof(fb::Light)),
         structs("textures", s.textures(), sizeof(fb::Texture)),
         structs("texture_levels", s.texture_levels(), sizeof(fb::TextureLevel)),
-        structs("texels", s.texels(), 1),
         structs("skybox_levels", s.skybox() ? s.skybox()->levels() : nullptr,
                 sizeof(fb::TextureLevel)),
     };
@@ -168,7 +176,10 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
     for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
         const fb::Mesh& m = *s.meshes()->Get(i);
         out << "  " << i << ": " << string_at(s.mesh_sources(), i) << ", " << m.vertex_count()
-            << " vertices, " << m.index_count() / 3 << " triangles\n";
+            << " vertices, " << m.index_count() / 3 << " triangles, "
+            << (m.format() == fb::VertexFormat::Quantized16 ? "quantized16" : "float32");
+        if (m.chunk_count() > 1) out << " in " << m.chunk_count() << " chunks";
+        out << "\n";
     }
     out << "\nmaterials:\n";
     for (uint32_t i = 0; i < s.materials()->size(); ++i) {
@@ -254,7 +265,9 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
         const fb::Mesh& m = *s.meshes()->Get(i);
         out << (i ? ", " : "") << "{\"source\": " << json_quote(string_at(s.mesh_sources(), i))
             << ", \"vertices\": " << m.vertex_count() << ", \"triangles\": " << m.index_count() / 3
-            << "}";
+            << ", \"format\": \""
+            << (m.format() == fb::VertexFormat::Quantized16 ? "quantized16" : "float32")
+            << "\", \"chunks\": " << m.chunk_count() << "}";
     }
     out << "],\n  \"textures\": [";
     for (uint32_t i = 0; i < s.textures()->size(); ++i) {

@@ -188,7 +188,7 @@ void watch_blob(ViewerState& s, double now) {
     BlobWatcher::Event event = s.watcher->poll(now, blob, error);
     std::unique_ptr<Renderer> renderer;
     if (event == BlobWatcher::Event::Reloaded) {
-        renderer = Renderer::create(*blob->scene, error);
+        renderer = Renderer::create(blob->view, error);
         if (!renderer) {
             error = s.path + ": error: " + error + " (still showing the previous version)";
             event = BlobWatcher::Event::Failed;
@@ -321,7 +321,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         s.blob = std::make_unique<Blob>(std::move(blob));
         if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, kWatchInterval);
         std::string error;
-        s.renderer = Renderer::create(*s.blob->scene, error);
+        s.renderer = Renderer::create(s.blob->view, error);
         s.overlay = std::make_unique<TextOverlay>();
         if (stages) {
             glFinish();

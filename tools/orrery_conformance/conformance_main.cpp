@@ -119,7 +119,7 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     request.axes = true;
     // The course's engines draw the Catmull-Rom curves their models follow (test_3_1 shows it).
     request.paths = true;
-    std::optional<orrery::RenderResult> frame = orrery::render_image(*blob->scene, request, error);
+    std::optional<orrery::RenderResult> frame = orrery::render_image(blob->view, request, error);
     if (!frame) {
         r.error = xml + ": render failed: " + error;
         std::cerr << r.error << "\n";
