@@ -1,6 +1,7 @@
 #include "compile.h"
 
 #include "cook/cook.h"
+#include "cook/texture_compression.h"
 #include "flatten/camera_framing.h"
 #include "flatten/flatten.h"
 #include "resolve/model_resolver.h"
@@ -47,6 +48,12 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     result.missing.insert(result.missing.end(), appearance.missing.begin(),
                           appearance.missing.end());
     if (diagnostics.has_errors()) return result;
+    if (options.compress_textures) {
+        for (CookedTexture& texture : appearance.textures)
+            compress_texture(texture);
+        if (appearance.skybox) compress_skybox(*appearance.skybox);
+        clock.mark("compress textures");
+    }
 
     CompiledScene& out = result.scene;
     out.source = scene_path;

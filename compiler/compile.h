@@ -33,6 +33,9 @@ struct CompileOptions {
     // with a warning (several transforms of a kind in a 2017 group, an all-zero axis, ...) is
     // an error.
     bool strict = false;
+    // Textures and the skybox's faces written as S3TC blocks (BC1 opaque, BC3 with alpha),
+    // about 1/8 (BC1) or 1/4 (BC3) of their RGBA8 bytes (cook/texture_compression.h).
+    bool compress_textures = false;
 };
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,

@@ -202,6 +202,9 @@ int main(int argc, char** argv) {
                    "order; after the scene's folder, before the current directory)")
         ->type_name("DIR")
         ->allow_extra_args(false);
+    app.add_flag("--compress", o.compile.compress_textures,
+                 "write textures and the skybox as S3TC blocks (BC1 opaque, BC3 with alpha): "
+                 "about 1/8 of their bytes, uploaded as they are");
     app.add_option("--deps", o.deps, "write a Make-style depfile of every input used");
     app.add_flag("--watch", o.watch, "compile again whenever the scene or a file it uses changes");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;

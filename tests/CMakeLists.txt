@@ -46,6 +46,7 @@ orrery_test(course_animation_test)
 orrery_test(extensions_render_test)
 orrery_test(texture_compression_test)
 target_link_libraries(texture_compression_test PRIVATE orrery_squish)
+orrery_test(compressed_render_test)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)

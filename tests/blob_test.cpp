@@ -1306,6 +1306,79 @@ TEST(BuiltBlob, SkyboxLayoutMustBeKnown) {
     EXPECT_EQ(built_error(p), "the skybox has an unknown layout");
 }
 
+// A valid blob with one 5x3 texture in `format`: levels 5x3, 2x1, 1x1, each its format's
+// bytes (BC1: 2, 1 and 1 blocks of 8 bytes; BC3: of 16; RGBA8: 60, 8 and 4 bytes).
+BlobParts parts_with_texture(fb::TextureFormat format) {
+    BlobParts p = valid_parts();
+    const uint32_t sizes[3][2] = {{5, 3}, {2, 1}, {1, 1}};
+    uint64_t offset = p.texels.size();
+    for (const auto& wh : sizes) {
+        const uint64_t blocks = uint64_t((wh[0] + 3) / 4) * ((wh[1] + 3) / 4);
+        const uint64_t bytes = format == fb::TextureFormat::RGBA8 ? uint64_t(wh[0]) * wh[1] * 4
+                               : format == fb::TextureFormat::BC1 ? blocks * 8
+                                                                  : blocks * 16;
+        p.texture_levels.emplace_back(offset, bytes, wh[0], wh[1]);
+        offset += bytes;
+    }
+    p.textures.emplace_back(0, 3, 1, format);
+    p.texels.resize(offset, 55);
+    return p;
+}
+
+TEST(BuiltBlob, CompressedTexturesLoad) {
+    for (fb::TextureFormat f :
+         {fb::TextureFormat::RGBA8, fb::TextureFormat::BC1, fb::TextureFormat::BC3})
+        EXPECT_EQ(built_error(parts_with_texture(f)), "") << int(f);
+    // BC1 levels are a third the size of BC3's here: 16 + 8 + 8 bytes against 32 + 16 + 16.
+    EXPECT_EQ(parts_with_texture(fb::TextureFormat::BC1).texture_levels[0].size(), 16u);
+    EXPECT_EQ(parts_with_texture(fb::TextureFormat::BC3).texture_levels[2].size(), 16u);
+}
+
+TEST(BuiltBlob, TextureLevelBytesMustMatchSizeAndFormat) {
+    // The BC1 chain's bytes called BC3 (too few), and BC3's called BC1 (too many).
+    BlobParts p = parts_with_texture(fb::TextureFormat::BC1);
+    p.textures[0] = fb::Texture(0, 3, 1, fb::TextureFormat::BC3);
+    EXPECT_EQ(built_error(p),
+              "texture 0 has a mip level whose byte size does not match its size and format");
+    p = parts_with_texture(fb::TextureFormat::BC3);
+    p.textures[0] = fb::Texture(0, 3, 1, fb::TextureFormat::BC1);
+    EXPECT_EQ(built_error(p),
+              "texture 0 has a mip level whose byte size does not match its size and format");
+    // RGBA8 bytes under a compressed format, and a 1x1 BC1 level of less than one block.
+    p = parts_with_texture(fb::TextureFormat::RGBA8);
+    p.textures[0] = fb::Texture(0, 3, 1, fb::TextureFormat::BC1);
+    EXPECT_EQ(built_error(p),
+              "texture 0 has a mip level whose byte size does not match its size and format");
+    p = parts_with_texture(fb::TextureFormat::BC1);
+    p.texture_levels[2] = fb::TextureLevel(p.texture_levels[2].offset(), 4, 1, 1);
+    EXPECT_EQ(built_error(p),
+              "texture 0 has a mip level whose byte size does not match its size and format");
+}
+
+TEST(BuiltBlob, CompressedTextureLevelsHalveDownTheChain) {
+    BlobParts p = parts_with_texture(fb::TextureFormat::BC1);
+    p.texture_levels[1] = fb::TextureLevel(p.texture_levels[1].offset(), 8, 3, 1); // not 2x1
+    EXPECT_EQ(built_error(p), "texture 0 has a mip level of the wrong size");
+    p = parts_with_texture(fb::TextureFormat::BC3);
+    p.texture_levels[1] = fb::TextureLevel(p.texture_levels[1].offset(), 16, 2, 2); // not 2x1
+    EXPECT_EQ(built_error(p), "texture 0 has a mip level of the wrong size");
+    p = parts_with_texture(fb::TextureFormat::BC1);
+    p.textures[0] = fb::Texture(0, 2, 1, fb::TextureFormat::BC1); // stops at 2x1
+    EXPECT_EQ(built_error(p), "texture 0 does not have a complete mip chain");
+}
+
+TEST(BuiltBlob, CompressedTextureBlocksMustLieInsideTheTexelSection) {
+    BlobParts p = parts_with_texture(fb::TextureFormat::BC3);
+    p.texels.resize(p.texels.size() - 1); // the 1x1 level's block one byte short
+    EXPECT_EQ(built_error(p), "texture 0 has texels outside the texel section");
+    p = parts_with_texture(fb::TextureFormat::BC1);
+    p.texture_levels[0] = fb::TextureLevel(0xFFFFFFFFFFFFFFF8ull, 16, 5, 3); // offset + size wraps
+    EXPECT_EQ(built_error(p), "texture 0 has texels outside the texel section");
+    p = parts_with_texture(fb::TextureFormat::BC1);
+    p.textures[0] = fb::Texture(0, 3, 1, static_cast<fb::TextureFormat>(7));
+    EXPECT_EQ(built_error(p), "texture 0 has a format this runtime does not know");
+}
+
 TEST(BuiltBlob, LightColoursAndAttenuationChecked) {
     const BlobParts valid = valid_parts();
     auto with_light = [&](fb::Vec3 diffuse, float kc, float kl, float kq) {

@@ -980,13 +980,14 @@ TEST_F(SkyRender, InfoAndDeterminism) {
     const fb::Scene& s = *fb::GetSizePrefixedScene(a.blob.data());
     const std::string text = describe_blob_text(s, a.blob.size());
     EXPECT_TRUE(contains(text, "skybox: faces right.png, left.png, top.png, bottom.png, front.png, "
-                               "back.png, 6 faces of 16x16, 5 levels (line 8)"))
+                               "back.png, 6 faces of 16x16, 5 levels (line 8), RGBA8, "
+                               "8184 B"))
         << text;
     const std::string json = describe_blob_json(s, a.blob.size());
     EXPECT_TRUE(contains(json, "\"skybox\": {\"layout\": \"faces\", \"face_size\": 16, "
                                "\"levels\": 5, \"sources\": [\"right.png\", \"left.png\", "
                                "\"top.png\", \"bottom.png\", \"front.png\", \"back.png\"], "
-                               "\"line\": 8}"))
+                               "\"line\": 8, \"format\": \"RGBA8\", \"bytes\": 8184}"))
         << json;
     // 6 faces × (16² + 8² + 4² + 2² + 1) texels × 4 bytes, after no texture.
     EXPECT_EQ(s.texels()->size(), 6u * (256 + 64 + 16 + 4 + 1) * 4);

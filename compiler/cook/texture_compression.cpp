@@ -3,6 +3,7 @@
 #include <squish.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace orrery {
@@ -48,11 +49,33 @@ TextureFormat compressed_format_for(const std::vector<MipLevel>& levels) {
 
 void compress_level(const MipLevel& level, TextureFormat format, CompressionQuality quality,
                     uint8_t* out) {
-    // Each block is fitted on its own (libsquish may spread the blocks over threads), from the
-    // texels alone: the same input gives the same bytes. Blocks past the right or top edge of
-    // an odd-sized level are masked, so their padding texels never count.
-    squish::CompressImage(level.rgba.data(), static_cast<int>(level.width),
-                          static_cast<int>(level.height), out, squish_flags(format, quality));
+    // Block by block through squish::CompressMasked, on this thread: squish::CompressImage does
+    // the same per block but inside an OpenMP parallel loop, which on the project's 2-core VMs
+    // under load took 250-800 ms for what one thread does in 60-80 ms (one scene's textures and
+    // sky). Each block is fitted from its texels alone, so the bytes are a pure function of
+    // them. A block past the right or top edge of an odd-sized level is masked: its padding
+    // texels never count.
+    const int flags = squish_flags(format, quality);
+    const size_t block_bytes = format == TextureFormat::BC1 ? 8 : 16;
+    uint8_t texels[16 * 4];
+    for (uint32_t by = 0; by < level.height; by += 4) {
+        for (uint32_t bx = 0; bx < level.width; bx += 4) {
+            int mask = 0;
+            for (uint32_t y = 0; y < 4; ++y) {
+                for (uint32_t x = 0; x < 4; ++x) {
+                    uint8_t* t = &texels[(y * 4 + x) * 4];
+                    if (bx + x < level.width && by + y < level.height) {
+                        std::memcpy(t, &level.rgba[(size_t(by + y) * level.width + bx + x) * 4], 4);
+                        mask |= 1 << (y * 4 + x);
+                    } else {
+                        std::memset(t, 0, 4);
+                    }
+                }
+            }
+            squish::CompressMasked(texels, mask, out, flags);
+            out += block_bytes;
+        }
+    }
 }
 
 double compressed_psnr(const MipLevel& level, TextureFormat format, const uint8_t* blocks) {

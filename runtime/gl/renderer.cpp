@@ -70,19 +70,57 @@ glm::vec3 to_glm(const fb::Vec3& v) {
 
 // The skybox as a cube map, every face's every level straight from the mapping (verified: six
 // square faces of one size, complete chains, inside the texel array).
+// GL's internal format for a blob's texture format. BC1 is uploaded as RGB DXT1: the
+// compiler writes it only for opaque chains, so no block means "transparent black".
+GLenum internal_format(fb::TextureFormat format) {
+    switch (format) {
+    case fb::TextureFormat::BC1:
+        return GL_COMPRESSED_RGB_S3TC_DXT1_EXT;
+    case fb::TextureFormat::BC3:
+        return GL_COMPRESSED_RGBA_S3TC_DXT5_EXT;
+    case fb::TextureFormat::RGBA8:
+        break;
+    }
+    return GL_RGBA8;
+}
+
+// One level (of a cube map: one face of it, `layer`), straight from the mapping: RGBA8 texels
+// or S3TC blocks of the byte size the verifier checked.
+void upload_level(GLuint texture, bool cube, GLint layer, GLint level, fb::TextureFormat format,
+                  const fb::TextureLevel& l, const uint8_t* texels) {
+    const GLsizei w = static_cast<GLsizei>(l.width()), h = static_cast<GLsizei>(l.height());
+    const uint8_t* data = texels + l.offset();
+    if (format == fb::TextureFormat::RGBA8) {
+        if (cube)
+            glTextureSubImage3D(texture, level, 0, 0, layer, w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                                data);
+        else
+            glTextureSubImage2D(texture, level, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, data);
+        return;
+    }
+    const GLenum gl_format = internal_format(format);
+    const GLsizei bytes = static_cast<GLsizei>(l.size());
+    if (cube)
+        glCompressedTextureSubImage3D(texture, level, 0, 0, layer, w, h, 1, gl_format, bytes, data);
+    else
+        glCompressedTextureSubImage2D(texture, level, 0, 0, w, h, gl_format, bytes, data);
+}
+
+// The skybox as a cube map, every face's every level straight from the mapping (verified: six
+// square faces of one size and format, complete chains, inside the texel section).
 GLuint upload_skybox(const BlobView& blob, const fb::Skybox& sky) {
     GLuint texture = 0;
     glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &texture);
     const GLsizei size = static_cast<GLsizei>(sky.face_size());
-    glTextureStorage2D(texture, static_cast<GLsizei>(sky.level_count()), GL_RGBA8, size, size);
+    glTextureStorage2D(texture, static_cast<GLsizei>(sky.level_count()),
+                       internal_format(sky.format()), size, size);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (uint32_t face = 0; face < 6; ++face) {
         for (uint32_t k = 0; k < sky.level_count(); ++k) {
             const fb::TextureLevel& l = *sky.levels()->Get(face * sky.level_count() + k);
             // With direct state access a cube map's faces are the layers (z) of its levels.
-            glTextureSubImage3D(texture, static_cast<GLint>(k), 0, 0, static_cast<GLint>(face),
-                                static_cast<GLsizei>(l.width()), static_cast<GLsizei>(l.height()),
-                                1, GL_RGBA, GL_UNSIGNED_BYTE, blob.texels.data + l.offset());
+            upload_level(texture, true, static_cast<GLint>(face), static_cast<GLint>(k),
+                         sky.format(), l, blob.texels.data);
         }
     }
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -98,21 +136,25 @@ GLuint upload_texture(const BlobView& blob, const fb::Texture& t) {
     const fb::TextureLevel& base = *scene.texture_levels()->Get(t.first_level());
     GLuint texture = 0;
     glCreateTextures(GL_TEXTURE_2D, 1, &texture);
-    glTextureStorage2D(texture, static_cast<GLsizei>(t.level_count()), GL_RGBA8,
+    glTextureStorage2D(texture, static_cast<GLsizei>(t.level_count()), internal_format(t.format()),
                        static_cast<GLsizei>(base.width()), static_cast<GLsizei>(base.height()));
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Every level straight from the mapping: the compiler made the whole mip chain.
-    for (uint32_t k = 0; k < t.level_count(); ++k) {
-        const fb::TextureLevel& l = *scene.texture_levels()->Get(t.first_level() + k);
-        glTextureSubImage2D(texture, static_cast<GLint>(k), 0, 0, static_cast<GLsizei>(l.width()),
-                            static_cast<GLsizei>(l.height()), GL_RGBA, GL_UNSIGNED_BYTE,
-                            blob.texels.data + l.offset());
-    }
+    for (uint32_t k = 0; k < t.level_count(); ++k)
+        upload_level(texture, false, 0, static_cast<GLint>(k), t.format(),
+                     *scene.texture_levels()->Get(t.first_level() + k), blob.texels.data);
     glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_REPEAT);
     return texture;
+}
+
+// Whether the blob has S3TC textures (or sky), which the context must be able to sample.
+bool uses_s3tc(const fb::Scene& scene) {
+    for (const fb::Texture* t : *scene.textures())
+        if (t->format() != fb::TextureFormat::RGBA8) return true;
+    return scene.skybox() && scene.skybox()->format() != fb::TextureFormat::RGBA8;
 }
 
 // A vertex array for one vertex format: its attributes 0-2 from `vertices`, the draw index
@@ -162,6 +204,12 @@ std::unique_ptr<Renderer> Renderer::create(const BlobView& blob, std::string& er
         error = "OpenGL 4.5 is required, the context offers " +
                 std::to_string(epoxy_gl_version() / 10) + "." +
                 std::to_string(epoxy_gl_version() % 10);
+        return nullptr;
+    }
+    if (uses_s3tc(scene) && !epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc")) {
+        error = "the blob's textures are S3TC compressed (orreryc --compress) and this OpenGL "
+                "context lacks GL_EXT_texture_compression_s3tc; compile the scene without "
+                "--compress";
         return nullptr;
     }
     std::unique_ptr<Renderer> r(new Renderer(scene));

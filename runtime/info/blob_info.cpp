@@ -76,6 +76,27 @@ const char* layout_name(fb::SkyboxLayout layout) {
     return "?";
 }
 
+const char* texture_format_name(fb::TextureFormat format) {
+    switch (format) {
+    case fb::TextureFormat::RGBA8:
+        return "RGBA8";
+    case fb::TextureFormat::BC1:
+        return "BC1";
+    case fb::TextureFormat::BC3:
+        return "BC3";
+    }
+    return "unknown";
+}
+
+// The bytes of levels[first .. first + count).
+uint64_t level_bytes(const flatbuffers::Vector<const fb::TextureLevel*>* levels, uint32_t first,
+                     uint32_t count) {
+    uint64_t bytes = 0;
+    for (uint32_t k = 0; levels && k < count; ++k)
+        bytes += levels->Get(first + k)->size();
+    return bytes;
+}
+
 // The skybox's image files, as written, joined by ", ".
 std::string skybox_sources(const fb::Skybox& sky) {
     std::string out;
@@ -196,13 +217,16 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
         const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
         out << "  " << i << ": " << string_at(s.texture_sources(), i) << ", " << base.width() << "x"
             << base.height() << ", " << t.level_count() << " levels (line " << t.source_line()
-            << ")\n";
+            << "), " << texture_format_name(t.format()) << ", "
+            << level_bytes(s.texture_levels(), t.first_level(), t.level_count()) << " B\n";
     }
     out << "\nskybox: ";
     if (const fb::Skybox* sky = s.skybox())
         out << layout_name(sky->layout()) << " " << skybox_sources(*sky) << ", 6 faces of "
             << sky->face_size() << "x" << sky->face_size() << ", " << sky->level_count()
-            << " levels (line " << sky->source_line() << ")\n";
+            << " levels (line " << sky->source_line() << "), " << texture_format_name(sky->format())
+            << ", " << level_bytes(sky->levels(), 0, sky->levels() ? sky->levels()->size() : 0)
+            << " B\n";
     else
         out << "none\n";
     out << "\nlights:\n";
@@ -275,7 +299,9 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
         const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
         out << (i ? ", " : "") << "{\"source\": " << json_quote(string_at(s.texture_sources(), i))
             << ", \"width\": " << base.width() << ", \"height\": " << base.height()
-            << ", \"levels\": " << t.level_count() << "}";
+            << ", \"levels\": " << t.level_count() << ", \"format\": \""
+            << texture_format_name(t.format()) << "\", \"bytes\": "
+            << level_bytes(s.texture_levels(), t.first_level(), t.level_count()) << "}";
     }
     out << "],\n  \"skybox\": ";
     if (const fb::Skybox* sky = s.skybox()) {
@@ -285,7 +311,9 @@ std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
         if (sky->sources())
             for (uint32_t i = 0; i < sky->sources()->size(); ++i)
                 out << (i ? ", " : "") << json_quote(sky->sources()->Get(i)->str());
-        out << "], \"line\": " << sky->source_line() << "}";
+        out << "], \"line\": " << sky->source_line() << ", \"format\": \""
+            << texture_format_name(sky->format()) << "\", \"bytes\": "
+            << level_bytes(sky->levels(), 0, sky->levels() ? sky->levels()->size() : 0) << "}";
     } else {
         out << "null";
     }
