@@ -50,8 +50,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     if (diagnostics.has_errors()) return result;
     if (options.compress_textures) {
         for (CookedTexture& texture : appearance.textures)
-            compress_texture(texture);
-        if (appearance.skybox) compress_skybox(*appearance.skybox);
+            compress_texture(texture, options.texture_quality);
+        if (appearance.skybox) compress_skybox(*appearance.skybox, options.texture_quality);
         clock.mark("compress textures");
     }
 

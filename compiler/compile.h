@@ -3,6 +3,7 @@
 // runs them in order and stops at the first stage that reports errors.
 #pragma once
 
+#include "cook/texture_compression.h"
 #include "ir/diagnostics.h"
 #include "pack/compiled_scene.h"
 #include "resolve/file_search.h"
@@ -36,6 +37,10 @@ struct CompileOptions {
     // Textures and the skybox's faces written as S3TC blocks (BC1 opaque, BC3 with alpha),
     // about 1/8 (BC1) or 1/4 (BC3) of their RGBA8 bytes (cook/texture_compression.h).
     bool compress_textures = false;
+    // How hard each block is fitted when compressing: range fit by default (on test_4_6, 0.2 s
+    // against cluster fit's 6.9 s, for a conformance block score of 0.878 against 0.892; 0.895
+    // uncompressed).
+    CompressionQuality texture_quality = CompressionQuality::Range;
 };
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,

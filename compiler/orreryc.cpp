@@ -205,9 +205,16 @@ int main(int argc, char** argv) {
     app.add_flag("--compress", o.compile.compress_textures,
                  "write textures and the skybox as S3TC blocks (BC1 opaque, BC3 with alpha): "
                  "about 1/8 of their bytes, uploaded as they are");
+    std::string quality = "range";
+    app.add_option("--compress-quality", quality,
+                   "with --compress: range (fast, the default) or cluster (about 30x slower, "
+                   "2-3 dB closer)")
+        ->check(CLI::IsMember({"range", "cluster"}))
+        ->type_name("range|cluster");
     app.add_option("--deps", o.deps, "write a Make-style depfile of every input used");
     app.add_flag("--watch", o.watch, "compile again whenever the scene or a file it uses changes");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
+    if (quality == "cluster") o.compile.texture_quality = orrery::CompressionQuality::Cluster;
 
     if (o.output.empty()) o.output = fs::path(o.input).replace_extension(".orb").string();
     if (o.watch) watch(o);

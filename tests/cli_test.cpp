@@ -166,6 +166,35 @@ TEST_F(Cli, GoodCompileWritesBlob) {
     EXPECT_NE(perms & fs::perms::others_read, fs::perms::none);
 }
 
+// --compress: the textures come out as S3TC (earth.png is opaque: BC1), smaller and
+// repeatable; --compress-quality takes range or cluster and nothing else.
+TEST_F(Cli, CompressWritesBc1Textures) {
+    const std::string xml = "<world><lights><light type=\"point\" posx=\"0\" posy=\"5\" posz=\"5\" "
+                            "/></lights><group><models><model file=\"sphere_1_8_8.3d\"><texture "
+                            "file=\"" ORRERY_SOURCE_DIR "/textures/earth.png\" /></model></models>"
+                            "</group></world>";
+    const std::string s = scene("scene.xml", xml);
+    const std::string plain = path("plain.orb"), packed = path("packed.orb"),
+                      again = path("again.orb");
+    ASSERT_EQ(run(orreryc(sh_quote(s) + " -o " + sh_quote(plain))).status, 0);
+    test::CommandResult r = run(orreryc("--compress " + sh_quote(s) + " -o " + sh_quote(packed)));
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_EQ(run(orreryc("--compress " + sh_quote(s) + " -o " + sh_quote(again))).status, 0);
+    EXPECT_EQ(read_text(packed), read_text(again)) << "the same bytes every run";
+    EXPECT_LT(fs::file_size(packed) * 4, fs::file_size(plain));
+    std::string error;
+    std::optional<Blob> blob = load_blob(packed, error);
+    ASSERT_TRUE(blob) << error;
+    EXPECT_EQ(blob->scene->textures()->Get(0)->format(), fb::TextureFormat::BC1);
+
+    r = run(
+        orreryc("--compress --compress-quality cluster " + sh_quote(s) + " -o " + sh_quote(again)));
+    EXPECT_EQ(r.status, 0) << r.output;
+    r = run(orreryc("--compress --compress-quality best " + sh_quote(s)));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, "--compress-quality")) << r.output;
+}
+
 TEST_F(Cli, CompileOverwritesAndIsRepeatable) {
     const std::string s = scene("scene.xml", kGoodScene);
     write_text(path("out.orb"), "an old blob");

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -161,7 +162,13 @@ int main(int argc, char** argv) {
     orrery::CompileOptions options;
     app.add_flag("--compress", options.compress_textures,
                  "compile as orreryc --compress does (S3TC textures)");
+    std::string quality = "range";
+    app.add_option("--compress-quality", quality,
+                   "with --compress: range (the default) or cluster, as orreryc")
+        ->check(CLI::IsMember({"range", "cluster"}))
+        ->type_name("range|cluster");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
+    if (quality == "cluster") options.texture_quality = orrery::CompressionQuality::Cluster;
 
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
