@@ -16,10 +16,10 @@
 namespace orrery {
 
 // How hard libsquish fits each block's two end-point colours. Range is the default: on the
-// course's phase-4 textures (21.6 MB of RGBA8 mip chains) it takes about 0.2 s against cluster
-// fit's 4.8-6.9 s (25-33× more, several times the rest of the compile) for 1.8-2.9 dB less
-// PSNR (26.7-40.7 dB against 29.1-42.5); bench/texture_compression_bench.cpp,
-// docs/BENCHMARKS.md "Compact blobs: textures".
+// course's phase-4 textures (21.6 MB of RGBA8 mip chains) it takes 0.2-0.3 s on one thread
+// against cluster fit's 7-11 s, for 2-3 dB less PSNR (26.7-40.7 dB against 29.1-42.5);
+// test_4_6's conformance block score is 0.878 with it, 0.892 with cluster fit, 0.895
+// uncompressed (docs/BENCHMARKS.md, "Compact blobs: textures").
 enum class CompressionQuality : uint8_t {
     Range,   // squish::kColourRangeFit: the colours' bounding line, one pass
     Cluster, // squish::kColourClusterFit: the best ordering of the block's texels
@@ -39,7 +39,7 @@ bool is_opaque(const std::vector<MipLevel>& levels);
 TextureFormat compressed_format_for(const std::vector<MipLevel>& levels);
 
 // Compresses one level into `out`, which holds level_byte_size(format, width, height) bytes.
-// `format` is BC1 or BC3.
+// `format` is BC1 or BC3. On the calling thread, block by block.
 void compress_level(const MipLevel& level, TextureFormat format, CompressionQuality quality,
                     uint8_t* out);
 
