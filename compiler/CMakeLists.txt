@@ -18,6 +18,7 @@ add_library(orrery_compiler STATIC
     geometry/fresh_memory.cpp
     geometry/vertex_cache.cpp
     geometry/vertex_welder.cpp
+    geometry/index_chunks.cpp
     geometry/face_grid.cpp
     geometry/plane.cpp
     geometry/box.cpp
@@ -42,6 +43,7 @@ add_library(orrery_compiler STATIC
     flatten/camera_framing.cpp
     pack/geometry_packer.cpp
     pack/command_list.cpp
+    pack/quantize.cpp
     pack/blob_writer.cpp
     pack/atomic_file.cpp
     cook/textures.cpp

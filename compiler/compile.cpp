@@ -77,6 +77,12 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     const SceneBounds world = scene_bounds(out.flat, draws, bounds);
     out.bounds = world.bounds;
     out.camera = frame_camera(scene.camera, world.bounds, world.valid);
+    if (options.quantize) {
+        const QuantizeView view{out.flat, out.camera, out.bounds,
+                                static_cast<float>(out.window.height)};
+        quantize_geometry(out.geometry, draws, view);
+        clock.mark("quantise geometry");
+    }
     const Pipeline pipeline = scene.lights.empty() ? Pipeline::Wireframe : Pipeline::Lit;
     out.commands = build_command_list(std::move(draws), out.geometry.meshes, out.geometry.chunks,
                                       out.materials, pipeline);

@@ -33,6 +33,9 @@ struct CompileOptions {
     // with a warning (several transforms of a kind in a 2017 group, an all-zero axis, ...) is
     // an error.
     bool strict = false;
+    // Meshes in 16-bit positions, octahedral normals and 16-bit UVs where the error stays
+    // below a quarter of a pixel at the scene's camera (quantize_geometry), float otherwise.
+    bool quantize = false;
 };
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,

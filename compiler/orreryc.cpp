@@ -76,8 +76,9 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
                   << (i < r.mesh_formats.size() ? " (" + r.mesh_formats[i] + ")" : "") << "\n";
     std::cout << "  nodes " << s.flat.nodes.size() << " ("
               << s.flat.nodes.size() - s.flat.first_animated << " animated), meshes "
-              << s.geometry.meshes.size() << ", vertices " << s.geometry.vertices.size()
-              << ", triangles " << s.geometry.indices.size() / 3 << ", draws "
+              << s.geometry.meshes.size() << ", vertices "
+              << s.geometry.vertices.size() + s.geometry.quantized_vertices.size() << ", triangles "
+              << (s.geometry.indices.size() + s.geometry.indices16.size()) / 3 << ", draws "
               << s.commands.draws.size() << ", batches " << s.commands.batches.size()
               << ", materials " << s.materials.size() << ", textures " << s.textures.size()
               << ", lights " << s.lights.size() << "\n";
@@ -90,8 +91,10 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
             for (const orrery::MipLevel& l : face)
                 texels += l.rgba.size();
     std::cout << "  sections: vertices " << s.geometry.vertices.size() * 32 << " B, indices "
-              << s.geometry.indices.size() * 4 << " B, commands " << s.commands.commands.size() * 20
-              << " B, texels " << texels << " B\n";
+              << s.geometry.indices.size() * 4 << " B, quantized vertices "
+              << s.geometry.quantized_vertices.size() * 16 << " B, 16-bit indices "
+              << s.geometry.indices16.size() * 2 << " B, commands "
+              << s.commands.commands.size() * 20 << " B, texels " << texels << " B\n";
 }
 
 // One compile. Returns the exit status and fills `watched` with every file it read or looked
@@ -197,6 +200,10 @@ int main(int argc, char** argv) {
                  "the course statements' rules: what student engines accept and orreryc reads "
                  "with a warning (several transforms of a kind in a group, an all-zero axis, "
                  "...) is an error");
+    app.add_flag("--quantize", o.compile.quantize,
+                 "store meshes in 16 bytes a vertex and 16-bit indices (positions in 1/65535ths "
+                 "of the mesh's bounds, octahedral normals, UVs in 0..1) where the error stays "
+                 "below a quarter of a pixel at the scene's camera; the others as floats");
     app.add_option("-I,--include-dir", o.compile.search.include_dirs,
                    "also look for models, textures and included scenes in DIR (repeatable, in "
                    "order; after the scene's folder, before the current directory)")

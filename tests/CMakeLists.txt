@@ -44,6 +44,7 @@ orrery_test(fidelity_test)
 orrery_test(viewer_test)
 orrery_test(course_animation_test)
 orrery_test(extensions_render_test)
+orrery_test(quantize_test)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)

@@ -44,12 +44,13 @@ inline glm::mat4 view_projection_of(glm::vec3 position, glm::vec3 target, glm::v
 // Writes `xml` to <stem>.xml, compiles it as orreryc does, writes <stem>.orb and maps it back as
 // `orrery render` does. Reports a failure (and returns nothing) when any step fails.
 inline std::optional<Blob> compile_to_blob(const std::string& stem, const std::string& name,
-                                           const std::string& xml) {
+                                           const std::string& xml,
+                                           const CompileOptions& options = {}) {
     const std::string scene_path = tmp_path(stem + ".xml");
     const std::string blob_path = tmp_path(stem + ".orb");
     write_text(scene_path, xml);
     Diagnostics diagnostics;
-    CompileResult compiled = compile_scene(scene_path, diagnostics);
+    CompileResult compiled = compile_scene(scene_path, diagnostics, options);
     if (diagnostics.has_errors() || compiled.blob.empty()) {
         ADD_FAILURE() << name << ": the scene does not compile:\n"
                       << diagnostics.to_string() << "\n"
@@ -115,8 +116,9 @@ class HeadlessTest : public ::testing::Test {
 
     // Compiles `xml` as orreryc does, writes the blob and maps it back as `orrery render` does.
     // Reports a failure (and returns nothing) when any step fails.
-    std::optional<Blob> compile(const std::string& name, const std::string& xml) {
-        return compile_to_blob(prefix_ + name, name, xml);
+    std::optional<Blob> compile(const std::string& name, const std::string& xml,
+                                const CompileOptions& options = {}) {
+        return compile_to_blob(prefix_ + name, name, xml, options);
     }
 
     // Renders and keeps the image for TearDown; reports a failure when render_image fails.

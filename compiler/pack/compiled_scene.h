@@ -31,7 +31,7 @@ struct MeshChunk {
 };
 
 // The 16-byte vertex of a Quantized16 mesh (schema/orrery.fbs QuantizedVertex): position in
-// 1/65535ths of the mesh's bounds, the normal octahedral in signed 1/32767ths, UVs as halves.
+// 1/65535ths of the mesh's bounds, the normal octahedral in signed 1/32767ths, UVs in 1/65535ths.
 struct QuantizedVertex {
     uint16_t position[4] = {};
     int16_t normal[2] = {};
@@ -136,6 +136,38 @@ struct CompiledScene {
 // cache and vertex fetch (meshoptimizer); primitives are tessellated in that order already
 // (grid_strips.h). Nothing is written yet: write_blob writes each mesh into the blob.
 PackedGeometry pack_geometry(std::vector<MeshSource> meshes);
+
+// What quantize_geometry needs to know of the scene: where its camera sees each draw from.
+struct QuantizeView {
+    const FlatScene& flat;
+    Camera camera;       // complete, framing applied
+    Bounds scene_bounds; // world space, animation included
+    float height_pixels; // the window's
+};
+
+struct QuantizeStats {
+    size_t quantized_meshes = 0;
+    size_t float_meshes = 0;
+};
+
+// The box a Quantized16 mesh's positions are fractions of, and the mesh's bounds in the blob:
+// per axis 65535 steps of a power of two from a multiple of it, the smallest step that covers
+// `bounds`. Every multiple of the step in it (0, 1, 0.5, ... for a unit mesh) is then stored
+// exactly, and min + q * step is exact float arithmetic in the vertex shader: edges that lie on
+// an axis or on each other in the float mesh still do (depth ties against the axes included).
+Bounds quantization_grid(const Bounds& bounds);
+
+// A vertex as a Quantized16 mesh whose grid is `grid` stores it.
+QuantizedVertex quantize_vertex(const Vertex& v, const Bounds& grid);
+
+// orreryc --quantize: moves each mesh whose 16-bit positions stay within a quarter of a pixel
+// of the float ones at the scene's camera, for every draw of it (stretched by the draw's world
+// matrix, at the nearest the draw comes to the camera), and whose texture coordinates lie in
+// 0..1, into the Quantized16 arrays, cut into chunks that 16-bit indices reach (tessellating a
+// primitive there); lays the other meshes out again in the float arrays. Run after framing,
+// before build_command_list.
+QuantizeStats quantize_geometry(PackedGeometry& geometry, const std::vector<FlatDraw>& draws,
+                                const QuantizeView& view);
 
 // Writes every pending mesh into `vertices` and `indices` (geometry.vertex_count and
 // index_count of them, the blob's arrays), tessellating primitives in place, and empties

@@ -44,6 +44,7 @@ PackedGeometry pack_geometry(std::vector<MeshSource> meshes) {
 void write_geometry(PackedGeometry& geometry, Vertex* vertices, uint32_t* indices) {
     for (size_t i = 0; i < geometry.pending.size(); ++i) {
         const MeshRange& range = geometry.meshes[i];
+        if (range.format != VertexFormat::Float32) continue; // quantize_geometry wrote it
         MeshSource& m = geometry.pending[i];
         if (m.primitive) {
             tessellate_into(*m.primitive, vertices + range.base_vertex,

@@ -127,14 +127,14 @@ GLuint make_vertex_array(fb::VertexFormat format, GLuint vertices, GLuint indice
         GLboolean normalized;
         GLuint offset;
     };
-    // Float32: position, normal, uv as floats. Quantized16: position as unsigned fractions of
-    // the mesh's bounds, the octahedral normal as signed fractions, uv as halves; the vertex
-    // shader places and decodes them.
+    // Float32: position, normal, uv as floats. Quantized16: position as the unsigned step
+    // counts themselves (exact as floats), the octahedral normal as signed fractions, uv as
+    // unsigned fractions; the vertex shader places and decodes them.
     const Attribute float32[3] = {
         {3, GL_FLOAT, GL_FALSE, 0}, {3, GL_FLOAT, GL_FALSE, 12}, {2, GL_FLOAT, GL_FALSE, 24}};
-    const Attribute quantized16[3] = {{3, GL_UNSIGNED_SHORT, GL_TRUE, 0},
+    const Attribute quantized16[3] = {{3, GL_UNSIGNED_SHORT, GL_FALSE, 0},
                                       {2, GL_SHORT, GL_TRUE, 8},
-                                      {2, GL_HALF_FLOAT, GL_FALSE, 12}};
+                                      {2, GL_UNSIGNED_SHORT, GL_TRUE, 12}};
     const bool quantized = format == fb::VertexFormat::Quantized16;
     const Attribute* attributes = quantized ? quantized16 : float32;
     glVertexArrayVertexBuffer(vao, kVertexBinding, vertices, 0,

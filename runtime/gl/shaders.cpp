@@ -88,8 +88,9 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_draw;
-// The batch's meshes are Quantized16: a_position is a fraction of the mesh's bounds and
-// a_normal.xy the octahedral encoding of the normal.
+// The batch's meshes are Quantized16: a_position counts steps of 1/65535th of the mesh's
+// bounds (a power of two: the product and the sum are exact) and a_normal.xy is the
+// octahedral encoding of the normal.
 layout(location = 3) uniform bool u_quantized;
 
 out vec3 v_eye_position;
@@ -111,7 +112,7 @@ void main() {
     if (u_quantized) {
         MeshRange m = meshes[draw.y];
         vec3 low = vec3(m.min_x, m.min_y, m.min_z), high = vec3(m.max_x, m.max_y, m.max_z);
-        position = low + a_position * (high - low);
+        position = low + a_position * ((high - low) / 65535.0);
         model_normal = octahedral_normal(a_normal.xy);
     }
     mat4 model_view = view * worlds[draw.x];

@@ -75,7 +75,7 @@ void score(TestResult& r, const orrery::Image& reference, const orrery::Image& o
 // Compiles, renders and scores one test; `side` gets its side-by-side image.
 TestResult run_test(const std::string& xml, const std::string& name, const fs::path& out_dir,
                     orrery::HeadlessContext* context, const std::string& context_error,
-                    orrery::Image& side) {
+                    const orrery::CompileOptions& options, orrery::Image& side) {
     TestResult r;
     r.name = name;
     r.xml = xml;
@@ -84,7 +84,7 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     r.kind = kind_from_xml(xml);
 
     orrery::Diagnostics diagnostics;
-    orrery::CompileResult compiled = orrery::compile_scene(xml, diagnostics);
+    orrery::CompileResult compiled = orrery::compile_scene(xml, diagnostics, options);
     if (compiled.blob.empty() || diagnostics.has_errors()) {
         std::cerr << diagnostics.to_string();
         r.error = "compile failed";
@@ -158,6 +158,8 @@ int main(int argc, char** argv) {
     app.add_option("dir", dir, "folder searched recursively for test XMLs")->required();
     app.add_option("-o,--output", output, "folder for the blobs, images and reports")
         ->capture_default_str();
+    orrery::CompileOptions options;
+    app.add_flag("--quantize", options.quantize, "compile as orreryc --quantize does");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
 
     std::error_code ec;
@@ -189,8 +191,8 @@ int main(int argc, char** argv) {
     std::set<std::string> used;
     for (const std::string& xml : xmls) {
         orrery::Image side;
-        results.push_back(
-            run_test(xml, output_name(dir, xml, used), output, context.get(), context_error, side));
+        results.push_back(run_test(xml, output_name(dir, xml, used), output, context.get(),
+                                   context_error, options, side));
         if (side.width > 0) thumbnails.push_back(downscale(side, 3));
     }
 
