@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", output, "folder for the blobs, images and reports")
         ->capture_default_str();
     orrery::CompileOptions options;
+    app.add_flag("--quantize", options.quantize, "compile as orreryc --quantize does");
     app.add_flag("--compress", options.compress_textures,
                  "compile as orreryc --compress does (S3TC textures)");
     std::string quality = "range";
