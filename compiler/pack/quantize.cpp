@@ -90,14 +90,6 @@ bool uvs_in_unit_square(const Vertex* vertices, size_t count) {
     return true;
 }
 
-uint16_t unorm16(float fraction) {
-    return static_cast<uint16_t>(std::lround(std::clamp(fraction, 0.0f, 1.0f) * 65535.0f));
-}
-
-int16_t snorm16(float value) {
-    return static_cast<int16_t>(std::lround(std::clamp(value, -1.0f, 1.0f) * 32767.0f));
-}
-
 // The unit normal folded onto the octahedron and its lower half onto the upper's corners.
 glm::vec2 octahedral(glm::vec3 n) {
     const float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
@@ -106,6 +98,42 @@ glm::vec2 octahedral(glm::vec3 n) {
     if (n.z >= 0.0f) return {n.x, n.y};
     return {(1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f),
             (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f)};
+}
+
+// Rounded to nearest by adding a half and truncating (lround was 15% of quantising a dense
+// sphere: a libm call per component).
+uint16_t unorm16(float fraction) {
+    return static_cast<uint16_t>(std::clamp(fraction, 0.0f, 1.0f) * 65535.0f + 0.5f);
+}
+
+int16_t snorm16(float value) {
+    const float scaled = std::clamp(value, -1.0f, 1.0f) * 32767.0f;
+    return static_cast<int16_t>(scaled + (scaled >= 0.0f ? 0.5f : -0.5f));
+}
+
+// What quantize_vertex computes per mesh once: where the grid starts and 1 / its extent.
+struct GridScale {
+    glm::vec3 min, inverse_extent; // 0 on a flat axis
+};
+
+GridScale grid_scale(const Bounds& grid) {
+    const glm::vec3 extent = grid.max - grid.min;
+    glm::vec3 inverse(0.0f);
+    for (int a = 0; a < 3; ++a)
+        if (extent[a] > 0.0f) inverse[a] = 1.0f / extent[a];
+    return {grid.min, inverse};
+}
+
+QuantizedVertex encode(const Vertex& v, const GridScale& g) {
+    QuantizedVertex q;
+    for (int a = 0; a < 3; ++a)
+        q.position[a] = unorm16((v.position[a] - g.min[a]) * g.inverse_extent[a]);
+    const glm::vec2 e = octahedral(v.normal);
+    q.normal[0] = snorm16(e.x);
+    q.normal[1] = snorm16(e.y);
+    q.uv[0] = unorm16(v.uv.x);
+    q.uv[1] = unorm16(v.uv.y);
+    return q;
 }
 
 } // namespace
@@ -128,16 +156,7 @@ Bounds quantization_grid(const Bounds& b) {
 }
 
 QuantizedVertex quantize_vertex(const Vertex& v, const Bounds& grid) {
-    QuantizedVertex q;
-    const glm::vec3 extent = grid.max - grid.min;
-    for (int a = 0; a < 3; ++a)
-        q.position[a] = extent[a] > 0.0f ? unorm16((v.position[a] - grid.min[a]) / extent[a]) : 0;
-    const glm::vec2 e = octahedral(v.normal);
-    q.normal[0] = snorm16(e.x);
-    q.normal[1] = snorm16(e.y);
-    q.uv[0] = unorm16(v.uv.x);
-    q.uv[1] = unorm16(v.uv.y);
-    return q;
+    return encode(v, grid_scale(grid));
 }
 
 QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& draws,
@@ -152,6 +171,7 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
     // others are laid out again one after another in the float ones.
     std::vector<MeshChunk> chunks;
     uint64_t float_vertices = 0, float_indices = 0;
+    // Scratch for a primitive's float mesh, kept for the next one.
     std::vector<Vertex> scratch_vertices;
     std::vector<uint32_t> scratch_indices;
     for (size_t i = 0; i < g.meshes.size(); ++i) {
@@ -162,8 +182,8 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
         const Bounds grid = quantization_grid(range.bounds);
         bool fits = range.index_count > 0 && positions_fit(grid, draws_of[i], stretch, view);
         if (fits && source.primitive) {
-            scratch_vertices.resize(range.vertex_count);
-            scratch_indices.resize(range.index_count);
+            scratch_vertices.resize(std::max<size_t>(scratch_vertices.size(), range.vertex_count));
+            scratch_indices.resize(std::max<size_t>(scratch_indices.size(), range.index_count));
             tessellate_into(*source.primitive, scratch_vertices.data(), scratch_indices.data());
             vertices = scratch_vertices.data();
             indices = scratch_indices.data();
@@ -193,8 +213,12 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
         for (const IndexChunk& c : cut.chunks)
             chunks.push_back({range.first_index + c.first_index, c.index_count,
                               range.base_vertex + c.first_vertex, c.vertex_count});
-        for (uint32_t v : cut.vertices)
-            g.quantized_vertices.push_back(quantize_vertex(vertices[v], range.bounds));
+        const GridScale scale = grid_scale(grid);
+        const size_t first = g.quantized_vertices.size();
+        g.quantized_vertices.resize(first + cut.vertices.size());
+        QuantizedVertex* out = g.quantized_vertices.data() + first;
+        for (size_t k = 0; k < cut.vertices.size(); ++k)
+            out[k] = encode(vertices[cut.vertices[k]], scale);
         g.indices16.insert(g.indices16.end(), cut.indices.begin(), cut.indices.end());
         source = {}; // nothing of it is left to write into the float arrays
         ++stats.quantized_meshes;
