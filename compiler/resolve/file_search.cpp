@@ -1,10 +1,13 @@
 #include "resolve/file_search.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <strings.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace orrery {
 namespace fs = std::filesystem;
@@ -186,11 +189,23 @@ std::string found_elsewhere_note(const std::string& name, const std::string& ref
 }
 
 bool read_whole_file(const std::string& path, std::string& bytes) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    bytes = buffer.str();
+    // One read into a string sized from the file, not a stream into a growing buffer that is
+    // copied again (perf: 6% of compiling a 19 MB scene, and 3x its size in fresh memory).
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return false;
+    struct stat info {};
+    size_t size = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) ? size_t(info.st_size) : 0;
+    bytes.resize(size + 1); // one byte more: a file that grew, or one with no size, reads on
+    size_t have = 0;
+    while (true) {
+        if (have == bytes.size()) bytes.resize(bytes.size() * 2 + 4096);
+        const ssize_t got = ::read(fd, bytes.data() + have, bytes.size() - have);
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) break; // the end, or unreadable (a folder): what was read, as streams do
+        have += size_t(got);
+    }
+    bytes.resize(have);
+    ::close(fd);
     return true;
 }
 
