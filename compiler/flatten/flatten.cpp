@@ -99,7 +99,10 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
     }
     // Static groups first, then animated ones; the IR's parent-first order holds within each
     // part, and no static group has an animated parent.
+    // Every table sized once: grown by doubling, the node table alone was moved and its new
+    // pages zeroed by the kernel 17 times for 100,000 groups (perf: 5% of the compile).
     std::vector<size_t> order;
+    order.reserve(groups.size());
     for (size_t i = 0; i < groups.size(); ++i)
         if (!animated[i]) order.push_back(i);
     FlatScene flat;
@@ -108,7 +111,9 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
         if (animated[i]) order.push_back(i);
 
     flat.group_node.assign(groups.size(), -1);
+    flat.nodes.reserve(groups.size());
     std::vector<glm::mat4> worlds;
+    worlds.reserve(groups.size());
     for (size_t g : order) {
         FlatNode node;
         node.parent = groups[g].parent >= 0 ? flat.group_node[groups[g].parent] : -1;
@@ -122,7 +127,7 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
         const glm::mat4 parent = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
         node.world = animated[g] ? glm::mat4(1.0f) : parent * local_matrix(groups[g].transforms);
         flat.group_node[g] = static_cast<int>(flat.nodes.size());
-        flat.nodes.push_back(node);
+        flat.nodes.push_back(std::move(node));
         worlds.push_back(evaluate_node(flat.nodes.back(), worlds, 0.0));
         flat.nodes.back().world = worlds.back();
     }
@@ -133,6 +138,7 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
                                  const std::vector<int>& model_mesh,
                                  const std::vector<int>& model_material) {
     std::vector<FlatDraw> draws;
+    draws.reserve(models.size());
     for (size_t i = 0; i < models.size(); ++i) {
         if (model_mesh[i] < 0) continue;
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),

@@ -2,6 +2,7 @@
 
 #include "xml/dialects.h"
 #include "xml/tag_balance.h"
+#include "xml/world_chunks.h"
 
 #include <algorithm>
 #include <cstring>
@@ -140,6 +141,12 @@ std::string mend_statement_quotes(const std::string& text) {
     return mended;
 }
 
+// Whether tinyxml2 must translate entities (&amp; ...): only where the text has an '&'. Without
+// that, it scans every name and value it hands us for one.
+bool has_entities(const std::string& text) {
+    return std::memchr(text.data(), '&', text.size()) != nullptr;
+}
+
 // Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
 // reporting why the document cannot be read.
 bool parse_document(const std::string& text, const std::string& path, tinyxml2::XMLDocument& doc,
@@ -270,7 +277,7 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
             r.error(e, "cannot read the included scene " + where.path);
             return;
         }
-        auto doc = std::make_unique<tinyxml2::XMLDocument>();
+        auto doc = std::make_unique<tinyxml2::XMLDocument>(has_entities(text));
         if (!parse_document(text, where.path, *doc, r.diagnostics)) return;
         if (!doc->RootElement()) {
             r.diagnostics.error(where.path, 0, "the included file has no root element");
@@ -311,22 +318,63 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
 
 } // namespace xml
 
+namespace {
+
+// Reads a large <world> document a piece at a time (world_chunks.h) into `scene`, as
+// read_root would read it whole. False when it cannot be cut or a piece does not parse: the
+// caller then reads it whole, for tinyxml2's and our own account of what is wrong.
+bool read_world_in_pieces(const std::string& text, const std::string& path,
+                          Diagnostics& diagnostics, const ReadOptions& options, Scene& scene) {
+    const std::optional<xml::WorldChunks> chunks = xml::cut_world(text, options.piece_bytes);
+    if (!chunks) return false;
+    tinyxml2::XMLDocument doc(has_entities(text));
+    std::string piece;
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
+    std::error_code ec;
+    r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
+    xml::WorldReading reading;
+    for (size_t i = 0; i < chunks->pieces.size(); ++i) {
+        xml::piece_text(text, *chunks, chunks->pieces[i], piece);
+        if (doc.Parse(piece.data(), piece.size()) != tinyxml2::XML_SUCCESS) return false;
+        const tinyxml2::XMLElement* root = doc.RootElement();
+        if (!root || root->NextSibling() || std::strcmp(root->Name(), "world") != 0) return false;
+        if (i == 0) r.check_attributes(root, {});
+        xml::read_world_parts(r, root, reading);
+    }
+    return true;
+}
+
+} // namespace
+
 Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics,
                       const ReadOptions& options) {
     Scene scene;
     scene.path = path;
     scene.files.push_back(path);
-    tinyxml2::XMLDocument doc;
+    // Room for every group and model at once: a 100,000-group scene otherwise moves its
+    // tables a dozen times as they grow (a tenth of the read, profiled).
+    const size_t groups = count_tags(text, "<group"), models = count_tags(text, "<model");
+    if (text.size() > options.piece_bytes) {
+        Scene pieces = scene;
+        pieces.groups.reserve(groups);
+        pieces.models.reserve(models);
+        Diagnostics found;
+        if (read_world_in_pieces(text, path, found, options, pieces)) {
+            diagnostics.items.insert(diagnostics.items.end(),
+                                     std::make_move_iterator(found.items.begin()),
+                                     std::make_move_iterator(found.items.end()));
+            return pieces;
+        }
+    }
+    tinyxml2::XMLDocument doc(has_entities(text));
     if (!parse_document(text, path, doc, diagnostics)) return scene;
     const tinyxml2::XMLElement* root = doc.RootElement();
     if (!root) {
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
-    // Room for every group and model at once: a 100,000-group scene otherwise moves its
-    // tables a dozen times as they grow (a tenth of the read, profiled).
-    scene.groups.reserve(count_tags(text, "<group"));
-    scene.models.reserve(count_tags(text, "<model"));
+    scene.groups.reserve(groups);
+    scene.models.reserve(models);
     xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());

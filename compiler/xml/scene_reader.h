@@ -17,6 +17,10 @@ namespace orrery {
 struct ReadOptions {
     SearchPaths search;  // for files included with <group file="...">
     bool strict = false; // the statements' rules: leniencies become errors
+    // A <world> document longer than this is parsed a piece of about this size at a time
+    // (xml/world_chunks.h), each piece's tree in the memory of the one before, not all at
+    // once; the scene read is the same.
+    size_t piece_bytes = size_t(1) << 20;
 };
 
 // Reads `path`. On failure the returned scene is incomplete and `diagnostics` has errors.

@@ -175,8 +175,15 @@ void read_world_group(ReaderContext& r, const XMLElement* group, int parent) {
 
 void read_world(ReaderContext& r, const XMLElement* world, int parent) {
     r.check_attributes(world, {});
+    WorldReading reading;
+    reading.parent = parent;
+    read_world_parts(r, world, reading);
+}
+
+void read_world_parts(ReaderContext& r, const XMLElement* world, WorldReading& reading) {
+    const int parent = reading.parent;
     const bool included = parent >= 0;
-    int root_models = -1; // <models> straight in <world>: given a group of their own
+    int& root_models = reading.root_models;
     for (const XMLElement* e = world->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string name = r.element_name(e, kWorldParts);
         if (included &&
