@@ -550,6 +550,37 @@ TEST(CameraFraming, KeepsAFullCamera) {
     EXPECT_EQ(out.far, c.far);
 }
 
+// Numbers read as strtod reads them: plain decimals on a fast path, the rest (spaces, '+',
+// hexadecimal) as before, and values strtod calls out of range refused.
+TEST(SceneReader, NumbersReadAsStrtodReadsThem) {
+    const std::pair<const char*, float> good[] = {{"1.5", 1.5f},
+                                                  {"-2", -2.0f},
+                                                  {"3e2", 300.0f},
+                                                  {" 4 ", 4.0f},
+                                                  {"+5", 5.0f},
+                                                  {"0x10", 16.0f},
+                                                  {".25", 0.25f},
+                                                  {"6.", 6.0f},
+                                                  {"-0", 0.0f},
+                                                  {"0e-999", 0.0f},
+                                                  {"1e-30", 1e-30f},
+                                                  {"0.1", 0.1f},
+                                                  {"123456.789", 123456.789f}};
+    for (const auto& [text, value] : good) {
+        const Scene s = read_clean(std::string("<world><group><transform><translate x=\"") + text +
+                                   "\" y=\"0\" z=\"0\"/></transform></group></world>");
+        ASSERT_EQ(s.groups.size(), 1u) << text;
+        EXPECT_EQ(s.groups[0].transforms.at(0).vector.x, value) << text;
+    }
+    for (const char* text : {"1e-310", "1e-400", "1e999", "inf", "nan", "1,5", "2x"}) {
+        const ReadResult r = read(std::string("<world><group><transform><translate x=\"") + text +
+                                  "\"/></transform></group></world>");
+        const std::vector<Diagnostic> errors = of_severity(r.diagnostics, Severity::Error);
+        ASSERT_EQ(errors.size(), 1u) << text << "\n" << r.diagnostics.to_string();
+        EXPECT_NE(errors[0].message.find("must be a number"), std::string::npos) << text;
+    }
+}
+
 // A large <world> is parsed a piece at a time (xml/world_chunks.h); what is read, and every
 // diagnostic, must be what reading it whole gives.
 const char* const kPiecesScene = R"(<?xml version="1.0"?>

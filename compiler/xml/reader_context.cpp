@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cfloat>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -103,18 +105,66 @@ std::string ReaderContext::element_name(const XMLElement* e,
 
 const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
-        if (strcasecmp(a->Name(), name) == 0) return a->Value();
+        if (same_name(a->Name(), name)) return a->Value();
     return nullptr;
 }
 
-bool ReaderContext::given(const XMLElement* e, const char* name) const {
-    const char* text = attribute(e, name);
-    return text && std::string(text).find_first_not_of(" \t\r\n") != std::string::npos;
+void ReaderContext::attributes(const XMLElement* e, const char* const (&names)[3],
+                               const char* (&values)[3]) const {
+    values[0] = values[1] = values[2] = nullptr;
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+        const char* name = a->Name();
+        for (int i = 0; i < 3; ++i)
+            if (!values[i] && same_name(name, names[i])) {
+                values[i] = a->Value();
+                break;
+            }
+    }
 }
 
+bool ReaderContext::given_text(const char* text) {
+    if (!text) return false;
+    for (; *text; ++text)
+        if (*text != ' ' && *text != '\t' && *text != '\r' && *text != '\n') return true;
+    return false;
+}
+
+bool ReaderContext::given(const XMLElement* e, const char* name) const {
+    return given_text(attribute(e, name));
+}
+
+namespace {
+
+// The plain decimal numbers scenes are written in (-1.5, 200, 3e2), read by std::from_chars,
+// which gives the same double as strtod, without its locale and multi-precision machinery
+// (perf: strtod was 10% of reading 100,000 groups). False for anything else (white space
+// around it, '+', hexadecimal, inf, a number too large or too small): strtod reads those.
+bool plain_number(const char* text, double& value) {
+    const char* end = text + std::strlen(text);
+    const std::from_chars_result read = std::from_chars(text, end, value);
+    if (read.ec != std::errc() || read.ptr != end || !std::isfinite(value)) return false;
+    if (std::fabs(value) >= DBL_MIN) return true;
+    if (value != 0.0) return false; // subnormal: strtod says ERANGE
+    // Zero: only if written as one (an underflow to zero is ERANGE for strtod).
+    for (const char* c = text; c != end && *c != 'e' && *c != 'E'; ++c)
+        if (*c >= '1' && *c <= '9') return false;
+    return true;
+}
+
+} // namespace
+
 bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
-    const char* text = attribute(e, name);
+    return number_text(e, name, attribute(e, name), out);
+}
+
+bool ReaderContext::number_text(const XMLElement* e, const char* name, const char* text,
+                                float& out) {
     if (!text) return true;
+    double value = 0.0;
+    if (plain_number(text, value)) {
+        out = static_cast<float>(value);
+        return true;
+    }
     const char* first = text;
     while (*first == ' ' || *first == '\t' || *first == '\r' || *first == '\n')
         ++first;
@@ -125,7 +175,7 @@ bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
     }
     errno = 0;
     char* end = nullptr;
-    const double value = std::strtod(text, &end);
+    value = std::strtod(text, &end);
     while (end && std::isspace(static_cast<unsigned char>(*end)))
         ++end;
     if (end != text && errno != ERANGE && *end == '\0' && std::isfinite(value)) {
@@ -146,9 +196,11 @@ bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
 
 glm::vec3 ReaderContext::vector(const XMLElement* e, glm::vec3 fallback, const char* x,
                                 const char* y, const char* z) {
-    number(e, x, fallback.x);
-    number(e, y, fallback.y);
-    number(e, z, fallback.z);
+    const char* text[3];
+    attributes(e, {x, y, z}, text);
+    number_text(e, x, text[0], fallback.x);
+    number_text(e, y, text[1], fallback.y);
+    number_text(e, z, text[2], fallback.z);
     return fallback;
 }
 
@@ -166,9 +218,8 @@ bool ReaderContext::boolean(const XMLElement* e, const char* name, bool fallback
 void ReaderContext::check_attributes(const XMLElement* e,
                                      std::initializer_list<const char*> known) {
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const bool found = std::any_of(known.begin(), known.end(), [&](const char* k) {
-            return strcasecmp(a->Name(), k) == 0;
-        });
+        const bool found = std::any_of(known.begin(), known.end(),
+                                       [&](const char* k) { return same_name(a->Name(), k); });
         if (!found)
             warning(e, std::string("unknown attribute '") + a->Name() + "' on <" + e->Name() +
                            "> is ignored" + suggestion(a->Name(), known));

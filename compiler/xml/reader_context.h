@@ -26,6 +26,21 @@ std::string lowercase(std::string s);
 std::string closest_name(const std::string& name, std::initializer_list<const char*> known);
 std::string closest_name(const std::string& name, const std::vector<std::string>& known);
 
+// Names equal in any letter case, as strcasecmp compares them in the C locale, inline: the
+// readers compare every attribute name against several (perf: strcasecmp was 5% of reading
+// 100,000 groups).
+inline bool same_name(const char* a, const char* b) {
+    for (;; ++a, ++b) {
+        const unsigned char x = static_cast<unsigned char>(*a), y = static_cast<unsigned char>(*b);
+        if (x != y) {
+            const unsigned lower = x | 0x20u;
+            if (lower != (y | 0x20u) || lower < 'a' || lower > 'z') return false;
+        } else if (x == 0) {
+            return true;
+        }
+    }
+}
+
 struct ReaderContext {
     Scene& scene;
     Diagnostics& diagnostics;
@@ -64,6 +79,12 @@ struct ReaderContext {
 
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;
+    // The values of three attributes (each the first written in any letter case, or null), in
+    // one look at the element's attributes rather than three.
+    void attributes(const XMLElement* e, const char* const (&names)[3],
+                    const char* (&values)[3]) const;
+    // `text` (an attribute's value) has something other than white space.
+    static bool given_text(const char* text);
     bool has(const XMLElement* e, const char* name) const { return attribute(e, name); }
     // Present with a value. An empty one (time="") is read as if it were absent, so a choice
     // made on an attribute's presence (a timed or a static rotate) asks this, not has().
@@ -72,6 +93,8 @@ struct ReaderContext {
     // an error) when it is present but not a finite number. An empty value (y="") keeps `out`,
     // with a warning.
     bool number(const XMLElement* e, const char* name, float& out);
+    // number() for attribute `name` whose value (or null) is already at hand.
+    bool number_text(const XMLElement* e, const char* name, const char* text, float& out);
     // x, y, z (or any other three names) with `fallback` for the ones that are absent.
     glm::vec3 vector(const XMLElement* e, glm::vec3 fallback, const char* x = "x",
                      const char* y = "y", const char* z = "z");

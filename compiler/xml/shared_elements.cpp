@@ -12,12 +12,18 @@ namespace orrery::xml {
 
 std::optional<glm::vec3> read_color_attributes(ReaderContext& r, const XMLElement* e) {
     glm::vec3 rgb(0.0f);
-    if (!r.given(e, "r") && !r.given(e, "g") && !r.given(e, "b")) {
+    const char* text[3];
+    r.attributes(e, {"r", "g", "b"}, text);
+    if (!text[0] && !text[1] && !text[2]) return std::nullopt; // most models: no colour here
+    if (!r.given_text(text[0]) && !r.given_text(text[1]) && !r.given_text(text[2])) {
         // r="" g="" b="" is no colour (each empty one warned about), not black.
-        r.vector(e, rgb, "r", "g", "b");
+        r.number_text(e, "r", text[0], rgb.x);
+        r.number_text(e, "g", text[1], rgb.y);
+        r.number_text(e, "b", text[2], rgb.z);
         return std::nullopt;
     }
-    if (!(r.number(e, "r", rgb.x) && r.number(e, "g", rgb.y) && r.number(e, "b", rgb.z)))
+    if (!(r.number_text(e, "r", text[0], rgb.x) && r.number_text(e, "g", text[1], rgb.y) &&
+          r.number_text(e, "b", text[2], rgb.z)))
         return std::nullopt;
     if (glm::any(glm::lessThan(rgb, glm::vec3(0.0f)))) {
         r.error(e, std::string("<") + e->Name() + "> colour components must not be negative");
@@ -373,14 +379,17 @@ bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& mo
     // One look at the attributes the element has (usually only file=), not one search of them
     // per name the 2017 statement allows.
     bool any = false;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a && !any; a = a->Next())
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a && !any; a = a->Next()) {
+        const char* written = a->Name();
+        // Every one of those names starts with a, d, e, s or t (file= does not).
+        const unsigned first = static_cast<unsigned char>(written[0]) | 0x20u;
+        if (first != 'a' && first != 'd' && first != 'e' && first != 's' && first != 't') continue;
         for (const char* name : kModelAttributes2017)
-            if (std::tolower(static_cast<unsigned char>(a->Name()[0])) ==
-                    std::tolower(static_cast<unsigned char>(name[0])) &&
-                strcasecmp(a->Name(), name) == 0) {
+            if (same_name(written, name)) {
                 any = true;
                 break;
             }
+    }
     if (!any) return false;
     read_model_colours(r, e, model.material);
     for (const char* a : kModelAttributes2017)
@@ -437,7 +446,7 @@ constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines"};
 
 bool is_model_extension(const char* name) {
     return std::any_of(std::begin(kModelExtensions), std::end(kModelExtensions),
-                       [&](const char* k) { return strcasecmp(k, name) == 0; });
+                       [&](const char* k) { return same_name(k, name); });
 }
 
 } // namespace
@@ -480,10 +489,10 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
     }
     model.file = file;
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const bool known = strcasecmp(a->Name(), "file") == 0 || is_model_extension(a->Name()) ||
-                           std::any_of(also_known.begin(), also_known.end(), [&](const char* k) {
-                               return strcasecmp(k, a->Name()) == 0;
-                           });
+        const char* written = a->Name();
+        const bool known = same_name(written, "file") || is_model_extension(written) ||
+                           std::any_of(also_known.begin(), also_known.end(),
+                                       [&](const char* k) { return same_name(k, written); });
         if (!known)
             r.warning(e,
                       std::string("unknown attribute '") + a->Name() + "' on <model> is ignored");
