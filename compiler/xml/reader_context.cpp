@@ -89,8 +89,8 @@ void ReaderContext::lenient(const XMLElement* e, const std::string& message) {
         warning(e, message);
 }
 
-std::string ReaderContext::element_name(const XMLElement* e,
-                                        std::initializer_list<const char*> known) {
+std::string_view ReaderContext::element_name(const XMLElement* e,
+                                             std::initializer_list<const char*> known) {
     const char* written = e->Name();
     for (const char* k : known) {
         if (std::strcmp(written, k) == 0) return k;

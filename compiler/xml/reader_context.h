@@ -14,6 +14,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace orrery::xml {
@@ -75,7 +76,8 @@ struct ReaderContext {
 
     // The element's name as spelled in `known` when it matches in any letter case (warning,
     // once per spelling and file, when the case differs); otherwise its name as written.
-    std::string element_name(const XMLElement* e, std::initializer_list<const char*> known);
+    // A view, not a string: compared against a few names per element, it is never copied.
+    std::string_view element_name(const XMLElement* e, std::initializer_list<const char*> known);
 
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;
@@ -125,7 +127,7 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // A <translate>, <rotate> or <scale> (`name`, as element_name gave it), static or timed, with
 // the axis as x y z or the 2017 statement's axisX axisY axisZ. False (after reporting) when it
 // is unusable or, for an all-zero axis, read as nothing.
-bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string& name,
+bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view name,
                        TransformOp& op);
 // Appends an empty group for <group> element `e` under `parent`; returns its index.
 int add_group(ReaderContext& r, const XMLElement* e, int parent);

@@ -53,18 +53,19 @@ void read_group(ReaderContext& r, const XMLElement* e, int parent) {
             items.push_back(t);
     }
     for (const XMLElement* c : items) {
-        const std::string name = r.element_name(c, kGroupParts);
+        const std::string_view name = r.element_name(c, kGroupParts);
         const int kind = name == "translate" ? 0 : name == "rotate" ? 1 : name == "scale" ? 2 : -1;
         if (kind >= 0) {
             TransformOp op;
             if (!read_transform_op(r, c, name, op)) continue;
             if (seen[kind])
-                r.lenient(c, "a group may have only one <" + name + "> (the first is on line " +
+                r.lenient(c, "a group may have only one <" + std::string(name) +
+                                 "> (the first is on line " +
                                  std::to_string(seen[kind]->GetLineNum()) +
                                  "); applied in document order, after what comes before it");
             seen[kind] = seen[kind] ? seen[kind] : c;
             if (used) {
-                r.lenient(c, "<" + name +
+                r.lenient(c, "<" + std::string(name) +
                                  "> must come before the group's models and child groups "
                                  "(the <" +
                                  std::string(first_used->Name()) + "> on line " +
@@ -119,13 +120,14 @@ void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent) {
     r.check_attributes(scene, {});
     int root_models = -1; // phase 1 puts <model>s straight into <scene>: give them a group
     for (const XMLElement* e = scene->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, kSceneParts);
+        const std::string_view name = r.element_name(e, kSceneParts);
         if ((name == "camera" || name == "window" || name == "skybox") && parent >= 0) {
-            r.note(e, "<" + name + "> of an included file is ignored: the including scene's count");
+            r.note(e, "<" + std::string(name) +
+                          "> of an included file is ignored: the including scene's count");
         } else if (name == "camera" || name == "window") {
             // The 2017 statement has neither; engines that added them wrote them as the later
             // statements do.
-            r.lenient(e, "<" + name +
+            r.lenient(e, "<" + std::string(name) +
                              "> is not in the 2017 statement; read as the later "
                              "statements write it");
             if (name == "camera")

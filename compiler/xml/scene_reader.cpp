@@ -177,7 +177,7 @@ bool parse_document(const std::string& text, const std::string& path, tinyxml2::
 
 // Reads a parsed file's root element into the scene, under `parent` (-1: the scene itself).
 void read_root(xml::ReaderContext& r, const tinyxml2::XMLElement* root, int parent) {
-    const std::string name = r.element_name(root, {"world", "scene", "group"});
+    const std::string_view name = r.element_name(root, {"world", "scene", "group"});
     if (name == "world") {
         r.world_dialect = true;
         xml::read_world(r, root, parent);
@@ -323,18 +323,17 @@ namespace {
 // Reads a large <world> document a piece at a time (world_chunks.h) into `scene`, as
 // read_root would read it whole. False when it cannot be cut or a piece does not parse: the
 // caller then reads it whole, for tinyxml2's and our own account of what is wrong.
-bool read_world_in_pieces(const std::string& text, const std::string& path,
-                          Diagnostics& diagnostics, const ReadOptions& options, Scene& scene) {
-    const std::optional<xml::WorldChunks> chunks = xml::cut_world(text, options.piece_bytes);
-    if (!chunks) return false;
+bool read_world_in_pieces(const std::string& text, const xml::WorldChunks& chunks,
+                          const std::string& path, Diagnostics& diagnostics,
+                          const ReadOptions& options, Scene& scene) {
     tinyxml2::XMLDocument doc(has_entities(text));
     std::string piece;
     xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     xml::WorldReading reading;
-    for (size_t i = 0; i < chunks->pieces.size(); ++i) {
-        xml::piece_text(text, *chunks, chunks->pieces[i], piece);
+    for (size_t i = 0; i < chunks.pieces.size(); ++i) {
+        xml::piece_text(text, chunks, chunks.pieces[i], piece);
         if (doc.Parse(piece.data(), piece.size()) != tinyxml2::XML_SUCCESS) return false;
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (!root || root->NextSibling() || std::strcmp(root->Name(), "world") != 0) return false;
@@ -353,13 +352,15 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
     scene.files.push_back(path);
     // Room for every group and model at once: a 100,000-group scene otherwise moves its
     // tables a dozen times as they grow (a tenth of the read, profiled).
-    const size_t groups = count_tags(text, "<group"), models = count_tags(text, "<model");
-    if (text.size() > options.piece_bytes) {
+    const std::optional<xml::WorldChunks> chunks = text.size() > options.piece_bytes
+                                                       ? xml::cut_world(text, options.piece_bytes)
+                                                       : std::nullopt;
+    if (chunks) {
         Scene pieces = scene;
-        pieces.groups.reserve(groups);
-        pieces.models.reserve(models);
+        pieces.groups.reserve(chunks->groups);
+        pieces.models.reserve(chunks->models);
         Diagnostics found;
-        if (read_world_in_pieces(text, path, found, options, pieces)) {
+        if (read_world_in_pieces(text, *chunks, path, found, options, pieces)) {
             diagnostics.items.insert(diagnostics.items.end(),
                                      std::make_move_iterator(found.items.begin()),
                                      std::make_move_iterator(found.items.end()));
@@ -373,8 +374,8 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
-    scene.groups.reserve(groups);
-    scene.models.reserve(models);
+    scene.groups.reserve(count_tags(text, "<group"));
+    scene.models.reserve(count_tags(text, "<model"));
     xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());

@@ -40,7 +40,7 @@ namespace {
 // Our light colour children: <diffuse R= G= B=/>, <specular .../>, <ambient .../>.
 void read_light_colours(ReaderContext& r, const XMLElement* light, Light& out) {
     for (const XMLElement* c = light->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string name = r.element_name(c, {"diffuse", "specular", "ambient"});
+        const std::string_view name = r.element_name(c, {"diffuse", "specular", "ambient"});
         glm::vec3* target = name == "diffuse"    ? &out.diffuse
                             : name == "specular" ? &out.specular
                             : name == "ambient"  ? &out.ambient
@@ -219,7 +219,7 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return r.number(e, "angle", op.angle_degrees);
 }
 
-bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string& name,
+bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view name,
                        TransformOp& op) {
     op.line = e->GetLineNum();
     if (name == "translate") {
@@ -297,7 +297,7 @@ void read_color(ReaderContext& r, const XMLElement* color, Model& model) {
     static const std::initializer_list<const char*> kParts = {"diffuse", "ambient", "specular",
                                                               "emissive", "shininess"};
     for (const XMLElement* e = color->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, kParts);
+        const std::string_view name = r.element_name(e, kParts);
         model.has_material = true;
         if (name == "diffuse") {
             m.diffuse = read_rgb(r, e, m.diffuse);
@@ -402,7 +402,7 @@ bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& mo
 }
 
 bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model) {
-    const std::string name = r.element_name(e, {"color", "texture"});
+    const std::string_view name = r.element_name(e, {"color", "texture"});
     if (name == "color")
         read_color(r, e, model);
     else if (name == "texture")
@@ -418,7 +418,7 @@ void read_model_list(ReaderContext& r, const XMLElement* models, int group,
     int last = -1; // the model read last from this list, while it was written <model .../>
     const XMLElement* last_element = nullptr;
     for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, {"model", "color", "texture"});
+        const std::string_view name = r.element_name(e, {"model", "color", "texture"});
         if (name == "model") {
             const size_t before = r.scene.models.size();
             read_model(r, e, group);
@@ -429,7 +429,7 @@ void read_model_list(ReaderContext& r, const XMLElement* models, int group,
         }
         if ((name == "color" || name == "texture") && last >= 0) {
             r.lenient(e,
-                      "<" + name +
+                      "<" + std::string(name) +
                           "> belongs inside <model>...</model>; applied to the <model/> on line " +
                           std::to_string(last_element->GetLineNum()));
             read_model_part(r, e, r.scene.models[last]);

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace orrery::xml {
 namespace {
 
@@ -21,6 +25,37 @@ bool is_name_start(char c) {
     return u >= 0x80 || (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || c == '_' || c == ':';
 }
 
+// The first of `a`, `b` or `c` in [p, end), or end: 16 bytes at a time. Tags are short and
+// mostly attribute values, so this and not memchr (callgrind: the byte-at-a-time scan was 9%
+// of the compile's instructions).
+const char* find_any(const char* p, const char* end, char a, char b, char c) {
+#if defined(__SSE2__)
+    const __m128i va = _mm_set1_epi8(a), vb = _mm_set1_epi8(b), vc = _mm_set1_epi8(c);
+    for (; end - p >= 16; p += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const __m128i hit = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, va), _mm_cmpeq_epi8(v, vb)),
+                                         _mm_cmpeq_epi8(v, vc));
+        if (const int mask = _mm_movemask_epi8(hit)) return p + __builtin_ctz(mask);
+    }
+#endif
+    while (p < end && *p != a && *p != b && *p != c)
+        ++p;
+    return p;
+}
+
+size_t count_newlines(const char* p, const char* end) {
+    size_t n = 0;
+#if defined(__SSE2__)
+    const __m128i newline = _mm_set1_epi8('\n');
+    for (; end - p >= 16; p += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        n += static_cast<size_t>(__builtin_popcount(
+            static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, newline)))));
+    }
+#endif
+    return n + static_cast<size_t>(std::count(p, end, '\n'));
+}
+
 struct Scan {
     const std::string& text;
     size_t at = 0;
@@ -36,23 +71,21 @@ struct Scan {
     // From just after a start tag's '<': past its '>', quoted values skipped. Sets
     // `self_closing` for "/>"; false when the tag never ends.
     bool skip_tag(bool& self_closing) {
-        char before = 0;
-        while (at < text.size()) {
-            const char c = text[at++];
-            if (c == '"' || c == '\'') {
-                const size_t close = text.find(c, at);
-                if (close == std::string::npos) return false;
-                at = close + 1;
-                before = c;
-                continue;
-            }
-            if (c == '>') {
-                self_closing = before == '/';
+        const char* const base = text.data();
+        const char* const end = base + text.size();
+        const char* p = base + at;
+        while (true) {
+            const char* stop = find_any(p, end, '"', '\'', '>');
+            if (stop == end) return false;
+            if (*stop == '>') {
+                self_closing = stop > p && stop[-1] == '/';
+                at = static_cast<size_t>(stop + 1 - base);
                 return true;
             }
-            before = c;
+            const char* close = find_any(stop + 1, end, *stop, *stop, *stop);
+            if (close == end) return false;
+            p = close + 1;
         }
-        return false;
     }
     // Comments, CDATA, declarations, processing instructions: true when one was skipped (or
     // `ok` false when it never ends).
@@ -63,15 +96,12 @@ struct Scan {
         if (starts("<!--")) return (ok = skip_past("-->")), true;
         if (starts("<![CDATA[")) return (ok = skip_past("]]>")), true;
         if (starts("<?")) return (ok = skip_past("?>")), true;
-        if (starts("<!")) {
-            // A DOCTYPE with an internal subset holds '>'s of its own.
-            const size_t close = text.find('>', at);
-            ok = close != std::string::npos &&
-                 std::find(text.begin() + at, text.begin() + close, '[') == text.begin() + close;
-            at = close + 1;
-            return true;
-        }
-        return false;
+        // A DOCTYPE with an internal subset holds '>'s of its own.
+        const size_t close = text.find('>', at);
+        ok = close != std::string::npos &&
+             std::find(text.begin() + at, text.begin() + close, '[') == text.begin() + close;
+        at = close + 1;
+        return true;
     }
 };
 
@@ -106,27 +136,35 @@ std::optional<WorldChunks> cut_world(const std::string& text, size_t piece_bytes
         const size_t wanted = std::max(piece_bytes, newlines);
         if (s.at - begin < wanted) return;
         chunks.pieces.push_back({begin, s.at, newlines});
-        newlines +=
-            static_cast<size_t>(std::count(text.begin() + begin, text.begin() + s.at, '\n'));
+        newlines += count_newlines(text.data() + begin, text.data() + s.at);
         begin = s.at;
     };
+    const char* const base = text.data();
+    const char* const last = base + text.size();
     while (true) {
-        const size_t lt = text.find('<', s.at);
-        if (lt == std::string::npos) return std::nullopt; // the root is never closed
-        s.at = lt;
+        const char* lt = find_any(base + s.at, last, '<', '<', '<');
+        if (lt == last) return std::nullopt; // the root is never closed
+        s.at = static_cast<size_t>(lt - base);
+        const char second = lt + 1 < last ? lt[1] : 0;
         bool ok = true;
         if (s.skip_markup(ok)) {
             if (!ok) return std::nullopt;
             continue;
         }
-        if (s.at + 1 < text.size() && text[s.at + 1] == '/') {
+        if (second == '/') {
             if (depth == 0) break; // the root's end tag
-            if (!s.skip_past(">")) return std::nullopt;
+            const char* gt = find_any(lt, last, '>', '>', '>');
+            if (gt == last) return std::nullopt;
+            s.at = static_cast<size_t>(gt + 1 - base);
             if (--depth == 0) cut_here();
             continue;
         }
-        ++s.at;
-        if (s.at >= text.size() || !is_name_start(text[s.at])) return std::nullopt;
+        if (!is_name_start(second)) return std::nullopt;
+        if (last - lt > 6) {
+            chunks.groups += std::memcmp(lt + 1, "group", 5) == 0;
+            chunks.models += std::memcmp(lt + 1, "model", 5) == 0;
+        }
+        s.at += 1;
         if (!s.skip_tag(self_closing)) return std::nullopt;
         if (!self_closing)
             ++depth;

@@ -25,6 +25,8 @@ struct WorldChunks {
         size_t newlines_before = 0; // '\n's in text[prefix_end, begin)
     };
     std::vector<Piece> pieces; // in order, tiling the root's content
+    // Start tags named group... and model..., for reserving the scene's tables.
+    size_t groups = 0, models = 0;
 };
 
 // Pieces of at least `piece_bytes` (or of as many bytes as there are lines before them, so

@@ -17,15 +17,16 @@ void read_transform(ReaderContext& r, const XMLElement* transform, Group& group,
     r.check_attributes(transform, {});
     r.check_text(transform);
     for (const XMLElement* e = transform->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, {"translate", "rotate", "scale"});
+        const std::string_view name = r.element_name(e, {"translate", "rotate", "scale"});
         const int kind = name == "translate" ? 0 : name == "rotate" ? 1 : name == "scale" ? 2 : -1;
         if (kind < 0) {
             r.unknown_element(e, {"translate", "rotate", "scale"});
             continue;
         }
         if (seen[kind] && r.options.strict)
-            r.error(e, "a group may have only one <" + name + "> (the first is on line " +
-                           std::to_string(seen[kind]->GetLineNum()) + ") [--strict]");
+            r.error(e, "a group may have only one <" + std::string(name) +
+                           "> (the first is on line " + std::to_string(seen[kind]->GetLineNum()) +
+                           ") [--strict]");
         seen[kind] = seen[kind] ? seen[kind] : e;
         TransformOp op;
         if (read_transform_op(r, e, name, op)) group.transforms.push_back(std::move(op));
@@ -59,7 +60,7 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
     std::vector<const XMLElement*> children;
     const XMLElement* seen[3] = {nullptr, nullptr, nullptr}; // translate, rotate, scale
     for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string name = r.element_name(c, kGroupParts);
+        const std::string_view name = r.element_name(c, kGroupParts);
         if (name == "transform") {
             // Several blocks read as one list, in document order.
             read_transform(r, c, r.scene.groups[index], seen);
@@ -75,7 +76,7 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
         } else if (name == "group") {
             children.push_back(c);
         } else if (name == "translate" || name == "rotate" || name == "scale") {
-            r.lenient(c, "<" + name +
+            r.lenient(c, "<" + std::string(name) +
                              "> belongs inside <transform> in this dialect; read as if "
                              "it were");
             TransformOp op;
@@ -144,7 +145,7 @@ void read_camera(ReaderContext& r, const XMLElement* camera) {
     static const std::initializer_list<const char*> kParts = {"position", "lookAt", "up",
                                                               "projection"};
     for (const XMLElement* e = camera->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, kParts);
+        const std::string_view name = r.element_name(e, kParts);
         if (name == "position" || name == "lookAt" || name == "up") {
             r.check_attributes(e, {"x", "y", "z"});
             glm::vec3& target = name == "position" ? c.position
@@ -185,10 +186,11 @@ void read_world_parts(ReaderContext& r, const XMLElement* world, WorldReading& r
     const bool included = parent >= 0;
     int& root_models = reading.root_models;
     for (const XMLElement* e = world->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, kWorldParts);
+        const std::string_view name = r.element_name(e, kWorldParts);
         if (included &&
             (name == "window" || name == "camera" || name == "lights" || name == "skybox")) {
-            r.note(e, "<" + name + "> of an included file is ignored: the including scene's count");
+            r.note(e, "<" + std::string(name) +
+                          "> of an included file is ignored: the including scene's count");
         } else if (name == "window") {
             read_window(r, e);
         } else if (name == "camera") {
