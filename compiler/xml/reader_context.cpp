@@ -103,23 +103,30 @@ std::string_view ReaderContext::element_name(const XMLElement* e,
     return written;
 }
 
-const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
+const std::vector<NamedAttribute>& ReaderContext::attribute_list(const XMLElement* e) const {
+    if (e == listed) return listed_attributes;
+    listed = e;
+    listed_attributes.clear();
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
-        if (same_name(a->Name(), name)) return a->Value();
+        listed_attributes.push_back({a->Name(), a});
+    return listed_attributes;
+}
+
+const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
+    for (const NamedAttribute& a : attribute_list(e))
+        if (same_name(a.name, name)) return a.attribute->Value();
     return nullptr;
 }
 
 void ReaderContext::attributes(const XMLElement* e, const char* const (&names)[3],
                                const char* (&values)[3]) const {
     values[0] = values[1] = values[2] = nullptr;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const char* name = a->Name();
+    for (const NamedAttribute& a : attribute_list(e))
         for (int i = 0; i < 3; ++i)
-            if (!values[i] && same_name(name, names[i])) {
-                values[i] = a->Value();
+            if (!values[i] && same_name(a.name, names[i])) {
+                values[i] = a.attribute->Value();
                 break;
             }
-    }
 }
 
 bool ReaderContext::given_text(const char* text) {
@@ -217,12 +224,12 @@ bool ReaderContext::boolean(const XMLElement* e, const char* name, bool fallback
 
 void ReaderContext::check_attributes(const XMLElement* e,
                                      std::initializer_list<const char*> known) {
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    for (const NamedAttribute& a : attribute_list(e)) {
         const bool found = std::any_of(known.begin(), known.end(),
-                                       [&](const char* k) { return same_name(a->Name(), k); });
+                                       [&](const char* k) { return same_name(a.name, k); });
         if (!found)
-            warning(e, std::string("unknown attribute '") + a->Name() + "' on <" + e->Name() +
-                           "> is ignored" + suggestion(a->Name(), known));
+            warning(e, std::string("unknown attribute '") + a.name + "' on <" + e->Name() +
+                           "> is ignored" + suggestion(a.name, known));
     }
 }
 

@@ -42,6 +42,11 @@ inline bool same_name(const char* a, const char* b) {
     }
 }
 
+struct NamedAttribute {
+    const char* name;
+    const tinyxml2::XMLAttribute* attribute;
+};
+
 struct ReaderContext {
     Scene& scene;
     Diagnostics& diagnostics;
@@ -79,6 +84,15 @@ struct ReaderContext {
     // A view, not a string: compared against a few names per element, it is never copied.
     std::string_view element_name(const XMLElement* e, std::initializer_list<const char*> known);
 
+    // The attributes of `e`, in order, with their names: asked of tinyxml2 once per element,
+    // not once per name looked for (callgrind: 6 calls of XMLAttribute::Name per attribute).
+    // Valid until it is asked for another element; do not look up another element's
+    // attributes while going through it.
+    const std::vector<NamedAttribute>& attribute_list(const XMLElement* e) const;
+    // Forgets the element attribute_list read last: its tree is about to be freed, and a new
+    // element may be given its address.
+    void forget_attributes() const { listed = nullptr; }
+
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;
     // The values of three attributes (each the first written in any letter case, or null), in
@@ -109,6 +123,9 @@ struct ReaderContext {
     void unknown_element(const XMLElement* e, std::initializer_list<const char*> known);
     // Warns about non-blank text directly inside `parent` (such as a stray '>').
     void check_text(const XMLElement* parent);
+
+    mutable const XMLElement* listed = nullptr; // attribute_list's element
+    mutable std::vector<NamedAttribute> listed_attributes;
 };
 
 // Elements both dialects share (shared_elements.cpp).

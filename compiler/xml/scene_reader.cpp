@@ -328,12 +328,13 @@ bool read_world_in_pieces(const std::string& text, const xml::WorldChunks& chunk
                           const ReadOptions& options, Scene& scene) {
     tinyxml2::XMLDocument doc(has_entities(text));
     std::string piece;
-    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}, nullptr, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     xml::WorldReading reading;
     for (size_t i = 0; i < chunks.pieces.size(); ++i) {
         xml::piece_text(text, chunks, chunks.pieces[i], piece);
+        r.forget_attributes(); // the last piece's tree is freed: its addresses are reused
         if (doc.Parse(piece.data(), piece.size()) != tinyxml2::XML_SUCCESS) return false;
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (!root || root->NextSibling() || std::strcmp(root->Name(), "world") != 0) return false;
@@ -376,7 +377,7 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
     }
     scene.groups.reserve(count_tags(text, "<group"));
     scene.models.reserve(count_tags(text, "<model"));
-    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}, nullptr, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     read_root(r, root, -1);

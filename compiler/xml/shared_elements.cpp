@@ -379,8 +379,9 @@ bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& mo
     // One look at the attributes the element has (usually only file=), not one search of them
     // per name the 2017 statement allows.
     bool any = false;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a && !any; a = a->Next()) {
-        const char* written = a->Name();
+    for (const NamedAttribute& a : r.attribute_list(e)) {
+        if (any) break;
+        const char* written = a.name;
         // Every one of those names starts with a, d, e, s or t (file= does not).
         const unsigned first = static_cast<unsigned char>(written[0]) | 0x20u;
         if (first != 'a' && first != 'd' && first != 'e' && first != 's' && first != 't') continue;
@@ -488,14 +489,13 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
         return false;
     }
     model.file = file;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const char* written = a->Name();
+    for (const NamedAttribute& a : r.attribute_list(e)) {
+        const char* written = a.name;
         const bool known = same_name(written, "file") || is_model_extension(written) ||
                            std::any_of(also_known.begin(), also_known.end(),
                                        [&](const char* k) { return same_name(k, written); });
         if (!known)
-            r.warning(e,
-                      std::string("unknown attribute '") + a->Name() + "' on <model> is ignored");
+            r.warning(e, std::string("unknown attribute '") + written + "' on <model> is ignored");
     }
     return true;
 }

@@ -46,11 +46,18 @@ const char* find_any(const char* p, const char* end, char a, char b, char c) {
 size_t count_newlines(const char* p, const char* end) {
     size_t n = 0;
 #if defined(__SSE2__)
+    // Byte counters, summed every 255 blocks (before they wrap): no popcount instruction is
+    // needed.
     const __m128i newline = _mm_set1_epi8('\n');
-    for (; end - p >= 16; p += 16) {
-        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-        n += static_cast<size_t>(__builtin_popcount(
-            static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, newline)))));
+    while (end - p >= 16) {
+        __m128i counts = _mm_setzero_si128();
+        for (int i = 0; i < 255 && end - p >= 16; ++i, p += 16) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+            counts = _mm_sub_epi8(counts, _mm_cmpeq_epi8(v, newline));
+        }
+        const __m128i sums = _mm_sad_epu8(counts, _mm_setzero_si128());
+        n += static_cast<size_t>(_mm_cvtsi128_si32(sums)) +
+             static_cast<size_t>(_mm_extract_epi16(sums, 4));
     }
 #endif
     return n + static_cast<size_t>(std::count(p, end, '\n'));
