@@ -565,14 +565,20 @@ TEST(SceneReader, NumbersReadAsStrtodReadsThem) {
                                                   {"0e-999", 0.0f},
                                                   {"1e-30", 1e-30f},
                                                   {"0.1", 0.1f},
-                                                  {"123456.789", 123456.789f}};
+                                                  {"123456.789", 123456.789f},
+                                                  {"-.5", -0.5f},
+                                                  {"007", 7.0f},
+                                                  {"0.30000000000000004", 0.3f},
+                                                  {"123456789012345678", 123456789012345678.0f},
+                                                  {"-33.333333333333333", -33.333333f}};
     for (const auto& [text, value] : good) {
         const Scene s = read_clean(std::string("<world><group><transform><translate x=\"") + text +
                                    "\" y=\"0\" z=\"0\"/></transform></group></world>");
         ASSERT_EQ(s.groups.size(), 1u) << text;
         EXPECT_EQ(s.groups[0].transforms.at(0).vector.x, value) << text;
     }
-    for (const char* text : {"1e-310", "1e-400", "1e999", "inf", "nan", "1,5", "2x"}) {
+    for (const char* text :
+         {"1e-310", "1e-400", "1e999", "inf", "nan", "1,5", "2x", "1.2.3", "-", "."}) {
         const ReadResult r = read(std::string("<world><group><transform><translate x=\"") + text +
                                   "\"/></transform></group></world>");
         const std::vector<Diagnostic> errors = of_severity(r.diagnostics, Severity::Error);

@@ -6,9 +6,9 @@
 #include <cfloat>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <strings.h>
 #include <vector>
 
 namespace orrery::xml {
@@ -93,8 +93,9 @@ std::string_view ReaderContext::element_name(const XMLElement* e,
                                              std::initializer_list<const char*> known) {
     const char* written = e->Name();
     for (const char* k : known) {
+        // Inline: most names differ from most known ones in their first letter.
+        if (!same_name(written, k)) continue;
         if (std::strcmp(written, k) == 0) return k;
-        if (strcasecmp(written, k) != 0) continue;
         if (case_warned.insert(path() + "\n" + written).second)
             lenient(e, std::string("<") + written + "> is read as <" + k +
                            "> (the course's element names are case-sensitive)");
@@ -142,11 +143,44 @@ bool ReaderContext::given(const XMLElement* e, const char* name) const {
 
 namespace {
 
+// Digits, '.' and digits, with an optional '-' (12, -0.5, 3.25): `value` exactly as strtod
+// rounds it. With at most 15 significant digits both the integer they form and the power of
+// ten are exact doubles, and one IEEE division rounds their quotient correctly (Clinger's
+// fast path). False for anything else.
+bool short_decimal(const char* text, double& value) {
+    static constexpr double kPowers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                         1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    const char* c = text;
+    const bool negative = *c == '-';
+    if (negative) ++c;
+    int64_t digits = 0;
+    int count = 0, after_point = -1;
+    for (;; ++c) {
+        if (*c >= '0' && *c <= '9') {
+            if (++count > 15) return false;
+            digits = digits * 10 + (*c - '0');
+            if (after_point >= 0) ++after_point;
+        } else if (*c == '.' && after_point < 0) {
+            after_point = 0;
+        } else {
+            break;
+        }
+    }
+    // strtod wants a digit before or after the point; the rest (an exponent, a space) is not
+    // this form.
+    if (*c != '\0' || count == 0) return false;
+    const double magnitude =
+        static_cast<double>(digits) / kPowers[after_point > 0 ? after_point : 0];
+    value = negative ? -magnitude : magnitude;
+    return true;
+}
+
 // The plain decimal numbers scenes are written in (-1.5, 200, 3e2), read by std::from_chars,
 // which gives the same double as strtod, without its locale and multi-precision machinery
 // (perf: strtod was 10% of reading 100,000 groups). False for anything else (white space
 // around it, '+', hexadecimal, inf, a number too large or too small): strtod reads those.
 bool plain_number(const char* text, double& value) {
+    if (short_decimal(text, value)) return true;
     const char* end = text + std::strlen(text);
     const std::from_chars_result read = std::from_chars(text, end, value);
     if (read.ec != std::errc() || read.ptr != end || !std::isfinite(value)) return false;
