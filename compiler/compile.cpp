@@ -28,9 +28,13 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
                             const CompileOptions& options) {
     CompileResult result;
     Stopwatch clock{result.stages};
-    const Scene scene =
-        read_scene_file(scene_path, diagnostics, ReadOptions{options.search, options.strict});
+    ReadOptions read_options{options.search, options.strict};
+    double parse_milliseconds = 0.0;
+    read_options.parse_milliseconds = &parse_milliseconds;
+    const Scene scene = read_scene_file(scene_path, diagnostics, read_options);
     clock.mark("read XML");
+    // Not a stage of its own: the part of "read XML" inside tinyxml2's Parse.
+    result.stages.push_back({"read XML: tinyxml2 Parse", parse_milliseconds});
     result.inputs = scene.files;
     result.missing = scene.missing_files;
     if (diagnostics.has_errors()) return result;

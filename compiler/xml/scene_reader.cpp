@@ -5,6 +5,7 @@
 #include "xml/world_chunks.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 
@@ -149,9 +150,21 @@ bool has_entities(const std::string& text) {
 
 // Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
 // reporting why the document cannot be read.
+// tinyxml2's Parse, timed into `milliseconds` where it is given.
+tinyxml2::XMLError timed_parse(tinyxml2::XMLDocument& doc, const char* text, size_t size,
+                               double* milliseconds) {
+    if (!milliseconds) return doc.Parse(text, size);
+    const auto start = std::chrono::steady_clock::now();
+    const tinyxml2::XMLError result = doc.Parse(text, size);
+    *milliseconds +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
 bool parse_document(const std::string& text, const std::string& path, tinyxml2::XMLDocument& doc,
-                    Diagnostics& diagnostics) {
-    if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS) return true;
+                    Diagnostics& diagnostics, double* milliseconds = nullptr) {
+    if (timed_parse(doc, text.data(), text.size(), milliseconds) == tinyxml2::XML_SUCCESS)
+        return true;
     const tinyxml2::XMLError id = doc.ErrorID();
     const int line = doc.ErrorLineNum();
     const std::string reason = xml_error_reason(doc);
@@ -278,7 +291,8 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
             return;
         }
         auto doc = std::make_unique<tinyxml2::XMLDocument>(has_entities(text));
-        if (!parse_document(text, where.path, *doc, r.diagnostics)) return;
+        if (!parse_document(text, where.path, *doc, r.diagnostics, r.options.parse_milliseconds))
+            return;
         if (!doc->RootElement()) {
             r.diagnostics.error(where.path, 0, "the included file has no root element");
             return;
@@ -335,7 +349,9 @@ bool read_world_in_pieces(const std::string& text, const xml::WorldChunks& chunk
     for (size_t i = 0; i < chunks.pieces.size(); ++i) {
         xml::piece_text(text, chunks, chunks.pieces[i], piece);
         r.forget_attributes(); // the last piece's tree is freed: its addresses are reused
-        if (doc.Parse(piece.data(), piece.size()) != tinyxml2::XML_SUCCESS) return false;
+        if (timed_parse(doc, piece.data(), piece.size(), options.parse_milliseconds) !=
+            tinyxml2::XML_SUCCESS)
+            return false;
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (!root || root->NextSibling() || std::strcmp(root->Name(), "world") != 0) return false;
         if (i == 0) r.check_attributes(root, {});
@@ -369,7 +385,7 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
         }
     }
     tinyxml2::XMLDocument doc(has_entities(text));
-    if (!parse_document(text, path, doc, diagnostics)) return scene;
+    if (!parse_document(text, path, doc, diagnostics, options.parse_milliseconds)) return scene;
     const tinyxml2::XMLElement* root = doc.RootElement();
     if (!root) {
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");

@@ -21,6 +21,9 @@ struct ReadOptions {
     // (xml/world_chunks.h), each piece's tree in the memory of the one before, not all at
     // once; the scene read is the same.
     size_t piece_bytes = size_t(1) << 20;
+    // Where given, the milliseconds spent inside tinyxml2's Parse are added to it (orreryc -v:
+    // how much of reading the XML is tinyxml2's and how much is ours).
+    double* parse_milliseconds = nullptr;
 };
 
 // Reads `path`. On failure the returned scene is incomplete and `diagnostics` has errors.
