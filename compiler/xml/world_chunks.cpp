@@ -76,23 +76,41 @@ struct Scan {
         return true;
     }
     // From just after a start tag's '<': past its '>', quoted values skipped. Sets
-    // `self_closing` for "/>"; false when the tag never ends.
+    // `self_closing` for "/>"; false when the tag never ends. The quotes and '>'s of 16 bytes
+    // are found at once and taken in order (callgrind: a search per quote was 6% of the
+    // compile).
     bool skip_tag(bool& self_closing) {
         const char* const base = text.data();
         const char* const end = base + text.size();
-        const char* p = base + at;
-        while (true) {
-            const char* stop = find_any(p, end, '"', '\'', '>');
-            if (stop == end) return false;
-            if (*stop == '>') {
-                self_closing = stop > p && stop[-1] == '/';
-                at = static_cast<size_t>(stop + 1 - base);
-                return true;
+        char quote = 0; // the quote of the value we are in, or 0
+        const auto take = [&](const char* c) {
+            if (quote) {
+                if (*c == quote) quote = 0;
+                return false;
             }
-            const char* close = find_any(stop + 1, end, *stop, *stop, *stop);
-            if (close == end) return false;
-            p = close + 1;
+            if (*c != '>') {
+                quote = *c;
+                return false;
+            }
+            self_closing = c > base + at && c[-1] == '/';
+            at = static_cast<size_t>(c + 1 - base);
+            return true;
+        };
+        const char* p = base + at;
+#if defined(__SSE2__)
+        const __m128i dq = _mm_set1_epi8('"'), sq = _mm_set1_epi8('\''), gt = _mm_set1_epi8('>');
+        for (; end - p >= 16; p += 16) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+            unsigned mask = static_cast<unsigned>(_mm_movemask_epi8(
+                _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, dq), _mm_cmpeq_epi8(v, sq)),
+                             _mm_cmpeq_epi8(v, gt))));
+            for (; mask; mask &= mask - 1)
+                if (take(p + __builtin_ctz(mask))) return true;
         }
+#endif
+        for (; p < end; ++p)
+            if ((*p == '"' || *p == '\'' || *p == '>') && take(p)) return true;
+        return false;
     }
     // Comments, CDATA, declarations, processing instructions: true when one was skipped (or
     // `ok` false when it never ends).
