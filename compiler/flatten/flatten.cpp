@@ -233,13 +233,30 @@ bool add_spinning_box(BoundsBuilder& builder, const FlatNode& node, const glm::m
 
 SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& draws,
                          const std::vector<Bounds>& mesh_bounds) {
-    // Each node's distinct meshes: a model drawn twice on one node is bounded once.
-    std::vector<std::vector<uint32_t>> node_meshes(flat.nodes.size());
+    // Each node's distinct meshes: a model drawn twice on one node is bounded once. One table
+    // for all nodes, in the draws' order, not a vector per node (100,000 allocations).
+    const size_t nodes = flat.nodes.size();
+    std::vector<uint32_t> first(nodes + 1, 0), mesh_list(draws.size());
+    for (const FlatDraw& d : draws)
+        ++first[d.node + 1];
+    for (size_t i = 0; i < nodes; ++i)
+        first[i + 1] += first[i];
+    std::vector<uint32_t> filled(first.begin(), first.end() - 1); // each node's end so far
     for (const FlatDraw& d : draws) {
-        std::vector<uint32_t>& meshes = node_meshes[d.node];
-        if (std::find(meshes.begin(), meshes.end(), d.mesh) == meshes.end())
-            meshes.push_back(d.mesh);
+        const auto begin = mesh_list.begin() + first[d.node];
+        const auto end = mesh_list.begin() + filled[d.node];
+        if (std::find(begin, end, d.mesh) == end) mesh_list[filled[d.node]++] = d.mesh;
     }
+    struct MeshesOf {
+        const uint32_t* b;
+        const uint32_t* e;
+        const uint32_t* begin() const { return b; }
+        const uint32_t* end() const { return e; }
+        bool empty() const { return b == e; }
+    };
+    const auto node_meshes = [&](size_t node) {
+        return MeshesOf{mesh_list.data() + first[node], mesh_list.data() + filled[node]};
+    };
     BoundsBuilder builder;
     std::vector<glm::mat4> worlds(flat.nodes.size());
     for (size_t i = 0; i < flat.nodes.size(); ++i)
@@ -249,16 +266,16 @@ SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& dra
     std::vector<uint32_t> sampled;
     for (uint32_t i = 0; i < flat.nodes.size(); ++i) {
         const FlatNode& node = flat.nodes[i];
-        if (node_meshes[i].empty()) continue; // its children are reached on their own
+        if (node_meshes(i).empty()) continue; // its children are reached on their own
         if (node.ops.empty()) {
-            for (uint32_t m : node_meshes[i])
+            for (uint32_t m : node_meshes(i))
                 add_box(builder, node.world, mesh_bounds[m]);
             continue;
         }
         const bool static_parent = node.parent < 0 || flat.nodes[node.parent].ops.empty();
         const glm::mat4 parent = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
         bool exact = static_parent;
-        for (uint32_t m : node_meshes[i])
+        for (uint32_t m : node_meshes(i))
             exact = exact && add_spinning_box(builder, node, parent, mesh_bounds[m]);
         if (!exact) sampled.push_back(i);
     }
@@ -282,7 +299,7 @@ SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& dra
         const double time = longest * s / samples;
         for (uint32_t i : chain) {
             worlds[i] = evaluate_node(flat.nodes[i], worlds, time);
-            for (uint32_t m : node_meshes[i])
+            for (uint32_t m : node_meshes(i))
                 add_box(builder, worlds[i], mesh_bounds[m]);
         }
     }
