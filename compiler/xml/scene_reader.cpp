@@ -148,8 +148,6 @@ bool has_entities(const std::string& text) {
     return std::memchr(text.data(), '&', text.size()) != nullptr;
 }
 
-// Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
-// reporting why the document cannot be read.
 // tinyxml2's Parse, timed into `milliseconds` where it is given.
 tinyxml2::XMLError timed_parse(tinyxml2::XMLDocument& doc, const char* text, size_t size,
                                double* milliseconds) {
@@ -161,6 +159,8 @@ tinyxml2::XMLError timed_parse(tinyxml2::XMLDocument& doc, const char* text, siz
     return result;
 }
 
+// Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
+// reporting why the document cannot be read.
 bool parse_document(const std::string& text, const std::string& path, tinyxml2::XMLDocument& doc,
                     Diagnostics& diagnostics, double* milliseconds = nullptr) {
     if (timed_parse(doc, text.data(), text.size(), milliseconds) == tinyxml2::XML_SUCCESS)
@@ -368,7 +368,8 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
     scene.path = path;
     scene.files.push_back(path);
     // Room for every group and model at once: a 100,000-group scene otherwise moves its
-    // tables a dozen times as they grow (a tenth of the read, profiled).
+    // tables a dozen times as they grow (a tenth of the read, profiled). The piece scan counts
+    // their tags on its way; a document read whole counts them below.
     const std::optional<xml::WorldChunks> chunks = text.size() > options.piece_bytes
                                                        ? xml::cut_world(text, options.piece_bytes)
                                                        : std::nullopt;
