@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <tinyxml2.h>
 
 #include <string>
 #include <vector>
@@ -630,15 +631,49 @@ std::string read_as_text(const std::string& text, size_t piece_bytes, Scene* sce
     return out;
 }
 
+// Every piece parses by itself into one <world>: the reading went piece by piece, not whole.
+bool pieces_parse(const std::string& text) {
+    const std::optional<xml::WorldChunks> cut = xml::cut_world(text, 1);
+    if (!cut) return false;
+    std::string piece;
+    for (const xml::WorldChunks::Piece& p : cut->pieces) {
+        xml::piece_text(text, *cut, p, piece);
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(piece.data(), piece.size()) != tinyxml2::XML_SUCCESS) return false;
+        if (!doc.RootElement() || doc.RootElement()->NextSibling()) return false;
+    }
+    return true;
+}
+
 TEST(ReadInPieces, ReadsWhatTheWholeDocumentReads) {
     const std::string whole = read_as_text(kPiecesScene, std::string::npos);
     EXPECT_NE(whole.find("unknown element <lihgts>"), std::string::npos) << whole;
+    EXPECT_TRUE(pieces_parse(kPiecesScene));
     for (size_t piece_bytes : {size_t(1), size_t(40), size_t(200)}) {
         ASSERT_TRUE(xml::cut_world(kPiecesScene, piece_bytes)) << piece_bytes;
         EXPECT_EQ(read_as_text(kPiecesScene, piece_bytes), whole) << piece_bytes;
     }
     const std::optional<xml::WorldChunks> cut = xml::cut_world(kPiecesScene, 1);
     EXPECT_EQ(cut->pieces.size(), 9u); // one per child of <world>, the comment with the next
+}
+
+TEST(ReadInPieces, LineEndingsQuotesAndMarkupReadAsWhole) {
+    std::string crlf;
+    for (const char c : std::string(kPiecesScene))
+        crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    const std::string variants[] = {
+        crlf,
+        "\xEF\xBB\xBF" + std::string(kPiecesScene),
+        "<!DOCTYPE world>\n<world>\n<group><models><model file='a>b.3d' r=\"x/>\"/></models>"
+        "</group>\n<!-- <group> -->\n<group><transform><translate x='1' y=\"2\"/></transform>"
+        "<![CDATA[</world>]]></group>\n<group/>\n</world>\n",
+        "<world>\n<group>\n<group><group/></group></group><!-- -- --><group/> \n</world >  \n",
+    };
+    for (const std::string& text : variants) {
+        const std::string whole = read_as_text(text, std::string::npos);
+        EXPECT_TRUE(pieces_parse(text)) << text;
+        EXPECT_EQ(read_as_text(text, 1), whole) << text;
+    }
 }
 
 TEST(ReadInPieces, MalformedOrUnusualDocumentsAreReadWhole) {
