@@ -99,7 +99,10 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
     }
     // Static groups first, then animated ones; the IR's parent-first order holds within each
     // part, and no static group has an animated parent.
+    // Every table sized once: grown by doubling, the node table alone was moved and its new
+    // pages zeroed by the kernel 17 times for 100,000 groups (perf: 5% of the compile).
     std::vector<size_t> order;
+    order.reserve(groups.size());
     for (size_t i = 0; i < groups.size(); ++i)
         if (!animated[i]) order.push_back(i);
     FlatScene flat;
@@ -108,7 +111,9 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
         if (animated[i]) order.push_back(i);
 
     flat.group_node.assign(groups.size(), -1);
+    flat.nodes.reserve(groups.size());
     std::vector<glm::mat4> worlds;
+    worlds.reserve(groups.size());
     for (size_t g : order) {
         FlatNode node;
         node.parent = groups[g].parent >= 0 ? flat.group_node[groups[g].parent] : -1;
@@ -122,7 +127,7 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
         const glm::mat4 parent = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
         node.world = animated[g] ? glm::mat4(1.0f) : parent * local_matrix(groups[g].transforms);
         flat.group_node[g] = static_cast<int>(flat.nodes.size());
-        flat.nodes.push_back(node);
+        flat.nodes.push_back(std::move(node));
         worlds.push_back(evaluate_node(flat.nodes.back(), worlds, 0.0));
         flat.nodes.back().world = worlds.back();
     }
@@ -133,6 +138,7 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
                                  const std::vector<int>& model_mesh,
                                  const std::vector<int>& model_material) {
     std::vector<FlatDraw> draws;
+    draws.reserve(models.size());
     for (size_t i = 0; i < models.size(); ++i) {
         if (model_mesh[i] < 0) continue;
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
@@ -227,13 +233,30 @@ bool add_spinning_box(BoundsBuilder& builder, const FlatNode& node, const glm::m
 
 SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& draws,
                          const std::vector<Bounds>& mesh_bounds) {
-    // Each node's distinct meshes: a model drawn twice on one node is bounded once.
-    std::vector<std::vector<uint32_t>> node_meshes(flat.nodes.size());
+    // Each node's distinct meshes: a model drawn twice on one node is bounded once. One table
+    // for all nodes, in the draws' order, not a vector per node (100,000 allocations).
+    const size_t nodes = flat.nodes.size();
+    std::vector<uint32_t> first(nodes + 1, 0), mesh_list(draws.size());
+    for (const FlatDraw& d : draws)
+        ++first[d.node + 1];
+    for (size_t i = 0; i < nodes; ++i)
+        first[i + 1] += first[i];
+    std::vector<uint32_t> filled(first.begin(), first.end() - 1); // each node's end so far
     for (const FlatDraw& d : draws) {
-        std::vector<uint32_t>& meshes = node_meshes[d.node];
-        if (std::find(meshes.begin(), meshes.end(), d.mesh) == meshes.end())
-            meshes.push_back(d.mesh);
+        const auto begin = mesh_list.begin() + first[d.node];
+        const auto end = mesh_list.begin() + filled[d.node];
+        if (std::find(begin, end, d.mesh) == end) mesh_list[filled[d.node]++] = d.mesh;
     }
+    struct MeshesOf {
+        const uint32_t* b;
+        const uint32_t* e;
+        const uint32_t* begin() const { return b; }
+        const uint32_t* end() const { return e; }
+        bool empty() const { return b == e; }
+    };
+    const auto node_meshes = [&](size_t node) {
+        return MeshesOf{mesh_list.data() + first[node], mesh_list.data() + filled[node]};
+    };
     BoundsBuilder builder;
     std::vector<glm::mat4> worlds(flat.nodes.size());
     for (size_t i = 0; i < flat.nodes.size(); ++i)
@@ -243,16 +266,16 @@ SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& dra
     std::vector<uint32_t> sampled;
     for (uint32_t i = 0; i < flat.nodes.size(); ++i) {
         const FlatNode& node = flat.nodes[i];
-        if (node_meshes[i].empty()) continue; // its children are reached on their own
+        if (node_meshes(i).empty()) continue; // its children are reached on their own
         if (node.ops.empty()) {
-            for (uint32_t m : node_meshes[i])
+            for (uint32_t m : node_meshes(i))
                 add_box(builder, node.world, mesh_bounds[m]);
             continue;
         }
         const bool static_parent = node.parent < 0 || flat.nodes[node.parent].ops.empty();
         const glm::mat4 parent = node.parent >= 0 ? worlds[node.parent] : glm::mat4(1.0f);
         bool exact = static_parent;
-        for (uint32_t m : node_meshes[i])
+        for (uint32_t m : node_meshes(i))
             exact = exact && add_spinning_box(builder, node, parent, mesh_bounds[m]);
         if (!exact) sampled.push_back(i);
     }
@@ -276,7 +299,7 @@ SceneBounds scene_bounds(const FlatScene& flat, const std::vector<FlatDraw>& dra
         const double time = longest * s / samples;
         for (uint32_t i : chain) {
             worlds[i] = evaluate_node(flat.nodes[i], worlds, time);
-            for (uint32_t m : node_meshes[i])
+            for (uint32_t m : node_meshes(i))
                 add_box(builder, worlds[i], mesh_bounds[m]);
         }
     }

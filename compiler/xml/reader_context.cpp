@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cfloat>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <strings.h>
 #include <vector>
 
 namespace orrery::xml {
@@ -87,12 +89,13 @@ void ReaderContext::lenient(const XMLElement* e, const std::string& message) {
         warning(e, message);
 }
 
-std::string ReaderContext::element_name(const XMLElement* e,
-                                        std::initializer_list<const char*> known) {
+std::string_view ReaderContext::element_name(const XMLElement* e,
+                                             std::initializer_list<const char*> known) {
     const char* written = e->Name();
     for (const char* k : known) {
+        // Inline: most names differ from most known ones in their first letter.
+        if (!same_name(written, k)) continue;
         if (std::strcmp(written, k) == 0) return k;
-        if (strcasecmp(written, k) != 0) continue;
         if (case_warned.insert(path() + "\n" + written).second)
             lenient(e, std::string("<") + written + "> is read as <" + k +
                            "> (the course's element names are case-sensitive)");
@@ -101,20 +104,108 @@ std::string ReaderContext::element_name(const XMLElement* e,
     return written;
 }
 
-const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
+const std::vector<NamedAttribute>& ReaderContext::attribute_list(const XMLElement* e) const {
+    if (e == listed) return listed_attributes;
+    listed = e;
+    listed_attributes.clear();
     for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
-        if (strcasecmp(a->Name(), name) == 0) return a->Value();
+        listed_attributes.push_back({a->Name(), a});
+    return listed_attributes;
+}
+
+const char* ReaderContext::attribute(const XMLElement* e, const char* name) const {
+    for (const NamedAttribute& a : attribute_list(e))
+        if (same_name(a.name, name)) return a.attribute->Value();
     return nullptr;
 }
 
-bool ReaderContext::given(const XMLElement* e, const char* name) const {
-    const char* text = attribute(e, name);
-    return text && std::string(text).find_first_not_of(" \t\r\n") != std::string::npos;
+void ReaderContext::attributes(const XMLElement* e, const char* const (&names)[3],
+                               const char* (&values)[3]) const {
+    values[0] = values[1] = values[2] = nullptr;
+    for (const NamedAttribute& a : attribute_list(e))
+        for (int i = 0; i < 3; ++i)
+            if (!values[i] && same_name(a.name, names[i])) {
+                values[i] = a.attribute->Value();
+                break;
+            }
 }
 
+bool ReaderContext::given_text(const char* text) {
+    if (!text) return false;
+    for (; *text; ++text)
+        if (*text != ' ' && *text != '\t' && *text != '\r' && *text != '\n') return true;
+    return false;
+}
+
+bool ReaderContext::given(const XMLElement* e, const char* name) const {
+    return given_text(attribute(e, name));
+}
+
+namespace {
+
+// Digits, '.' and digits, with an optional '-' (12, -0.5, 3.25): `value` exactly as strtod
+// rounds it. With at most 15 significant digits both the integer they form and the power of
+// ten are exact doubles, and one IEEE division rounds their quotient correctly (Clinger's
+// fast path). False for anything else.
+bool short_decimal(const char* text, double& value) {
+    static constexpr double kPowers[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                         1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    const char* c = text;
+    const bool negative = *c == '-';
+    if (negative) ++c;
+    int64_t digits = 0;
+    int count = 0, after_point = -1;
+    for (;; ++c) {
+        if (*c >= '0' && *c <= '9') {
+            if (++count > 15) return false;
+            digits = digits * 10 + (*c - '0');
+            if (after_point >= 0) ++after_point;
+        } else if (*c == '.' && after_point < 0) {
+            after_point = 0;
+        } else {
+            break;
+        }
+    }
+    // strtod wants a digit before or after the point; the rest (an exponent, a space) is not
+    // this form.
+    if (*c != '\0' || count == 0) return false;
+    const double magnitude =
+        static_cast<double>(digits) / kPowers[after_point > 0 ? after_point : 0];
+    value = negative ? -magnitude : magnitude;
+    return true;
+}
+
+// The plain decimal numbers scenes are written in (-1.5, 200, 3e2), read by std::from_chars,
+// which gives the same double as strtod, without its locale and multi-precision machinery
+// (perf: strtod was 10% of reading 100,000 groups). False for anything else (white space
+// around it, '+', hexadecimal, inf, a number too large or too small): strtod reads those.
+bool plain_number(const char* text, double& value) {
+    if (short_decimal(text, value)) return true;
+    const char* end = text + std::strlen(text);
+    const std::from_chars_result read = std::from_chars(text, end, value);
+    if (read.ec != std::errc() || read.ptr != end || !std::isfinite(value)) return false;
+    if (std::fabs(value) >= DBL_MIN) return true;
+    if (value != 0.0) return false; // subnormal: strtod says ERANGE
+    // Zero: only if written as one (an underflow to zero is ERANGE for strtod).
+    for (const char* c = text; c != end && *c != 'e' && *c != 'E'; ++c)
+        if (*c >= '1' && *c <= '9') return false;
+    return true;
+}
+
+} // namespace
+
 bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
-    const char* text = attribute(e, name);
+    return number_text(e, name, attribute(e, name), out);
+}
+
+bool ReaderContext::number_text(const XMLElement* e, const char* name, const char* text,
+                                float& out) {
     if (!text) return true;
+    double value = 0.0;
+    if (plain_number(text, value)) {
+        out = static_cast<float>(value);
+        return true;
+    }
     const char* first = text;
     while (*first == ' ' || *first == '\t' || *first == '\r' || *first == '\n')
         ++first;
@@ -125,7 +216,7 @@ bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
     }
     errno = 0;
     char* end = nullptr;
-    const double value = std::strtod(text, &end);
+    value = std::strtod(text, &end);
     while (end && std::isspace(static_cast<unsigned char>(*end)))
         ++end;
     if (end != text && errno != ERANGE && *end == '\0' && std::isfinite(value)) {
@@ -146,9 +237,11 @@ bool ReaderContext::number(const XMLElement* e, const char* name, float& out) {
 
 glm::vec3 ReaderContext::vector(const XMLElement* e, glm::vec3 fallback, const char* x,
                                 const char* y, const char* z) {
-    number(e, x, fallback.x);
-    number(e, y, fallback.y);
-    number(e, z, fallback.z);
+    const char* text[3];
+    attributes(e, {x, y, z}, text);
+    number_text(e, x, text[0], fallback.x);
+    number_text(e, y, text[1], fallback.y);
+    number_text(e, z, text[2], fallback.z);
     return fallback;
 }
 
@@ -165,13 +258,12 @@ bool ReaderContext::boolean(const XMLElement* e, const char* name, bool fallback
 
 void ReaderContext::check_attributes(const XMLElement* e,
                                      std::initializer_list<const char*> known) {
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const bool found = std::any_of(known.begin(), known.end(), [&](const char* k) {
-            return strcasecmp(a->Name(), k) == 0;
-        });
+    for (const NamedAttribute& a : attribute_list(e)) {
+        const bool found = std::any_of(known.begin(), known.end(),
+                                       [&](const char* k) { return same_name(a.name, k); });
         if (!found)
-            warning(e, std::string("unknown attribute '") + a->Name() + "' on <" + e->Name() +
-                           "> is ignored" + suggestion(a->Name(), known));
+            warning(e, std::string("unknown attribute '") + a.name + "' on <" + e->Name() +
+                           "> is ignored" + suggestion(a.name, known));
     }
 }
 

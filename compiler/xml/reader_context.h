@@ -14,6 +14,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace orrery::xml {
@@ -25,6 +26,26 @@ std::string lowercase(std::string s);
 // The known name nearest to `name` by edit distance, or "" when none is plausibly meant.
 std::string closest_name(const std::string& name, std::initializer_list<const char*> known);
 std::string closest_name(const std::string& name, const std::vector<std::string>& known);
+
+// Names equal in any letter case, as strcasecmp compares them in the C locale, inline: the
+// readers compare every attribute name against several (perf: strcasecmp was 5% of reading
+// 100,000 groups).
+inline bool same_name(const char* a, const char* b) {
+    for (;; ++a, ++b) {
+        const unsigned char x = static_cast<unsigned char>(*a), y = static_cast<unsigned char>(*b);
+        if (x != y) {
+            const unsigned lower = x | 0x20u;
+            if (lower != (y | 0x20u) || lower < 'a' || lower > 'z') return false;
+        } else if (x == 0) {
+            return true;
+        }
+    }
+}
+
+struct NamedAttribute {
+    const char* name;
+    const tinyxml2::XMLAttribute* attribute;
+};
 
 struct ReaderContext {
     Scene& scene;
@@ -60,10 +81,26 @@ struct ReaderContext {
 
     // The element's name as spelled in `known` when it matches in any letter case (warning,
     // once per spelling and file, when the case differs); otherwise its name as written.
-    std::string element_name(const XMLElement* e, std::initializer_list<const char*> known);
+    // A view, not a string: compared against a few names per element, it is never copied.
+    std::string_view element_name(const XMLElement* e, std::initializer_list<const char*> known);
+
+    // The attributes of `e`, in order, with their names: asked of tinyxml2 once per element,
+    // not once per name looked for (callgrind: 6 calls of XMLAttribute::Name per attribute).
+    // Valid until it is asked for another element; do not look up another element's
+    // attributes while going through it.
+    const std::vector<NamedAttribute>& attribute_list(const XMLElement* e) const;
+    // Forgets the element attribute_list read last: its tree is about to be freed, and a new
+    // element may be given its address.
+    void forget_attributes() const { listed = nullptr; }
 
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;
+    // The values of three attributes (each the first written in any letter case, or null), in
+    // one look at the element's attributes rather than three.
+    void attributes(const XMLElement* e, const char* const (&names)[3],
+                    const char* (&values)[3]) const;
+    // `text` (an attribute's value) has something other than white space.
+    static bool given_text(const char* text);
     bool has(const XMLElement* e, const char* name) const { return attribute(e, name); }
     // Present with a value. An empty one (time="") is read as if it were absent, so a choice
     // made on an attribute's presence (a timed or a static rotate) asks this, not has().
@@ -72,6 +109,8 @@ struct ReaderContext {
     // an error) when it is present but not a finite number. An empty value (y="") keeps `out`,
     // with a warning.
     bool number(const XMLElement* e, const char* name, float& out);
+    // number() for attribute `name` whose value (or null) is already at hand.
+    bool number_text(const XMLElement* e, const char* name, const char* text, float& out);
     // x, y, z (or any other three names) with `fallback` for the ones that are absent.
     glm::vec3 vector(const XMLElement* e, glm::vec3 fallback, const char* x = "x",
                      const char* y = "y", const char* z = "z");
@@ -84,6 +123,9 @@ struct ReaderContext {
     void unknown_element(const XMLElement* e, std::initializer_list<const char*> known);
     // Warns about non-blank text directly inside `parent` (such as a stray '>').
     void check_text(const XMLElement* parent);
+
+    mutable const XMLElement* listed = nullptr; // attribute_list's element
+    mutable std::vector<NamedAttribute> listed_attributes;
 };
 
 // Elements both dialects share (shared_elements.cpp).
@@ -102,7 +144,7 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // A <translate>, <rotate> or <scale> (`name`, as element_name gave it), static or timed, with
 // the axis as x y z or the 2017 statement's axisX axisY axisZ. False (after reporting) when it
 // is unusable or, for an all-zero axis, read as nothing.
-bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string& name,
+bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view name,
                        TransformOp& op);
 // Appends an empty group for <group> element `e` under `parent`; returns its index.
 int add_group(ReaderContext& r, const XMLElement* e, int parent);

@@ -2,8 +2,10 @@
 
 #include "xml/dialects.h"
 #include "xml/tag_balance.h"
+#include "xml/world_chunks.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 
@@ -140,11 +142,29 @@ std::string mend_statement_quotes(const std::string& text) {
     return mended;
 }
 
+// Whether tinyxml2 must translate entities (&amp; ...): only where the text has an '&'. Without
+// that, it scans every name and value it hands us for one.
+bool has_entities(const std::string& text) {
+    return std::memchr(text.data(), '&', text.size()) != nullptr;
+}
+
+// tinyxml2's Parse, timed into `milliseconds` where it is given.
+tinyxml2::XMLError timed_parse(tinyxml2::XMLDocument& doc, const char* text, size_t size,
+                               double* milliseconds) {
+    if (!milliseconds) return doc.Parse(text, size);
+    const auto start = std::chrono::steady_clock::now();
+    const tinyxml2::XMLError result = doc.Parse(text, size);
+    *milliseconds +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
 // Parses `text` into `doc`, reading statement-style quotes with a warning. Returns false after
 // reporting why the document cannot be read.
 bool parse_document(const std::string& text, const std::string& path, tinyxml2::XMLDocument& doc,
-                    Diagnostics& diagnostics) {
-    if (doc.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS) return true;
+                    Diagnostics& diagnostics, double* milliseconds = nullptr) {
+    if (timed_parse(doc, text.data(), text.size(), milliseconds) == tinyxml2::XML_SUCCESS)
+        return true;
     const tinyxml2::XMLError id = doc.ErrorID();
     const int line = doc.ErrorLineNum();
     const std::string reason = xml_error_reason(doc);
@@ -170,7 +190,7 @@ bool parse_document(const std::string& text, const std::string& path, tinyxml2::
 
 // Reads a parsed file's root element into the scene, under `parent` (-1: the scene itself).
 void read_root(xml::ReaderContext& r, const tinyxml2::XMLElement* root, int parent) {
-    const std::string name = r.element_name(root, {"world", "scene", "group"});
+    const std::string_view name = r.element_name(root, {"world", "scene", "group"});
     if (name == "world") {
         r.world_dialect = true;
         xml::read_world(r, root, parent);
@@ -270,8 +290,9 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
             r.error(e, "cannot read the included scene " + where.path);
             return;
         }
-        auto doc = std::make_unique<tinyxml2::XMLDocument>();
-        if (!parse_document(text, where.path, *doc, r.diagnostics)) return;
+        auto doc = std::make_unique<tinyxml2::XMLDocument>(has_entities(text));
+        if (!parse_document(text, where.path, *doc, r.diagnostics, r.options.parse_milliseconds))
+            return;
         if (!doc->RootElement()) {
             r.diagnostics.error(where.path, 0, "the included file has no root element");
             return;
@@ -311,23 +332,69 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
 
 } // namespace xml
 
+namespace {
+
+// Reads a large <world> document a piece at a time (world_chunks.h) into `scene`, as
+// read_root would read it whole. False when it cannot be cut or a piece does not parse: the
+// caller then reads it whole, for tinyxml2's and our own account of what is wrong.
+bool read_world_in_pieces(const std::string& text, const xml::WorldChunks& chunks,
+                          const std::string& path, Diagnostics& diagnostics,
+                          const ReadOptions& options, Scene& scene) {
+    tinyxml2::XMLDocument doc(has_entities(text));
+    std::string piece;
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}, nullptr, {}};
+    std::error_code ec;
+    r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
+    xml::WorldReading reading;
+    for (size_t i = 0; i < chunks.pieces.size(); ++i) {
+        xml::piece_text(text, chunks, chunks.pieces[i], piece);
+        r.forget_attributes(); // the last piece's tree is freed: its addresses are reused
+        if (timed_parse(doc, piece.data(), piece.size(), options.parse_milliseconds) !=
+            tinyxml2::XML_SUCCESS)
+            return false;
+        const tinyxml2::XMLElement* root = doc.RootElement();
+        if (!root || root->NextSibling() || std::strcmp(root->Name(), "world") != 0) return false;
+        if (i == 0) r.check_attributes(root, {});
+        xml::read_world_parts(r, root, reading);
+    }
+    return true;
+}
+
+} // namespace
+
 Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics,
                       const ReadOptions& options) {
     Scene scene;
     scene.path = path;
     scene.files.push_back(path);
-    tinyxml2::XMLDocument doc;
-    if (!parse_document(text, path, doc, diagnostics)) return scene;
+    // Room for every group and model at once: a 100,000-group scene otherwise moves its
+    // tables a dozen times as they grow (a tenth of the read, profiled). The piece scan counts
+    // their tags on its way; a document read whole counts them below.
+    const std::optional<xml::WorldChunks> chunks = text.size() > options.piece_bytes
+                                                       ? xml::cut_world(text, options.piece_bytes)
+                                                       : std::nullopt;
+    if (chunks) {
+        Scene pieces = scene;
+        pieces.groups.reserve(chunks->groups);
+        pieces.models.reserve(chunks->models);
+        Diagnostics found;
+        if (read_world_in_pieces(text, *chunks, path, found, options, pieces)) {
+            diagnostics.items.insert(diagnostics.items.end(),
+                                     std::make_move_iterator(found.items.begin()),
+                                     std::make_move_iterator(found.items.end()));
+            return pieces;
+        }
+    }
+    tinyxml2::XMLDocument doc(has_entities(text));
+    if (!parse_document(text, path, doc, diagnostics, options.parse_milliseconds)) return scene;
     const tinyxml2::XMLElement* root = doc.RootElement();
     if (!root) {
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
-    // Room for every group and model at once: a 100,000-group scene otherwise moves its
-    // tables a dozen times as they grow (a tenth of the read, profiled).
     scene.groups.reserve(count_tags(text, "<group"));
     scene.models.reserve(count_tags(text, "<model"));
-    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}};
+    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}, nullptr, {}};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     read_root(r, root, -1);

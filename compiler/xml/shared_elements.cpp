@@ -12,12 +12,18 @@ namespace orrery::xml {
 
 std::optional<glm::vec3> read_color_attributes(ReaderContext& r, const XMLElement* e) {
     glm::vec3 rgb(0.0f);
-    if (!r.given(e, "r") && !r.given(e, "g") && !r.given(e, "b")) {
+    const char* text[3];
+    r.attributes(e, {"r", "g", "b"}, text);
+    if (!text[0] && !text[1] && !text[2]) return std::nullopt; // most models: no colour here
+    if (!r.given_text(text[0]) && !r.given_text(text[1]) && !r.given_text(text[2])) {
         // r="" g="" b="" is no colour (each empty one warned about), not black.
-        r.vector(e, rgb, "r", "g", "b");
+        r.number_text(e, "r", text[0], rgb.x);
+        r.number_text(e, "g", text[1], rgb.y);
+        r.number_text(e, "b", text[2], rgb.z);
         return std::nullopt;
     }
-    if (!(r.number(e, "r", rgb.x) && r.number(e, "g", rgb.y) && r.number(e, "b", rgb.z)))
+    if (!(r.number_text(e, "r", text[0], rgb.x) && r.number_text(e, "g", text[1], rgb.y) &&
+          r.number_text(e, "b", text[2], rgb.z)))
         return std::nullopt;
     if (glm::any(glm::lessThan(rgb, glm::vec3(0.0f)))) {
         r.error(e, std::string("<") + e->Name() + "> colour components must not be negative");
@@ -34,7 +40,7 @@ namespace {
 // Our light colour children: <diffuse R= G= B=/>, <specular .../>, <ambient .../>.
 void read_light_colours(ReaderContext& r, const XMLElement* light, Light& out) {
     for (const XMLElement* c = light->FirstChildElement(); c; c = c->NextSiblingElement()) {
-        const std::string name = r.element_name(c, {"diffuse", "specular", "ambient"});
+        const std::string_view name = r.element_name(c, {"diffuse", "specular", "ambient"});
         glm::vec3* target = name == "diffuse"    ? &out.diffuse
                             : name == "specular" ? &out.specular
                             : name == "ambient"  ? &out.ambient
@@ -213,7 +219,7 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return r.number(e, "angle", op.angle_degrees);
 }
 
-bool read_transform_op(ReaderContext& r, const XMLElement* e, const std::string& name,
+bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view name,
                        TransformOp& op) {
     op.line = e->GetLineNum();
     if (name == "translate") {
@@ -291,7 +297,7 @@ void read_color(ReaderContext& r, const XMLElement* color, Model& model) {
     static const std::initializer_list<const char*> kParts = {"diffuse", "ambient", "specular",
                                                               "emissive", "shininess"};
     for (const XMLElement* e = color->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, kParts);
+        const std::string_view name = r.element_name(e, kParts);
         model.has_material = true;
         if (name == "diffuse") {
             m.diffuse = read_rgb(r, e, m.diffuse);
@@ -373,14 +379,18 @@ bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& mo
     // One look at the attributes the element has (usually only file=), not one search of them
     // per name the 2017 statement allows.
     bool any = false;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a && !any; a = a->Next())
+    for (const NamedAttribute& a : r.attribute_list(e)) {
+        if (any) break;
+        const char* written = a.name;
+        // Every one of those names starts with a, d, e, s or t (file= does not).
+        const unsigned first = static_cast<unsigned char>(written[0]) | 0x20u;
+        if (first != 'a' && first != 'd' && first != 'e' && first != 's' && first != 't') continue;
         for (const char* name : kModelAttributes2017)
-            if (std::tolower(static_cast<unsigned char>(a->Name()[0])) ==
-                    std::tolower(static_cast<unsigned char>(name[0])) &&
-                strcasecmp(a->Name(), name) == 0) {
+            if (same_name(written, name)) {
                 any = true;
                 break;
             }
+    }
     if (!any) return false;
     read_model_colours(r, e, model.material);
     for (const char* a : kModelAttributes2017)
@@ -393,7 +403,7 @@ bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& mo
 }
 
 bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model) {
-    const std::string name = r.element_name(e, {"color", "texture"});
+    const std::string_view name = r.element_name(e, {"color", "texture"});
     if (name == "color")
         read_color(r, e, model);
     else if (name == "texture")
@@ -409,7 +419,7 @@ void read_model_list(ReaderContext& r, const XMLElement* models, int group,
     int last = -1; // the model read last from this list, while it was written <model .../>
     const XMLElement* last_element = nullptr;
     for (const XMLElement* e = models->FirstChildElement(); e; e = e->NextSiblingElement()) {
-        const std::string name = r.element_name(e, {"model", "color", "texture"});
+        const std::string_view name = r.element_name(e, {"model", "color", "texture"});
         if (name == "model") {
             const size_t before = r.scene.models.size();
             read_model(r, e, group);
@@ -420,7 +430,7 @@ void read_model_list(ReaderContext& r, const XMLElement* models, int group,
         }
         if ((name == "color" || name == "texture") && last >= 0) {
             r.lenient(e,
-                      "<" + name +
+                      "<" + std::string(name) +
                           "> belongs inside <model>...</model>; applied to the <model/> on line " +
                           std::to_string(last_element->GetLineNum()));
             read_model_part(r, e, r.scene.models[last]);
@@ -437,7 +447,7 @@ constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines"};
 
 bool is_model_extension(const char* name) {
     return std::any_of(std::begin(kModelExtensions), std::end(kModelExtensions),
-                       [&](const char* k) { return strcasecmp(k, name) == 0; });
+                       [&](const char* k) { return same_name(k, name); });
 }
 
 } // namespace
@@ -479,14 +489,13 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
         return false;
     }
     model.file = file;
-    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const bool known = strcasecmp(a->Name(), "file") == 0 || is_model_extension(a->Name()) ||
-                           std::any_of(also_known.begin(), also_known.end(), [&](const char* k) {
-                               return strcasecmp(k, a->Name()) == 0;
-                           });
+    for (const NamedAttribute& a : r.attribute_list(e)) {
+        const char* written = a.name;
+        const bool known = same_name(written, "file") || is_model_extension(written) ||
+                           std::any_of(also_known.begin(), also_known.end(),
+                                       [&](const char* k) { return same_name(k, written); });
         if (!known)
-            r.warning(e,
-                      std::string("unknown attribute '") + a->Name() + "' on <model> is ignored");
+            r.warning(e, std::string("unknown attribute '") + written + "' on <model> is ignored");
     }
     return true;
 }
