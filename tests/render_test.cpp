@@ -189,6 +189,20 @@ int count_other_colours(const Image& image) {
 
 // ---------------------------------------------------------------------------------------------
 
+// llvmpipe's vertex fetch reaches 2 GiB from a buffer's start and no further (issue 9, goal 6:
+// the 4 x 4096² spheres' 2,146,434,432 bytes of vertices render, 2,148,532,096 crashed it).
+TEST(VertexFetchLimit, TwoGiBOnSoftwareRasterisers) {
+    const std::string llvmpipe = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    EXPECT_TRUE(vertex_array_drawable(llvmpipe, 67076076, 32));
+    EXPECT_FALSE(vertex_array_drawable(llvmpipe, 67141628, 32));
+    EXPECT_TRUE(vertex_array_drawable(llvmpipe, uint64_t(1) << 26, 32)); // exactly 2 GiB
+    EXPECT_FALSE(vertex_array_drawable(llvmpipe, (uint64_t(1) << 26) + 1, 32));
+    EXPECT_TRUE(vertex_array_drawable(llvmpipe, uint64_t(1) << 27, 16)); // quantised
+    EXPECT_FALSE(vertex_array_drawable("softpipe", uint64_t(1) << 40, 16));
+    EXPECT_TRUE(vertex_array_drawable("NVIDIA GeForce", uint64_t(1) << 40, 32));
+    EXPECT_TRUE(vertex_array_drawable(llvmpipe, 0, 32));
+}
+
 TEST_F(RenderTest, ContextIsOpenGL45WithARendererName) {
     EXPECT_FALSE(context_->renderer_name().empty());
     std::cout << "GL_RENDERER: " << context_->renderer_name() << "\n";

@@ -156,12 +156,29 @@ GLuint make_vertex_array(fb::VertexFormat format, GLuint vertices, GLuint indice
 
 } // namespace
 
+bool vertex_array_drawable(const std::string& gl_renderer, uint64_t count, uint64_t stride) {
+    const bool software = gl_renderer.find("llvmpipe") != std::string::npos ||
+                          gl_renderer.find("softpipe") != std::string::npos;
+    return !software || (stride && count <= kSoftwareVertexFetchBytes / stride);
+}
+
 std::unique_ptr<Renderer> Renderer::create(const BlobView& blob, std::string& error) {
     const fb::Scene& scene = *blob.scene;
     if (epoxy_gl_version() < 45) {
         error = "OpenGL 4.5 is required, the context offers " +
                 std::to_string(epoxy_gl_version() / 10) + "." +
                 std::to_string(epoxy_gl_version() % 10);
+        return nullptr;
+    }
+    const GLubyte* name = glGetString(GL_RENDERER);
+    const std::string renderer_name = name ? reinterpret_cast<const char*>(name) : "";
+    if (!vertex_array_drawable(renderer_name, blob.vertices.size, sizeof(fb::Vertex)) ||
+        !vertex_array_drawable(renderer_name, blob.quantized_vertices.size,
+                               sizeof(fb::QuantizedVertex))) {
+        error = "the blob's vertex array (" +
+                std::to_string(blob.vertices.bytes() + blob.quantized_vertices.bytes()) +
+                " bytes) is larger than the 2 GiB that " + renderer_name +
+                " can fetch vertices from (signed 32-bit offsets)";
         return nullptr;
     }
     std::unique_ptr<Renderer> r(new Renderer(scene));

@@ -53,6 +53,15 @@ struct FrameStats {
     double submit_ms = 0.0;
 };
 
+// Mesa's software rasterisers (llvmpipe, softpipe: gallium's draw module, Mesa 22.3) fetch a
+// vertex at a signed 32-bit byte offset from its buffer's start: past 2 GiB they read outside
+// the buffer and crash (seen with a 2,148,532,096-byte vertex array; docs/BENCHMARKS.md, "No
+// 2 GiB ceiling"). The blob holds any size; the renderer refuses a larger array on them.
+constexpr uint64_t kSoftwareVertexFetchBytes = uint64_t(1) << 31;
+// Whether `count` vertices of `stride` bytes in one buffer can be drawn by the GL_RENDERER
+// named `gl_renderer`.
+bool vertex_array_drawable(const std::string& gl_renderer, uint64_t count, uint64_t stride);
+
 class Renderer {
   public:
     // Uploads `blob` (which must come from view_blob or load_blob and outlive the renderer: the
