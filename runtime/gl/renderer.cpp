@@ -198,6 +198,12 @@ GLuint make_vertex_array(fb::VertexFormat format, GLuint vertices, GLuint indice
 
 } // namespace
 
+bool vertex_array_drawable(const std::string& gl_renderer, uint64_t count, uint64_t stride) {
+    const bool software = gl_renderer.find("llvmpipe") != std::string::npos ||
+                          gl_renderer.find("softpipe") != std::string::npos;
+    return !software || (stride && count <= kSoftwareVertexFetchBytes / stride);
+}
+
 std::unique_ptr<Renderer> Renderer::create(const BlobView& blob, std::string& error) {
     const fb::Scene& scene = *blob.scene;
     if (epoxy_gl_version() < 45) {
@@ -210,6 +216,17 @@ std::unique_ptr<Renderer> Renderer::create(const BlobView& blob, std::string& er
         error = "the blob's textures are S3TC compressed (orreryc --compress) and this OpenGL "
                 "context lacks GL_EXT_texture_compression_s3tc; compile the scene without "
                 "--compress";
+        return nullptr;
+    }
+    const GLubyte* name = glGetString(GL_RENDERER);
+    const std::string renderer_name = name ? reinterpret_cast<const char*>(name) : "";
+    if (!vertex_array_drawable(renderer_name, blob.vertices.size, sizeof(fb::Vertex)) ||
+        !vertex_array_drawable(renderer_name, blob.quantized_vertices.size,
+                               sizeof(fb::QuantizedVertex))) {
+        error = "the blob's vertex array (" +
+                std::to_string(blob.vertices.bytes() + blob.quantized_vertices.bytes()) +
+                " bytes) is larger than the 2 GiB that " + renderer_name +
+                " can fetch vertices from (signed 32-bit offsets)";
         return nullptr;
     }
     std::unique_ptr<Renderer> r(new Renderer(scene));
