@@ -158,22 +158,33 @@ fs::file_time_type modified(const std::string& path) {
         for (const std::string& in : inputs)
             stamps.push_back(modified(in));
     };
+    // A file saved while a compile runs may have been read before, during or after the save
+    // (an editor's save is a truncate and a write, and may set the time after): compile again
+    // while any file the compile read is stamped otherwise than just before it began. Comparing
+    // stamps for equality, not against the clock, keeps a file stamped in the future by a
+    // skewed clock from looping forever; the rounds are bounded all the same.
+    constexpr int kMaxRounds = 8;
     auto compile = [&]() {
-        const auto start = std::chrono::steady_clock::now();
-        const fs::file_time_type began = fs::file_time_type::clock::now();
-        const int status = compile_once(o, inputs);
-        const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
-        std::cerr << (status == 0 ? "compiled " : "failed ") << o.input << " in "
-                  << static_cast<int>(ms) << " ms; watching " << inputs.size() << " files\n";
-        snapshot();
-        // A file saved while the compile ran may have been read before or after the save:
-        // compile again to be sure the blob is from its latest version.
-        // (A file stamped in the future, by a skewed clock, must not loop forever.)
-        const fs::file_time_type ended = fs::file_time_type::clock::now();
-        for (fs::file_time_type& stamp : stamps)
-            if (stamp >= began && stamp <= ended) stamp = fs::file_time_type::min();
+        for (int round = 0; round < kMaxRounds; ++round) {
+            std::map<std::string, fs::file_time_type> before;
+            before[o.input] = modified(o.input);
+            for (const std::string& in : inputs)
+                before[in] = modified(in);
+            const auto start = std::chrono::steady_clock::now();
+            const int status = compile_once(o, inputs);
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
+            std::cerr << (status == 0 ? "compiled " : "failed ") << o.input << " in "
+                      << static_cast<int>(ms) << " ms; watching " << inputs.size() << " files\n";
+            snapshot();
+            bool changed = false;
+            for (size_t i = 0; i < inputs.size(); ++i) {
+                const auto seen = before.find(inputs[i]);
+                changed = changed || (seen != before.end() && seen->second != stamps[i]);
+            }
+            if (!changed) return;
+        }
     };
     compile();
     for (;;) {
