@@ -736,6 +736,9 @@ struct BlobParts {
     std::vector<fb::TextureLevel> texture_levels;
     std::vector<uint8_t> texels;
     bool with_indices = true;
+    bool with_meshes = true;     // the meshes table
+    int pad_before_commands = 0; // 4-byte words between the command list and what precedes it,
+                                 // its alignment then not forced
     // Sections as the Scene table states them, replacing where they were laid out (in the
     // order vertices, indices, quantized_vertices, indices16, texels).
     std::optional<fb::Section> section_override[5];
@@ -832,7 +835,9 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     auto nodes = structs(fbb, p.nodes, false);
     auto materials = structs(fbb, p.materials, false);
     auto draws = structs(fbb, p.draws, false);
-    auto commands = structs(fbb, p.commands, true);
+    for (int k = 0; k < p.pad_before_commands; ++k)
+        fbb.PushElement<uint32_t>(0);
+    auto commands = structs(fbb, p.commands, p.pad_before_commands == 0);
     auto batches = structs(fbb, p.batches, false);
     auto anim_ops = structs(fbb, p.anim_ops, false);
     auto matrices = structs(fbb, p.matrices, false);
@@ -858,7 +863,7 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     scene.add_quantized_vertices(&sections[2]);
     scene.add_indices16(&sections[3]);
     scene.add_texels(&sections[4]);
-    scene.add_meshes(meshes);
+    if (p.with_meshes) scene.add_meshes(meshes);
     scene.add_mesh_chunks(chunks);
     scene.add_nodes(nodes);
     scene.add_materials(materials);
@@ -1431,6 +1436,210 @@ TEST(BuiltBlob, VersionThreeInTheNewLayoutIsRefused) {
     EXPECT_EQ(built_error(p),
               "format version 3, but this runtime reads version 4: compile the scene again with "
               "this orreryc");
+}
+
+// ---- one hand-built blob per remaining check ---------------------------------------------------
+
+TEST(BuiltBlob, RequiredTableMissing) {
+    BlobParts p = valid_parts();
+    p.with_meshes = false;
+    EXPECT_EQ(built_error(p), "a required table is missing");
+}
+
+TEST(BuiltBlob, CameraMustBeFiniteWithNearBeforeFar) {
+    const BlobParts valid = valid_parts();
+    const fb::Camera& c = valid.camera;
+    auto with = [&](fb::Vec3 position, float fov, float near_plane, float far_plane) {
+        BlobParts p = valid;
+        p.camera = fb::Camera(position, c.look_at(), c.up(), fov, near_plane, far_plane);
+        return built_error(p);
+    };
+    EXPECT_EQ(with(c.position(), 60, 1, 1000), "");
+    EXPECT_EQ(with(fb::Vec3(std::nanf(""), 0, 0), 60, 1, 1000), "the camera is invalid");
+    EXPECT_EQ(with(c.position(), 180, 1, 1000), "the camera is invalid");
+    EXPECT_EQ(with(c.position(), 60, 0, 1000), "the camera is invalid");
+    EXPECT_EQ(with(c.position(), 60, 5, 5), "the camera is invalid");
+}
+
+TEST(BuiltBlob, CommandListMustBeAligned) {
+    // Without forced alignment, some padding before the command list leaves it off 16.
+    const BlobParts valid = valid_parts();
+    for (int pad = 1; pad <= 4; ++pad) {
+        BlobParts p = valid;
+        p.pad_before_commands = pad;
+        const std::vector<uint8_t> bytes = build_blob(p);
+        const fb::Scene* s = fb::GetSizePrefixedScene(bytes.data());
+        const auto offset = reinterpret_cast<const uint8_t*>(s->commands()->Data()) - bytes.data();
+        if (offset % 16 == 0) continue;
+        EXPECT_EQ(verify(bytes), "the command list is not 16-byte aligned");
+        return;
+    }
+    FAIL() << "no padding left the command list unaligned";
+}
+
+TEST(BuiltBlob, BlobMustBeAlignedInMemory) {
+    const std::vector<uint8_t> bytes = build_blob(valid_parts());
+    std::vector<uint8_t> shifted(bytes.size() + 16);
+    AlignedBytes aligned(shifted);
+    std::memcpy(aligned.data() + 4, bytes.data(), bytes.size());
+    EXPECT_EQ(verify_blob(aligned.data() + 4, bytes.size()),
+              "the blob is not 16-byte aligned in memory");
+}
+
+TEST(BuiltBlob, OlderLayoutThatDoesNotVerify) {
+    // "ORB0" at bytes 4-8 (format 3's place) and a root offset past the end.
+    std::vector<uint8_t> bytes(32, 0);
+    const uint32_t root = 0xFFFFFF00u;
+    std::memcpy(bytes.data(), &root, 4);
+    std::memcpy(bytes.data() + 4, "ORB0", 4);
+    EXPECT_EQ(verify(bytes),
+              "the blob is truncated or corrupted (an older layout whose tables do not verify)");
+}
+
+TEST(BuiltBlob, TablesThatDoNotVerify) {
+    std::vector<uint8_t> bytes = build_blob(valid_parts());
+    // The root table's offset (after the size prefix) pointed past the FlatBuffer.
+    const uint32_t root = 0x00FFFFF0u;
+    std::memcpy(bytes.data() + 4, &root, 4);
+    EXPECT_EQ(verify(bytes), "the blob is truncated or corrupted (its tables do not verify)");
+}
+
+TEST(BuiltBlob, NodeMatrixMustBeFinite) {
+    BlobParts p = valid_parts();
+    const fb::Node n = p.nodes[0];
+    float m[16];
+    for (int k = 0; k < 16; ++k)
+        m[k] = n.world().m()->Get(k);
+    m[13] = INFINITY;
+    p.nodes[0] = fb::Node(n.parent(), n.source_line(), n.first_op(), n.op_count(),
+                          fb::Mat4(flatbuffers::span<const float, 16>(m, 16)));
+    EXPECT_EQ(built_error(p), "node 0 has a non-finite matrix");
+}
+
+// The valid blob with a second node, animated by `op` (and the tables it refers to).
+BlobParts parts_with_op(const fb::AnimOp& op) {
+    BlobParts p = valid_parts();
+    p.nodes.push_back(fb::Node(0, 2, 0, 1, p.nodes[0].world()));
+    p.anim_ops = {op};
+    const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    p.matrices = {fb::Mat4(flatbuffers::span<const float, 16>(identity, 16))};
+    p.curve_points = {fb::Vec3(0, 0, 0), fb::Vec3(1, 0, 0), fb::Vec3(1, 0, 1), fb::Vec3(0, 0, 1)};
+    return p;
+}
+
+TEST(BuiltBlob, AnimationOpsChecked) {
+    const fb::Vec3 y(0, 1, 0), none(0, 0, 0);
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Spin, false, 0, 0, 4, y))), "");
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Curve, true, 0, 4, 4, none))),
+              "");
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Matrix, false, 0, 1, 0, none))),
+              "");
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Matrix, false, 1, 1, 0, none))),
+              "node 1: an animation op refers to a matrix that does not exist");
+    BlobParts p = parts_with_op(fb::AnimOp(fb::AnimOpKind::Matrix, false, 0, 1, 0, none));
+    const float bad[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, std::nanf(""), 0, 0, 1};
+    p.matrices = {fb::Mat4(flatbuffers::span<const float, 16>(bad, 16))};
+    EXPECT_EQ(built_error(p), "node 1: an animation op has a non-finite matrix");
+    const std::string spin = "node 1: an animation op is a rotation with no axis or no positive "
+                             "period";
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Spin, false, 0, 0, 4, none))),
+              spin);
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Spin, false, 0, 0, 0, y))),
+              spin);
+    EXPECT_EQ(
+        built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Spin, false, 0, 0, INFINITY, y))),
+        spin);
+    const std::string curve = "node 1: an animation op is a curve with fewer than 4 points, "
+                              "points outside the table, or no period";
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Curve, false, 0, 3, 4, none))),
+              curve);
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Curve, false, 1, 4, 4, none))),
+              curve);
+    EXPECT_EQ(built_error(
+                  parts_with_op(fb::AnimOp(fb::AnimOpKind::Curve, false, 0xFFFFFFFEu, 4, 4, none))),
+              curve)
+        << "index + count wraps 32 bits";
+    EXPECT_EQ(built_error(parts_with_op(fb::AnimOp(fb::AnimOpKind::Curve, false, 0, 4, -1, none))),
+              curve);
+    p = parts_with_op(fb::AnimOp(fb::AnimOpKind::Curve, false, 0, 4, 4, none));
+    p.curve_points[2] = fb::Vec3(0, std::nanf(""), 0);
+    EXPECT_EQ(built_error(p), "node 1: an animation op has a non-finite point");
+    EXPECT_EQ(built_error(
+                  parts_with_op(fb::AnimOp(static_cast<fb::AnimOpKind>(7), false, 0, 0, 4, none))),
+              "node 1: an animation op has an unknown kind");
+}
+
+TEST(BuiltBlob, NodeOpsAndOrderChecked) {
+    BlobParts p =
+        parts_with_op(fb::AnimOp(fb::AnimOpKind::Spin, false, 0, 0, 4, fb::Vec3(0, 1, 0)));
+    const fb::Node n = p.nodes[1];
+    p.nodes[1] = fb::Node(n.parent(), n.source_line(), 1, 1, n.world());
+    EXPECT_EQ(built_error(p), "node 1 has animation ops outside the op table");
+    p.nodes[1] = fb::Node(n.parent(), n.source_line(), 0xFFFFFFFFu, 2, n.world());
+    EXPECT_EQ(built_error(p), "node 1 has animation ops outside the op table") << "wraps 32 bits";
+    // A static node after an animated one.
+    p = parts_with_op(fb::AnimOp(fb::AnimOpKind::Spin, false, 0, 0, 4, fb::Vec3(0, 1, 0)));
+    p.nodes.push_back(fb::Node(0, 3, 0, 0, p.nodes[0].world()));
+    EXPECT_EQ(built_error(p), "node 2 is static but comes after an animated node");
+}
+
+TEST(BuiltBlob, TextureReferencesChecked) {
+    BlobParts p = valid_parts();
+    const fb::Material m = p.materials[0];
+    p.materials[0] = fb::Material(m.diffuse(), m.ambient(), m.specular(), m.emissive(), m.color(),
+                                  m.shininess(), 0, 0, 0);
+    EXPECT_EQ(built_error(p), "material 0 refers to a texture that does not exist");
+    p.materials[0] = fb::Material(m.diffuse(), m.ambient(), m.specular(), m.emissive(), m.color(),
+                                  m.shininess(), -2, 0, 0);
+    EXPECT_EQ(built_error(p), "material 0 refers to a texture that does not exist");
+    p = valid_parts();
+    const fb::Batch b = p.batches[0];
+    p.batches[0] = fb::Batch(b.pipeline(), b.format(), 0, b.first_command(), b.command_count());
+    EXPECT_EQ(built_error(p), "batch 0 refers to a texture that does not exist");
+}
+
+TEST(BuiltBlob, TextureLevelRangeAndSizeChecked) {
+    BlobParts p = parts_with_texture(fb::TextureFormat::RGBA8);
+    p.textures[0] = fb::Texture(1, 3, 1, fb::TextureFormat::RGBA8);
+    EXPECT_EQ(built_error(p), "texture 0 has a level range outside the level table");
+    p.textures[0] = fb::Texture(0, 0, 1, fb::TextureFormat::RGBA8);
+    EXPECT_EQ(built_error(p), "texture 0 has a level range outside the level table");
+    p.textures[0] = fb::Texture(0, 16, 1, fb::TextureFormat::RGBA8);
+    EXPECT_EQ(built_error(p), "texture 0 has a level range outside the level table");
+    p = parts_with_texture(fb::TextureFormat::RGBA8);
+    p.texture_levels[0] = fb::TextureLevel(p.texture_levels[0].offset(), 0, 0, 3);
+    EXPECT_EQ(built_error(p), "texture 0 has an invalid size");
+    p.texture_levels[0] = fb::TextureLevel(p.texture_levels[0].offset(), 0, 20000, 3);
+    EXPECT_EQ(built_error(p), "texture 0 has an invalid size");
+}
+
+TEST(BuiltBlob, LightsChecked) {
+    const BlobParts valid = valid_parts();
+    auto light = [](fb::LightType type, int node, fb::Vec3 position, float cutoff) {
+        return fb::Light(type, node, position, fb::Vec3(0, 0, -1), cutoff, 1, fb::Vec3(1, 1, 1),
+                         fb::Vec3(1, 1, 1), fb::Vec3(0, 0, 0), 1, 0, 0);
+    };
+    const fb::Vec3 up(0, 1, 0);
+    BlobParts p = valid;
+    p.lights = {light(fb::LightType::Spot, 0, up, 30)};
+    EXPECT_EQ(built_error(p), "");
+    p.lights = {light(static_cast<fb::LightType>(5), -1, up, 180)};
+    EXPECT_EQ(built_error(p), "light 0 has an unknown type");
+    p.lights = {light(fb::LightType::Point, 1, up, 180)};
+    EXPECT_EQ(built_error(p), "light 0 is on a node that does not exist");
+    p.lights = {light(fb::LightType::Point, -2, up, 180)};
+    EXPECT_EQ(built_error(p), "light 0 is on a node that does not exist");
+    const std::string bad = "light 0 has a non-finite position, direction or cutoff";
+    p.lights = {light(fb::LightType::Point, -1, fb::Vec3(INFINITY, 0, 0), 180)};
+    EXPECT_EQ(built_error(p), bad);
+    p.lights = {light(fb::LightType::Spot, -1, up, 0)};
+    EXPECT_EQ(built_error(p), bad);
+    p.lights = {light(fb::LightType::Spot, -1, up, 181)};
+    EXPECT_EQ(built_error(p), bad);
+    p.lights.assign(9, light(fb::LightType::Point, -1, up, 180));
+    EXPECT_EQ(built_error(p), "the blob has 9 lights, more than 8");
+    p.lights.assign(8, light(fb::LightType::Point, -1, up, 180));
+    EXPECT_EQ(built_error(p), "");
 }
 
 } // namespace
