@@ -365,7 +365,7 @@ TEST(ModelFormatObj, Errors) {
     std::string huge_face = "f";
     for (int i = 0; i < 20000; ++i)
         huge_face += " " + std::to_string(i % 3 + 1);
-    expect_error(tri + huge_face + "\n", obj, 4, "at most 16384 are read");
+    expect_error(tri + huge_face + "\n", obj, 4, "more than the 16384 orreryc allows");
     expect_error(tri + "f 1 2 3/1/1/1\n", obj, 4, "is not v, v/vt, v//vn or v/vt/vn");
     expect_error(tri + "f 1 2 x\n", obj, 4, "not a whole number");
     expect_error("v 0 0 0\nv 1 zero 0\n", obj, 2, "'zero' is not a finite number");
@@ -416,7 +416,7 @@ TEST(ModelFormatSoup, CountFirstOfVerticesOrTriangles) {
                  "the first line says 5, but 6 vertex lines follow");
     expect_error("-6\n" + body, ModelFormat::TriangleSoup, 1, "whole number");
     expect_error("999999999999\n" + body, ModelFormat::TriangleSoup, 1,
-                 "more than the limit of 268435456");
+                 "is more than the 268435456 orreryc allows");
 }
 
 TEST(ModelFormatSoup, CommasAndMoreNumbersPerLine) {
@@ -622,7 +622,7 @@ TEST(ModelFormatSectioned, Errors) {
     expect_error(vertices, s, 0, "no 'Indices:' section");
     expect_error("Indices: 3\n0 1 2\n", s, 0, "no 'Vertices:' section");
     expect_error("Vertices: 2\n0 0\n0 0\nIndices: 0\n", s, 1, "not 3 for each item");
-    expect_error("Vertices: 999999999999\n", s, 1, "more than the limit of 268435456");
+    expect_error("Vertices: 999999999999\n", s, 1, "is more than the 268435456 orreryc allows");
     expect_error(vertices + "Indices: 4\n0 1 2 0\n", s, 5, "do not make whole triangles");
 }
 

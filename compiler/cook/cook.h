@@ -80,6 +80,11 @@ struct CookedAppearance {
 // sets `error`.
 CookedTexture cook_texture(const std::string& path, std::string& error);
 
+// False, with `error` naming the bound, when the image file is larger than kMaxImageFileBytes
+// or its header says it is more than kMaxImageSize pixels a side (ir/limits.h): checked before
+// anything is decoded. An unreadable header passes, for the decoder to report.
+bool check_image_bounds(const std::string& path, std::string& error);
+
 // Builds the next level down of a mip chain: a 2×2 box filter (odd edges fold into the last
 // texel), as glGenerateMipmap would.
 MipLevel downsample(const MipLevel& level);

@@ -77,9 +77,14 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
             return found->second;
         report_found(diagnostics, written_in, model.texture_line, "texture", model.texture, where);
         std::string bytes;
-        if (!read_whole_file(where.path, bytes)) {
+        uint64_t size = 0;
+        const FileRead read = read_file_within(where.path, kMaxImageFileBytes, bytes, size);
+        if (read != FileRead::Ok) {
             diagnostics.error(written_in, model.texture_line,
-                              "cannot read the texture " + where.path);
+                              read == FileRead::TooLarge
+                                  ? "texture '" + model.texture + "': " +
+                                        too_large_text("the image file", size, kMaxImageFileBytes)
+                                  : "cannot read the texture " + where.path);
             return -1;
         }
         out.inputs.push_back(where.path);

@@ -15,13 +15,13 @@
 namespace orrery {
 namespace {
 
-constexpr int kMaxImageSize = 16384; // as for textures
 const char* const kFaceNames[6] = {"right", "left", "top", "bottom", "front", "back"};
 
 // Decodes an image with its rows top first, as the file stores them: a cube face's t = 0 row is
 // its top, so faces are not flipped the way textures are.
 bool decode_top_first(const std::string& path, MipLevel& image, std::string& error) {
     int width = 0, height = 0, channels = 0;
+    if (!check_image_bounds(path, error)) return false;
     stbi_set_flip_vertically_on_load_thread(0);
     stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
     if (!pixels) {
@@ -31,7 +31,8 @@ bool decode_top_first(const std::string& path, MipLevel& image, std::string& err
     if (width > kMaxImageSize || height > kMaxImageSize) {
         stbi_image_free(pixels);
         error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", larger than the " + std::to_string(kMaxImageSize) + " pixels a side allowed";
+                ", more than the " + std::to_string(kMaxImageSize) +
+                " pixels a side orreryc allows";
         return false;
     }
     image.width = static_cast<uint32_t>(width);

@@ -3,15 +3,30 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cstring>
 
 namespace orrery {
-namespace {
 
-// Larger images than this are refused: 16384² RGBA8 is already 1 GiB with its mips.
-constexpr int kMaxTextureSize = 16384;
-
-} // namespace
+bool check_image_bounds(const std::string& path, std::string& error) {
+    std::error_code ec;
+    const uint64_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxImageFileBytes) {
+        error = "the image file is " + std::to_string(bytes) + " bytes, more than the " +
+                byte_size_text(kMaxImageFileBytes) + " orreryc allows";
+        return false;
+    }
+    // From the header alone, before a pixel is decoded or allocated.
+    int width = 0, height = 0, channels = 0;
+    if (stbi_info(path.c_str(), &width, &height, &channels) &&
+        (width > kMaxImageSize || height > kMaxImageSize)) {
+        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                ", more than the " + std::to_string(kMaxImageSize) +
+                " pixels a side orreryc allows";
+        return false;
+    }
+    return true;
+}
 
 MipLevel downsample(const MipLevel& level) {
     MipLevel out;
@@ -40,16 +55,18 @@ CookedTexture cook_texture(const std::string& path, std::string& error) {
     CookedTexture texture;
     int width = 0, height = 0, channels = 0;
     // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
+    if (!check_image_bounds(path, error)) return texture;
     stbi_set_flip_vertically_on_load_thread(1);
     stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
     if (!pixels) {
         error = std::string("cannot decode the image: ") + stbi_failure_reason();
         return texture;
     }
-    if (width > kMaxTextureSize || height > kMaxTextureSize) {
+    if (width > kMaxImageSize || height > kMaxImageSize) { // a header stbi_info could not read
         stbi_image_free(pixels);
         error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", larger than the " + std::to_string(kMaxTextureSize) + " pixels a side allowed";
+                ", more than the " + std::to_string(kMaxImageSize) +
+                " pixels a side orreryc allows";
         return texture;
     }
     MipLevel base;

@@ -4,6 +4,7 @@
 #include "geometry/grid_strips.h"
 #include "geometry/grid_target.h"
 #include "geometry/vertex_welder.h"
+#include "ir/limits.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -24,7 +26,6 @@
 namespace orrery {
 namespace {
 
-constexpr uint64_t kMaxPatchCount = 1u << 20;
 
 // The text's non-blank lines with their 1-based numbers, comments removed.
 struct Lines {
@@ -185,11 +186,18 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
         error = message;
         return std::nullopt;
     };
+    std::string count_error; // a count past its limit; empty: no count at all
     auto read_count = [&](const char* what, uint64_t limit, uint64_t& count) {
         if (at >= lines.text.size()) return false;
         if (!read_numbers(lines.text[at], numbers) || numbers.size() != 1 || numbers[0] < 0 ||
-            numbers[0] != std::floor(numbers[0]) || numbers[0] > double(limit)) {
-            error = std::string("expected the number of ") + what;
+            numbers[0] != std::floor(numbers[0])) {
+            return false;
+        }
+        if (numbers[0] > double(limit)) {
+            char written[32];
+            std::snprintf(written, sizeof written, "%.0f", numbers[0]);
+            count_error = std::string("the file has ") + written + " " + what + ", more than the " +
+                    std::to_string(limit) + " orreryc allows";
             return false;
         }
         count = static_cast<uint64_t>(numbers[0]);
@@ -199,8 +207,9 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
 
     PatchSet set;
     uint64_t patch_count = 0;
-    if (!read_count("patches", kMaxPatchCount, patch_count))
-        return fail("expected the number of patches on the first line");
+    if (!read_count("patches", kMaxPatches, patch_count))
+        return fail(count_error.empty() ? "expected the number of patches on the first line"
+                                        : count_error);
     set.patches.resize(patch_count);
     for (auto& patch : set.patches) {
         if (at >= lines.text.size()) return fail("the file ends before every patch is given");
@@ -214,8 +223,9 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
         ++at;
     }
     uint64_t point_count = 0;
-    if (!read_count("control points", kMaxPatchCount * 16, point_count))
-        return fail("expected the number of control points after the patches");
+    if (!read_count("control points", kMaxPatchPoints, point_count))
+        return fail(count_error.empty() ? "expected the number of control points after the patches"
+                                        : count_error);
     set.points.resize(point_count);
     for (glm::vec3& point : set.points) {
         if (at >= lines.text.size())

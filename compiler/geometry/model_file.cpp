@@ -1,5 +1,7 @@
 #include "geometry/model_file.h"
 
+#include "ir/limits.h"
+
 #include <glm/geometric.hpp>
 
 #include <cerrno>
@@ -12,7 +14,6 @@ namespace orrery {
 namespace {
 
 // Files larger than this are refused before we allocate for them.
-constexpr uint64_t kMaxCount = 1u << 28;
 
 // Walks the text line by line, skipping blank lines and `#` comments.
 struct LineCursor {
@@ -112,7 +113,9 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
     uint64_t vertex_count = 0;
     if (!cursor.next(begin, stop) || !read_count(begin, stop, "vertices", vertex_count))
         return fail("expected 'vertices N'");
-    if (vertex_count > kMaxCount) return fail("too many vertices");
+    if (vertex_count > kMaxModelCount)
+        return fail("vertices " + std::to_string(vertex_count) + " is more than the " +
+                    std::to_string(kMaxModelCount) + " orreryc allows");
 
     Mesh mesh;
     mesh.vertices.resize(vertex_count);
@@ -136,7 +139,9 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
     uint64_t triangle_count = 0;
     if (!cursor.next(begin, stop) || !read_count(begin, stop, "triangles", triangle_count))
         return fail("expected 'triangles N'");
-    if (triangle_count > kMaxCount) return fail("too many triangles");
+    if (triangle_count > kMaxModelCount)
+        return fail("triangles " + std::to_string(triangle_count) + " is more than the " +
+                    std::to_string(kMaxModelCount) + " orreryc allows");
     mesh.indices.resize(triangle_count * 3);
     for (uint64_t t = 0; t < triangle_count; ++t) {
         if (!cursor.next(begin, stop))

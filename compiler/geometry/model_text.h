@@ -12,6 +12,8 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include "ir/limits.h"
+
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,9 +21,8 @@
 
 namespace orrery {
 
-// Counts (vertices, triangles, indices) above this are refused before anything is allocated
-// for them, as parse_3d refuses its own.
-inline constexpr uint64_t kMaxModelCount = uint64_t(1) << 28;
+// Counts (vertices, triangles, indices) above kMaxModelCount (ir/limits.h) are refused before
+// anything is allocated for them, as parse_3d refuses its own.
 
 // What a reader reports besides its mesh: where and what went wrong, or what it assumed.
 struct ReadReport {

@@ -2,6 +2,7 @@
 // on trust, so that every mistake is an error with its line instead of a silent 0 or a skipped
 // face.
 #include "geometry/model_readers.h"
+#include "ir/limits.h"
 
 #include <meshoptimizer.h>
 #include <tiny_obj_loader.h>
@@ -13,7 +14,6 @@ namespace {
 
 // tinyobjloader's ear clipping takes time quadratic in a polygon's corners: about a second and a
 // half at this many. No generator writes more (the primitives' slice counts stop here too).
-constexpr size_t kMaxFaceCorners = 16384;
 
 struct ObjCounts {
     uint64_t positions = 0, normals = 0, uvs = 0;
@@ -81,7 +81,7 @@ bool check_obj_lines(const std::string& text, ObjCounts& counts, ReadReport& rep
             if (!numbers(words, 3, 7, "a vertex ('v') needs x y z (and at most w or r g b)"))
                 return fail(report.error);
             if (++counts.positions > kMaxModelCount)
-                return fail("more than " + std::to_string(kMaxModelCount) + " vertices");
+                return fail("more than the " + std::to_string(kMaxModelCount) + " vertices orreryc allows");
         } else if (keyword == "vn") {
             if (!numbers(words, 3, 3, "a normal ('vn') needs 3 numbers: x y z"))
                 return fail(report.error);
@@ -91,17 +91,18 @@ bool check_obj_lines(const std::string& text, ObjCounts& counts, ReadReport& rep
             parse_number(words[3], z);
             if (x == 0 && y == 0 && z == 0) return fail("a normal ('vn') is zero");
             if (++counts.normals > kMaxModelCount)
-                return fail("more than " + std::to_string(kMaxModelCount) + " normals");
+                return fail("more than the " + std::to_string(kMaxModelCount) + " normals orreryc allows");
         } else if (keyword == "vt") {
             if (!numbers(words, 1, 3, "a texture coordinate ('vt') needs u [v [w]]"))
                 return fail(report.error);
             if (++counts.uvs > kMaxModelCount)
-                return fail("more than " + std::to_string(kMaxModelCount) + " texture coordinates");
+                return fail("more than the " + std::to_string(kMaxModelCount) + " texture coordinates orreryc allows");
         } else if (keyword == "f") {
             if (words.size() < 4) return fail("a face ('f') needs at least 3 corners");
             if (words.size() - 1 > kMaxFaceCorners)
                 return fail("a face ('f') of " + std::to_string(words.size() - 1) +
-                            " corners; at most " + std::to_string(kMaxFaceCorners) + " are read");
+                            " corners, more than the " + std::to_string(kMaxFaceCorners) +
+                            " orreryc allows");
             for (size_t i = 1; i < words.size(); ++i) {
                 const std::string_view corner = words[i];
                 // v, v/vt, v//vn or v/vt/vn: at most three parts.
@@ -133,7 +134,7 @@ bool check_obj_lines(const std::string& text, ObjCounts& counts, ReadReport& rep
             }
             counts.triangles += words.size() - 3;
             if (counts.triangles > kMaxModelCount)
-                return fail("more than " + std::to_string(kMaxModelCount) + " triangles");
+                return fail("more than the " + std::to_string(kMaxModelCount) + " triangles orreryc allows");
         }
         // Everything else (o, g, s, usemtl, mtllib, l, p, ...) carries nothing we draw.
     }

@@ -1,11 +1,13 @@
 #include "geometry/primitives.h"
 
 #include "geometry/grid_primitives.h"
+#include "ir/limits.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -32,8 +34,8 @@ struct PrimitiveInfo {
 };
 
 // The one place that says which parameters each primitive takes. Integer bounds keep the
-// tessellations meaningful; the upper bound stops a typo from asking for billions of vertices.
-constexpr int kMaxDivisions = 1 << 14;
+// tessellations meaningful; the upper bound (ir/limits.h) stops a typo from asking for
+// billions of vertices.
 
 const std::vector<PrimitiveInfo>& primitive_table() {
     constexpr ParamType L = ParamType::Length, O = ParamType::Offset, C = ParamType::Count,
@@ -84,6 +86,13 @@ bool load_patches(PrimitiveSpec& spec, std::string& error) {
     std::ifstream in(spec.file, std::ios::binary);
     if (!in) {
         error = "cannot open the patch file '" + spec.file + "'";
+        return false;
+    }
+    std::error_code ec;
+    const uint64_t size = std::filesystem::file_size(spec.file, ec);
+    if (!ec && size > kMaxPatchFileBytes) {
+        error = spec.file + ": the patch file is " + std::to_string(size) + " bytes, more than the " +
+                byte_size_text(kMaxPatchFileBytes) + " orreryc allows";
         return false;
     }
     std::ostringstream text;
@@ -158,6 +167,11 @@ parse_primitive(const std::string& name, const std::vector<std::string>& args, s
         double value = 0;
         if (!parse_number(args[i], value)) {
             error = name + " " + p.name + " must be a number, not '" + args[i] + "'";
+            return std::nullopt;
+        }
+        if (p.type == ParamType::Count && value == std::floor(value) && value > kMaxDivisions) {
+            error = name + " " + p.name + " " + args[i] + " is more than the " +
+                    std::to_string(kMaxDivisions) + " orreryc allows";
             return std::nullopt;
         }
         const bool bad_count =

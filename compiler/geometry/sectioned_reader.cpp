@@ -78,8 +78,8 @@ std::optional<Mesh> read_sectioned(const std::string& text, ReadReport& report) 
             s.has_count = words.size() == 1;
             if (s.count > kMaxModelCount)
                 return fail(line.number, "the count " + std::to_string(s.count) +
-                                             " is more than the limit of " +
-                                             std::to_string(kMaxModelCount));
+                                             " is more than the " + std::to_string(kMaxModelCount) +
+                                             " orreryc allows");
             current = section;
             continue;
         }
@@ -100,8 +100,8 @@ std::optional<Mesh> read_sectioned(const std::string& text, ReadReport& report) 
             }
             s.numbers.push_back(value);
             if (s.numbers.size() > kMaxModelCount * 3)
-                return fail(line.number, "more than " + std::to_string(kMaxModelCount) + " " +
-                                             kSectionName[current]);
+                return fail(line.number, "more than the " + std::to_string(kMaxModelCount) + " " +
+                                             kSectionName[current] + " orreryc allows");
             // Checked as each normal is completed, while its line is known.
             if (current == kNormals && s.numbers.size() % 3 == 0 &&
                 s.numbers[s.numbers.size() - 1] == 0.0 && s.numbers[s.numbers.size() - 2] == 0.0 &&

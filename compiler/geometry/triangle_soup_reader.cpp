@@ -34,8 +34,8 @@ std::optional<Mesh> read_triangle_soup(const std::string& text, ReadReport& repo
                 return fail(line.number, "the count on the first line must be a whole number");
             if (f[0] > double(kMaxModelCount))
                 return fail(line.number, "the count " + std::string(line.text) +
-                                             " is more than the limit of " +
-                                             std::to_string(kMaxModelCount));
+                                             " is more than the " + std::to_string(kMaxModelCount) +
+                                             " orreryc allows");
             has_count = true;
             count = static_cast<uint64_t>(f[0]);
             count_line = line.number;
@@ -55,7 +55,7 @@ std::optional<Mesh> read_triangle_soup(const std::string& text, ReadReport& repo
                                          std::to_string(width) + ": every line must have as many");
         }
         if (positions.size() >= kMaxModelCount)
-            return fail(line.number, "more than " + std::to_string(kMaxModelCount) + " vertices");
+            return fail(line.number, "more than the " + std::to_string(kMaxModelCount) + " vertices orreryc allows");
         positions.push_back(glm::vec3(f[0], f[1], f[2]));
         if (width >= 6) {
             const glm::vec3 n(f[3], f[4], f[5]);

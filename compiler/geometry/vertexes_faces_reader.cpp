@@ -57,7 +57,7 @@ std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& rep
                 return fail(line.number, "a vertex line needs 8 numbers: v x y z nx ny nz u v");
             if (positions.size() >= kMaxModelCount)
                 return fail(line.number,
-                            "more than " + std::to_string(kMaxModelCount) + " vertices");
+                            "more than the " + std::to_string(kMaxModelCount) + " vertices orreryc allows");
             positions.push_back(glm::vec3(f[0], f[1], f[2]));
             const glm::vec3 n(f[3], f[4], f[5]);
             if (n == glm::vec3(0.0f)) return fail(line.number, "a vertex normal is zero");
@@ -79,7 +79,7 @@ std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& rep
                 if (k < 2) continue;
                 if (triangle_line.size() >= kMaxModelCount)
                     return fail(line.number,
-                                "more than " + std::to_string(kMaxModelCount) + " triangles");
+                                "more than the " + std::to_string(kMaxModelCount) + " triangles orreryc allows");
                 indices.insert(indices.end(),
                                {static_cast<uint32_t>(corner[0]), static_cast<uint32_t>(corner[1]),
                                 static_cast<uint32_t>(corner[2])});

@@ -6,6 +6,8 @@
 // stages can report problems in the user's terms. Must not depend on tinyxml2, GL or the blob.
 #pragma once
 
+#include "ir/limits.h"
+
 #include <glm/vec3.hpp>
 
 #include <optional>
@@ -129,7 +131,6 @@ struct Skybox {
     int line = 0;
 };
 
-inline constexpr int kMaxLights = 8;
 
 struct Scene {
     std::string path; // the scene file, for diagnostics and resolving relative names

@@ -1,6 +1,7 @@
 #include "resolve/file_search.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cerrno>
 #include <filesystem>
 #include <strings.h>
@@ -189,15 +190,31 @@ std::string found_elsewhere_note(const std::string& name, const std::string& ref
 }
 
 bool read_whole_file(const std::string& path, std::string& bytes) {
+    uint64_t size = 0;
+    return read_file_within(path, UINT64_MAX, bytes, size) == FileRead::Ok;
+}
+
+FileRead read_file_within(const std::string& path, uint64_t max_bytes, std::string& bytes,
+                          uint64_t& size) {
     // One read into a string sized from the file, not a stream into a growing buffer that is
     // copied again (perf: 6% of compiling a 19 MB scene, and 3x its size in fresh memory).
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return false;
+    if (fd < 0) return FileRead::Unreadable;
     struct stat info {};
-    size_t size = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) ? size_t(info.st_size) : 0;
+    size = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) ? uint64_t(info.st_size) : 0;
+    if (size > max_bytes) { // before a byte of it is allocated
+        ::close(fd);
+        return FileRead::TooLarge;
+    }
     bytes.resize(size + 1); // one byte more: a file that grew, or one with no size, reads on
     size_t have = 0;
     while (true) {
+        if (have > max_bytes) { // it grew past the bound while it was read
+            ::close(fd);
+            size = have;
+            bytes.clear();
+            return FileRead::TooLarge;
+        }
         if (have == bytes.size()) bytes.resize(bytes.size() * 2 + 4096);
         const ssize_t got = ::read(fd, bytes.data() + have, bytes.size() - have);
         if (got < 0 && errno == EINTR) continue;
@@ -206,7 +223,13 @@ bool read_whole_file(const std::string& path, std::string& bytes) {
     }
     bytes.resize(have);
     ::close(fd);
-    return true;
+    size = have;
+    return FileRead::Ok;
+}
+
+std::string too_large_text(const char* what, uint64_t size, uint64_t max_bytes) {
+    return std::string(what) + " is " + std::to_string(size) + " bytes, more than the " +
+           byte_size_text(max_bytes) + " orreryc allows";
 }
 
 std::string list_tried(const FoundFile& f) {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "ir/diagnostics.h"
+#include "ir/limits.h"
 
 #include <string>
 #include <vector>
@@ -68,6 +69,14 @@ std::string found_elsewhere_note(const std::string& name, const std::string& ref
 
 // The whole file's bytes into `bytes`; false when it cannot be opened.
 bool read_whole_file(const std::string& path, std::string& bytes);
+
+// The same, refusing a file larger than `max_bytes` (an ir/limits.h bound) before reading it
+// or allocating for it; `size` is its size.
+enum class FileRead { Ok, Unreadable, TooLarge };
+FileRead read_file_within(const std::string& path, uint64_t max_bytes, std::string& bytes,
+                          uint64_t& size);
+// "WHAT is SIZE bytes, more than the MAX orreryc allows", for FileRead::TooLarge.
+std::string too_large_text(const char* what, uint64_t size, uint64_t max_bytes);
 
 // "a, b or c": the places looked at, for an error message.
 std::string list_tried(const FoundFile& f);

@@ -1,6 +1,7 @@
 #include "resolve/model_resolver.h"
 
 #include "geometry/model_formats.h"
+#include "ir/limits.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -14,7 +15,6 @@ namespace {
 
 // Meshes past this many triangles are refused: the blob format and a sane memory budget end
 // well before, and a typo in a course name (sphere_1_100000_100000) must not exhaust memory.
-constexpr uint64_t kMaxTrianglesPerMesh = 50'000'000;
 
 std::vector<std::string> split(const std::string& text, char separator) {
     std::vector<std::string> parts;
@@ -216,8 +216,8 @@ class Resolver {
         if (triangles > kMaxTrianglesPerMesh)
             return fail(scene_.file_of(model.source_file), model.line,
                         "<model> '" + key + "' would have " + std::to_string(triangles) +
-                            " triangles, more than the limit of " +
-                            std::to_string(kMaxTrianglesPerMesh));
+                            " triangles, more than the " + std::to_string(kMaxTrianglesPerMesh) +
+                            " orreryc allows in one mesh");
         if (spec.kind == PrimitiveKind::Patch) out_.inputs.push_back(spec.file);
         // Tessellated by the packer, straight into the blob.
         return add_mesh(key, MeshSource{{}, spec}, "tessellated");
@@ -331,9 +331,15 @@ class Resolver {
         // Until it has a mesh, this file is a failure that other names of it share.
         failed_file_ = key;
         std::string text;
-        if (!read_whole_file(path, text))
+        uint64_t size = 0;
+        const FileRead read = read_file_within(path, kMaxModelFileBytes, text, size);
+        if (read != FileRead::Ok)
             return fail(scene_.file_of(model.source_file), model.line,
-                        "model '" + model.file + "': cannot read " + path);
+                        "model '" + model.file + "': " +
+                            (read == FileRead::TooLarge
+                                 ? too_large_text(("the model file " + path).c_str(), size,
+                                                  kMaxModelFileBytes)
+                                 : "cannot read " + path));
         // By content, whatever the extension: students' generators write many formats.
         ModelFileResult parsed = read_model_text(text);
         if (!parsed.mesh)

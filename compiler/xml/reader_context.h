@@ -70,6 +70,11 @@ struct ReaderContext {
     };
     std::map<std::string, IncludeLookup> include_lookups; // "folder\nname as written"
     std::map<std::string, IncludedFile> included;         // by canonical path
+    // Each group's nesting depth (1: top level), beside Scene::groups, for kMaxGroupDepth; and
+    // whether each count limit (ir/limits.h) has been reported, so it is reported once.
+    std::vector<int> group_depth;
+    bool depth_limit_reported = false, groups_limit_reported = false,
+         models_limit_reported = false;
 
     const std::string& path() const { return scene.file_of(file); }
     void error(const XMLElement* e, const std::string& message);
@@ -146,10 +151,17 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op);
 // is unusable or, for an all-zero axis, read as nothing.
 bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view name,
                        TransformOp& op);
-// Appends an empty group for <group> element `e` under `parent`; returns its index.
+// Appends an empty group for <group> element `e` under `parent`; returns its index, or -1
+// (after an error naming the bound) when it would pass kMaxGroups or kMaxGroupDepth: the
+// caller then reads nothing inside it.
 int add_group(ReaderContext& r, const XMLElement* e, int parent);
+// True when the scene has room for one more model (kMaxModels); false after an error naming
+// the bound, reported once.
+bool room_for_model(ReaderContext& r, const XMLElement* e);
 // Appends an empty group with no element of its own (document-order transforms, models
-// written straight into <world> or <scene>) under `parent` at `line`; returns its index.
+// written straight into <world> or <scene>) under `parent` at `line`; returns its index. Past
+// a bound it still appends (an element makes at most one, so the file bounds them) and reports
+// the error, once.
 int add_implicit_group(ReaderContext& r, int parent, int line);
 // Our extension <color R= G= B=/> directly in a group.
 void read_group_color(ReaderContext& r, const XMLElement* e, Group& group);

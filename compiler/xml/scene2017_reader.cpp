@@ -14,6 +14,7 @@ namespace orrery::xml {
 namespace {
 
 void read_model(ReaderContext& r, const XMLElement* e, int group) {
+    if (!room_for_model(r, e)) return;
     Model model;
     model.group = group;
     model.line = e->GetLineNum();
@@ -33,6 +34,7 @@ const std::initializer_list<const char*> kGroupParts = {
 // keeps the matrix it saw.
 void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     const int index = add_group(r, e, parent);
+    if (index < 0) return;
     int current = index; // the group that items read now belong to
     bool used = false;   // a model, light or child group already belongs to `current`
     const XMLElement* first_used = nullptr;

@@ -220,8 +220,6 @@ size_t count_tags(const std::string& text, const char* tag) {
     return n;
 }
 
-// Included files deeper than this are refused: no scene needs it, and recursion must end.
-constexpr size_t kMaxIncludeDepth = 32;
 
 // The chain as the user would write it: each file relative to the current directory (the
 // chain holds canonical paths, so that one file reached two ways is recognised).
@@ -275,9 +273,10 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
         r.error(e, "include cycle: " + chain_text(r.include_chain, canonical));
         return;
     }
-    if (r.include_chain.size() >= kMaxIncludeDepth) {
-        r.error(e, "included files are nested more than " + std::to_string(kMaxIncludeDepth) +
-                       " deep");
+    if (r.include_chain.size() >= size_t(kMaxIncludeDepth)) {
+        r.error(e, "included files nested " + std::to_string(r.include_chain.size() + 1) +
+                       " deep is more than the " + std::to_string(kMaxIncludeDepth) +
+                       " orreryc allows");
         return;
     }
     if (first_lookup)
@@ -286,8 +285,13 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
     ReaderContext::IncludedFile& included = entry->second;
     if (first_read) {
         std::string text;
-        if (!read_whole_file(where.path, text)) {
-            r.error(e, "cannot read the included scene " + where.path);
+        uint64_t size = 0;
+        const FileRead read = read_file_within(where.path, kMaxSceneFileBytes, text, size);
+        if (read != FileRead::Ok) {
+            r.error(e, read == FileRead::TooLarge
+                           ? too_large_text(("the included scene " + where.path).c_str(), size,
+                                            kMaxSceneFileBytes)
+                           : "cannot read the included scene " + where.path);
             return;
         }
         auto doc = std::make_unique<tinyxml2::XMLDocument>(has_entities(text));
@@ -404,8 +408,13 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
 Scene read_scene_file(const std::string& path, Diagnostics& diagnostics,
                       const ReadOptions& options) {
     std::string text;
-    if (!read_whole_file(path, text)) {
-        diagnostics.error(path, 0, "cannot open the scene file");
+    uint64_t size = 0;
+    const FileRead read = read_file_within(path, kMaxSceneFileBytes, text, size);
+    if (read != FileRead::Ok) {
+        diagnostics.error(path, 0,
+                          read == FileRead::TooLarge
+                              ? too_large_text("the scene file", size, kMaxSceneFileBytes)
+                              : "cannot open the scene file");
         Scene scene;
         scene.path = path;
         scene.files.push_back(path);

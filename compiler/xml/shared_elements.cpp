@@ -153,7 +153,8 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
         read_light_colours(r, e, light);
         if (!read_attenuation(r, e, light)) continue;
         if (r.scene.lights.size() == kMaxLights) {
-            r.error(e, "a scene can have at most " + std::to_string(kMaxLights) + " lights");
+            r.error(e, "light " + std::to_string(kMaxLights + 1) + " is more than the " +
+                           std::to_string(kMaxLights) + " lights orreryc allows");
             continue;
         }
         r.scene.lights.push_back(light);
@@ -163,6 +164,15 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
 void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     r.number(e, "time", op.period);
     op.align = r.boolean(e, "align", false);
+    uint64_t children = 0;
+    for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement())
+        ++children;
+    if (children > kMaxCurvePoints) { // counted before a point is stored
+        r.error(e, "<translate time=...> has " + std::to_string(children) +
+                       " points, more than the " + std::to_string(kMaxCurvePoints) +
+                       " orreryc allows");
+        return;
+    }
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
         if (r.element_name(p, {"point"}) != "point") {
             r.unknown_element(p, {"point"});
@@ -255,12 +265,53 @@ bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view n
     return true;
 }
 
+namespace {
+
+// Whether one more group under `parent` stays within kMaxGroups and kMaxGroupDepth; reports
+// each bound the first time it is passed.
+bool room_for_group(ReaderContext& r, int parent, int line) {
+    const int depth = parent < 0 ? 1 : r.group_depth[size_t(parent)] + 1;
+    if (depth > kMaxGroupDepth) {
+        if (!r.depth_limit_reported)
+            r.diagnostics.error(r.path(), line,
+                                "groups nested " + std::to_string(depth) +
+                                    " deep (included files count) are more than the " +
+                                    std::to_string(kMaxGroupDepth) + " orreryc allows");
+        r.depth_limit_reported = true;
+        return false;
+    }
+    if (r.scene.groups.size() >= kMaxGroups) {
+        if (!r.groups_limit_reported)
+            r.diagnostics.error(r.path(), line,
+                                "the scene has more than the " + std::to_string(kMaxGroups) +
+                                    " groups orreryc allows (included files count once per "
+                                    "<group file>)");
+        r.groups_limit_reported = true;
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
 int add_group(ReaderContext& r, const XMLElement* e, int parent) {
     r.check_attributes(e, {"file"});
+    if (!room_for_group(r, parent, e->GetLineNum())) return -1;
     return add_implicit_group(r, parent, e->GetLineNum());
 }
 
+bool room_for_model(ReaderContext& r, const XMLElement* e) {
+    if (r.scene.models.size() < kMaxModels) return true;
+    if (!r.models_limit_reported)
+        r.error(e, "the scene has more than the " + std::to_string(kMaxModels) +
+                       " models orreryc allows (included files count once per <group file>)");
+    r.models_limit_reported = true;
+    return false;
+}
+
 int add_implicit_group(ReaderContext& r, int parent, int line) {
+    room_for_group(r, parent, line); // reported; appended all the same
+    r.group_depth.push_back(parent < 0 ? 1 : r.group_depth[size_t(parent)] + 1);
     Group group;
     group.parent = parent;
     group.source_file = r.file;

@@ -5,6 +5,7 @@
 #include <glm/vector_relational.hpp>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace orrery::xml {
 namespace {
@@ -34,6 +35,7 @@ void read_transform(ReaderContext& r, const XMLElement* transform, Group& group,
 }
 
 void read_model(ReaderContext& r, const XMLElement* e, int group) {
+    if (!room_for_model(r, e)) return;
     Model model;
     model.group = group;
     model.line = e->GetLineNum();
@@ -92,6 +94,7 @@ void read_group_parts(ReaderContext& r, const XMLElement* e, int index) {
 
 void read_group(ReaderContext& r, const XMLElement* e, int parent) {
     const int index = add_group(r, e, parent);
+    if (index < 0) return;
     read_group_parts(r, e, index);
     if (const char* file = r.attribute(e, "file")) read_included_file(r, e, file, index);
 }
@@ -132,8 +135,18 @@ void read_window(ReaderContext& r, const XMLElement* e) {
     float width = static_cast<float>(r.scene.window.width);
     float height = static_cast<float>(r.scene.window.height);
     if (!r.number(e, "width", width) || !r.number(e, "height", height)) return;
-    if (width < 1 || height < 1 || width > 16384 || height > 16384) {
-        r.error(e, "<window> width and height must be between 1 and 16384 pixels");
+    if (width > kMaxWindowSize || height > kMaxWindowSize) {
+        const bool wide = width > kMaxWindowSize;
+        char written[32];
+        std::snprintf(written, sizeof written, "%.9g", double(wide ? width : height));
+        r.error(e, "<window> " + std::string(wide ? "width " : "height ") + written +
+                       " is more than the " +
+                       std::to_string(kMaxWindowSize) + " pixels orreryc allows");
+        return;
+    }
+    if (width < 1 || height < 1) {
+        r.error(e, "<window> width and height must be between 1 and " +
+                       std::to_string(kMaxWindowSize) + " pixels");
         return;
     }
     r.scene.window = {static_cast<int>(width), static_cast<int>(height)};
