@@ -27,8 +27,8 @@ inline constexpr uint64_t kMaxImageFileBytes = uint64_t(1) << 30;
 
 // ---- Scene structure (the XML front-end) ----
 
-// Included files nested (a includes b includes c ...): no scene needs more, and recursion must
-// end.
+// Scene files nested: the scene, a file it includes, a file that one includes, ... No scene
+// needs more, and the recursion must end.
 inline constexpr int kMaxIncludeDepth = 32;
 // Groups nested, counted across included files (tinyxml2 alone stops one file at 100
 // elements deep). The demo's solar system is 5 deep; each level is one more matrix product

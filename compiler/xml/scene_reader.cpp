@@ -220,7 +220,6 @@ size_t count_tags(const std::string& text, const char* tag) {
     return n;
 }
 
-
 // The chain as the user would write it: each file relative to the current directory (the
 // chain holds canonical paths, so that one file reached two ways is recognised).
 std::string chain_text(const std::vector<std::string>& chain, const std::string& last) {
@@ -274,9 +273,9 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
         return;
     }
     if (r.include_chain.size() >= size_t(kMaxIncludeDepth)) {
-        r.error(e, "included files nested " + std::to_string(r.include_chain.size() + 1) +
-                       " deep is more than the " + std::to_string(kMaxIncludeDepth) +
-                       " orreryc allows");
+        r.error(e, "scene files nested " + std::to_string(r.include_chain.size() + 1) +
+                       " deep (the scene and the files it includes) are more than the " +
+                       std::to_string(kMaxIncludeDepth) + " orreryc allows");
         return;
     }
     if (first_lookup)

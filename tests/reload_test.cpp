@@ -1,0 +1,136 @@
+// The watching viewer's reload path, 1,000 times, headless: the BlobWatcher, load_blob in Copy
+// mode, and what `orrery view --watch` keeps per reload (the Blob, a Renderer built for it on a
+// headless EGL context, the last error message). The file is replaced whole (as orreryc's
+// rename does), rewritten in place, cut short and filled with garbage, in turn. Memory must stay
+// flat: the resident set after the first 100 reloads and at the end within 5%.
+#include "blob/blob.h"
+#include "compile.h"
+#include "gl/renderer.h"
+#include "headless/headless.h"
+#include "test_util.h"
+#include "view/blob_watcher.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+namespace fs = std::filesystem;
+
+uint64_t resident_bytes() {
+    std::ifstream statm("/proc/self/statm");
+    uint64_t pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return resident * uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+std::vector<uint8_t> compile_text(const std::string& path, const std::string& xml) {
+    test::write_text(path, xml);
+    Diagnostics diagnostics;
+    CompileResult result = compile_scene(path, diagnostics);
+    EXPECT_FALSE(diagnostics.has_errors()) << diagnostics.items.size();
+    return result.blob;
+}
+
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes, size_t count) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(count));
+}
+
+TEST(Reload, ThousandReloadsKeepMemoryFlat) {
+    const std::string dir = test::tmp_path("reload");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // Two different good blobs of about 1 MB each, so that a leak of one per reload shows.
+    const std::vector<uint8_t> a = compile_text(
+        dir + "/a.xml", "<world><lights><light type=\"point\" posx=\"0\" posy=\"5\" posz=\"0\"/>"
+                        "</lights><group><models><model file=\"sphere_1_96_96.3d\"/></models>"
+                        "</group></world>");
+    const std::vector<uint8_t> b = compile_text(
+        dir + "/b.xml", "<world><group><rotate time=\"4\" axisY=\"1\"/><models>"
+                        "<model file=\"torus_1_0.3_96_96.3d\"/></models></group></world>");
+    ASSERT_FALSE(a.empty());
+    ASSERT_FALSE(b.empty());
+    std::vector<uint8_t> garbage(a.size(), 0);
+    for (size_t i = 0; i < garbage.size(); ++i)
+        garbage[i] = uint8_t(i * 2654435761u >> 13);
+
+    std::string context_error;
+    std::unique_ptr<HeadlessContext> context = HeadlessContext::create(context_error);
+    if (!context) std::cout << "no headless GL context (" << context_error << "): no Renderer\n";
+
+    const std::string path = dir + "/scene.orb";
+    write_bytes(path, a, a.size());
+    std::string error;
+    std::optional<Blob> first = load_blob(path, error, LoadMode::Copy);
+    ASSERT_TRUE(first) << error;
+    // What the viewer keeps: the blob on screen, its renderer, the last reload error.
+    std::unique_ptr<Blob> shown = std::make_unique<Blob>(std::move(*first));
+    std::unique_ptr<Renderer> renderer;
+    if (context) renderer = Renderer::create(shown->view, error);
+    std::string message;
+
+    BlobWatcher watcher(path, 0.0);
+    const fs::file_time_type base = fs::last_write_time(path);
+    int reloaded = 0, failed = 0;
+    uint64_t after_100 = 0;
+    constexpr int kReloads = 1000;
+    for (int i = 1; i <= kReloads; ++i) {
+        switch (i % 4) {
+        case 0: { // replaced whole, as orreryc writes: a new file renamed over the old
+            const std::vector<uint8_t>& next = (i / 4) % 2 ? b : a;
+            write_bytes(path + ".new", next, next.size());
+            fs::rename(path + ".new", path);
+            break;
+        }
+        case 1:
+            write_bytes(path, garbage, garbage.size());
+            break; // bad, in place
+        case 2:
+            write_bytes(path, a, a.size() / 2);
+            break; // truncated, in place
+        case 3:
+            write_bytes(path, b, b.size());
+            break; // good, in place
+        }
+        // A stamp of its own, so that no two versions share a modification time.
+        fs::last_write_time(path, base + std::chrono::seconds(i));
+        std::unique_ptr<Blob> loaded;
+        const BlobWatcher::Event event = watcher.poll(double(i), loaded, error);
+        if (event == BlobWatcher::Event::Reloaded) {
+            std::unique_ptr<Renderer> next;
+            if (context) {
+                next = Renderer::create(loaded->view, error);
+                ASSERT_TRUE(next) << error;
+            }
+            renderer = std::move(next); // the old renderer refers to the old blob: first
+            shown = std::move(loaded);
+            message.clear();
+            ++reloaded;
+        } else {
+            ASSERT_EQ(event, BlobWatcher::Event::Failed) << "reload " << i << " was not seen";
+            message = error;
+            ++failed;
+        }
+        if (i == 100) after_100 = resident_bytes();
+    }
+    const uint64_t at_end = resident_bytes();
+    EXPECT_EQ(reloaded, kReloads / 2);
+    EXPECT_EQ(failed, kReloads / 2);
+    std::cout << "resident after 100 reloads " << after_100 / 1024 << " KiB, after " << kReloads
+              << " " << at_end / 1024 << " KiB ("
+              << (double(at_end) / double(after_100) - 1.0) * 100.0 << "%), renderer "
+              << (context ? "on a headless EGL context" : "none") << "\n";
+    EXPECT_LE(double(at_end), double(after_100) * 1.05);
+}
+
+} // namespace
+} // namespace orrery
