@@ -40,9 +40,9 @@ inline constexpr int kMaxGroupDepth = 256;
 inline constexpr uint64_t kMaxGroups = uint64_t(1) << 20;
 inline constexpr uint64_t kMaxModels = uint64_t(1) << 20;
 // Points of one Catmull-Rom <translate time=...>. Course and demo orbits use 4 to a few
-// hundred; 65536 points compile in about 0.1 s and 60 MB (200,000 took 0.29 s and 178 MB: the
-// bounds sampling walks every segment), and a loop that fine is smoother than any frame rate
-// can show (a 60 s orbit at 60 FPS visits 3600 of them).
+// hundred; a 65536-point loop compiles in 0.5 s using 40 MB peak on a loaded 2-core VM (200,000
+// took 1.8 s and 110 MB there), and a loop that fine is smoother than any frame rate can show
+// (a 60 s orbit at 60 FPS visits 3600 of them).
 inline constexpr uint64_t kMaxCurvePoints = 65536;
 // Lights in one scene: the fixed-function GL the course's engines use has GL_LIGHT0..7, and the
 // runtime's shaders and verifier take 8.
