@@ -70,11 +70,6 @@ struct ReaderContext {
     };
     std::map<std::string, IncludeLookup> include_lookups; // "folder\nname as written"
     std::map<std::string, IncludedFile> included;         // by canonical path
-    // Each group's nesting depth (1: top level), beside Scene::groups, for kMaxGroupDepth; and
-    // whether each count limit (ir/limits.h) has been reported, so it is reported once.
-    std::vector<int> group_depth;
-    bool depth_limit_reported = false, groups_limit_reported = false,
-         models_limit_reported = false;
 
     const std::string& path() const { return scene.file_of(file); }
     void error(const XMLElement* e, const std::string& message);
@@ -131,6 +126,11 @@ struct ReaderContext {
 
     mutable const XMLElement* listed = nullptr; // attribute_list's element
     mutable std::vector<NamedAttribute> listed_attributes;
+
+    // Each group's nesting depth (1: top level), beside Scene::groups, for kMaxGroupDepth; and
+    // whether each count limit (ir/limits.h) has been reported, so it is reported once.
+    std::vector<int> group_depth;
+    bool depth_limit_reported = false, groups_limit_reported = false, models_limit_reported = false;
 };
 
 // Elements both dialects share (shared_elements.cpp).

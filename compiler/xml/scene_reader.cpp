@@ -345,7 +345,8 @@ bool read_world_in_pieces(const std::string& text, const xml::WorldChunks& chunk
                           const ReadOptions& options, Scene& scene) {
     tinyxml2::XMLDocument doc(has_entities(text));
     std::string piece;
-    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}, nullptr, {}};
+    xml::ReaderContext r{scene, diagnostics, options, 0,  {},    {},    true, {},
+                         {},    nullptr,     {},      {}, false, false, false};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     xml::WorldReading reading;
@@ -397,7 +398,8 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
     }
     scene.groups.reserve(count_tags(text, "<group"));
     scene.models.reserve(count_tags(text, "<model"));
-    xml::ReaderContext r{scene, diagnostics, options, 0, {}, {}, true, {}, {}, nullptr, {}};
+    xml::ReaderContext r{scene, diagnostics, options, 0,  {},    {},    true, {},
+                         {},    nullptr,     {},      {}, false, false, false};
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     read_root(r, root, -1);
