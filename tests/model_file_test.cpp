@@ -312,12 +312,15 @@ TEST(ModelFileError, HugeCountsRefused) {
     ParseResult r = parse("3d 1\nvertices 999999999999\n");
     EXPECT_FALSE(r.mesh);
     EXPECT_EQ(r.line, 2);
-    EXPECT_NE(r.error.find("vertices 999999999999 is more than the 268435456 orreryc allows"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("vertices 999999999999 is more than the 268435456 orreryc allows"),
+              std::string::npos)
+        << r.error;
 
     r = parse("3d 1\nvertices 1\n" + std::string(kVertex) + "triangles 99999999999\n");
     EXPECT_FALSE(r.mesh);
     EXPECT_EQ(r.line, 4);
-    EXPECT_NE(r.error.find("is more than the 268435456 orreryc allows"), std::string::npos) << r.error;
+    EXPECT_NE(r.error.find("is more than the 268435456 orreryc allows"), std::string::npos)
+        << r.error;
 }
 
 } // namespace
