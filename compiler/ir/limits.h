@@ -76,8 +76,11 @@ inline constexpr uint64_t kMaxPatchPoints = kMaxPatches * 16;
 inline constexpr int kMaxImageSize = 16384;
 
 // ---- The blob (the pack stage) ----
-// FlatBuffers' 2 GiB for the tables (schema/blob_layout.h: kMaxFlatBufferBytes), 2^31 - 1
-// vertices and 2^32 - 1 indices, what GL's draw commands address (pack/blob_writer.cpp).
+// FlatBuffers' 2 GiB for the tables is schema/blob_layout.h's kMaxFlatBufferBytes, shared with
+// the runtime. Vertices and indices of the whole blob: GL's DrawElementsIndirectCommand has a
+// signed 32-bit base_vertex and an unsigned 32-bit first_index.
+inline constexpr uint64_t kMaxBlobVertices = (uint64_t(1) << 31) - 1;
+inline constexpr uint64_t kMaxBlobIndices = (uint64_t(1) << 32) - 1;
 
 // "N bytes" as the limit messages write file sizes: "300 MiB", "4 GiB", "12345 bytes".
 inline std::string byte_size_text(uint64_t bytes) {

@@ -2,6 +2,7 @@
 
 #include "blob_layout.h"
 #include "geometry/fresh_memory.h"
+#include "ir/limits.h"
 #include "orrery_generated.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -15,9 +16,6 @@ namespace {
 
 // The command list is read as structs straight from the mapping.
 constexpr size_t kCommandAlignment = 16;
-// GL's DrawElementsIndirectCommand has a signed 32-bit base_vertex and an unsigned first_index.
-constexpr uint64_t kMaxVertices = (uint64_t(1) << 31) - 1;
-constexpr uint64_t kMaxIndices = (uint64_t(1) << 32) - 1;
 
 fb::Vec3 to_fb(const glm::vec3& v) {
     return {v.x, v.y, v.z};
@@ -98,10 +96,10 @@ std::string too_large(const CompiledScene& s) {
     if (estimated_table_size(s) > blob_layout::kMaxFlatBufferBytes)
         return "the scene's tables (nodes, draws, materials) need about " + std::to_string(mib) +
                " MiB, more than the 2 GiB FlatBuffers can address";
-    if (g.vertex_count > kMaxVertices || g.quantized_vertices.size() > kMaxVertices)
+    if (g.vertex_count > kMaxBlobVertices || g.quantized_vertices.size() > kMaxBlobVertices)
         return "the scene has " + std::to_string(g.vertex_count) +
                " vertices, more than the 2^31 - 1 that GL's draw commands can address";
-    if (g.index_count > kMaxIndices || g.indices16.size() > kMaxIndices)
+    if (g.index_count > kMaxBlobIndices || g.indices16.size() > kMaxBlobIndices)
         return "the scene has " + std::to_string(g.index_count / 3) +
                " triangles, more than the 2^32 - 1 indices that GL's draw commands can address";
     return {};
