@@ -16,6 +16,8 @@ option(ORRERY_WERROR "Treat warnings in Orrery's own code as errors" OFF)
 option(ORRERY_BUILD_TESTS "Build the test suite" ON)
 option(ORRERY_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
+include(${PROJECT_SOURCE_DIR}/cmake/OrrerySanitize.cmake)
+
 # Warnings for our own targets only; third-party headers come in as SYSTEM.
 add_library(orrery_warnings INTERFACE)
 target_compile_options(orrery_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor)
@@ -60,6 +62,7 @@ target_compile_definitions(orrery_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_E
 include(GNUInstallDirs)
 include(${PROJECT_SOURCE_DIR}/cmake/OrreryAddScene.cmake)
 
+add_subdirectory(cli)
 add_subdirectory(schema)
 add_subdirectory(compiler)
 add_subdirectory(runtime)

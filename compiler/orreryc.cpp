@@ -1,7 +1,7 @@
 // orreryc: compiles a scene XML into an .orb blob, once or whenever its inputs change.
 #include "compile.h"
 
-#include "cli_main.h"
+#include "cli.h"
 
 #include <algorithm>
 #include <chrono>

@@ -7,7 +7,7 @@
 #include "stage_clock.h"
 #include "view/viewer.h"
 
-#include "cli_main.h"
+#include "cli.h"
 
 #include <cstdio>
 #include <iostream>

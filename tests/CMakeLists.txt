@@ -4,6 +4,13 @@ include(GoogleTest)
 # The course material beside the project; tests that need it skip when it is absent.
 get_filename_component(ORRERY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
+# Every test's environment: Mesa's EGL (below), and in a sanitizer build the sanitizers' options
+# (cmake/OrrerySanitize.cmake).
+set(ORRERY_TEST_ENVIRONMENT
+    "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json"
+    "MESA_SHADER_CACHE_DISABLE=true"
+    ${ORRERY_SANITIZER_TEST_ENVIRONMENT})
+
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
     target_link_libraries(${name} PRIVATE orrery_compiler orrery_runtime orrery_animation GTest::gtest_main
@@ -19,7 +26,7 @@ function(orrery_test name)
     gtest_discover_tests(${name}
         TEST_PREFIX "${name}."
         PROPERTIES ENVIRONMENT
-        "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true"
+        "${ORRERY_TEST_ENVIRONMENT}"
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -67,7 +74,7 @@ add_test(NAME conformance_2022_23
 set_tests_properties(conformance_2022_23 PROPERTIES
     SKIP_RETURN_CODE 77
     TIMEOUT 600
-    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true")
+    ENVIRONMENT "${ORRERY_TEST_ENVIRONMENT}")
 
 # The installed CMake package: this build tree installed into a scratch prefix, then
 # tests/cmake_example built against it (find_package(Orrery), orrery_add_scene()) and rebuilt
@@ -75,7 +82,8 @@ set_tests_properties(conformance_2022_23 PROPERTIES
 add_test(NAME cmake_package_example
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package_test.sh ${CMAKE_BINARY_DIR}
             ${CMAKE_COMMAND})
-set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180)
+set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180
+    ENVIRONMENT "${ORRERY_SANITIZER_TEST_ENVIRONMENT}")
 
 # The runtime's dependency rule, checked on the binary itself.
 add_test(NAME runtime_links_no_compiler_code

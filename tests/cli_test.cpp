@@ -321,6 +321,85 @@ TEST_F(Cli, GeneratorBadUsage) {
     EXPECT_TRUE(contains(r.output, "sphere radius slices stacks")) << r.output;
 }
 
+// A patch file's contents are input, not usage: whatever is wrong in it exits 1 and is reported
+// as FILE:LINE: error: what, while a bad parameter beside a good file is still usage (2).
+TEST_F(Cli, GeneratorBadPatchFileIsBadInput) {
+    std::string points;
+    for (int i = 0; i < 16; ++i)
+        points += std::to_string(i % 4) + ".0, " + std::to_string(i / 4) + ".0, 0.0\n";
+    const std::string bad_index = path("bad_index.patch");
+    write_text(bad_index, "1\n0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 99\n16\n" + points);
+    const std::string bad_first = path("bad_first.patch");
+    write_text(bad_first, "one patch\n");
+    const std::string good = path("good.patch");
+    write_text(good, "1\n0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15\n16\n" + points);
+    struct Case {
+        std::string args;
+        int status;
+        std::string message;
+    };
+    const Case cases[] = {
+        {"patch " + sh_quote(bad_index) + " 4", 1,
+         bad_index + ":2: error: patch 0 refers to control point 99, but there are only 16"},
+        {"bezier " + sh_quote(bad_index) + " 4", 1, bad_index + ":2: error: "},
+        {"patch " + sh_quote(bad_first) + " 4", 1, bad_first + ":1: error: expected the number"},
+        {"patch " + sh_quote(path("absent.patch")) + " 4", 1,
+         path("absent.patch") + ": error: cannot open the patch file"},
+        {"patch " + sh_quote(good) + " x", 2,
+         "generator: error: patch tessellation must be a number, not 'x'"},
+        {"patch " + sh_quote(bad_index) + " x", 2,
+         "generator: error: patch tessellation must be a number, not 'x'"},
+        {"patch " + sh_quote(good), 2, "generator: error: patch takes 2 parameters"},
+    };
+    for (const Case& c : cases) {
+        const test::CommandResult r = run(generator(c.args + " " + sh_quote(path("out.3d"))));
+        EXPECT_EQ(r.status, c.status) << c.args << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, c.message)) << c.args << ": " << r.output;
+        EXPECT_FALSE(contains(r.output, "generator: error: " + dir_)) << c.args << ": " << r.output;
+        EXPECT_FALSE(file_exists(path("out.3d"))) << c.args;
+    }
+    EXPECT_EQ(run(generator("patch " + sh_quote(good) + " 4 " + sh_quote(path("out.3d")))).status,
+              0);
+}
+
+// A usage error names the program as it is called, not the path it was run by.
+TEST_F(Cli, UsageErrorsNameTheProgram) {
+    struct Case {
+        std::string command, message;
+    };
+    const Case cases[] = {
+        {orreryc("--frobnicate x.xml"), "orreryc: error: "},
+        {orreryc(""), "orreryc: error: "},
+        {orrery_bin("fly"), "orrery: error: "},
+        {orrery_bin("render " + sh_quote(path("x.orb"))), "orrery: error: "},
+        {generator(""), "generator: error: "},
+    };
+    for (const Case& c : cases) {
+        const test::CommandResult r = run(c.command);
+        EXPECT_EQ(r.status, 2) << c.command << ": " << r.output;
+        EXPECT_EQ(r.output.rfind(c.message, 0), 0u) << c.command << ": " << r.output;
+    }
+}
+
+// bezier_4.3d names no patch file; with several in the folder the message says which folder,
+// "." for the current one, never an empty name.
+TEST_F(Cli, SeveralPatchFilesNameTheirFolder) {
+    const std::string xml = "<world>\n<group>\n<models><model file=\"bezier_4.3d\" /></models>\n"
+                            "</group>\n</world>\n";
+    fs::create_directories(path("sub"));
+    write_text(path("sub/scene.xml"), xml);
+    for (const char* name : {"a.patch", "b.patch"})
+        write_text(path(std::string("sub/") + name), "1\n0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15\n");
+    test::CommandResult r = run("cd " + sh_quote(path("sub")) + " && " + orreryc("scene.xml"));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "scene.xml:3: error: ")) << r.output;
+    EXPECT_TRUE(contains(r.output, "several .patch files are in .; name one")) << r.output;
+    r = run("cd " + sh_quote(dir_) + " && " + orreryc("sub/scene.xml"));
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "several .patch files are in sub; name one")) << r.output;
+    EXPECT_FALSE(contains(r.output, "are in ;")) << r.output;
+}
+
 // ---- orrery ---------------------------------------------------------------------------------
 
 TEST_F(Cli, OrreryHelp) {

@@ -3,9 +3,40 @@
 #include "geometry/primitives.h"
 #include "pack/compiled_scene.h"
 
-#include "cli_main.h"
+#include "cli.h"
 
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+// parse_primitive checks every parameter first and reads a patch's file last, so an error that
+// names the file is about its contents (or that it cannot be opened): bad input, not bad usage.
+// Returns that error in the form path[:line]: error: what, or nothing when the command line is
+// at fault.
+std::optional<std::string> patch_file_problem(const std::string& primitive,
+                                              const std::vector<std::string>& args,
+                                              const std::string& error) {
+    const std::vector<std::string> names = orrery::primitive_parameters(primitive);
+    if (names.empty() || names[0] != "file" || args.size() != names.size()) return std::nullopt;
+    const std::string& file = args[0];
+    if (error == "cannot open the patch file '" + file + "'")
+        return orrery::error_message(file, "cannot open the patch file");
+    // "FILE:LINE: what"
+    const std::string prefix = file + ":";
+    if (error.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+    const size_t colon = error.find(": ", prefix.size());
+    if (colon == std::string::npos) return std::nullopt;
+    const std::string line = error.substr(prefix.size(), colon - prefix.size());
+    if (line.empty() || line.size() > 9 ||
+        line.find_first_not_of("0123456789") != std::string::npos)
+        return std::nullopt;
+    return orrery::error_message(file, std::stoi(line), error.substr(colon + 2));
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"generator: writes a course primitive as a .3d model file\n\nprimitives:\n" +
@@ -23,14 +54,18 @@ int main(int argc, char** argv) {
     std::string error;
     std::optional<orrery::PrimitiveSpec> spec = orrery::parse_primitive(primitive, rest, error);
     if (!spec) {
-        std::cerr << "generator: error: " << error << "\n";
+        if (std::optional<std::string> message = patch_file_problem(primitive, rest, error)) {
+            std::cerr << *message << "\n";
+            return orrery::kExitBadInput;
+        }
+        std::cerr << orrery::error_message("generator", error) << "\n";
         return orrery::kExitBadUsage;
     }
     const orrery::Mesh mesh = orrery::tessellate(*spec);
     const std::string text = orrery::format_3d(mesh, "generator " + orrery::primitive_key(*spec));
     if (!orrery::write_file_atomically(output, std::vector<uint8_t>(text.begin(), text.end()),
                                        error)) {
-        std::cerr << output << ": error: " << error << "\n";
+        std::cerr << orrery::error_message(output, error) << "\n";
         return orrery::kExitBadInput;
     }
     return orrery::kExitOk;

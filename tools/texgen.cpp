@@ -6,7 +6,7 @@
 // images wrap without a seam and do not pinch at the poles. The starfield is the sky's
 // equirectangular panorama (4 × WIDTH wide), stars placed on the sphere and drawn round at any
 // latitude. Output is deterministic: the same command writes the same bytes.
-#include "cli_main.h"
+#include "cli.h"
 
 #if defined(__GNUC__)
 #pragma GCC diagnostic push

@@ -40,6 +40,11 @@ std::vector<fs::path> patch_files_in(const fs::path& dir) {
     return found;
 }
 
+// A folder as a message names it: the current one is ".", never an empty name.
+std::string shown(const fs::path& folder) {
+    return folder.empty() ? std::string(".") : folder.string();
+}
+
 // What a model asks for: a primitive name and its parameters as the generator takes them.
 struct Request {
     std::string primitive;
@@ -64,8 +69,8 @@ std::vector<fs::path> patch_folders(const fs::path& name_folder,
                                     const SearchPaths& search) {
     std::vector<fs::path> out;
     for (const std::string& folder : search_folders(referencing_file, search)) {
-        const fs::path dir =
-            name_folder.empty() ? fs::path(folder) : fs::path(folder) / name_folder;
+        fs::path dir = name_folder.empty() ? fs::path(folder) : fs::path(folder) / name_folder;
+        if (dir.empty()) dir = ".";
         out.push_back(dir);
         if (out.size() == 1) {
             // "scene.xml" run from its own folder has the folder "."; the one above it is
@@ -95,7 +100,7 @@ bool parse_course_model_name(const std::string& file_name, const std::string& re
         for (const fs::path& where : folders) {
             std::vector<fs::path> patches = patch_files_in(where);
             if (patches.size() > 1) {
-                error = "several .patch files are in " + where.string() +
+                error = "several .patch files are in " + shown(where) +
                         "; name one with <model primitive=\"patch\" file=\"...\" "
                         "tessellation=\"N\"/>";
                 return false;
@@ -108,7 +113,7 @@ bool parse_course_model_name(const std::string& file_name, const std::string& re
         if (request.args.size() == 1) {
             std::string looked;
             for (const fs::path& f : folders)
-                looked += (looked.empty() ? "" : ", ") + f.string();
+                looked += (looked.empty() ? "" : ", ") + shown(f);
             error = "no .patch file for the Bezier model is in " + looked;
             return false;
         }

@@ -8,7 +8,7 @@
 #include "headless/headless.h"
 #include "pack/compiled_scene.h"
 
-#include "cli_main.h"
+#include "cli.h"
 
 #include <algorithm>
 #include <filesystem>
