@@ -11,17 +11,23 @@
 
 #include <cstdio>
 #include <iostream>
-#include <regex>
+#include <string>
 
 namespace {
 
+// "WIDTHxHEIGHT" (or X), each 1 to 5 digits.
 bool parse_size(const std::string& text, int& width, int& height) {
-    std::smatch m;
-    static const std::regex pattern(R"((\d{1,5})[xX](\d{1,5}))");
-    if (!std::regex_match(text, m, pattern)) return false;
-    width = std::stoi(m[1]);
-    height = std::stoi(m[2]);
-    return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
+    const size_t x = text.find_first_of("xX");
+    if (x == std::string::npos) return false;
+    const auto number = [](const std::string& digits, int& out) {
+        if (digits.empty() || digits.size() > 5 ||
+            digits.find_first_not_of("0123456789") != std::string::npos)
+            return false;
+        out = std::stoi(digits);
+        return true;
+    };
+    return number(text.substr(0, x), width) && number(text.substr(x + 1), height) && width >= 1 &&
+           height >= 1 && width <= 16384 && height <= 16384;
 }
 
 // `stages` is null unless -v asked for the stage timings.

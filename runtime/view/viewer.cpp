@@ -330,7 +330,8 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         s.startup = stages;
         s.verbose = stages != nullptr;
         if (!s.renderer) {
-            std::cerr << "orrery: error: " << error << "\n";
+            // As `orrery render` says it: the blob is what cannot be drawn.
+            std::cerr << path << ": error: " << error << "\n";
             status = 1;
         } else {
             s.home = scene_camera_pose(*s.blob->scene->camera());
