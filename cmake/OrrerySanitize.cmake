@@ -16,6 +16,10 @@ if(ORRERY_SANITIZE)
     add_link_options(${_flags})
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
         add_link_options(-static-libasan -static-libubsan)
+        # GCC 12's -Wmaybe-uninitialized sees the sanitizers' instrumentation, not our code
+        # (inside <regex>'s std::function, for one: an error with -Werror). The normal build
+        # keeps the warning, as an error.
+        add_compile_options(-Wno-maybe-uninitialized)
     endif()
     # A report ends the process with a failing status (23, no status of ours) and is written to
     # sanitizer-reports/ in the build tree, one file per process: many tests run orreryc, orrery
