@@ -4,12 +4,16 @@ include(GoogleTest)
 # The course material beside the project; tests that need it skip when it is absent.
 get_filename_component(ORRERY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
-# Every test's environment: Mesa's EGL (below), and in a sanitizer build the sanitizers' options
-# (cmake/OrrerySanitize.cmake).
 set(ORRERY_TEST_ENVIRONMENT
     "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json"
-    "MESA_SHADER_CACHE_DISABLE=true"
-    ${ORRERY_SANITIZER_TEST_ENVIRONMENT})
+    "MESA_SHADER_CACHE_DISABLE=true")
+# The tests that draw with Mesa's llvmpipe, in their own process or in `orrery` they start:
+# labelled gl. Under ASan, tools/test runs them without leak reports (only those): llvmpipe
+# leaks a few blocks at exit from a driver module already unloaded, so their stacks end in
+# "<unknown module>" and no suppression can name them.
+set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
+    course_scenes_test extensions_render_test fidelity_test quantize_test render_test
+    student_project_test viewer_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -23,9 +27,13 @@ function(orrery_test name)
         ORRERY_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     # Pixel tests must see Mesa's llvmpipe even on a machine with a GPU: its frames are
     # byte-for-byte repeatable, which the golden comparisons rely on.
+    set(labels unit)
+    if(name IN_LIST ORRERY_GL_TESTS)
+        set(labels gl)
+    endif()
     gtest_discover_tests(${name}
         TEST_PREFIX "${name}."
-        PROPERTIES ENVIRONMENT
+        PROPERTIES LABELS "${labels}" ENVIRONMENT
         "${ORRERY_TEST_ENVIRONMENT}"
         DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -74,6 +82,7 @@ add_test(NAME conformance_2022_23
 set_tests_properties(conformance_2022_23 PROPERTIES
     SKIP_RETURN_CODE 77
     TIMEOUT 600
+    LABELS gl
     ENVIRONMENT "${ORRERY_TEST_ENVIRONMENT}")
 
 # The installed CMake package: this build tree installed into a scratch prefix, then
@@ -82,8 +91,7 @@ set_tests_properties(conformance_2022_23 PROPERTIES
 add_test(NAME cmake_package_example
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package_test.sh ${CMAKE_BINARY_DIR}
             ${CMAKE_COMMAND})
-set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180
-    ENVIRONMENT "${ORRERY_SANITIZER_TEST_ENVIRONMENT}")
+set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180)
 
 # The runtime's dependency rule, checked on the binary itself.
 add_test(NAME runtime_links_no_compiler_code
