@@ -4,6 +4,17 @@ include(GoogleTest)
 # The course material beside the project; tests that need it skip when it is absent.
 get_filename_component(ORRERY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
+set(ORRERY_TEST_ENVIRONMENT
+    "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json"
+    "MESA_SHADER_CACHE_DISABLE=true")
+# The tests that draw with Mesa's llvmpipe, in their own process or in `orrery` they start:
+# labelled gl. Under ASan, tools/test runs them without leak reports (only those): llvmpipe
+# leaks a few blocks at exit from a driver module already unloaded, so their stacks end in
+# "<unknown module>" and no suppression can name them.
+set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
+    course_scenes_test extensions_render_test fidelity_test quantize_test render_test
+    student_project_test viewer_test)
+
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
     target_link_libraries(${name} PRIVATE orrery_compiler orrery_runtime orrery_animation GTest::gtest_main
@@ -16,10 +27,14 @@ function(orrery_test name)
         ORRERY_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     # Pixel tests must see Mesa's llvmpipe even on a machine with a GPU: its frames are
     # byte-for-byte repeatable, which the golden comparisons rely on.
+    set(labels unit)
+    if(name IN_LIST ORRERY_GL_TESTS)
+        set(labels gl)
+    endif()
     gtest_discover_tests(${name}
         TEST_PREFIX "${name}."
-        PROPERTIES ENVIRONMENT
-        "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true"
+        PROPERTIES LABELS "${labels}" ENVIRONMENT
+        "${ORRERY_TEST_ENVIRONMENT}"
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -70,7 +85,8 @@ add_test(NAME conformance_2022_23
 set_tests_properties(conformance_2022_23 PROPERTIES
     SKIP_RETURN_CODE 77
     TIMEOUT 600
-    ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json;MESA_SHADER_CACHE_DISABLE=true")
+    LABELS gl
+    ENVIRONMENT "${ORRERY_TEST_ENVIRONMENT}")
 
 # The installed CMake package: this build tree installed into a scratch prefix, then
 # tests/cmake_example built against it (find_package(Orrery), orrery_add_scene()) and rebuilt
