@@ -15,6 +15,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(ORRERY_WERROR "Treat warnings in Orrery's own code as errors" OFF)
 option(ORRERY_BUILD_TESTS "Build the test suite" ON)
 option(ORRERY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(ORRERY_FUZZ "Build the libFuzzer targets (clang; tools/fuzz, docs/fuzzing.md)" OFF)
+if(ORRERY_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "ORRERY_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
+    endif()
+    # Everything is instrumented for coverage and checked; fuzz/ links libFuzzer itself.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 # Warnings for our own targets only; third-party headers come in as SYSTEM.
 add_library(orrery_warnings INTERFACE)
@@ -67,6 +77,9 @@ add_subdirectory(tools)
 
 if(ORRERY_BUILD_TESTS)
     enable_testing()
+endif()
+add_subdirectory(fuzz)
+if(ORRERY_BUILD_TESTS)
     find_package(GTest REQUIRED)
     add_subdirectory(tests)
 endif()

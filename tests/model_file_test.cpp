@@ -258,6 +258,20 @@ TEST(ModelFileError, IndexPastVertexCount) {
     EXPECT_NE(r.error.find("needs 3 vertex indices"), std::string::npos) << r.error;
 }
 
+TEST(ModelFileError, CountsFarPastTheFileAreFoundShortWithoutAllocatingThem) {
+    // tests/fuzz/regressions/model3d/huge_vertex_count_short_file.3d: a 40-byte file claiming
+    // 40 million vertices (or triangles) once made arrays of that size before reading a line;
+    // now they grow as lines are read, and the file is found short at its end, as any other.
+    ParseResult r = parse("3d 1\nvertices 40000000\n" + std::string(kVertex));
+    EXPECT_FALSE(r.mesh);
+    EXPECT_EQ(r.line, 3);
+    EXPECT_NE(r.error.find("ends before all 40000000 vertices"), std::string::npos) << r.error;
+    r = parse("3d 1\nvertices 1\n" + std::string(kVertex) + "triangles 200000000\n0 0 0\n");
+    EXPECT_FALSE(r.mesh);
+    EXPECT_EQ(r.line, 5);
+    EXPECT_NE(r.error.find("ends before all 200000000 triangles"), std::string::npos) << r.error;
+}
+
 TEST(ModelFileError, TruncatedFile) {
     // Two of three vertices: the error names the last line there is.
     ParseResult r = parse("3d 1\nvertices 3\n" + std::string(kVertex) + kVertex);

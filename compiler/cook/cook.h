@@ -80,6 +80,10 @@ struct CookedAppearance {
 // sets `error`.
 CookedTexture cook_texture(const std::string& path, std::string& error);
 
+// cook_texture on an image file's bytes already in memory (the image fuzzer, fuzz/): the same
+// decoder, size check and mip chain.
+CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::string& error);
+
 // Builds the next level down of a mip chain: a 2×2 box filter (odd edges fold into the last
 // texel), as glGenerateMipmap would.
 MipLevel downsample(const MipLevel& level);

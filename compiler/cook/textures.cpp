@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 namespace orrery {
 namespace {
@@ -36,12 +37,12 @@ MipLevel downsample(const MipLevel& level) {
     return out;
 }
 
-CookedTexture cook_texture(const std::string& path, std::string& error) {
+namespace {
+
+// What cook_texture and cook_texture_from_memory share once stb_image has decoded (or failed
+// to decode) an image: the size check and the mip chain. Frees `pixels`.
+CookedTexture cook_decoded(stbi_uc* pixels, int width, int height, std::string& error) {
     CookedTexture texture;
-    int width = 0, height = 0, channels = 0;
-    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
-    stbi_set_flip_vertically_on_load_thread(1);
-    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
     if (!pixels) {
         error = std::string("cannot decode the image: ") + stbi_failure_reason();
         return texture;
@@ -61,6 +62,28 @@ CookedTexture cook_texture(const std::string& path, std::string& error) {
     while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
         texture.levels.push_back(downsample(texture.levels.back()));
     return texture;
+}
+
+} // namespace
+
+CookedTexture cook_texture(const std::string& path, std::string& error) {
+    int width = 0, height = 0, channels = 0;
+    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
+    stbi_set_flip_vertically_on_load_thread(1);
+    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
+    return cook_decoded(pixels, width, height, error);
+}
+
+CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::string& error) {
+    if (size > size_t(std::numeric_limits<int>::max())) {
+        error = "cannot decode the image: larger than 2 GiB";
+        return {};
+    }
+    int width = 0, height = 0, channels = 0;
+    stbi_set_flip_vertically_on_load_thread(1);
+    stbi_uc* pixels =
+        stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);
+    return cook_decoded(pixels, width, height, error);
 }
 
 } // namespace orrery

@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -114,9 +115,17 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
         return fail("expected 'vertices N'");
     if (vertex_count > kMaxCount) return fail("too many vertices");
 
+    // The arrays grow as lines are read, reserved only as far as the rest of the text could
+    // fill them (a vertex line is at least 15 bytes, a triangle line at least 5): a 40-byte file
+    // claiming 40 million vertices (found by fuzz/model3d_fuzzer.cpp) made 1.3 GB and took
+    // seconds before it was found short.
+    const auto lines_left = [&](uint64_t min_bytes) {
+        return uint64_t(cursor.end - cursor.p) / min_bytes + 1;
+    };
     Mesh mesh;
-    mesh.vertices.resize(vertex_count);
-    for (Vertex& v : mesh.vertices) {
+    mesh.vertices.reserve(std::min(vertex_count, lines_left(15)));
+    for (uint64_t i = 0; i < vertex_count; ++i) {
+        Vertex& v = mesh.vertices.emplace_back();
         float f[8];
         if (!cursor.next(begin, stop))
             return fail("the file ends before all " + std::to_string(vertex_count) +
@@ -137,7 +146,7 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
     if (!cursor.next(begin, stop) || !read_count(begin, stop, "triangles", triangle_count))
         return fail("expected 'triangles N'");
     if (triangle_count > kMaxCount) return fail("too many triangles");
-    mesh.indices.resize(triangle_count * 3);
+    mesh.indices.reserve(std::min(triangle_count, lines_left(5)) * 3);
     for (uint64_t t = 0; t < triangle_count; ++t) {
         if (!cursor.next(begin, stop))
             return fail("the file ends before all " + std::to_string(triangle_count) +
@@ -151,9 +160,9 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
         if (a >= vertex_count || b >= vertex_count || c >= vertex_count)
             return fail("a triangle refers to a vertex past the " + std::to_string(vertex_count) +
                         " given");
-        mesh.indices[t * 3] = static_cast<uint32_t>(a);
-        mesh.indices[t * 3 + 1] = static_cast<uint32_t>(b);
-        mesh.indices[t * 3 + 2] = static_cast<uint32_t>(c);
+        mesh.indices.push_back(static_cast<uint32_t>(a));
+        mesh.indices.push_back(static_cast<uint32_t>(b));
+        mesh.indices.push_back(static_cast<uint32_t>(c));
     }
     if (cursor.next(begin, stop)) return fail("unexpected text after the last triangle");
     return mesh;

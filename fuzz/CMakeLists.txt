@@ -1,0 +1,33 @@
+# Fuzz targets (docs/fuzzing.md): one LLVMFuzzerTestOneInput per file, <target>_fuzzer.cpp.
+#
+# ORRERY_FUZZ=ON (clang; tools/fuzz): each is linked with libFuzzer as bin/<target>_fuzzer,
+# every library instrumented by the root CMakeLists.txt (-fsanitize=fuzzer-no-link,address,
+# undefined). Otherwise (the normal build, gcc): each is linked with replay_main.cpp as
+# bin/<target>_replay, and ctest replays tests/fuzz/corpus/<target>/ and
+# tests/fuzz/regressions/<target>/ through it.
+set(ORRERY_FUZZ_DATA ${PROJECT_SOURCE_DIR}/tests/fuzz)
+
+function(orrery_fuzz_target name)
+    if(ORRERY_FUZZ)
+        add_executable(${name}_fuzzer ${name}_fuzzer.cpp)
+        target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+        set(_exe ${name}_fuzzer)
+    else()
+        add_executable(${name}_replay ${name}_fuzzer.cpp replay_main.cpp)
+        set(_exe ${name}_replay)
+        if(ORRERY_BUILD_TESTS)
+            add_test(NAME fuzz_replay.${name}
+                     COMMAND ${name}_replay ${ORRERY_FUZZ_DATA}/corpus/${name}
+                             ${ORRERY_FUZZ_DATA}/regressions/${name})
+        endif()
+    endif()
+    target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${_exe} PRIVATE ${ARGN} orrery_warnings)
+endfunction()
+
+orrery_fuzz_target(xml orrery_compiler)
+orrery_fuzz_target(model3d orrery_compiler)
+orrery_fuzz_target(patch orrery_compiler)
+orrery_fuzz_target(course_name orrery_compiler)
+orrery_fuzz_target(image orrery_compiler orrery_stb_image)
+orrery_fuzz_target(blob orrery_runtime)

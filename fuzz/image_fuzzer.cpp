@@ -1,0 +1,25 @@
+// Fuzz target `image`: an image file's bytes decoded as the cook stage decodes a <texture>
+// (cook_texture_from_memory: stb_image's JPEG, PNG, BMP and TGA, the size check, the mip
+// chain).
+#include "fuzz_input.h"
+
+#include "cook/cook.h"
+
+#include <stb_image.h>
+
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    // The harness's own bound, not the compiler's: an image of more than 2^22 pixels (a
+    // 2048×2048 texture) is legal up to 16384² but takes a second or more to decode and mip
+    // under the sanitizers, and one that size says nothing a smaller one does not.
+    if (size > (size_t(1) << 24)) return 0;
+    int width = 0, height = 0, channels = 0;
+    if (stbi_info_from_memory(data, static_cast<int>(size), &width, &height, &channels) &&
+        uint64_t(width) * uint64_t(height) > (uint64_t(1) << 22))
+        return 0;
+    std::string error;
+    const orrery::CookedTexture texture = orrery::cook_texture_from_memory(data, size, error);
+    if (texture.levels.empty() == error.empty()) __builtin_trap(); // one or the other
+    return 0;
+}

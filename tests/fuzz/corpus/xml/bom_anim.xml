@@ -1,0 +1,2 @@
+﻿<world>
+<!-- c --><group><transform><rotate time="2" x="0" y="1" z="0"/><translate time="3" align="true"><point x="0" y="0" z="0"/><point x="1" y="0" z="0"/><point x="1" y="0" z="1"/><point x="0" y="0" z="1"/></translate></transform></group><![CDATA[</world>]]></world>

@@ -1,0 +1,7 @@
+<world>
+    <group>
+        <models>
+            <model file="x.3d" />
+        </models>
+    </group>
+</world>

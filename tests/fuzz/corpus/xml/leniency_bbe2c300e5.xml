@@ -1,0 +1,3 @@
+<world><group><models>
+    <model file="a.3d">
+</models></group></world>

@@ -1,0 +1,1 @@
+<world><group><models><model file="a.3d" r="" g="" b="" /></models></group></world>

@@ -1,0 +1,1 @@
+<scene><group><translate X="1"/><model file="a.3d"/></group></scene>

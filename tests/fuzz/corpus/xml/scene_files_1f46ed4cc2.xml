@@ -1,0 +1,3 @@
+<world><group><models>
+<model file="models\tri.3d" />
+</models></group></world>

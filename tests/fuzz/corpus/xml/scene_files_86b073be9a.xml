@@ -1,0 +1,2 @@
+<world><group><models><model file="tri.3d" /></models></group>
+<group><models><model file="tri.3d" /></models></group></world>

@@ -1,0 +1,7 @@
+<world>
+    <window width="abc" />
+    <group>
+        <transform><rotate x="1" /></transform>
+        <models><model /></models>
+    </group>
+</world>

@@ -1,0 +1,9 @@
+<world>
+    <group>
+        <models>
+            <model file="ok.3d" />
+            <model />
+            <model file="" />
+        </models>
+    </group>
+</world>

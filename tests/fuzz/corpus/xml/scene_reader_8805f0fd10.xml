@@ -1,0 +1,1 @@
+<world><group><transform><scale x="2" /></transform></group></world>

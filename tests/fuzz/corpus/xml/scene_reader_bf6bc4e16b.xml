@@ -1,0 +1,1 @@
+<world><camera><position y="5" /><up x="1" /></camera></world>

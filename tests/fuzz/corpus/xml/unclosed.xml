@@ -1,0 +1,1 @@
+<world><camera><position x="1" y="2"
