@@ -4,6 +4,7 @@
 #include "fuzz_input.h"
 
 #include "cook/cook.h"
+#include "cook/stb_image_guard.h"
 
 #include <stb_image.h>
 
@@ -14,8 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // 2048×2048 texture) is legal up to 16384² but takes a second or more to decode and mip
     // under the sanitizers, and one that size says nothing a smaller one does not.
     if (size > (size_t(1) << 24)) return 0;
+    const char* reason = nullptr;
     int width = 0, height = 0, channels = 0;
-    if (stbi_info_from_memory(data, static_cast<int>(size), &width, &height, &channels) &&
+    if (orrery::stb_image_can_read(data, size, reason) && // else stbi_info would overrun too
+        stbi_info_from_memory(data, static_cast<int>(size), &width, &height, &channels) &&
         uint64_t(width) * uint64_t(height) > (uint64_t(1) << 22))
         return 0;
     std::string error;

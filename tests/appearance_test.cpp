@@ -6,6 +6,8 @@
 
 #include "blob/blob.h"
 #include "compile.h"
+#include "cook/cook.h"
+#include "cook/stb_image_guard.h"
 #include "headless/headless.h"
 #include "test_util.h"
 
@@ -21,7 +23,9 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -365,6 +369,36 @@ TEST(AppearTextures, MissingAndUndecodableAreErrorsAtTheTextureLine) {
     EXPECT_NE(errors[1].message.find("x.png"), std::string::npos) << errors[1].message;
     EXPECT_NE(errors[1].message.find("decode"), std::string::npos) << errors[1].message;
     EXPECT_EQ(errors[0].file, dir + "/scene.xml");
+}
+
+TEST(AppearTextures, JpegHuffmanTableOfMoreThan256CodesIsRefusedBeforeDecoding) {
+    // tests/fuzz/regressions/image/jpeg_dht_more_than_256_codes.jpg: stb_image v2.27 stored
+    // the table's code sizes past its 257-entry array (fuzz/image_fuzzer.cpp, UBSan). The cook
+    // stage refuses it first (cook/stb_image_guard.h), as a texture and as a skybox.
+    std::ifstream in(std::string(ORRERY_SOURCE_DIR) +
+                         "/tests/fuzz/regressions/image/jpeg_dht_more_than_256_codes.jpg",
+                     std::ios::binary);
+    const std::string jpeg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_FALSE(jpeg.empty());
+    const char* reason = nullptr;
+    EXPECT_FALSE(
+        stb_image_can_read(reinterpret_cast<const uint8_t*>(jpeg.data()), jpeg.size(), reason));
+    const std::string dir = scene_dir("bad_jpeg");
+    write_text(dir + "/bad.jpg", jpeg);
+    for (const char* element : {"<group><models><model file=\"plane_1_1.3d\">"
+                                "<texture file=\"bad.jpg\"/></model></models></group>",
+                                "<skybox file=\"bad.jpg\"/>"}) {
+        std::unique_ptr<Compiled> c =
+            compile_in(dir, std::string("<world>\n") + element + "\n</world>\n");
+        EXPECT_TRUE(c->result.blob.empty()) << element;
+        EXPECT_NE(c->diagnostics.to_string().find("more than 256 codes"), std::string::npos)
+            << c->diagnostics.to_string();
+    }
+    // A good JPEG still decodes.
+    std::string error;
+    const std::string good_path =
+        std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/corpus/image/rgb8x6.jpg";
+    EXPECT_EQ(cook_texture(good_path, error).levels.size(), 4u) << error;
 }
 
 // ---- materials, batches, lights -------------------------------------------------------------

@@ -1433,5 +1433,20 @@ TEST(BuiltBlob, VersionThreeInTheNewLayoutIsRefused) {
               "this orreryc");
 }
 
+TEST(BlobVerify, FilesOf8To11BytesAreRefusedWithoutReadingPastTheirEnd) {
+    // tests/fuzz/regressions/blob/short_8_bytes.orb: view_blob looked for the size-prefixed
+    // identifier at bytes 8..11 of an 8-byte file (AddressSanitizer: heap-buffer-overflow).
+    // Each buffer here is exactly its size (malloc's storage is 16-byte aligned), so an
+    // AddressSanitizer build sees any read past it.
+    const char* id = fb::SceneIdentifier();
+    for (size_t n = 8; n < 12; ++n) {
+        std::vector<uint8_t> bytes(n, 0);
+        bytes[0] = 0xc9;
+        EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
+        std::memcpy(bytes.data() + 4, id, 4); // an unprefixed (older) layout's identifier
+        EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
+    }
+}
+
 } // namespace
 } // namespace orrery

@@ -2,6 +2,8 @@
 // resampled (an equirectangular panorama) or cut (a cube cross) into six, then a mip chain for
 // each face.
 #include "cook/cook.h"
+#include "cook/stb_image_guard.h"
+#include "resolve/file_search.h"
 
 #include <stb_image.h>
 
@@ -10,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace orrery {
@@ -21,9 +24,23 @@ const char* const kFaceNames[6] = {"right", "left", "top", "bottom", "front", "b
 // Decodes an image with its rows top first, as the file stores them: a cube face's t = 0 row is
 // its top, so faces are not flipped the way textures are.
 bool decode_top_first(const std::string& path, MipLevel& image, std::string& error) {
+    // Read whole and checked (stb_image_guard.h) before stb_image sees the bytes.
+    std::string bytes;
+    if (!read_whole_file(path, bytes)) {
+        error = "cannot decode the image: can't fopen"; // what stbi_load said
+        return false;
+    }
+    const char* reason = nullptr;
+    if (bytes.size() > size_t(std::numeric_limits<int>::max()) ||
+        !stb_image_can_read(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), reason)) {
+        error = std::string("cannot decode the image: ") + (reason ? reason : "larger than 2 GiB");
+        return false;
+    }
     int width = 0, height = 0, channels = 0;
     stbi_set_flip_vertically_on_load_thread(0);
-    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
+    stbi_uc* pixels =
+        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                              static_cast<int>(bytes.size()), &width, &height, &channels, 4);
     if (!pixels) {
         error = std::string("cannot decode the image: ") + stbi_failure_reason();
         return false;

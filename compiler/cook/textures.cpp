@@ -1,4 +1,6 @@
 #include "cook/cook.h"
+#include "cook/stb_image_guard.h"
+#include "resolve/file_search.h"
 
 #include <stb_image.h>
 
@@ -67,11 +69,15 @@ CookedTexture cook_decoded(stbi_uc* pixels, int width, int height, std::string& 
 } // namespace
 
 CookedTexture cook_texture(const std::string& path, std::string& error) {
-    int width = 0, height = 0, channels = 0;
-    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
-    stbi_set_flip_vertically_on_load_thread(1);
-    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
-    return cook_decoded(pixels, width, height, error);
+    // Read whole, so that the bytes can be checked (stb_image_guard.h) before stb_image sees
+    // them.
+    std::string bytes;
+    if (!read_whole_file(path, bytes)) {
+        error = "cannot decode the image: can't fopen"; // what stbi_load said
+        return {};
+    }
+    return cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(),
+                                    error);
 }
 
 CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::string& error) {
@@ -79,7 +85,13 @@ CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::s
         error = "cannot decode the image: larger than 2 GiB";
         return {};
     }
+    const char* reason = nullptr;
+    if (!stb_image_can_read(bytes, size, reason)) {
+        error = std::string("cannot decode the image: ") + reason;
+        return {};
+    }
     int width = 0, height = 0, channels = 0;
+    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
     stbi_set_flip_vertically_on_load_thread(1);
     stbi_uc* pixels =
         stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);

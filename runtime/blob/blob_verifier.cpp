@@ -457,7 +457,10 @@ std::string place_sections(const uint8_t* data, uint64_t size, BlobView& v) {
 
 std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string& error) {
     const char* id = fb::SceneIdentifier();
-    if (size >= 8 && !flatbuffers::BufferHasIdentifier(data, id, true) &&
+    // The size-prefixed identifier lies at bytes 8..11, the unprefixed one at 4..7: an 8- to
+    // 11-byte file has only the second to look at (reading the first read past the end;
+    // fuzz/blob_fuzzer.cpp, tests/fuzz/regressions/blob/).
+    if (size >= 8 && (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true)) &&
         flatbuffers::BufferHasIdentifier(data, id, false)) {
         error = old_layout(data, size);
         return std::nullopt;
