@@ -19,6 +19,8 @@ function(orrery_fuzz_target name)
             add_test(NAME fuzz_replay.${name}
                      COMMAND ${name}_replay ${ORRERY_FUZZ_DATA}/corpus/${name}
                              ${ORRERY_FUZZ_DATA}/regressions/${name})
+            # A hang is a failure too (the whole replay takes well under a second).
+            set_tests_properties(fuzz_replay.${name} PROPERTIES TIMEOUT 120)
         endif()
     endif()
     target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
