@@ -372,27 +372,32 @@ TEST(AppearTextures, MissingAndUndecodableAreErrorsAtTheTextureLine) {
 }
 
 TEST(AppearTextures, JpegHuffmanTableOfMoreThan256CodesIsRefusedBeforeDecoding) {
-    // tests/fuzz/regressions/image/jpeg_dht_more_than_256_codes.jpg: stb_image v2.27 stored
-    // the table's code sizes past its 257-entry array (fuzz/image_fuzzer.cpp, UBSan). The cook
-    // stage refuses it first (cook/stb_image_guard.h), as a texture and as a skybox.
-    std::ifstream in(std::string(ORRERY_SOURCE_DIR) +
-                         "/tests/fuzz/regressions/image/jpeg_dht_more_than_256_codes.jpg",
-                     std::ios::binary);
-    const std::string jpeg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    ASSERT_FALSE(jpeg.empty());
-    const char* reason = nullptr;
-    EXPECT_FALSE(
-        stb_image_can_read(reinterpret_cast<const uint8_t*>(jpeg.data()), jpeg.size(), reason));
-    const std::string dir = scene_dir("bad_jpeg");
-    write_text(dir + "/bad.jpg", jpeg);
-    for (const char* element : {"<group><models><model file=\"plane_1_1.3d\">"
-                                "<texture file=\"bad.jpg\"/></model></models></group>",
-                                "<skybox file=\"bad.jpg\"/>"}) {
-        std::unique_ptr<Compiled> c =
-            compile_in(dir, std::string("<world>\n") + element + "\n</world>\n");
-        EXPECT_TRUE(c->result.blob.empty()) << element;
-        EXPECT_NE(c->diagnostics.to_string().find("more than 256 codes"), std::string::npos)
-            << c->diagnostics.to_string();
+    // tests/fuzz/regressions/image/jpeg_dht_*.jpg: stb_image v2.27 stored the table's code
+    // sizes past its 257-entry array (fuzz/image_fuzzer.cpp, UBSan); the second has fill bytes
+    // before its SOI marker, which stb_image passes over. The cook stage refuses both first
+    // (cook/stb_image_guard.h), as a texture and as a skybox.
+    for (const char* name :
+         {"jpeg_dht_more_than_256_codes.jpg", "jpeg_dht_after_fill_bytes_before_soi.jpg"}) {
+        std::ifstream in(std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/regressions/image/" + name,
+                         std::ios::binary);
+        const std::string jpeg{std::istreambuf_iterator<char>(in),
+                               std::istreambuf_iterator<char>()};
+        ASSERT_FALSE(jpeg.empty()) << name;
+        const char* reason = nullptr;
+        EXPECT_FALSE(
+            stb_image_can_read(reinterpret_cast<const uint8_t*>(jpeg.data()), jpeg.size(), reason))
+            << name;
+        const std::string dir = scene_dir("bad_jpeg");
+        write_text(dir + "/bad.jpg", jpeg);
+        for (const char* element : {"<group><models><model file=\"plane_1_1.3d\">"
+                                    "<texture file=\"bad.jpg\"/></model></models></group>",
+                                    "<skybox file=\"bad.jpg\"/>"}) {
+            std::unique_ptr<Compiled> c =
+                compile_in(dir, std::string("<world>\n") + element + "\n</world>\n");
+            EXPECT_TRUE(c->result.blob.empty()) << name << " " << element;
+            EXPECT_NE(c->diagnostics.to_string().find("more than 256 codes"), std::string::npos)
+                << name << ": " << c->diagnostics.to_string();
+        }
     }
     // A good JPEG still decodes.
     std::string error;
