@@ -33,3 +33,13 @@ orrery_fuzz_target(patch orrery_compiler)
 orrery_fuzz_target(course_name orrery_compiler)
 orrery_fuzz_target(image orrery_compiler orrery_stb_image)
 orrery_fuzz_target(blob orrery_runtime)
+
+# Open (docs/fuzzing.md, "Open"): stb_image v2.27's JPEG decoder shifts by 33 on corrupt
+# entropy-coded data (stbi__grow_buffer_unsafe, code_bits below 0: tests/fuzz/open/image/).
+# Not a memory error, and not ours to fix short of a newer stb_image; in the fuzz build only,
+# its shifts go unchecked so that the image target can get past it to find anything else.
+if(ORRERY_FUZZ)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/compiler/cook/stb_image_impl.cpp
+        DIRECTORY ${PROJECT_SOURCE_DIR}/compiler
+        PROPERTIES COMPILE_OPTIONS -fno-sanitize=shift)
+endif()

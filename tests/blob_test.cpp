@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iterator>
 #include <random>
@@ -1446,6 +1447,19 @@ TEST(BlobVerify, FilesOf8To11BytesAreRefusedWithoutReadingPastTheirEnd) {
         std::memcpy(bytes.data() + 4, id, 4); // an unprefixed (older) layout's identifier
         EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
     }
+}
+
+TEST(BlobVerify, MisalignedTableOfStructsIsRefused) {
+    // tests/fuzz/regressions/blob/texture_levels_misaligned.orb: its texture level table
+    // starts 4 bytes past an 8-byte boundary, which the FlatBuffers Verifier does not check
+    // for a vector's elements; reading it was undefined behaviour (blob_fuzzer, UBSan).
+    std::ifstream in(std::string(ORRERY_SOURCE_DIR) +
+                         "/tests/fuzz/regressions/blob/texture_levels_misaligned.orb",
+                     std::ios::binary);
+    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                     std::istreambuf_iterator<char>()};
+    ASSERT_FALSE(bytes.empty());
+    EXPECT_NE(verify(bytes).find("misaligned"), std::string::npos) << verify(bytes);
 }
 
 } // namespace

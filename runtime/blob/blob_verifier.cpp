@@ -332,6 +332,29 @@ std::string verify_level(const fb::TextureLevel& l, fb::TextureFormat format,
     return {};
 }
 
+// A vector of structs must start where its elements may be read: the FlatBuffers Verifier
+// checks a vector's length field (4 bytes) for alignment, not its elements, and TextureLevel,
+// for one, holds 8-byte fields (blob_fuzzer found a texture level table at an address 4 past
+// an 8-byte boundary: UBSan, misaligned reference). An empty vector has no element to read.
+template <typename T> bool elements_aligned(const flatbuffers::Vector<const T*>* vector) {
+    return !vector || vector->size() == 0 ||
+           reinterpret_cast<uintptr_t>(vector->Data()) % alignof(T) == 0;
+}
+
+std::string verify_struct_alignment(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    const fb::Skybox* sky = s.skybox();
+    if (!elements_aligned(s.meshes()) || !elements_aligned(s.mesh_chunks()) ||
+        !elements_aligned(s.nodes()) || !elements_aligned(s.materials()) ||
+        !elements_aligned(s.draws()) || !elements_aligned(s.batches()) ||
+        !elements_aligned(s.anim_ops()) || !elements_aligned(s.matrices()) ||
+        !elements_aligned(s.curve_points()) || !elements_aligned(s.lights()) ||
+        !elements_aligned(s.textures()) || !elements_aligned(s.texture_levels()) ||
+        (sky && !elements_aligned(sky->levels())))
+        return "the blob is truncated or corrupted (a table of structs is misaligned)";
+    return {};
+}
+
 // Each texture must be a complete mip chain (what glTextureStorage2D allocates) whose every
 // level lies inside the texel section.
 std::string verify_textures(const BlobView& v) {
@@ -502,8 +525,9 @@ std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string&
     }
     error = place_sections(data, size, v);
     if (!error.empty()) return std::nullopt;
-    for (auto check : {verify_header, verify_meshes, verify_nodes_and_draws, verify_batches,
-                       verify_lights, verify_textures, verify_skybox}) {
+    for (auto check :
+         {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
+          verify_batches, verify_lights, verify_textures, verify_skybox}) {
         error = check(v);
         if (!error.empty()) return std::nullopt;
     }
