@@ -45,7 +45,9 @@ bool decode_top_first(const std::string& path, MipLevel& image, std::string& err
         error = std::string("cannot decode the image: ") + stbi_failure_reason();
         return false;
     }
-    if (width > kMaxImageSize || height > kMaxImageSize) {
+    // stb_image returns pixels for a BMP that says it is 0 pixels wide (image_fuzzer:
+    // the mip chain then read texels of an empty level); such an image has no texel.
+    if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize) {
         stbi_image_free(pixels);
         error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
                 ", larger than the " + std::to_string(kMaxImageSize) + " pixels a side allowed";

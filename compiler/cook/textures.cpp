@@ -49,7 +49,9 @@ CookedTexture cook_decoded(stbi_uc* pixels, int width, int height, std::string& 
         error = std::string("cannot decode the image: ") + stbi_failure_reason();
         return texture;
     }
-    if (width > kMaxTextureSize || height > kMaxTextureSize) {
+    // stb_image returns pixels for a BMP that says it is 0 pixels wide (image_fuzzer:
+    // the mip chain then read texels of an empty level); such an image has no texel.
+    if (width < 1 || height < 1 || width > kMaxTextureSize || height > kMaxTextureSize) {
         stbi_image_free(pixels);
         error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
                 ", larger than the " + std::to_string(kMaxTextureSize) + " pixels a side allowed";
