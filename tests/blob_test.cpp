@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iterator>
 #include <random>
@@ -1640,6 +1641,34 @@ TEST(BuiltBlob, LightsChecked) {
     EXPECT_EQ(built_error(p), "the blob has 9 lights, more than 8");
     p.lights.assign(8, light(fb::LightType::Point, -1, up, 180));
     EXPECT_EQ(built_error(p), "");
+}
+
+TEST(BlobVerify, FilesOf8To11BytesAreRefusedWithoutReadingPastTheirEnd) {
+    // tests/fuzz/regressions/blob/short_8_bytes.orb: view_blob looked for the size-prefixed
+    // identifier at bytes 8..11 of an 8-byte file (AddressSanitizer: heap-buffer-overflow).
+    // Each buffer here is exactly its size (malloc's storage is 16-byte aligned), so an
+    // AddressSanitizer build sees any read past it.
+    const char* id = fb::SceneIdentifier();
+    for (size_t n = 8; n < 12; ++n) {
+        std::vector<uint8_t> bytes(n, 0);
+        bytes[0] = 0xc9;
+        EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
+        std::memcpy(bytes.data() + 4, id, 4); // an unprefixed (older) layout's identifier
+        EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
+    }
+}
+
+TEST(BlobVerify, MisalignedTableOfStructsIsRefused) {
+    // tests/fuzz/regressions/blob/texture_levels_misaligned.orb: its texture level table
+    // starts 4 bytes past an 8-byte boundary, which the FlatBuffers Verifier does not check
+    // for a vector's elements; reading it was undefined behaviour (blob_fuzzer, UBSan).
+    std::ifstream in(std::string(ORRERY_SOURCE_DIR) +
+                         "/tests/fuzz/regressions/blob/texture_levels_misaligned.orb",
+                     std::ios::binary);
+    const std::vector<uint8_t> bytes{std::istreambuf_iterator<char>(in),
+                                     std::istreambuf_iterator<char>()};
+    ASSERT_FALSE(bytes.empty());
+    EXPECT_NE(verify(bytes).find("misaligned"), std::string::npos) << verify(bytes);
 }
 
 } // namespace

@@ -1,10 +1,13 @@
 #include "cook/cook.h"
+#include "cook/stb_image_guard.h"
+#include "resolve/file_search.h"
 
 #include <stb_image.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
+#include <limits>
 
 namespace orrery {
 
@@ -51,15 +54,22 @@ MipLevel downsample(const MipLevel& level) {
     return out;
 }
 
-CookedTexture cook_texture(const std::string& path, std::string& error) {
+namespace {
+
+// What cook_texture and cook_texture_from_memory share once stb_image has decoded (or failed
+// to decode) an image: the size check and the mip chain. Frees `pixels`.
+CookedTexture cook_decoded(stbi_uc* pixels, int width, int height, std::string& error) {
     CookedTexture texture;
-    int width = 0, height = 0, channels = 0;
-    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
-    if (!check_image_bounds(path, error)) return texture;
-    stbi_set_flip_vertically_on_load_thread(1);
-    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
     if (!pixels) {
         error = std::string("cannot decode the image: ") + stbi_failure_reason();
+        return texture;
+    }
+    // stb_image returns pixels for a BMP that says it is 0 pixels wide (image_fuzzer:
+    // the mip chain then read texels of an empty level); such an image has no texel.
+    if (width < 1 || height < 1) {
+        stbi_image_free(pixels);
+        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                ": it has no pixels";
         return texture;
     }
     if (width > kMaxImageSize || height > kMaxImageSize) { // a header stbi_info could not read
@@ -78,6 +88,48 @@ CookedTexture cook_texture(const std::string& path, std::string& error) {
     while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
         texture.levels.push_back(downsample(texture.levels.back()));
     return texture;
+}
+
+} // namespace
+
+CookedTexture cook_texture(const std::string& path, std::string& error) {
+    if (!check_image_bounds(path, error)) return {};
+    // Read whole, so that the bytes can be checked (stb_image_guard.h) before stb_image sees
+    // them.
+    std::string bytes;
+    if (!read_whole_file(path, bytes)) {
+        error = "cannot decode the image: can't fopen"; // what stbi_load said
+        return {};
+    }
+    return cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(),
+                                    error);
+}
+
+CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::string& error) {
+    if (size > size_t(std::numeric_limits<int>::max())) {
+        error = "cannot decode the image: larger than 2 GiB";
+        return {};
+    }
+    const char* reason = nullptr;
+    if (!stb_image_can_read(bytes, size, reason)) {
+        error = std::string("cannot decode the image: ") + reason;
+        return {};
+    }
+    int width = 0, height = 0, channels = 0;
+    // From the header alone, before a pixel is decoded or allocated (check_image_bounds for
+    // bytes that came from no file).
+    if (stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels) &&
+        (width > kMaxImageSize || height > kMaxImageSize)) {
+        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                ", more than the " + std::to_string(kMaxImageSize) +
+                " pixels a side orreryc allows";
+        return {};
+    }
+    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
+    stbi_set_flip_vertically_on_load_thread(1);
+    stbi_uc* pixels =
+        stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);
+    return cook_decoded(pixels, width, height, error);
 }
 
 } // namespace orrery
