@@ -129,7 +129,14 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
               << " " << at_end / 1024 << " KiB ("
               << (double(at_end) / double(after_100) - 1.0) * 100.0 << "%), renderer "
               << (context ? "on a headless EGL context" : "none") << "\n";
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed memory in quarantine (256 MB by default) and its own
+    // bookkeeping beside it: resident memory grows without a leak (65% in the CI's ASan run).
+    // The reloads above still run under it; the normal build checks the memory.
+    std::cout << "(resident memory not checked under AddressSanitizer)\n";
+#else
     EXPECT_LE(double(at_end), double(after_100) * 1.05);
+#endif
 }
 
 } // namespace
