@@ -46,7 +46,6 @@ add_library(orrery_compiler STATIC
     pack/command_list.cpp
     pack/quantize.cpp
     pack/blob_writer.cpp
-    pack/atomic_file.cpp
     cook/textures.cpp
     cook/materials.cpp
     cook/skybox.cpp
@@ -55,7 +54,7 @@ add_library(orrery_compiler STATIC
 target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
-    PUBLIC orrery_glm
+    PUBLIC orrery_glm orrery_atomic_file
     PRIVATE orrery_schema orrery_animation orrery_stb_image tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
             tinyobjloader::tinyobjloader orrery_squish
             orrery_warnings)

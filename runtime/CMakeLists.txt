@@ -26,9 +26,26 @@ target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm
     PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
 
+# orrery_export: `orrery export`, a blob as glTF 2.0 (runtime/export/gltf_export.h). Its own
+# library so that the runtime library does not depend on tinygltf (Debian's libtinygltf-dev,
+# a shared library) or on libsquish, which decodes S3TC textures for it.
+find_package(TinyGLTF REQUIRED)
+add_library(orrery_export STATIC
+    export/gltf_export.cpp
+    export/gltf_transforms.cpp
+    export/gltf_meshes.cpp
+    export/gltf_materials.cpp
+    export/gltf_nodes.cpp
+    export/gltf_animation.cpp)
+target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(orrery_export
+    PUBLIC orrery_runtime
+    PRIVATE TinyGLTF::TinyGLTF orrery_squish orrery_stb_image_write orrery_atomic_file
+            orrery_cli orrery_warnings)
+
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orrery PRIVATE orrery_runtime orrery_cli orrery_warnings)
+target_link_libraries(orrery PRIVATE orrery_runtime orrery_export orrery_cli orrery_warnings)
 
 # Install: the viewer in the Orrery package (Orrery::orrery).
 add_executable(Orrery::orrery ALIAS orrery)

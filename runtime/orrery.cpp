@@ -1,5 +1,6 @@
 // orrery: draws a compiled .orb blob, in a window (`view`) or headless to a PNG (`render`).
 #include "blob/blob.h"
+#include "export/gltf_export.h"
 #include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "info/blob_info.h"
@@ -61,6 +62,35 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
     if (stats)
         std::cout << "draw calls: " << result->draw_calls << "\ntriangles: " << result->triangles
                   << "\n";
+    return orrery::kExitOk;
+}
+
+bool export_path_ok(const std::string& path) {
+    const auto ends_with = [&](const std::string& ext) {
+        return path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+    };
+    return ends_with(".glb") || ends_with(".gltf");
+}
+
+int export_scene(const orrery::BlobView& blob, const std::string& input, const std::string& output,
+                 const orrery::GltfExportOptions& options, bool verbose) {
+    std::string error;
+    std::optional<orrery::GltfExportStats> stats =
+        orrery::write_gltf(blob, input, output, options, error);
+    if (!stats) {
+        std::cerr << error << "\n";
+        return orrery::kExitBadInput;
+    }
+    if (!verbose) return orrery::kExitOk;
+    std::printf("%s: %zu nodes, %zu meshes, %zu materials, %zu textures, %zu lights\n",
+                output.c_str(), stats->nodes, stats->meshes, stats->materials, stats->textures,
+                stats->lights);
+    if (stats->channels > 0)
+        std::printf("animation: %.6g s, %zu channels, %zu keyframes, %u-%u keys per curve segment "
+                    "or spin period, estimated error %.3g (tolerance %.3g)\n",
+                    stats->duration, stats->channels, stats->keyframes, stats->min_samples,
+                    stats->max_samples, stats->max_error, stats->tolerance);
+    for (const std::string& note : stats->notes) std::printf("note: %s\n", note.c_str());
     return orrery::kExitOk;
 }
 
@@ -128,7 +158,32 @@ int main(int argc, char** argv) {
     info->add_option("scene", input, "compiled scene (.orb)")->required();
     info->add_flag("--json", json, "as JSON");
 
+    orrery::GltfExportOptions export_options;
+    CLI::App* export_cmd =
+        app.add_subcommand("export", "write the scene as glTF 2.0 (.glb, or .gltf + .bin)");
+    export_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
+    export_cmd->add_option("-o,--output", output, "scene.glb, or scene.gltf (scene.bin beside it)")
+        ->required();
+    export_cmd
+        ->add_option("--duration", export_options.duration,
+                     "seconds of animation (default: the scene's loop)")
+        ->check(CLI::PositiveNumber);
+    export_cmd
+        ->add_option("--tolerance", export_options.tolerance,
+                     "largest animation error, a fraction of the scene's size (default 0.001)")
+        ->check(CLI::Range(1e-7, 1.0));
+    export_cmd
+        ->add_option("--samples", export_options.samples_per_segment,
+                     "keyframes per curve segment and spin period (default: as the tolerance needs)")
+        ->check(CLI::Range(1, 4096));
+    export_cmd->add_flag("-v,--verbose", verbose, "print what was written and the sampling");
+
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
+    if (*export_cmd && !export_path_ok(output)) {
+        std::cerr << "orrery: error: the output must end in .glb or .gltf, not '" << output
+                  << "'\n";
+        return orrery::kExitBadUsage;
+    }
 
     orrery::RenderRequest request;
     request.axes = axes;
@@ -171,6 +226,7 @@ int main(int argc, char** argv) {
                            : orrery::describe_blob_text(*blob->scene, blob->file.size()));
         return orrery::kExitOk;
     }
+    if (*export_cmd) return export_scene(blob->view, input, output, export_options, verbose);
     if (*bench) {
         bench_request.width = request.width;
         bench_request.height = request.height;

@@ -11,6 +11,8 @@
 #include "geometry/primitives.h"
 #include "ir/scene.h"
 
+#include "atomic_file.h"
+
 #include <glm/vec4.hpp>
 
 #include <cstdint>
@@ -187,12 +189,5 @@ CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<Me
 // would pass what GL's draw commands can address. Writes the pending geometry straight into the
 // blob (write_geometry) and points scene.geometry.vertices and indices at it there.
 std::vector<uint8_t> write_blob(CompiledScene& scene, std::string& error);
-
-// Writes to a temporary file beside `path` (PATH.orreryc-tmp-PID-XXXXXX), fsyncs it, renames
-// it over `path` and fsyncs the folder, so readers, and a compile killed at any moment, see the
-// old file or the new one, never half of one. Temporary files left by compiles that were
-// killed (their process is gone) are removed first.
-bool write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes,
-                           std::string& error);
 
 } // namespace orrery

@@ -1,4 +1,4 @@
-#include "pack/compiled_scene.h"
+#include "atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>

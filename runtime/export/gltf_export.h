@@ -1,0 +1,76 @@
+// glTF 2.0 export (`orrery export BLOB -o scene.glb | scene.gltf`): a verified blob as a glTF
+// asset that Blender, three.js and other tools open.
+//
+// Does: meshes (quantised ones decoded to float), materials (fixed-function colours mapped to
+// metallic-roughness, KHR_materials_unlit for scenes without lights, the exact colours in
+// `extras`), textures as PNG (S3TC levels decoded), the node hierarchy as TRS nodes, lights as
+// KHR_lights_punctual, the camera, and the animation sampled into glTF channels within a
+// tolerance of the scene's size (docs/gltf-export.md says how each part maps).
+// Must not: read anything but the verified BlobView; call GL; write a partial file (the output
+// is written whole, through a temporary file, or not at all); depend on the time or the machine
+// (the same blob gives byte-identical output). Linked by the `orrery` program only: the runtime
+// library does not depend on tinygltf.
+#pragma once
+
+#include "blob/blob.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orrery {
+
+struct GltfExportOptions {
+    // Seconds of animation written; 0: the scene's loop (the least common multiple of the
+    // periods when that is at most 10 times the longest, else the longest period).
+    double duration = 0.0;
+    // The largest error the sampled animation may have at any time, as a fraction of the
+    // diagonal of the scene's bounds, measured on the points drawn (each draw's mesh bounds).
+    double tolerance = 1e-3;
+    // Keyframes per Catmull-Rom segment and per spin period; 0: the fewest (a power of two)
+    // that keep the error under `tolerance`.
+    uint32_t samples_per_segment = 0;
+};
+
+struct GltfExportStats {
+    size_t nodes = 0; // glTF nodes
+    size_t meshes = 0;
+    size_t materials = 0;
+    size_t textures = 0;
+    size_t lights = 0;
+    size_t channels = 0;       // animation channels
+    size_t keyframes = 0;      // keyframes over all channels
+    double duration = 0.0;     // seconds of animation written
+    uint32_t min_samples = 0;  // fewest keyframes per Catmull-Rom segment or spin period used
+    uint32_t max_samples = 0;  // most
+    double max_error = 0.0;    // the largest sampling error found (scene units)
+    double tolerance = 0.0;    // the bound it was held to (scene units)
+    std::vector<std::string> notes; // what could not be carried over (a skybox, line models)
+};
+
+enum class GltfContainer {
+    Binary,   // .glb: JSON and buffer in one file
+    Separate  // .gltf + .bin beside it
+};
+
+struct GltfExport {
+    std::vector<uint8_t> json_or_glb; // the .glb, or the .gltf's JSON text
+    std::vector<uint8_t> bin;         // the .bin (Separate only)
+    GltfExportStats stats;
+};
+
+// The glTF asset of `blob`. `bin_name` is the .bin's file name the JSON refers to (Separate).
+// On failure returns nothing and sets `error` (what is wrong, without a path).
+std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOptions& options,
+                                      GltfContainer container, const std::string& bin_name,
+                                      std::string& error);
+
+// export_gltf of the blob read from `input`, written to `path` (.glb, or .gltf with its .bin
+// beside it, each through a temporary file and a rename). Returns the stats, or nothing with
+// `message` set to the whole diagnostic ("INPUT: error: ..." or "PATH: error: ...").
+std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::string& input,
+                                          const std::string& path,
+                                          const GltfExportOptions& options, std::string& message);
+
+} // namespace orrery
