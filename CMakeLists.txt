@@ -40,6 +40,8 @@ find_package(tinyxml2 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# tinygltf (Debian's libtinygltf-dev: a shared library and a CMake config): orrery export only.
+find_package(TinyGLTF REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(PkgConfig REQUIRED)

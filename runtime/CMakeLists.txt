@@ -29,7 +29,6 @@ target_link_libraries(orrery_runtime
 # orrery_export: `orrery export`, a blob as glTF 2.0 (runtime/export/gltf_export.h). Its own
 # library so that the runtime library does not depend on tinygltf (Debian's libtinygltf-dev,
 # a shared library) or on libsquish, which decodes S3TC textures for it.
-find_package(TinyGLTF REQUIRED)
 add_library(orrery_export STATIC
     export/gltf_export.cpp
     export/gltf_transforms.cpp

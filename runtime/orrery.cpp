@@ -67,7 +67,8 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
 
 bool export_path_ok(const std::string& path) {
     const auto ends_with = [&](const std::string& ext) {
-        return path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+        return path.size() > ext.size() &&
+               path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
     };
     return ends_with(".glb") || ends_with(".gltf");
 }
@@ -90,7 +91,8 @@ int export_scene(const orrery::BlobView& blob, const std::string& input, const s
                     "or spin period, estimated error %.3g (tolerance %.3g)\n",
                     stats->duration, stats->channels, stats->keyframes, stats->min_samples,
                     stats->max_samples, stats->max_error, stats->tolerance);
-    for (const std::string& note : stats->notes) std::printf("note: %s\n", note.c_str());
+    for (const std::string& note : stats->notes)
+        std::printf("note: %s\n", note.c_str());
     return orrery::kExitOk;
 }
 
@@ -173,8 +175,9 @@ int main(int argc, char** argv) {
                      "largest animation error, a fraction of the scene's size (default 0.001)")
         ->check(CLI::Range(1e-7, 1.0));
     export_cmd
-        ->add_option("--samples", export_options.samples_per_segment,
-                     "keyframes per curve segment and spin period (default: as the tolerance needs)")
+        ->add_option(
+            "--samples", export_options.samples_per_segment,
+            "keyframes per curve segment and spin period (default: as the tolerance needs)")
         ->check(CLI::Range(1, 4096));
     export_cmd->add_flag("-v,--verbose", verbose, "print what was written and the sampling");
 

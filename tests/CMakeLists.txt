@@ -66,6 +66,10 @@ orrery_test(reload_test)
 orrery_test(texture_compression_test)
 target_link_libraries(texture_compression_test PRIVATE orrery_squish)
 orrery_test(compressed_render_test)
+orrery_test(gltf_export_test)
+target_link_libraries(gltf_export_test PRIVATE orrery_export TinyGLTF::TinyGLTF orrery_squish
+                                               orrery_stb_image_write)
+add_dependencies(gltf_export_test orrery)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)

@@ -78,7 +78,8 @@ double sampling_error(const fb::Scene& scene, const fb::AnimOp& op, uint32_t key
 double frobenius(const glm::dmat4& m) {
     double sum = 0;
     for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) sum += m[c][r] * m[c][r];
+        for (int r = 0; r < 3; ++r)
+            sum += m[c][r] * m[c][r];
     return std::sqrt(sum);
 }
 
@@ -149,7 +150,8 @@ std::vector<OpSampling> choose_samples(const fb::Scene& scene, const std::vector
 // the longest, else the longest.
 double scene_duration(const std::vector<OpSampling>& ops) {
     double longest = 0;
-    for (const OpSampling& s : ops) longest = std::max(longest, double(s.op->period()));
+    for (const OpSampling& s : ops)
+        longest = std::max(longest, double(s.op->period()));
     for (int m = 1; m <= 10; ++m) {
         const double d = longest * m;
         bool all = true;
@@ -184,8 +186,8 @@ int add_times(Builder& b, const std::vector<float>& times) {
     return index;
 }
 
-void add_channel(Builder& b, tinygltf::Animation& animation, int node, const char* path,
-                 int input, const std::vector<float>& values, int type) {
+void add_channel(Builder& b, tinygltf::Animation& animation, int node, const char* path, int input,
+                 const std::vector<float>& values, int type) {
     const int components = type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
     tinygltf::AnimationSampler sampler;
     sampler.input = input;
@@ -210,8 +212,8 @@ void add_op_channels(Builder& b, const fb::Scene& scene, tinygltf::Animation& an
         const Pose p = pose(scene, op, t);
         const glm::dquat q = glm::dot(previous, p.rotation) < 0 ? -p.rotation : p.rotation;
         previous = q;
-        translations.insert(translations.end(),
-                            {float(p.translation.x), float(p.translation.y), float(p.translation.z)});
+        translations.insert(translations.end(), {float(p.translation.x), float(p.translation.y),
+                                                 float(p.translation.z)});
         rotations.insert(rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
     }
     tinygltf::Node& node = b.model.nodes[target.gltf];
@@ -232,7 +234,8 @@ void add_op_channels(Builder& b, const fb::Scene& scene, tinygltf::Animation& an
 double chain_error(const fb::Scene& scene, const std::vector<OpNode>& ops,
                    const std::vector<OpSampling>& sampling) {
     std::vector<double> own(scene.nodes()->size(), 0.0), total(own.size(), 0.0);
-    for (size_t k = 0; k < ops.size(); ++k) own[ops[k].blob_node] += sampling[k].error;
+    for (size_t k = 0; k < ops.size(); ++k)
+        own[ops[k].blob_node] += sampling[k].error;
     double worst = 0;
     for (uint32_t i = 0; i < own.size(); ++i) {
         const int parent = scene.nodes()->Get(i)->parent();

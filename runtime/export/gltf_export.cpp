@@ -30,8 +30,8 @@ std::optional<gltf::Builder> build(const BlobView& blob, const GltfExportOptions
     const fb::Scene& scene = *blob.scene;
     gltf::Builder b;
     b.model.asset.version = "2.0";
-    b.model.asset.generator = "orrery export (from " +
-                              (scene.generator() ? scene.generator()->str() : "orreryc") + ")";
+    b.model.asset.generator =
+        "orrery export (from " + (scene.generator() ? scene.generator()->str() : "orreryc") + ")";
     if (!gltf::add_materials(b, scene, blob, error)) return std::nullopt;
     std::vector<gltf::OpNode> animated;
     if (!gltf::add_nodes(b, scene, blob, animated, stats, error)) return std::nullopt;
@@ -95,8 +95,8 @@ std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOpti
 }
 
 std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::string& input,
-                                          const std::string& path,
-                                          const GltfExportOptions& options, std::string& message) {
+                                          const std::string& path, const GltfExportOptions& options,
+                                          std::string& message) {
     const size_t dot = path.rfind('.');
     const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
     if (ext != ".glb" && ext != ".gltf") {

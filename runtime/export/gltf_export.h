@@ -39,19 +39,19 @@ struct GltfExportStats {
     size_t materials = 0;
     size_t textures = 0;
     size_t lights = 0;
-    size_t channels = 0;       // animation channels
-    size_t keyframes = 0;      // keyframes over all channels
-    double duration = 0.0;     // seconds of animation written
-    uint32_t min_samples = 0;  // fewest keyframes per Catmull-Rom segment or spin period used
-    uint32_t max_samples = 0;  // most
-    double max_error = 0.0;    // the largest sampling error found (scene units)
-    double tolerance = 0.0;    // the bound it was held to (scene units)
+    size_t channels = 0;            // animation channels
+    size_t keyframes = 0;           // keyframes over all channels
+    double duration = 0.0;          // seconds of animation written
+    uint32_t min_samples = 0;       // fewest keyframes per Catmull-Rom segment or spin period used
+    uint32_t max_samples = 0;       // most
+    double max_error = 0.0;         // the largest sampling error found (scene units)
+    double tolerance = 0.0;         // the bound it was held to (scene units)
     std::vector<std::string> notes; // what could not be carried over (a skybox, line models)
 };
 
 enum class GltfContainer {
-    Binary,   // .glb: JSON and buffer in one file
-    Separate  // .gltf + .bin beside it
+    Binary,  // .glb: JSON and buffer in one file
+    Separate // .gltf + .bin beside it
 };
 
 struct GltfExport {
@@ -70,7 +70,7 @@ std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOpti
 // beside it, each through a temporary file and a rename). Returns the stats, or nothing with
 // `message` set to the whole diagnostic ("INPUT: error: ..." or "PATH: error: ...").
 std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::string& input,
-                                          const std::string& path,
-                                          const GltfExportOptions& options, std::string& message);
+                                          const std::string& path, const GltfExportOptions& options,
+                                          std::string& message);
 
 } // namespace orrery

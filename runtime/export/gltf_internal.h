@@ -69,8 +69,8 @@ class MeshTable {
 // What the animation sampler needs of a blob node's glTF nodes.
 struct OpNode {
     uint32_t blob_node = 0;
-    uint32_t op = 0;  // index among the node's ops
-    int gltf = -1;    // the glTF node the op's channels target
+    uint32_t op = 0; // index among the node's ops
+    int gltf = -1;   // the glTF node the op's channels target
 };
 
 // The node hierarchy: every blob node as a chain of TRS nodes (its static matrix, or each of

@@ -84,7 +84,8 @@ bool decode_level(const BlobView& blob, const fb::Texture& texture, const fb::Te
         std::memcpy(bottom_up.data(), texels, bottom_up.size());
     } else if (texture.format() == fb::TextureFormat::BC1 ||
                texture.format() == fb::TextureFormat::BC3) {
-        const int flags = texture.format() == fb::TextureFormat::BC1 ? squish::kDxt1 : squish::kDxt5;
+        const int flags =
+            texture.format() == fb::TextureFormat::BC1 ? squish::kDxt1 : squish::kDxt5;
         squish::DecompressImage(bottom_up.data(), int(w), int(h), texels, flags);
     } else {
         error = "texture of an unknown format";

@@ -59,9 +59,8 @@ FloatMesh quantized_mesh(const BlobView& blob, const fb::Scene& scene, const fb:
     const glm::vec3 step = (hi - lo) / 65535.0f;
     for (uint32_t i = 0; i < mesh.vertex_count(); ++i) {
         const fb::QuantizedVertex& q = blob.quantized_vertices[mesh.base_vertex() + i];
-        const glm::vec3 p = lo + glm::vec3(q.position()->Get(0), q.position()->Get(1),
-                                           q.position()->Get(2)) *
-                                     step;
+        const glm::vec3 p =
+            lo + glm::vec3(q.position()->Get(0), q.position()->Get(1), q.position()->Get(2)) * step;
         push_vertex(out, p, octahedral_normal(q.normal()->Get(0), q.normal()->Get(1)),
                     q.uv()->Get(0) / 65535.0f, q.uv()->Get(1) / 65535.0f);
     }

@@ -169,8 +169,8 @@ tinygltf::Value light_extras(const fb::Light& l) {
     o["diffuse"] = number_array({l.diffuse().x(), l.diffuse().y(), l.diffuse().z()});
     o["specular"] = number_array({l.specular().x(), l.specular().y(), l.specular().z()});
     o["ambient"] = number_array({l.ambient().x(), l.ambient().y(), l.ambient().z()});
-    o["attenuation"] = number_array(
-        {l.constant_attenuation(), l.linear_attenuation(), l.quadratic_attenuation()});
+    o["attenuation"] =
+        number_array({l.constant_attenuation(), l.linear_attenuation(), l.quadratic_attenuation()});
     o["cutoff_degrees"] = tinygltf::Value(double(l.cutoff_degrees()));
     tinygltf::Value::Object extras;
     extras["orrery"] = tinygltf::Value(std::move(o));
@@ -267,7 +267,8 @@ bool add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
     NodeBuilder nb(b, scene);
     std::vector<int> world_of;
     if (!add_blob_nodes(nb, scene, world_of, animated, error)) return false;
-    for (uint32_t i = 0; i < world_of.size(); ++i) mark_world(b.model.nodes[world_of[i]], i);
+    for (uint32_t i = 0; i < world_of.size(); ++i)
+        mark_world(b.model.nodes[world_of[i]], i);
     add_draws(b, nb, scene, blob, world_of);
     add_lights(b, nb, scene, world_of);
     add_camera(b, nb, scene);

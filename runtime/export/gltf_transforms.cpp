@@ -50,8 +50,8 @@ void symmetric_eigen(glm::dmat3 s, glm::dmat3& v, glm::dvec3& e) {
             for (int q = p + 1; q < 3; ++q) {
                 if (s[q][p] == 0.0) continue;
                 const double theta = (s[q][q] - s[p][p]) / (2.0 * s[q][p]);
-                const double t = (theta >= 0 ? 1.0 : -1.0) /
-                                 (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+                const double t =
+                    (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
                 const double c = 1.0 / std::sqrt(t * t + 1.0), sn = t * c;
                 glm::dmat3 j(1.0);
                 j[p][p] = c, j[q][q] = c, j[q][p] = sn, j[p][q] = -sn;
@@ -75,7 +75,8 @@ void svd(const glm::dmat3& a, glm::dmat3& u, glm::dvec3& sigma, glm::dmat3& v) {
     std::array<int, 3> order{0, 1, 2};
     std::sort(order.begin(), order.end(), [&](int x, int y) { return e[x] > e[y]; });
     const glm::dmat3 unsorted = v;
-    for (int i = 0; i < 3; ++i) v[i] = unsorted[order[i]];
+    for (int i = 0; i < 3; ++i)
+        v[i] = unsorted[order[i]];
     if (glm::determinant(v) < 0) v[2] = -v[2];
     const double largest = std::sqrt(std::max(e[order[0]], 0.0));
     int rank = 0;
@@ -99,7 +100,8 @@ bool decompose(const glm::dmat4& m, std::vector<Trs>& out) {
     first.translation = glm::dvec3(m[3]);
     if (orthogonal_columns(a)) {
         glm::dmat3 r;
-        for (int i = 0; i < 3; ++i) first.scale[i] = glm::length(a[i]), r[i] = a[i] / first.scale[i];
+        for (int i = 0; i < 3; ++i)
+            first.scale[i] = glm::length(a[i]), r[i] = a[i] / first.scale[i];
         if (glm::determinant(r) < 0) first.scale.x = -first.scale.x, r[0] = -r[0];
         first.rotation = rotation_of(r);
         out.push_back(first);
@@ -137,7 +139,8 @@ glm::dvec3 to_dvec3(const fb::Vec3& v) {
 
 tinygltf::Value number_array(std::initializer_list<double> values) {
     tinygltf::Value::Array array;
-    for (double v : values) array.emplace_back(v);
+    for (double v : values)
+        array.emplace_back(v);
     return tinygltf::Value(std::move(array));
 }
 

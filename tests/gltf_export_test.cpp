@@ -1,0 +1,682 @@
+// glTF export (issue 11): scenes compiled here (static, animated, lit, textured, quantised,
+// compressed) and the repository's solar system are exported, checked against the glTF
+// validator's offline structural rules (gltf_checks.h), loaded back with tinygltf and compared
+// with the blob: vertices and indices, world matrices at several times against the runtime's
+// own NodeAnimator, materials, decoded texture pixels, lights and the camera.
+#include "anim/node_animator.h"
+#include "blob/blob.h"
+#include "compile.h"
+#include "export/gltf_export.h"
+#include "gltf_checks.h"
+#include "test_util.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <gtest/gtest.h>
+#include <squish.h>
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+using test::tmp_path;
+
+const std::string kTextures = std::string(ORRERY_SOURCE_DIR) + "/textures/";
+
+std::string camera() {
+    return "<camera><position x=\"10\" y=\"8\" z=\"12\"/><lookAt x=\"0\" y=\"0\" z=\"0\"/>"
+           "<up x=\"0\" y=\"1\" z=\"0\"/><projection fov=\"60\" near=\"1\" far=\"100\"/></camera>";
+}
+
+const std::string kStatic = "<world>" + camera() + R"(
+<group>
+  <transform><translate x="1" y="2" z="3"/><rotate angle="30" x="0" y="1" z="0"/><scale x="2" y="1" z="1"/></transform>
+  <models><model file="box_2_3.3d"/></models>
+  <group>
+    <transform><rotate angle="45" x="1" y="0" z="0"/><translate x="0" y="3" z="0"/></transform>
+    <models><model file="sphere_1_10_8.3d"/><model file="cone_1_2_8_3.3d"/></models>
+  </group>
+</group>
+<group><transform><scale x="0" y="1" z="1"/></transform>
+  <group><transform><translate x="4" y="0" z="0"/></transform><models><model file="plane_2_2.3d"/></models></group>
+</group>
+</world>)";
+
+const std::string kAnimated = "<world>" + camera() + R"(
+<group>
+  <transform><rotate time="8" x="0" y="1" z="0"/><translate x="5" y="0" z="0"/></transform>
+  <models><model file="sphere_1_8_6.3d"/></models>
+  <group>
+    <transform><rotate time="3" x="1" y="1" z="0"/><translate x="1.5" y="0" z="0"/><scale x="0.5" y="0.5" z="0.5"/></transform>
+    <models><model file="sphere_1_8_6.3d"/></models>
+  </group>
+</group>
+<group>
+  <transform>
+    <translate time="4" align="true">
+      <point x="6" y="0" z="0"/><point x="0" y="2" z="-6"/><point x="-6" y="0" z="0"/><point x="0" y="-1" z="6"/>
+    </translate>
+    <scale x="1" y="2" z="1"/>
+  </transform>
+  <models><model file="box_1_2.3d"/></models>
+  <group><transform><translate x="1" y="0.5" z="0"/></transform><models><model file="sphere_0.5_6_6.3d"/></models></group>
+</group>
+<group>
+  <transform>
+    <translate time="6"><point x="3" y="0" z="0"/><point x="0" y="0" z="-3"/><point x="-3" y="0" z="0"/><point x="0" y="0" z="3"/><point x="1" y="3" z="1"/></translate>
+  </transform>
+  <models><model file="cone_1_2_6_2.3d"/></models>
+</group>
+</world>)";
+
+const std::string kLit = "<world>" + camera() + R"(
+<lights>
+  <light type="point" posX="0" posY="5" posZ="0"/>
+  <light type="directional" dirX="1" dirY="1" dirZ="0"/>
+  <light type="spotlight" posX="0" posY="10" posZ="0" dirX="0" dirY="-1" dirZ="0" cutoff="25"/>
+</lights>
+<group>
+  <models><model file="sphere_2_16_12.3d"><color><diffuse R="51" G="102" B="153"/><specular R="255" G="255" B="255"/><emissive R="10" G="0" B="700"/><shininess value="64"/></color></model></models>
+  <group><transform><rotate time="5" x="0" y="1" z="0"/><translate x="4" y="0" z="0"/></transform>
+    <models><model file="box_1_2.3d"/></models></group>
+</group>
+</world>)";
+
+const std::string kTextured = "<world>" + camera() + R"(
+<lights><light type="directional" dirX="0" dirY="1" dirZ="1"/></lights>
+<group>
+  <models>
+    <model file="sphere_2_24_16.3d"><texture file=")" +
+                              kTextures + R"(earth.png"/></model>
+    <model file="plane_6_2.3d"><texture file=")" +
+                              kTextures + R"(ring.png"/></model>
+    <model file="box_1_2.3d"><texture file="gltf_alpha.png"/></model>
+  </models>
+</group>
+</world>)";
+
+// A 48x20 RGBA image whose alpha varies (BC3 when compressed), beside the test scenes.
+void write_alpha_png() {
+    std::vector<uint8_t> rgba(48 * 20 * 4);
+    for (size_t i = 0; i < rgba.size(); ++i)
+        rgba[i] = uint8_t((i * 37 + i / 192 * 11) & 0xFF);
+    stbi_write_png(tmp_path("gltf_alpha.png").c_str(), 48, 20, 4, rgba.data(), 48 * 4);
+}
+
+struct Exported {
+    std::optional<Blob> blob;
+    GltfExport out;
+    tinygltf::Model model;
+};
+
+std::optional<Blob> compile_blob(const std::string& name, const std::string& xml,
+                                 const CompileOptions& options = {}) {
+    const std::string scene_path = tmp_path("gltf_" + name + ".xml");
+    const std::string blob_path = tmp_path("gltf_" + name + ".orb");
+    test::write_text(scene_path, xml);
+    write_alpha_png();
+    Diagnostics diagnostics;
+    CompileResult compiled = compile_scene(scene_path, diagnostics, options);
+    if (diagnostics.has_errors() || compiled.blob.empty()) {
+        ADD_FAILURE() << name << " does not compile:\n" << diagnostics.to_string();
+        return std::nullopt;
+    }
+    test::write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
+    std::string error;
+    std::optional<Blob> blob = load_blob(blob_path, error);
+    if (!blob) ADD_FAILURE() << name << ": " << error;
+    return blob;
+}
+
+bool load_glb(const std::vector<uint8_t>& glb, tinygltf::Model& model) {
+    // The compiler's texture cooking leaves stb_image's flip-on-load set on this thread.
+    stbi_set_flip_vertically_on_load_thread(0);
+    tinygltf::TinyGLTF loader;
+    std::string error, warning;
+    const bool ok =
+        loader.LoadBinaryFromMemory(&model, &error, &warning, glb.data(), unsigned(glb.size()));
+    EXPECT_TRUE(ok) << error;
+    EXPECT_EQ(warning, "");
+    return ok;
+}
+
+std::optional<Exported> export_blob(std::optional<Blob> blob,
+                                    const GltfExportOptions& options = {}) {
+    if (!blob) return std::nullopt;
+    Exported e;
+    e.blob = std::move(blob);
+    std::string error;
+    std::optional<GltfExport> out =
+        export_gltf(e.blob->view, options, GltfContainer::Binary, "", error);
+    EXPECT_TRUE(out) << error;
+    if (!out) return std::nullopt;
+    e.out = std::move(*out);
+    if (!load_glb(e.out.json_or_glb, e.model)) return std::nullopt;
+    return e;
+}
+
+std::optional<Exported> exported(const std::string& name, const std::string& xml,
+                                 const CompileOptions& compile = {},
+                                 const GltfExportOptions& options = {}) {
+    return export_blob(compile_blob(name, xml, compile), options);
+}
+
+// The glTF node with blob node `i`'s world (extras.orrery.world).
+std::vector<int> world_nodes(const tinygltf::Model& m, size_t blob_nodes) {
+    std::vector<int> out(blob_nodes, -1);
+    for (size_t n = 0; n < m.nodes.size(); ++n) {
+        const tinygltf::Value& o = m.nodes[n].extras.Get("orrery");
+        if (o.Has("world") && o.Get("world").Get<bool>()) {
+            const int i = o.Get("node").GetNumberAsInt();
+            EXPECT_EQ(out.at(i), -1) << "blob node " << i << " has two world nodes";
+            out.at(i) = int(n);
+        }
+    }
+    for (size_t i = 0; i < out.size(); ++i)
+        EXPECT_GE(out[i], 0) << "blob node " << i;
+    return out;
+}
+
+glm::dmat4 to_dmat4(const glm::mat4& m) {
+    return glm::dmat4(m);
+}
+
+// Corners of the bounds of every mesh drawn on each blob node, and its origin.
+std::vector<std::vector<glm::dvec3>> drawn_points(const fb::Scene& scene) {
+    std::vector<std::vector<glm::dvec3>> out(scene.nodes()->size(), {glm::dvec3(0.0)});
+    for (const fb::Draw* d : *scene.draws()) {
+        const fb::Bounds& b = scene.meshes()->Get(d->mesh())->bounds();
+        for (int c = 0; c < 8; ++c)
+            out[d->node()].push_back({c & 1 ? b.max().x() : b.min().x(),
+                                      c & 2 ? b.max().y() : b.min().y(),
+                                      c & 4 ? b.max().z() : b.min().z()});
+    }
+    return out;
+}
+
+// The largest distance between a drawn point placed by the runtime's animator and by the glTF
+// player, over `times`.
+double max_world_error(const Exported& e, const std::vector<double>& times) {
+    const fb::Scene& scene = *e.blob->scene;
+    const std::vector<int> world = world_nodes(e.model, scene.nodes()->size());
+    const auto points = drawn_points(scene);
+    NodeAnimator animator(scene);
+    test::GltfPlayer player(e.model);
+    double worst = 0;
+    for (double t : times) {
+        animator.evaluate(t);
+        const std::vector<glm::dmat4> g = player.worlds(t);
+        for (size_t i = 0; i < world.size(); ++i) {
+            const glm::dmat4 truth = to_dmat4(animator.worlds()[i]);
+            for (const glm::dvec3& p : points[i]) {
+                const double error = glm::length(glm::dvec3(truth * glm::dvec4(p, 1)) -
+                                                 glm::dvec3(g[world[i]] * glm::dvec4(p, 1)));
+                worst = std::max(worst, error);
+            }
+        }
+    }
+    return worst;
+}
+
+double diagonal(const fb::Scene& scene) {
+    const fb::Bounds& b = *scene.scene_bounds();
+    return glm::length(
+        glm::vec3(b.max().x() - b.min().x(), b.max().y() - b.min().y(), b.max().z() - b.min().z()));
+}
+
+void expect_valid(const tinygltf::Model& m) {
+    const std::vector<std::string> problems = test::GltfValidator(m).run();
+    for (const std::string& p : problems)
+        ADD_FAILURE() << p;
+}
+
+// Many times in [0, duration]: keys, between keys, and the ends.
+std::vector<double> sample_times(double duration) {
+    std::vector<double> out{0.0, duration};
+    for (int k = 1; k < 97; ++k)
+        out.push_back(duration * k / 97.0 + 0.013 * (k % 5));
+    for (double& t : out)
+        t = std::min(t, duration);
+    return out;
+}
+
+// ---- the validator's own checks fail where they should ----
+
+TEST(GltfValidator, FindsBrokenModels) {
+    std::optional<Exported> e = exported("validator", kAnimated);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    const auto fails = [](tinygltf::Model m,
+                          const std::function<void(tinygltf::Model&)>& breaking) {
+        breaking(m);
+        return !test::GltfValidator(m).run().empty();
+    };
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) {
+        for (tinygltf::Accessor& a : m.accessors)
+            if (a.maxValues.size() == 3) {
+                a.maxValues[0] += 1;
+                break;
+            }
+    })) << "POSITION max";
+    EXPECT_TRUE(
+        fails(e->model, [](tinygltf::Model& m) { m.bufferViews[0].byteLength += 1u << 30; }));
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) { m.nodes[1].children.push_back(0); }))
+        << "cycle";
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) {
+        m.nodes.back().children.push_back(m.nodes[0].children.empty() ? 1 : m.nodes[0].children[0]);
+    })) << "two parents";
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) {
+        const int input = m.animations[0].samplers[0].input;
+        std::vector<uint8_t>& data = m.buffers[0].data;
+        const tinygltf::BufferView& v = m.bufferViews[m.accessors[input].bufferView];
+        std::memcpy(&data[v.byteOffset + 4], &data[v.byteOffset], 4); // key 1 = key 0
+    })) << "input not increasing";
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) {
+        m.accessors[m.meshes[0].primitives[0].attributes["NORMAL"]].type = TINYGLTF_TYPE_VEC4;
+    }));
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) {
+        const int indices = m.meshes[0].primitives[0].indices;
+        m.accessors[m.meshes[0].primitives[0].attributes["POSITION"]].count = 3;
+        (void)indices;
+    })) << "index past the vertex count";
+    EXPECT_TRUE(fails(e->model, [](tinygltf::Model& m) { m.extensionsUsed.clear(); }));
+}
+
+// ---- round trips ----
+
+TEST(GltfExport, StaticSceneMeshesAndMatricesAreTheBlobs) {
+    std::optional<Exported> e = exported("static", kStatic);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    const fb::Scene& scene = *e->blob->scene;
+    EXPECT_TRUE(e->model.animations.empty());
+    const std::vector<int> world = world_nodes(e->model, scene.nodes()->size());
+    const std::vector<glm::dmat4> g = test::GltfPlayer(e->model).worlds(0.0);
+    for (size_t i = 0; i < world.size(); ++i) {
+        const glm::dmat4 truth =
+            to_dmat4(glm::make_mat4(scene.nodes()->Get(i)->world().m()->data()));
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                EXPECT_NEAR(g[world[i]][c][r], truth[c][r], 1e-5)
+                    << "node " << i << " [" << c << "][" << r << "]";
+    }
+    // Every draw: its node's world node (or a child of it) draws the mesh with the material,
+    // whose vertices and indices are the blob's.
+    size_t checked = 0;
+    for (const fb::Draw* d : *scene.draws()) {
+        const tinygltf::Node& node = e->model.nodes[world[d->node()]];
+        std::vector<int> candidates{node.mesh};
+        for (int c : node.children)
+            candidates.push_back(e->model.nodes[c].mesh);
+        const fb::Mesh& mesh = *scene.meshes()->Get(d->mesh());
+        bool found = false;
+        for (int m : candidates) {
+            if (m < 0) continue;
+            const tinygltf::Primitive& p = e->model.meshes[m].primitives[0];
+            if (p.material != int(d->material())) continue;
+            const std::vector<float> pos =
+                test::accessor_values<float>(e->model, p.attributes.at("POSITION"));
+            const std::vector<float> nrm =
+                test::accessor_values<float>(e->model, p.attributes.at("NORMAL"));
+            const std::vector<float> uv =
+                test::accessor_values<float>(e->model, p.attributes.at("TEXCOORD_0"));
+            if (pos.size() != mesh.vertex_count() * 3) continue;
+            bool same = true;
+            for (uint32_t v = 0; v < mesh.vertex_count() && same; ++v) {
+                const fb::Vertex& bv = e->blob->view.vertices[mesh.base_vertex() + v];
+                same = pos[v * 3] == bv.position().x() && pos[v * 3 + 1] == bv.position().y() &&
+                       pos[v * 3 + 2] == bv.position().z() &&
+                       std::fabs(nrm[v * 3] - bv.normal().x()) < 1e-6f &&
+                       uv[v * 2] == bv.uv()->Get(0) && uv[v * 2 + 1] == 1.0f - bv.uv()->Get(1);
+            }
+            const std::vector<uint32_t> idx = test::index_values(e->model, p.indices);
+            same = same && idx.size() == mesh.index_count();
+            for (uint32_t k = 0; k < mesh.index_count() && same; ++k)
+                same = idx[k] == e->blob->view.indices[mesh.first_index() + k];
+            found = found || same;
+        }
+        EXPECT_TRUE(found) << "draw of mesh " << d->mesh() << " on node " << d->node();
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4u);
+}
+
+TEST(GltfExport, AnimatedSceneFollowsTheAnimatorWithinTheTolerance) {
+    std::optional<Exported> e = exported("animated", kAnimated);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    const GltfExportStats& stats = e->out.stats;
+    const double size = diagonal(*e->blob->scene);
+    EXPECT_NEAR(stats.tolerance, 1e-3 * size, 1e-9);
+    EXPECT_DOUBLE_EQ(stats.duration, 24.0) << "lcm of 8, 3, 4 and 6";
+    ASSERT_EQ(e->model.animations.size(), 1u);
+    const double error = max_world_error(*e, sample_times(stats.duration));
+    std::cout << "animated: " << stats.keyframes << " keyframes, " << stats.min_samples << "-"
+              << stats.max_samples << " per segment/period, max error " << error << " = "
+              << error / size * 100 << "% of the scene's size (estimate " << stats.max_error
+              << ")\n";
+    EXPECT_LT(error, stats.tolerance);
+    EXPECT_GT(error, 0.0) << "sampled, so not exact";
+    // The check can fail: one key per segment is far off.
+    GltfExportOptions coarse;
+    coarse.samples_per_segment = 1;
+    std::optional<Exported> c = exported("animated_coarse", kAnimated, {}, coarse);
+    ASSERT_TRUE(c);
+    EXPECT_GT(max_world_error(*c, sample_times(stats.duration)), 10 * stats.tolerance);
+}
+
+TEST(GltfExport, ATighterToleranceTakesMoreKeys) {
+    GltfExportOptions tight;
+    tight.tolerance = 1e-5;
+    std::optional<Exported> e = exported("animated_tight", kAnimated, {}, tight);
+    ASSERT_TRUE(e);
+    const double error = max_world_error(*e, sample_times(e->out.stats.duration));
+    EXPECT_LT(error, e->out.stats.tolerance);
+    std::optional<Exported> d = exported("animated_default", kAnimated);
+    ASSERT_TRUE(d);
+    EXPECT_GT(e->out.stats.keyframes, 2 * d->out.stats.keyframes);
+}
+
+TEST(GltfExport, LitMaterialsAndLights) {
+    std::optional<Exported> e = exported("lit", kLit);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    const fb::Scene& scene = *e->blob->scene;
+    ASSERT_EQ(e->model.materials.size(), scene.materials()->size());
+    for (uint32_t i = 0; i < scene.materials()->size(); ++i) {
+        const fb::Material& b = *scene.materials()->Get(i);
+        const tinygltf::Material& g = e->model.materials[i];
+        EXPECT_EQ(g.extensions.count("KHR_materials_unlit"), 0u);
+        const auto& base = g.pbrMetallicRoughness.baseColorFactor;
+        EXPECT_DOUBLE_EQ(base[0], std::min(1.0f, b.diffuse().x()));
+        EXPECT_DOUBLE_EQ(base[1], std::min(1.0f, b.diffuse().y()));
+        EXPECT_DOUBLE_EQ(base[2], std::min(1.0f, b.diffuse().z()));
+        EXPECT_DOUBLE_EQ(g.pbrMetallicRoughness.metallicFactor, 0.0);
+        const tinygltf::Value& x = g.extras.Get("orrery");
+        EXPECT_EQ(float(x.Get("diffuse").Get(0).GetNumberAsDouble()), b.diffuse().x());
+        EXPECT_EQ(float(x.Get("emissive").Get(2).GetNumberAsDouble()), b.emissive().z());
+        EXPECT_EQ(float(x.Get("specular").Get(1).GetNumberAsDouble()), b.specular().y());
+        EXPECT_EQ(float(x.Get("shininess").GetNumberAsDouble()), b.shininess());
+    }
+    // The blue sphere: specular white, shininess 64, emissive 700/255 kept in extras only.
+    bool blue = false;
+    for (const tinygltf::Material& g : e->model.materials)
+        if (std::fabs(g.pbrMetallicRoughness.baseColorFactor[2] - 0.6) < 1e-6) {
+            blue = true;
+            EXPECT_NEAR(g.pbrMetallicRoughness.roughnessFactor, std::pow(2.0 / 66.0, 0.25), 1e-6);
+            EXPECT_DOUBLE_EQ(g.emissiveFactor[2], 1.0);
+            EXPECT_NEAR(g.extras.Get("orrery").Get("emissive").Get(2).GetNumberAsDouble(),
+                        700 / 255.0, 1e-6);
+        }
+    EXPECT_TRUE(blue);
+
+    ASSERT_EQ(e->model.lights.size(), 3u);
+    EXPECT_EQ(std::count(e->model.extensionsUsed.begin(), e->model.extensionsUsed.end(),
+                         "KHR_lights_punctual"),
+              1);
+    const std::vector<glm::dmat4> g = test::GltfPlayer(e->model).worlds(0.0);
+    for (size_t n = 0; n < e->model.nodes.size(); ++n) {
+        const auto ext = e->model.nodes[n].extensions.find("KHR_lights_punctual");
+        if (ext == e->model.nodes[n].extensions.end()) continue;
+        const int i = ext->second.Get("light").GetNumberAsInt();
+        const fb::Light& b = *scene.lights()->Get(i);
+        const tinygltf::Light& l = e->model.lights[i];
+        const glm::dvec3 forward = glm::normalize(glm::dvec3(g[n] * glm::dvec4(0, 0, -1, 0)));
+        const glm::dvec3 dir =
+            glm::normalize(glm::dvec3(b.direction().x(), b.direction().y(), b.direction().z()));
+        if (b.type() == fb::LightType::Directional) {
+            EXPECT_EQ(l.type, "directional");
+            EXPECT_NEAR(glm::dot(forward, -dir), 1.0, 1e-9) << "glTF's travels away from the light";
+            EXPECT_DOUBLE_EQ(l.intensity * l.color[0], b.diffuse().x());
+        } else {
+            EXPECT_EQ(l.type, b.type() == fb::LightType::Spot ? "spot" : "point");
+            const glm::dvec3 at(g[n][3]);
+            EXPECT_NEAR(
+                glm::length(at - glm::dvec3(b.position().x(), b.position().y(), b.position().z())),
+                0, 1e-6);
+            if (b.type() == fb::LightType::Spot) {
+                EXPECT_NEAR(glm::dot(forward, dir), 1.0, 1e-9);
+                EXPECT_NEAR(l.spot.outerConeAngle, 25 * M_PI / 180, 1e-6);
+            }
+        }
+    }
+    const double error = max_world_error(*e, sample_times(e->out.stats.duration));
+    EXPECT_LT(error, e->out.stats.tolerance);
+}
+
+TEST(GltfExport, UnlitSceneUsesKhrMaterialsUnlitAndTheColour) {
+    std::optional<Exported> e = exported("unlit", kStatic);
+    ASSERT_TRUE(e);
+    EXPECT_EQ(std::count(e->model.extensionsUsed.begin(), e->model.extensionsUsed.end(),
+                         "KHR_materials_unlit"),
+              1);
+    for (size_t i = 0; i < e->model.materials.size(); ++i) {
+        EXPECT_EQ(e->model.materials[i].extensions.count("KHR_materials_unlit"), 1u);
+        const fb::Material& b = *e->blob->scene->materials()->Get(uint32_t(i));
+        EXPECT_DOUBLE_EQ(e->model.materials[i].pbrMetallicRoughness.baseColorFactor[0],
+                         b.color().x());
+    }
+}
+
+// Level 0 of texture `t`, RGBA8, rows top-down, as the GPU decodes the blob's texels.
+std::vector<uint8_t> blob_pixels(const Blob& blob, uint32_t t) {
+    const fb::Texture& tex = *blob.scene->textures()->Get(t);
+    const fb::TextureLevel& level = *blob.scene->texture_levels()->Get(tex.first_level());
+    const size_t w = level.width(), h = level.height();
+    std::vector<uint8_t> up(w * h * 4), out(w * h * 4);
+    if (tex.format() == fb::TextureFormat::RGBA8)
+        std::memcpy(up.data(), blob.view.texels.data + level.offset(), up.size());
+    else
+        squish::DecompressImage(up.data(), int(w), int(h), blob.view.texels.data + level.offset(),
+                                tex.format() == fb::TextureFormat::BC1 ? squish::kDxt1
+                                                                       : squish::kDxt5);
+    for (size_t r = 0; r < h; ++r)
+        std::memcpy(&out[r * w * 4], &up[(h - 1 - r) * w * 4], w * 4);
+    return out;
+}
+
+void expect_textures_equal(const Exported& e) {
+    const fb::Scene& scene = *e.blob->scene;
+    ASSERT_EQ(e.model.textures.size(), scene.textures()->size());
+    ASSERT_GT(e.model.textures.size(), 0u);
+    for (uint32_t t = 0; t < scene.textures()->size(); ++t) {
+        const tinygltf::Image& im = e.model.images[e.model.textures[t].source];
+        const fb::TextureLevel& level =
+            *scene.texture_levels()->Get(scene.textures()->Get(t)->first_level());
+        EXPECT_EQ(im.mimeType, "image/png");
+        ASSERT_EQ(im.width, int(level.width()));
+        ASSERT_EQ(im.height, int(level.height()));
+        ASSERT_EQ(im.component, 4);
+        const std::vector<uint8_t> want = blob_pixels(*e.blob, t);
+        size_t differ = 0, first = 0;
+        for (size_t k = 0; k < want.size() && k < im.image.size(); ++k)
+            if (want[k] != im.image[k] && differ++ == 0) first = k;
+        EXPECT_EQ(im.image.size(), want.size());
+        EXPECT_EQ(differ, 0u) << "texture " << t << ": first at byte " << first << ": "
+                              << int(im.image[first]) << " not " << int(want[first]);
+    }
+    for (const tinygltf::Material& m : e.model.materials)
+        EXPECT_GE(m.pbrMetallicRoughness.baseColorTexture.index, 0);
+}
+
+TEST(GltfExport, TexturesArePngsOfTheSamePixels) {
+    std::optional<Exported> e = exported("textured", kTextured);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    expect_textures_equal(*e);
+}
+
+TEST(GltfExport, CompressedTexturesAreDecoded) {
+    CompileOptions options;
+    options.compress_textures = true;
+    std::optional<Exported> e = exported("compressed", kTextured, options);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    bool bc3 = false, bc1 = false;
+    for (const fb::Texture* t : *e->blob->scene->textures())
+        bc1 = bc1 || t->format() == fb::TextureFormat::BC1,
+        bc3 = bc3 || t->format() == fb::TextureFormat::BC3;
+    EXPECT_TRUE(bc1);
+    EXPECT_TRUE(bc3) << "gltf_alpha.png has alpha";
+    expect_textures_equal(*e);
+}
+
+TEST(GltfExport, QuantizedMeshesAreDecodedToFloat) {
+    CompileOptions options;
+    options.quantize = true;
+    std::optional<Blob> blob = compile_blob("quantized", kAnimated, options);
+    ASSERT_TRUE(blob);
+    bool any = false;
+    for (const fb::Mesh* m : *blob->scene->meshes())
+        any = any || m->format() == fb::VertexFormat::Quantized16;
+    ASSERT_TRUE(any) << "the scene should have quantised meshes";
+    std::optional<Exported> e = export_blob(std::move(blob));
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    // Positions: min + q * step, per mesh; compared through the drawn points' world error.
+    const fb::Scene& scene = *e->blob->scene;
+    const std::vector<int> world = world_nodes(e->model, scene.nodes()->size());
+    for (const fb::Draw* d : *scene.draws()) {
+        const fb::Mesh& mesh = *scene.meshes()->Get(d->mesh());
+        if (mesh.format() != fb::VertexFormat::Quantized16) continue;
+        const tinygltf::Node& node = e->model.nodes[world[d->node()]];
+        ASSERT_GE(node.mesh, 0);
+        const tinygltf::Primitive& p = e->model.meshes[node.mesh].primitives[0];
+        const std::vector<float> pos =
+            test::accessor_values<float>(e->model, p.attributes.at("POSITION"));
+        ASSERT_EQ(pos.size(), mesh.vertex_count() * 3);
+        const fb::Bounds& b = mesh.bounds();
+        for (uint32_t v = 0; v < mesh.vertex_count(); ++v) {
+            const fb::QuantizedVertex& q = e->blob->view.quantized_vertices[mesh.base_vertex() + v];
+            EXPECT_FLOAT_EQ(pos[v * 3], b.min().x() + q.position()->Get(0) *
+                                                          ((b.max().x() - b.min().x()) / 65535.0f));
+        }
+        const std::vector<uint32_t> idx = test::index_values(e->model, p.indices);
+        EXPECT_EQ(idx.size(), mesh.index_count());
+    }
+    EXPECT_LT(max_world_error(*e, sample_times(e->out.stats.duration)), e->out.stats.tolerance);
+}
+
+TEST(GltfExport, CameraLooksAtTheLookAtPoint) {
+    std::optional<Exported> e = exported("camera", kStatic);
+    ASSERT_TRUE(e);
+    ASSERT_EQ(e->model.cameras.size(), 1u);
+    const fb::Camera& c = *e->blob->scene->camera();
+    const tinygltf::Camera& g = e->model.cameras[0];
+    EXPECT_NEAR(g.perspective.yfov, c.fov_y_degrees() * M_PI / 180, 1e-6);
+    EXPECT_FLOAT_EQ(float(g.perspective.znear), c.near());
+    EXPECT_FLOAT_EQ(float(g.perspective.zfar), c.far());
+    const std::vector<glm::dmat4> w = test::GltfPlayer(e->model).worlds(0);
+    for (size_t n = 0; n < e->model.nodes.size(); ++n) {
+        if (e->model.nodes[n].camera != 0) continue;
+        const glm::dvec3 eye(w[n][3]);
+        EXPECT_NEAR(glm::length(eye - glm::dvec3(10, 8, 12)), 0, 1e-6);
+        const glm::dvec3 forward = glm::normalize(glm::dvec3(w[n] * glm::dvec4(0, 0, -1, 0)));
+        EXPECT_NEAR(glm::dot(forward, glm::normalize(-eye)), 1.0, 1e-9);
+        EXPECT_GT(glm::dvec3(w[n] * glm::dvec4(0, 1, 0, 0)).y, 0);
+    }
+}
+
+TEST(GltfExport, SameBlobSameBytes) {
+    std::optional<Blob> blob = compile_blob("deterministic", kAnimated);
+    ASSERT_TRUE(blob);
+    std::string error;
+    const auto a = export_gltf(blob->view, {}, GltfContainer::Binary, "", error);
+    const auto b = export_gltf(blob->view, {}, GltfContainer::Binary, "", error);
+    ASSERT_TRUE(a && b);
+    EXPECT_TRUE(a->json_or_glb == b->json_or_glb);
+}
+
+TEST(GltfExport, SolarSystemRoundTrip) {
+    const std::string xml = std::string(ORRERY_SOURCE_DIR) + "/scenes/solar_system.xml";
+    Diagnostics diagnostics;
+    CompileResult compiled = compile_scene(xml, diagnostics);
+    ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
+    const std::string path = tmp_path("gltf_solar.orb");
+    test::write_text(path, std::string(compiled.blob.begin(), compiled.blob.end()));
+    std::string error;
+    std::optional<Exported> e = export_blob(load_blob(path, error));
+    ASSERT_TRUE(e) << error;
+    expect_valid(e->model);
+    expect_textures_equal(*e);
+    const double size = diagonal(*e->blob->scene);
+    std::vector<double> times;
+    for (int k = 0; k <= 40; ++k)
+        times.push_back(e->out.stats.duration * k / 40.0 + (k % 3) * 0.137);
+    for (double& t : times)
+        t = std::min(t, e->out.stats.duration);
+    const double error_found = max_world_error(*e, times);
+    std::cout << "solar system: " << e->out.json_or_glb.size() << " bytes, " << e->out.stats.nodes
+              << " nodes, " << e->out.stats.keyframes << " keyframes over " << e->out.stats.duration
+              << " s, " << e->out.stats.min_samples << "-" << e->out.stats.max_samples
+              << " per segment/period, max error " << error_found / size * 100
+              << "% of the scene's size\n";
+    EXPECT_LT(error_found, e->out.stats.tolerance);
+    EXPECT_EQ(e->model.lights.size(), e->blob->scene->lights()->size());
+}
+
+// ---- the command ----
+
+TEST(GltfCommand, WritesGlbAndGltfWithBin) {
+    std::optional<Blob> blob = compile_blob("command", kLit);
+    ASSERT_TRUE(blob);
+    const std::string orb = tmp_path("gltf_command.orb");
+    const std::string glb = tmp_path("gltf_command_out.glb");
+    const std::string gltf = tmp_path("gltf_command_out.gltf");
+    std::remove(glb.c_str());
+    std::remove(gltf.c_str());
+    std::remove(tmp_path("gltf_command_out.bin").c_str());
+    test::CommandResult r =
+        test::run(test::bin_path("orrery") + " export " + orb + " -o " + glb + " -v");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(test::contains(r.output, "keyframes")) << r.output;
+    r = test::run(test::bin_path("orrery") + " export " + orb + " -o " + gltf);
+    EXPECT_EQ(r.status, 0) << r.output;
+    tinygltf::Model a, b;
+    tinygltf::TinyGLTF loader;
+    std::string error, warning;
+    ASSERT_TRUE(loader.LoadBinaryFromFile(&a, &error, &warning, glb)) << error;
+    ASSERT_TRUE(loader.LoadASCIIFromFile(&b, &error, &warning, gltf)) << error;
+    EXPECT_TRUE(test::file_exists(tmp_path("gltf_command_out.bin")));
+    ASSERT_EQ(a.buffers.size(), 1u);
+    ASSERT_EQ(b.buffers.size(), 1u);
+    EXPECT_TRUE(a.buffers[0].data == b.buffers[0].data)
+        << "the same bytes in the .glb and the .bin";
+    expect_valid(b);
+}
+
+TEST(GltfCommand, BadUsageAndBadInput) {
+    const std::string orrery = test::bin_path("orrery");
+    std::optional<Blob> blob = compile_blob("command_bad", kStatic);
+    ASSERT_TRUE(blob);
+    const std::string orb = tmp_path("gltf_command_bad.orb");
+    test::CommandResult r = test::run(orrery + " export " + orb + " -o " + tmp_path("x.obj"));
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(test::contains(r.output, "error: the output must end in .glb or .gltf"))
+        << r.output;
+    r = test::run(orrery + " export " + orb);
+    EXPECT_EQ(r.status, 2) << r.output;
+    const std::string junk = tmp_path("gltf_junk.orb");
+    test::write_text(junk, "not a blob at all, not a blob at all");
+    const std::string out = tmp_path("gltf_junk.glb");
+    std::remove(out.c_str());
+    r = test::run(orrery + " export " + junk + " -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(test::contains(r.output, junk + ": error: ")) << r.output;
+    EXPECT_FALSE(test::file_exists(out));
+    const std::string nowhere = tmp_path("no/such/folder/x.glb");
+    r = test::run(orrery + " export " + orb + " -o " + nowhere);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(test::contains(r.output, nowhere + ": error: ")) << r.output;
+}
+
+} // namespace
+} // namespace orrery
