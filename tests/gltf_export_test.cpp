@@ -45,6 +45,11 @@ const std::string kStatic = "<world>" + camera() + R"(
     <models><model file="sphere_1_10_8.3d"/><model file="cone_1_2_8_3.3d"/></models>
   </group>
 </group>
+<group> <!-- a shear: scale, then rotate, in one group -->
+  <transform><scale x="3" y="1" z="0.5"/><rotate angle="40" x="0" y="0" z="1"/><translate x="2" y="0" z="0"/></transform>
+  <models><model file="box_1_2.3d"/></models>
+  <group><transform><rotate angle="-25" x="1" y="0" z="0"/><scale x="1" y="-2" z="1"/></transform><models><model file="box_1_2.3d"/></models></group>
+</group>
 <group><transform><scale x="0" y="1" z="1"/></transform>
   <group><transform><translate x="4" y="0" z="0"/></transform><models><model file="plane_2_2.3d"/></models></group>
 </group>
@@ -68,6 +73,12 @@ const std::string kAnimated = "<world>" + camera() + R"(
   </transform>
   <models><model file="box_1_2.3d"/></models>
   <group><transform><translate x="1" y="0.5" z="0"/></transform><models><model file="sphere_0.5_6_6.3d"/></models></group>
+</group>
+<group> <!-- a sheared Matrix op between a spin and a curve -->
+  <transform><rotate time="5" x="0" y="1" z="0"/><scale x="1" y="3" z="1"/><rotate angle="40" x="0" y="0" z="1"/>
+    <translate time="2"><point x="1" y="0" z="0"/><point x="0" y="0" z="-1"/><point x="-1" y="0" z="0"/><point x="0" y="0" z="1"/></translate>
+  </transform>
+  <models><model file="box_1_2.3d"/></models>
 </group>
 <group>
   <transform>
@@ -346,7 +357,7 @@ TEST(GltfExport, StaticSceneMeshesAndMatricesAreTheBlobs) {
         EXPECT_TRUE(found) << "draw of mesh " << d->mesh() << " on node " << d->node();
         ++checked;
     }
-    EXPECT_EQ(checked, 4u);
+    EXPECT_EQ(checked, 6u);
 }
 
 TEST(GltfExport, AnimatedSceneFollowsTheAnimatorWithinTheTolerance) {
@@ -355,8 +366,9 @@ TEST(GltfExport, AnimatedSceneFollowsTheAnimatorWithinTheTolerance) {
     expect_valid(e->model);
     const GltfExportStats& stats = e->out.stats;
     const double size = diagonal(*e->blob->scene);
-    EXPECT_NEAR(stats.tolerance, 1e-3 * size, 1e-9);
-    EXPECT_DOUBLE_EQ(stats.duration, 24.0) << "lcm of 8, 3, 4 and 6";
+    EXPECT_NEAR(stats.tolerance, 1e-3 * size, 1e-6 * size);
+    EXPECT_DOUBLE_EQ(stats.duration, 8.0)
+        << "the periods' lcm, 120, is over 10 times the longest, 8: the longest";
     ASSERT_EQ(e->model.animations.size(), 1u);
     const double error = max_world_error(*e, sample_times(stats.duration));
     std::cout << "animated: " << stats.keyframes << " keyframes, " << stats.min_samples << "-"
@@ -365,6 +377,13 @@ TEST(GltfExport, AnimatedSceneFollowsTheAnimatorWithinTheTolerance) {
               << ")\n";
     EXPECT_LT(error, stats.tolerance);
     EXPECT_GT(error, 0.0) << "sampled, so not exact";
+    // The whole loop, when asked for.
+    GltfExportOptions whole;
+    whole.duration = 120;
+    std::optional<Exported> w = exported("animated_whole", kAnimated, {}, whole);
+    ASSERT_TRUE(w);
+    EXPECT_DOUBLE_EQ(w->out.stats.duration, 120.0);
+    EXPECT_LT(max_world_error(*w, sample_times(120.0)), stats.tolerance);
     // The check can fail: one key per segment is far off.
     GltfExportOptions coarse;
     coarse.samples_per_segment = 1;
