@@ -17,7 +17,9 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstring>
 #include <iostream>
 #include <optional>
@@ -640,6 +642,38 @@ TEST(GltfExport, SolarSystemRoundTrip) {
               << "% of the scene's size\n";
     EXPECT_LT(error_found, e->out.stats.tolerance);
     EXPECT_EQ(e->model.lights.size(), e->blob->scene->lights()->size());
+}
+
+// The course's phase 3 and 4 tests (curves, timed rotations, lights, textures), when the
+// course material is beside the checkout.
+TEST(GltfExportCourse, Phase3And4ScenesRoundTrip) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(ORRERY_SHARED_DIR) / "uminho" / "2022-23";
+    if (!fs::exists(root / "test_files_phase_3")) GTEST_SKIP() << "no course material at " << root;
+    std::vector<fs::path> scenes;
+    for (const char* phase : {"test_files_phase_3", "test_files_phase_4"})
+        for (const auto& entry : fs::directory_iterator(root / phase))
+            if (entry.path().extension() == ".xml") scenes.push_back(entry.path());
+    std::sort(scenes.begin(), scenes.end());
+    ASSERT_GE(scenes.size(), 4u);
+    for (const fs::path& xml : scenes) {
+        SCOPED_TRACE(xml.string());
+        Diagnostics diagnostics;
+        CompileResult compiled = compile_scene(xml.string(), diagnostics);
+        ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
+        const std::string path = tmp_path("gltf_course_" + xml.stem().string() + ".orb");
+        test::write_text(path, std::string(compiled.blob.begin(), compiled.blob.end()));
+        std::string error;
+        std::optional<Exported> e = export_blob(load_blob(path, error));
+        ASSERT_TRUE(e) << error;
+        expect_valid(e->model);
+        if (e->blob->scene->textures()->size() > 0) expect_textures_equal(*e);
+        const double found = max_world_error(*e, sample_times(std::max(e->out.stats.duration, 1.0)));
+        EXPECT_LT(found, e->out.stats.tolerance + 1e-9);
+        std::cout << xml.stem().string() << ": " << e->out.json_or_glb.size() << " bytes, "
+                  << e->out.stats.keyframes << " keyframes, max error "
+                  << found / diagonal(*e->blob->scene) * 100 << "% of the scene's size\n";
+    }
 }
 
 // ---- the command ----
