@@ -19,8 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -606,6 +606,17 @@ TEST(GltfExport, CameraLooksAtTheLookAtPoint) {
     }
 }
 
+TEST(GltfExport, RefusesAnAnimationTooLongToWrite) {
+    std::optional<Blob> blob = compile_blob("too_long", kAnimated);
+    ASSERT_TRUE(blob);
+    GltfExportOptions options;
+    options.duration = 1e6;
+    std::string error;
+    EXPECT_FALSE(export_gltf(blob->view, options, GltfContainer::Binary, "", error));
+    EXPECT_TRUE(test::contains(error, "keyframes")) << error;
+    EXPECT_TRUE(test::contains(error, "--duration")) << error;
+}
+
 TEST(GltfExport, SameBlobSameBytes) {
     std::optional<Blob> blob = compile_blob("deterministic", kAnimated);
     ASSERT_TRUE(blob);
@@ -668,7 +679,8 @@ TEST(GltfExportCourse, Phase3And4ScenesRoundTrip) {
         ASSERT_TRUE(e) << error;
         expect_valid(e->model);
         if (e->blob->scene->textures()->size() > 0) expect_textures_equal(*e);
-        const double found = max_world_error(*e, sample_times(std::max(e->out.stats.duration, 1.0)));
+        const double found =
+            max_world_error(*e, sample_times(std::max(e->out.stats.duration, 1.0)));
         EXPECT_LT(found, e->out.stats.tolerance + 1e-9);
         std::cout << xml.stem().string() << ": " << e->out.json_or_glb.size() << " bytes, "
                   << e->out.stats.keyframes << " keyframes, max error "

@@ -21,6 +21,10 @@
 namespace orrery::gltf {
 namespace {
 
+// Bounds on the work and the output an untrusted or extreme blob can ask for.
+constexpr uint32_t kMaxKeysPerPeriod = 1u << 20;
+constexpr double kMaxKeyframes = 2e7; // over all channels: about 300 MB of floats
+
 struct Pose {
     glm::dvec3 translation;
     glm::dquat rotation;
@@ -137,7 +141,8 @@ std::vector<OpSampling> choose_samples(const fb::Scene& scene, const std::vector
         s.samples = options.samples_per_segment > 0 ? options.samples_per_segment : 1;
         if (spin) s.samples = std::max(s.samples, 4u); // keys under 180 degrees apart
         s.error = sampling_error(scene, *s.op, s.keys_per_period(), scale, reach);
-        while (options.samples_per_segment == 0 && s.error > budget && s.samples < 4096) {
+        while (options.samples_per_segment == 0 && s.error > budget && s.samples < 4096 &&
+               s.keys_per_period() < kMaxKeysPerPeriod) {
             s.samples *= 2;
             s.error = sampling_error(scene, *s.op, s.keys_per_period(), scale, reach);
         }
@@ -245,18 +250,41 @@ double chain_error(const fb::Scene& scene, const std::vector<OpNode>& ops,
     return worst;
 }
 
+// The keyframes the channels would take, or an error naming the op that takes the most.
+bool check_size(const fb::Scene& scene, const std::vector<OpNode>& animated,
+                const std::vector<OpSampling>& sampling, double duration, std::string& error) {
+    double total = 0, most = 0;
+    size_t worst = 0;
+    for (size_t k = 0; k < sampling.size(); ++k) {
+        const double keys = duration / sampling[k].op->period() * sampling[k].keys_per_period();
+        total +=
+            keys *
+            (sampling[k].op->kind() == fb::AnimOpKind::Curve && sampling[k].op->align() ? 2 : 1);
+        if (keys > most) most = keys, worst = k;
+    }
+    if (total <= kMaxKeyframes) return true;
+    const fb::Node& node = *scene.nodes()->Get(animated[worst].blob_node);
+    error = "the animation would take " + std::to_string(uint64_t(total)) + " keyframes over " +
+            std::to_string(duration) + " s (the most for the op with a period of " +
+            std::to_string(sampling[worst].op->period()) + " s on the group at line " +
+            std::to_string(node.source_line()) + "); give a shorter --duration, a larger " +
+            "--tolerance or fewer --samples";
+    return false;
+}
+
 } // namespace
 
-void add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
-                   const GltfExportOptions& options, GltfExportStats& stats) {
+bool add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
+                   const GltfExportOptions& options, GltfExportStats& stats, std::string& error) {
     const fb::Bounds& bounds = *scene.scene_bounds();
     const double diagonal =
         std::max(glm::length(to_dvec3(bounds.max()) - to_dvec3(bounds.min())), 1e-9);
     stats.tolerance = options.tolerance * diagonal;
-    if (animated.empty()) return;
+    if (animated.empty()) return true;
     const std::vector<OpSampling> sampling =
         choose_samples(scene, animated, options, stats.tolerance, diagonal);
     const double duration = options.duration > 0 ? options.duration : scene_duration(sampling);
+    if (!check_size(scene, animated, sampling, duration, error)) return false;
     tinygltf::Animation animation;
     animation.name = "orrery";
     std::map<std::tuple<float, uint32_t>, std::pair<int, std::vector<float>>> inputs;
@@ -281,6 +309,7 @@ void add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>
     stats.duration = duration;
     stats.max_error = chain_error(scene, animated, sampling);
     b.model.animations.push_back(std::move(animation));
+    return true;
 }
 
 } // namespace orrery::gltf

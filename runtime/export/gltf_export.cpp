@@ -35,7 +35,7 @@ std::optional<gltf::Builder> build(const BlobView& blob, const GltfExportOptions
     if (!gltf::add_materials(b, scene, blob, error)) return std::nullopt;
     std::vector<gltf::OpNode> animated;
     if (!gltf::add_nodes(b, scene, blob, animated, stats, error)) return std::nullopt;
-    gltf::add_animation(b, scene, animated, options, stats);
+    if (!gltf::add_animation(b, scene, animated, options, stats, error)) return std::nullopt;
     stats.materials = b.model.materials.size();
     stats.textures = b.model.textures.size();
     add_notes(scene, stats);

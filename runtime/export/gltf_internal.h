@@ -79,9 +79,10 @@ struct OpNode {
 bool add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
                std::vector<OpNode>& animated, GltfExportStats& stats, std::string& error);
 
-// The animation: one glTF animation whose channels drive the Spin and Curve op nodes.
-void add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
-                   const GltfExportOptions& options, GltfExportStats& stats);
+// The animation: one glTF animation whose channels drive the Spin and Curve op nodes. Returns
+// false with `error` set when it would take more keyframes than the exporter writes.
+bool add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
+                   const GltfExportOptions& options, GltfExportStats& stats, std::string& error);
 
 // Helpers over the blob's plain structs.
 glm::dmat4 to_dmat4(const fb::Mat4& m);
