@@ -73,6 +73,8 @@ class GltfValidator {
     void fail(const std::string& what) { problems_.push_back(what); }
 
     void buffer_views() {
+        for (size_t i = 0; i < m_.buffers.size(); ++i)
+            if (m_.buffers[i].data.empty()) fail("buffer " + std::to_string(i) + " is empty");
         for (size_t i = 0; i < m_.bufferViews.size(); ++i) {
             const tinygltf::BufferView& v = m_.bufferViews[i];
             if (v.buffer < 0 || size_t(v.buffer) >= m_.buffers.size()) {

@@ -617,6 +617,14 @@ TEST(GltfExport, RefusesAnAnimationTooLongToWrite) {
     EXPECT_TRUE(test::contains(error, "--duration")) << error;
 }
 
+TEST(GltfExport, EmptySceneHasNoBuffer) {
+    std::optional<Exported> e = exported("empty", "<world>" + camera() + "</world>");
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    EXPECT_TRUE(e->model.buffers.empty());
+    EXPECT_EQ(e->model.cameras.size(), 1u);
+}
+
 TEST(GltfExport, SameBlobSameBytes) {
     std::optional<Blob> blob = compile_blob("deterministic", kAnimated);
     ASSERT_TRUE(blob);

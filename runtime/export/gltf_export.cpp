@@ -72,12 +72,15 @@ std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOpti
     GltfExport out;
     std::optional<gltf::Builder> b = build(blob, options, out.stats, error);
     if (!b) return std::nullopt;
-    tinygltf::Buffer buffer;
-    if (container == GltfContainer::Binary)
-        buffer.data = std::move(b->bin);
-    else
-        out.bin = std::move(b->bin);
-    b->model.buffers.push_back(std::move(buffer));
+    const bool has_buffer = !b->bin.empty(); // glTF forbids an empty buffer
+    if (has_buffer) {
+        tinygltf::Buffer buffer;
+        if (container == GltfContainer::Binary)
+            buffer.data = std::move(b->bin);
+        else
+            out.bin = std::move(b->bin);
+        b->model.buffers.push_back(std::move(buffer));
+    }
     tinygltf::TinyGLTF writer;
     std::ostringstream stream;
     const bool binary = container == GltfContainer::Binary;
@@ -86,7 +89,7 @@ std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOpti
         return std::nullopt;
     }
     std::string text = stream.str();
-    if (!binary && !point_at_bin(text, bin_name, out.bin.size())) {
+    if (!binary && has_buffer && !point_at_bin(text, bin_name, out.bin.size())) {
         error = "the buffer's entry was not found in tinygltf's output";
         return std::nullopt;
     }
@@ -114,7 +117,7 @@ std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::strin
         return std::nullopt;
     }
     // The .bin first: a .gltf never names a .bin that is not there whole.
-    if (!binary && !write_file_atomically(bin_path, out->bin, error)) {
+    if (!binary && !out->bin.empty() && !write_file_atomically(bin_path, out->bin, error)) {
         message = error_message(bin_path, error);
         return std::nullopt;
     }
