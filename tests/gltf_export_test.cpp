@@ -99,6 +99,7 @@ const std::string kLit = "<world>" + camera() + R"(
 <group>
   <models><model file="sphere_2_16_12.3d"><color><diffuse R="51" G="102" B="153"/><specular R="255" G="255" B="255"/><emissive R="10" G="0" B="700"/><shininess value="64"/></color></model></models>
   <group><transform><rotate time="5" x="0" y="1" z="0"/><translate x="4" y="0" z="0"/></transform>
+    <lights><light type="spotlight" posX="0" posY="1" posZ="0" dirX="1" dirY="-1" dirZ="0" cutoff="30"/></lights>
     <models><model file="box_1_2.3d"/></models></group>
 </group>
 </world>)";
@@ -406,6 +407,35 @@ TEST(GltfExport, ATighterToleranceTakesMoreKeys) {
     EXPECT_GT(e->out.stats.keyframes, 2 * d->out.stats.keyframes);
 }
 
+// A light on an animated node: its glTF node's position and -Z at several times against the
+// runtime's (the node's world at t times the light's position and direction).
+void expect_moving_lights_follow(const Exported& e) {
+    const fb::Scene& scene = *e.blob->scene;
+    NodeAnimator animator(scene);
+    test::GltfPlayer player(e.model);
+    int moving = 0;
+    for (double t : sample_times(e.out.stats.duration)) {
+        animator.evaluate(t);
+        const std::vector<glm::dmat4> g = player.worlds(t);
+        for (size_t n = 0; n < e.model.nodes.size(); ++n) {
+            const auto ext = e.model.nodes[n].extensions.find("KHR_lights_punctual");
+            if (ext == e.model.nodes[n].extensions.end()) continue;
+            const fb::Light& b = *scene.lights()->Get(ext->second.Get("light").GetNumberAsInt());
+            if (b.node() < 0) continue;
+            ++moving;
+            const glm::dmat4 w(animator.worlds()[b.node()]);
+            const glm::dvec3 at(
+                w * glm::dvec4(b.position().x(), b.position().y(), b.position().z(), 1));
+            const glm::dvec3 dir = glm::normalize(glm::dvec3(
+                w * glm::dvec4(b.direction().x(), b.direction().y(), b.direction().z(), 0)));
+            EXPECT_LT(glm::length(glm::dvec3(g[n][3]) - at), e.out.stats.tolerance) << "t = " << t;
+            const glm::dvec3 forward = glm::normalize(glm::dvec3(g[n] * glm::dvec4(0, 0, -1, 0)));
+            EXPECT_GT(glm::dot(forward, dir), std::cos(1e-3)) << "t = " << t;
+        }
+    }
+    EXPECT_GT(moving, 0);
+}
+
 TEST(GltfExport, LitMaterialsAndLights) {
     std::optional<Exported> e = exported("lit", kLit);
     ASSERT_TRUE(e);
@@ -439,7 +469,7 @@ TEST(GltfExport, LitMaterialsAndLights) {
         }
     EXPECT_TRUE(blue);
 
-    ASSERT_EQ(e->model.lights.size(), 3u);
+    ASSERT_EQ(e->model.lights.size(), 4u);
     EXPECT_EQ(std::count(e->model.extensionsUsed.begin(), e->model.extensionsUsed.end(),
                          "KHR_lights_punctual"),
               1);
@@ -453,6 +483,7 @@ TEST(GltfExport, LitMaterialsAndLights) {
         const glm::dvec3 forward = glm::normalize(glm::dvec3(g[n] * glm::dvec4(0, 0, -1, 0)));
         const glm::dvec3 dir =
             glm::normalize(glm::dvec3(b.direction().x(), b.direction().y(), b.direction().z()));
+        if (b.node() >= 0) continue; // on an animated node: below
         if (b.type() == fb::LightType::Directional) {
             EXPECT_EQ(l.type, "directional");
             EXPECT_NEAR(glm::dot(forward, -dir), 1.0, 1e-9) << "glTF's travels away from the light";
@@ -471,6 +502,7 @@ TEST(GltfExport, LitMaterialsAndLights) {
     }
     const double error = max_world_error(*e, sample_times(e->out.stats.duration));
     EXPECT_LT(error, e->out.stats.tolerance);
+    expect_moving_lights_follow(*e);
 }
 
 TEST(GltfExport, UnlitSceneUsesKhrMaterialsUnlitAndTheColour) {
