@@ -187,6 +187,7 @@ std::optional<Exported> exported(const std::string& name, const std::string& xml
 std::vector<int> world_nodes(const tinygltf::Model& m, size_t blob_nodes) {
     std::vector<int> out(blob_nodes, -1);
     for (size_t n = 0; n < m.nodes.size(); ++n) {
+        if (!m.nodes[n].extras.Has("orrery")) continue; // a light's or the camera's node
         const tinygltf::Value& o = m.nodes[n].extras.Get("orrery");
         if (o.Has("world") && o.Get("world").Get<bool>()) {
             const int i = o.Get("node").GetNumberAsInt();
