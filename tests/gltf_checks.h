@@ -290,6 +290,10 @@ class GltfValidator {
                 if (!(c >= 0 && c <= 1)) fail("a baseColorFactor outside 0..1");
             for (double c : mat.emissiveFactor)
                 if (!(c >= 0 && c <= 1)) fail("an emissiveFactor outside 0..1");
+            if (auto s = mat.extensions.find("KHR_materials_emissive_strength");
+                s != mat.extensions.end() &&
+                !(s->second.Get("emissiveStrength").GetNumberAsDouble() >= 0))
+                fail("a negative emissiveStrength");
         }
         for (const tinygltf::Texture& t : m_.textures)
             if (t.source < 0 || t.source >= int(m_.images.size()) ||

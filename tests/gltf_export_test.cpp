@@ -465,6 +465,12 @@ TEST(GltfExport, LitMaterialsAndLights) {
             blue = true;
             EXPECT_NEAR(g.pbrMetallicRoughness.roughnessFactor, std::pow(2.0 / 66.0, 0.25), 1e-6);
             EXPECT_DOUBLE_EQ(g.emissiveFactor[2], 1.0);
+            EXPECT_NEAR(g.emissiveFactor[0], 10.0 / 700.0, 1e-6);
+            ASSERT_EQ(g.extensions.count("KHR_materials_emissive_strength"), 1u);
+            EXPECT_NEAR(g.extensions.at("KHR_materials_emissive_strength")
+                            .Get("emissiveStrength")
+                            .GetNumberAsDouble(),
+                        700 / 255.0, 1e-6);
             EXPECT_NEAR(g.extras.Get("orrery").Get("emissive").Get(2).GetNumberAsDouble(),
                         700 / 255.0, 1e-6);
         }

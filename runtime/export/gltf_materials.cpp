@@ -1,10 +1,12 @@
 // Materials and textures. The fixed-function colours become metallic-roughness as far as it
-// goes (base colour the diffuse, no metal, roughness from the shininess, emissive clamped to 1;
-// in a scene without lights the unlit colour under KHR_materials_unlit), with the exact
-// colours in extras.orrery. Each texture's level 0 becomes a PNG in the buffer, rows turned to
-// glTF's top-left origin, S3TC blocks decoded with libsquish as the GPU would.
+// goes (base colour the diffuse, no metal, roughness from the shininess, emissive past 1 as
+// KHR_materials_emissive_strength; in a scene without lights the unlit colour under
+// KHR_materials_unlit), with the exact colours in extras.orrery. Each texture's level 0 becomes a
+// PNG in the buffer, rows turned to glTF's top-left origin, S3TC blocks decoded with libsquish as
+// the GPU would.
 #include "export/gltf_internal.h"
 
+#include <glm/vec3.hpp>
 #include <squish.h>
 #include <stb_image_write.h>
 
@@ -48,6 +50,21 @@ tinygltf::Value exact_colours(const fb::Material& m) {
     return tinygltf::Value(std::move(extras));
 }
 
+// Emissive colours past 1 (the blob allows them) as a colour within 0..1 times a strength
+// (KHR_materials_emissive_strength).
+void set_emissive(tinygltf::Material& out, const fb::Vec4& e) {
+    glm::dvec3 rgb(std::max(double(e.x()), 0.0), std::max(double(e.y()), 0.0),
+                   std::max(double(e.z()), 0.0));
+    const double peak = std::max({rgb.x, rgb.y, rgb.z});
+    if (peak > 1.0) {
+        rgb /= peak;
+        tinygltf::Value::Object strength;
+        strength["emissiveStrength"] = tinygltf::Value(peak);
+        out.extensions["KHR_materials_emissive_strength"] = tinygltf::Value(std::move(strength));
+    }
+    out.emissiveFactor = {clamp01(rgb.x), clamp01(rgb.y), clamp01(rgb.z)};
+}
+
 tinygltf::Material material(const fb::Material& m, uint32_t index, bool lit) {
     tinygltf::Material out;
     out.name = "material " + std::to_string(index);
@@ -55,8 +72,7 @@ tinygltf::Material material(const fb::Material& m, uint32_t index, bool lit) {
     if (lit) {
         out.pbrMetallicRoughness.baseColorFactor = clamped_rgba(m.diffuse());
         out.pbrMetallicRoughness.roughnessFactor = roughness(m);
-        const fb::Vec4& e = m.emissive();
-        out.emissiveFactor = {clamp01(e.x()), clamp01(e.y()), clamp01(e.z())};
+        set_emissive(out, m.emissive());
     } else {
         out.pbrMetallicRoughness.baseColorFactor = clamped_rgba(m.color());
         out.pbrMetallicRoughness.roughnessFactor = 1.0;
@@ -128,8 +144,13 @@ bool add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob, std
     const bool lit = scene.lights()->size() > 0;
     if (!lit && scene.materials()->size() > 0)
         b.model.extensionsUsed.push_back("KHR_materials_unlit");
-    for (uint32_t i = 0; i < scene.materials()->size(); ++i)
+    bool strength = false;
+    for (uint32_t i = 0; i < scene.materials()->size(); ++i) {
         b.model.materials.push_back(material(*scene.materials()->Get(i), i, lit));
+        strength = strength ||
+                   b.model.materials.back().extensions.count("KHR_materials_emissive_strength");
+    }
+    if (strength) b.model.extensionsUsed.push_back("KHR_materials_emissive_strength");
     if (scene.textures()->size() == 0) return true;
     // As the runtime samples them: trilinear, repeat.
     tinygltf::Sampler sampler;
