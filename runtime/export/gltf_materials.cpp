@@ -1,9 +1,9 @@
 // Materials and textures. The fixed-function colours become metallic-roughness as far as it
 // goes (base colour the diffuse, no metal, roughness from the shininess, emissive past 1 as
 // KHR_materials_emissive_strength; in a scene without lights the unlit colour under
-// KHR_materials_unlit), with the exact colours in extras.orrery. Each texture's level 0 becomes a
-// PNG in the buffer, rows turned to glTF's top-left origin, S3TC blocks decoded with libsquish as
-// the GPU would.
+// KHR_materials_unlit), with the exact colours in extras.orrery. Each texture's level 0
+// becomes a PNG in the buffer, rows turned to glTF's top-left origin, S3TC blocks decoded with
+// libsquish as the GPU would.
 #include "export/gltf_internal.h"
 
 #include <glm/vec3.hpp>
