@@ -6,10 +6,12 @@
 // `extras`, emissive past 1 as KHR_materials_emissive_strength), textures as PNG (S3TC levels
 // decoded), the node hierarchy as TRS nodes, lights as KHR_lights_punctual, the camera, and the
 // animation sampled into glTF channels within a tolerance of the scene's size (docs/gltf-export.md
-// says how each part maps). Must not: read anything but the verified BlobView; call GL; write a
-// partial file (the output is written whole, through a temporary file, or not at all); depend on
-// the time or the machine (the same blob gives byte-identical output). Linked by the `orrery`
-// program only: the runtime library does not depend on tinygltf.
+// says how each part maps).
+//
+// Must not: read anything but the verified BlobView; call GL; write a partial file (the output
+// is written whole, through a temporary file, or not at all); depend on the time or the machine
+// (the same blob gives byte-identical output). Linked by the `orrery` program only: the runtime
+// library does not depend on tinygltf.
 #pragma once
 
 #include "blob/blob.h"
