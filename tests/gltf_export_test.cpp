@@ -664,6 +664,20 @@ TEST(GltfExport, EmptySceneHasNoBuffer) {
     EXPECT_EQ(e->model.cameras.size(), 1u);
 }
 
+TEST(GltfExport, CameraLookingAlongItsUpIsStillAValidRotation) {
+    const std::string xml = "<world><camera><position x=\"0\" y=\"10\" z=\"0\"/><lookAt x=\"0\" "
+                            "y=\"0\" z=\"0\"/><up x=\"0\" y=\"1\" z=\"0\"/></camera>"
+                            "<group><models><model file=\"box_1_2.3d\"/></models></group></world>";
+    std::optional<Exported> e = exported("camera_down", xml);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    const std::vector<glm::dmat4> w = test::GltfPlayer(e->model).worlds(0);
+    for (size_t n = 0; n < e->model.nodes.size(); ++n) {
+        if (e->model.nodes[n].camera != 0) continue;
+        EXPECT_NEAR(glm::dvec3(w[n] * glm::dvec4(0, 0, -1, 0)).y, -1.0, 1e-9);
+    }
+}
+
 TEST(GltfExport, SameBlobSameBytes) {
     std::optional<Blob> blob = compile_blob("deterministic", kAnimated);
     ASSERT_TRUE(blob);

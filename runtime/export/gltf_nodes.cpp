@@ -6,7 +6,6 @@
 #include "export/gltf_internal.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtx/quaternion.hpp>
 
 #include <cmath>
@@ -237,6 +236,17 @@ void add_lights(Builder& b, NodeBuilder& nb, const fb::Scene& scene,
     }
 }
 
+// gluLookAt's orientation: -Z towards the lookAt point, +Y as near `up` as it can be; where
+// the two are parallel (or the eye is on the point) some other up (or -Z), never NaN.
+glm::dquat camera_rotation(const glm::dvec3& eye, const glm::dvec3& at, glm::dvec3 up) {
+    glm::dvec3 f = at - eye;
+    f = glm::length(f) > 0 ? glm::normalize(f) : glm::dvec3(0, 0, -1);
+    if (!(glm::length(glm::cross(f, up)) > 1e-9 * glm::length(up)))
+        up = std::fabs(f.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
+    const glm::dvec3 side = glm::normalize(glm::cross(f, up));
+    return glm::normalize(glm::quat_cast(glm::dmat3(side, glm::cross(side, f), -f)));
+}
+
 void add_camera(Builder& b, NodeBuilder& nb, const fb::Scene& scene) {
     const fb::Camera& c = *scene.camera();
     tinygltf::Camera camera;
@@ -247,15 +257,12 @@ void add_camera(Builder& b, NodeBuilder& nb, const fb::Scene& scene) {
     camera.perspective.znear = c.near();
     camera.perspective.zfar = c.far();
     b.model.cameras.push_back(camera);
-    const glm::dvec3 eye = to_dvec3(c.position());
-    glm::dmat4 view = glm::lookAt(eye, to_dvec3(c.look_at()), to_dvec3(c.up()));
-    const glm::dmat4 world = glm::inverse(view);
     tinygltf::Node node;
     node.name = "camera";
     node.camera = 0;
     Trs trs;
-    trs.translation = eye;
-    trs.rotation = glm::normalize(glm::quat_cast(glm::dmat3(world)));
+    trs.translation = to_dvec3(c.position());
+    trs.rotation = camera_rotation(trs.translation, to_dvec3(c.look_at()), to_dvec3(c.up()));
     set_trs(node, trs);
     nb.add(-1, std::move(node));
 }
