@@ -798,6 +798,18 @@ TEST(GltfCommand, BadUsageAndBadInput) {
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(test::contains(r.output, junk + ": error: ")) << r.output;
     EXPECT_FALSE(test::file_exists(out));
+    // A failed export leaves the previous output as it was, and no temporary file.
+    test::write_text(out, "previous");
+    r = test::run(orrery + " export " + junk + " -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_EQ(test::read_text(out), "previous");
+    r = test::run(orrery + " export " + orb + " -o " + out + " --duration 1e9");
+    EXPECT_EQ(r.status, 0) << r.output << " (a static scene has nothing to sample)";
+    EXPECT_NE(test::read_text(out), "previous");
+    for (const auto& entry : std::filesystem::directory_iterator(tmp_path("")))
+        EXPECT_EQ(entry.path().filename().string().find("gltf_junk.glb.orreryc-tmp-"),
+                  std::string::npos)
+            << entry.path();
     const std::string nowhere = tmp_path("no/such/folder/x.glb");
     r = test::run(orrery + " export " + orb + " -o " + nowhere);
     EXPECT_EQ(r.status, 1) << r.output;
