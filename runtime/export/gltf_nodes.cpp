@@ -17,7 +17,7 @@ namespace {
 
 class NodeBuilder {
   public:
-    NodeBuilder(Builder& b, const fb::Scene& scene) : b_(b), scene_(scene) {}
+    explicit NodeBuilder(Builder& b) : b_(b) {}
 
     int add(int parent, tinygltf::Node node) {
         b_.model.nodes.push_back(std::move(node));
@@ -51,7 +51,6 @@ class NodeBuilder {
 
   private:
     Builder& b_;
-    const fb::Scene& scene_;
     std::vector<int> roots_;
 };
 
@@ -271,7 +270,7 @@ void add_camera(Builder& b, NodeBuilder& nb, const fb::Scene& scene) {
 
 bool add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
                std::vector<OpNode>& animated, GltfExportStats& stats, std::string& error) {
-    NodeBuilder nb(b, scene);
+    NodeBuilder nb(b);
     std::vector<int> world_of;
     if (!add_blob_nodes(nb, scene, world_of, animated, error)) return false;
     for (uint32_t i = 0; i < world_of.size(); ++i)
