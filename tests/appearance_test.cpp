@@ -406,6 +406,48 @@ TEST(AppearTextures, JpegHuffmanTableOfMoreThan256CodesIsRefusedBeforeDecoding) 
     EXPECT_EQ(cook_texture(good_path, error).levels.size(), 4u) << error;
 }
 
+TEST(AppearTextures, JpegScanWithAnUndefinedHuffmanTableIsRefusedBeforeDecoding) {
+    // tests/fuzz/regressions/image/jpeg_scan_uses_undefined_huffman_table.jpg: its scan decodes
+    // a component with AC table 2, which no DHT defined; stb_image v2.27 indexed its values with
+    // uncleared heap memory (fuzz/image_fuzzer.cpp, UBSan).
+    const std::string source = std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/";
+    auto read = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    };
+    const std::string bad =
+        read(source + "regressions/image/jpeg_scan_uses_undefined_huffman_table.jpg");
+    ASSERT_FALSE(bad.empty());
+    const char* reason = nullptr;
+    EXPECT_FALSE(
+        stb_image_can_read(reinterpret_cast<const uint8_t*>(bad.data()), bad.size(), reason));
+    ASSERT_NE(reason, nullptr);
+    EXPECT_STREQ(reason, "Corrupt JPEG: a scan uses a Huffman table that no DHT defined");
+    std::string error;
+    EXPECT_TRUE(
+        cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bad.data()), bad.size(), error)
+            .levels.empty());
+    EXPECT_NE(error.find("no DHT defined"), std::string::npos) << error;
+
+    // A progressive JPEG (jpegtran -progressive of rgb8x6.jpg) names AC table 0 in its first DC
+    // scan before any DHT defines it, and decodes no AC there: it is read, to the same pixels
+    // as the baseline file it came from.
+    const std::string progressive = read(source + "corpus/image/rgb8x6_progressive.jpg");
+    const std::string baseline = read(source + "corpus/image/rgb8x6.jpg");
+    ASSERT_FALSE(progressive.empty());
+    reason = nullptr;
+    EXPECT_TRUE(stb_image_can_read(reinterpret_cast<const uint8_t*>(progressive.data()),
+                                   progressive.size(), reason))
+        << reason;
+    const CookedTexture a = cook_texture_from_memory(
+        reinterpret_cast<const uint8_t*>(progressive.data()), progressive.size(), error);
+    const CookedTexture b = cook_texture_from_memory(
+        reinterpret_cast<const uint8_t*>(baseline.data()), baseline.size(), error);
+    ASSERT_EQ(a.levels.size(), 4u) << error;
+    ASSERT_EQ(b.levels.size(), 4u);
+    EXPECT_EQ(a.levels[0].rgba, b.levels[0].rgba);
+}
+
 // ---- materials, batches, lights -------------------------------------------------------------
 
 TEST(AppearMaterials, StoredOncePerDistinctValue) {

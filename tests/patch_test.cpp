@@ -24,6 +24,10 @@
 #include <utility>
 #include <vector>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace orrery {
 namespace {
 
@@ -311,6 +315,56 @@ TEST(PatchParseError, MessagesSayWhatIsWrong) {
     EXPECT_EQ(out_of_range.line, 2);
     EXPECT_NE(parse("1\n0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n1\n0 0\n").error.find("3 coordinates"),
               std::string::npos);
+}
+
+// Runs `parse` of `text` in a child whose address space may grow by only `budget` bytes, and
+// returns the child's error message, or "" when it ran out of memory or crashed.
+std::string parse_error_within(const std::string& text, size_t budget) {
+    int pipe_fds[2];
+    if (pipe(pipe_fds) != 0) return "";
+    const pid_t child = fork();
+    if (child == 0) {
+        close(pipe_fds[0]);
+        long pages = 0;
+        if (FILE* statm = std::fopen("/proc/self/statm", "r")) {
+            if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
+            std::fclose(statm);
+        }
+        const rlim_t limit = rlim_t(pages) * rlim_t(sysconf(_SC_PAGESIZE)) + budget;
+        const rlimit address_space{limit, limit};
+        setrlimit(RLIMIT_AS, &address_space);
+        std::string error;
+        try {
+            error = parse(text).error;
+        } catch (...) { // std::bad_alloc: never back into the test runner from the child
+            _exit(1);
+        }
+        if (write(pipe_fds[1], error.data(), error.size()) < 0) _exit(1);
+        _exit(0);
+    }
+    close(pipe_fds[1]);
+    std::string error;
+    char buffer[256];
+    for (ssize_t n; (n = read(pipe_fds[0], buffer, sizeof buffer)) > 0;)
+        error.append(buffer, size_t(n));
+    close(pipe_fds[0]);
+    int status = 0;
+    waitpid(child, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? error : "";
+}
+
+TEST(PatchParseError, CountsFarPastTheFileAllocateNothingFirst) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer's shadow memory rules out an address-space limit";
+#endif
+    // fuzz/patch: a few lines claiming 2^20 patches, or 2^24 control points, sized their arrays
+    // by the count (64 MB, 192 MB) before finding the file short. Within 32 MB of address
+    // space they fail with their messages.
+    const std::string indices = "0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0\n";
+    EXPECT_EQ(parse_error_within("1048576\n" + indices, 32 << 20),
+              "the file ends before every patch is given");
+    EXPECT_EQ(parse_error_within("1\n" + indices + "16777216\n0, 0, 0\n", 32 << 20),
+              "the file ends before every control point is given");
 }
 
 // ---- tessellation ---------------------------------------------------------------------------

@@ -6,6 +6,8 @@
 #include "geometry/vertex_welder.h"
 #include "ir/limits.h"
 
+#include <algorithm>
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -25,7 +27,6 @@
 
 namespace orrery {
 namespace {
-
 
 // The text's non-blank lines with their 1-based numbers, comments removed.
 struct Lines {
@@ -197,7 +198,7 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
             char written[32];
             std::snprintf(written, sizeof written, "%.0f", numbers[0]);
             count_error = std::string("the file has ") + written + " " + what + ", more than the " +
-                    std::to_string(limit) + " orreryc allows";
+                          std::to_string(limit) + " orreryc allows";
             return false;
         }
         count = static_cast<uint64_t>(numbers[0]);
@@ -210,9 +211,10 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
     if (!read_count("patches", kMaxPatches, patch_count))
         return fail(count_error.empty() ? "expected the number of patches on the first line"
                                         : count_error);
-    set.patches.resize(patch_count);
+    // Sized by the lines left, not by the count alone: one line of a few bytes claiming 2^20
+    // patches and 2^24 points allocated 190 MB before finding the file short (fuzz/patch).
+    set.patches.resize(std::min<uint64_t>(patch_count, lines.text.size() - at));
     for (auto& patch : set.patches) {
-        if (at >= lines.text.size()) return fail("the file ends before every patch is given");
         if (!read_numbers(lines.text[at], numbers, true) || numbers.size() != 16)
             return fail("a patch needs 16 control point indices");
         for (int k = 0; k < 16; ++k) {
@@ -222,20 +224,21 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
         }
         ++at;
     }
+    if (set.patches.size() < patch_count) return fail("the file ends before every patch is given");
     uint64_t point_count = 0;
     if (!read_count("control points", kMaxPatchPoints, point_count))
         return fail(count_error.empty() ? "expected the number of control points after the patches"
                                         : count_error);
-    set.points.resize(point_count);
+    set.points.resize(std::min<uint64_t>(point_count, lines.text.size() - at));
     for (glm::vec3& point : set.points) {
-        if (at >= lines.text.size())
-            return fail("the file ends before every control point is given");
         if (!read_numbers(lines.text[at], numbers) || numbers.size() != 3)
             return fail("a control point needs 3 coordinates: x, y, z");
         point = {static_cast<float>(numbers[0]), static_cast<float>(numbers[1]),
                  static_cast<float>(numbers[2])};
         ++at;
     }
+    if (set.points.size() < point_count)
+        return fail("the file ends before every control point is given");
     if (at < lines.text.size()) return fail("unexpected text after the last control point");
     for (size_t i = 0; i < set.patches.size(); ++i)
         for (uint32_t index : set.patches[i])
