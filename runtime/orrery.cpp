@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
     view->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
     orrery::ViewerOptions viewer;
     view->add_flag("--watch", viewer.watch, "reload the blob when it changes, keeping the camera");
+    view->add_option("--watch-interval", viewer.watch_interval,
+                     "seconds between checks of the blob's time stamp (default 0.25)")
+        ->check(CLI::Range(0.001, 60.0));
     view->add_option("--time", viewer.start_time, "scene time at the first frame (seconds)");
     view->add_flag("--paused", viewer.paused, "start with the animation clock stopped");
     view->add_option("--screenshot", viewer.screenshot_path, "file for F12 screenshots");

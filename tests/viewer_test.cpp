@@ -1429,11 +1429,11 @@ std::optional<Picture> decode(const std::string& path) {
 // The start of a command line that runs the rest under a fresh Xvfb with Mesa's GLX (llvmpipe),
 // for at most 60 s. Each call starts looking for a free display at another number, so that
 // tests (or test runs) side by side do not race for the same one.
-std::string xvfb() {
+std::string xvfb(int seconds = 60) {
     static int calls = 0;
     const int first = 100 + static_cast<int>((getpid() * 37 + 11 * calls++) % 4000);
-    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout --foreground 60 xvfb-run -a -n " +
-           std::to_string(first) + " -s \"-screen 0 1280x1024x24\" ";
+    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout --foreground " + std::to_string(seconds) +
+           " xvfb-run -a -n " + std::to_string(first) + " -s \"-screen 0 1280x1024x24\" ";
 }
 
 const char* const kLitScene = R"(<world>
@@ -1640,6 +1640,111 @@ TEST_F(Window, WatchSurvivesABadBlobWrittenInPlace) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     EXPECT_TRUE(viewer.running()) << "the viewer died\n" << viewer.output();
     viewer.stop();
+}
+
+// The resident set of the process whose command line starts with `program` and names `arg`
+// (the viewer under xvfb-run's shell), in bytes; 0 if there is none.
+uint64_t resident_bytes_of(const std::string& program, const std::string& arg) {
+    for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        const std::string cmdline = read_text(entry.path().string() + "/cmdline");
+        const std::string first = cmdline.substr(0, cmdline.find('\0'));
+        if (first != program || cmdline.find(arg) == std::string::npos) continue;
+        std::ifstream statm(entry.path().string() + "/statm");
+        uint64_t pages = 0, resident = 0;
+        statm >> pages >> resident;
+        return resident * uint64_t(sysconf(_SC_PAGESIZE));
+    }
+    return 0;
+}
+
+size_t count_of(const std::string& text, const std::string& part) {
+    size_t n = 0;
+    for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
+        ++n;
+    return n;
+}
+
+// The window's own reload path (tests/reload_test.cpp has the headless one): 1,000 reloads of
+// a watched blob, good ones replaced whole and rewritten in place, bad ones cut short in place
+// or garbage, each waited for in the viewer's output. The viewer keeps running, and its resident
+// set after the first 100 reloads and at the end agree within 5%.
+TEST_F(Window, WatchSurvivesAThousandReloadsWithFlatMemory) {
+    if (!on_path("stdbuf")) GTEST_SKIP() << "stdbuf is not on PATH";
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizers' run keeps the reloads (fewer: each is several times slower) but not the
+    // memory comparison: AddressSanitizer's quarantine holds freed memory by design.
+    const int reloads = 200;
+#else
+    const int reloads = 1000;
+#endif
+    // Two good blobs of about 250 KB, so that keeping one per reload would show.
+    const std::string blob = compile(
+        "thousand", "<world>\n<window width=\"96\" height=\"64\" />\n<group>\n"
+                    "<models><model file=\"sphere_1_64_64.3d\" /></models>\n</group>\n</world>\n");
+    const std::string second =
+        compile_xml(dir_ + "/second.xml",
+                    "<world>\n<window width=\"96\" height=\"64\" />\n<group>\n"
+                    "<rotate time=\"4\" axisY=\"1\" /><models>"
+                    "<model file=\"torus_1_0.3_64_64.3d\" /></models>\n</group>\n</world>\n");
+    const std::string first = read_text(blob);
+    ASSERT_GT(first.size(), 200000u);
+    ASSERT_GT(second.size(), 200000u);
+    Background viewer(xvfb(600) + "stdbuf -oL " + sh_quote(bin_path("orrery")) + " view " +
+                          sh_quote(blob) + " --watch --watch-interval 0.005",
+                      dir_ + "/viewer.log");
+    ASSERT_TRUE(viewer.started());
+    ASSERT_TRUE(wait_for([&] { return contains(viewer.output(), "controls"); }, 30.0))
+        << viewer.output();
+    const std::string reloaded = "reloaded " + blob;
+    const std::string refused = "still showing the previous version";
+    fs::file_time_type stamp = fs::last_write_time(blob);
+    uint64_t after_100 = 0;
+    for (int i = 0; i < reloads; ++i) {
+        stamp += std::chrono::seconds(1);
+        const std::string& bytes = (i / 4) % 2 ? second : first;
+        // A write in place may be seen half done (refused) before its last stamp is: each
+        // step waits for one more outcome of its own kind than the log had before the write.
+        const bool expect_good = i % 4 < 2;
+        const std::string& outcome = expect_good ? reloaded : refused;
+        const size_t wanted = count_of(viewer.output(), outcome) + 1;
+        switch (i % 4) {
+        case 0:
+            replace_file(blob, bytes, stamp);
+            break;
+        case 1: // in place, as cp does
+            write_text(blob, bytes);
+            fs::last_write_time(blob, stamp);
+            break;
+        case 2: // cut short
+            write_text(blob, bytes.substr(0, bytes.size() / 3));
+            fs::last_write_time(blob, stamp);
+            break;
+        default:
+            replace_file(blob, "garbage, not a blob, but long enough for a header", stamp);
+        }
+        ASSERT_TRUE(wait_for(
+            [&] { return count_of(viewer.output(), outcome) >= wanted || !viewer.running(); },
+            20.0))
+            << "reload " << i << "\n"
+            << viewer.output().substr(0, 2000);
+        ASSERT_TRUE(viewer.running()) << "the viewer died at reload " << i;
+        if (i == 99) after_100 = resident_bytes_of(bin_path("orrery"), blob);
+    }
+    const uint64_t at_end = resident_bytes_of(bin_path("orrery"), blob);
+    viewer.stop();
+    const std::string log = viewer.output();
+    EXPECT_GE(count_of(log, reloaded), size_t(reloads / 2));
+    EXPECT_GE(count_of(log, refused), size_t(reloads / 2));
+    ASSERT_GT(after_100, 0u);
+    ASSERT_GT(at_end, 0u);
+    const double growth = double(at_end) / double(after_100) - 1.0;
+    std::printf("viewer resident set: %.1f MB after 100 reloads, %.1f MB after %d (%+.2f%%)\n",
+                double(after_100) / 1e6, double(at_end) / 1e6, reloads, 100.0 * growth);
+#if !defined(__SANITIZE_ADDRESS__)
+    EXPECT_LT(std::abs(growth), 0.05);
+#endif
 }
 
 // =============================================================================================

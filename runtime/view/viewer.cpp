@@ -25,7 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr float kMouseRadiansPerPixel = 0.005f;
-constexpr double kWatchInterval = 0.25; // seconds between checks of the blob's mtime
 constexpr double kStatsInterval = 0.5;
 
 enum class CameraMode { Orbit, Fps };
@@ -319,7 +318,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         s.options = options;
         s.window = window;
         s.blob = std::make_unique<Blob>(std::move(blob));
-        if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, kWatchInterval);
+        if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, options.watch_interval);
         std::string error;
         s.renderer = Renderer::create(s.blob->view, error);
         s.overlay = std::make_unique<TextOverlay>();

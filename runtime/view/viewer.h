@@ -13,6 +13,7 @@ namespace orrery {
 struct ViewerOptions {
     bool axes = false;
     bool watch = false;          // reload the blob when the file changes, keeping the camera
+    double watch_interval = 0.25; // seconds between checks of the file's modification time
     double start_time = 0.0;     // scene time at the first frame
     bool paused = false;         // start with the clock stopped
     int screenshot_after = -1;   // take a screenshot after this many frames and quit (tests)
