@@ -61,6 +61,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
 
     CompiledScene& out = result.scene;
     out.source = scene_path;
+    out.source_files = scene.files;
+    if (out.source_files.empty()) out.source_files.push_back(scene_path);
     out.mesh_sources = models.keys;
     result.mesh_formats = models.formats;
     out.texture_sources = appearance.texture_sources;

@@ -11,6 +11,7 @@ add_library(orrery_runtime STATIC
     anim/node_animator.cpp
     gl/shaders.cpp
     gl/renderer.cpp
+    gl/gpu_timer.cpp
     headless/egl_context.cpp
     headless/render_image.cpp
     headless/frame_bench.cpp
@@ -20,15 +21,24 @@ add_library(orrery_runtime STATIC
     view/viewer_controls.cpp
     view/text_overlay.cpp
     view/blob_watcher.cpp
-    view/viewer.cpp)
+    view/inspector_model.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm
     PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
 
+# orrery_viewer: the window (GLFW) and the inspector panel (Dear ImGui). ImGui is linked here
+# only: never into orrery_runtime, `orrery render` or the tests that draw headless.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(orrery_viewer STATIC view/viewer.cpp view/inspector_panel.cpp)
+target_include_directories(orrery_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(orrery_viewer
+    PUBLIC orrery_runtime
+    PRIVATE PkgConfig::EPOXY glfw ${IMGUI_LINK_LIBRARIES} ${CMAKE_DL_LIBS} orrery_warnings)
+
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orrery PRIVATE orrery_runtime orrery_cli orrery_warnings)
+target_link_libraries(orrery PRIVATE orrery_viewer orrery_runtime orrery_cli orrery_warnings)
 
 # Install: the viewer in the Orrery package (Orrery::orrery).
 add_executable(Orrery::orrery ALIAS orrery)

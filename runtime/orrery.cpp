@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -91,6 +92,18 @@ int main(int argc, char** argv) {
                      "take a screenshot after N frames and quit (for tests)");
     view->add_flag("-v,--verbose", verbose, "print the start-up stages and their timings");
     view->add_flag("--cull", viewer.cull, "frustum-cull on the GPU (a compute pass)");
+    view->add_flag("--inspector", viewer.inspector, "open the inspector panel at start (key I)");
+    std::vector<std::string> clicks;
+    view->add_option("--click", clicks,
+                     "X,Y: a scripted left click at that window pixel, one per frame after the "
+                     "first (repeatable; for tests and screenshots)")
+        ->check([](const std::string& text) {
+            int x = 0, y = 0;
+            char end = 0;
+            return std::sscanf(text.c_str(), "%d,%d%c", &x, &y, &end) == 2 && x >= 0 && y >= 0
+                       ? std::string()
+                       : "expected X,Y in pixels, e.g. 160,120";
+        });
 
     CLI::App* render_cmd = app.add_subcommand("render", "render one frame headless to a PNG");
     render_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
@@ -190,6 +203,11 @@ int main(int argc, char** argv) {
     }
     if (*view) {
         viewer.axes = axes;
+        for (const std::string& text : clicks) {
+            int x = 0, y = 0;
+            std::sscanf(text.c_str(), "%d,%d", &x, &y);
+            viewer.clicks.emplace_back(x, y);
+        }
         return orrery::run_viewer(input, std::move(*blob), viewer, stages);
     }
     return render(*blob, input, output, request, stats, stages);

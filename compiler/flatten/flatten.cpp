@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace orrery {
 namespace {
@@ -73,6 +74,44 @@ glm::mat4 op_matrix(const AnimOp& op, double time) {
 
 } // namespace
 
+namespace {
+
+std::string describe_transform(const TransformOp& t) {
+    char text[160];
+    const glm::vec3& v = t.vector;
+    switch (t.kind) {
+    case TransformKind::Translate:
+        std::snprintf(text, sizeof text, "translate %g %g %g", v.x, v.y, v.z);
+        break;
+    case TransformKind::Rotate:
+        std::snprintf(text, sizeof text, "rotate %g about %g %g %g", t.angle_degrees, v.x, v.y,
+                      v.z);
+        break;
+    case TransformKind::Scale:
+        std::snprintf(text, sizeof text, "scale %g %g %g", v.x, v.y, v.z);
+        break;
+    case TransformKind::Spin:
+        std::snprintf(text, sizeof text, "rotate time=%g about %g %g %g", t.period, v.x, v.y, v.z);
+        break;
+    case TransformKind::Curve:
+        std::snprintf(text, sizeof text, "translate time=%g%s through %zu points", t.period,
+                      t.align ? " align" : "", t.points.size());
+        break;
+    }
+    return text;
+}
+
+} // namespace
+
+std::string describe_transforms(const std::vector<TransformOp>& transforms) {
+    std::string out;
+    for (const TransformOp& t : transforms) {
+        if (!out.empty()) out += '\n';
+        out += describe_transform(t);
+    }
+    return out;
+}
+
 glm::mat4 local_matrix(const std::vector<TransformOp>& transforms) {
     glm::mat4 m(1.0f);
     for (const TransformOp& op : transforms)
@@ -118,6 +157,8 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
         FlatNode node;
         node.parent = groups[g].parent >= 0 ? flat.group_node[groups[g].parent] : -1;
         node.line = groups[g].line;
+        node.source_file = groups[g].source_file;
+        node.transforms = describe_transforms(groups[g].transforms);
         if (animated[g]) {
             node.ops = group_ops(groups[g].transforms);
             // An animated node with no ops of its own (a static child of a moving group)
@@ -144,7 +185,7 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
                          static_cast<uint32_t>(model_mesh[i]),
                          static_cast<uint32_t>(model_material[i]), models[i].line,
-                         models[i].lines});
+                         models[i].lines, models[i].source_file});
     }
     return draws;
 }

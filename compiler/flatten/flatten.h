@@ -15,6 +15,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace orrery {
@@ -35,6 +36,8 @@ struct FlatNode {
     glm::mat4 world{1.0f};   // final for a static node; at t = 0 for an animated one
     std::vector<AnimOp> ops; // empty: static
     int line = 0;
+    int source_file = 0;    // index into Scene::files: where its <group> is
+    std::string transforms; // the group's transforms as written, one per line (the inspector)
 };
 
 struct FlatScene {
@@ -49,6 +52,7 @@ struct FlatDraw {
     uint32_t material = 0;
     int line = 0;
     bool lines = false; // the model asked to be drawn as lines (lines="true")
+    int source_file = 0; // index into Scene::files: where its <model> is
 };
 
 struct FlatLight {
@@ -66,6 +70,10 @@ struct FlatLight {
     float linear_attenuation = 0.0f;
     float quadratic_attenuation = 0.0f;
 };
+
+// A group's transforms as the scene wrote them, one per line ("translate 2 0 0",
+// "rotate time=4 axis 0 1 0", "translate time=10 align 6 points"), for the inspector.
+std::string describe_transforms(const std::vector<TransformOp>& transforms);
 
 // The matrix of a run of static transforms, in document order.
 glm::mat4 local_matrix(const std::vector<TransformOp>& transforms);

@@ -75,6 +75,14 @@ uint64_t string_bytes(const std::vector<std::string>& strings) {
     return total;
 }
 
+// The inspector's tables: source files, per node its file and transform text, per draw its file.
+uint64_t inspector_bytes(const CompiledScene& s) {
+    uint64_t total = string_bytes(s.source_files) + 4 * uint64_t(s.commands.draws.size());
+    for (const FlatNode& node : s.flat.nodes)
+        total += 4 + 12 + node.transforms.size();
+    return total;
+}
+
 // An upper bound of the FlatBuffer's size (everything but the sections), so that the 2 GiB
 // check happens before the builder allocates.
 uint64_t estimated_table_size(const CompiledScene& s) {
@@ -86,7 +94,7 @@ uint64_t estimated_table_size(const CompiledScene& s) {
            uint64_t(s.flat.nodes.size()) * (sizeof(fb::Node) + 4 * sizeof(fb::Mat4)) +
            uint64_t(s.materials.size()) * sizeof(fb::Material) +
            uint64_t(s.commands.draws.size()) * (sizeof(fb::Draw) + sizeof(fb::DrawCommand)) +
-           uint64_t(s.commands.batches.size()) * sizeof(fb::Batch) + 4096;
+           uint64_t(s.commands.batches.size()) * sizeof(fb::Batch) + inspector_bytes(s) + 4096;
 }
 
 // What does not fit the blob's 32-bit counts or FlatBuffers' 2 GiB, in one sentence; "" if all do.
@@ -247,6 +255,22 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     auto source = fbb.CreateString(s.source);
     auto mesh_sources = fbb.CreateVectorOfStrings(s.mesh_sources);
     auto texture_sources = fbb.CreateVectorOfStrings(s.texture_sources);
+    auto source_files = fbb.CreateVectorOfStrings(s.source_files);
+    std::vector<uint32_t> node_file_table, draw_file_table;
+    std::vector<flatbuffers::Offset<flatbuffers::String>> transform_texts;
+    node_file_table.reserve(s.flat.nodes.size());
+    transform_texts.reserve(s.flat.nodes.size());
+    for (const FlatNode& node : s.flat.nodes) {
+        node_file_table.push_back(static_cast<uint32_t>(node.source_file));
+        // Shared: most groups' texts repeat (empty, or the same few transforms).
+        transform_texts.push_back(fbb.CreateSharedString(node.transforms));
+    }
+    draw_file_table.reserve(s.commands.draws.size());
+    for (const FlatDraw& d : s.commands.draws)
+        draw_file_table.push_back(static_cast<uint32_t>(d.source_file));
+    auto node_files = fbb.CreateVector(node_file_table);
+    auto draw_files = fbb.CreateVector(draw_file_table);
+    auto node_transforms = fbb.CreateVector(transform_texts);
 
     const fb::Window window(static_cast<uint32_t>(s.window.width),
                             static_cast<uint32_t>(s.window.height));
@@ -285,6 +309,10 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     scene.add_mesh_sources(mesh_sources);
     scene.add_texture_sources(texture_sources);
     if (s.skybox) scene.add_skybox(skybox);
+    scene.add_source_files(source_files);
+    scene.add_node_files(node_files);
+    scene.add_draw_files(draw_files);
+    scene.add_node_transforms(node_transforms);
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
     if (fbb.GetSize() - blob_layout::kPrefixBytes > blob_layout::kMaxFlatBufferBytes) {
         error = "the scene's tables would be larger than the 2 GiB FlatBuffers can address";

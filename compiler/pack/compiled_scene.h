@@ -117,6 +117,7 @@ struct CommandList {
 
 struct CompiledScene {
     std::string source;                    // the scene file
+    std::vector<std::string> source_files; // every scene file read, `source` first (Scene::files)
     std::vector<std::string> mesh_sources; // per mesh, what it was made from
     std::vector<std::string> texture_sources;
     Window window;

@@ -241,6 +241,29 @@ std::string verify_nodes_and_draws(const BlobView& v) {
     return {};
 }
 
+// The inspector's tables, each optional (older blobs lack them): one entry per node or draw,
+// every file index inside source_files.
+std::string verify_source_files(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    const size_t files = s.source_files() ? s.source_files()->size() : 0;
+    auto check = [files](const flatbuffers::Vector<uint32_t>* table, size_t expected,
+                         const char* what) -> std::string {
+        if (!table) return {};
+        if (table->size() != expected)
+            return std::string("the ") + what + " table does not have one entry per " +
+                   (std::string(what) == "node file" ? "node" : "draw");
+        for (uint32_t i = 0; i < table->size(); ++i)
+            if (table->Get(i) >= files)
+                return item(what, i) + " refers to a source file that does not exist";
+        return {};
+    };
+    std::string error = check(s.node_files(), s.nodes()->size(), "node file");
+    if (error.empty()) error = check(s.draw_files(), s.draws()->size(), "draw file");
+    if (error.empty() && s.node_transforms() && s.node_transforms()->size() != s.nodes()->size())
+        error = "the node transform table does not have one entry per node";
+    return error;
+}
+
 std::string verify_batches(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& batches = *s.batches();
@@ -527,7 +550,7 @@ std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string&
     if (!error.empty()) return std::nullopt;
     for (auto check :
          {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
-          verify_batches, verify_lights, verify_textures, verify_skybox}) {
+          verify_source_files, verify_batches, verify_lights, verify_textures, verify_skybox}) {
         error = check(v);
         if (!error.empty()) return std::nullopt;
     }

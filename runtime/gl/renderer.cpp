@@ -280,9 +280,14 @@ std::unique_ptr<Renderer> Renderer::create(const BlobView& blob, std::string& er
 
     for (const fb::Texture* t : *scene.textures())
         r->textures_.push_back(upload_texture(blob, *t));
-    for (const fb::Batch* b : *scene.batches())
+    r->command_batch_.resize(scene.commands()->size());
+    for (const fb::Batch* b : *scene.batches()) {
+        // Verified: the batches cover the commands, in order.
+        std::fill_n(r->command_batch_.begin() + b->first_command(), b->command_count(),
+                    static_cast<uint32_t>(r->batches_.size()));
         r->batches_.push_back(
             {b->pipeline(), b->format(), b->texture(), b->first_command(), b->command_count()});
+    }
     for (const fb::DrawCommand* c : *scene.commands())
         r->triangles_ += c->count() / 3;
 
@@ -333,6 +338,9 @@ Renderer::~Renderer() {
         glDeleteProgram(p);
     const GLuint cull_buffers[] = {batch_buffer_, visible_buffer_, count_buffer_};
     glDeleteBuffers(3, cull_buffers);
+    glDeleteFramebuffers(1, &id_fbo_);
+    glDeleteTextures(1, &id_texture_);
+    glDeleteRenderbuffers(1, &id_depth_);
 }
 
 uint32_t Renderer::program(ShaderProgram which) {
@@ -444,12 +452,7 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniforms, frame_buffer_);
-    glBindBufferBase(GL_UNIFORM_BUFFER, kLightUniforms, light_buffer_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kWorldStorage, world_buffer_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawStorage, draw_buffer_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialStorage, material_buffer_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMeshStorage, mesh_buffer_);
+    bind_common_buffers();
 
     // The sky first, behind everything: it writes no depth, so all that follows (the axes
     // too) draws over it.
@@ -483,40 +486,27 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
-    const GLuint lit_program = program(
-        params.shading == Shading::Vertex ? ShaderProgram::LitVertex : ShaderProgram::LitFragment);
-    const GLuint wireframe_program = program(ShaderProgram::Wireframe);
-    for (size_t i = 0; i < batches_.size(); ++i) {
-        const BatchRange& b = batches_[i];
-        // The course's look: edges without lights, filled and lit with them; a model that
-        // asks for lines is lit and drawn as edges.
-        const bool lit = b.pipeline != fb::Pipeline::Wireframe;
-        const bool lines = params.polygon == PolygonOverride::Scene
-                               ? b.pipeline != fb::Pipeline::Lit
-                               : params.polygon == PolygonOverride::Line;
-        const GLuint id = lit ? lit_program : wireframe_program;
-        if (!id) continue; // a program that did not build (error() says why)
-        glUseProgram(id);
-        const bool quantized = b.format == fb::VertexFormat::Quantized16;
-        glBindVertexArray(vaos_[size_t(b.format)]);
-        glUniform1i(kQuantizedUniform, quantized);
-        glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
-        if (lit) {
-            glUniform1i(kTexturedUniform, b.texture >= 0);
-            if (b.texture >= 0) glBindTextureUnit(0, textures_[b.texture]);
+    if (params.isolate) {
+        draw_selection_only(params);
+        stats.draw_calls += static_cast<uint32_t>(params.selection.size);
+    } else {
+        for (size_t i = 0; i < batches_.size(); ++i) {
+            const BatchRange& b = batches_[i];
+            if (!bind_batch(b, params)) continue; // a program that did not build (error())
+            const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
+            const GLenum index_type =
+                b.format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
+            if (culled)
+                glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, index_type,
+                                                    reinterpret_cast<const void*>(offset),
+                                                    static_cast<GLintptr>(i * sizeof(uint32_t)),
+                                                    static_cast<GLsizei>(b.command_count), 0);
+            else
+                glMultiDrawElementsIndirect(GL_TRIANGLES, index_type,
+                                            reinterpret_cast<const void*>(offset),
+                                            static_cast<GLsizei>(b.command_count), 0);
+            ++stats.draw_calls;
         }
-        const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
-        const GLenum index_type = quantized ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
-        if (culled)
-            glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, index_type,
-                                                reinterpret_cast<const void*>(offset),
-                                                static_cast<GLintptr>(i * sizeof(uint32_t)),
-                                                static_cast<GLsizei>(b.command_count), 0);
-        else
-            glMultiDrawElementsIndirect(GL_TRIANGLES, index_type,
-                                        reinterpret_cast<const void*>(offset),
-                                        static_cast<GLsizei>(b.command_count), 0);
-        ++stats.draw_calls;
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     // The debug views draw every command: they are for looking at the whole scene.
@@ -539,10 +529,204 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         draw_paths(params.time);
         stats.draw_calls += static_cast<uint32_t>(paths_.size());
     }
+    if (params.selection.size > 0 && program(ShaderProgram::Id) &&
+        program(ShaderProgram::Outline)) {
+        draw_outline(params);
+        stats.draw_calls += static_cast<uint32_t>(params.selection.size) + 1;
+    }
     glBindVertexArray(0);
     stats.triangles = triangles_;
     stats.submit_ms = milliseconds_between(uploaded, Clock::now());
     return stats;
+}
+
+void Renderer::upload_scene_state(const FrameParams& params) {
+    animator_.evaluate(params.time);
+    const std::vector<glm::mat4>& worlds = animator_.worlds();
+    const uint32_t first = animator_.first_animated();
+    if (first < worlds.size())
+        glNamedBufferSubData(world_buffer_, GLintptr(first) * sizeof(glm::mat4),
+                             GLsizeiptr(worlds.size() - first) * sizeof(glm::mat4), &worlds[first]);
+    const glm::mat4 frame[2] = {params.view, params.projection};
+    glNamedBufferSubData(frame_buffer_, 0, sizeof frame, frame);
+}
+
+void Renderer::bind_common_buffers() {
+    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniforms, frame_buffer_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kLightUniforms, light_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kWorldStorage, world_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kDrawStorage, draw_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMaterialStorage, material_buffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kMeshStorage, mesh_buffer_);
+}
+
+bool Renderer::bind_batch(const BatchRange& b, const FrameParams& params) {
+    // The course's look: edges without lights, filled and lit with them; a model that asks
+    // for lines is lit and drawn as edges.
+    const bool lit = b.pipeline != fb::Pipeline::Wireframe;
+    const bool lines = params.polygon == PolygonOverride::Scene
+                           ? b.pipeline != fb::Pipeline::Lit
+                           : params.polygon == PolygonOverride::Line;
+    const GLuint id = lit ? program(params.shading == Shading::Vertex ? ShaderProgram::LitVertex
+                                                                      : ShaderProgram::LitFragment)
+                          : program(ShaderProgram::Wireframe);
+    if (!id) return false;
+    glUseProgram(id);
+    const bool quantized = b.format == fb::VertexFormat::Quantized16;
+    glBindVertexArray(vaos_[size_t(b.format)]);
+    glUniform1i(kQuantizedUniform, quantized);
+    glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
+    if (lit) {
+        glUniform1i(kTexturedUniform, b.texture >= 0);
+        if (b.texture >= 0) glBindTextureUnit(0, textures_[b.texture]);
+    }
+    return true;
+}
+
+namespace {
+
+// Draws command `command` alone from the bound indirect buffer.
+void draw_one_command(uint32_t command, fb::VertexFormat format) {
+    const uintptr_t offset = uintptr_t(command) * sizeof(fb::DrawCommand);
+    glMultiDrawElementsIndirect(GL_TRIANGLES,
+                                format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT
+                                                                        : GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(offset), 1, 0);
+}
+
+} // namespace
+
+void Renderer::draw_selection_only(const FrameParams& params) {
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_buffer_);
+    for (uint32_t command : params.selection) {
+        if (command >= command_batch_.size()) continue;
+        const BatchRange& b = batches_[command_batch_[command]];
+        if (bind_batch(b, params)) draw_one_command(command, b.format);
+    }
+}
+
+bool Renderer::bind_id_target(int width, int height) {
+    if (id_fbo_ && (width != id_width_ || height != id_height_)) {
+        glDeleteFramebuffers(1, &id_fbo_);
+        glDeleteTextures(1, &id_texture_);
+        glDeleteRenderbuffers(1, &id_depth_);
+        id_fbo_ = id_texture_ = id_depth_ = 0;
+    }
+    if (!id_fbo_) {
+        glCreateTextures(GL_TEXTURE_2D, 1, &id_texture_);
+        glTextureStorage2D(id_texture_, 1, GL_R32UI, width, height);
+        // An integer texture filtered linearly is incomplete: the outline's texelFetch would
+        // read zeros.
+        glTextureParameteri(id_texture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(id_texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glCreateRenderbuffers(1, &id_depth_);
+        glNamedRenderbufferStorage(id_depth_, GL_DEPTH_COMPONENT24, width, height);
+        glCreateFramebuffers(1, &id_fbo_);
+        glNamedFramebufferTexture(id_fbo_, GL_COLOR_ATTACHMENT0, id_texture_, 0);
+        glNamedFramebufferRenderbuffer(id_fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, id_depth_);
+        id_width_ = width;
+        id_height_ = height;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, id_fbo_);
+    return glCheckNamedFramebufferStatus(id_fbo_, GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void Renderer::draw_ids_pass(const FrameParams& params, bool selection_only) {
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, zero);
+    const GLfloat far_depth = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &far_depth);
+    glDepthMask(GL_TRUE);
+    glViewport(0, 0, params.width, params.height);
+    glUseProgram(program(ShaderProgram::Id));
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_buffer_);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    // The mask of the selection shows all of it, hidden parts too; picking sees the nearest.
+    if (selection_only)
+        glDisable(GL_DEPTH_TEST);
+    else
+        glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    auto draw_command = [&](uint32_t command) {
+        if (command >= command_batch_.size()) return;
+        const fb::VertexFormat format = batches_[command_batch_[command]].format;
+        glBindVertexArray(vaos_[size_t(format)]);
+        glUniform1i(kQuantizedUniform, format == fb::VertexFormat::Quantized16);
+        draw_one_command(command, format);
+    };
+    if (selection_only || params.isolate) {
+        for (uint32_t command : params.selection)
+            draw_command(command);
+    } else {
+        for (const BatchRange& b : batches_) {
+            const bool quantized = b.format == fb::VertexFormat::Quantized16;
+            glBindVertexArray(vaos_[size_t(b.format)]);
+            glUniform1i(kQuantizedUniform, quantized);
+            const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
+            glMultiDrawElementsIndirect(
+                GL_TRIANGLES, quantized ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+                reinterpret_cast<const void*>(offset), static_cast<GLsizei>(b.command_count), 0);
+        }
+    }
+    glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::draw_outline(const FrameParams& params) {
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    if (bind_id_target(params.width, params.height)) draw_ids_pass(params, true);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    glViewport(0, 0, params.width, params.height);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(program(ShaderProgram::Outline));
+    glBindTextureUnit(2, id_texture_);
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEnable(GL_DEPTH_TEST);
+}
+
+std::vector<uint32_t> Renderer::draw_ids(const FrameParams& params) {
+    std::vector<uint32_t> ids;
+    if (!program(ShaderProgram::Id) || params.width <= 0 || params.height <= 0) return ids;
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    if (bind_id_target(params.width, params.height)) {
+        // The same matrices the frame used, as the scene's vertex shader reads them.
+        upload_scene_state(params);
+        bind_common_buffers();
+        draw_ids_pass(params, false);
+        ids.resize(size_t(params.width) * size_t(params.height));
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadPixels(0, 0, params.width, params.height, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                     ids.data());
+        // GL's rows run bottom-up.
+        for (int y = 0; y < params.height / 2; ++y)
+            std::swap_ranges(ids.begin() + ptrdiff_t(y) * params.width,
+                             ids.begin() + ptrdiff_t(y + 1) * params.width,
+                             ids.begin() + ptrdiff_t(params.height - 1 - y) * params.width);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    return ids;
+}
+
+std::optional<uint32_t> Renderer::pick(const FrameParams& params, int x, int y) {
+    if (x < 0 || y < 0 || x >= params.width || y >= params.height) return std::nullopt;
+    if (!program(ShaderProgram::Id)) return std::nullopt;
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    GLuint id = 0;
+    if (bind_id_target(params.width, params.height)) {
+        upload_scene_state(params);
+        bind_common_buffers();
+        draw_ids_pass(params, false);
+        glReadPixels(x, params.height - 1 - y, 1, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &id);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
+    if (id == 0 || id > command_batch_.size()) return std::nullopt;
+    return id - 1;
 }
 
 void Renderer::draw_paths(double time) {

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct FrameParams {
     bool normals = false;       // a short line along every vertex normal
     bool paths = false;         // the Catmull-Rom curves animated nodes run along
     bool cull = false;          // GPU frustum culling: a compute pass keeps visible draws only
+    // The inspector's selection: draw (command) indices, outlined on top of the frame. The
+    // caller keeps the indices alive for the call; an index past the draws is ignored.
+    BlobSpan<uint32_t> selection;
+    bool isolate = false; // draw only the selection
 };
 
 struct FrameStats {
@@ -77,6 +82,16 @@ class Renderer {
 
     FrameStats draw_frame(const FrameParams& params);
 
+    // Picking: draws every draw's index + 1 into an offscreen R32UI target (0: nothing) under
+    // `params` (its matrices, size and isolation; filled, depth-tested and back faces culled,
+    // so a wireframe model is picked by its triangles too) and reads the pixel at (x, y),
+    // counted in pixels from the top-left. Returns the draw there, or nothing. Exact for any
+    // mesh; costs one frame's draws, so call it on a click, not per frame. Leaves the caller's
+    // framebuffer bound.
+    std::optional<uint32_t> pick(const FrameParams& params, int x, int y);
+    // The whole ID image of `params` (row 0 at the top): per pixel 0 for none, else draw + 1.
+    std::vector<uint32_t> draw_ids(const FrameParams& params);
+
     // Whether FrameParams::cull can take effect: the context has ARB_indirect_parameters
     // (glMultiDrawElementsIndirectCount) and the culling program built. Without it a frame
     // asking for culling draws everything, which gives the same picture.
@@ -100,6 +115,17 @@ class Renderer {
         uint32_t command_count;
     };
     void draw_paths(double time);
+    // Binds batch `b`'s program and state; returns false when its program did not build.
+    bool bind_batch(const BatchRange& b, const FrameParams& params);
+    void draw_selection_only(const FrameParams& params);
+    void bind_common_buffers();
+    // Evaluates the animation at params.time and uploads the worlds and the camera matrices.
+    void upload_scene_state(const FrameParams& params);
+    // The ID target at width x height, (re)made when the size changes; false if incomplete.
+    bool bind_id_target(int width, int height);
+    // Draws `params`'s draws (or only its selection) with the ID program into the bound target.
+    void draw_ids_pass(const FrameParams& params, bool selection_only);
+    void draw_outline(const FrameParams& params);
 
     // A curve to draw: node `node`'s op `op` samples, at path_buffer_[first .. first + count).
     struct Path {
@@ -110,6 +136,10 @@ class Renderer {
     std::vector<Path> paths_;
     float normal_length_ = 0.1f;
     std::vector<BatchRange> batches_;
+    std::vector<uint32_t> command_batch_; // per command: its batch
+    // Picking and outlining: an R32UI colour texture and a depth buffer.
+    uint32_t id_fbo_ = 0, id_texture_ = 0, id_depth_ = 0;
+    int id_width_ = 0, id_height_ = 0;
     std::vector<uint32_t> textures_;
     uint64_t triangles_ = 0;
     // Per vertex format (fb::VertexFormat): its vertex array (layout, vertex and index buffers).

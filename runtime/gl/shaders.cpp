@@ -98,6 +98,7 @@ out vec3 v_eye_normal;
 out vec2 v_uv;
 out vec4 v_color;
 flat out uint v_material;
+flat out uint v_draw;
 
 vec3 octahedral_normal(vec2 e) {
     vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
@@ -124,6 +125,7 @@ void main() {
     v_eye_normal = normal;
     v_uv = a_uv;
     v_material = draw.z;
+    v_draw = a_draw;
 #ifdef SHADE_PER_VERTEX
     v_color = shade(eye.xyz, normal, materials[draw.z]);
 #else
@@ -138,6 +140,39 @@ const char* const kWireframeFragment = R"(
 flat in uint v_material;
 out vec4 f_color;
 void main() { f_color = vec4(materials[v_material].color.rgb, 1.0); }
+)";
+
+// Picking: the draw's index + 1 (0 is the cleared "nothing").
+const char* const kIdFragment = R"(
+flat in uint v_draw;
+layout(location = 0) out uint f_id;
+void main() { f_id = v_draw + 1u; }
+)";
+
+// The selection's outline: one triangle over the screen; a pixel outside the selection's mask
+// (the Id pass of the selected draws alone) within 2 pixels of it is drawn in orange.
+const char* const kOutlineVertex = R"(
+void main() {
+    vec2 corner = vec2(gl_VertexID == 1 ? 3.0 : -1.0, gl_VertexID == 2 ? 3.0 : -1.0);
+    gl_Position = vec4(corner, 0.0, 1.0);
+}
+)";
+
+const char* const kOutlineFragment = R"(
+layout(binding = 2) uniform usampler2D u_mask;
+out vec4 f_color;
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    if (texelFetch(u_mask, p, 0).r != 0u) discard;
+    ivec2 last = textureSize(u_mask, 0) - 1;
+    for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx)
+            if (texelFetch(u_mask, clamp(p + ivec2(dx, dy), ivec2(0), last), 0).r != 0u) {
+                f_color = vec4(1.0, 0.55, 0.0, 1.0);
+                return;
+            }
+    discard;
+}
 )";
 
 const char* const kPathFragment = R"(
@@ -330,15 +365,18 @@ uint32_t build_program(ShaderProgram program, std::string& error) {
         return link_program(id, error);
     }
     const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
-    const char* vertex = program == ShaderProgram::Axes   ? kAxesVertex
-                         : program == ShaderProgram::Path ? kPathVertex
-                         : program == ShaderProgram::Sky  ? kSkyVertex
-                                                          : kSceneVertex;
+    const char* vertex = program == ShaderProgram::Axes      ? kAxesVertex
+                         : program == ShaderProgram::Path    ? kPathVertex
+                         : program == ShaderProgram::Sky     ? kSkyVertex
+                         : program == ShaderProgram::Outline ? kOutlineVertex
+                                                             : kSceneVertex;
     const char* fragment = program == ShaderProgram::Axes        ? kAxesFragment
                            : program == ShaderProgram::Normals   ? kNormalsFragment
                            : program == ShaderProgram::Wireframe ? kWireframeFragment
                            : program == ShaderProgram::Path      ? kPathFragment
                            : program == ShaderProgram::Sky       ? kSkyFragment
+                           : program == ShaderProgram::Id        ? kIdFragment
+                           : program == ShaderProgram::Outline   ? kOutlineFragment
                                                                  : kLitFragment;
     GLuint vs = compile_shader(GL_VERTEX_SHADER, defines, vertex, error);
     if (!vs) return 0;

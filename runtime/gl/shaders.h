@@ -9,7 +9,20 @@ namespace orrery {
 // Programs the renderer builds. Lit comes in two shadings: per vertex (Gouraud, as the
 // course's fixed-function references were made) and per fragment. Sky draws the skybox. Cull
 // is a compute program: the frustum test of every draw and the visible commands it writes.
-enum class ShaderProgram { Wireframe, LitVertex, LitFragment, Axes, Normals, Path, Sky, Cull };
+// Id writes each fragment's draw index + 1 (picking, the selection's mask); Outline draws the
+// selection's outline from that mask, over the frame.
+enum class ShaderProgram {
+    Wireframe,
+    LitVertex,
+    LitFragment,
+    Axes,
+    Normals,
+    Path,
+    Sky,
+    Id,
+    Outline,
+    Cull
+};
 
 // Binding points of the Cull program's buffers beyond the common ones (kCommon in shaders.cpp:
 // frame uniforms 0, worlds 0, draws 1, materials 2, meshes 3).

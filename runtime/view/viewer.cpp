@@ -1,9 +1,12 @@
 #include "view/viewer.h"
 
+#include "gl/gpu_timer.h"
 #include "gl/renderer.h"
 #include "headless/headless.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/inspector_model.h"
+#include "view/inspector_panel.h"
 #include "view/text_overlay.h"
 #include "view/viewer_controls.h"
 
@@ -14,6 +17,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -27,6 +31,7 @@ namespace fs = std::filesystem;
 constexpr float kMouseRadiansPerPixel = 0.005f;
 constexpr double kWatchInterval = 0.25; // seconds between checks of the blob's mtime
 constexpr double kStatsInterval = 0.5;
+constexpr double kClickSlopPixels = 3.0; // a press and release closer than this is a click
 
 enum class CameraMode { Orbit, Fps };
 
@@ -61,6 +66,18 @@ struct ViewerState {
     int stats_frames = 0;
     std::string stats_line;
     FrameStats frame_stats;
+    // The inspector: the blob's data (rebuilt on reload), the selection, the panel (made on
+    // first use), the frame timings, and the last frame's parameters (what a click picks in).
+    InspectorScene inspector;
+    InspectorSelection selection;
+    std::vector<uint32_t> selected_draws;
+    std::unique_ptr<InspectorPanel> panel;
+    std::unique_ptr<GpuTimer> gpu_timer;
+    FrameHistory history;
+    FrameParams last_params;
+    bool have_frame = false;
+    double press_x = 0.0, press_y = 0.0;
+    size_t next_click = 0; // in options.clicks
     // Windowed placement, restored when leaving fullscreen.
     int windowed[4] = {0, 0, 0, 0};
 
@@ -107,9 +124,44 @@ bool set_fullscreen(ViewerState& s, bool on) {
     return true;
 }
 
+// Makes model `model` (or none) the selection: the draws to outline, the tree to reveal.
+void select_model(ViewerState& s, std::optional<uint32_t> model) {
+    s.selection.model = model;
+    s.selected_draws.clear();
+    if (model) s.selected_draws = s.inspector.models[*model].draws;
+    if (!model) s.toggles.isolate = false;
+}
+
+void print_selection(const ViewerState& s) {
+    if (!s.selection.model) {
+        std::cout << "picked: nothing\n";
+    } else {
+        const InspectorModel& m = s.inspector.models[*s.selection.model];
+        std::cout << "picked: " << m.location() << " (model " << *s.selection.model << ", "
+                  << m.mesh_source << ")\n";
+    }
+    std::cout.flush();
+}
+
+// A click at window coordinates (x, y): the draw under it from the renderer's ID pass.
+void click(ViewerState& s, double x, double y) {
+    if (!s.have_frame) return;
+    int window_width = 0, window_height = 0;
+    glfwGetWindowSize(s.window, &window_width, &window_height);
+    // The framebuffer may have more pixels than the window has screen coordinates.
+    const double sx = window_width ? double(s.last_params.width) / window_width : 1.0;
+    const double sy = window_height ? double(s.last_params.height) / window_height : 1.0;
+    const std::optional<uint32_t> draw = s.renderer->pick(
+        s.last_params, static_cast<int>(x * sx), static_cast<int>(y * sy));
+    select_model(s, draw ? s.inspector.model_of_draw(*draw) : std::nullopt);
+    s.selection.reveal = true;
+    print_selection(s);
+}
+
 void on_key(GLFWwindow* window, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     ViewerState& s = state_of(window);
+    if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
     const KeyBinding binding = binding_for_key(key);
     const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
     if (apply_action(binding, s.toggles, s.clock)) {
@@ -147,8 +199,18 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
     ViewerState& s = state_of(window);
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    const bool on_panel = s.panel && s.toggles.inspector && s.panel->wants_mouse();
+    if (action == GLFW_PRESS && on_panel) return;
+    const bool was_dragging = s.dragging;
     s.dragging = action == GLFW_PRESS;
     glfwGetCursorPos(window, &s.last_x, &s.last_y);
+    if (action == GLFW_PRESS) {
+        s.press_x = s.last_x;
+        s.press_y = s.last_y;
+    } else if (was_dragging && std::abs(s.last_x - s.press_x) < kClickSlopPixels &&
+               std::abs(s.last_y - s.press_y) < kClickSlopPixels) {
+        click(s, s.last_x, s.last_y);
+    }
 }
 
 void on_cursor(GLFWwindow* window, double x, double y) {
@@ -166,6 +228,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
 
 void on_scroll(GLFWwindow* window, double, double dy) {
     ViewerState& s = state_of(window);
+    if (s.panel && s.toggles.inspector && s.panel->wants_mouse()) return;
     if (s.mode == CameraMode::Orbit)
         s.orbit.zoom(static_cast<float>(dy));
     else
@@ -203,6 +266,8 @@ void watch_blob(ViewerState& s, double now) {
     // The old renderer refers to the old blob: drop it first.
     s.renderer = std::move(renderer);
     s.blob = std::move(blob);
+    s.inspector = build_inspector_scene(s.blob->view);
+    select_model(s, std::nullopt);
     s.message.clear();
     std::cout << "reloaded " << s.path << "\n";
 }
@@ -270,20 +335,49 @@ void draw_frame(ViewerState& s, int width, int height) {
     params.normals = s.toggles.normals;
     params.paths = s.toggles.paths;
     params.cull = s.options.cull;
+    params.selection = {s.selected_draws.data(), s.selected_draws.size()};
+    params.isolate = s.toggles.isolate && !s.selected_draws.empty();
+    const double cpu_start = glfwGetTime();
+    s.gpu_timer->begin();
     s.frame_stats = s.renderer->draw_frame(params);
+    s.last_params = params;
+    s.last_params.selection = {};
+    s.have_frame = true;
     if (s.startup) {
         glFinish(); // so that the frame's time is the frame's, not the swap's
         s.startup->mark("first frame");
     }
-    // Screenshots show the scene, not the overlay.
-    if (s.screenshot_requested) take_screenshot(s, width, height);
-    s.screenshot_requested = false;
+    // Screenshots show the scene, not the overlay; with the inspector open, the whole window.
+    if (s.screenshot_requested && !s.toggles.inspector) take_screenshot(s, width, height);
 
-    std::string text = s.stats_line;
-    if (!s.message.empty()) text += "\n" + s.message;
-    if (s.toggles.help) text += "\n\n" + controls_help();
-    s.overlay->set_text(text, 8.0f, 8.0f, 1.5f);
-    s.overlay->draw(width, height);
+    if (s.toggles.inspector) {
+        if (!s.panel) s.panel = std::make_unique<InspectorPanel>(s.window);
+        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, width, height);
+        if (s.selection.changed) {
+            select_model(s, s.selection.model);
+            s.selection.changed = false;
+            print_selection(s);
+        }
+    } else {
+        std::string text = s.stats_line;
+        if (!s.message.empty()) text += "\n" + s.message;
+        if (s.toggles.help) text += "\n\n" + controls_help();
+        s.overlay->set_text(text, 8.0f, 8.0f, 1.5f);
+        s.overlay->draw(width, height);
+    }
+    s.gpu_timer->end();
+    s.history.add_cpu(1000.0 * (glfwGetTime() - cpu_start), s.frame_stats.draw_calls,
+                      s.frame_stats.triangles);
+    if (const std::optional<double> gpu = s.gpu_timer->poll()) s.history.add_gpu(*gpu);
+    if (s.screenshot_requested && s.toggles.inspector) take_screenshot(s, width, height);
+    s.screenshot_requested = false;
+}
+
+// The next scripted click (--click), one per frame once a frame is on screen.
+void scripted_click(ViewerState& s) {
+    if (!s.have_frame || s.next_click >= s.options.clicks.size()) return;
+    const auto [x, y] = s.options.clicks[s.next_click++];
+    click(s, x, y);
 }
 
 } // namespace
@@ -335,6 +429,9 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
             status = 1;
         } else {
             s.home = scene_camera_pose(*s.blob->scene->camera());
+            s.inspector = build_inspector_scene(s.blob->view);
+            s.gpu_timer = std::make_unique<GpuTimer>();
+            s.toggles.inspector = options.inspector;
             s.toggles.axes = options.axes;
             s.clock.time = options.start_time;
             s.clock.paused = options.paused;
@@ -344,6 +441,8 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
             glfwSetMouseButtonCallback(window, on_mouse_button);
             glfwSetCursorPosCallback(window, on_cursor);
             glfwSetScrollCallback(window, on_scroll);
+            // After the callbacks: the ImGui backend chains to them.
+            if (options.inspector) s.panel = std::make_unique<InspectorPanel>(window);
             std::cout << "controls (F1 shows them on screen):\n" << controls_help();
 
             double last = glfwGetTime();
@@ -365,6 +464,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
                     draw_frame(s, width, height);
                 }
                 glfwSwapBuffers(window);
+                scripted_click(s);
                 if (s.startup) {
                     s.startup->mark("present");
                     s.startup->print(stdout);

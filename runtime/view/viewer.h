@@ -1,12 +1,16 @@
 // The interactive viewer: a GLFW window that draws a blob with FPS and orbit cameras, the
 // controls of viewer_controls.h (printed at start, F1 shows them on screen), stats in an
-// overlay and the title, and optional live reload of the blob when it changes on disk.
+// overlay and the title, optional live reload of the blob when it changes on disk, and the
+// inspector (I): a panel of what the blob holds, and picking — a click selects the model
+// under the cursor, outlines it and prints its file:line.
 #pragma once
 
 #include "blob/blob.h"
 #include "stage_clock.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace orrery {
 
@@ -18,6 +22,10 @@ struct ViewerOptions {
     int screenshot_after = -1;   // take a screenshot after this many frames and quit (tests)
     std::string screenshot_path; // where screenshots go; empty: orrery-N.png in the cwd
     bool cull = false;           // frustum-cull on the GPU
+    bool inspector = false;      // open the inspector panel at start
+    // Scripted left clicks at window pixels (x, y from the top-left), one per frame after the
+    // first: the same path as a real click (tests, and showing a selection in a screenshot).
+    std::vector<std::pair<int, int>> clicks;
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.

@@ -35,6 +35,9 @@ const std::vector<KeyBinding>& key_bindings() {
             {GLFW_KEY_COMMA, Action::TimeSlower, 0, "", ""},
             {GLFW_KEY_B, Action::TimeReverse, 0, "B", "run time backwards / forwards"},
             {GLFW_KEY_T, Action::TimeReset, 0, "T", "time back to 0"},
+            {GLFW_KEY_I, Action::ToggleInspector, 0, "I",
+             "inspector panel (click a model to select it)"},
+            {GLFW_KEY_O, Action::ToggleIsolate, 0, "O", "draw only the selected model"},
             {GLFW_KEY_F12, Action::Screenshot, 0, "F12", "screenshot to PNG"},
             {GLFW_KEY_V, Action::ToggleVsync, 0, "V", "vsync on / off"},
             {GLFW_KEY_F11, Action::ToggleFullscreen, 0, "F11", "fullscreen"},
@@ -110,6 +113,12 @@ bool apply_action(const KeyBinding& binding, ViewToggles& t, TimeControl& time) 
         return true;
     case Action::ToggleFullscreen:
         t.fullscreen = !t.fullscreen;
+        return true;
+    case Action::ToggleInspector:
+        t.inspector = !t.inspector;
+        return true;
+    case Action::ToggleIsolate:
+        t.isolate = !t.isolate;
         return true;
     default:
         return false;

@@ -32,6 +32,8 @@ enum class Action {
     ToggleFullscreen,
     CameraFaster,
     CameraSlower,
+    ToggleInspector,
+    ToggleIsolate,
 };
 
 struct KeyBinding {
@@ -71,6 +73,8 @@ struct ViewToggles {
     bool fragment_shading = false;
     bool vsync = true;
     bool fullscreen = false;
+    bool inspector = false; // the inspector panel (view/inspector_panel.h)
+    bool isolate = false;   // draw only the inspector's selection
 };
 
 // Applies an action that changes only toggles or time; returns false for the ones the

@@ -1,0 +1,44 @@
+// The inspector panel of `orrery view`: draws an InspectorScene (view/inspector_model.h) with
+// Dear ImGui over the frame, docked at the window's right edge — the node tree, the selected
+// model's mesh, material and texture, the lights, the camera, the clock (time slider, pause,
+// speed) and the frame stats — and reports what the user changed.
+//
+// Only the drawing lives here: the data comes ready from the model, the picking from the
+// renderer. This is the one module that uses ImGui; it is linked into the viewer only, never
+// into the headless path or the runtime library. Needs the window's current GL context.
+#pragma once
+
+#include "view/inspector_model.h"
+#include "view/viewer_controls.h"
+
+#include <optional>
+
+struct GLFWwindow;
+
+namespace orrery {
+
+// What the panel shows selected and what it asks the viewer to do.
+struct InspectorSelection {
+    std::optional<uint32_t> model; // index into InspectorScene::models
+    bool changed = false;          // set by the panel when the user picked in the tree
+    bool reveal = false;           // set by the viewer: open the tree at the model once
+};
+
+class InspectorPanel {
+  public:
+    // Creates the ImGui context and its GLFW and OpenGL 3 backends for `window`. The backend
+    // chains to the callbacks the window already has, so install those first.
+    explicit InspectorPanel(GLFWwindow* window);
+    ~InspectorPanel();
+    InspectorPanel(const InspectorPanel&) = delete;
+    InspectorPanel& operator=(const InspectorPanel&) = delete;
+
+    // One frame of the panel, drawn into the bound framebuffer of width x height pixels.
+    void draw(const InspectorScene& scene, const FrameHistory& history, TimeControl& clock,
+              ViewToggles& toggles, InspectorSelection& selection, int width, int height);
+    // Whether the last frame's panel has the mouse or the keyboard (the view must not act).
+    bool wants_mouse() const;
+    bool wants_keyboard() const;
+};
+
+} // namespace orrery
