@@ -510,6 +510,8 @@ std::map<std::string, double> fields(const ViewToggles& t, const TimeControl& c)
             {"fragment_shading", t.fragment_shading},
             {"vsync", t.vsync},
             {"fullscreen", t.fullscreen},
+            {"inspector", t.inspector},
+            {"isolate", t.isolate},
             {"time", c.time},
             {"rate", c.rate},
             {"paused", c.paused}};
@@ -533,6 +535,8 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
         {Action::TimeReset, {"time"}},
         {Action::ToggleVsync, {"vsync"}},
         {Action::ToggleFullscreen, {"fullscreen"}},
+        {Action::ToggleInspector, {"inspector"}},
+        {Action::ToggleIsolate, {"isolate"}},
     };
     const std::set<Action> viewer_only = {Action::Quit,         Action::SwitchCamera,
                                           Action::ResetCamera,  Action::Screenshot,
@@ -1563,6 +1567,63 @@ TEST_F(Window, WireframeScreenshotMatchesHeadlessRender) {
     ASSERT_TRUE(shot);
     EXPECT_EQ(shot->width, 300);
     EXPECT_EQ(shot->height, 200);
+}
+
+// Two lit spheres left of the inspector panel (which docks at the right 380 pixels of 640):
+// A at x = -5 (about pixel 112), B at x = -2.5 (about pixel 216), both on row 240.
+const char* const kPickScene = R"(<world>
+<window width="640" height="480" />
+<camera><position x="0" y="0" z="10" /><lookAt x="0" y="0" z="0" /></camera>
+<lights><light type="directional" dirX="0" dirY="0" dirZ="1" /></lights>
+<group>
+<group><transform><translate x="-5" y="0" z="0" /></transform>
+<models><model file="sphere_1_24_16.3d" /></models>
+</group>
+<group><transform><translate x="-2.5" y="0" z="0" /></transform>
+<models><model file="box_1.6_1.3d" /></models>
+</group>
+</group>
+</world>
+)";
+
+// The inspector under Xvfb: scripted clicks (--click, the same path as the mouse's) pick the
+// model under the cursor, print its file:line, and the screenshot shows the panel and the
+// orange outline around the last one picked only.
+TEST_F(Window, InspectorClickPicksTheModelUnderTheCursor) {
+    const std::string blob = compile("pick", kPickScene);
+    const std::string xml = dir_ + "/pick.xml", shot = dir_ + "/pick.png";
+    const test::CommandResult v =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+            " --inspector --paused --click 216,240 --click 20,20 --click 112,240 --screenshot " +
+            sh_quote(shot) + " --screenshot-after 8");
+    ASSERT_EQ(v.status, 0) << v.output;
+    const size_t b = v.output.find("picked: " + xml + ":10 (");
+    const size_t nothing = v.output.find("picked: nothing");
+    const size_t a = v.output.find("picked: " + xml + ":7 (");
+    ASSERT_NE(b, std::string::npos) << v.output;
+    ASSERT_NE(nothing, std::string::npos) << v.output;
+    ASSERT_NE(a, std::string::npos) << v.output;
+    EXPECT_LT(b, nothing);
+    EXPECT_LT(nothing, a);
+    EXPECT_TRUE(contains(v.output, ", sphere 1 24 16)\n")) << v.output;
+    EXPECT_TRUE(contains(v.output, "I        inspector panel")) << v.output;
+
+    const std::optional<Picture> p = decode(shot);
+    ASSERT_TRUE(p);
+    ASSERT_EQ(p->width, 640);
+    size_t orange_a = 0, orange_elsewhere = 0, panel = 0;
+    for (int y = 0; y < p->height; ++y) {
+        for (int x = 0; x < p->width; ++x) {
+            const unsigned char* c = &p->rgba[(size_t(y) * p->width + x) * 4];
+            const bool orange = c[0] == 255 && c[1] == 140 && c[2] == 0;
+            const bool near_a = x >= 50 && x < 175 && y >= 175 && y < 305;
+            (orange && near_a ? orange_a : orange_elsewhere) += orange;
+            panel += x >= 260 && (c[0] || c[1] || c[2]);
+        }
+    }
+    EXPECT_GT(orange_a, 150u) << "an outline around sphere A";
+    EXPECT_EQ(orange_elsewhere, 0u) << "no outline anywhere else (B was deselected)";
+    EXPECT_GT(panel, size_t(380 * 480 / 2)) << "the panel covers the right of the window";
 }
 
 TEST_F(Window, StartTimeIsTheFrameTime) {

@@ -54,6 +54,9 @@ void draw_node(TreeContext& tree, uint32_t n) {
                                         "group  line %u%s", node.line,
                                         node.animated ? "  [animated]" : "");
     if (!open) return;
+    if (node.file != tree.scene.source) ImGui::TextDisabled("in %s", node.file.c_str());
+    ImGui::TextDisabled("origin at t = 0: %.3g %.3g %.3g", node.world_position.x,
+                        node.world_position.y, node.world_position.z);
     for (const std::string& t : node.transforms)
         ImGui::TextDisabled("%s", t.c_str());
     for (const std::string& op : node.ops)
