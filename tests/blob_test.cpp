@@ -752,6 +752,10 @@ struct BlobParts {
     std::vector<fb::TextureLevel> sky_levels;
     fb::SkyboxLayout sky_layout = fb::SkyboxLayout::Faces;
     fb::TextureFormat sky_format = fb::TextureFormat::RGBA8;
+    // The inspector's optional tables, written only when set.
+    std::optional<std::vector<std::string>> source_files;
+    std::optional<std::vector<uint32_t>> node_files, draw_files;
+    std::optional<std::vector<std::string>> node_transforms;
 };
 
 // A Float32 mesh drawn in one chunk, chunk 0.
@@ -854,6 +858,13 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
         skybox = fb::CreateSkybox(fbb, p.sky_face_size, p.sky_level_count, sky_levels, p.sky_layout,
                                   0, 1, p.sky_format);
     }
+    flatbuffers::Offset<flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>> source_files,
+        node_transforms;
+    flatbuffers::Offset<flatbuffers::Vector<uint32_t>> node_files, draw_files;
+    if (p.source_files) source_files = fbb.CreateVectorOfStrings(*p.source_files);
+    if (p.node_transforms) node_transforms = fbb.CreateVectorOfStrings(*p.node_transforms);
+    if (p.node_files) node_files = fbb.CreateVector(*p.node_files);
+    if (p.draw_files) draw_files = fbb.CreateVector(*p.draw_files);
     fb::SceneBuilder scene(fbb);
     scene.add_format_version(p.format_version);
     scene.add_generator(generator);
@@ -879,6 +890,10 @@ std::vector<uint8_t> build_blob(const BlobParts& p) {
     scene.add_textures(textures);
     scene.add_texture_levels(texture_levels);
     if (p.with_skybox) scene.add_skybox(skybox);
+    if (p.source_files) scene.add_source_files(source_files);
+    if (p.node_files) scene.add_node_files(node_files);
+    if (p.draw_files) scene.add_draw_files(draw_files);
+    if (p.node_transforms) scene.add_node_transforms(node_transforms);
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
 
     const uint64_t base = blob_layout::section_base(fbb.GetSize() - 4);
@@ -924,6 +939,38 @@ template <typename T> T with_first_field(T item, int32_t value) {
 
 TEST(BuiltBlob, ValidOneLoads) {
     EXPECT_EQ(built_error(valid_parts()), "");
+}
+
+// The inspector's tables (source files, per node and draw the file, per node the transform
+// text) are optional: a blob without them (an older orreryc's, as valid_parts builds it) loads,
+// one with them loads, and every file index and count is checked.
+TEST(BuiltBlob, InspectorTablesOptionalAndChecked) {
+    BlobParts p = valid_parts();
+    p.source_files = std::vector<std::string>{"scene.xml", "part.xml"};
+    p.node_files = std::vector<uint32_t>{1};
+    p.draw_files = std::vector<uint32_t>{0};
+    p.node_transforms = std::vector<std::string>{"translate 1 2 3"};
+    EXPECT_EQ(built_error(p), "");
+
+    BlobParts bad_node = p;
+    bad_node.node_files = std::vector<uint32_t>{2};
+    EXPECT_EQ(built_error(bad_node), "node file 0 refers to a source file that does not exist");
+    BlobParts bad_draw = p;
+    bad_draw.draw_files = std::vector<uint32_t>{0x7fffffff};
+    EXPECT_EQ(built_error(bad_draw), "draw file 0 refers to a source file that does not exist");
+    BlobParts no_files = p;
+    no_files.source_files.reset();
+    EXPECT_EQ(built_error(no_files), "node file 0 refers to a source file that does not exist");
+    BlobParts short_draws = p;
+    short_draws.draw_files = std::vector<uint32_t>{};
+    EXPECT_EQ(built_error(short_draws), "the draw file table does not have one entry per draw");
+    BlobParts long_nodes = p;
+    long_nodes.node_files = std::vector<uint32_t>{0, 0};
+    EXPECT_EQ(built_error(long_nodes), "the node file table does not have one entry per node");
+    BlobParts short_transforms = p;
+    short_transforms.node_transforms = std::vector<std::string>{};
+    EXPECT_EQ(built_error(short_transforms),
+              "the node transform table does not have one entry per node");
 }
 
 TEST(BuiltBlob, WrongFormatVersion) {

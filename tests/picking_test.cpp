@@ -80,7 +80,8 @@ std::string coloured_boxes() {
 
 // The colour each draw shows in coloured_boxes(): its material's emissive.
 std::array<uint8_t, 3> colour_of_draw(const BlobView& blob, uint32_t draw) {
-    const fb::Material& m = *blob.scene->materials()->Get(blob.scene->draws()->Get(draw)->material());
+    const fb::Material& m =
+        *blob.scene->materials()->Get(blob.scene->draws()->Get(draw)->material());
     auto channel = [](float v) { return static_cast<uint8_t>(std::lround(255.0f * v)); };
     return {channel(m.emissive().x()), channel(m.emissive().y()), channel(m.emissive().z())};
 }
@@ -110,9 +111,9 @@ class PickingTest : public test::HeadlessTest {
                 }
                 if (p[0] != expected[0] || p[1] != expected[1] || p[2] != expected[2]) {
                     if (wrong < 5)
-                        ADD_FAILURE() << what << ": pixel " << x << "," << y << " id " << id
-                                      << " shows " << int(p[0]) << "," << int(p[1]) << ","
-                                      << int(p[2]);
+                        ADD_FAILURE()
+                            << what << ": pixel " << x << "," << y << " id " << id << " shows "
+                            << int(p[0]) << "," << int(p[1]) << "," << int(p[2]);
                     ++wrong;
                 }
             }
@@ -184,8 +185,8 @@ TEST_F(PickingTest, EdgesArePickedWherePixelCentresFallInside) {
     ASSERT_TRUE(blob);
     std::optional<Frame> f = make_frame(blob->view, kSize, kSize);
     ASSERT_TRUE(f);
-    const glm::mat4 vp = test::view_projection_of({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 60, kSize,
-                                                  kSize);
+    const glm::mat4 vp =
+        test::view_projection_of({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 60, kSize, kSize);
     const glm::vec4 corner = vp * glm::vec4(1, 1, 1, 1);
     // The right edge's x in pixels (and, by symmetry, the top edge's distance from the top).
     const float right = (corner.x / corner.w * 0.5f + 0.5f) * kSize;

@@ -184,8 +184,8 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
         if (model_mesh[i] < 0) continue;
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
                          static_cast<uint32_t>(model_mesh[i]),
-                         static_cast<uint32_t>(model_material[i]), models[i].line,
-                         models[i].lines, models[i].source_file});
+                         static_cast<uint32_t>(model_material[i]), models[i].line, models[i].lines,
+                         models[i].source_file});
     }
     return draws;
 }

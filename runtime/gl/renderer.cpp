@@ -588,10 +588,9 @@ namespace {
 // Draws command `command` alone from the bound indirect buffer.
 void draw_one_command(uint32_t command, fb::VertexFormat format) {
     const uintptr_t offset = uintptr_t(command) * sizeof(fb::DrawCommand);
-    glMultiDrawElementsIndirect(GL_TRIANGLES,
-                                format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT
-                                                                        : GL_UNSIGNED_INT,
-                                reinterpret_cast<const void*>(offset), 1, 0);
+    glMultiDrawElementsIndirect(
+        GL_TRIANGLES, format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(offset), 1, 0);
 }
 
 } // namespace

@@ -102,7 +102,7 @@ class FrameHistory {
     explicit FrameHistory(size_t window = 60);
     void add_cpu(double cpu_ms, uint32_t draw_calls, uint64_t triangles);
     void add_gpu(double gpu_ms);
-    double cpu_ms() const;           // mean over the window; 0 before the first frame
+    double cpu_ms() const;                // mean over the window; 0 before the first frame
     std::optional<double> gpu_ms() const; // mean over the window; none before the first result
     uint32_t draw_calls() const { return draw_calls_; } // the last frame's
     uint64_t triangles() const { return triangles_; }

@@ -18,8 +18,8 @@ void text_vec3(const char* label, const glm::vec3& v) {
 }
 
 void colour_row(const char* label, const glm::vec4& c) {
-    ImGui::ColorButton(label, ImVec4(std::min(c.x, 1.0f), std::min(c.y, 1.0f),
-                                     std::min(c.z, 1.0f), 1.0f),
+    ImGui::ColorButton(label,
+                       ImVec4(std::min(c.x, 1.0f), std::min(c.y, 1.0f), std::min(c.z, 1.0f), 1.0f),
                        ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
     ImGui::SameLine();
     ImGui::Text("%-9s %.3g %.3g %.3g", label, c.x, c.y, c.z);
@@ -38,8 +38,7 @@ void draw_model_leaf(TreeContext& tree, uint32_t m) {
                                ImGuiTreeNodeFlags_SpanAvailWidth;
     const bool selected = tree.selection.model == m;
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
-    ImGui::TreeNodeEx(&model, flags, "model  %s  (line %u)", model.mesh_source.c_str(),
-                      model.line);
+    ImGui::TreeNodeEx(&model, flags, "model  %s  (line %u)", model.mesh_source.c_str(), model.line);
     if (selected && tree.selection.reveal) ImGui::SetScrollHereY(0.3f);
     if (ImGui::IsItemClicked()) {
         tree.selection.model = m;
@@ -50,9 +49,9 @@ void draw_model_leaf(TreeContext& tree, uint32_t m) {
 void draw_node(TreeContext& tree, uint32_t n) {
     const InspectorNode& node = tree.scene.nodes[n];
     if (tree.reveal.count(n)) ImGui::SetNextItemOpen(true);
-    const bool open = ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_SpanAvailWidth,
-                                        "group  line %u%s", node.line,
-                                        node.animated ? "  [animated]" : "");
+    const bool open =
+        ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_SpanAvailWidth, "group  line %u%s", node.line,
+                          node.animated ? "  [animated]" : "");
     if (!open) return;
     if (node.file != tree.scene.source) ImGui::TextDisabled("in %s", node.file.c_str());
     ImGui::TextDisabled("origin at t = 0: %.3g %.3g %.3g", node.world_position.x,
@@ -199,8 +198,7 @@ void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& histo
     ImGui::SetNextWindowPos(ImVec2(float(width) - panel, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(panel, float(height)));
     ImGui::Begin("Inspector", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                     ImGuiWindowFlags_NoCollapse);
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::Checkbox("isolate selection (O)", &toggles.isolate);
     draw_tree(scene, selection);
     draw_selected(scene, selection);

@@ -151,8 +151,8 @@ void click(ViewerState& s, double x, double y) {
     // The framebuffer may have more pixels than the window has screen coordinates.
     const double sx = window_width ? double(s.last_params.width) / window_width : 1.0;
     const double sy = window_height ? double(s.last_params.height) / window_height : 1.0;
-    const std::optional<uint32_t> draw = s.renderer->pick(
-        s.last_params, static_cast<int>(x * sx), static_cast<int>(y * sy));
+    const std::optional<uint32_t> draw =
+        s.renderer->pick(s.last_params, static_cast<int>(x * sx), static_cast<int>(y * sy));
     select_model(s, draw ? s.inspector.model_of_draw(*draw) : std::nullopt);
     s.selection.reveal = true;
     print_selection(s);
