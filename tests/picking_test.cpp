@@ -11,8 +11,8 @@
 
 #include <array>
 #include <chrono>
-#include <iostream>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <string>
 #include <vector>
