@@ -141,6 +141,30 @@ TEST_F(PickingTest, IdImageMatchesTheFramePixelForPixel) {
     expect_ids_match_frame(blob->view, *wide, "wide");
 }
 
+// Quantised meshes (16-bit vertices, a dense sphere cut into several chunks, one draw each):
+// the ID pass decodes positions as the frame does, so it still matches pixel for pixel, and
+// every chunk's draw maps to the one model.
+TEST_F(PickingTest, QuantizedChunkedMeshesMatchTheFrameToo) {
+    CompileOptions options;
+    options.quantize = true;
+    std::string xml = coloured_boxes();
+    const std::string from = "sphere_1_24_16.3d", to = "sphere_1_400_300.3d";
+    xml.replace(xml.find(from), from.size(), to);
+    std::optional<Blob> blob = compile("quantized", xml, options);
+    ASSERT_TRUE(blob);
+    const fb::Scene& scene = *blob->view.scene;
+    size_t quantized = 0;
+    for (const fb::Mesh* m : *scene.meshes())
+        quantized += m->format() == fb::VertexFormat::Quantized16;
+    ASSERT_GT(quantized, 0u) << "the scene must have quantised meshes";
+    ASSERT_GT(scene.draws()->size(), 3u) << "the dense sphere must be drawn in chunks";
+    const InspectorScene inspector = build_inspector_scene(blob->view);
+    EXPECT_EQ(inspector.models.size(), 3u);
+    std::optional<Frame> f = make_frame(blob->view, 256, 192);
+    ASSERT_TRUE(f);
+    expect_ids_match_frame(blob->view, *f, "quantized");
+}
+
 TEST_F(PickingTest, PickReturnsTheNearestDrawUnderThePixel) {
     std::optional<Blob> blob = compile("boxes_pick", coloured_boxes());
     ASSERT_TRUE(blob);
