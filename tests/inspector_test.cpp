@@ -155,10 +155,11 @@ TEST(FrameHistory, AveragesOverItsWindowAndKeepsTheLastCounts) {
     EXPECT_EQ(history.draw_calls(), 9u);
     EXPECT_EQ(history.triangles(), 200u);
     EXPECT_EQ(history.frames(), 5u);
-    const std::vector<float> series = history.cpu_series();
-    ASSERT_EQ(series.size(), 4u);
-    EXPECT_FLOAT_EQ(series.front(), 2.0f);
-    EXPECT_FLOAT_EQ(series.back(), 10.0f);
+    ASSERT_EQ(history.cpu_count(), 4u);
+    EXPECT_DOUBLE_EQ(history.cpu_at(0), 2.0);
+    EXPECT_DOUBLE_EQ(history.cpu_at(1), 3.0);
+    EXPECT_DOUBLE_EQ(history.cpu_at(3), 10.0);
+    EXPECT_DOUBLE_EQ(history.cpu_at(4), 0.0);
     history.add_gpu(0.5);
     history.add_gpu(1.5);
     ASSERT_TRUE(history.gpu_ms());

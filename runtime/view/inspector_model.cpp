@@ -246,13 +246,10 @@ std::optional<double> FrameHistory::gpu_ms() const {
     return gpu_.mean();
 }
 
-std::vector<float> FrameHistory::cpu_series() const {
-    std::vector<float> series;
-    series.reserve(cpu_.count);
+double FrameHistory::cpu_at(size_t k) const {
+    if (k >= cpu_.count) return 0.0;
     const size_t start = (cpu_.next + cpu_.values.size() - cpu_.count) % cpu_.values.size();
-    for (size_t k = 0; k < cpu_.count; ++k)
-        series.push_back(static_cast<float>(cpu_.values[(start + k) % cpu_.values.size()]));
-    return series;
+    return cpu_.values[(start + k) % cpu_.values.size()];
 }
 
 } // namespace orrery

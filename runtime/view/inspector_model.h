@@ -107,8 +107,9 @@ class FrameHistory {
     uint32_t draw_calls() const { return draw_calls_; } // the last frame's
     uint64_t triangles() const { return triangles_; }
     size_t frames() const { return frames_; } // added in total
-    // The CPU times oldest first, for a plot.
-    std::vector<float> cpu_series() const;
+    // The CPU times in the window, oldest (0) first, for a plot without a copy per frame.
+    size_t cpu_count() const { return cpu_.count; }
+    double cpu_at(size_t k) const;
 
   private:
     struct Ring {

@@ -158,9 +158,12 @@ void draw_stats(const InspectorScene& scene, const FrameHistory& history) {
                 static_cast<unsigned long long>(history.triangles()));
     ImGui::Text("%zu nodes, %zu models, blob: %s", scene.nodes.size(), scene.models.size(),
                 scene.source.c_str());
-    const std::vector<float> series = history.cpu_series();
-    ImGui::PlotLines("CPU ms", series.data(), static_cast<int>(series.size()), 0, nullptr, 0.0f,
-                     FLT_MAX, ImVec2(0, 40));
+    auto value = [](void* data, int k) {
+        return static_cast<float>(static_cast<const FrameHistory*>(data)->cpu_at(size_t(k)));
+    };
+    ImGui::PlotLines("CPU ms", value, const_cast<FrameHistory*>(&history),
+                     static_cast<int>(history.cpu_count()), 0, nullptr, 0.0f, FLT_MAX,
+                     ImVec2(0, 40));
 }
 
 } // namespace
