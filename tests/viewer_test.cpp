@@ -1626,6 +1626,41 @@ TEST_F(Window, InspectorClickPicksTheModelUnderTheCursor) {
     EXPECT_GT(panel, size_t(380 * 480 / 2)) << "the panel covers the right of the window";
 }
 
+// Scripted clicks over the panel go to ImGui as the mouse's would: after A is picked in the
+// view (the tree opens at it), a click opens B's group (row 190 of ImGui's default 17-pixel
+// rows), one selects B's model row in the tree (printed like a pick, outlined), and one ticks
+// "isolate selection": the screenshot shows B alone, outlined, and A is gone.
+TEST_F(Window, InspectorTreeSelectsAndIsolates) {
+    const std::string blob = compile("tree", kPickScene);
+    const std::string xml = dir_ + "/tree.xml", shot = dir_ + "/tree.png";
+    const test::CommandResult v =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+            " --inspector --paused --click 112,240 --click 420,190 --click 440,241 --click 336,36"
+            " --screenshot " +
+            sh_quote(shot) + " --screenshot-after 14");
+    ASSERT_EQ(v.status, 0) << v.output;
+    const size_t a = v.output.find("picked: " + xml + ":7 (");
+    const size_t b = v.output.find("picked: " + xml + ":10 (");
+    ASSERT_NE(a, std::string::npos) << v.output;
+    ASSERT_NE(b, std::string::npos) << "B selected in the tree\n" << v.output;
+    EXPECT_LT(a, b);
+    const std::optional<Picture> p = decode(shot);
+    ASSERT_TRUE(p);
+    size_t a_lit = 0, b_lit = 0, orange_b = 0;
+    for (int y = 150; y < 330; ++y) {
+        for (int x = 0; x < 300; ++x) {
+            const unsigned char* c = &p->rgba[(size_t(y) * p->width + x) * 4];
+            const bool lit = c[0] || c[1] || c[2];
+            const bool orange = c[0] == 255 && c[1] == 140 && c[2] == 0;
+            (x < 160 ? a_lit : b_lit) += lit;
+            orange_b += orange && x >= 160;
+        }
+    }
+    EXPECT_EQ(a_lit, 0u) << "A is not drawn when B is isolated";
+    EXPECT_GT(b_lit, 2000u) << "B is drawn";
+    EXPECT_GT(orange_b, 100u) << "B is outlined";
+}
+
 TEST_F(Window, StartTimeIsTheFrameTime) {
     write_png_texture(dir_ + "/tex.png", 16, 16);
     const std::string blob = compile("lit", kLitScene);

@@ -191,13 +191,31 @@ bool InspectorPanel::wants_keyboard() const {
     return ImGui::GetIO().WantCaptureKeyboard;
 }
 
+bool InspectorPanel::covers(double x, double y) const {
+    return left_ > 0.0f && x >= left_ && y < bottom_;
+}
+
+void InspectorPanel::press_next_frame(double x, double y) {
+    press_frames_ = 2;
+    press_x_ = static_cast<float>(x);
+    press_y_ = static_cast<float>(y);
+}
+
 void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& history,
                           TimeControl& clock, ViewToggles& toggles, InspectorSelection& selection,
                           int width, int height) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    if (press_frames_ > 0) {
+        // Over what the backend read from the window's real mouse.
+        ImGui::GetIO().MousePos = ImVec2(press_x_, press_y_);
+        ImGui::GetIO().MouseDown[0] = press_frames_ == 2;
+        --press_frames_;
+    }
     ImGui::NewFrame();
     const float panel = std::min(kPanelWidth, 0.5f * float(width));
+    left_ = float(width) - panel;
+    bottom_ = float(height);
     ImGui::SetNextWindowPos(ImVec2(float(width) - panel, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(panel, float(height)));
     ImGui::Begin("Inspector", nullptr,

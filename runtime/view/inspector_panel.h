@@ -36,9 +36,20 @@ class InspectorPanel {
     // One frame of the panel, drawn into the bound framebuffer of width x height pixels.
     void draw(const InspectorScene& scene, const FrameHistory& history, TimeControl& clock,
               ViewToggles& toggles, InspectorSelection& selection, int width, int height);
+    // Whether window point (x, y) was on the panel in the last frame drawn.
+    bool covers(double x, double y) const;
+    // A scripted click of the left button at (x, y): pressed on the next frame, released there
+    // on the one after (widgets act on the release): the viewer's --click over the panel.
+    void press_next_frame(double x, double y);
+    bool clicking() const { return press_frames_ > 0; } // a scripted click not yet released
     // Whether the last frame's panel has the mouse or the keyboard (the view must not act).
     bool wants_mouse() const;
     bool wants_keyboard() const;
+
+  private:
+    float left_ = 0.0f, bottom_ = 0.0f; // the panel's last rectangle: x >= left_, y < bottom_
+    int press_frames_ = 0; // 2: press on the next frame, 1: release there on the one after
+    float press_x_ = 0.0f, press_y_ = 0.0f;
 };
 
 } // namespace orrery

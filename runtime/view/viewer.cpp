@@ -376,8 +376,13 @@ void draw_frame(ViewerState& s, int width, int height) {
 // The next scripted click (--click), one per frame once a frame is on screen.
 void scripted_click(ViewerState& s) {
     if (!s.have_frame || s.next_click >= s.options.clicks.size()) return;
+    if (s.panel && s.panel->clicking()) return; // its release comes first
     const auto [x, y] = s.options.clicks[s.next_click++];
-    click(s, x, y);
+    // On the panel: a press for ImGui, as the mouse would give it; elsewhere a pick.
+    if (s.panel && s.toggles.inspector && s.panel->covers(x, y))
+        s.panel->press_next_frame(x, y);
+    else
+        click(s, x, y);
 }
 
 } // namespace
