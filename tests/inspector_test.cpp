@@ -1,6 +1,7 @@
 // The inspector's data model (view/inspector_model.h): the node tree, each model's mesh,
 // material, texture and source place, the lights and camera, all read from a compiled blob,
 // and the frame-time history. Plain data: no GL, no window.
+#include "info/blob_info.h"
 #include "render_helpers.h"
 #include "view/inspector_model.h"
 
@@ -124,6 +125,15 @@ TEST_F(InspectorModelTest, ModelInAnIncludedFileNamesThatFile) {
     EXPECT_EQ(path[0], scene_.roots[0]);
     EXPECT_EQ(scene_.nodes[path[1]].line, 16u);
     EXPECT_EQ(path[2], cone->node);
+}
+
+// `orrery info` names the included file too, and only for what came from one.
+TEST_F(InspectorModelTest, InfoNamesTheIncludedFile) {
+    const std::string text = describe_blob_text(*blob_->scene, 0);
+    const std::string part = tmp_path("inspector_part.xml");
+    EXPECT_NE(text.find("model (line 4 of " + part + "): mesh"), std::string::npos) << text;
+    EXPECT_NE(text.find("(line 1 of " + part + ")"), std::string::npos) << text;
+    EXPECT_NE(text.find("model (line 10): mesh"), std::string::npos) << text;
 }
 
 TEST_F(InspectorModelTest, LightsAndCameraComeFromTheBlob) {

@@ -158,6 +158,13 @@ std::vector<int> node_depths(const fb::Scene& s) {
     return depth;
 }
 
+// " of FILE" when a node or draw was written in an included scene file, else "".
+std::string included_file(const fb::Scene& s, const flatbuffers::Vector<uint32_t>* files,
+                          uint32_t i) {
+    if (!files || i >= files->size() || files->Get(i) == 0 || !s.source_files()) return {};
+    return " of " + string_at(s.source_files(), files->Get(i));
+}
+
 } // namespace
 
 std::string json_quote(const std::string& text) {
@@ -248,7 +255,8 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
     for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
         const fb::Node& n = *s.nodes()->Get(i);
         const std::string indent(2 + 2 * depth[i], ' ');
-        out << indent << "group " << i << " (line " << n.source_line() << ")";
+        out << indent << "group " << i << " (line " << n.source_line()
+            << included_file(s, s.node_files(), i) << ")";
         for (uint32_t k = 0; k < n.op_count(); ++k) {
             const fb::AnimOp& op = *s.anim_ops()->Get(n.first_op() + k);
             out << (k ? ", " : ": ") << op_name(op.kind());
@@ -257,9 +265,10 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
         out << "\n";
         for (uint32_t d : draws_of[i]) {
             const fb::Draw& draw = *s.draws()->Get(d);
-            out << indent << "  model (line " << draw.source_line() << "): mesh " << draw.mesh()
-                << " " << string_at(s.mesh_sources(), draw.mesh()) << ", material "
-                << draw.material() << "\n";
+            out << indent << "  model (line " << draw.source_line()
+                << included_file(s, s.draw_files(), d) << "): mesh " << draw.mesh() << " "
+                << string_at(s.mesh_sources(), draw.mesh()) << ", material " << draw.material()
+                << "\n";
         }
     }
     out << "\nbatches:\n";
