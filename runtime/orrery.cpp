@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -116,6 +117,9 @@ int main(int argc, char** argv) {
     view->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
     orrery::ViewerOptions viewer;
     view->add_flag("--watch", viewer.watch, "reload the blob when it changes, keeping the camera");
+    view->add_option("--watch-interval", viewer.watch_interval,
+                     "seconds between checks of the blob's time stamp (default 0.25)")
+        ->check(CLI::Range(0.001, 60.0));
     view->add_option("--time", viewer.start_time, "scene time at the first frame (seconds)");
     view->add_flag("--paused", viewer.paused, "start with the animation clock stopped");
     view->add_option("--screenshot", viewer.screenshot_path, "file for F12 screenshots");
@@ -123,6 +127,18 @@ int main(int argc, char** argv) {
                      "take a screenshot after N frames and quit (for tests)");
     view->add_flag("-v,--verbose", verbose, "print the start-up stages and their timings");
     view->add_flag("--cull", viewer.cull, "frustum-cull on the GPU (a compute pass)");
+    view->add_flag("--inspector", viewer.inspector, "open the inspector panel at start (key I)");
+    std::vector<std::string> clicks;
+    view->add_option("--click", clicks,
+                     "X,Y: a scripted left click at that window pixel, one per frame after the "
+                     "first (repeatable; for tests and screenshots)")
+        ->check([](const std::string& text) {
+            int x = 0, y = 0;
+            char end = 0;
+            return std::sscanf(text.c_str(), "%d,%d%c", &x, &y, &end) == 2 && x >= 0 && y >= 0
+                       ? std::string()
+                       : "expected X,Y in pixels, e.g. 160,120";
+        });
 
     CLI::App* render_cmd = app.add_subcommand("render", "render one frame headless to a PNG");
     render_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
@@ -249,6 +265,11 @@ int main(int argc, char** argv) {
     }
     if (*view) {
         viewer.axes = axes;
+        for (const std::string& text : clicks) {
+            int x = 0, y = 0;
+            std::sscanf(text.c_str(), "%d,%d", &x, &y);
+            viewer.clicks.emplace_back(x, y);
+        }
         return orrery::run_viewer(input, std::move(*blob), viewer, stages);
     }
     return render(*blob, input, output, request, stats, stages);

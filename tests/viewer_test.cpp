@@ -510,6 +510,8 @@ std::map<std::string, double> fields(const ViewToggles& t, const TimeControl& c)
             {"fragment_shading", t.fragment_shading},
             {"vsync", t.vsync},
             {"fullscreen", t.fullscreen},
+            {"inspector", t.inspector},
+            {"isolate", t.isolate},
             {"time", c.time},
             {"rate", c.rate},
             {"paused", c.paused}};
@@ -533,6 +535,8 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
         {Action::TimeReset, {"time"}},
         {Action::ToggleVsync, {"vsync"}},
         {Action::ToggleFullscreen, {"fullscreen"}},
+        {Action::ToggleInspector, {"inspector"}},
+        {Action::ToggleIsolate, {"isolate"}},
     };
     const std::set<Action> viewer_only = {Action::Quit,         Action::SwitchCamera,
                                           Action::ResetCamera,  Action::Screenshot,
@@ -1429,11 +1433,11 @@ std::optional<Picture> decode(const std::string& path) {
 // The start of a command line that runs the rest under a fresh Xvfb with Mesa's GLX (llvmpipe),
 // for at most 60 s. Each call starts looking for a free display at another number, so that
 // tests (or test runs) side by side do not race for the same one.
-std::string xvfb() {
+std::string xvfb(int seconds = 60) {
     static int calls = 0;
     const int first = 100 + static_cast<int>((getpid() * 37 + 11 * calls++) % 4000);
-    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout --foreground 60 xvfb-run -a -n " +
-           std::to_string(first) + " -s \"-screen 0 1280x1024x24\" ";
+    return "__GLX_VENDOR_LIBRARY_NAME=mesa timeout --foreground " + std::to_string(seconds) +
+           " xvfb-run -a -n " + std::to_string(first) + " -s \"-screen 0 1280x1024x24\" ";
 }
 
 const char* const kLitScene = R"(<world>
@@ -1565,6 +1569,98 @@ TEST_F(Window, WireframeScreenshotMatchesHeadlessRender) {
     EXPECT_EQ(shot->height, 200);
 }
 
+// Two lit spheres left of the inspector panel (which docks at the right 380 pixels of 640):
+// A at x = -5 (about pixel 112), B at x = -2.5 (about pixel 216), both on row 240.
+const char* const kPickScene = R"(<world>
+<window width="640" height="480" />
+<camera><position x="0" y="0" z="10" /><lookAt x="0" y="0" z="0" /></camera>
+<lights><light type="directional" dirX="0" dirY="0" dirZ="1" /></lights>
+<group>
+<group><transform><translate x="-5" y="0" z="0" /></transform>
+<models><model file="sphere_1_24_16.3d" /></models>
+</group>
+<group><transform><translate x="-2.5" y="0" z="0" /></transform>
+<models><model file="box_1.6_1.3d" /></models>
+</group>
+</group>
+</world>
+)";
+
+// The inspector under Xvfb: scripted clicks (--click, the same path as the mouse's) pick the
+// model under the cursor, print its file:line, and the screenshot shows the panel and the
+// orange outline around the last one picked only.
+TEST_F(Window, InspectorClickPicksTheModelUnderTheCursor) {
+    const std::string blob = compile("pick", kPickScene);
+    const std::string xml = dir_ + "/pick.xml", shot = dir_ + "/pick.png";
+    const test::CommandResult v =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+            " --inspector --paused --click 216,240 --click 20,20 --click 112,240 --screenshot " +
+            sh_quote(shot) + " --screenshot-after 8");
+    ASSERT_EQ(v.status, 0) << v.output;
+    const size_t b = v.output.find("picked: " + xml + ":10 (");
+    const size_t nothing = v.output.find("picked: nothing");
+    const size_t a = v.output.find("picked: " + xml + ":7 (");
+    ASSERT_NE(b, std::string::npos) << v.output;
+    ASSERT_NE(nothing, std::string::npos) << v.output;
+    ASSERT_NE(a, std::string::npos) << v.output;
+    EXPECT_LT(b, nothing);
+    EXPECT_LT(nothing, a);
+    EXPECT_TRUE(contains(v.output, ", sphere 1 24 16)\n")) << v.output;
+    EXPECT_TRUE(contains(v.output, "I        inspector panel")) << v.output;
+
+    const std::optional<Picture> p = decode(shot);
+    ASSERT_TRUE(p);
+    ASSERT_EQ(p->width, 640);
+    size_t orange_a = 0, orange_elsewhere = 0, panel = 0;
+    for (int y = 0; y < p->height; ++y) {
+        for (int x = 0; x < p->width; ++x) {
+            const unsigned char* c = &p->rgba[(size_t(y) * p->width + x) * 4];
+            const bool orange = c[0] == 255 && c[1] == 140 && c[2] == 0;
+            const bool near_a = x >= 50 && x < 175 && y >= 175 && y < 305;
+            (orange && near_a ? orange_a : orange_elsewhere) += orange;
+            panel += x >= 260 && (c[0] || c[1] || c[2]);
+        }
+    }
+    EXPECT_GT(orange_a, 150u) << "an outline around sphere A";
+    EXPECT_EQ(orange_elsewhere, 0u) << "no outline anywhere else (B was deselected)";
+    EXPECT_GT(panel, size_t(380 * 480 / 2)) << "the panel covers the right of the window";
+}
+
+// Scripted clicks over the panel go to ImGui as the mouse's would: after A is picked in the
+// view (the tree opens at it), a click opens B's group (row 190 of ImGui's default 17-pixel
+// rows), one selects B's model row in the tree (printed like a pick, outlined), and one ticks
+// "isolate selection": the screenshot shows B alone, outlined, and A is gone.
+TEST_F(Window, InspectorTreeSelectsAndIsolates) {
+    const std::string blob = compile("tree", kPickScene);
+    const std::string xml = dir_ + "/tree.xml", shot = dir_ + "/tree.png";
+    const test::CommandResult v =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+            " --inspector --paused --click 112,240 --click 420,190 --click 440,241 --click 336,36"
+            " --screenshot " +
+            sh_quote(shot) + " --screenshot-after 14");
+    ASSERT_EQ(v.status, 0) << v.output;
+    const size_t a = v.output.find("picked: " + xml + ":7 (");
+    const size_t b = v.output.find("picked: " + xml + ":10 (");
+    ASSERT_NE(a, std::string::npos) << v.output;
+    ASSERT_NE(b, std::string::npos) << "B selected in the tree\n" << v.output;
+    EXPECT_LT(a, b);
+    const std::optional<Picture> p = decode(shot);
+    ASSERT_TRUE(p);
+    size_t a_lit = 0, b_lit = 0, orange_b = 0;
+    for (int y = 150; y < 330; ++y) {
+        for (int x = 0; x < 300; ++x) {
+            const unsigned char* c = &p->rgba[(size_t(y) * p->width + x) * 4];
+            const bool lit = c[0] || c[1] || c[2];
+            const bool orange = c[0] == 255 && c[1] == 140 && c[2] == 0;
+            (x < 160 ? a_lit : b_lit) += lit;
+            orange_b += orange && x >= 160;
+        }
+    }
+    EXPECT_EQ(a_lit, 0u) << "A is not drawn when B is isolated";
+    EXPECT_GT(b_lit, 2000u) << "B is drawn";
+    EXPECT_GT(orange_b, 100u) << "B is outlined";
+}
+
 TEST_F(Window, StartTimeIsTheFrameTime) {
     write_png_texture(dir_ + "/tex.png", 16, 16);
     const std::string blob = compile("lit", kLitScene);
@@ -1640,6 +1736,111 @@ TEST_F(Window, WatchSurvivesABadBlobWrittenInPlace) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     EXPECT_TRUE(viewer.running()) << "the viewer died\n" << viewer.output();
     viewer.stop();
+}
+
+// The resident set of the process whose command line starts with `program` and names `arg`
+// (the viewer under xvfb-run's shell), in bytes; 0 if there is none.
+uint64_t resident_bytes_of(const std::string& program, const std::string& arg) {
+    for (const fs::directory_entry& entry : fs::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        const std::string cmdline = read_text(entry.path().string() + "/cmdline");
+        const std::string first = cmdline.substr(0, cmdline.find('\0'));
+        if (first != program || cmdline.find(arg) == std::string::npos) continue;
+        std::ifstream statm(entry.path().string() + "/statm");
+        uint64_t pages = 0, resident = 0;
+        statm >> pages >> resident;
+        return resident * uint64_t(sysconf(_SC_PAGESIZE));
+    }
+    return 0;
+}
+
+size_t count_of(const std::string& text, const std::string& part) {
+    size_t n = 0;
+    for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
+        ++n;
+    return n;
+}
+
+// The window's own reload path (tests/reload_test.cpp has the headless one): 1,000 reloads of
+// a watched blob, good ones replaced whole and rewritten in place, bad ones cut short in place
+// or garbage, each waited for in the viewer's output. The viewer keeps running, and its resident
+// set after the first 100 reloads and at the end agree within 5%.
+TEST_F(Window, WatchSurvivesAThousandReloadsWithFlatMemory) {
+    if (!on_path("stdbuf")) GTEST_SKIP() << "stdbuf is not on PATH";
+#if defined(__SANITIZE_ADDRESS__)
+    // The sanitizers' run keeps the reloads (fewer: each is several times slower) but not the
+    // memory comparison: AddressSanitizer's quarantine holds freed memory by design.
+    const int reloads = 200;
+#else
+    const int reloads = 1000;
+#endif
+    // Two good blobs of about 250 KB, so that keeping one per reload would show.
+    const std::string blob = compile(
+        "thousand", "<world>\n<window width=\"96\" height=\"64\" />\n<group>\n"
+                    "<models><model file=\"sphere_1_64_64.3d\" /></models>\n</group>\n</world>\n");
+    const std::string second =
+        compile_xml(dir_ + "/second.xml",
+                    "<world>\n<window width=\"96\" height=\"64\" />\n<group>\n"
+                    "<rotate time=\"4\" axisY=\"1\" /><models>"
+                    "<model file=\"torus_1_0.3_64_64.3d\" /></models>\n</group>\n</world>\n");
+    const std::string first = read_text(blob);
+    ASSERT_GT(first.size(), 200000u);
+    ASSERT_GT(second.size(), 200000u);
+    Background viewer(xvfb(600) + "stdbuf -oL " + sh_quote(bin_path("orrery")) + " view " +
+                          sh_quote(blob) + " --watch --watch-interval 0.005",
+                      dir_ + "/viewer.log");
+    ASSERT_TRUE(viewer.started());
+    ASSERT_TRUE(wait_for([&] { return contains(viewer.output(), "controls"); }, 30.0))
+        << viewer.output();
+    const std::string reloaded = "reloaded " + blob;
+    const std::string refused = "still showing the previous version";
+    fs::file_time_type stamp = fs::last_write_time(blob);
+    uint64_t after_100 = 0;
+    for (int i = 0; i < reloads; ++i) {
+        stamp += std::chrono::seconds(1);
+        const std::string& bytes = (i / 4) % 2 ? second : first;
+        // A write in place may be seen half done (refused) before its last stamp is: each
+        // step waits for one more outcome of its own kind than the log had before the write.
+        const bool expect_good = i % 4 < 2;
+        const std::string& outcome = expect_good ? reloaded : refused;
+        const size_t wanted = count_of(viewer.output(), outcome) + 1;
+        switch (i % 4) {
+        case 0:
+            replace_file(blob, bytes, stamp);
+            break;
+        case 1: // in place, as cp does
+            write_text(blob, bytes);
+            fs::last_write_time(blob, stamp);
+            break;
+        case 2: // cut short
+            write_text(blob, bytes.substr(0, bytes.size() / 3));
+            fs::last_write_time(blob, stamp);
+            break;
+        default:
+            replace_file(blob, "garbage, not a blob, but long enough for a header", stamp);
+        }
+        ASSERT_TRUE(wait_for(
+            [&] { return count_of(viewer.output(), outcome) >= wanted || !viewer.running(); },
+            20.0))
+            << "reload " << i << "\n"
+            << viewer.output().substr(0, 2000);
+        ASSERT_TRUE(viewer.running()) << "the viewer died at reload " << i;
+        if (i == 99) after_100 = resident_bytes_of(bin_path("orrery"), blob);
+    }
+    const uint64_t at_end = resident_bytes_of(bin_path("orrery"), blob);
+    viewer.stop();
+    const std::string log = viewer.output();
+    EXPECT_GE(count_of(log, reloaded), size_t(reloads / 2));
+    EXPECT_GE(count_of(log, refused), size_t(reloads / 2));
+    ASSERT_GT(after_100, 0u);
+    ASSERT_GT(at_end, 0u);
+    const double growth = double(at_end) / double(after_100) - 1.0;
+    std::printf("viewer resident set: %.1f MB after 100 reloads, %.1f MB after %d (%+.2f%%)\n",
+                double(after_100) / 1e6, double(at_end) / 1e6, reloads, 100.0 * growth);
+#if !defined(__SANITIZE_ADDRESS__)
+    EXPECT_LT(std::abs(growth), 0.05);
+#endif
 }
 
 // =============================================================================================
