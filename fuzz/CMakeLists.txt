@@ -7,7 +7,14 @@
 # tests/fuzz/regressions/<target>/ through it.
 set(ORRERY_FUZZ_DATA ${PROJECT_SOURCE_DIR}/tests/fuzz)
 
+# orrery_fuzz_target(NAME [SEEDS corpus-folder] LIBRARIES...): SEEDS names the folder of
+# tests/fuzz/corpus/ it starts from, when not its own (tools/fuzz has the same mapping).
 function(orrery_fuzz_target name)
+    cmake_parse_arguments(PARSE_ARGV 1 _fuzz "" "SEEDS" "")
+    set(_seeds ${name})
+    if(_fuzz_SEEDS)
+        set(_seeds ${_fuzz_SEEDS})
+    endif()
     if(ORRERY_FUZZ)
         add_executable(${name}_fuzzer ${name}_fuzzer.cpp)
         target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
@@ -17,14 +24,14 @@ function(orrery_fuzz_target name)
         set(_exe ${name}_replay)
         if(ORRERY_BUILD_TESTS)
             add_test(NAME fuzz_replay.${name}
-                     COMMAND ${name}_replay ${ORRERY_FUZZ_DATA}/corpus/${name}
+                     COMMAND ${name}_replay ${ORRERY_FUZZ_DATA}/corpus/${_seeds}
                              ${ORRERY_FUZZ_DATA}/regressions/${name})
             # A hang is a failure too (the whole replay takes well under a second).
             set_tests_properties(fuzz_replay.${name} PROPERTIES TIMEOUT 120)
         endif()
     endif()
     target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${_exe} PRIVATE ${ARGN} orrery_warnings)
+    target_link_libraries(${_exe} PRIVATE ${_fuzz_UNPARSED_ARGUMENTS} orrery_warnings)
 endfunction()
 
 orrery_fuzz_target(xml orrery_compiler)
@@ -33,6 +40,7 @@ orrery_fuzz_target(patch orrery_compiler)
 orrery_fuzz_target(course_name orrery_compiler)
 orrery_fuzz_target(image orrery_compiler orrery_stb_image)
 orrery_fuzz_target(blob orrery_runtime)
+orrery_fuzz_target(gltf_export SEEDS blob orrery_export orrery_runtime)
 
 # Open (docs/fuzzing.md, "Open"): stb_image v2.27 shifts by 33 on corrupt JPEG entropy-coded
 # data (stbi__grow_buffer_unsafe, code_bits below 0) and passes a null pointer to memcpy for a

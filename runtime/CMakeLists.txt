@@ -45,7 +45,8 @@ add_library(orrery_export STATIC
     export/gltf_meshes.cpp
     export/gltf_materials.cpp
     export/gltf_nodes.cpp
-    export/gltf_animation.cpp)
+    export/gltf_animation.cpp
+    export/gltf_text.cpp)
 target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime

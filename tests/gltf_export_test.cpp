@@ -575,6 +575,30 @@ TEST(GltfExport, TexturesArePngsOfTheSamePixels) {
     expect_textures_equal(*e);
 }
 
+TEST(GltfExport, NamesThatAreNotUtf8BecomeUtf8) {
+    // fuzz/gltf_export_fuzzer.cpp's first find: a texture named in bytes that are not UTF-8
+    // (as an ISO-8859-1 system writes "t\xe9xture.png") made nlohmann::json, inside tinygltf,
+    // throw, and `orrery export` end in std::terminate. Such a byte is now read as Latin-1.
+    write_alpha_png();
+    std::filesystem::copy_file(tmp_path("gltf_alpha.png"), tmp_path("t\xe9xture.png"),
+                               std::filesystem::copy_options::overwrite_existing);
+    std::optional<Exported> e = exported(
+        "latin1", "<world>" + camera() +
+                      "<group><models><model file=\"box_1_2.3d\">"
+                      "<texture file=\"t\xe9xture.png\"/></model></models></group></world>");
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    ASSERT_EQ(e->model.images.size(), 1u);
+    EXPECT_EQ(e->model.images[0].name, "t\xc3\xa9xture.png");
+    // The .bin's name in a .gltf is a URI: a space and a non-ASCII byte are percent-encoded.
+    std::string error;
+    const std::optional<GltfExport> separate =
+        export_gltf(e->blob->view, {}, GltfContainer::Separate, "my sc\xe9ne.bin", error);
+    ASSERT_TRUE(separate) << error;
+    const std::string json(separate->json_or_glb.begin(), separate->json_or_glb.end());
+    EXPECT_TRUE(test::contains(json, "\"uri\": \"my%20sc%E9ne.bin\"")) << json.substr(0, 400);
+}
+
 TEST(GltfExport, CompressedTexturesAreDecoded) {
     CompileOptions options;
     options.compress_textures = true;
@@ -655,6 +679,12 @@ TEST(GltfExport, RefusesAnAnimationTooLongToWrite) {
     EXPECT_FALSE(export_gltf(blob->view, options, GltfContainer::Binary, "", error));
     EXPECT_TRUE(test::contains(error, "keyframes")) << error;
     EXPECT_TRUE(test::contains(error, "--duration")) << error;
+    // More keyframes than a 64-bit integer holds (fuzz/gltf_export: a period of ~1e-30 s) are
+    // still a message, the count written as a double (it was converted to uint64_t: UBSan).
+    options.duration = 1e40;
+    error.clear();
+    EXPECT_FALSE(export_gltf(blob->view, options, GltfContainer::Binary, "", error));
+    EXPECT_TRUE(test::contains(error, "e+4")) << error;
 }
 
 TEST(GltfExport, EmptySceneHasNoBuffer) {

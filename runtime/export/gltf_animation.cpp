@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <tuple>
@@ -264,7 +265,11 @@ bool check_size(const fb::Scene& scene, const std::vector<OpNode>& animated,
     }
     if (total <= kMaxKeyframes) return true;
     const fb::Node& node = *scene.nodes()->Get(animated[worst].blob_node);
-    error = "the animation would take " + std::to_string(uint64_t(total)) + " keyframes over " +
+    // As a double: a period of 1e-30 s asks for more keyframes than any integer holds (found by
+    // fuzz/gltf_export_fuzzer.cpp: 1.4e39, UBSan, out of range of uint64_t).
+    char keyframes[32];
+    std::snprintf(keyframes, sizeof keyframes, "%.4g", total);
+    error = std::string("the animation would take ") + keyframes + " keyframes over " +
             std::to_string(duration) + " s (the most for the op with a period of " +
             std::to_string(sampling[worst].op->period()) + " s on the group at line " +
             std::to_string(node.source_line()) + "); give a shorter --duration, a larger " +

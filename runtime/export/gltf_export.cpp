@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "export/gltf_internal.h"
 
+#include <exception>
 #include <sstream>
 
 namespace orrery {
@@ -31,7 +32,8 @@ std::optional<gltf::Builder> build(const BlobView& blob, const GltfExportOptions
     gltf::Builder b;
     b.model.asset.version = "2.0";
     b.model.asset.generator =
-        "orrery export (from " + (scene.generator() ? scene.generator()->str() : "orreryc") + ")";
+        "orrery export (from " +
+        (scene.generator() ? gltf::utf8_text(scene.generator()->string_view()) : "orreryc") + ")";
     if (!gltf::add_materials(b, scene, blob, error)) return std::nullopt;
     std::vector<gltf::OpNode> animated;
     if (!gltf::add_nodes(b, scene, blob, animated, stats, error)) return std::nullopt;
@@ -52,7 +54,7 @@ bool point_at_bin(std::string& json, const std::string& bin_name, size_t bytes) 
     const std::string uri = "\"data:application/octet-stream;base64,\"";
     const size_t at = json.find(uri);
     if (at == std::string::npos) return false;
-    json.replace(at, uri.size(), "\"" + bin_name + "\"");
+    json.replace(at, uri.size(), "\"" + gltf::uri_of_file_name(bin_name) + "\"");
     const std::string length = "\"byteLength\": 0";
     const size_t l = json.rfind(length, at);
     if (l == std::string::npos) return false;
@@ -84,8 +86,15 @@ std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOpti
     tinygltf::TinyGLTF writer;
     std::ostringstream stream;
     const bool binary = container == GltfContainer::Binary;
-    if (!writer.WriteGltfSceneToStream(&b->model, stream, !binary, binary)) {
-        error = "tinygltf could not serialise the scene";
+    // Every string is UTF-8 (utf8_text) and every number finite, so nlohmann::json should not
+    // throw; should it still, that is an error message, not std::terminate.
+    try {
+        if (!writer.WriteGltfSceneToStream(&b->model, stream, !binary, binary)) {
+            error = "tinygltf could not serialise the scene";
+            return std::nullopt;
+        }
+    } catch (const std::exception& e) {
+        error = std::string("tinygltf could not serialise the scene: ") + e.what();
         return std::nullopt;
     }
     std::string text = stream.str();

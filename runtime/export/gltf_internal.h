@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace orrery::gltf {
@@ -21,6 +22,15 @@ struct Builder {
     tinygltf::Model model;
     std::vector<uint8_t> bin; // buffer 0
 };
+
+// Text from the blob as the UTF-8 that JSON requires (nlohmann::json, inside tinygltf, throws
+// on anything else): well-formed sequences as they are, any other byte read as Latin-1 (a file
+// name from an ISO-8859-1 system). gltf_text.cpp.
+std::string utf8_text(std::string_view bytes);
+
+// A file name as a relative URI reference: every byte but A-Z a-z 0-9 - . _ ~ percent-encoded
+// (a space, a quote, a byte of a non-ASCII name), as glTF's `uri` must be.
+std::string uri_of_file_name(std::string_view name);
 
 // Appends `bytes` to the buffer (4-byte aligned) as a new buffer view; returns its index.
 int add_buffer_view(Builder& b, const void* bytes, size_t size, int target);

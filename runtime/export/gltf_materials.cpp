@@ -127,7 +127,7 @@ bool add_texture(Builder& b, const BlobView& blob, uint32_t index, std::string& 
     tinygltf::Image image;
     image.name = "texture " + std::to_string(index);
     if (const auto* sources = scene.texture_sources(); sources && index < sources->size())
-        image.name = sources->Get(index)->str();
+        image.name = utf8_text(sources->Get(index)->string_view());
     image.mimeType = "image/png";
     image.bufferView = add_buffer_view(b, png.data(), png.size(), 0);
     b.model.images.push_back(std::move(image));

@@ -154,7 +154,7 @@ int MeshTable::mesh_for(uint32_t mesh, uint32_t material) {
     tinygltf::Mesh out;
     out.name = "mesh " + std::to_string(mesh) + " material " + std::to_string(material);
     if (const auto* sources = blob_.scene->mesh_sources(); sources && mesh < sources->size())
-        out.name = sources->Get(mesh)->str() + " (" + out.name + ")";
+        out.name = utf8_text(sources->Get(mesh)->string_view()) + " (" + out.name + ")";
     out.primitives.push_back(std::move(primitive));
     builder_.model.meshes.push_back(std::move(out));
     return meshes_[key] = int(builder_.model.meshes.size() - 1);

@@ -1,0 +1,45 @@
+// Fuzz target `gltf_export`: a blob that verifies (seeded with the `blob` target's corpus)
+// exported to glTF as `orrery export` does, into memory. The exporter reads only the verified
+// BlobView, but more of it than anything else does: every mesh's vertices (quantised ones
+// decoded), texture levels (S3TC ones decoded), the animation sampled at many times. An
+// export either succeeds or says why; the bounds below keep a mutated period from asking for
+// millions of keyframes, which the exporter refuses past 20 M but only after seconds.
+#include "fuzz_input.h"
+
+#include "blob/blob.h"
+#include "export/gltf_export.h"
+
+#include <cstring>
+#include <memory>
+#include <new>
+#include <string>
+
+namespace {
+
+struct AlignedFree {
+    void operator()(uint8_t* p) const { ::operator delete(p, std::align_val_t(64)); }
+};
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    // As the `blob` target: a 64-byte aligned copy exactly `size` bytes long.
+    std::unique_ptr<uint8_t, AlignedFree> copy(
+        static_cast<uint8_t*>(::operator new(size ? size : 1, std::align_val_t(64))));
+    if (size) std::memcpy(copy.get(), data, size);
+    std::string error;
+    const std::optional<orrery::BlobView> view = orrery::view_blob(copy.get(), size, error);
+    if (!view) return 0;
+    orrery::GltfExportOptions options;
+    options.duration = 2.0;
+    options.samples_per_segment = 4;
+    for (orrery::GltfContainer container :
+         {orrery::GltfContainer::Binary, orrery::GltfContainer::Separate}) {
+        error.clear();
+        const std::optional<orrery::GltfExport> out =
+            orrery::export_gltf(*view, options, container, "scene.bin", error);
+        if (out.has_value() == !error.empty()) __builtin_trap(); // one or the other
+        if (out && out->json_or_glb.empty()) __builtin_trap();
+    }
+    return 0;
+}
