@@ -17,6 +17,7 @@ add_library(orrery_runtime STATIC
     headless/frame_bench.cpp
     headless/png_writer.cpp
     info/blob_info.cpp
+    text/utf8_text.cpp
     view/camera.cpp
     view/viewer_controls.cpp
     view/text_overlay.cpp
@@ -46,7 +47,7 @@ add_library(orrery_export STATIC
     export/gltf_materials.cpp
     export/gltf_nodes.cpp
     export/gltf_animation.cpp
-    export/gltf_text.cpp)
+    export/gltf_uri.cpp)
 target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime

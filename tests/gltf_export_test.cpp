@@ -8,7 +8,9 @@
 #include "compile.h"
 #include "export/gltf_export.h"
 #include "gltf_checks.h"
+#include "info/blob_info.h"
 #include "test_util.h"
+#include "text/utf8_text.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -590,6 +592,10 @@ TEST(GltfExport, NamesThatAreNotUtf8BecomeUtf8) {
     expect_valid(e->model);
     ASSERT_EQ(e->model.images.size(), 1u);
     EXPECT_EQ(e->model.images[0].name, "t\xc3\xa9xture.png");
+    // `orrery info --json` writes the name as UTF-8 too.
+    const std::string info = describe_blob_json(*e->blob->scene, e->blob->file.size());
+    EXPECT_TRUE(test::contains(info, "t\xc3\xa9xture.png")) << info.substr(0, 600);
+    EXPECT_FALSE(test::contains(info, "t\xe9xture.png"));
     // The .bin's name in a .gltf is a URI: a space and a non-ASCII byte are percent-encoded.
     std::string error;
     const std::optional<GltfExport> separate =
@@ -597,6 +603,18 @@ TEST(GltfExport, NamesThatAreNotUtf8BecomeUtf8) {
     ASSERT_TRUE(separate) << error;
     const std::string json(separate->json_or_glb.begin(), separate->json_or_glb.end());
     EXPECT_TRUE(test::contains(json, "\"uri\": \"my%20sc%E9ne.bin\"")) << json.substr(0, 400);
+}
+
+TEST(Utf8Text, KeepsUtf8AndReadsEveryOtherByteAsLatin1) {
+    EXPECT_EQ(utf8_text("plain.png"), "plain.png");
+    EXPECT_EQ(utf8_text("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x8c\x8d"),
+              "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x8c\x8d"); // é, €, a 4-byte emoji kept
+    EXPECT_EQ(utf8_text("t\xe9xture"), "t\xc3\xa9xture");   // Latin-1 é
+    EXPECT_EQ(utf8_text("\xc0\xaf"), "\xc3\x80\xc2\xaf");   // an overlong '/'
+    EXPECT_EQ(utf8_text("\xed\xa0\x80"), "\xc3\xad\xc2\xa0\xc2\x80");             // a surrogate
+    EXPECT_EQ(utf8_text("\xf4\x90\x80\x80"), "\xc3\xb4\xc2\x90\xc2\x80\xc2\x80"); // past U+10FFFF
+    EXPECT_EQ(utf8_text("\xe2\x82"), "\xc3\xa2\xc2\x82");                         // cut short
+    EXPECT_EQ(utf8_text(std::string_view("a\0b", 3)), std::string("a\0b", 3));
 }
 
 TEST(GltfExport, CompressedTexturesAreDecoded) {

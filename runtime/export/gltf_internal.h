@@ -3,6 +3,7 @@
 #pragma once
 
 #include "export/gltf_export.h"
+#include "text/utf8_text.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
@@ -23,10 +24,9 @@ struct Builder {
     std::vector<uint8_t> bin; // buffer 0
 };
 
-// Text from the blob as the UTF-8 that JSON requires (nlohmann::json, inside tinygltf, throws
-// on anything else): well-formed sequences as they are, any other byte read as Latin-1 (a file
-// name from an ISO-8859-1 system). gltf_text.cpp.
-std::string utf8_text(std::string_view bytes);
+// Blob text as the UTF-8 that JSON requires (nlohmann::json, inside tinygltf, throws on
+// anything else): text/utf8_text.h.
+using orrery::utf8_text;
 
 // A file name as a relative URI reference: every byte but A-Z a-z 0-9 - . _ ~ percent-encoded
 // (a space, a quote, a byte of a non-ASCII name), as glTF's `uri` must be.

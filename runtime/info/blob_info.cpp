@@ -1,5 +1,7 @@
 #include "info/blob_info.h"
 
+#include "text/utf8_text.h"
+
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -169,7 +171,7 @@ std::string included_file(const fb::Scene& s, const flatbuffers::Vector<uint32_t
 
 std::string json_quote(const std::string& text) {
     std::string out = "\"";
-    for (char c : text) {
+    for (char c : utf8_text(text)) { // JSON is UTF-8; a Latin-1 file name is not
         if (c == '"' || c == '\\') {
             out += '\\';
             out += c;
