@@ -4,29 +4,17 @@
 // decoded), texture levels (S3TC ones decoded), the animation sampled at many times. An
 // export either succeeds or says why; the bounds below keep a mutated period from asking for
 // millions of keyframes, which the exporter refuses past 20 M but only after seconds.
+#include "aligned_copy.h"
 #include "fuzz_input.h"
 
 #include "blob/blob.h"
 #include "export/gltf_export.h"
 
-#include <cstring>
 #include <memory>
-#include <new>
 #include <string>
 
-namespace {
-
-struct AlignedFree {
-    void operator()(uint8_t* p) const { ::operator delete(p, std::align_val_t(64)); }
-};
-
-} // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    // As the `blob` target: a 64-byte aligned copy exactly `size` bytes long.
-    std::unique_ptr<uint8_t, AlignedFree> copy(
-        static_cast<uint8_t*>(::operator new(size ? size : 1, std::align_val_t(64))));
-    if (size) std::memcpy(copy.get(), data, size);
+    const std::unique_ptr<uint8_t, AlignedFree> copy = aligned_copy(data, size);
     std::string error;
     const std::optional<orrery::BlobView> view = orrery::view_blob(copy.get(), size, error);
     if (!view) return 0;

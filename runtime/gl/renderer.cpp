@@ -423,7 +423,24 @@ double milliseconds_between(std::chrono::steady_clock::time_point from,
     return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
+GLenum index_type(fb::VertexFormat format) {
+    return format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
+}
+
+// Draws `count` commands from `first` on, from the bound indirect buffer.
+void draw_commands(uint32_t first, uint32_t count, fb::VertexFormat format) {
+    const uintptr_t offset = uintptr_t(first) * sizeof(fb::DrawCommand);
+    glMultiDrawElementsIndirect(GL_TRIANGLES, index_type(format),
+                                reinterpret_cast<const void*>(offset), static_cast<GLsizei>(count),
+                                0);
+}
+
 } // namespace
+
+void Renderer::bind_vertex_format(fb::VertexFormat format) {
+    glBindVertexArray(vaos_[size_t(format)]);
+    glUniform1i(kQuantizedUniform, format == fb::VertexFormat::Quantized16);
+}
 
 FrameStats Renderer::draw_frame(const FrameParams& params) {
     using Clock = std::chrono::steady_clock;
@@ -494,17 +511,13 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
             const BatchRange& b = batches_[i];
             if (!bind_batch(b, params)) continue; // a program that did not build (error())
             const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
-            const GLenum index_type =
-                b.format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
             if (culled)
-                glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, index_type,
+                glMultiDrawElementsIndirectCountARB(GL_TRIANGLES, index_type(b.format),
                                                     reinterpret_cast<const void*>(offset),
                                                     static_cast<GLintptr>(i * sizeof(uint32_t)),
                                                     static_cast<GLsizei>(b.command_count), 0);
             else
-                glMultiDrawElementsIndirect(GL_TRIANGLES, index_type,
-                                            reinterpret_cast<const void*>(offset),
-                                            static_cast<GLsizei>(b.command_count), 0);
+                draw_commands(b.first_command, b.command_count, b.format);
             ++stats.draw_calls;
         }
     }
@@ -515,13 +528,8 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
         glUseProgram(program(ShaderProgram::Normals));
         glUniform1f(kNormalLengthUniform, normal_length_);
         for (const BatchRange& b : batches_) {
-            const bool quantized = b.format == fb::VertexFormat::Quantized16;
-            glBindVertexArray(vaos_[size_t(b.format)]);
-            glUniform1i(kQuantizedUniform, quantized);
-            const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
-            glMultiDrawElementsIndirect(
-                GL_TRIANGLES, quantized ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
-                reinterpret_cast<const void*>(offset), static_cast<GLsizei>(b.command_count), 0);
+            bind_vertex_format(b.format);
+            draw_commands(b.first_command, b.command_count, b.format);
             ++stats.draw_calls;
         }
     }
@@ -572,9 +580,7 @@ bool Renderer::bind_batch(const BatchRange& b, const FrameParams& params) {
                           : program(ShaderProgram::Wireframe);
     if (!id) return false;
     glUseProgram(id);
-    const bool quantized = b.format == fb::VertexFormat::Quantized16;
-    glBindVertexArray(vaos_[size_t(b.format)]);
-    glUniform1i(kQuantizedUniform, quantized);
+    bind_vertex_format(b.format);
     glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
     if (lit) {
         glUniform1i(kTexturedUniform, b.texture >= 0);
@@ -583,24 +589,12 @@ bool Renderer::bind_batch(const BatchRange& b, const FrameParams& params) {
     return true;
 }
 
-namespace {
-
-// Draws command `command` alone from the bound indirect buffer.
-void draw_one_command(uint32_t command, fb::VertexFormat format) {
-    const uintptr_t offset = uintptr_t(command) * sizeof(fb::DrawCommand);
-    glMultiDrawElementsIndirect(
-        GL_TRIANGLES, format == fb::VertexFormat::Quantized16 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
-        reinterpret_cast<const void*>(offset), 1, 0);
-}
-
-} // namespace
-
 void Renderer::draw_selection_only(const FrameParams& params) {
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_buffer_);
     for (uint32_t command : params.selection) {
         if (command >= command_batch_.size()) continue;
         const BatchRange& b = batches_[command_batch_[command]];
-        if (bind_batch(b, params)) draw_one_command(command, b.format);
+        if (bind_batch(b, params)) draw_commands(command, 1, b.format);
     }
 }
 
@@ -652,22 +646,16 @@ void Renderer::draw_ids_pass(const FrameParams& params, bool selection_only) {
     auto draw_command = [&](uint32_t command) {
         if (command >= command_batch_.size()) return;
         const fb::VertexFormat format = batches_[command_batch_[command]].format;
-        glBindVertexArray(vaos_[size_t(format)]);
-        glUniform1i(kQuantizedUniform, format == fb::VertexFormat::Quantized16);
-        draw_one_command(command, format);
+        bind_vertex_format(format);
+        draw_commands(command, 1, format);
     };
     if (selection_only || params.isolate) {
         for (uint32_t command : params.selection)
             draw_command(command);
     } else {
         for (const BatchRange& b : batches_) {
-            const bool quantized = b.format == fb::VertexFormat::Quantized16;
-            glBindVertexArray(vaos_[size_t(b.format)]);
-            glUniform1i(kQuantizedUniform, quantized);
-            const uintptr_t offset = uintptr_t(b.first_command) * sizeof(fb::DrawCommand);
-            glMultiDrawElementsIndirect(
-                GL_TRIANGLES, quantized ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
-                reinterpret_cast<const void*>(offset), static_cast<GLsizei>(b.command_count), 0);
+            bind_vertex_format(b.format);
+            draw_commands(b.first_command, b.command_count, b.format);
         }
     }
     glEnable(GL_DEPTH_TEST);

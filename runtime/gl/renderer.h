@@ -115,6 +115,8 @@ class Renderer {
         uint32_t command_count;
     };
     void draw_paths(double time);
+    // Binds `format`'s vertex array and tells the bound program how its vertices are stored.
+    void bind_vertex_format(fb::VertexFormat format);
     // Binds batch `b`'s program and state; returns false when its program did not build.
     bool bind_batch(const BatchRange& b, const FrameParams& params);
     void draw_selection_only(const FrameParams& params);

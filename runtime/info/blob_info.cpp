@@ -78,18 +78,6 @@ const char* layout_name(fb::SkyboxLayout layout) {
     return "?";
 }
 
-const char* texture_format_name(fb::TextureFormat format) {
-    switch (format) {
-    case fb::TextureFormat::RGBA8:
-        return "RGBA8";
-    case fb::TextureFormat::BC1:
-        return "BC1";
-    case fb::TextureFormat::BC3:
-        return "BC3";
-    }
-    return "unknown";
-}
-
 // The bytes of levels[first .. first + count).
 uint64_t level_bytes(const flatbuffers::Vector<const fb::TextureLevel*>* levels, uint32_t first,
                      uint32_t count) {
@@ -112,11 +100,6 @@ std::string rgb(const fb::Vec3& v) {
     std::ostringstream out;
     out << v.x() << " " << v.y() << " " << v.z();
     return out.str();
-}
-
-std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* v,
-                      uint32_t i) {
-    return v && i < v->size() ? v->Get(i)->str() : "";
 }
 
 const char* op_name(fb::AnimOpKind kind) {
@@ -168,6 +151,25 @@ std::string included_file(const fb::Scene& s, const flatbuffers::Vector<uint32_t
 }
 
 } // namespace
+
+std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* table,
+                      size_t i) {
+    return table && i < table->size() && table->Get(static_cast<uint32_t>(i))
+               ? table->Get(static_cast<uint32_t>(i))->str()
+               : std::string();
+}
+
+const char* texture_format_name(fb::TextureFormat format) {
+    switch (format) {
+    case fb::TextureFormat::RGBA8:
+        return "RGBA8";
+    case fb::TextureFormat::BC1:
+        return "BC1";
+    case fb::TextureFormat::BC3:
+        return "BC3";
+    }
+    return "unknown";
+}
 
 std::string json_quote(const std::string& text) {
     std::string out = "\"";

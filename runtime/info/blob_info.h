@@ -13,6 +13,14 @@ namespace orrery {
 std::string describe_blob_text(const fb::Scene& scene, size_t file_size);
 std::string describe_blob_json(const fb::Scene& scene, size_t file_size);
 
+// Entry i of an optional string table (mesh or texture sources, source files), or "" where it
+// is absent (`orrery info`, the inspector).
+std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* table,
+                      size_t i);
+
+// "RGBA8", "BC1" or "BC3" (`orrery info`, the inspector).
+const char* texture_format_name(fb::TextureFormat format);
+
 // `text` as a JSON string literal, quotes included (also used by tools that write JSON).
 std::string json_quote(const std::string& text);
 

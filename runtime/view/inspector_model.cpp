@@ -1,5 +1,7 @@
 #include "view/inspector_model.h"
 
+#include "info/blob_info.h"
+
 #include <cstdio>
 #include <map>
 #include <tuple>
@@ -13,14 +15,6 @@ glm::vec3 to_glm(const fb::Vec3& v) {
 
 glm::vec4 to_glm(const fb::Vec4& v) {
     return {v.x(), v.y(), v.z(), v.w()};
-}
-
-// Entry i of an optional string table, or "" where it is absent.
-std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* table,
-                      size_t i) {
-    return table && i < table->size() && table->Get(static_cast<uint32_t>(i))
-               ? table->Get(static_cast<uint32_t>(i))->str()
-               : std::string();
 }
 
 // The scene file an entry of node_files or draw_files names; the blob's source without them.
@@ -77,17 +71,6 @@ InspectorNode make_node(const fb::Scene& s, uint32_t i, const std::vector<Inspec
     return node;
 }
 
-const char* format_name(fb::TextureFormat format) {
-    switch (format) {
-    case fb::TextureFormat::BC1:
-        return "BC1";
-    case fb::TextureFormat::BC3:
-        return "BC3";
-    default:
-        return "RGBA8";
-    }
-}
-
 void fill_mesh(const fb::Scene& s, InspectorModel& model) {
     const fb::Mesh& mesh = *s.meshes()->Get(model.mesh);
     model.mesh_source = string_at(s.mesh_sources(), model.mesh);
@@ -111,7 +94,7 @@ void fill_material(const fb::Scene& s, InspectorModel& model) {
     model.texture_source = string_at(s.texture_sources(), static_cast<size_t>(model.texture));
     model.texture_width = base.width();
     model.texture_height = base.height();
-    model.texture_format = format_name(t.format());
+    model.texture_format = texture_format_name(t.format());
 }
 
 void add_models(const fb::Scene& s, InspectorScene& out) {
