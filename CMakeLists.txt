@@ -74,6 +74,7 @@ target_compile_definitions(orrery_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_E
 include(GNUInstallDirs)
 include(${PROJECT_SOURCE_DIR}/cmake/OrreryAddScene.cmake)
 
+add_subdirectory(common)
 add_subdirectory(cli)
 add_subdirectory(schema)
 add_subdirectory(compiler)

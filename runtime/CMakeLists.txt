@@ -25,7 +25,7 @@ add_library(orrery_runtime STATIC
     view/inspector_model.cpp)
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
-    PUBLIC orrery_schema orrery_animation orrery_glm
+    PUBLIC orrery_schema orrery_animation orrery_glm orrery_common
     PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
 
 # orrery_viewer: the window (GLFW) and the inspector panel (Dear ImGui). ImGui is linked here
