@@ -98,12 +98,12 @@ void time_frames(benchmark::State& state, const orrery::Blob* blob, int items_pe
         state.SkipWithError("no headless context or the scene did not compile");
         return;
     }
-    std::string error;
-    std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(blob->view, error);
-    if (!renderer) {
-        state.SkipWithError(error.c_str());
+    orrery::Result<std::unique_ptr<orrery::Renderer>> made = orrery::Renderer::create(blob->view);
+    if (!made) {
+        state.SkipWithError(made.error().what.c_str());
         return;
     }
+    std::unique_ptr<orrery::Renderer> renderer = std::move(*made);
     const orrery::OffscreenTarget target(256, 256);
     target.bind();
     orrery::FrameParams params;

@@ -106,7 +106,8 @@ void BM_LoadAndUploadSolarSystem(benchmark::State& state) {
     }
     for (auto _ : state) {
         std::optional<orrery::Blob> blob = orrery::load_blob(solar_system_blob(), error);
-        std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(blob->view, error);
+        orrery::Result<std::unique_ptr<orrery::Renderer>> renderer =
+            orrery::Renderer::create(blob->view);
         glFinish();
     }
 }
@@ -119,8 +120,15 @@ void BM_FrameSolarSystem(benchmark::State& state) {
     std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
     std::optional<orrery::Blob> blob =
         context ? orrery::load_blob(solar_system_blob(), error) : std::nullopt;
-    std::unique_ptr<orrery::Renderer> renderer =
-        blob ? orrery::Renderer::create(blob->view, error) : nullptr;
+    std::unique_ptr<orrery::Renderer> renderer;
+    if (blob) {
+        orrery::Result<std::unique_ptr<orrery::Renderer>> made =
+            orrery::Renderer::create(blob->view);
+        if (made)
+            renderer = std::move(*made);
+        else
+            error = made.error().what;
+    }
     if (!renderer) {
         state.SkipWithError(error.c_str());
         return;

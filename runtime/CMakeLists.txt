@@ -9,7 +9,14 @@ add_library(orrery_runtime STATIC
     blob/blob_verifier.cpp
     memory/huge_pages.cpp
     anim/node_animator.cpp
+    gl/gl_handles.cpp
     gl/shaders.cpp
+    gl/textures.cpp
+    gl/scene_buffers.cpp
+    gl/sky_pass.cpp
+    gl/cull_pass.cpp
+    gl/picking_pass.cpp
+    gl/debug_views.cpp
     gl/renderer.cpp
     gl/gpu_timer.cpp
     headless/egl_context.cpp

@@ -20,3 +20,8 @@ target_link_libraries(orrery_schema INTERFACE flatbuffers::flatbuffers)
 add_library(orrery_animation STATIC animation.cpp)
 target_include_directories(orrery_animation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_animation PUBLIC orrery_glm PRIVATE orrery_warnings)
+
+# orrery_gpu_contract: gpu_contract.h, the numbers the blob's writer, its verifier and the
+# renderer's C++ and GLSL share; header-only, for targets whose public headers name them.
+add_library(orrery_gpu_contract INTERFACE)
+target_include_directories(orrery_gpu_contract INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

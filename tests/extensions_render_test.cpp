@@ -505,12 +505,12 @@ class SkyRender : public ExtRender {
     std::vector<Image> draw_views(const BlobView& scene, const std::vector<View>& views, int size,
                                   float fov, bool axes = false) {
         std::vector<Image> images;
-        std::string error;
-        std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
-        if (!renderer) {
-            ADD_FAILURE() << error;
+        Result<std::unique_ptr<Renderer>> made = Renderer::create(scene);
+        if (!made) {
+            ADD_FAILURE() << made.error().what;
             return images;
         }
+        std::unique_ptr<Renderer> renderer = std::move(*made);
         OffscreenTarget target(size, size);
         EXPECT_TRUE(target.complete());
         for (const View& v : views) {

@@ -868,8 +868,9 @@ TEST_F(FidelityTest, SameTimeRendersByteIdenticalWhateverCameBefore) {
     const fb::Scene& scene = *blob->scene;
 
     std::string error;
-    std::unique_ptr<Renderer> renderer = Renderer::create(blob->view, error);
-    ASSERT_TRUE(renderer) << error;
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(blob->view);
+    ASSERT_TRUE(made) << made.error().what;
+    std::unique_ptr<Renderer> renderer = std::move(*made);
     Image frames[3];
     {
         OffscreenTarget target(kW, kH);

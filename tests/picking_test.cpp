@@ -29,12 +29,12 @@ struct Frame {
 
 std::optional<Frame> make_frame(const BlobView& blob, int width, int height, double time = 0.0) {
     Frame f;
-    std::string error;
-    f.renderer = Renderer::create(blob, error);
-    if (!f.renderer) {
-        ADD_FAILURE() << error;
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(blob);
+    if (!made) {
+        ADD_FAILURE() << made.error().what;
         return std::nullopt;
     }
+    f.renderer = std::move(*made);
     f.target = std::make_unique<OffscreenTarget>(width, height);
     f.target->bind();
     const fb::Camera& camera = *blob.scene->camera();

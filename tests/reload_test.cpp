@@ -75,7 +75,10 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
     // What the viewer keeps: the blob on screen, its renderer, the last reload error.
     std::unique_ptr<Blob> shown = std::make_unique<Blob>(std::move(*first));
     std::unique_ptr<Renderer> renderer;
-    if (context) renderer = Renderer::create(shown->view, error);
+    if (context) {
+        Result<std::unique_ptr<Renderer>> made = Renderer::create(shown->view);
+        if (made) renderer = std::move(*made);
+    }
     std::string message;
 
     BlobWatcher watcher(path, 0.0);
@@ -108,8 +111,9 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
         if (event == BlobWatcher::Event::Reloaded) {
             std::unique_ptr<Renderer> next;
             if (context) {
-                next = Renderer::create(loaded->view, error);
-                ASSERT_TRUE(next) << error;
+                Result<std::unique_ptr<Renderer>> made = Renderer::create(loaded->view);
+                ASSERT_TRUE(made) << made.error().what;
+                next = std::move(*made);
             }
             renderer = std::move(next); // the old renderer refers to the old blob: first
             shown = std::move(loaded);

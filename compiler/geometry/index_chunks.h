@@ -5,13 +5,15 @@
 // order repeats only one row of vertices per seam. Plain arrays in, plain arrays out; no I/O.
 #pragma once
 
+#include "gpu_contract.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace orrery {
 
-constexpr uint32_t kMaxChunkVertices = 65536;
+using gpu::kMaxChunkVertices;
 
 struct IndexChunk {
     uint32_t first_index = 0;  // into IndexChunks::indices

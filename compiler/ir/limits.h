@@ -6,6 +6,8 @@
 // runtime's own.
 #pragma once
 
+#include "gpu_contract.h"
+
 #include <cstdint>
 #include <string>
 
@@ -44,12 +46,10 @@ inline constexpr uint64_t kMaxModels = uint64_t(1) << 20;
 // took 1.8 s and 110 MB there), and a loop that fine is smoother than any frame rate can show
 // (a 60 s orbit at 60 FPS visits 3600 of them).
 inline constexpr uint64_t kMaxCurvePoints = 65536;
-// Lights in one scene: the fixed-function GL the course's engines use has GL_LIGHT0..7, and the
-// runtime's shaders and verifier take 8.
-inline constexpr int kMaxLights = 8;
-// <window width height>: the largest framebuffer GL implementations commonly allow, as the
-// runtime's verifier checks.
-inline constexpr int kMaxWindowSize = 16384;
+// Lights in one scene and <window width height>: the blob's contract with the runtime
+// (schema/gpu_contract.h), which its shaders and verifier hold to.
+inline constexpr int kMaxLights = int(gpu::kMaxLights);
+inline constexpr int kMaxWindowSize = int(gpu::kMaxWindowSize);
 
 // ---- Geometry ----
 
@@ -71,9 +71,9 @@ inline constexpr uint64_t kMaxPatchPoints = kMaxPatches * 16;
 // ---- Images (the cook stage) ----
 
 // Pixels a side of a texture or skybox image, checked from its header before it is decoded:
-// 16384² RGBA8 is 1 GiB with its mips, and GL_MAX_TEXTURE_SIZE is 16384 on most GPUs (the
-// runtime's verifier refuses larger).
-inline constexpr int kMaxImageSize = 16384;
+// 16384² RGBA8 is 1 GiB with its mips, and the runtime's verifier refuses larger
+// (schema/gpu_contract.h).
+inline constexpr int kMaxImageSize = int(gpu::kMaxTextureSize);
 
 // ---- The blob (the pack stage) ----
 // FlatBuffers' 2 GiB for the tables is schema/blob_layout.h's kMaxFlatBufferBytes, shared with

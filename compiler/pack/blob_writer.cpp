@@ -1,6 +1,7 @@
 #include "pack/compiled_scene.h"
 
 #include "blob_layout.h"
+#include "gpu_contract.h"
 #include "geometry/fresh_memory.h"
 #include "ir/limits.h"
 #include "orrery_generated.h"
@@ -15,7 +16,7 @@ namespace orrery {
 namespace {
 
 // The command list is read as structs straight from the mapping.
-constexpr size_t kCommandAlignment = 16;
+using gpu::kCommandAlignment;
 
 fb::Vec3 to_fb(const glm::vec3& v) {
     return {v.x, v.y, v.z};

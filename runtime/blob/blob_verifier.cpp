@@ -1,6 +1,7 @@
 #include "blob/blob.h"
 
 #include "blob_layout.h"
+#include "gpu_contract.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,11 @@
 namespace orrery {
 namespace {
 
-constexpr uint32_t kMaxWindowSize = 16384;
-constexpr uintptr_t kCommandAlignment = 16;
-// 16-bit indices reach this many vertices from a chunk's base.
-constexpr uint32_t kMaxChunkVertices = 65536;
-constexpr uint32_t kMaxLights = 8;
-constexpr uint32_t kMaxTextureSize = 16384;
+using gpu::kCommandAlignment;
+using gpu::kMaxChunkVertices;
+using gpu::kMaxLights;
+using gpu::kMaxTextureSize;
+using gpu::kMaxWindowSize;
 
 std::string item(const char* what, size_t index) {
     return std::string(what) + " " + std::to_string(index);

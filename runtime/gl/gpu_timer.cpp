@@ -5,17 +5,14 @@
 namespace orrery {
 
 GpuTimer::GpuTimer() {
-    glGenQueries(kQueries, queries_);
-}
-
-GpuTimer::~GpuTimer() {
-    glDeleteQueries(kQueries, queries_);
+    for (gl::Query& query : queries_)
+        query = gl::make_query();
 }
 
 void GpuTimer::begin() {
     // All queries in flight: drop the oldest result rather than wait for it.
     if (issued_ - read_ >= kQueries) ++read_;
-    glBeginQuery(GL_TIME_ELAPSED, queries_[issued_ % kQueries]);
+    glBeginQuery(GL_TIME_ELAPSED, queries_[issued_ % kQueries].get());
     running_ = true;
 }
 
@@ -28,7 +25,7 @@ void GpuTimer::end() {
 
 std::optional<double> GpuTimer::poll() {
     if (read_ == issued_) return std::nullopt;
-    const GLuint query = queries_[read_ % kQueries];
+    const GLuint query = queries_[read_ % kQueries].get();
     GLint ready = GL_FALSE;
     glGetQueryObjectiv(query, GL_QUERY_RESULT_AVAILABLE, &ready);
     if (!ready) return std::nullopt;

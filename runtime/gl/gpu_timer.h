@@ -5,6 +5,9 @@
 // result is not ready is simply read on a later frame.
 #pragma once
 
+#include "gl/gl_handles.h"
+
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -13,9 +16,6 @@ namespace orrery {
 class GpuTimer {
   public:
     GpuTimer();
-    ~GpuTimer();
-    GpuTimer(const GpuTimer&) = delete;
-    GpuTimer& operator=(const GpuTimer&) = delete;
 
     // Bracket one frame's GL work. Nested timers are not allowed by GL.
     void begin();
@@ -25,7 +25,7 @@ class GpuTimer {
 
   private:
     static constexpr int kQueries = 4;
-    uint32_t queries_[kQueries] = {};
+    std::array<gl::Query, kQueries> queries_;
     uint64_t issued_ = 0, read_ = 0; // frames begun and results returned
     bool running_ = false;
 };

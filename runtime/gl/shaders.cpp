@@ -1,15 +1,22 @@
 #include "gl/shaders.h"
 
+#include "gpu_contract.h"
+
 #include <epoxy/gl.h>
+
+#include <cassert>
+#include <initializer_list>
+#include <iterator>
 
 namespace orrery {
 namespace {
 
-// Bindings shared with renderer.cpp. The draw index arrives as an instanced attribute whose
-// value is the indirect command's base_instance, so per-draw data needs no uniform updates
-// and no GL 4.6 or extension.
+// What every stage shares: the buffers' and blocks' layouts at the contract's binding points
+// (the #defines before it), and the lighting equation. The draw index arrives as an instanced
+// attribute whose value is the indirect command's base_instance, so per-draw data needs no uniform
+// updates and no GL 4.6 or extension.
 const char* const kCommon = R"(
-layout(std140, binding = 0) uniform Frame {
+layout(std140, binding = FRAME_UNIFORMS) uniform Frame {
     mat4 view;
     mat4 projection;
 };
@@ -21,8 +28,8 @@ struct Light {
     vec4 ambient;
     vec4 attenuation;    // constant, linear, quadratic; w = 0: none (GL's default 1, 0, 0)
 };
-layout(std140, binding = 1) uniform Lights {
-    Light lights[8];
+layout(std140, binding = LIGHT_UNIFORMS) uniform Lights {
+    Light lights[MAX_LIGHTS];
     int light_count;
     int lighting;  // 0: lighting off, the material's own colours
 };
@@ -37,24 +44,25 @@ struct Material {
     uint reserved0;
     uint reserved1;
 };
-layout(std430, binding = 0) readonly buffer Worlds { mat4 worlds[]; };
-layout(std430, binding = 1) readonly buffer Draws { uvec4 draws[]; }; // node, mesh, material, line
-layout(std430, binding = 2) readonly buffer Materials { Material materials[]; };
+layout(std430, binding = WORLD_STORAGE) readonly buffer Worlds { mat4 worlds[]; };
+// Per draw: node, mesh, material, source line.
+layout(std430, binding = DRAW_STORAGE) readonly buffer Draws { uvec4 draws[]; };
+layout(std430, binding = MATERIAL_STORAGE) readonly buffer Materials { Material materials[]; };
 // The blob's Mesh, 13 32-bit words: ranges, model-space bounds, format (a byte), chunks.
 struct MeshRange {
     uint first_index, index_count, base_vertex, vertex_count;
     float min_x, min_y, min_z, max_x, max_y, max_z;
     uint format, first_chunk, chunk_count;
 };
-layout(std430, binding = 3) readonly buffer Meshes { MeshRange meshes[]; };
+layout(std430, binding = MESH_STORAGE) readonly buffer Meshes { MeshRange meshes[]; };
 
 // The fixed-function lighting equation: emissive + global ambient (1, 1, 1) x the material's
 // ambient + for each light, attenuation x spot x (its ambient x the material's + its diffuse
 // x max(N.L, 0) x the material's + its specular x max(N.H, 0)^shininess x the material's),
 // with an infinite viewer (half vector L + (0, 0, 1)), a hard spot cut-off, and the sum
 // clamped to [0, 1]: the only clamp, since material colours may pass 1. Each term is added on
-// its own, in the order the lights-without-colours version added them, so that GL_LIGHT0's
-// defaults (white, no ambient, no attenuation) give bit-identical results.
+// its own and in this order, which fixes the rounding the pixel tests' references hold, so
+// that GL_LIGHT0's defaults (white, no ambient, no attenuation) give bit-identical results.
 vec4 shade(vec3 P, vec3 N, Material m) {
     if (lighting == 0) return vec4(clamp(m.diffuse.rgb + m.emissive.rgb, 0.0, 1.0), m.diffuse.a);
     vec3 color = m.emissive.rgb + m.ambient.rgb;
@@ -84,14 +92,14 @@ vec4 shade(vec3 P, vec3 N, Material m) {
 )";
 
 const char* const kSceneVertex = R"(
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec2 a_uv;
-layout(location = 3) in uint a_draw;
-// The batch's meshes are Quantized16: a_position counts steps of 1/65535th of the mesh's
+layout(location = POSITION_ATTRIBUTE) in vec3 a_position;
+layout(location = NORMAL_ATTRIBUTE) in vec3 a_normal;
+layout(location = UV_ATTRIBUTE) in vec2 a_uv;
+layout(location = DRAW_ATTRIBUTE) in uint a_draw;
+// The batch's meshes are Quantized16: a_position counts steps of 1/QUANTIZED_STEPS of the mesh's
 // bounds (a power of two: the product and the sum are exact) and a_normal.xy is the
 // octahedral encoding of the normal.
-layout(location = 3) uniform bool u_quantized;
+layout(location = QUANTIZED_UNIFORM) uniform bool u_quantized;
 
 out vec3 v_eye_position;
 out vec3 v_eye_normal;
@@ -113,7 +121,7 @@ void main() {
     if (u_quantized) {
         MeshRange m = meshes[draw.y];
         vec3 low = vec3(m.min_x, m.min_y, m.min_z), high = vec3(m.max_x, m.max_y, m.max_z);
-        position = low + a_position * ((high - low) / 65535.0);
+        position = low + a_position * ((high - low) / float(QUANTIZED_STEPS));
         model_normal = octahedral_normal(a_normal.xy);
     }
     mat4 model_view = view * worlds[draw.x];
@@ -159,7 +167,7 @@ void main() {
 )";
 
 const char* const kOutlineFragment = R"(
-layout(binding = 2) uniform usampler2D u_mask;
+layout(binding = MASK_TEXTURE_UNIT) uniform usampler2D u_mask;
 out vec4 f_color;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
@@ -197,7 +205,7 @@ void main() {
 
 const char* const kSkyFragment = R"(
 in vec3 v_direction;
-layout(binding = 1) uniform samplerCube u_sky;
+layout(binding = SKY_TEXTURE_UNIT) uniform samplerCube u_sky;
 out vec4 f_color;
 void main() { f_color = vec4(texture(u_sky, v_direction).rgb, 1.0); }
 )";
@@ -208,8 +216,8 @@ in vec3 v_eye_normal;
 in vec2 v_uv;
 in vec4 v_color;
 flat in uint v_material;
-layout(location = 0) uniform bool u_textured;
-layout(binding = 0) uniform sampler2D u_texture;
+layout(location = TEXTURED_UNIFORM) uniform bool u_textured;
+layout(binding = SCENE_TEXTURE_UNIT) uniform sampler2D u_texture;
 out vec4 f_color;
 void main() {
 #ifdef SHADE_PER_VERTEX
@@ -239,7 +247,7 @@ layout(triangles) in;
 layout(line_strip, max_vertices = 6) out;
 in vec3 v_eye_position[];
 in vec3 v_eye_normal[];
-layout(location = 1) uniform float u_normal_length;
+layout(location = NORMAL_LENGTH_UNIFORM) uniform float u_normal_length;
 void main() {
     for (int i = 0; i < 3; ++i) {
         gl_Position = projection * vec4(v_eye_position[i], 1.0);
@@ -252,8 +260,8 @@ void main() {
 )";
 
 const char* const kPathVertex = R"(
-layout(location = 0) in vec3 a_position;
-layout(location = 1) uniform mat4 u_model;
+layout(location = POSITION_ATTRIBUTE) in vec3 a_position;
+layout(location = MODEL_UNIFORM) uniform mat4 u_model;
 void main() { gl_Position = projection * view * u_model * vec4(a_position, 1.0); }
 )";
 
@@ -268,8 +276,8 @@ out vec4 f_color;
 void main() { f_color = vec4(v_color, 1.0); }
 )";
 
-// Frustum culling on the GPU: one workgroup per batch walks its commands 256 at a time, tests
-// each draw's mesh bounds (model space, straight from the blob) against the clip volume under
+// Frustum culling on the GPU: one workgroup per batch walks its commands CULL_GROUP_SIZE at a time,
+// tests each draw's mesh bounds (model space, straight from the blob) against the clip volume under
 // the same matrices the vertex shader uses, and writes the visible commands, in their order,
 // to the front of the batch's range, with their count for glMultiDrawElementsIndirectCount.
 // The order is kept by a prefix sum, not atomics, so that the draws that remain are drawn in
@@ -277,14 +285,16 @@ void main() { f_color = vec4(v_color, 1.0); }
 // corners of its box are outside one clip plane, by a margin, so that no draw with a pixel on
 // screen is lost to rounding; NaN bounds fail every test and are drawn.
 const char* const kCullCompute = R"(
-layout(local_size_x = 256) in;
+layout(local_size_x = CULL_GROUP_SIZE) in;
+const uint group_size = CULL_GROUP_SIZE;
 struct Command { uint count, instance_count, first_index; int base_vertex; uint base_instance; };
-layout(std430, binding = 4) readonly buffer Commands { Command commands[]; };
-layout(std430, binding = 5) writeonly buffer Visible { Command visible[]; };
-layout(std430, binding = 6) writeonly buffer Counts { uint counts[]; };
-layout(std430, binding = 7) readonly buffer Batches { uvec4 batches[]; }; // z first, w count
+layout(std430, binding = CULL_COMMAND_STORAGE) readonly buffer Commands { Command commands[]; };
+layout(std430, binding = CULL_VISIBLE_STORAGE) writeonly buffer Visible { Command visible[]; };
+layout(std430, binding = CULL_COUNT_STORAGE) writeonly buffer Counts { uint counts[]; };
+// Per batch: z its first command, w its command count.
+layout(std430, binding = CULL_BATCH_STORAGE) readonly buffer Batches { uvec4 batches[]; };
 
-shared uint scan[256];
+shared uint scan[CULL_GROUP_SIZE];
 
 bool on_screen(uint d) {
     uvec4 draw = draws[d];
@@ -306,102 +316,164 @@ bool on_screen(uint d) {
 void main() {
     uint batch = gl_WorkGroupID.x, lane = gl_LocalInvocationID.x;
     uint first = batches[batch].z, n = batches[batch].w, written = 0u;
-    for (uint base = 0u; base < n; base += 256u) {
+    for (uint base = 0u; base < n; base += group_size) {
         uint i = base + lane;
         bool keep = i < n && on_screen(first + i);
         scan[lane] = keep ? 1u : 0u;
         barrier();
         // Inclusive prefix sum (Hillis-Steele): scan[lane] = kept draws up to this lane.
-        for (uint step = 1u; step < 256u; step <<= 1) {
+        for (uint step = 1u; step < group_size; step <<= 1) {
             uint add = lane >= step ? scan[lane - step] : 0u;
             barrier();
             scan[lane] += add;
             barrier();
         }
         if (keep) visible[first + written + scan[lane] - 1u] = commands[first + i];
-        written += scan[255];
-        barrier(); // every lane has read scan[255] before the next round writes it
+        written += scan[group_size - 1u];
+        barrier(); // every lane has read the last scan before the next round writes it
     }
     if (lane == 0u) counts[batch] = written;
 }
 )";
 
-uint32_t compile_shader(GLenum type, const char* defines, const char* body, std::string& error) {
-    const char* sources[] = {"#version 450 core\n", defines, kCommon, body};
-    GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 4, sources, nullptr);
-    glCompileShader(shader);
-    GLint ok = GL_FALSE;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok) return shader;
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string("shader compile failed: ") + log;
-    glDeleteShader(shader);
-    return 0;
+// The contract's numbers (schema/gpu_contract.h) as #defines, so that the GLSL names them.
+std::string contract_prelude() {
+    struct Define {
+        const char* name;
+        uint32_t value;
+    };
+    const Define defines[] = {
+        {"MAX_LIGHTS", gpu::kMaxLights},
+        {"QUANTIZED_STEPS", gpu::kQuantizedSteps},
+        {"FRAME_UNIFORMS", gpu::kFrameUniforms},
+        {"LIGHT_UNIFORMS", gpu::kLightUniforms},
+        {"WORLD_STORAGE", gpu::kWorldStorage},
+        {"DRAW_STORAGE", gpu::kDrawStorage},
+        {"MATERIAL_STORAGE", gpu::kMaterialStorage},
+        {"MESH_STORAGE", gpu::kMeshStorage},
+        {"CULL_COMMAND_STORAGE", gpu::kCullCommandStorage},
+        {"CULL_VISIBLE_STORAGE", gpu::kCullVisibleStorage},
+        {"CULL_COUNT_STORAGE", gpu::kCullCountStorage},
+        {"CULL_BATCH_STORAGE", gpu::kCullBatchStorage},
+        {"SCENE_TEXTURE_UNIT", gpu::kSceneTextureUnit},
+        {"SKY_TEXTURE_UNIT", gpu::kSkyTextureUnit},
+        {"MASK_TEXTURE_UNIT", gpu::kMaskTextureUnit},
+        {"POSITION_ATTRIBUTE", gpu::kPositionAttribute},
+        {"NORMAL_ATTRIBUTE", gpu::kNormalAttribute},
+        {"UV_ATTRIBUTE", gpu::kUvAttribute},
+        {"DRAW_ATTRIBUTE", gpu::kDrawAttribute},
+        {"TEXTURED_UNIFORM", gpu::kTexturedUniform},
+        {"NORMAL_LENGTH_UNIFORM", gpu::kNormalLengthUniform},
+        {"MODEL_UNIFORM", gpu::kModelUniform},
+        {"QUANTIZED_UNIFORM", gpu::kQuantizedUniform},
+        {"CULL_GROUP_SIZE", gpu::kCullGroupSize},
+    };
+    std::string prelude;
+    for (const Define& d : defines)
+        prelude += std::string("#define ") + d.name + " " + std::to_string(d.value) + "\n";
+    return prelude;
 }
 
-uint32_t link_program(GLuint id, std::string& error) {
-    glLinkProgram(id);
+Result<gl::Shader> compile_shader(GLenum type, const char* defines, const char* body) {
+    const std::string contract = contract_prelude();
+    const char* sources[] = {"#version 450 core\n", defines, contract.c_str(), kCommon, body};
+    gl::Shader shader(glCreateShader(type));
+    glShaderSource(shader.get(), static_cast<GLsizei>(std::size(sources)), sources, nullptr);
+    glCompileShader(shader.get());
     GLint ok = GL_FALSE;
-    glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    if (ok) return id;
+    glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+    if (ok) return {std::move(shader)};
     char log[2048] = {};
-    glGetProgramInfoLog(id, sizeof log, nullptr, log);
-    error = std::string("program link failed: ") + log;
-    glDeleteProgram(id);
-    return 0;
+    glGetShaderInfoLog(shader.get(), sizeof log, nullptr, log);
+    return Error{std::string("shader compile failed: ") + log};
+}
+
+// Links the shaders (their results in order; the first failure is the program's).
+Result<gl::Program> link_program(std::initializer_list<Result<gl::Shader>*> shaders) {
+    for (const Result<gl::Shader>* s : shaders)
+        if (!*s) return s->error();
+    gl::Program program(glCreateProgram());
+    for (const Result<gl::Shader>* s : shaders)
+        glAttachShader(program.get(), (*s)->get());
+    glLinkProgram(program.get());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+    if (ok) return {std::move(program)};
+    char log[2048] = {};
+    glGetProgramInfoLog(program.get(), sizeof log, nullptr, log);
+    return Error{std::string("program link failed: ") + log};
+}
+
+// The vertex and fragment stages of a program that draws.
+struct Stages {
+    const char* vertex;
+    const char* fragment;
+};
+
+Stages stages(ShaderProgram program) {
+    switch (program) {
+    case ShaderProgram::Wireframe:
+        return {kSceneVertex, kWireframeFragment};
+    case ShaderProgram::LitVertex:
+    case ShaderProgram::LitFragment:
+        return {kSceneVertex, kLitFragment};
+    case ShaderProgram::Axes:
+        return {kAxesVertex, kAxesFragment};
+    case ShaderProgram::Normals:
+        return {kSceneVertex, kNormalsFragment};
+    case ShaderProgram::Path:
+        return {kPathVertex, kPathFragment};
+    case ShaderProgram::Sky:
+        return {kSkyVertex, kSkyFragment};
+    case ShaderProgram::Id:
+        return {kSceneVertex, kIdFragment};
+    case ShaderProgram::Outline:
+        return {kOutlineVertex, kOutlineFragment};
+    case ShaderProgram::Cull:
+    case ShaderProgram::Count:
+        break;
+    }
+    assert(false && "not a drawing program");
+    return {kSceneVertex, kLitFragment};
 }
 
 } // namespace
 
-uint32_t build_program(ShaderProgram program, std::string& error) {
+Result<gl::Program> build_program(ShaderProgram program) {
     if (program == ShaderProgram::Cull) {
-        GLuint cs = compile_shader(GL_COMPUTE_SHADER, "", kCullCompute, error);
-        if (!cs) return 0;
-        GLuint id = glCreateProgram();
-        glAttachShader(id, cs);
-        glDeleteShader(cs);
-        return link_program(id, error);
+        Result<gl::Shader> cs = compile_shader(GL_COMPUTE_SHADER, "", kCullCompute);
+        return link_program({&cs});
     }
     const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
-    const char* vertex = program == ShaderProgram::Axes      ? kAxesVertex
-                         : program == ShaderProgram::Path    ? kPathVertex
-                         : program == ShaderProgram::Sky     ? kSkyVertex
-                         : program == ShaderProgram::Outline ? kOutlineVertex
-                                                             : kSceneVertex;
-    const char* fragment = program == ShaderProgram::Axes        ? kAxesFragment
-                           : program == ShaderProgram::Normals   ? kNormalsFragment
-                           : program == ShaderProgram::Wireframe ? kWireframeFragment
-                           : program == ShaderProgram::Path      ? kPathFragment
-                           : program == ShaderProgram::Sky       ? kSkyFragment
-                           : program == ShaderProgram::Id        ? kIdFragment
-                           : program == ShaderProgram::Outline   ? kOutlineFragment
-                                                                 : kLitFragment;
-    GLuint vs = compile_shader(GL_VERTEX_SHADER, defines, vertex, error);
-    if (!vs) return 0;
-    GLuint gs = 0;
+    const Stages s = stages(program);
+    Result<gl::Shader> vs = compile_shader(GL_VERTEX_SHADER, defines, s.vertex);
+    if (!vs) return vs.error();
     if (program == ShaderProgram::Normals) {
-        gs = compile_shader(GL_GEOMETRY_SHADER, defines, kNormalsGeometry, error);
-        if (!gs) {
-            glDeleteShader(vs);
-            return 0;
-        }
+        Result<gl::Shader> gs = compile_shader(GL_GEOMETRY_SHADER, defines, kNormalsGeometry);
+        if (!gs) return gs.error();
+        Result<gl::Shader> fs = compile_shader(GL_FRAGMENT_SHADER, defines, s.fragment);
+        return link_program({&vs, &gs, &fs});
     }
-    GLuint fs = compile_shader(GL_FRAGMENT_SHADER, defines, fragment, error);
-    if (!fs) {
-        glDeleteShader(vs);
-        glDeleteShader(gs);
-        return 0;
+    Result<gl::Shader> fs = compile_shader(GL_FRAGMENT_SHADER, defines, s.fragment);
+    return link_program({&vs, &fs});
+}
+
+uint32_t ProgramCache::get(ShaderProgram which) {
+    const size_t i = size_t(which);
+    if (!programs_[i] && !failed_[i]) {
+        Result<gl::Program> built = build_program(which);
+        failed_[i] = !built;
+        if (built)
+            programs_[i] = std::move(*built);
+        else
+            error_ = built.error().what;
     }
-    GLuint id = glCreateProgram();
-    glAttachShader(id, vs);
-    if (gs) glAttachShader(id, gs);
-    glAttachShader(id, fs);
-    glDeleteShader(vs);
-    glDeleteShader(gs);
-    glDeleteShader(fs);
-    return link_program(id, error);
+    return programs_[i].get();
+}
+
+Result<void> ProgramCache::build(ShaderProgram which) {
+    if (get(which)) return {};
+    return Error{error_};
 }
 
 } // namespace orrery

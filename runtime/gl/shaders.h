@@ -1,6 +1,12 @@
-// Internal to gl/: the GLSL sources and the program builder.
+// Internal to gl/: the GLSL sources, the program builder and the table of built programs.
+// Every shader gets the contract's numbers (schema/gpu_contract.h) as #defines before its
+// source, so C++ and GLSL cannot disagree on a binding point, a location or a size.
 #pragma once
 
+#include "gl/gl_handles.h"
+#include "result.h"
+
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -21,18 +27,29 @@ enum class ShaderProgram {
     Sky,
     Id,
     Outline,
-    Cull
+    Cull,
+    Count
 };
 
-// Binding points of the Cull program's buffers beyond the common ones (kCommon in shaders.cpp:
-// frame uniforms 0, worlds 0, draws 1, materials 2, meshes 3).
-constexpr uint32_t kCullCommandStorage = 4;
-constexpr uint32_t kCullVisibleStorage = 5;
-constexpr uint32_t kCullCountStorage = 6;
-constexpr uint32_t kCullBatchStorage = 7;
-constexpr uint32_t kCullGroupSize = 256;
+// Compiles and links one program; the error is the compiler's or linker's log.
+Result<gl::Program> build_program(ShaderProgram program);
 
-// Compiles and links one program; returns 0 with `error` set on failure.
-uint32_t build_program(ShaderProgram program, std::string& error);
+// The programs a renderer uses, each built the first time it is asked for (the debug views'
+// may never be) and not tried again when it failed.
+class ProgramCache {
+  public:
+    // The program's name; 0 when it does not build (error() says why).
+    uint32_t get(ShaderProgram which);
+    // Builds `which` now, for a program that must build.
+    Result<void> build(ShaderProgram which);
+    // Why the last program that failed did ("" when none did).
+    const std::string& error() const { return error_; }
+
+  private:
+    static constexpr size_t kCount = size_t(ShaderProgram::Count);
+    std::array<gl::Program, kCount> programs_;
+    std::array<bool, kCount> failed_{};
+    std::string error_;
+};
 
 } // namespace orrery

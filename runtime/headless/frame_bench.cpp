@@ -70,8 +70,12 @@ std::optional<BenchResult> bench_frames(const BlobView& blob, const BenchRequest
     r.batches = scene.batches()->size();
 
     const Clock::time_point upload_start = Clock::now();
-    std::unique_ptr<Renderer> renderer = Renderer::create(blob, error);
-    if (!renderer) return std::nullopt;
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(blob);
+    if (!made) {
+        error = made.error().what;
+        return std::nullopt;
+    }
+    std::unique_ptr<Renderer> renderer = std::move(*made);
     glFinish();
     r.upload_ms = milliseconds_since(upload_start);
 

@@ -59,8 +59,12 @@ std::optional<RenderResult> render_image(const BlobView& blob, const RenderReque
     const int width = request.width > 0 ? request.width : static_cast<int>(scene.window()->width());
     const int height =
         request.height > 0 ? request.height : static_cast<int>(scene.window()->height());
-    std::unique_ptr<Renderer> renderer = Renderer::create(blob, error);
-    if (!renderer) return std::nullopt;
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(blob);
+    if (!made) {
+        error = made.error().what;
+        return std::nullopt;
+    }
+    std::unique_ptr<Renderer> renderer = std::move(*made);
     // glFinish only when timing: the readback waits for everything anyway.
     if (stages) {
         glFinish();

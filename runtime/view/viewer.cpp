@@ -250,9 +250,11 @@ void watch_blob(ViewerState& s, double now) {
     BlobWatcher::Event event = s.watcher->poll(now, blob, error);
     std::unique_ptr<Renderer> renderer;
     if (event == BlobWatcher::Event::Reloaded) {
-        renderer = Renderer::create(blob->view, error);
+        Result<std::unique_ptr<Renderer>> made = Renderer::create(blob->view);
+        if (made) renderer = std::move(*made);
         if (!renderer) {
-            error = s.path + ": error: " + error + " (still showing the previous version)";
+            error =
+                s.path + ": error: " + made.error().what + " (still showing the previous version)";
             event = BlobWatcher::Event::Failed;
         }
     }
@@ -419,7 +421,11 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         s.blob = std::make_unique<Blob>(std::move(blob));
         if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, options.watch_interval);
         std::string error;
-        s.renderer = Renderer::create(s.blob->view, error);
+        Result<std::unique_ptr<Renderer>> made = Renderer::create(s.blob->view);
+        if (made)
+            s.renderer = std::move(*made);
+        else
+            error = made.error().what;
         s.overlay = std::make_unique<TextOverlay>();
         if (stages) {
             glFinish();
