@@ -3,6 +3,8 @@
 // from the scene's numbers through glm::lookAt and glm::perspective.
 #include "blob/blob.h"
 #include "compile.h"
+#include "gl/gl_handles.h"
+#include "gl/shaders.h"
 #include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "render_helpers.h"
@@ -14,6 +16,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -802,6 +805,41 @@ TEST_F(CullTest, BatchesLongerThanAWorkgroupCompactInOrder) {
     EXPECT_GT(lit_pixels_, 100u);
     EXPECT_EQ(triangles_drawn(blob->view, true), triangles_in(*blob->scene) / 700 * 233)
         << "233 of 700 boxes on screen";
+}
+
+// Every program, the debug views' and the culling pass's included, compiles and links: each
+// GLSL name of the contract (gpu_contract.h) reaches it through the #define prelude.
+TEST_F(RenderTest, EveryProgramBuildsWithTheContractPrelude) {
+    for (int p = 0; p < int(ShaderProgram::Count); ++p) {
+        Result<gl::Program> program = build_program(ShaderProgram(p));
+        ASSERT_TRUE(program) << "program " << p << ": " << program.error().what;
+        EXPECT_TRUE(glIsProgram(program->get())) << "program " << p;
+    }
+}
+
+// A handle deletes its GL name when it goes, once: a moved-from handle holds nothing and a
+// move into a handle deletes what that one held.
+TEST_F(RenderTest, GlHandlesDeleteTheirNamesAndMoveSafely) {
+    gl::Buffer a = gl::make_buffer(nullptr, 16);
+    const uint32_t name = a.get();
+    ASSERT_TRUE(glIsBuffer(name));
+    gl::Buffer b = std::move(a);
+    EXPECT_EQ(a.get(), 0u);
+    EXPECT_EQ(b.get(), name);
+    gl::Buffer c = gl::make_buffer(nullptr, 16);
+    const uint32_t other = c.get();
+    c = std::move(b);
+    EXPECT_FALSE(glIsBuffer(other)) << "the name c held is deleted when another moves in";
+    EXPECT_TRUE(glIsBuffer(name));
+    c.reset();
+    EXPECT_FALSE(glIsBuffer(name));
+    uint32_t texture_name = 0;
+    {
+        const gl::Texture texture = gl::make_texture(GL_TEXTURE_2D);
+        texture_name = texture.get();
+        ASSERT_TRUE(glIsTexture(texture_name));
+    }
+    EXPECT_FALSE(glIsTexture(texture_name)) << "deleted at the end of its scope";
 }
 
 } // namespace
