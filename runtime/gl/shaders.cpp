@@ -5,8 +5,9 @@
 #include <epoxy/gl.h>
 
 #include <cassert>
-#include <initializer_list>
 #include <iterator>
+#include <utility>
+#include <vector>
 
 namespace orrery {
 namespace {
@@ -388,74 +389,68 @@ Result<gl::Shader> compile_shader(GLenum type, const char* defines, const char* 
     return Error{std::string("shader compile failed: ") + log};
 }
 
-// Links the shaders (their results in order; the first failure is the program's).
-Result<gl::Program> link_program(std::initializer_list<Result<gl::Shader>*> shaders) {
-    for (const Result<gl::Shader>* s : shaders)
-        if (!*s) return s->error();
-    gl::Program program(glCreateProgram());
-    for (const Result<gl::Shader>* s : shaders)
-        glAttachShader(program.get(), (*s)->get());
-    glLinkProgram(program.get());
-    GLint ok = GL_FALSE;
-    glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
-    if (ok) return {std::move(program)};
-    char log[2048] = {};
-    glGetProgramInfoLog(program.get(), sizeof log, nullptr, log);
-    return Error{std::string("program link failed: ") + log};
-}
-
-// The vertex and fragment stages of a program that draws.
+// A program's stages: its shaders' sources by type, null for a stage it lacks.
 struct Stages {
-    const char* vertex;
-    const char* fragment;
+    const char* vertex = nullptr;
+    const char* geometry = nullptr;
+    const char* fragment = nullptr;
+    const char* compute = nullptr;
 };
 
 Stages stages(ShaderProgram program) {
     switch (program) {
     case ShaderProgram::Wireframe:
-        return {kSceneVertex, kWireframeFragment};
+        return {kSceneVertex, nullptr, kWireframeFragment};
     case ShaderProgram::LitVertex:
     case ShaderProgram::LitFragment:
-        return {kSceneVertex, kLitFragment};
+        return {kSceneVertex, nullptr, kLitFragment};
     case ShaderProgram::Axes:
-        return {kAxesVertex, kAxesFragment};
+        return {kAxesVertex, nullptr, kAxesFragment};
     case ShaderProgram::Normals:
-        return {kSceneVertex, kNormalsFragment};
+        return {kSceneVertex, kNormalsGeometry, kNormalsFragment};
     case ShaderProgram::Path:
-        return {kPathVertex, kPathFragment};
+        return {kPathVertex, nullptr, kPathFragment};
     case ShaderProgram::Sky:
-        return {kSkyVertex, kSkyFragment};
+        return {kSkyVertex, nullptr, kSkyFragment};
     case ShaderProgram::Id:
-        return {kSceneVertex, kIdFragment};
+        return {kSceneVertex, nullptr, kIdFragment};
     case ShaderProgram::Outline:
-        return {kOutlineVertex, kOutlineFragment};
+        return {kOutlineVertex, nullptr, kOutlineFragment};
     case ShaderProgram::Cull:
+        return {nullptr, nullptr, nullptr, kCullCompute};
     case ShaderProgram::Count:
         break;
     }
-    assert(false && "not a drawing program");
-    return {kSceneVertex, kLitFragment};
+    assert(false && "ShaderProgram::Count is not a program");
+    return {};
 }
 
 } // namespace
 
 Result<gl::Program> build_program(ShaderProgram program) {
-    if (program == ShaderProgram::Cull) {
-        Result<gl::Shader> cs = compile_shader(GL_COMPUTE_SHADER, "", kCullCompute);
-        return link_program({&cs});
-    }
     const char* defines = program == ShaderProgram::LitVertex ? "#define SHADE_PER_VERTEX\n" : "";
     const Stages s = stages(program);
-    Result<gl::Shader> vs = compile_shader(GL_VERTEX_SHADER, defines, s.vertex);
-    if (!vs) return vs.error();
-    if (program == ShaderProgram::Normals) {
-        Result<gl::Shader> gs = compile_shader(GL_GEOMETRY_SHADER, defines, kNormalsGeometry);
-        if (!gs) return gs.error();
-        Result<gl::Shader> fs = compile_shader(GL_FRAGMENT_SHADER, defines, s.fragment);
-        return link_program({&vs, &gs, &fs});
+    const std::pair<GLenum, const char*> sources[] = {{GL_VERTEX_SHADER, s.vertex},
+                                                      {GL_GEOMETRY_SHADER, s.geometry},
+                                                      {GL_FRAGMENT_SHADER, s.fragment},
+                                                      {GL_COMPUTE_SHADER, s.compute}};
+    std::vector<gl::Shader> shaders;
+    for (const auto& [type, source] : sources) {
+        if (!source) continue;
+        Result<gl::Shader> shader = compile_shader(type, defines, source);
+        if (!shader) return shader.error();
+        shaders.push_back(std::move(*shader));
     }
-    Result<gl::Shader> fs = compile_shader(GL_FRAGMENT_SHADER, defines, s.fragment);
-    return link_program({&vs, &fs});
+    gl::Program linked(glCreateProgram());
+    for (const gl::Shader& shader : shaders)
+        glAttachShader(linked.get(), shader.get());
+    glLinkProgram(linked.get());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(linked.get(), GL_LINK_STATUS, &ok);
+    if (ok) return {std::move(linked)};
+    char log[2048] = {};
+    glGetProgramInfoLog(linked.get(), sizeof log, nullptr, log);
+    return Error{std::string("program link failed: ") + log};
 }
 
 uint32_t ProgramCache::get(ShaderProgram which) {
