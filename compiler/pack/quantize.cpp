@@ -1,6 +1,7 @@
 #include "pack/compiled_scene.h"
 
 #include "geometry/index_chunks.h"
+#include "gpu_contract.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -14,6 +15,8 @@ namespace orrery {
 namespace {
 
 constexpr float kMaxErrorPixels = 0.25f;
+// Steps of a quantised position per axis, as the vertex shader decodes it.
+constexpr double kSteps = gpu::kQuantizedSteps;
 
 // An upper bound of how much `m` can stretch a vector: its Frobenius norm bounds its largest
 // singular value, and the bound of a product is at most the product of the bounds.
@@ -66,7 +69,7 @@ Bounds world_box(const Bounds& b, const glm::mat4& world) {
 // plane, in front of which nothing is drawn).
 bool positions_fit(const Bounds& grid, const std::vector<const FlatDraw*>& draws,
                    const std::vector<float>& stretch, const QuantizeView& view) {
-    const glm::vec3 half_step = (grid.max - grid.min) / (2.0f * 65535.0f);
+    const glm::vec3 half_step = (grid.max - grid.min) / (2.0f * float(kSteps));
     const float model_error = glm::length(half_step);
     const float pixels_per_unit_at_1 =
         view.height_pixels / (2.0f * std::tan(glm::radians(view.camera.fov_degrees) / 2.0f));
@@ -150,7 +153,7 @@ Bounds quantization_grid(const Bounds& b) {
         const double step = std::exp2(std::ceil(std::log2(extent / 65534.0)));
         const double low = std::floor(double(b.min[a]) / step) * step;
         grid.min[a] = static_cast<float>(low);
-        grid.max[a] = static_cast<float>(low + 65535.0 * step);
+        grid.max[a] = static_cast<float>(low + kSteps * step);
     }
     return grid;
 }
