@@ -11,7 +11,6 @@
 // frame.
 #include "blob/blob.h"
 #include "headless/headless.h"
-#include "memory/huge_pages.h"
 #include "view/camera.h"
 
 #include <epoxy/gl.h>
@@ -172,8 +171,6 @@ int measure_copy_and_draw(const char* path, int width, int height) {
 } // namespace
 
 int main(int argc, char** argv) {
-    // The same memory set-up as orrery, so that the copy measured is the copy orrery makes.
-    orrery::tune_malloc_for_large_buffers(argv);
     if (argc == 5 && std::strcmp(argv[1], "--copy-and-draw") == 0)
         return measure_copy_and_draw(argv[2], std::atoi(argv[3]), std::atoi(argv[4]));
     if (argc < 3) {

@@ -5,8 +5,9 @@ add_library(orrery_cli INTERFACE)
 target_include_directories(orrery_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_cli INTERFACE CLI11::CLI11)
 
-# orrery_atomic_file: writing an output file whole or not at all (temp file, fsync, rename),
+# orrery_atomic_file: writing an output file whole or not at all (temp file and rename; fsync
+# when asked),
 # shared by orreryc, generator and orrery export.
 add_library(orrery_atomic_file STATIC atomic_file.cpp)
 target_include_directories(orrery_atomic_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(orrery_atomic_file PRIVATE orrery_warnings)
+target_link_libraries(orrery_atomic_file PUBLIC orrery_common PRIVATE orrery_warnings)

@@ -50,39 +50,48 @@ void sync_folder(const std::string& folder) {
     ::close(fd);
 }
 
+// Writes all of [data, data + size) to `fd`; false with errno set otherwise.
+bool write_all(int fd, const uint8_t* data, size_t size) {
+    size_t written = 0;
+    while (written < size) {
+        const ssize_t n = ::write(fd, data + written, size - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return false;
+        if (n == 0) {
+            errno = EIO;
+            return false;
+        }
+        written += static_cast<size_t>(n);
+    }
+    return true;
+}
+
 } // namespace
 
-bool write_file_atomically(const std::string& path, const std::vector<uint8_t>& bytes,
-                           std::string& error) {
+Result<void> write_file_atomically(const std::string& path, const uint8_t* data, size_t size,
+                                   const WriteOptions& options) {
     std::string folder, name;
     split_path(path, folder, name);
     remove_stale_temps(folder, name);
     std::string temp = path + kTempMarker + std::to_string(::getpid()) + "-XXXXXX";
     const int fd = mkstemp(temp.data());
-    if (fd < 0) {
-        error = "cannot create a temporary file beside '" + path + "': " + std::strerror(errno);
-        return false;
-    }
-    size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
-        written += static_cast<size_t>(n);
-    }
-    // mkstemp makes the file 0600; a compiled asset is as readable as any other output. Its
-    // bytes reach the disk before the rename makes them the output's, so that a crash of the
-    // machine cannot leave the new name on an empty or partial file.
-    bool ok = written == bytes.size() && fchmod(fd, 0644) == 0 && ::fsync(fd) == 0;
+    if (fd < 0)
+        return Error{std::string("cannot create a temporary file beside it: ") +
+                     std::strerror(errno)};
+    // mkstemp makes the file 0600; a compiled asset is as readable as any other output. With
+    // fsync, the bytes reach the disk before the rename makes them the output's, so that a
+    // power cut cannot leave the new name on an empty or partial file.
+    bool ok =
+        write_all(fd, data, size) && fchmod(fd, 0644) == 0 && (!options.fsync || ::fsync(fd) == 0);
     const int saved = errno;
     ok = ::close(fd) == 0 && ok;
     if (ok && std::rename(temp.c_str(), path.c_str()) == 0) {
-        sync_folder(folder);
-        return true;
+        if (options.fsync) sync_folder(folder);
+        return {};
     }
-    error = "cannot write '" + path + "': " + std::strerror(ok ? errno : saved ? saved : EIO);
+    const int why = ok ? errno : saved ? saved : EIO;
     std::remove(temp.c_str());
-    return false;
+    return Error{std::string("cannot write it: ") + std::strerror(why)};
 }
 
 } // namespace orrery

@@ -1,51 +1,26 @@
 // orreryc: compiles a scene XML into an .orb blob, once or whenever its inputs change.
 #include "compile.h"
 
+#include "atomic_file.h"
 #include "cli.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <malloc.h>
 #include <map>
-#include <sys/mman.h>
 #include <thread>
-#include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// The compiler's time on a large scene goes mostly to the first touch of fresh memory (perf:
-// 60% of reading 100,000 groups is page faults, one per 4 KiB the XML tree takes), not to
-// parsing. Growing the heap once by `reserve` bytes of address space, marked for transparent
-// huge pages, makes that a fault per 2 MiB where the kernel allows it; where it does not,
-// nothing changes. Untouched reserve costs no memory.
-void prefer_huge_pages(size_t reserve) {
-    // Blocks up to glibc's largest threshold (32 MiB) come from the heap too, not from a
-    // mapping of their own, so the scene text and the tree share the huge pages.
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TOP_PAD, static_cast<int>(reserve));
-    mallopt(M_TRIM_THRESHOLD, static_cast<int>(reserve));
-    char* const start = static_cast<char*>(sbrk(0));
-    char* volatile grow = static_cast<char*>(std::malloc(1 << 20)); // volatile: not elided
-    grow[0] = 1;
-    std::free(grow);
-    char* const end = static_cast<char*>(sbrk(0));
-    constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-    const uintptr_t first = (reinterpret_cast<uintptr_t>(start) + kHuge - 1) & ~(kHuge - 1);
-    if (reinterpret_cast<uintptr_t>(end) > first)
-        madvise(reinterpret_cast<void*>(first), reinterpret_cast<uintptr_t>(end) - first,
-                MADV_HUGEPAGE);
-}
-
 struct Options {
     std::string input, output, deps;
     bool verbose = false, werror = false, watch = false;
+    orrery::WriteOptions write; // --fsync
     orrery::CompileOptions compile;
 };
 
@@ -97,19 +72,14 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
               << s.commands.commands.size() * 20 << " B, texels " << texels << " B\n";
 }
 
-// One compile. Returns the exit status and fills `watched` with every file it read or looked
-// for.
-int compile_once(const Options& o, std::vector<std::string>& watched) {
-    orrery::Diagnostics diagnostics;
-    orrery::CompileResult result = orrery::compile_scene(o.input, diagnostics, o.compile);
-    watched = result.inputs;
-    watched.insert(watched.end(), result.missing.begin(), result.missing.end());
-    if (o.werror)
+// Prints the compile's diagnostics (warnings as errors with --werror) in file and line order,
+// as a compiler lists them: child groups are read after their parent's own elements, so the
+// reader's order is not the file's. Files keep the order in which they were first mentioned.
+// Returns whether any is an error.
+bool print_diagnostics(orrery::Diagnostics& diagnostics, bool werror) {
+    if (werror)
         for (orrery::Diagnostic& d : diagnostics.items)
             if (d.severity == orrery::Severity::Warning) d.severity = orrery::Severity::Error;
-    // In file and line order, as a compiler lists them: child groups are read after their
-    // parent's own elements, so the reader's order is not the file's. Files keep the order in
-    // which they were first mentioned.
     std::map<std::string, size_t> file_rank;
     for (const orrery::Diagnostic& d : diagnostics.items)
         file_rank.emplace(d.file, file_rank.size());
@@ -120,12 +90,26 @@ int compile_once(const Options& o, std::vector<std::string>& watched) {
                      });
     for (const orrery::Diagnostic& d : diagnostics.items)
         std::cerr << orrery::format_diagnostic(d) << "\n";
+    return diagnostics.has_errors();
+}
 
-    std::string error;
-    const bool ok =
-        !diagnostics.has_errors() && orrery::write_file_atomically(o.output, result.blob, error);
-    if (!ok) {
-        if (!error.empty()) std::cerr << o.output << ": error: " << error << "\n";
+// Writes `size` bytes to `path` whole or not at all; on failure prints why and returns false.
+bool write_output(const std::string& path, const uint8_t* data, size_t size,
+                  const orrery::WriteOptions& options) {
+    const orrery::Result<void> written = orrery::write_file_atomically(path, data, size, options);
+    if (!written) std::cerr << orrery::error_message(path, written.error().what) << "\n";
+    return written.ok();
+}
+
+// One compile. Returns the exit status and fills `watched` with every file it read or looked
+// for.
+int compile_once(const Options& o, std::vector<std::string>& watched) {
+    orrery::Diagnostics diagnostics;
+    orrery::CompileResult result = orrery::compile_scene(o.input, diagnostics, o.compile);
+    watched = result.inputs;
+    watched.insert(watched.end(), result.missing.begin(), result.missing.end());
+    const bool failed = print_diagnostics(diagnostics, o.werror);
+    if (failed || !write_output(o.output, result.blob.data(), result.blob.size(), o.write)) {
         // A failed compile leaves no stale blob that a build or a viewer could mistake for
         // this scene's.
         std::remove(o.output.c_str());
@@ -133,10 +117,9 @@ int compile_once(const Options& o, std::vector<std::string>& watched) {
     }
     if (!o.deps.empty()) {
         const std::string text = depfile_text(o.output, result.inputs);
-        if (!orrery::write_file_atomically(o.deps, {text.begin(), text.end()}, error)) {
-            std::cerr << o.deps << ": error: " << error << "\n";
+        if (!write_output(o.deps, reinterpret_cast<const uint8_t*>(text.data()), text.size(),
+                          o.write))
             return orrery::kExitBadInput;
-        }
     }
     if (o.verbose) print_report(o, result);
     return orrery::kExitOk;
@@ -196,13 +179,9 @@ fs::file_time_type modified(const std::string& path) {
     }
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    prefer_huge_pages(size_t(512) << 20);
-    CLI::App app{"orreryc: compiles a scene in the course's XML format into an .orb blob"};
+// The command line, into `o`; --compress-quality's text into `quality`.
+void add_options(CLI::App& app, Options& o, std::string& quality) {
     app.set_version_flag("--version", "orreryc " ORRERY_VERSION);
-    Options o;
     app.add_option("scene", o.input, "scene file (.xml)")->required();
     app.add_option("-o,--output", o.output, "blob to write (default: the scene's name with .orb)");
     app.add_flag("-v,--verbose", o.verbose, "print stage timings, counts and section sizes");
@@ -223,7 +202,6 @@ int main(int argc, char** argv) {
     app.add_flag("--compress", o.compile.compress_textures,
                  "write textures and the skybox as S3TC blocks (BC1 opaque, BC3 with alpha): "
                  "about 1/8 of their bytes, uploaded as they are");
-    std::string quality = "range";
     app.add_option("--compress-quality", quality,
                    "with --compress: range (fast, the default) or cluster (about 30x slower, "
                    "2-3 dB closer)")
@@ -231,6 +209,18 @@ int main(int argc, char** argv) {
         ->type_name("range|cluster");
     app.add_option("--deps", o.deps, "write a Make-style depfile of every input used");
     app.add_flag("--watch", o.watch, "compile again whenever the scene or a file it uses changes");
+    app.add_flag("--fsync", o.write.fsync,
+                 "wait until the blob and the depfile are on the disk before exiting (fsync), "
+                 "so that they survive a power cut; off by default, as in other build tools");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"orreryc: compiles a scene in the course's XML format into an .orb blob"};
+    Options o;
+    std::string quality = "range";
+    add_options(app, o, quality);
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
     if (quality == "cluster") o.compile.texture_quality = orrery::CompressionQuality::Cluster;
 

@@ -13,10 +13,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::unique_ptr<uint8_t, AlignedFree> copy = aligned_copy(data, size);
-    std::string error;
-    const std::optional<orrery::BlobView> view = orrery::view_blob(copy.get(), size, error);
+    const orrery::Result<orrery::BlobView> view = orrery::view_blob(copy.get(), size);
     if (!view) {
-        if (error.empty()) __builtin_trap(); // a refusal says why
+        if (view.error().what.empty()) __builtin_trap(); // a refusal says why
         return 0;
     }
     (void)orrery::describe_blob_text(*view->scene, size);

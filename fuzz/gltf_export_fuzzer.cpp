@@ -15,15 +15,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::unique_ptr<uint8_t, AlignedFree> copy = aligned_copy(data, size);
-    std::string error;
-    const std::optional<orrery::BlobView> view = orrery::view_blob(copy.get(), size, error);
+    const orrery::Result<orrery::BlobView> view = orrery::view_blob(copy.get(), size);
     if (!view) return 0;
     orrery::GltfExportOptions options;
     options.duration = 2.0;
     options.samples_per_segment = 4;
     for (orrery::GltfContainer container :
          {orrery::GltfContainer::Binary, orrery::GltfContainer::Separate}) {
-        error.clear();
+        std::string error;
         const std::optional<orrery::GltfExport> out =
             orrery::export_gltf(*view, options, container, "scene.bin", error);
         if (out.has_value() == !error.empty()) __builtin_trap(); // one or the other

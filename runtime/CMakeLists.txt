@@ -7,7 +7,6 @@ target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
     blob/blob_verifier.cpp
-    memory/huge_pages.cpp
     anim/node_animator.cpp
     gl/shaders.cpp
     gl/renderer.cpp

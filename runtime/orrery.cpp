@@ -4,7 +4,6 @@
 #include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "info/blob_info.h"
-#include "memory/huge_pages.h"
 #include "stage_clock.h"
 #include "view/viewer.h"
 
@@ -12,6 +11,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,35 +32,51 @@ bool parse_size(const std::string& text, int& width, int& height) {
            height >= 1 && width <= 16384 && height <= 16384;
 }
 
+// Everything the command line can say, for whichever subcommand it names.
+struct Args {
+    std::string input, output, size;
+    bool axes = false, stats = false, verbose = false, json = false;
+    double time = 0.0;
+    bool cull = false, paths = false, normals = false;
+    std::string shading = "vertex", polygon = "scene";
+    orrery::ViewerOptions viewer;
+    std::vector<std::string> clicks; // "X,Y"
+    orrery::BenchRequest bench;
+    orrery::GltfExportOptions export_options;
+};
+
+// The subcommands, once parsed: the one named is true.
+struct Commands {
+    CLI::App *view = nullptr, *render = nullptr, *bench = nullptr, *info = nullptr,
+             *export_cmd = nullptr;
+};
+
+// Prints `what` as the one form of message about `path` and returns the bad-input status.
+int fail(const std::string& path, const orrery::Error& error) {
+    std::cerr << orrery::error_message(path, error.line, error.what) << "\n";
+    return orrery::kExitBadInput;
+}
+
 // `stages` is null unless -v asked for the stage timings.
-int render(const orrery::Blob& blob, const std::string& input, const std::string& output,
-           const orrery::RenderRequest& request, bool stats, orrery::StageClock* stages) {
-    std::string error;
-    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
-    if (!context) {
-        std::cerr << "orrery: error: " << error << "\n";
-        return orrery::kExitBadInput;
-    }
+int render(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest& request,
+           orrery::StageClock* stages) {
+    const auto context = orrery::HeadlessContext::create();
+    if (!context) return fail("orrery", context.error());
     if (stages) stages->mark("context");
-    std::optional<orrery::RenderResult> result =
-        orrery::render_image(blob.view, request, error, stages);
-    if (!result) {
-        std::cerr << input << ": error: " << error << "\n";
-        return orrery::kExitBadInput;
-    }
-    if (!orrery::write_png(output, result->image, error)) {
-        std::cerr << output << ": error: " << error << "\n";
-        return orrery::kExitBadInput;
-    }
+    const orrery::Result<orrery::RenderResult> result =
+        orrery::render_image(blob.view, request, stages);
+    if (!result) return fail(a.input, result.error());
+    if (const orrery::Result<void> written = orrery::write_png(a.output, result->image); !written)
+        return fail(a.output, written.error());
     if (stages) {
         stages->mark("encode");
-        std::printf("%s: %dx%d, %u draw calls, %llu triangles\n", output.c_str(),
+        std::printf("%s: %dx%d, %u draw calls, %llu triangles\n", a.output.c_str(),
                     result->image.width, result->image.height, result->draw_calls,
                     static_cast<unsigned long long>(result->triangles));
         stages->print(stdout);
         std::fflush(stdout);
     }
-    if (stats)
+    if (a.stats)
         std::cout << "draw calls: " << result->draw_calls << "\ntriangles: " << result->triangles
                   << "\n";
     return orrery::kExitOk;
@@ -74,18 +90,17 @@ bool export_path_ok(const std::string& path) {
     return ends_with(".glb") || ends_with(".gltf");
 }
 
-int export_scene(const orrery::BlobView& blob, const std::string& input, const std::string& output,
-                 const orrery::GltfExportOptions& options, bool verbose) {
-    std::string error;
+int export_scene(const orrery::BlobView& blob, const Args& a) {
+    std::string message; // write_gltf's, already in the printed form
     std::optional<orrery::GltfExportStats> stats =
-        orrery::write_gltf(blob, input, output, options, error);
+        orrery::write_gltf(blob, a.input, a.output, a.export_options, message);
     if (!stats) {
-        std::cerr << error << "\n";
+        std::cerr << message << "\n";
         return orrery::kExitBadInput;
     }
-    if (!verbose) return orrery::kExitOk;
+    if (!a.verbose) return orrery::kExitOk;
     std::printf("%s: %zu nodes, %zu meshes, %zu materials, %zu textures, %zu lights\n",
-                output.c_str(), stats->nodes, stats->meshes, stats->materials, stats->textures,
+                a.output.c_str(), stats->nodes, stats->meshes, stats->materials, stats->textures,
                 stats->lights);
     if (stats->channels > 0)
         std::printf("animation: %.6g s, %zu channels, %zu keyframes, %u-%u keys per curve segment "
@@ -97,25 +112,34 @@ int export_scene(const orrery::BlobView& blob, const std::string& input, const s
     return orrery::kExitOk;
 }
 
-} // namespace
+int bench(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest& request) {
+    orrery::BenchRequest bench_request = a.bench;
+    bench_request.width = request.width;
+    bench_request.height = request.height;
+    const auto context = orrery::HeadlessContext::create();
+    if (!context) return fail("orrery", context.error());
+    const orrery::Result<orrery::BenchResult> result =
+        orrery::bench_frames(blob.view, bench_request);
+    if (!result) return fail(a.input, result.error());
+    std::cout << (a.json ? orrery::bench_json(*result) : orrery::bench_text(*result));
+    return orrery::kExitOk;
+}
 
-int main(int argc, char** argv) {
-    // Before anything allocates much: the driver's copies of the arrays and llvmpipe's bins
-    // are most of the start-up's memory, and on these VMs their page faults were most of its
-    // time (docs/BENCHMARKS.md, loading and frame cost).
-    orrery::tune_malloc_for_large_buffers(argv);
-    CLI::App app{"orrery: draws a compiled scene (.orb)"};
-    app.set_version_flag("--version", "orrery " ORRERY_VERSION);
-    app.require_subcommand(1);
+int view(orrery::Blob blob, Args& a, orrery::StageClock* stages) {
+    a.viewer.axes = a.axes;
+    for (const std::string& text : a.clicks) {
+        int x = 0, y = 0;
+        std::sscanf(text.c_str(), "%d,%d", &x, &y);
+        a.viewer.clicks.emplace_back(x, y);
+    }
+    return orrery::run_viewer(a.input, std::move(blob), a.viewer, stages);
+}
 
-    std::string input, output, size;
-    bool axes = false, stats = false, verbose = false;
-    double time = 0.0;
-
-    CLI::App* view = app.add_subcommand("view", "open the scene in a window");
-    view->add_option("scene", input, "compiled scene (.orb)")->required();
-    view->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
-    orrery::ViewerOptions viewer;
+void add_view(CLI::App& app, Commands& c, Args& a) {
+    CLI::App* view = c.view = app.add_subcommand("view", "open the scene in a window");
+    orrery::ViewerOptions& viewer = a.viewer;
+    view->add_option("scene", a.input, "compiled scene (.orb)")->required();
+    view->add_flag("--axes", a.axes, "draw the X, Y, Z axes in red, green, blue");
     view->add_flag("--watch", viewer.watch, "reload the blob when it changes, keeping the camera");
     view->add_option("--watch-interval", viewer.watch_interval,
                      "seconds between checks of the blob's time stamp (default 0.25)")
@@ -125,11 +149,10 @@ int main(int argc, char** argv) {
     view->add_option("--screenshot", viewer.screenshot_path, "file for F12 screenshots");
     view->add_option("--screenshot-after", viewer.screenshot_after,
                      "take a screenshot after N frames and quit (for tests)");
-    view->add_flag("-v,--verbose", verbose, "print the start-up stages and their timings");
+    view->add_flag("-v,--verbose", a.verbose, "print the start-up stages and their timings");
     view->add_flag("--cull", viewer.cull, "frustum-cull on the GPU (a compute pass)");
     view->add_flag("--inspector", viewer.inspector, "open the inspector panel at start (key I)");
-    std::vector<std::string> clicks;
-    view->add_option("--click", clicks,
+    view->add_option("--click", a.clicks,
                      "X,Y: a scripted left click at that window pixel, one per frame after the "
                      "first (repeatable; for tests and screenshots)")
         ->check([](const std::string& text) {
@@ -139,138 +162,137 @@ int main(int argc, char** argv) {
                        ? std::string()
                        : "expected X,Y in pixels, e.g. 160,120";
         });
+}
 
-    CLI::App* render_cmd = app.add_subcommand("render", "render one frame headless to a PNG");
-    render_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
-    render_cmd->add_option("-o,--output", output, "PNG to write")->required();
-    render_cmd->add_option("--size", size, "frame size WxH (default: the scene's <window>)");
-    render_cmd->add_option("--time", time, "seconds since the animation started (default 0)")
+void add_render(CLI::App& app, Commands& c, Args& a) {
+    CLI::App* render = c.render =
+        app.add_subcommand("render", "render one frame headless to a PNG");
+    render->add_option("scene", a.input, "compiled scene (.orb)")->required();
+    render->add_option("-o,--output", a.output, "PNG to write")->required();
+    render->add_option("--size", a.size, "frame size WxH (default: the scene's <window>)");
+    render->add_option("--time", a.time, "seconds since the animation started (default 0)")
         ->check(CLI::NonNegativeNumber);
-    render_cmd->add_flag("--axes", axes, "draw the X, Y, Z axes in red, green, blue");
-    render_cmd->add_flag("--stats", stats, "print draw calls and triangles");
-    render_cmd->add_flag("-v,--verbose", verbose, "print each stage and its timing");
-    bool cull = false;
-    render_cmd->add_flag("--cull", cull, "frustum-cull on the GPU (the same picture)");
-    bool paths = false, normals = false;
-    render_cmd->add_flag("--paths", paths, "draw the Catmull-Rom curves animated models follow");
-    render_cmd->add_flag("--normals", normals, "draw the vertex normals");
-    std::string shading = "vertex", polygon = "scene";
-    render_cmd->add_option("--shading", shading, "lighting per vertex (as the course) or fragment")
+    render->add_flag("--axes", a.axes, "draw the X, Y, Z axes in red, green, blue");
+    render->add_flag("--stats", a.stats, "print draw calls and triangles");
+    render->add_flag("-v,--verbose", a.verbose, "print each stage and its timing");
+    render->add_flag("--cull", a.cull, "frustum-cull on the GPU (the same picture)");
+    render->add_flag("--paths", a.paths, "draw the Catmull-Rom curves animated models follow");
+    render->add_flag("--normals", a.normals, "draw the vertex normals");
+    render->add_option("--shading", a.shading, "lighting per vertex (as the course) or fragment")
         ->check(CLI::IsMember({"vertex", "fragment"}));
-    render_cmd->add_option("--polygon", polygon, "fill or line (default: the scene's look)")
+    render->add_option("--polygon", a.polygon, "fill or line (default: the scene's look)")
         ->check(CLI::IsMember({"scene", "fill", "line"}));
+}
 
-    orrery::BenchRequest bench_request;
-    CLI::App* bench = app.add_subcommand("bench", "time N headless frames: CPU and GPU per frame");
-    bench->add_option("scene", input, "compiled scene (.orb)")->required();
-    bench->add_option("--frames", bench_request.frames, "frames to time (default 100)")
+void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {
+    CLI::App* bench = c.bench =
+        app.add_subcommand("bench", "time N headless frames: CPU and GPU per frame");
+    bench->add_option("scene", a.input, "compiled scene (.orb)")->required();
+    bench->add_option("--frames", a.bench.frames, "frames to time (default 100)")
         ->check(CLI::Range(1, 1000000));
-    bench->add_option("--size", size, "frame size WxH (default: the scene's <window>)");
-    bench->add_option("--time", bench_request.start_time, "scene time of the first frame")
+    bench->add_option("--size", a.size, "frame size WxH (default: the scene's <window>)");
+    bench->add_option("--time", a.bench.start_time, "scene time of the first frame")
         ->check(CLI::NonNegativeNumber);
-    bench->add_flag("--cull", bench_request.cull, "frustum-cull on the GPU (a compute pass)");
+    bench->add_flag("--cull", a.bench.cull, "frustum-cull on the GPU (a compute pass)");
+    bench->add_flag("--json", a.json, "as JSON");
 
-    bool json = false;
-    bench->add_flag("--json", json, "as JSON");
-    CLI::App* info = app.add_subcommand("info", "print what is inside a blob");
-    info->add_option("scene", input, "compiled scene (.orb)")->required();
-    info->add_flag("--json", json, "as JSON");
+    CLI::App* info = c.info = app.add_subcommand("info", "print what is inside a blob");
+    info->add_option("scene", a.input, "compiled scene (.orb)")->required();
+    info->add_flag("--json", a.json, "as JSON");
+}
 
-    orrery::GltfExportOptions export_options;
-    CLI::App* export_cmd =
+void add_export(CLI::App& app, Commands& c, Args& a) {
+    CLI::App* export_cmd = c.export_cmd =
         app.add_subcommand("export", "write the scene as glTF 2.0 (.glb, or .gltf + .bin)");
-    export_cmd->add_option("scene", input, "compiled scene (.orb)")->required();
-    export_cmd->add_option("-o,--output", output, "scene.glb, or scene.gltf (scene.bin beside it)")
+    orrery::GltfExportOptions& options = a.export_options;
+    export_cmd->add_option("scene", a.input, "compiled scene (.orb)")->required();
+    export_cmd
+        ->add_option("-o,--output", a.output, "scene.glb, or scene.gltf (scene.bin beside it)")
         ->required();
     export_cmd
-        ->add_option("--duration", export_options.duration,
+        ->add_option("--duration", options.duration,
                      "seconds of animation (default: the scene's loop)")
         ->check(CLI::PositiveNumber);
     export_cmd
-        ->add_option("--tolerance", export_options.tolerance,
+        ->add_option("--tolerance", options.tolerance,
                      "largest animation error, a fraction of the scene's size (default 0.001)")
         ->check(CLI::Range(1e-7, 1.0));
     export_cmd
         ->add_option(
-            "--samples", export_options.samples_per_segment,
+            "--samples", options.samples_per_segment,
             "keyframes per curve segment and spin period (default: as the tolerance needs)")
         ->check(CLI::Range(1, 4096));
-    export_cmd->add_flag("-v,--verbose", verbose, "print what was written and the sampling");
+    export_cmd->add_flag("-v,--verbose", a.verbose, "print what was written and the sampling");
+}
 
-    if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
-    if (*export_cmd && !export_path_ok(output)) {
-        std::cerr << "orrery: error: the output must end in .glb or .gltf, not '" << output
-                  << "'\n";
-        return orrery::kExitBadUsage;
-    }
-
+// The render settings the command line gives, or a usage error (printed) for a bad --size.
+std::optional<orrery::RenderRequest> render_request(const Args& a) {
     orrery::RenderRequest request;
-    request.axes = axes;
-    request.time = time;
-    request.paths = paths;
-    request.normals = normals;
-    request.cull = cull;
-    request.shading = shading == "fragment" ? orrery::Shading::Fragment : orrery::Shading::Vertex;
-    request.polygon = polygon == "fill"   ? orrery::PolygonOverride::Fill
-                      : polygon == "line" ? orrery::PolygonOverride::Line
-                                          : orrery::PolygonOverride::Scene;
-    if (!size.empty() && !parse_size(size, request.width, request.height)) {
-        std::cerr << "orrery: error: --size must be WIDTHxHEIGHT between 1x1 and 16384x16384, "
-                     "not '"
-                  << size << "'\n";
+    request.axes = a.axes;
+    request.time = a.time;
+    request.paths = a.paths;
+    request.normals = a.normals;
+    request.cull = a.cull;
+    request.shading = a.shading == "fragment" ? orrery::Shading::Fragment : orrery::Shading::Vertex;
+    request.polygon = a.polygon == "fill"   ? orrery::PolygonOverride::Fill
+                      : a.polygon == "line" ? orrery::PolygonOverride::Line
+                                            : orrery::PolygonOverride::Scene;
+    if (!a.size.empty() && !parse_size(a.size, request.width, request.height)) {
+        std::cerr << orrery::error_message("orrery", "--size must be WIDTHxHEIGHT between 1x1 and "
+                                                     "16384x16384, not '" +
+                                                         a.size + "'")
+                  << "\n";
+        return std::nullopt;
+    }
+    return request;
+}
+
+// Maps (or, for a watched blob, copies) and verifies the input, marking "map" and "verify".
+orrery::Result<orrery::Blob> load(const std::string& input, bool copy, orrery::StageClock& clock) {
+    // A watched blob may be rewritten in place: the viewer then keeps a copy, not a mapping.
+    orrery::Result<orrery::MappedFile> file =
+        copy ? orrery::MappedFile::read_copy(input) : orrery::MappedFile::open(input);
+    if (!file) return file.error();
+    clock.mark("map");
+    orrery::Result<orrery::Blob> blob = orrery::verify_file(std::move(*file));
+    clock.mark("verify");
+    return blob;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"orrery: draws a compiled scene (.orb)"};
+    app.set_version_flag("--version", "orrery " ORRERY_VERSION);
+    app.require_subcommand(1);
+    Args a;
+    Commands c;
+    add_view(app, c, a);
+    add_render(app, c, a);
+    add_bench_and_info(app, c, a);
+    add_export(app, c, a);
+    if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
+    if (*c.export_cmd && !export_path_ok(a.output)) {
+        std::cerr << orrery::error_message("orrery", "the output must end in .glb or .gltf, not '" +
+                                                         a.output + "'")
+                  << "\n";
         return orrery::kExitBadUsage;
     }
+    const std::optional<orrery::RenderRequest> request = render_request(a);
+    if (!request) return orrery::kExitBadUsage;
 
-    std::string error;
     // Map and verify are timed apart for -v; together they are load_blob.
     orrery::StageClock clock;
-    orrery::StageClock* stages = verbose ? &clock : nullptr;
-    // A watched blob may be rewritten in place: the viewer then keeps a copy, not a mapping.
-    const bool watching = *view && viewer.watch;
-    std::optional<orrery::MappedFile> file = watching ? orrery::MappedFile::read_copy(input, error)
-                                                      : orrery::MappedFile::open(input, error);
-    if (!file) {
-        std::cerr << input << ": error: " << error << "\n";
-        return orrery::kExitBadInput;
-    }
-    clock.mark("map");
-    std::optional<orrery::Blob> blob = orrery::verify_file(std::move(*file), error);
-    clock.mark("verify");
-    if (!blob) {
-        std::cerr << input << ": error: " << error << "\n";
-        return orrery::kExitBadInput;
-    }
-    if (*info) {
-        std::cout << (json ? orrery::describe_blob_json(*blob->scene, blob->file.size())
-                           : orrery::describe_blob_text(*blob->scene, blob->file.size()));
+    orrery::StageClock* stages = a.verbose ? &clock : nullptr;
+    orrery::Result<orrery::Blob> blob = load(a.input, *c.view && a.viewer.watch, clock);
+    if (!blob) return fail(a.input, blob.error());
+    if (*c.info) {
+        std::cout << (a.json ? orrery::describe_blob_json(*blob->scene, blob->file.size())
+                             : orrery::describe_blob_text(*blob->scene, blob->file.size()));
         return orrery::kExitOk;
     }
-    if (*export_cmd) return export_scene(blob->view, input, output, export_options, verbose);
-    if (*bench) {
-        bench_request.width = request.width;
-        bench_request.height = request.height;
-        std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
-        if (!context) {
-            std::cerr << "orrery: error: " << error << "\n";
-            return orrery::kExitBadInput;
-        }
-        std::optional<orrery::BenchResult> result =
-            orrery::bench_frames(blob->view, bench_request, error);
-        if (!result) {
-            std::cerr << input << ": error: " << error << "\n";
-            return orrery::kExitBadInput;
-        }
-        std::cout << (json ? orrery::bench_json(*result) : orrery::bench_text(*result));
-        return orrery::kExitOk;
-    }
-    if (*view) {
-        viewer.axes = axes;
-        for (const std::string& text : clicks) {
-            int x = 0, y = 0;
-            std::sscanf(text.c_str(), "%d,%d", &x, &y);
-            viewer.clicks.emplace_back(x, y);
-        }
-        return orrery::run_viewer(input, std::move(*blob), viewer, stages);
-    }
-    return render(*blob, input, output, request, stats, stages);
+    if (*c.export_cmd) return export_scene(blob->view, a);
+    if (*c.bench) return bench(*blob, a, *request);
+    if (*c.view) return view(std::move(*blob), a, stages);
+    return render(*blob, a, *request, stages);
 }

@@ -63,9 +63,10 @@ int main(int argc, char** argv) {
     }
     const orrery::Mesh mesh = orrery::tessellate(*spec);
     const std::string text = orrery::format_3d(mesh, "generator " + orrery::primitive_key(*spec));
-    if (!orrery::write_file_atomically(output, std::vector<uint8_t>(text.begin(), text.end()),
-                                       error)) {
-        std::cerr << orrery::error_message(output, error) << "\n";
+    if (orrery::Result<void> written = orrery::write_file_atomically(
+            output, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+        !written) {
+        std::cerr << orrery::error_message(output, written.error().what) << "\n";
         return orrery::kExitBadInput;
     }
     return orrery::kExitOk;

@@ -7,10 +7,10 @@
 #pragma once
 
 #include "orrery_generated.h"
+#include "result.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <string>
 
 namespace orrery {
@@ -18,18 +18,14 @@ namespace orrery {
 // A whole file's bytes in read-only memory, page aligned. Move-only; unmaps on destruction.
 class MappedFile {
   public:
-    // The fastest way to the bytes on this machine. A file of 2 MiB or more is read into
-    // private memory on 2 MiB pages where transparent huge pages are enabled: on the project's
-    // VMs the first touch of every 4 KiB page of a file mapping costs 1.2-1.9 us even after
-    // MAP_POPULATE (scans of a fresh mapping run at 2.5 GB/s), while read() into huge pages
-    // runs at about 4 GB/s and every later pass over the copy (verification, the driver's
-    // upload) at 25 GB/s. Smaller files, and any file where huge pages are off (fresh 4 KiB
-    // pages cost 12-19 us each), are mapped with MAP_POPULATE instead.
-    static std::optional<MappedFile> open(const std::string& path, std::string& error);
-    // The file's bytes copied into private, page-aligned memory: for a file that may be
+    // The file mapped read-only, its pages read in at once (MAP_POPULATE), so that verification
+    // and the upload do not stop on a fault per page. The file must not be rewritten in place
+    // while the mapping lives (orreryc renames a new blob over the old one, which is safe).
+    static Result<MappedFile> open(const std::string& path);
+    // The file's bytes read into private, page-aligned memory: for a file that may be
     // rewritten in place while it is in use (a watched blob), which would change or cut short
     // a mapping of it under the reader.
-    static std::optional<MappedFile> read_copy(const std::string& path, std::string& error);
+    static Result<MappedFile> read_copy(const std::string& path);
     MappedFile(MappedFile&& other) noexcept;
     MappedFile& operator=(MappedFile&& other) noexcept;
     MappedFile(const MappedFile&) = delete;
@@ -40,13 +36,10 @@ class MappedFile {
     size_t size() const { return size_; }
 
   private:
-    MappedFile(const uint8_t* data, size_t size, void* mapping, size_t mapping_size)
-        : data_(data), size_(size), mapping_(mapping), mapping_size_(mapping_size) {}
+    MappedFile(const uint8_t* data, size_t size) : data_(data), size_(size) {}
     void release();
-    const uint8_t* data_ = nullptr;
+    const uint8_t* data_ = nullptr; // what munmap takes, with size_
     size_t size_ = 0;
-    void* mapping_ = nullptr; // what munmap takes: data_ may start inside it (2 MiB aligned)
-    size_t mapping_size_ = 0;
 };
 
 // A read-only run of a blob's elements.
@@ -70,14 +63,14 @@ struct BlobView {
     size_t flatbuffer_bytes = 0; // the size prefix and the FlatBuffer
 };
 
-// Checks that `size` bytes at `data` are a complete, consistent blob this runtime can draw.
-// Returns an empty string when they are, otherwise what is wrong, in one sentence. `data`
-// must be aligned to at least 16 bytes (a mapping is page aligned; so is a large
-// std::vector's storage).
-std::string verify_blob(const uint8_t* data, size_t size);
+// Checks that `size` bytes at `data` are a complete, consistent blob this runtime can draw,
+// and returns its parts, which point into `data`; otherwise says what is wrong, in one
+// sentence. `data` must be aligned to at least 16 bytes (a mapping is page aligned; so is a
+// large std::vector's storage).
+Result<BlobView> view_blob(const uint8_t* data, size_t size);
 
-// verify_blob, returning the blob's parts when it passes.
-std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string& error);
+// view_blob without the parts: whether the bytes are a blob this runtime can draw.
+Result<void> verify_blob(const uint8_t* data, size_t size);
 
 struct Blob {
     MappedFile file;
@@ -90,13 +83,11 @@ enum class LoadMode {
     Copy // read it into memory: safe against in-place rewrites (live reload)
 };
 
-// Maps (or copies) and verifies `path`. On failure sets `error` to what is wrong (without
-// the path).
-std::optional<Blob> load_blob(const std::string& path, std::string& error,
-                              LoadMode mode = LoadMode::Map);
+// Maps (or copies) and verifies `path`; the error says what is wrong, without the path.
+Result<Blob> load_blob(const std::string& path, LoadMode mode = LoadMode::Map);
 
 // The second half of load_blob, for callers that time the two halves apart (`orrery -v`):
-// verifies `file` and returns it as a Blob, or nothing with `error` set.
-std::optional<Blob> verify_file(MappedFile file, std::string& error);
+// verifies `file` and returns it as a Blob.
+Result<Blob> verify_file(MappedFile file);
 
 } // namespace orrery

@@ -62,10 +62,9 @@ std::string verify_header(const BlobView& v) {
     return {};
 }
 
-// The largest of `count` indices (0 for none). Branch-free, so the compiler vectorises it
-// (pmaxud, eight lanes with AVX2 where the CPU has it): the 6.3 million indices of a
-// 1024x1024 sphere are checked at memory speed, where a compare and early exit per index ran
-// at 2.6 GB/s.
+// The largest of `count` indices (0 for none). Branch-free, so that the compiler vectorises
+// it (pmaxud, eight lanes with AVX2 where the CPU has it) and a large mesh's indices are
+// checked at memory speed; docs/BENCHMARKS.md has the figure.
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target_clones("avx2", "default")))
 #endif
@@ -501,30 +500,23 @@ std::string place_sections(const uint8_t* data, uint64_t size, BlobView& v) {
 
 } // namespace
 
-std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string& error) {
+Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     const char* id = fb::SceneIdentifier();
     // The size-prefixed identifier lies at bytes 8..11, the unprefixed one at 4..7: an 8- to
     // 11-byte file has only the second to look at (reading the first read past the end;
     // fuzz/blob_fuzzer.cpp, tests/fuzz/regressions/blob/).
     if (size >= 8 && (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true)) &&
-        flatbuffers::BufferHasIdentifier(data, id, false)) {
-        error = old_layout(data, size);
-        return std::nullopt;
-    }
-    if (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true)) {
-        error = std::string("not an Orrery blob (the file identifier '") + id + "' is missing)";
-        return std::nullopt;
-    }
-    if (reinterpret_cast<uintptr_t>(data) % kCommandAlignment) {
-        error = "the blob is not 16-byte aligned in memory";
-        return std::nullopt;
-    }
+        flatbuffers::BufferHasIdentifier(data, id, false))
+        return Error{old_layout(data, size)};
+    if (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true))
+        return Error{std::string("not an Orrery blob (the file identifier '") + id +
+                     "' is missing)"};
+    if (reinterpret_cast<uintptr_t>(data) % kCommandAlignment)
+        return Error{"the blob is not 16-byte aligned in memory"};
     const uint64_t flatbuffer = flatbuffers::GetPrefixedSize(data);
     if (flatbuffer > blob_layout::kMaxFlatBufferBytes ||
-        blob_layout::kPrefixBytes + flatbuffer > size) {
-        error = "the blob is truncated or corrupted (its FlatBuffer is longer than the file)";
-        return std::nullopt;
-    }
+        blob_layout::kPrefixBytes + flatbuffer > size)
+        return Error{"the blob is truncated or corrupted (its FlatBuffer is longer than the file)"};
     BlobView v;
     v.flatbuffer_bytes = static_cast<size_t>(blob_layout::kPrefixBytes + flatbuffer);
     flatbuffers::Verifier::Options options;
@@ -537,42 +529,35 @@ std::optional<BlobView> view_blob(const uint8_t* data, size_t size, std::string&
     flatbuffers::Verifier header(data, v.flatbuffer_bytes, options);
     if (root->VerifyTableStart(header) &&
         root->VerifyField<uint32_t>(header, fb::Scene::VT_FORMAT_VERSION, sizeof(uint32_t)) &&
-        v.scene->format_version() != static_cast<uint32_t>(fb::FormatVersion::Current)) {
-        error = version_mismatch(v.scene->format_version());
-        return std::nullopt;
-    }
+        v.scene->format_version() != static_cast<uint32_t>(fb::FormatVersion::Current))
+        return Error{version_mismatch(v.scene->format_version())};
     flatbuffers::Verifier verifier(data, v.flatbuffer_bytes, options);
-    if (!fb::VerifySizePrefixedSceneBuffer(verifier)) {
-        error = "the blob is truncated or corrupted (its tables do not verify)";
-        return std::nullopt;
-    }
-    error = place_sections(data, size, v);
-    if (!error.empty()) return std::nullopt;
+    if (!fb::VerifySizePrefixedSceneBuffer(verifier))
+        return Error{"the blob is truncated or corrupted (its tables do not verify)"};
+    if (std::string error = place_sections(data, size, v); !error.empty()) return Error{error};
     for (auto check :
          {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
-          verify_source_files, verify_batches, verify_lights, verify_textures, verify_skybox}) {
-        error = check(v);
-        if (!error.empty()) return std::nullopt;
-    }
+          verify_source_files, verify_batches, verify_lights, verify_textures, verify_skybox})
+        if (std::string error = check(v); !error.empty()) return Error{error};
     return v;
 }
 
-std::string verify_blob(const uint8_t* data, size_t size) {
-    std::string error;
-    view_blob(data, size, error);
-    return error;
+Result<void> verify_blob(const uint8_t* data, size_t size) {
+    const Result<BlobView> view = view_blob(data, size);
+    if (!view) return view.error();
+    return {};
 }
 
-std::optional<Blob> load_blob(const std::string& path, std::string& error, LoadMode mode) {
-    std::optional<MappedFile> file =
-        mode == LoadMode::Map ? MappedFile::open(path, error) : MappedFile::read_copy(path, error);
-    if (!file) return std::nullopt;
-    return verify_file(std::move(*file), error);
+Result<Blob> load_blob(const std::string& path, LoadMode mode) {
+    Result<MappedFile> file =
+        mode == LoadMode::Map ? MappedFile::open(path) : MappedFile::read_copy(path);
+    if (!file) return file.error();
+    return verify_file(std::move(*file));
 }
 
-std::optional<Blob> verify_file(MappedFile file, std::string& error) {
-    std::optional<BlobView> view = view_blob(file.data(), file.size(), error);
-    if (!view) return std::nullopt;
+Result<Blob> verify_file(MappedFile file) {
+    const Result<BlobView> view = view_blob(file.data(), file.size());
+    if (!view) return view.error();
     return Blob{std::move(file), view->scene, *view};
 }
 

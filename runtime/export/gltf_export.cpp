@@ -126,12 +126,13 @@ std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::strin
         return std::nullopt;
     }
     // The .bin first: a .gltf never names a .bin that is not there whole.
-    if (!binary && !out->bin.empty() && !write_file_atomically(bin_path, out->bin, error)) {
-        message = error_message(bin_path, error);
-        return std::nullopt;
-    }
-    if (!write_file_atomically(path, out->json_or_glb, error)) {
-        message = error_message(path, error);
+    if (!binary && !out->bin.empty())
+        if (Result<void> written = write_file_atomically(bin_path, out->bin); !written) {
+            message = error_message(bin_path, written.error().what);
+            return std::nullopt;
+        }
+    if (Result<void> written = write_file_atomically(path, out->json_or_glb); !written) {
+        message = error_message(path, written.error().what);
         return std::nullopt;
     }
     return out->stats;

@@ -3,30 +3,23 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+
 namespace orrery {
 
-std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) {
+Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
     // The surfaceless platform needs no X server and no DRM device: it is what CI has.
     // eglGetDisplay(EGL_DEFAULT_DISPLAY) would pick X11 and fail without a DISPLAY.
     EGLDisplay display = EGL_NO_DISPLAY;
     if (epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_MESA_platform_surfaceless"))
         display =
             eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display == EGL_NO_DISPLAY) {
-        error = "no EGL surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)";
-        return nullptr;
-    }
+    if (display == EGL_NO_DISPLAY)
+        return Error{"no EGL surfaceless platform (install libegl-mesa0 and libgl1-mesa-dri)"};
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display, &major, &minor)) {
-        error = "eglInitialize failed";
-        return nullptr;
-    }
+    if (!eglInitialize(display, &major, &minor)) return Error{"eglInitialize failed"};
     std::unique_ptr<HeadlessContext> out(new HeadlessContext());
     out->display_ = display;
-    if (!eglBindAPI(EGL_OPENGL_API)) {
-        error = "EGL cannot bind the desktop OpenGL API";
-        return nullptr;
-    }
+    if (!eglBindAPI(EGL_OPENGL_API)) return Error{"EGL cannot bind the desktop OpenGL API"};
     const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
                                      EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
@@ -44,15 +37,11 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) {
                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                       EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
-    if (context == EGL_NO_CONTEXT) {
-        error = "cannot create an OpenGL 4.5 core context through EGL";
-        return nullptr;
-    }
+    if (context == EGL_NO_CONTEXT)
+        return Error{"cannot create an OpenGL 4.5 core context through EGL"};
     out->context_ = context;
-    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-        error = "cannot make the EGL context current without a surface";
-        return nullptr;
-    }
+    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+        return Error{"cannot make the EGL context current without a surface"};
     return out;
 }
 

@@ -28,24 +28,21 @@ class FrameQueries {
     FrameQueries& operator=(const FrameQueries&) = delete;
 
     void begin() {
-        if (getenv("NOQ")) return;
         if (timer_) glBeginQuery(GL_TIME_ELAPSED, ids_[0]);
-        if (!getenv("NOP")) glBeginQuery(GL_PRIMITIVES_GENERATED, ids_[1]);
+        glBeginQuery(GL_PRIMITIVES_GENERATED, ids_[1]);
     }
     void end() {
-        if (getenv("NOQ")) return;
-        if (!getenv("NOP")) glEndQuery(GL_PRIMITIVES_GENERATED);
+        glEndQuery(GL_PRIMITIVES_GENERATED);
         if (timer_) glEndQuery(GL_TIME_ELAPSED);
     }
     double gpu_ms() const {
-        if (!timer_ || getenv("NOQ")) return 0.0;
+        if (!timer_) return 0.0;
         GLuint64 ns = 0;
         glGetQueryObjectui64v(ids_[0], GL_QUERY_RESULT, &ns);
         return double(ns) / 1e6;
     }
     uint64_t primitives() const {
         GLuint64 n = 0;
-        if (getenv("NOQ") || getenv("NOP")) return 0;
         glGetQueryObjectui64v(ids_[1], GL_QUERY_RESULT, &n);
         return n;
     }
@@ -57,8 +54,7 @@ class FrameQueries {
 
 } // namespace
 
-std::optional<BenchResult> bench_frames(const BlobView& blob, const BenchRequest& request,
-                                        std::string& error) {
+Result<BenchResult> bench_frames(const BlobView& blob, const BenchRequest& request) {
     const fb::Scene& scene = *blob.scene;
     BenchResult r;
     r.width = request.width > 0 ? request.width : static_cast<int>(scene.window()->width());
@@ -70,17 +66,16 @@ std::optional<BenchResult> bench_frames(const BlobView& blob, const BenchRequest
     r.batches = scene.batches()->size();
 
     const Clock::time_point upload_start = Clock::now();
+    std::string error;
     std::unique_ptr<Renderer> renderer = Renderer::create(blob, error);
-    if (!renderer) return std::nullopt;
+    if (!renderer) return Error{error};
     glFinish();
     r.upload_ms = milliseconds_since(upload_start);
 
     OffscreenTarget target(r.width, r.height);
-    if (!target.complete()) {
-        error = "cannot create a " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                " offscreen framebuffer";
-        return std::nullopt;
-    }
+    if (!target.complete())
+        return Error{"cannot create a " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                     " offscreen framebuffer"};
     target.bind();
 
     FrameParams params;

@@ -6,9 +6,9 @@
 
 #include "gl/renderer.h"
 #include "orrery_generated.h"
+#include "result.h"
 
 #include <cstdint>
-#include <optional>
 #include <string>
 
 namespace orrery {
@@ -42,10 +42,8 @@ struct BenchResult {
 };
 
 // Uploads `scene` (verified), draws a warm-up frame and then `request.frames` timed frames
-// into an offscreen framebuffer. Returns nothing with `error` set when the renderer or the
-// framebuffer cannot be made.
-std::optional<BenchResult> bench_frames(const BlobView& blob, const BenchRequest& request,
-                                        std::string& error);
+// into an offscreen framebuffer. Fails when the renderer or the framebuffer cannot be made.
+Result<BenchResult> bench_frames(const BlobView& blob, const BenchRequest& request);
 
 // `result` as one JSON object, and as the text `orrery bench` prints.
 std::string bench_json(const BenchResult& result);

@@ -7,11 +7,11 @@
 
 #include "gl/renderer.h"
 #include "orrery_generated.h"
+#include "result.h"
 #include "stage_clock.h"
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +19,8 @@ namespace orrery {
 
 class HeadlessContext {
   public:
-    static std::unique_ptr<HeadlessContext> create(std::string& error);
+    // A context current on this thread, or why none can be had.
+    static Result<std::unique_ptr<HeadlessContext>> create();
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
@@ -77,11 +78,12 @@ struct RenderResult {
 // Renders one frame of `scene` (already verified) from its own camera into an offscreen
 // framebuffer and reads it back. Needs a current context (a HeadlessContext or a window's).
 // With `stages`, marks "upload", "first frame" and "readback" on it, waiting for GL to finish
-// each so that the time lands on the stage that caused it.
-std::optional<RenderResult> render_image(const BlobView& blob, const RenderRequest& request,
-                                         std::string& error, StageClock* stages = nullptr);
+// each so that the time lands on the stage that caused it. Fails when the renderer or the
+// framebuffer cannot be made.
+Result<RenderResult> render_image(const BlobView& blob, const RenderRequest& request,
+                                  StageClock* stages = nullptr);
 
-// Writes `image` as a PNG; returns false with `error` set on failure.
-bool write_png(const std::string& path, const Image& image, std::string& error);
+// Writes `image` as a PNG, whole or not at all (a temporary file renamed over `path`).
+Result<void> write_png(const std::string& path, const Image& image);
 
 } // namespace orrery

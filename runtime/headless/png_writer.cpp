@@ -8,23 +8,21 @@
 
 namespace orrery {
 
-bool write_png(const std::string& path, const Image& image, std::string& error) {
+Result<void> write_png(const std::string& path, const Image& image) {
     // Encode beside the target and rename, so a failed write leaves no partial image.
     const std::string temp = path + ".tmp";
     if (!stbi_write_png(temp.c_str(), image.width, image.height, 4, image.rgba.data(),
                         image.width * 4)) {
-        error = "cannot write the PNG";
         std::remove(temp.c_str());
-        return false;
+        return Error{"cannot write the PNG"};
     }
     std::error_code ec;
     std::filesystem::rename(temp, path, ec);
     if (ec) {
-        error = "cannot write the PNG: " + ec.message();
         std::remove(temp.c_str());
-        return false;
+        return Error{"cannot write the PNG: " + ec.message()};
     }
-    return true;
+    return {};
 }
 
 } // namespace orrery

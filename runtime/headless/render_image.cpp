@@ -53,14 +53,15 @@ Image read_pixels(int width, int height) {
     return image;
 }
 
-std::optional<RenderResult> render_image(const BlobView& blob, const RenderRequest& request,
-                                         std::string& error, StageClock* stages) {
+Result<RenderResult> render_image(const BlobView& blob, const RenderRequest& request,
+                                  StageClock* stages) {
     const fb::Scene& scene = *blob.scene;
     const int width = request.width > 0 ? request.width : static_cast<int>(scene.window()->width());
     const int height =
         request.height > 0 ? request.height : static_cast<int>(scene.window()->height());
+    std::string error;
     std::unique_ptr<Renderer> renderer = Renderer::create(blob, error);
-    if (!renderer) return std::nullopt;
+    if (!renderer) return Error{error};
     // glFinish only when timing: the readback waits for everything anyway.
     if (stages) {
         glFinish();
@@ -68,11 +69,9 @@ std::optional<RenderResult> render_image(const BlobView& blob, const RenderReque
     }
 
     OffscreenTarget target(width, height);
-    if (!target.complete()) {
-        error = "cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
-                " offscreen framebuffer";
-        return std::nullopt;
-    }
+    if (!target.complete())
+        return Error{"cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
+                     " offscreen framebuffer"};
     target.bind();
 
     const CameraPose pose = scene_camera_pose(*scene.camera());

@@ -20,10 +20,9 @@ BlobWatcher::Event BlobWatcher::poll(double now, std::unique_ptr<Blob>& blob, st
     const std::filesystem::file_time_type t = modified(path_);
     if (t == stamp_) return Event::None;
     stamp_ = t;
-    std::string why;
-    std::optional<Blob> loaded = load_blob(path_, why, LoadMode::Copy);
+    Result<Blob> loaded = load_blob(path_, LoadMode::Copy);
     if (!loaded) {
-        error = path_ + ": error: " + why + " (still showing the previous version)";
+        error = path_ + ": error: " + loaded.error().what + " (still showing the previous version)";
         return Event::Failed;
     }
     blob = std::make_unique<Blob>(std::move(*loaded));

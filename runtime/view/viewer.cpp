@@ -289,13 +289,12 @@ void take_screenshot(ViewerState& s, int width, int height) {
     const Image image = read_pixels(width, height);
     if (clock) clock->mark("readback");
     const std::string path = next_screenshot_path(s);
-    std::string error;
-    const bool written = write_png(path, image, error);
+    const Result<void> written = write_png(path, image);
     if (clock) clock->mark("encode");
     if (written)
         std::cout << "screenshot: " << path << "\n";
     else
-        std::cerr << path << ": error: " << error << "\n";
+        std::cerr << path << ": error: " << written.error().what << "\n";
     if (clock == &own) own.print(stdout);
 }
 
