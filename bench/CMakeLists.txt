@@ -8,7 +8,7 @@ target_compile_definitions(orrery_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CU
 
 # Start-up against its floor (docs/BENCHMARKS.md, loading and frame cost): runs orrery itself.
 add_executable(orrery_start_floor start_floor.cpp)
-target_link_libraries(orrery_start_floor PRIVATE orrery_runtime PkgConfig::EPOXY orrery_warnings)
+target_link_libraries(orrery_start_floor PRIVATE orrery_runtime orrery_cli PkgConfig::EPOXY orrery_warnings)
 target_compile_definitions(orrery_start_floor PRIVATE ORRERY_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                                                       ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(orrery_start_floor orrery)

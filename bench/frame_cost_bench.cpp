@@ -74,8 +74,7 @@ const orrery::Blob* blob_for(const std::string& name, const std::string& xml) {
     std::ofstream(path + ".orb", std::ios::binary)
         .write(reinterpret_cast<const char*>(r.blob.data()),
                static_cast<std::streamsize>(r.blob.size()));
-    std::string error;
-    std::optional<orrery::Blob> blob = orrery::load_blob(path + ".orb", error);
+    orrery::Result<orrery::Blob> blob = orrery::load_blob(path + ".orb");
     if (!blob) return nullptr;
     return (blobs[name] = std::make_unique<orrery::Blob>(std::move(*blob))).get();
 }
@@ -85,8 +84,8 @@ orrery::HeadlessContext* context() {
     static std::unique_ptr<orrery::HeadlessContext> context = [] {
         const char* glthread = std::getenv("ORRERY_BENCH_GLTHREAD");
         if (!glthread || std::string(glthread) != "0") setenv("mesa_glthread", "true", 0);
-        std::string error;
-        return orrery::HeadlessContext::create(error);
+        auto made = orrery::HeadlessContext::create();
+        return made ? std::move(*made) : nullptr;
     }();
     return context.get();
 }
@@ -214,12 +213,11 @@ void BM_OffScreenGridFrame(benchmark::State& state) {
     request.cull = state.range(0) != 0;
     request.frames = 3;
     request.width = request.height = 512;
-    std::string error;
     double gpu = 0, drawn = 0, total = 0;
     for (auto _ : state) {
-        std::optional<orrery::BenchResult> r = orrery::bench_frames(blob->view, request, error);
+        orrery::Result<orrery::BenchResult> r = orrery::bench_frames(blob->view, request);
         if (!r) {
-            state.SkipWithError(error.c_str());
+            state.SkipWithError(r.error().what.c_str());
             return;
         }
         state.SetIterationTime(r->frame_ms / 1000.0);
@@ -253,9 +251,8 @@ void BM_MapAndVerifySphere1024(benchmark::State& state) {
         return;
     }
     const std::string path = std::string(ORRERY_BENCH_TMP_DIR) + "/sphere_1024.orb";
-    std::string error;
     for (auto _ : state)
-        benchmark::DoNotOptimize(orrery::load_blob(path, error));
+        benchmark::DoNotOptimize(orrery::load_blob(path));
     state.SetBytesProcessed(state.iterations() * int64_t(blob->view.indices.bytes()));
 }
 BENCHMARK(BM_MapAndVerifySphere1024)->Unit(benchmark::kMillisecond);
@@ -267,7 +264,7 @@ void BM_VerifySphere1024(benchmark::State& state) {
         return;
     }
     for (auto _ : state)
-        benchmark::DoNotOptimize(orrery::verify_blob(blob->file.data(), blob->file.size()));
+        benchmark::DoNotOptimize(orrery::verify_blob(blob->file.data(), blob->file.size()).ok());
     state.SetBytesProcessed(state.iterations() * int64_t(blob->view.indices.bytes()));
 }
 BENCHMARK(BM_VerifySphere1024)->Unit(benchmark::kMillisecond);

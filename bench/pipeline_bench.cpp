@@ -57,9 +57,8 @@ void BM_LoadAndVerify(benchmark::State& state) {
     std::ofstream(blob, std::ios::binary)
         .write(reinterpret_cast<const char*>(result.blob.data()),
                static_cast<std::streamsize>(result.blob.size()));
-    std::string error;
     for (auto _ : state)
-        benchmark::DoNotOptimize(orrery::load_blob(blob, error));
+        benchmark::DoNotOptimize(orrery::load_blob(blob));
     state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(result.blob.size()));
 }
 BENCHMARK(BM_LoadAndVerify)->Arg(100)->Arg(2000)->Unit(benchmark::kMicrosecond);
@@ -90,22 +89,21 @@ BENCHMARK(BM_CompileSolarSystem)->Unit(benchmark::kMillisecond);
 
 // mmap + full verification of the 5.8 MB demo blob.
 void BM_LoadSolarSystem(benchmark::State& state) {
-    std::string error;
     for (auto _ : state)
-        benchmark::DoNotOptimize(orrery::load_blob(solar_system_blob(), error));
+        benchmark::DoNotOptimize(orrery::load_blob(solar_system_blob()));
 }
 BENCHMARK(BM_LoadSolarSystem)->Unit(benchmark::kMicrosecond);
 
 // Load, verify and upload everything to GL (buffers, 13 textures with their mips, programs).
 void BM_LoadAndUploadSolarSystem(benchmark::State& state) {
-    std::string error;
-    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
+    auto context = orrery::HeadlessContext::create();
     if (!context) {
-        state.SkipWithError(error.c_str());
+        state.SkipWithError(context.error().what.c_str());
         return;
     }
+    std::string error;
     for (auto _ : state) {
-        std::optional<orrery::Blob> blob = orrery::load_blob(solar_system_blob(), error);
+        orrery::Result<orrery::Blob> blob = orrery::load_blob(solar_system_blob());
         std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(blob->view, error);
         glFinish();
     }
@@ -115,12 +113,11 @@ BENCHMARK(BM_LoadAndUploadSolarSystem)->Unit(benchmark::kMillisecond);
 // One frame of the demo at 1280×720 on llvmpipe: 2,033 animated nodes evaluated and uploaded,
 // 13 multi-draw batches, 89k triangles.
 void BM_FrameSolarSystem(benchmark::State& state) {
-    std::string error;
-    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
-    std::optional<orrery::Blob> blob =
-        context ? orrery::load_blob(solar_system_blob(), error) : std::nullopt;
+    std::string error = "no headless context or the blob does not load";
+    auto context = orrery::HeadlessContext::create();
+    orrery::Result<orrery::Blob> blob = orrery::load_blob(solar_system_blob());
     std::unique_ptr<orrery::Renderer> renderer =
-        blob ? orrery::Renderer::create(blob->view, error) : nullptr;
+        context && blob ? orrery::Renderer::create(blob->view, error) : nullptr;
     if (!renderer) {
         state.SkipWithError(error.c_str());
         return;

@@ -10,6 +10,7 @@
 // the draw) and the ratios. Start to first frame is map + verify + context + upload + first
 // frame.
 #include "blob/blob.h"
+#include "cli.h"
 #include "headless/headless.h"
 #include "view/camera.h"
 
@@ -112,11 +113,14 @@ void main() { color = vec4(1.0); })");
 // with the simplest program, into a width x height framebuffer: the floor's second and third
 // terms. Prints both times (each finished).
 int measure_copy_and_draw(const char* path, int width, int height) {
-    std::string error;
-    std::unique_ptr<orrery::HeadlessContext> context = orrery::HeadlessContext::create(error);
-    std::optional<orrery::Blob> blob = context ? orrery::load_blob(path, error) : std::nullopt;
+    auto context = orrery::HeadlessContext::create();
+    if (!context) {
+        std::fprintf(stderr, "%s\n", orrery::error_message(path, context.error().what).c_str());
+        return 1;
+    }
+    orrery::Result<orrery::Blob> blob = orrery::load_blob(path);
     if (!blob) {
-        std::fprintf(stderr, "%s: error: %s\n", path, error.c_str());
+        std::fprintf(stderr, "%s\n", orrery::error_message(path, blob.error().what).c_str());
         return 1;
     }
     const orrery::fb::Scene& s = *blob->scene;
@@ -247,8 +251,7 @@ int main(int argc, char** argv) {
     const double map_verify = median(full["map"]) + median(full["verify"]);
     std::printf("map + verify: %.2f ms (the course engine's 1.88 s parse / %.0f; target 1/50)\n",
                 map_verify, map_verify > 0 ? 1880.0 / map_verify : 0.0);
-    std::string error;
-    if (std::optional<orrery::Blob> b = orrery::load_blob(blob, error)) {
+    if (orrery::Result<orrery::Blob> b = orrery::load_blob(blob)) {
         const double bytes = double(b->view.indices.bytes());
         const double verify = median(full["verify"]);
         std::printf("indices: %.1f MB, verify %.2f ms: checked at %.1f GB/s or faster\n",

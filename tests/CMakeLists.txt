@@ -13,7 +13,7 @@ set(ORRERY_TEST_ENVIRONMENT
 # "<unknown module>" and no suppression can name them.
 set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
     course_scenes_test extensions_render_test fidelity_test quantize_test render_test
-    student_project_test viewer_test picking_test)
+    student_project_test viewer_test picking_test syscalls_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -65,6 +65,7 @@ orrery_test(quantize_test)
 orrery_test(limits_test)
 orrery_test(output_faults_test)
 orrery_test(reload_test)
+orrery_test(syscalls_test)
 orrery_test(texture_compression_test)
 target_link_libraries(texture_compression_test PRIVATE orrery_squish)
 orrery_test(compressed_render_test)
@@ -75,6 +76,7 @@ add_dependencies(gltf_export_test orrery)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)
+add_dependencies(syscalls_test orreryc orrery generator)
 add_dependencies(scene_files_test orreryc)
 add_dependencies(course_scenes_test orreryc orrery generator)
 

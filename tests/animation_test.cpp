@@ -527,10 +527,12 @@ std::optional<Blob> compile_and_load(const std::string& name, const std::string&
         return std::nullopt;
     }
     write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
-    std::string error;
-    std::optional<Blob> blob = load_blob(blob_path, error);
-    if (!blob) ADD_FAILURE() << name << ": " << error;
-    return blob;
+    Result<Blob> blob = load_blob(blob_path);
+    if (!blob) {
+        ADD_FAILURE() << name << ": " << blob.error().what;
+        return std::nullopt;
+    }
+    return std::move(*blob);
 }
 
 // The node whose <group> is on `line`.

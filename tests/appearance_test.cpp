@@ -118,9 +118,9 @@ std::unique_ptr<Compiled> compile_in(const std::string& dir, const std::string& 
     if (c->diagnostics.has_errors() || c->result.blob.empty()) return c;
     const std::string blob_path = dir + "/scene.orb";
     write_text(blob_path, std::string(c->result.blob.begin(), c->result.blob.end()));
-    std::string error;
-    c->blob = load_blob(blob_path, error);
-    EXPECT_TRUE(c->blob) << error;
+    Result<Blob> blob = load_blob(blob_path);
+    EXPECT_TRUE(blob) << blob.error().what;
+    if (blob) c->blob = std::move(*blob);
     return c;
 }
 
@@ -607,8 +607,9 @@ TEST(AppearLights, StoredWithTypePositionDirectionCutoffAndNode) {
 class AppearRender : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        error_ = new std::string;
-        context_ = HeadlessContext::create(*error_).release();
+        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
+        error_ = new std::string(context ? "" : context.error().what);
+        if (context) context_ = context->release();
     }
     static void TearDownTestSuite() {
         delete context_;
@@ -622,8 +623,7 @@ class AppearRender : public ::testing::Test {
         const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
         for (size_t i = 0; i < images_.size(); ++i) {
             const std::string path = tmp_path("appear_" + name + "_" + std::to_string(i) + ".png");
-            std::string error;
-            if (write_png(path, images_[i], error)) std::cout << "  rendered " << path << "\n";
+            if (write_png(path, images_[i])) std::cout << "  rendered " << path << "\n";
         }
     }
 
@@ -639,10 +639,9 @@ class AppearRender : public ::testing::Test {
         request.width = width;
         request.height = height;
         request.shading = shading;
-        std::string error;
-        std::optional<RenderResult> result = render_image(compiled_->view(), request, error);
+        Result<RenderResult> result = render_image(compiled_->view(), request);
         if (!result) {
-            ADD_FAILURE() << name << ": " << error;
+            ADD_FAILURE() << name << ": " << result.error().what;
             return std::nullopt;
         }
         images_.push_back(result->image);
@@ -806,9 +805,8 @@ TEST_F(AppearRender, TextureQuadrantsOnThePlane) {
     request.width = 200;
     request.height = 200;
     request.shading = Shading::Fragment;
-    std::string error;
-    std::optional<RenderResult> result = render_image(compiled_->view(), request, error);
-    ASSERT_TRUE(result) << error;
+    Result<RenderResult> result = render_image(compiled_->view(), request);
+    ASSERT_TRUE(result) << result.error().what;
     images_.push_back(result->image);
     const Image& image = result->image;
     // The plane spans ±2 in X and Z; u runs along +X, v along −Z, so the image lies upright

@@ -83,17 +83,21 @@ class AlignedBytes {
     size_t size_;
 };
 
+// verify_blob's error, or "" for a blob it accepts.
+std::string error_of(const Result<void>& verified) {
+    return verified ? "" : verified.error().what;
+}
+
 std::string verify(const std::vector<uint8_t>& bytes) {
     AlignedBytes aligned(bytes);
-    return verify_blob(aligned.data(), aligned.size());
+    return error_of(verify_blob(aligned.data(), aligned.size()));
 }
 
 // The parts of a compiled blob (its bytes must outlive the view), failing the test if it does
 // not verify.
 BlobView view_of(const std::vector<uint8_t>& bytes) {
-    std::string error;
-    std::optional<BlobView> view = view_blob(bytes.data(), bytes.size(), error);
-    EXPECT_TRUE(view) << error;
+    Result<BlobView> view = view_blob(bytes.data(), bytes.size());
+    EXPECT_TRUE(view) << view.error().what;
     return view ? *view : BlobView{};
 }
 
@@ -146,11 +150,11 @@ std::string verify_isolated(const std::vector<uint8_t>& bytes, const std::string
 }
 
 std::string load_error(const std::string& path) {
-    std::string error;
-    std::optional<Blob> blob = load_blob(path, error);
+    Result<Blob> blob = load_blob(path);
     EXPECT_FALSE(blob) << path << " loaded";
-    EXPECT_FALSE(error.empty()) << path;
-    return error;
+    if (blob) return "";
+    EXPECT_FALSE(blob.error().what.empty()) << path;
+    return blob.error().what;
 }
 
 void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes, size_t length) {
@@ -240,9 +244,9 @@ class CompiledBlob : public ::testing::Test {
         compiled_ = compile_text(fresh_dir(test_name()), kScene);
         ASSERT_FALSE(compiled_.diagnostics.has_errors()) << compiled_.diagnostics.to_string();
         ASSERT_FALSE(compiled_.result.blob.empty());
-        std::string error;
-        blob_ = load_blob(compiled_.blob_path, error);
-        ASSERT_TRUE(blob_) << error;
+        Result<Blob> blob = load_blob(compiled_.blob_path);
+        ASSERT_TRUE(blob) << blob.error().what;
+        blob_ = std::move(*blob);
         scene_ = blob_->scene;
     }
 
@@ -657,7 +661,7 @@ TEST_F(BadBlob, RandomByteFlipsNeverCrash) {
                 progress->offset[f] = rng() % original.size();
                 copy.data()[progress->offset[f]] ^= static_cast<uint8_t>(1 + rng() % 255);
             }
-            rejected += !verify_blob(copy.data(), copy.size()).empty();
+            rejected += !verify_blob(copy.data(), copy.size());
         }
         return std::to_string(rejected);
     });
@@ -919,9 +923,8 @@ std::string built_error(const BlobParts& parts) {
         tmp_path("blob_built_" + test_name() + "_" + std::to_string(serial++) + ".orb");
     write_bytes(file, bytes, bytes.size());
     const Isolated loaded = run_isolated([&] {
-        std::string error;
-        std::optional<Blob> blob = load_blob(file, error);
-        return std::string(blob ? "loaded:" : "refused:") + error;
+        Result<Blob> blob = load_blob(file);
+        return blob ? std::string("loaded:") : "refused:" + blob.error().what;
     });
     EXPECT_FALSE(loaded.crashed) << "load_blob crashed (signal " << loaded.signal << ")";
     if (loaded.crashed) return "crashed";
@@ -1530,7 +1533,7 @@ TEST(BuiltBlob, BlobMustBeAlignedInMemory) {
     std::vector<uint8_t> shifted(bytes.size() + 16);
     AlignedBytes aligned(shifted);
     std::memcpy(aligned.data() + 4, bytes.data(), bytes.size());
-    EXPECT_EQ(verify_blob(aligned.data() + 4, bytes.size()),
+    EXPECT_EQ(error_of(verify_blob(aligned.data() + 4, bytes.size())),
               "the blob is not 16-byte aligned in memory");
 }
 
@@ -1699,9 +1702,9 @@ TEST(BlobVerify, FilesOf8To11BytesAreRefusedWithoutReadingPastTheirEnd) {
     for (size_t n = 8; n < 12; ++n) {
         std::vector<uint8_t> bytes(n, 0);
         bytes[0] = 0xc9;
-        EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
+        EXPECT_FALSE(verify_blob(bytes.data(), bytes.size())) << n << " bytes";
         std::memcpy(bytes.data() + 4, id, 4); // an unprefixed (older) layout's identifier
-        EXPECT_NE(verify_blob(bytes.data(), bytes.size()), "") << n << " bytes";
+        EXPECT_FALSE(verify_blob(bytes.data(), bytes.size())) << n << " bytes";
     }
 }
 

@@ -155,9 +155,8 @@ TEST_F(Cli, GoodCompileWritesBlob) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output, "") << "a clean compile prints nothing";
     ASSERT_TRUE(file_exists(path("scene.orb")));
-    std::string error;
-    std::optional<Blob> blob = load_blob(path("scene.orb"), error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(path("scene.orb"));
+    ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->meshes()->size(), 2u);
     EXPECT_EQ(blob->scene->draws()->size(), 2u);
     EXPECT_TRUE(temp_files().empty()) << temp_files().front();
@@ -182,9 +181,8 @@ TEST_F(Cli, CompressWritesBc1Textures) {
     ASSERT_EQ(run(orreryc("--compress " + sh_quote(s) + " -o " + sh_quote(again))).status, 0);
     EXPECT_EQ(read_text(packed), read_text(again)) << "the same bytes every run";
     EXPECT_LT(fs::file_size(packed) * 4, fs::file_size(plain));
-    std::string error;
-    std::optional<Blob> blob = load_blob(packed, error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(packed);
+    ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->textures()->Get(0)->format(), fb::TextureFormat::BC1);
 
     r = run(
@@ -284,9 +282,8 @@ TEST_F(Cli, GeneratorOutputCompiles) {
                            "</world>");
     const test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
-    std::string error;
-    std::optional<Blob> blob = load_blob(path("scene.orb"), error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(path("scene.orb"));
+    ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->meshes()->Get(0)->index_count(), 3u * 2 * 8 * 2);
 }
 

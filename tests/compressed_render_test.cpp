@@ -34,8 +34,8 @@ std::string write_translucent_png() {
             p[3] = uint8_t(x * 255 / 63);
         }
     const std::string path = tmp_path("compressed_translucent.png");
-    std::string error;
-    EXPECT_TRUE(write_png(path, image, error)) << error;
+    const Result<void> written = write_png(path, image);
+    EXPECT_TRUE(written) << written.error().what;
     return path;
 }
 

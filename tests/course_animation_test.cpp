@@ -45,9 +45,8 @@ class CourseAnimation : public ::testing::Test {
         std::ofstream(path_, std::ios::binary)
             .write(reinterpret_cast<const char*>(result.blob.data()),
                    static_cast<std::streamsize>(result.blob.size()));
-        std::string error;
-        std::optional<Blob> blob = load_blob(path_, error);
-        ASSERT_TRUE(blob) << error;
+        Result<Blob> blob = load_blob(path_);
+        ASSERT_TRUE(blob) << blob.error().what;
         blob_ = std::make_unique<Blob>(std::move(*blob));
         ASSERT_EQ(blob_->scene->draws()->size(), 1u);
         teapot_ = blob_->scene->draws()->Get(0)->node();
@@ -100,15 +99,14 @@ TEST_F(CourseAnimation, MotionRepeatsEveryThirtySeconds) {
 }
 
 TEST_F(CourseAnimation, RenderedTeapotSitsOnTheProjectedPoint) {
-    std::string error;
-    std::unique_ptr<HeadlessContext> context = HeadlessContext::create(error);
-    ASSERT_TRUE(context) << error;
+    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
+    ASSERT_TRUE(context) << context.error().what;
     for (int k = 0; k < 3; ++k) {
         const double time = k * kCurvePeriod / 4;
         RenderRequest request;
         request.time = time;
-        std::optional<RenderResult> frame = render_image(blob_->view, request, error);
-        ASSERT_TRUE(frame) << error;
+        Result<RenderResult> frame = render_image(blob_->view, request);
+        ASSERT_TRUE(frame) << frame.error().what;
         const glm::vec2 centre = to_pixel(expected_position(time, k));
         int near = 0, far = 0;
         for (int y = 0; y < frame->image.height; ++y)

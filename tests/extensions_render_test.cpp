@@ -476,10 +476,12 @@ class ExtRender : public test::HeadlessTest {
             return std::nullopt;
         }
         write_text(dir + "/scene.orb", std::string(compiled.blob.begin(), compiled.blob.end()));
-        std::string error;
-        std::optional<Blob> blob = load_blob(dir + "/scene.orb", error);
-        if (!blob) ADD_FAILURE() << "the blob does not load: " << error;
-        return blob;
+        Result<Blob> blob = load_blob(dir + "/scene.orb");
+        if (!blob) {
+            ADD_FAILURE() << "the blob does not load: " << blob.error().what;
+            return std::nullopt;
+        }
+        return std::move(*blob);
     }
 
     // From the scene's camera.

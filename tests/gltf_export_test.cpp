@@ -147,10 +147,12 @@ std::optional<Blob> compile_blob(const std::string& name, const std::string& xml
         return std::nullopt;
     }
     test::write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
-    std::string error;
-    std::optional<Blob> blob = load_blob(blob_path, error);
-    if (!blob) ADD_FAILURE() << name << ": " << error;
-    return blob;
+    Result<Blob> blob = load_blob(blob_path);
+    if (!blob) {
+        ADD_FAILURE() << name << ": " << blob.error().what;
+        return std::nullopt;
+    }
+    return std::move(*blob);
 }
 
 bool load_glb(const std::vector<uint8_t>& glb, tinygltf::Model& model) {
@@ -744,9 +746,10 @@ TEST(GltfExport, SolarSystemRoundTrip) {
     ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
     const std::string path = tmp_path("gltf_solar.orb");
     test::write_text(path, std::string(compiled.blob.begin(), compiled.blob.end()));
-    std::string error;
-    std::optional<Exported> e = export_blob(load_blob(path, error));
-    ASSERT_TRUE(e) << error;
+    Result<Blob> blob = load_blob(path);
+    ASSERT_TRUE(blob) << blob.error().what;
+    std::optional<Exported> e = export_blob(std::move(*blob));
+    ASSERT_TRUE(e);
     expect_valid(e->model);
     expect_textures_equal(*e);
     const double size = diagonal(*e->blob->scene);
@@ -784,9 +787,10 @@ TEST(GltfExportCourse, Phase3And4ScenesRoundTrip) {
         ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
         const std::string path = tmp_path("gltf_course_" + xml.stem().string() + ".orb");
         test::write_text(path, std::string(compiled.blob.begin(), compiled.blob.end()));
-        std::string error;
-        std::optional<Exported> e = export_blob(load_blob(path, error));
-        ASSERT_TRUE(e) << error;
+        Result<Blob> blob = load_blob(path);
+        ASSERT_TRUE(blob) << blob.error().what;
+        std::optional<Exported> e = export_blob(std::move(*blob));
+        ASSERT_TRUE(e);
         expect_valid(e->model);
         if (e->blob->scene->textures()->size() > 0) expect_textures_equal(*e);
         const double found =
@@ -813,7 +817,7 @@ TEST(GltfExport, FuzzCorpusBlobsExportOrAreRefused) {
             uint8_t* data = copy.get() + (64 - reinterpret_cast<uintptr_t>(copy.get()) % 64) % 64;
             std::memcpy(data, bytes.data(), bytes.size());
             std::string error;
-            const std::optional<BlobView> view = view_blob(data, bytes.size(), error);
+            const Result<BlobView> view = view_blob(data, bytes.size());
             if (!view) continue;
             ++verified;
             std::optional<GltfExport> out =

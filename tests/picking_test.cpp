@@ -300,9 +300,8 @@ TEST_F(PickingTest, DemoScenePickCostsAboutAFrame) {
     CompileResult compiled =
         compile_scene(std::string(ORRERY_SOURCE_DIR) + "/scenes/solar_system.xml", diagnostics);
     ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
-    std::string error;
-    std::optional<BlobView> blob = view_blob(compiled.blob.data(), compiled.blob.size(), error);
-    ASSERT_TRUE(blob) << error;
+    Result<BlobView> blob = view_blob(compiled.blob.data(), compiled.blob.size());
+    ASSERT_TRUE(blob) << blob.error().what;
     std::optional<Frame> f = make_frame(*blob, 1280, 720, 8.0);
     ASSERT_TRUE(f);
     using Clock = std::chrono::steady_clock;

@@ -227,9 +227,8 @@ TEST_F(QuantizeRender, DenseSphereTakesAtMostFifteenBytesATriangle) {
     EXPECT_LE(q.blob.size() / triangles, 15.0) << q.blob.size() << " bytes";
     EXPECT_GE(f.blob.size() / triangles, 27.0) << "float: 32-byte vertices and 32-bit indices";
     // Chunks of at most 65536 vertices, commands one per chunk.
-    std::string error;
-    std::optional<BlobView> view = view_blob(q.blob.data(), q.blob.size(), error);
-    ASSERT_TRUE(view) << error;
+    Result<BlobView> view = view_blob(q.blob.data(), q.blob.size());
+    ASSERT_TRUE(view) << view.error().what;
     const fb::Mesh& m = *view->scene->meshes()->Get(0);
     EXPECT_EQ(m.chunk_count(), view->scene->commands()->size());
     EXPECT_GE(m.chunk_count(), 4u);

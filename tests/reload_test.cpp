@@ -63,15 +63,15 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
     for (size_t i = 0; i < garbage.size(); ++i)
         garbage[i] = uint8_t(i * 2654435761u >> 13);
 
-    std::string context_error;
-    std::unique_ptr<HeadlessContext> context = HeadlessContext::create(context_error);
-    if (!context) std::cout << "no headless GL context (" << context_error << "): no Renderer\n";
+    Result<std::unique_ptr<HeadlessContext>> made = HeadlessContext::create();
+    if (!made) std::cout << "no headless GL context (" << made.error().what << "): no Renderer\n";
+    std::unique_ptr<HeadlessContext> context = made ? std::move(*made) : nullptr;
 
     const std::string path = dir + "/scene.orb";
     write_bytes(path, a, a.size());
     std::string error;
-    std::optional<Blob> first = load_blob(path, error, LoadMode::Copy);
-    ASSERT_TRUE(first) << error;
+    Result<Blob> first = load_blob(path, LoadMode::Copy);
+    ASSERT_TRUE(first) << first.error().what;
     // What the viewer keeps: the blob on screen, its renderer, the last reload error.
     std::unique_ptr<Blob> shown = std::make_unique<Blob>(std::move(*first));
     std::unique_ptr<Renderer> renderer;

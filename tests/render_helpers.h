@@ -58,19 +58,23 @@ inline std::optional<Blob> compile_to_blob(const std::string& stem, const std::s
         return std::nullopt;
     }
     write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
-    std::string error;
-    std::optional<Blob> blob = load_blob(blob_path, error);
-    if (!blob) ADD_FAILURE() << name << ": the compiled blob does not load: " << error;
-    return blob;
+    Result<Blob> blob = load_blob(blob_path);
+    if (!blob) {
+        ADD_FAILURE() << name << ": the compiled blob does not load: " << blob.error().what;
+        return std::nullopt;
+    }
+    return std::move(*blob);
 }
 
 // render_image, reporting a failure when it fails.
 inline std::optional<RenderResult> render_or_fail(const std::string& name, const BlobView& scene,
                                                   const RenderRequest& request) {
-    std::string error;
-    std::optional<RenderResult> result = render_image(scene, request, error);
-    if (!result) ADD_FAILURE() << name << ": render_image failed: " << error;
-    return result;
+    Result<RenderResult> result = render_image(scene, request);
+    if (!result) {
+        ADD_FAILURE() << name << ": render_image failed: " << result.error().what;
+        return std::nullopt;
+    }
+    return std::move(*result);
 }
 
 // Writes each named image to <prefix><test name>_<image name>.png beside the other temp files.
@@ -79,11 +83,10 @@ inline void write_images_of_failed_test(const std::string& prefix,
     const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
     for (const auto& [name, image] : images) {
         const std::string path = tmp_path(prefix + info->name() + "_" + name + ".png");
-        std::string error;
-        if (write_png(path, image, error))
+        if (const Result<void> written = write_png(path, image))
             std::cout << "  rendered image written to " << path << "\n";
         else
-            std::cout << "  cannot write " << path << ": " << error << "\n";
+            std::cout << "  cannot write " << path << ": " << written.error().what << "\n";
     }
 }
 
@@ -94,8 +97,9 @@ class HeadlessTest : public ::testing::Test {
     explicit HeadlessTest(std::string prefix) : prefix_(std::move(prefix)) {}
 
     static void SetUpTestSuite() {
-        context_error_ = new std::string;
-        context_ = HeadlessContext::create(*context_error_).release();
+        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
+        context_error_ = new std::string(context ? "" : context.error().what);
+        if (context) context_ = context->release();
     }
     static void TearDownTestSuite() {
         delete context_;

@@ -572,10 +572,9 @@ TEST_F(RenderTest, BlobInMemoryAndFromFileRenderAlike) {
     std::vector<glm::vec4> storage((compiled.blob.size() + 15) / 16);
     std::memcpy(storage.data(), compiled.blob.data(), compiled.blob.size());
     const uint8_t* bytes = reinterpret_cast<const uint8_t*>(storage.data());
-    ASSERT_EQ(verify_blob(bytes, compiled.blob.size()), "");
-    std::string error;
-    std::optional<BlobView> scene = view_blob(bytes, compiled.blob.size(), error);
-    ASSERT_TRUE(scene) << error;
+    ASSERT_TRUE(verify_blob(bytes, compiled.blob.size()));
+    Result<BlobView> scene = view_blob(bytes, compiled.blob.size());
+    ASSERT_TRUE(scene) << scene.error().what;
     std::optional<RenderResult> from_memory = render("memory", *scene, 0, 0, true);
     std::optional<RenderResult> from_file = render("file", blob->view, 0, 0, true);
     ASSERT_TRUE(from_memory && from_file);
@@ -710,9 +709,8 @@ class CullTest : public test::HeadlessTest {
         request.frames = 2;
         request.cull = cull;
         request.start_time = time;
-        std::string error;
-        std::optional<BenchResult> r = bench_frames(scene, request, error);
-        EXPECT_TRUE(r) << error;
+        Result<BenchResult> r = bench_frames(scene, request);
+        EXPECT_TRUE(r) << r.error().what;
         return r ? r->triangles_drawn : 0;
     }
     uint64_t triangles_in(const fb::Scene& scene) {

@@ -117,9 +117,8 @@ TEST_F(StudentProject, DrawsAsTheirEngineDid) {
 
     const std::string blob_path = (root / "solar.orb").string();
     test::write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
-    std::string error;
-    std::optional<Blob> blob = load_blob(blob_path, error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(blob_path);
+    ASSERT_TRUE(blob) << blob.error().what;
     RenderRequest request;
     request.width = 200;
     request.height = 200;

@@ -670,10 +670,8 @@ class Watcher : public ::testing::Test {
         ASSERT_FALSE(second_.empty());
         stamp_ = fs::file_time_type::clock::now() - std::chrono::hours(1);
         replace_file(blob_path_, first_, stamp_);
-        std::string error;
-        std::optional<Blob> loaded =
-            load_blob(blob_path_, error, LoadMode::Copy); // as the viewer does when watching
-        ASSERT_TRUE(loaded) << error;
+        Result<Blob> loaded = load_blob(blob_path_, LoadMode::Copy); // as the viewer does
+        ASSERT_TRUE(loaded) << loaded.error().what;
         blob_ = std::make_unique<Blob>(std::move(*loaded));
     }
     // Replaces the blob's file with `bytes`, a second later than the last version.
@@ -759,10 +757,12 @@ TEST_F(Watcher, InPlaceOverwriteKeepsTheOldBlobReadable) {
             fs::last_write_time(blob_path_, stamp_ + std::chrono::seconds(1));
             const bool failed = watcher.poll(1.0, blob_, error) == BlobWatcher::Event::Failed;
             // Read all of the old blob, as the renderer does frame after frame.
-            const std::string problem = verify_blob(blob_->file.data(), blob_->file.size());
-            const bool intact = problem.empty() && blob_->scene->window()->width() == 320;
+            const Result<void> verified = verify_blob(blob_->file.data(), blob_->file.size());
+            const bool intact = verified && blob_->scene->window()->width() == 320;
             std::fprintf(stderr, "failed %d, old blob: %s\n", failed,
-                         intact ? "intact" : problem.c_str());
+                         intact     ? "intact"
+                         : verified ? "another blob"
+                                    : verified.error().what.c_str());
             std::exit(failed && intact ? 0 : 3);
         },
         ::testing::ExitedWithCode(0), "failed 1, old blob: intact");
@@ -1055,9 +1055,9 @@ class Info : public ::testing::Test {
             run(sh_quote(bin_path("orreryc")) + " " + sh_quote(dir_ + "/scene.xml") + " -o " +
                 sh_quote(blob_path_));
         ASSERT_EQ(r.status, 0) << r.output;
-        std::string error;
-        blob_ = load_blob(blob_path_, error);
-        ASSERT_TRUE(blob_) << error;
+        Result<Blob> blob = load_blob(blob_path_);
+        ASSERT_TRUE(blob) << blob.error().what;
+        blob_ = std::move(*blob);
     }
     std::string dir_, blob_path_;
     std::optional<Blob> blob_;
@@ -1358,14 +1358,12 @@ TEST_F(Orreryc, VerbosePrintsStagesAndCounts) {
 
 // The blob's window width, or 0 when there is no valid blob.
 uint32_t blob_width(const std::string& path) {
-    std::string error;
-    std::optional<Blob> blob = load_blob(path, error);
+    Result<Blob> blob = load_blob(path);
     return blob ? blob->scene->window()->width() : 0;
 }
 
 uint32_t blob_vertices(const std::string& path) {
-    std::string error;
-    std::optional<Blob> blob = load_blob(path, error);
+    Result<Blob> blob = load_blob(path);
     return blob ? blob->scene->vertices()->size() : 0;
 }
 
@@ -1964,16 +1962,14 @@ TEST_F(Stages, LargeBlobReadsBackByteForByte) {
                  "</world>");
     const std::string bytes = read_text(blob);
     ASSERT_GT(bytes.size(), size_t(2) << 20);
-    std::string error;
     for (const bool copy : {false, true}) {
-        std::optional<MappedFile> file =
-            copy ? MappedFile::read_copy(blob, error) : MappedFile::open(blob, error);
-        ASSERT_TRUE(file) << error;
+        Result<MappedFile> file = copy ? MappedFile::read_copy(blob) : MappedFile::open(blob);
+        ASSERT_TRUE(file) << file.error().what;
         ASSERT_EQ(file->size(), bytes.size());
         EXPECT_EQ(reinterpret_cast<uintptr_t>(file->data()) % 4096, 0u);
         EXPECT_EQ(std::memcmp(file->data(), bytes.data(), bytes.size()), 0) << copy;
-        std::optional<Blob> loaded = verify_file(std::move(*file), error);
-        EXPECT_TRUE(loaded) << error;
+        Result<Blob> loaded = verify_file(std::move(*file));
+        EXPECT_TRUE(loaded) << loaded.error().what;
     }
 }
 
@@ -2014,9 +2010,8 @@ struct BlobCounts {
 
 BlobCounts counts_of(const std::string& path) {
     BlobCounts c;
-    std::string error;
-    std::optional<Blob> blob = load_blob(path, error);
-    EXPECT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(path);
+    EXPECT_TRUE(blob) << blob.error().what;
     if (!blob) return c;
     for (const fb::DrawCommand* command : *blob->scene->commands())
         c.triangles += command->count() / 3;

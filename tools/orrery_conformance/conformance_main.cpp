@@ -100,14 +100,15 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
 
     std::string error;
     const std::string blob_path = (out_dir / (name + ".orb")).string();
-    if (!orrery::write_file_atomically(blob_path, compiled.blob, error)) {
-        r.error = blob_path + ": " + error;
+    if (orrery::Result<void> written = orrery::write_file_atomically(blob_path, compiled.blob);
+        !written) {
+        r.error = blob_path + ": " + written.error().what;
         std::cerr << r.error << "\n";
         return r;
     }
-    std::optional<orrery::Blob> blob = orrery::load_blob(blob_path, error);
+    orrery::Result<orrery::Blob> blob = orrery::load_blob(blob_path);
     if (!blob) {
-        r.error = blob_path + ": " + error;
+        r.error = blob_path + ": " + blob.error().what;
         std::cerr << r.error << "\n";
         return r;
     }
@@ -120,9 +121,9 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     request.axes = true;
     // The course's engines draw the Catmull-Rom curves their models follow (test_3_1 shows it).
     request.paths = true;
-    std::optional<orrery::RenderResult> frame = orrery::render_image(blob->view, request, error);
+    orrery::Result<orrery::RenderResult> frame = orrery::render_image(blob->view, request);
     if (!frame) {
-        r.error = xml + ": render failed: " + error;
+        r.error = xml + ": render failed: " + frame.error().what;
         std::cerr << r.error << "\n";
         return r;
     }
@@ -142,8 +143,8 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     }
     side = side_by_side(reference, frame->image);
     r.image = name + ".png";
-    if (!write_png((out_dir / r.image).string(), side, error)) {
-        std::cerr << (out_dir / r.image).string() << ": warning: " << error << "\n";
+    if (orrery::Result<void> written = write_png((out_dir / r.image).string(), side); !written) {
+        std::cerr << (out_dir / r.image).string() << ": warning: " << written.error().what << "\n";
         r.image.clear();
     }
     return r;
@@ -188,10 +189,11 @@ int main(int argc, char** argv) {
     }
 
     std::string context_error;
-    std::unique_ptr<orrery::HeadlessContext> context =
-        orrery::HeadlessContext::create(context_error);
-    if (!context) {
-        context_error = "no headless GL context: " + context_error;
+    std::unique_ptr<orrery::HeadlessContext> context;
+    if (auto made = orrery::HeadlessContext::create())
+        context = std::move(*made);
+    else {
+        context_error = "no headless GL context: " + made.error().what;
         std::cerr << "orrery_conformance: error: " << context_error << "\n";
     }
 
@@ -208,16 +210,21 @@ int main(int argc, char** argv) {
     std::string error;
     const fs::path out_dir(output);
     std::string summary_png = "summary.png";
-    if (thumbnails.empty() ||
-        !write_png((out_dir / summary_png).string(), contact_sheet(thumbnails, 2), error)) {
-        if (!thumbnails.empty())
-            std::cerr << (out_dir / summary_png).string() << ": warning: " << error << "\n";
-        summary_png.clear();
-    }
+    if (thumbnails.empty()) summary_png.clear();
+    if (!thumbnails.empty())
+        if (orrery::Result<void> written =
+                write_png((out_dir / summary_png).string(), contact_sheet(thumbnails, 2));
+            !written) {
+            std::cerr << (out_dir / summary_png).string() << ": warning: " << written.error().what
+                      << "\n";
+            summary_png.clear();
+        }
     bool ok = true;
     auto write_text = [&](const std::string& name, const std::string& text) {
-        return orrery::write_file_atomically((out_dir / name).string(), {text.begin(), text.end()},
-                                             error);
+        orrery::Result<void> written = orrery::write_file_atomically(
+            (out_dir / name).string(), reinterpret_cast<const uint8_t*>(text.data()), text.size());
+        if (!written) error = written.error().what;
+        return written.ok();
     };
     if (!write_text("summary.json", summary_json(results)) ||
         !write_text("index.html", index_html(results, summary_png))) {
