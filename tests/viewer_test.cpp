@@ -1936,26 +1936,8 @@ TEST_F(Stages, RenderVerboseListsEveryStageInOrder) {
     EXPECT_TRUE(stage_lines(quiet.output).empty()) << quiet.output;
 }
 
-// The malloc set-up (huge pages through a re-execution, no trimming) changes no pixel: a
-// render with the re-execution switched off is byte-identical.
-TEST_F(Stages, MallocSetUpChangesNoPixel) {
-    const std::string blob = compile("animated", kAnimatedScene);
-    const std::string tuned = dir_ + "/tuned.png", plain = dir_ + "/plain.png";
-    ASSERT_EQ(run(sh_quote(bin_path("orrery")) + " render " + sh_quote(blob) + " -o " +
-                  sh_quote(tuned) + " --time 1.25")
-                  .status,
-              0);
-    ASSERT_EQ(run("GLIBC_TUNABLES=glibc.malloc.hugetlb=0 " + sh_quote(bin_path("orrery")) +
-                  " render " + sh_quote(blob) + " -o " + sh_quote(plain) + " --time 1.25")
-                  .status,
-              0);
-    const std::optional<Picture> a = decode(tuned), b = decode(plain);
-    ASSERT_TRUE(a && b);
-    EXPECT_EQ(a->rgba, b->rgba);
-}
-
-// A blob of 2 MiB or more is read into huge pages where the machine has them (mapped where
-// not): either way the bytes are the file's, and it loads and draws.
+// A large blob, mapped or read into memory: either way the bytes are the file's, page aligned,
+// and it verifies.
 TEST_F(Stages, LargeBlobReadsBackByteForByte) {
     const std::string blob = compile(
         "large", "<world><group><models><model file=\"sphere_1_300_300.3d\" /></models></group>"
