@@ -1,4 +1,4 @@
-// Start-up against its floor, measured in one run (issue 9, goal 3; docs/BENCHMARKS.md).
+// Start-up against its floor, measured in one run (docs/BENCHMARKS.md, loading).
 //
 //   orrery_start_floor BLOB EMPTY_BLOB [--runs N] [--size WxH] [--view]
 //
@@ -172,6 +172,89 @@ int measure_copy_and_draw(const char* path, int width, int height) {
     return 0;
 }
 
+struct Args {
+    std::string blob, empty;
+    int runs = 7;
+    std::string size = "512x512";
+    bool view = false;
+};
+
+// Every run's stages and times: "full" for the blob, "bare" for the empty one.
+struct Samples {
+    std::map<std::string, std::vector<double>> full, bare;
+    std::vector<double> full_start, bare_start, copies, draws, full_wall, bare_wall;
+    double warm_frame = 0.0;
+};
+
+Samples measure(const Args& a, const std::string& self) {
+    const std::string orrery = ORRERY_BIN_DIR "/orrery";
+    const std::string png = std::string(ORRERY_BENCH_TMP_DIR) + "/start_floor.png";
+    auto start_command = [&](const std::string& path) {
+        return a.view ? orrery + " view -v '" + path + "' --screenshot-after 1 --screenshot '" +
+                            png + "' 2>/dev/null"
+                      : orrery + " render -v '" + path + "' -o '" + png + "' --size " + a.size +
+                            " 2>/dev/null";
+    };
+    Samples s;
+    int width = 512, height = 512;
+    std::sscanf(a.size.c_str(), "%dx%d", &width, &height);
+    for (int r = 0; r < a.runs; ++r) {
+        for (int which = 0; which < 2; ++which) {
+            const Clock::time_point t0 = Clock::now();
+            const std::map<std::string, double> stages =
+                parse_stages(run_command(start_command(which ? a.empty : a.blob)));
+            const double wall =
+                std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            for (const auto& [name, ms] : stages)
+                (which ? s.bare : s.full)[name].push_back(ms);
+            (which ? s.bare_start : s.full_start).push_back(start_to_first_frame(stages));
+            (which ? s.bare_wall : s.full_wall).push_back(wall);
+        }
+        const std::map<std::string, double> floor = parse_stages(
+            run_command(self + " --copy-and-draw '" + a.blob + "' " + std::to_string(width) + " " +
+                        std::to_string(height) + " 2>/dev/null | sed 's/^/  /'"));
+        if (floor.count("copy") && floor.count("draw")) {
+            s.copies.push_back(floor.at("copy"));
+            s.draws.push_back(floor.at("draw"));
+        }
+    }
+    const std::string bench =
+        run_command(orrery + " bench '" + a.blob + "' --frames 5 --size " + a.size + " --json");
+    s.warm_frame = json_number(bench, "frame_ms");
+    return s;
+}
+
+void print_report(const Args& a, Samples& s) {
+    std::printf("%s, %d runs each, medians (ms):\n", a.view ? "orrery view -v" : "orrery render -v",
+                a.runs);
+    std::printf("  %-14s %10s %10s\n", "stage", "blob", "empty");
+    for (const auto& [name, values] : s.full)
+        std::printf("  %-14s %10.2f %10.2f\n", name.c_str(), median(values), median(s.bare[name]));
+    const double full_ms = median(s.full_start), bare_ms = median(s.bare_start);
+    const double copy_ms = median(s.copies), draw_ms = median(s.draws);
+    const double floor_ms = bare_ms + copy_ms + draw_ms;
+    std::printf("  %-14s %10.2f %10.2f\n", "start to first frame", full_ms, bare_ms);
+    std::printf("  %-14s %10.2f %10.2f\n", "process wall", median(s.full_wall),
+                median(s.bare_wall));
+    std::printf("driver's copy of the arrays (fresh process): %.2f ms\n", copy_ms);
+    std::printf("llvmpipe drawing the same triangles (there, first draw): %.2f ms\n", draw_ms);
+    std::printf("a warm frame of the scene (orrery bench): %.2f ms\n", s.warm_frame);
+    std::printf("floor = empty start %.2f + copy %.2f + draw %.2f = %.2f ms\n", bare_ms, copy_ms,
+                draw_ms, floor_ms);
+    std::printf("start to first frame / floor: %.2f\n", floor_ms > 0 ? full_ms / floor_ms : 0.0);
+    const double map_verify = median(s.full["map"]) + median(s.full["verify"]);
+    std::printf("map + verify: %.2f ms (the course engine's 1.88 s parse / %.0f; target 1/50)\n",
+                map_verify, map_verify > 0 ? 1880.0 / map_verify : 0.0);
+    if (orrery::Result<orrery::Blob> b = orrery::load_blob(a.blob)) {
+        const double bytes = double(b->view.indices.bytes());
+        const double verify = median(s.full["verify"]);
+        std::printf("indices: %.1f MB, verify %.2f ms: checked at %.1f GB/s or faster\n",
+                    bytes / 1e6, verify, verify > 0 ? bytes / verify / 1e6 : 0.0);
+    }
+    std::printf("start to first frame: %.2f ms (target 240 ms, 10x faster than the engine)\n",
+                full_ms);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -182,82 +265,18 @@ int main(int argc, char** argv) {
                      argv[0]);
         return 2;
     }
-    const std::string blob = argv[1], empty = argv[2];
-    int runs = 7;
-    std::string size = "512x512";
-    bool view = false;
+    Args a;
+    a.blob = argv[1];
+    a.empty = argv[2];
     for (int i = 3; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
-            runs = std::atoi(argv[++i]);
+            a.runs = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
-            size = argv[++i];
+            a.size = argv[++i];
         else if (!std::strcmp(argv[i], "--view"))
-            view = true;
+            a.view = true;
     }
-    const std::string orrery = ORRERY_BIN_DIR "/orrery";
-    const std::string self = argv[0];
-    const std::string png = std::string(ORRERY_BENCH_TMP_DIR) + "/start_floor.png";
-    auto start_command = [&](const std::string& path) {
-        return view ? orrery + " view -v '" + path + "' --screenshot-after 1 --screenshot '" + png +
-                          "' 2>/dev/null"
-                    : orrery + " render -v '" + path + "' -o '" + png + "' --size " + size +
-                          " 2>/dev/null";
-    };
-
-    std::map<std::string, std::vector<double>> full, bare;
-    std::vector<double> full_start, bare_start, copies, draws, full_wall, bare_wall;
-    int width = 512, height = 512;
-    std::sscanf(size.c_str(), "%dx%d", &width, &height);
-    for (int r = 0; r < runs; ++r) {
-        for (int which = 0; which < 2; ++which) {
-            const Clock::time_point t0 = Clock::now();
-            const std::map<std::string, double> stages =
-                parse_stages(run_command(start_command(which ? empty : blob)));
-            const double wall =
-                std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            for (const auto& [name, ms] : stages)
-                (which ? bare : full)[name].push_back(ms);
-            (which ? bare_start : full_start).push_back(start_to_first_frame(stages));
-            (which ? bare_wall : full_wall).push_back(wall);
-        }
-        const std::map<std::string, double> floor = parse_stages(
-            run_command(self + " --copy-and-draw '" + blob + "' " + std::to_string(width) + " " +
-                        std::to_string(height) + " 2>/dev/null | sed 's/^/  /'"));
-        if (floor.count("copy") && floor.count("draw")) {
-            copies.push_back(floor.at("copy"));
-            draws.push_back(floor.at("draw"));
-        }
-    }
-    const std::string bench =
-        run_command(orrery + " bench '" + blob + "' --frames 5 --size " + size + " --json");
-    const double warm_frame = json_number(bench, "frame_ms");
-
-    std::printf("%s, %d runs each, medians (ms):\n", view ? "orrery view -v" : "orrery render -v",
-                runs);
-    std::printf("  %-14s %10s %10s\n", "stage", "blob", "empty");
-    for (const auto& [name, values] : full)
-        std::printf("  %-14s %10.2f %10.2f\n", name.c_str(), median(values), median(bare[name]));
-    const double full_ms = median(full_start), bare_ms = median(bare_start);
-    const double copy_ms = median(copies), draw_ms = median(draws);
-    const double floor_ms = bare_ms + copy_ms + draw_ms;
-    std::printf("  %-14s %10.2f %10.2f\n", "start to first frame", full_ms, bare_ms);
-    std::printf("  %-14s %10.2f %10.2f\n", "process wall", median(full_wall), median(bare_wall));
-    std::printf("driver's copy of the arrays (fresh process): %.2f ms\n", copy_ms);
-    std::printf("llvmpipe drawing the same triangles (there, first draw): %.2f ms\n", draw_ms);
-    std::printf("a warm frame of the scene (orrery bench): %.2f ms\n", warm_frame);
-    std::printf("floor = empty start %.2f + copy %.2f + draw %.2f = %.2f ms\n", bare_ms, copy_ms,
-                draw_ms, floor_ms);
-    std::printf("start to first frame / floor: %.2f\n", floor_ms > 0 ? full_ms / floor_ms : 0.0);
-    const double map_verify = median(full["map"]) + median(full["verify"]);
-    std::printf("map + verify: %.2f ms (the course engine's 1.88 s parse / %.0f; target 1/50)\n",
-                map_verify, map_verify > 0 ? 1880.0 / map_verify : 0.0);
-    if (orrery::Result<orrery::Blob> b = orrery::load_blob(blob)) {
-        const double bytes = double(b->view.indices.bytes());
-        const double verify = median(full["verify"]);
-        std::printf("indices: %.1f MB, verify %.2f ms: checked at %.1f GB/s or faster\n",
-                    bytes / 1e6, verify, verify > 0 ? bytes / verify / 1e6 : 0.0);
-    }
-    std::printf("start to first frame: %.2f ms (target 240 ms, 10x faster than the engine)\n",
-                full_ms);
+    Samples s = measure(a, argv[0]);
+    print_report(a, s);
     return 0;
 }
