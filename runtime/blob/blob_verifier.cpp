@@ -39,26 +39,26 @@ bool finite(const fb::Bounds& b) {
     return finite(b.min()) && finite(b.max());
 }
 
-std::string verify_header(const BlobView& v) {
+Result<void> verify_header(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     if (!s.window() || !s.camera() || !s.vertices() || !s.indices() || !s.quantized_vertices() ||
         !s.indices16() || !s.texels() || !s.meshes() || !s.mesh_chunks() || !s.nodes() ||
         !s.materials() || !s.draws() || !s.commands() || !s.batches() || !s.anim_ops() ||
         !s.matrices() || !s.curve_points() || !s.lights() || !s.textures() || !s.texture_levels())
-        return "a required table is missing";
+        return Error{"a required table is missing"};
     const fb::Window& w = *s.window();
     if (w.width() < 1 || w.height() < 1 || w.width() > kMaxWindowSize ||
         w.height() > kMaxWindowSize)
-        return "the window size is out of range";
+        return Error{"the window size is out of range"};
     const fb::Camera& c = *s.camera();
     if (!finite(c.position()) || !finite(c.look_at()) || !finite(c.up()) ||
         !(c.fov_y_degrees() > 0 && c.fov_y_degrees() < 180) || !(c.near() > 0) ||
         !(c.far() > c.near()))
-        return "the camera is invalid";
+        return Error{"the camera is invalid"};
     // FlatBuffers does not align an empty vector (ForceVectorAlignment ignores it).
     if (s.commands()->size() &&
         reinterpret_cast<uintptr_t>(s.commands()->Data()) % kCommandAlignment)
-        return "the command list is not 16-byte aligned";
+        return Error{"the command list is not 16-byte aligned"};
     return {};
 }
 
@@ -100,33 +100,34 @@ struct FormatArrays {
 
 // Each chunk draws whole triangles inside its mesh's ranges, one after another, with indices
 // below its own vertex count; together they are the mesh.
-std::string verify_chunks(const fb::Scene& s, const fb::Mesh& m, const FormatArrays& a,
-                          uint32_t i) {
+Result<void> verify_chunks(const fb::Scene& s, const fb::Mesh& m, const FormatArrays& a,
+                           uint32_t i) {
     const auto& chunks = *s.mesh_chunks();
     if (m.chunk_count() < 1 || uint64_t(m.first_chunk()) + m.chunk_count() > chunks.size())
-        return item("mesh", i) + " has a chunk range outside the chunk table";
+        return Error{item("mesh", i) + " has a chunk range outside the chunk table"};
     uint64_t next_index = m.first_index();
     for (uint32_t k = 0; k < m.chunk_count(); ++k) {
         const fb::MeshChunk& c = *chunks.Get(m.first_chunk() + k);
         if (c.first_index() != next_index || c.index_count() % 3)
-            return item("mesh", i) + " has chunks that do not follow one another";
+            return Error{item("mesh", i) + " has chunks that do not follow one another"};
         next_index += c.index_count();
         if (next_index > uint64_t(m.first_index()) + m.index_count())
-            return item("mesh", i) + " has chunks that run past its indices";
+            return Error{item("mesh", i) + " has chunks that run past its indices"};
         if (c.base_vertex() < m.base_vertex() || uint64_t(c.base_vertex()) + c.vertex_count() >
                                                      uint64_t(m.base_vertex()) + m.vertex_count())
-            return item("mesh", i) + " has a chunk whose vertices are outside the mesh's";
+            return Error{item("mesh", i) + " has a chunk whose vertices are outside the mesh's"};
         if (m.format() == fb::VertexFormat::Quantized16 && c.vertex_count() > kMaxChunkVertices)
-            return item("mesh", i) + " has a chunk of more vertices than 16-bit indices reach";
+            return Error{item("mesh", i) +
+                         " has a chunk of more vertices than 16-bit indices reach"};
         if (c.index_count() > 0 && a.largest(c.first_index(), c.index_count()) >= c.vertex_count())
-            return item("mesh", i) + " has an index past its chunk's vertices";
+            return Error{item("mesh", i) + " has an index past its chunk's vertices"};
     }
     if (next_index != uint64_t(m.first_index()) + m.index_count())
-        return item("mesh", i) + " has chunks that do not cover its indices";
+        return Error{item("mesh", i) + " has chunks that do not cover its indices"};
     return {};
 }
 
-std::string verify_meshes(const BlobView& v) {
+Result<void> verify_meshes(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& meshes = *s.meshes();
     const FormatArrays float32{v.indices.size, v.vertices.size, v.indices.data, nullptr};
@@ -135,16 +136,15 @@ std::string verify_meshes(const BlobView& v) {
     for (uint32_t i = 0; i < meshes.size(); ++i) {
         const fb::Mesh& m = *meshes.Get(i);
         if (m.format() != fb::VertexFormat::Float32 && m.format() != fb::VertexFormat::Quantized16)
-            return item("mesh", i) + " has a vertex format this runtime does not know";
+            return Error{item("mesh", i) + " has a vertex format this runtime does not know"};
         const FormatArrays& a = m.format() == fb::VertexFormat::Float32 ? float32 : quantized16;
         if (uint64_t(m.first_index()) + m.index_count() > a.indices || m.index_count() % 3)
-            return item("mesh", i) + " has an index range outside the index buffer";
+            return Error{item("mesh", i) + " has an index range outside the index buffer"};
         if (uint64_t(m.base_vertex()) + m.vertex_count() > a.vertices)
-            return item("mesh", i) + " has a vertex range outside the vertex buffer";
+            return Error{item("mesh", i) + " has a vertex range outside the vertex buffer"};
         // The bounds place a quantised mesh's vertices and bound every mesh for culling.
-        if (!finite(m.bounds())) return item("mesh", i) + " has bounds that are not finite";
-        std::string error = verify_chunks(s, m, a, i);
-        if (!error.empty()) return error;
+        if (!finite(m.bounds())) return Error{item("mesh", i) + " has bounds that are not finite"};
+        if (Result<void> chunks = verify_chunks(s, m, a, i); !chunks) return chunks;
     }
     return {};
 }
@@ -153,26 +153,29 @@ bool finite(float v) {
     return std::isfinite(v);
 }
 
-std::string verify_anim_op(const fb::Scene& s, const fb::AnimOp& op) {
+Result<void> verify_anim_op(const fb::Scene& s, const fb::AnimOp& op) {
     switch (op.kind()) {
     case fb::AnimOpKind::Matrix:
-        if (op.index() >= s.matrices()->size()) return "refers to a matrix that does not exist";
-        if (!finite(*s.matrices()->Get(op.index()))) return "has a non-finite matrix";
+        if (op.index() >= s.matrices()->size())
+            return Error{"refers to a matrix that does not exist"};
+        if (!finite(*s.matrices()->Get(op.index()))) return Error{"has a non-finite matrix"};
         return {};
     case fb::AnimOpKind::Spin:
         if (!(op.period() > 0) || !finite(op.period()) || !finite(op.axis()) ||
             (op.axis().x() == 0 && op.axis().y() == 0 && op.axis().z() == 0))
-            return "is a rotation with no axis or no positive period";
+            return Error{"is a rotation with no axis or no positive period"};
         return {};
     case fb::AnimOpKind::Curve:
         if (!(op.period() > 0) || !finite(op.period()) || op.count() < 4 ||
             uint64_t(op.index()) + op.count() > s.curve_points()->size())
-            return "is a curve with fewer than 4 points, points outside the table, or no period";
+            return Error{
+                "is a curve with fewer than 4 points, points outside the table, or no period"};
         for (uint32_t k = 0; k < op.count(); ++k)
-            if (!finite(*s.curve_points()->Get(op.index() + k))) return "has a non-finite point";
+            if (!finite(*s.curve_points()->Get(op.index() + k)))
+                return Error{"has a non-finite point"};
         return {};
     }
-    return "has an unknown kind";
+    return Error{"has an unknown kind"};
 }
 
 // Whether `c` draws exactly one of mesh `m`'s chunks (the chunks are in index order).
@@ -192,24 +195,24 @@ bool draws_a_chunk(const fb::Scene& s, const fb::Mesh& m, const fb::DrawCommand&
            c.base_vertex() >= 0 && static_cast<uint32_t>(c.base_vertex()) == chunk.base_vertex();
 }
 
-std::string verify_nodes_and_draws(const BlobView& v) {
+Result<void> verify_nodes_and_draws(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& nodes = *s.nodes();
     bool animated_seen = false;
     for (uint32_t i = 0; i < nodes.size(); ++i) {
         const fb::Node& n = *nodes.Get(i);
         if (n.parent() < -1 || n.parent() >= static_cast<int64_t>(i))
-            return item("node", i) + " has a parent that does not come before it";
-        if (!finite(n.world())) return item("node", i) + " has a non-finite matrix";
+            return Error{item("node", i) + " has a parent that does not come before it"};
+        if (!finite(n.world())) return Error{item("node", i) + " has a non-finite matrix"};
         const bool animated = n.op_count() > 0;
         if (!animated && animated_seen)
-            return item("node", i) + " is static but comes after an animated node";
+            return Error{item("node", i) + " is static but comes after an animated node"};
         animated_seen = animated_seen || animated;
         if (uint64_t(n.first_op()) + n.op_count() > s.anim_ops()->size())
-            return item("node", i) + " has animation ops outside the op table";
+            return Error{item("node", i) + " has animation ops outside the op table"};
         for (uint32_t k = 0; k < n.op_count(); ++k) {
-            std::string error = verify_anim_op(s, *s.anim_ops()->Get(n.first_op() + k));
-            if (!error.empty()) return item("node", i) + ": an animation op " + error;
+            const Result<void> op = verify_anim_op(s, *s.anim_ops()->Get(n.first_op() + k));
+            if (!op) return Error{item("node", i) + ": an animation op " + op.error().what};
         }
     }
     const auto& textures = *s.textures();
@@ -217,53 +220,56 @@ std::string verify_nodes_and_draws(const BlobView& v) {
     for (uint32_t i = 0; i < materials.size(); ++i) {
         const fb::Material& m = *materials.Get(i);
         if (m.texture() < -1 || m.texture() >= static_cast<int64_t>(textures.size()))
-            return item("material", i) + " refers to a texture that does not exist";
+            return Error{item("material", i) + " refers to a texture that does not exist"};
         // Lit colours may pass 1 (only the lighting sum is clamped) but must be numbers.
         if (!finite(m.diffuse()) || !finite(m.ambient()) || !finite(m.specular()) ||
             !finite(m.emissive()) || !finite(m.color()) || !std::isfinite(m.shininess()))
-            return item("material", i) + " has a colour or shininess that is not finite";
+            return Error{item("material", i) + " has a colour or shininess that is not finite"};
     }
     const auto& draws = *s.draws();
     const auto& commands = *s.commands();
-    if (commands.size() != draws.size()) return "the draw and command counts differ";
+    if (commands.size() != draws.size()) return Error{"the draw and command counts differ"};
     for (uint32_t i = 0; i < draws.size(); ++i) {
         const fb::Draw& d = *draws.Get(i);
         if (d.node() >= nodes.size() || d.mesh() >= s.meshes()->size() ||
             d.material() >= materials.size())
-            return item("draw", i) + " refers to a node, mesh or material that does not exist";
+            return Error{item("draw", i) +
+                         " refers to a node, mesh or material that does not exist"};
         // The command must draw exactly a chunk of its mesh: what verify_meshes proved safe.
         const fb::Mesh& m = *s.meshes()->Get(d.mesh());
         const fb::DrawCommand& c = *commands.Get(i);
         if (!draws_a_chunk(s, m, c) || c.instance_count() != 1 || c.base_instance() != i)
-            return item("draw command", i) + " does not match a chunk of its mesh";
+            return Error{item("draw command", i) + " does not match a chunk of its mesh"};
     }
     return {};
 }
 
 // The inspector's tables, each optional (older blobs lack them): one entry per node or draw,
 // every file index inside source_files.
-std::string verify_source_files(const BlobView& v) {
+Result<void> verify_source_files(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const size_t files = s.source_files() ? s.source_files()->size() : 0;
     auto check = [files](const flatbuffers::Vector<uint32_t>* table, size_t expected,
-                         const char* what) -> std::string {
+                         const char* what) -> Result<void> {
         if (!table) return {};
         if (table->size() != expected)
-            return std::string("the ") + what + " table does not have one entry per " +
-                   (std::string(what) == "node file" ? "node" : "draw");
+            return Error{std::string("the ") + what + " table does not have one entry per " +
+                         (std::string(what) == "node file" ? "node" : "draw")};
         for (uint32_t i = 0; i < table->size(); ++i)
             if (table->Get(i) >= files)
-                return item(what, i) + " refers to a source file that does not exist";
+                return Error{item(what, i) + " refers to a source file that does not exist"};
         return {};
     };
-    std::string error = check(s.node_files(), s.nodes()->size(), "node file");
-    if (error.empty()) error = check(s.draw_files(), s.draws()->size(), "draw file");
-    if (error.empty() && s.node_transforms() && s.node_transforms()->size() != s.nodes()->size())
-        error = "the node transform table does not have one entry per node";
-    return error;
+    if (Result<void> nodes = check(s.node_files(), s.nodes()->size(), "node file"); !nodes)
+        return nodes;
+    if (Result<void> draws = check(s.draw_files(), s.draws()->size(), "draw file"); !draws)
+        return draws;
+    if (s.node_transforms() && s.node_transforms()->size() != s.nodes()->size())
+        return Error{"the node transform table does not have one entry per node"};
+    return {};
 }
 
-std::string verify_batches(const BlobView& v) {
+Result<void> verify_batches(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& batches = *s.batches();
     uint64_t next = 0;
@@ -271,48 +277,49 @@ std::string verify_batches(const BlobView& v) {
         const fb::Batch& b = *batches.Get(i);
         if (b.pipeline() != fb::Pipeline::Wireframe && b.pipeline() != fb::Pipeline::Lit &&
             b.pipeline() != fb::Pipeline::LitLines)
-            return item("batch", i) + " uses a pipeline this runtime does not know";
+            return Error{item("batch", i) + " uses a pipeline this runtime does not know"};
         if (b.texture() < -1 || b.texture() >= static_cast<int64_t>(s.textures()->size()))
-            return item("batch", i) + " refers to a texture that does not exist";
+            return Error{item("batch", i) + " refers to a texture that does not exist"};
         if (b.first_command() != next)
-            return item("batch", i) + " does not start where the previous batch ends";
+            return Error{item("batch", i) + " does not start where the previous batch ends"};
         next = uint64_t(b.first_command()) + b.command_count();
         if (next > s.commands()->size())
-            return item("batch", i) + " has a command range outside the command list";
+            return Error{item("batch", i) + " has a command range outside the command list"};
         // One batch is one vertex layout and one index type.
         for (uint32_t k = b.first_command(); k < next; ++k)
             if (s.meshes()->Get(s.draws()->Get(k)->mesh())->format() != b.format())
-                return item("batch", i) + " draws a mesh of another vertex format";
+                return Error{item("batch", i) + " draws a mesh of another vertex format"};
     }
-    if (next != s.commands()->size()) return "some draw commands belong to no batch";
+    if (next != s.commands()->size()) return Error{"some draw commands belong to no batch"};
     return {};
 }
 
-std::string verify_lights(const BlobView& v) {
+Result<void> verify_lights(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& lights = *s.lights();
     if (lights.size() > kMaxLights)
-        return "the blob has " + std::to_string(lights.size()) + " lights, more than " +
-               std::to_string(kMaxLights);
+        return Error{"the blob has " + std::to_string(lights.size()) + " lights, more than " +
+                     std::to_string(kMaxLights)};
     for (uint32_t i = 0; i < lights.size(); ++i) {
         const fb::Light& l = *lights.Get(i);
         if (l.type() != fb::LightType::Point && l.type() != fb::LightType::Directional &&
             l.type() != fb::LightType::Spot)
-            return item("light", i) + " has an unknown type";
+            return Error{item("light", i) + " has an unknown type"};
         if (l.node() < -1 || l.node() >= static_cast<int64_t>(s.nodes()->size()))
-            return item("light", i) + " is on a node that does not exist";
+            return Error{item("light", i) + " is on a node that does not exist"};
         if (!finite(l.position()) || !finite(l.direction()) ||
             !(l.cutoff_degrees() > 0 && l.cutoff_degrees() <= 180))
-            return item("light", i) + " has a non-finite position, direction or cutoff";
+            return Error{item("light", i) + " has a non-finite position, direction or cutoff"};
         if (!finite(l.diffuse()) || !finite(l.specular()) || !finite(l.ambient()))
-            return item("light", i) + " has a colour that is not finite";
+            return Error{item("light", i) + " has a colour that is not finite"};
         // GL refuses negative factors; all three zero would divide by zero.
         const float k[3] = {l.constant_attenuation(), l.linear_attenuation(),
                             l.quadratic_attenuation()};
         if (!std::all_of(k, k + 3, [](float f) { return std::isfinite(f) && f >= 0; }) ||
             !(k[0] + k[1] + k[2] > 0))
-            return item("light", i) +
-                   " has an attenuation that is negative, not finite or zero at every distance";
+            return Error{
+                item("light", i) +
+                " has an attenuation that is negative, not finite or zero at every distance"};
     }
     return {};
 }
@@ -344,13 +351,13 @@ uint32_t full_chain(uint32_t size) {
     return levels;
 }
 
-// What is wrong with one level (its size in `format`, its place in the texel section), or "".
-std::string verify_level(const fb::TextureLevel& l, fb::TextureFormat format,
-                         uint64_t texel_total) {
+// Whether one level is sound: its size in `format`, its place in the texel section.
+Result<void> verify_level(const fb::TextureLevel& l, fb::TextureFormat format,
+                          uint64_t texel_total) {
     if (l.size() != level_bytes(format, l.width(), l.height()))
-        return " has a mip level whose byte size does not match its size and format";
+        return Error{" has a mip level whose byte size does not match its size and format"};
     if (l.offset() > texel_total || l.size() > texel_total - l.offset())
-        return " has texels outside the texel section";
+        return Error{" has texels outside the texel section"};
     return {};
 }
 
@@ -363,7 +370,7 @@ template <typename T> bool elements_aligned(const flatbuffers::Vector<const T*>*
            reinterpret_cast<uintptr_t>(vector->Data()) % alignof(T) == 0;
 }
 
-std::string verify_struct_alignment(const BlobView& v) {
+Result<void> verify_struct_alignment(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const fb::Skybox* sky = s.skybox();
     if (!elements_aligned(s.meshes()) || !elements_aligned(s.mesh_chunks()) ||
@@ -373,36 +380,36 @@ std::string verify_struct_alignment(const BlobView& v) {
         !elements_aligned(s.curve_points()) || !elements_aligned(s.lights()) ||
         !elements_aligned(s.textures()) || !elements_aligned(s.texture_levels()) ||
         (sky && !elements_aligned(sky->levels())))
-        return "the blob is truncated or corrupted (a table of structs is misaligned)";
+        return Error{"the blob is truncated or corrupted (a table of structs is misaligned)"};
     return {};
 }
 
 // Each texture must be a complete mip chain (what glTextureStorage2D allocates) whose every
 // level lies inside the texel section.
-std::string verify_textures(const BlobView& v) {
+Result<void> verify_textures(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& textures = *s.textures();
     const auto& levels = *s.texture_levels();
     for (uint32_t i = 0; i < textures.size(); ++i) {
         const fb::Texture& t = *textures.Get(i);
         if (!known(t.format()))
-            return item("texture", i) + " has a format this runtime does not know";
+            return Error{item("texture", i) + " has a format this runtime does not know"};
         if (t.level_count() < 1 || t.level_count() > 15 ||
             uint64_t(t.first_level()) + t.level_count() > levels.size())
-            return item("texture", i) + " has a level range outside the level table";
+            return Error{item("texture", i) + " has a level range outside the level table"};
         const fb::TextureLevel& base = *levels.Get(t.first_level());
         if (base.width() < 1 || base.height() < 1 || base.width() > kMaxTextureSize ||
             base.height() > kMaxTextureSize)
-            return item("texture", i) + " has an invalid size";
+            return Error{item("texture", i) + " has an invalid size"};
         if (t.level_count() != full_chain(std::max(base.width(), base.height())))
-            return item("texture", i) + " does not have a complete mip chain";
+            return Error{item("texture", i) + " does not have a complete mip chain"};
         for (uint32_t k = 0; k < t.level_count(); ++k) {
             const fb::TextureLevel& l = *levels.Get(t.first_level() + k);
             if (l.width() != std::max(1u, base.width() >> k) ||
                 l.height() != std::max(1u, base.height() >> k))
-                return item("texture", i) + " has a mip level of the wrong size";
-            std::string error = verify_level(l, t.format(), v.texels.size);
-            if (!error.empty()) return item("texture", i) + error;
+                return Error{item("texture", i) + " has a mip level of the wrong size"};
+            const Result<void> level = verify_level(l, t.format(), v.texels.size);
+            if (!level) return Error{item("texture", i) + level.error().what};
         }
     }
     return {};
@@ -410,33 +417,34 @@ std::string verify_textures(const BlobView& v) {
 
 // The sky, when there is one: six square faces of one size, each a complete mip chain, every
 // level inside the texel section. Counts are multiplied in 64 bits so that no product wraps.
-std::string verify_skybox(const BlobView& v) {
+Result<void> verify_skybox(const BlobView& v) {
     const fb::Skybox* sky = v.scene->skybox();
     if (!sky) return {};
-    if (!sky->levels()) return "the skybox has no level table";
-    if (!known(sky->format())) return "the skybox has a format this runtime does not know";
+    if (!sky->levels()) return Error{"the skybox has no level table"};
+    if (!known(sky->format())) return Error{"the skybox has a format this runtime does not know"};
     const uint32_t size = sky->face_size();
-    if (size < 1 || size > kMaxTextureSize) return "the skybox has an invalid face size";
+    if (size < 1 || size > kMaxTextureSize) return Error{"the skybox has an invalid face size"};
     if (sky->level_count() != full_chain(size))
-        return "the skybox does not have a complete mip chain";
+        return Error{"the skybox does not have a complete mip chain"};
     if (uint64_t(sky->levels()->size()) != 6 * uint64_t(sky->level_count()))
-        return "the skybox does not have six faces of " + std::to_string(sky->level_count()) +
-               " levels";
+        return Error{"the skybox does not have six faces of " + std::to_string(sky->level_count()) +
+                     " levels"};
     for (uint32_t f = 0; f < 6; ++f) {
         for (uint32_t k = 0; k < sky->level_count(); ++k) {
             const fb::TextureLevel& l = *sky->levels()->Get(f * sky->level_count() + k);
             const uint32_t expected = std::max(1u, size >> k);
             if (l.width() != expected || l.height() != expected)
-                return "skybox face " + std::to_string(f) + " has a mip level of the wrong size";
-            std::string error = verify_level(l, sky->format(), v.texels.size);
-            if (!error.empty()) return "skybox face " + std::to_string(f) + error;
+                return Error{"skybox face " + std::to_string(f) +
+                             " has a mip level of the wrong size"};
+            const Result<void> level = verify_level(l, sky->format(), v.texels.size);
+            if (!level) return Error{"skybox face " + std::to_string(f) + level.error().what};
         }
     }
     if (sky->layout() != fb::SkyboxLayout::Faces &&
         sky->layout() != fb::SkyboxLayout::Equirectangular &&
         sky->layout() != fb::SkyboxLayout::HorizontalCross &&
         sky->layout() != fb::SkyboxLayout::VerticalCross)
-        return "the skybox has an unknown layout";
+        return Error{"the skybox has an unknown layout"};
     return {};
 }
 
@@ -448,53 +456,54 @@ std::string version_mismatch(uint32_t version) {
 
 // A blob of format 3 or older: a plain FlatBuffer, identifier at byte 4. Its version is the
 // root table's first field in every format.
-std::string old_layout(const uint8_t* data, size_t size) {
+Error old_layout(const uint8_t* data, size_t size) {
     flatbuffers::Verifier verifier(data, std::min<size_t>(size, blob_layout::kMaxFlatBufferBytes));
     const auto* root = flatbuffers::GetRoot<flatbuffers::Table>(data);
     constexpr flatbuffers::voffset_t kFormatVersion = 4; // fb::Scene::VT_FORMAT_VERSION
     if (!root->VerifyTableStart(verifier) ||
         !root->VerifyField<uint32_t>(verifier, kFormatVersion, sizeof(uint32_t)))
-        return "the blob is truncated or corrupted (an older layout whose tables do not verify)";
-    return version_mismatch(root->GetField<uint32_t>(kFormatVersion, 0));
+        return Error{
+            "the blob is truncated or corrupted (an older layout whose tables do not verify)"};
+    return Error{version_mismatch(root->GetField<uint32_t>(kFormatVersion, 0))};
 }
 
 // Where each section lies, once it is proved to lie inside the file, aligned for its elements,
 // apart from the others.
 template <typename T>
-std::string place_section(const fb::Section* section, const char* name, const uint8_t* data,
-                          uint64_t base, uint64_t size, BlobSpan<T>& out) {
+Result<void> place_section(const fb::Section* section, const char* name, const uint8_t* data,
+                           uint64_t base, uint64_t size, BlobSpan<T>& out) {
     if (section->offset() % blob_layout::kSectionAlignment)
-        return std::string("the ") + name + " section is not 64-byte aligned";
+        return Error{std::string("the ") + name + " section is not 64-byte aligned"};
     if (!blob_layout::section_fits(section->offset(), section->size(), base, size))
-        return std::string("the blob is truncated or corrupted (its ") + name +
-               " section lies outside the file)";
+        return Error{std::string("the blob is truncated or corrupted (its ") + name +
+                     " section lies outside the file)"};
     if (section->size() % sizeof(T))
-        return std::string("the ") + name + " section is not a whole number of elements";
+        return Error{std::string("the ") + name + " section is not a whole number of elements"};
     out = {reinterpret_cast<const T*>(data + base + section->offset()),
            static_cast<size_t>(section->size() / sizeof(T))};
     return {};
 }
 
-std::string place_sections(const uint8_t* data, uint64_t size, BlobView& v) {
+Result<void> place_sections(const uint8_t* data, uint64_t size, BlobView& v) {
     const fb::Scene& s = *v.scene;
     if (!s.vertices() || !s.indices() || !s.quantized_vertices() || !s.indices16() || !s.texels())
-        return "a required section is missing";
+        return Error{"a required section is missing"};
     const uint64_t base = blob_layout::section_base(v.flatbuffer_bytes - blob_layout::kPrefixBytes);
-    for (std::string error :
+    for (const Result<void>& placed :
          {place_section(s.vertices(), "vertex", data, base, size, v.vertices),
           place_section(s.indices(), "index", data, base, size, v.indices),
           place_section(s.quantized_vertices(), "quantised vertex", data, base, size,
                         v.quantized_vertices),
           place_section(s.indices16(), "16-bit index", data, base, size, v.indices16),
           place_section(s.texels(), "texel", data, base, size, v.texels)})
-        if (!error.empty()) return error;
+        if (!placed) return placed;
     const fb::Section* all[] = {s.vertices(), s.indices(), s.quantized_vertices(), s.indices16(),
                                 s.texels()};
     for (size_t a = 0; a < 5; ++a)
         for (size_t b = a + 1; b < 5; ++b)
             if (blob_layout::sections_overlap(all[a]->offset(), all[a]->size(), all[b]->offset(),
                                               all[b]->size()))
-                return "two sections of the blob overlap";
+                return Error{"two sections of the blob overlap"};
     return {};
 }
 
@@ -507,7 +516,7 @@ Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     // fuzz/blob_fuzzer.cpp, tests/fuzz/regressions/blob/).
     if (size >= 8 && (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true)) &&
         flatbuffers::BufferHasIdentifier(data, id, false))
-        return Error{old_layout(data, size)};
+        return old_layout(data, size);
     if (size < 12 || !flatbuffers::BufferHasIdentifier(data, id, true))
         return Error{std::string("not an Orrery blob (the file identifier '") + id +
                      "' is missing)"};
@@ -534,11 +543,11 @@ Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     flatbuffers::Verifier verifier(data, v.flatbuffer_bytes, options);
     if (!fb::VerifySizePrefixedSceneBuffer(verifier))
         return Error{"the blob is truncated or corrupted (its tables do not verify)"};
-    if (std::string error = place_sections(data, size, v); !error.empty()) return Error{error};
+    if (Result<void> placed = place_sections(data, size, v); !placed) return placed.error();
     for (auto check :
          {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
           verify_source_files, verify_batches, verify_lights, verify_textures, verify_skybox})
-        if (std::string error = check(v); !error.empty()) return Error{error};
+        if (Result<void> checked = check(v); !checked) return checked.error();
     return v;
 }
 
