@@ -12,7 +12,9 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -51,7 +53,7 @@ struct Commands {
              *export_cmd = nullptr;
 };
 
-// Prints `what` as the one form of message about `path` and returns the bad-input status.
+// Prints `error` about `path` in the one form of message and returns the bad-input status.
 int fail(const std::string& path, const orrery::Error& error) {
     std::cerr << orrery::error_message(path, error.line, error.what) << "\n";
     return orrery::kExitBadInput;

@@ -363,8 +363,8 @@ Result<void> verify_level(const fb::TextureLevel& l, fb::TextureFormat format,
 
 // A vector of structs must start where its elements may be read: the FlatBuffers Verifier
 // checks a vector's length field (4 bytes) for alignment, not its elements, and TextureLevel,
-// for one, holds 8-byte fields (blob_fuzzer found a texture level table at an address 4 past
-// an 8-byte boundary: UBSan, misaligned reference). An empty vector has no element to read.
+// for one, holds 8-byte fields, so a table placed 4 bytes past an 8-byte boundary would be read
+// through misaligned references (undefined behaviour). An empty vector has no element to read.
 template <typename T> bool elements_aligned(const flatbuffers::Vector<const T*>* vector) {
     return !vector || vector->size() == 0 ||
            reinterpret_cast<uintptr_t>(vector->Data()) % alignof(T) == 0;

@@ -100,7 +100,8 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
 
     std::string error;
     const std::string blob_path = (out_dir / (name + ".orb")).string();
-    if (orrery::Result<void> written = orrery::write_file_atomically(blob_path, compiled.blob);
+    if (orrery::Result<void> written =
+            orrery::write_file_atomically(blob_path, compiled.blob.data(), compiled.blob.size());
         !written) {
         r.error = blob_path + ": " + written.error().what;
         std::cerr << r.error << "\n";
