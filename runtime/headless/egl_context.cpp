@@ -3,7 +3,6 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
-
 namespace orrery {
 
 Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
