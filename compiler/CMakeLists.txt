@@ -14,7 +14,6 @@ add_library(orrery_compiler STATIC
     xml/world_reader.cpp
     xml/scene2017_reader.cpp
     xml/tag_balance.cpp
-    xml/world_chunks.cpp
     geometry/mesh.cpp
     geometry/fresh_memory.cpp
     geometry/vertex_cache.cpp

@@ -16,12 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string path = "/nonexistent-orrery-fuzz/scene.xml";
     for (int pass = 0; pass < 2; ++pass) {
         orrery::ReadOptions options;
-        // The second pass reads a <world> in pieces of 64 bytes (xml/world_chunks.h) and
-        // with the statements' rules, so both the chunked reader and --strict are reached.
-        if (pass == 1) {
-            options.piece_bytes = 64;
-            options.strict = true;
-        }
+        // The second pass reads with the statements' rules, so --strict is reached too.
+        options.strict = pass == 1;
         orrery::Diagnostics diagnostics;
         const orrery::Scene scene = orrery::read_scene_text(text, path, diagnostics, options);
         (void)diagnostics.to_string();

@@ -3,11 +3,9 @@
 #include "flatten/flatten.h"
 #include "scene_helpers.h"
 #include "xml/scene_reader.h"
-#include "xml/world_chunks.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
-#include <tinyxml2.h>
 
 #include <string>
 #include <vector>
@@ -588,133 +586,16 @@ TEST(SceneReader, NumbersReadAsStrtodReadsThem) {
     }
 }
 
-// A large <world> is parsed a piece at a time (xml/world_chunks.h); what is read, and every
-// diagnostic, must be what reading it whole gives.
-const char* const kPiecesScene = R"(<?xml version="1.0"?>
-<!-- a comment with <group> in it -->
-<world>
-  <camera><position x="1" y="2" z="3"/><lookAt x="0" y="0" z="0"/></camera>
-  <group><transform><translate x="1" y="0" z="0"/><rotate time="4" x="0" y="1" z="0"/>
-    </transform><models><model file="sphere_1_8_8.3d"><color><diffuse R="10" G="20" B="30"/>
-    </color></model></models><group><models><model file="box_1_1.3d" r="0.5"/></models></group>
-  </group>
-  <!-- </world> -->
-  <Group><transform><scale x="2" y="" z="2"/><translate X="1"/></transform></Group>
-  <models><model file="cone_1_2_8_2.3d" shape="x"/></models>
-  <lihgts/>
-  <group><transform><rotate angle="a" x="1"/></transform><![CDATA[ <group> ]]></group>
-  <models><model file="box_1_1.3d"/></models>
-  <group/>
-</world>
-)";
-
-std::string read_as_text(const std::string& text, size_t piece_bytes, Scene* scene = nullptr) {
-    Diagnostics d;
-    ReadOptions options;
-    options.piece_bytes = piece_bytes;
-    Scene s = read_scene_text(text, kPath, d, options);
-    std::string out = d.to_string();
-    for (const Group& g : s.groups) {
-        out += "group " + std::to_string(g.parent) + " line " + std::to_string(g.line) + ":";
-        for (const TransformOp& t : g.transforms)
-            out += " " + std::to_string(static_cast<int>(t.kind)) + "/" +
-                   std::to_string(t.vector.x) + "," + std::to_string(t.vector.y) + "," +
-                   std::to_string(t.vector.z) + "/" + std::to_string(t.period) + "@" +
-                   std::to_string(t.line);
-        out += "\n";
-    }
-    for (const Model& m : s.models)
-        out += "model " + m.file + " in " + std::to_string(m.group) + " line " +
-               std::to_string(m.line) + " colour " + (m.color ? std::to_string(m.color->x) : "-") +
-               " diffuse " + std::to_string(m.material.diffuse.z) + "\n";
-    if (scene) *scene = s;
-    return out;
-}
-
-// Every piece parses by itself into one <world>: the reading went piece by piece, not whole.
-bool pieces_parse(const std::string& text) {
-    const std::optional<xml::WorldChunks> cut = xml::cut_world(text, 1);
-    if (!cut) return false;
-    std::string piece;
-    for (const xml::WorldChunks::Piece& p : cut->pieces) {
-        xml::piece_text(text, *cut, p, piece);
-        tinyxml2::XMLDocument doc;
-        if (doc.Parse(piece.data(), piece.size()) != tinyxml2::XML_SUCCESS) return false;
-        if (!doc.RootElement() || doc.RootElement()->NextSibling()) return false;
-    }
-    return true;
-}
-
-TEST(ReadInPieces, ReadsWhatTheWholeDocumentReads) {
-    const std::string whole = read_as_text(kPiecesScene, std::string::npos);
-    EXPECT_NE(whole.find("unknown element <lihgts>"), std::string::npos) << whole;
-    EXPECT_TRUE(pieces_parse(kPiecesScene));
-    for (size_t piece_bytes : {size_t(1), size_t(40), size_t(200)}) {
-        ASSERT_TRUE(xml::cut_world(kPiecesScene, piece_bytes)) << piece_bytes;
-        EXPECT_EQ(read_as_text(kPiecesScene, piece_bytes), whole) << piece_bytes;
-    }
-    const std::optional<xml::WorldChunks> cut = xml::cut_world(kPiecesScene, 1);
-    EXPECT_EQ(cut->pieces.size(), 9u); // one per child of <world>, the comment with the next
-}
-
-TEST(ReadInPieces, LineEndingsQuotesAndMarkupReadAsWhole) {
-    std::string crlf;
-    for (const char c : std::string(kPiecesScene))
-        crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-    const std::string variants[] = {
-        crlf,
-        "\xEF\xBB\xBF" + std::string(kPiecesScene),
-        "<!DOCTYPE world>\n<world>\n<group><models><model file='a>b.3d' r=\"x/>\"/></models>"
-        "</group>\n<!-- <group> -->\n<group><transform><translate x='1' y=\"2\"/></transform>"
-        "<![CDATA[</world>]]></group>\n<group/>\n</world>\n",
-        "<world>\n<group>\n<group><group/></group></group><!-- -- --><group/> \n</world >  \n",
-    };
-    for (const std::string& text : variants) {
-        const std::string whole = read_as_text(text, std::string::npos);
-        EXPECT_TRUE(pieces_parse(text)) << text;
-        EXPECT_EQ(read_as_text(text, 1), whole) << text;
-    }
-}
-
-TEST(ReadInPieces, MalformedOrUnusualDocumentsAreReadWhole) {
-    // Each still reads as it does whole (the same errors and lines), through the whole parse.
-    const std::string scenes[] = {
-        "<world><group></grop><group/></world>",
-        "<world><group><group/></world>",
-        "<world><group/><group/></world> trailing",
-        "<world><group/><group/></world><world/>",
-        "<!DOCTYPE world [<!ENTITY e \"x\">]><world><group/><group/></world>",
-        "<scene><group/><group/></scene>",
-        "<World><group/><group/></World>",
-        "<world><group/>< group/></world>",
-        "<world><group a=\"1><group/></world>",
-        "<world><group/><!-- never closed <group/></world>",
-        "<world><group/><group/><model file=\xe2\x80\x9d"
-        "box_1_1.3d\xe2\x80\x9d/></world>",
-    };
-    for (const std::string& text : scenes)
-        EXPECT_EQ(read_as_text(text, 1), read_as_text(text, std::string::npos)) << text;
-    EXPECT_FALSE(xml::cut_world(scenes[2], 1));
-    EXPECT_FALSE(xml::cut_world(scenes[4], 1));
-    EXPECT_FALSE(xml::cut_world(scenes[5], 1));
-    EXPECT_FALSE(xml::cut_world(scenes[6], 1));
-    EXPECT_FALSE(xml::cut_world(scenes[7], 1));
-}
-
-TEST(ReadInPieces, NewlinesNeverOutweighAPiece) {
-    // Pieces grow with the lines before them, so the newlines standing in for earlier pieces
-    // stay within each piece's own size (the last one's within the text's).
+// Every group of a long scene keeps the line it is on in the file.
+TEST(SceneReader, LinesOfALongSceneAreTheFiles) {
     std::string text = "<world>\n";
     for (int i = 0; i < 2000; ++i)
         text += "<group/>\n\n\n\n\n\n\n\n\n\n";
     text += "</world>\n";
-    const std::optional<xml::WorldChunks> cut = xml::cut_world(text, 1);
-    ASSERT_TRUE(cut);
-    for (size_t i = 0; i + 1 < cut->pieces.size(); ++i)
-        EXPECT_LE(cut->pieces[i].newlines_before, cut->pieces[i].end - cut->pieces[i].begin);
-    Scene scene;
-    read_as_text(text, 1, &scene);
-    ASSERT_EQ(scene.groups.size(), 2000u);
+    Diagnostics d;
+    const Scene scene = read_scene_text(text, kPath, d);
+    ASSERT_EQ(scene.groups.size(), 2000u) << d.to_string();
+    EXPECT_EQ(scene.groups[1].line, 2 + 10);
     EXPECT_EQ(scene.groups.back().line, 2 + 1999 * 10);
 }
 

@@ -10,14 +10,6 @@ namespace orrery::xml {
 // children, and its window, camera and lights are ignored with a note.
 void read_world(ReaderContext& r, const XMLElement* world, int parent);     // world_reader.cpp
 void read_scene2017(ReaderContext& r, const XMLElement* scene, int parent); // scene2017_reader.cpp
-// read_world in parts, for a document parsed a piece at a time (world_chunks.h): the root's
-// attributes once, then the children of each piece's root, in order, with `reading` carried
-// from one piece to the next.
-struct WorldReading {
-    int parent = -1;
-    int root_models = -1; // <models> straight in <world>: the group they were given
-};
-void read_world_parts(ReaderContext& r, const XMLElement* world, WorldReading& reading);
 // <window> and <camera>, as the <world> dialect writes them (world_reader.cpp).
 void read_window(ReaderContext& r, const XMLElement* e);
 void read_camera(ReaderContext& r, const XMLElement* camera);

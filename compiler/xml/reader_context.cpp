@@ -177,7 +177,7 @@ bool short_decimal(const char* text, double& value) {
 
 // The plain decimal numbers scenes are written in (-1.5, 200, 3e2), read by std::from_chars,
 // which gives the same double as strtod, without its locale and multi-precision machinery
-// (perf: strtod was 10% of reading 100,000 groups). False for anything else (white space
+// (strtod is costly on a scene of many numbers). False for anything else (white space
 // around it, '+', hexadecimal, inf, a number too large or too small): strtod reads those.
 bool plain_number(const char* text, double& value) {
     if (short_decimal(text, value)) return true;

@@ -28,8 +28,7 @@ std::string closest_name(const std::string& name, std::initializer_list<const ch
 std::string closest_name(const std::string& name, const std::vector<std::string>& known);
 
 // Names equal in any letter case, as strcasecmp compares them in the C locale, inline: the
-// readers compare every attribute name against several (perf: strcasecmp was 5% of reading
-// 100,000 groups).
+// readers compare every attribute name against several, and a call per comparison shows.
 inline bool same_name(const char* a, const char* b) {
     for (;; ++a, ++b) {
         const unsigned char x = static_cast<unsigned char>(*a), y = static_cast<unsigned char>(*b);
@@ -48,6 +47,9 @@ struct NamedAttribute {
 };
 
 struct ReaderContext {
+    ReaderContext(Scene& scene_, Diagnostics& diagnostics_, const ReadOptions& options_)
+        : scene(scene_), diagnostics(diagnostics_), options(options_) {}
+
     Scene& scene;
     Diagnostics& diagnostics;
     const ReadOptions& options;
@@ -85,13 +87,10 @@ struct ReaderContext {
     std::string_view element_name(const XMLElement* e, std::initializer_list<const char*> known);
 
     // The attributes of `e`, in order, with their names: asked of tinyxml2 once per element,
-    // not once per name looked for (callgrind: 6 calls of XMLAttribute::Name per attribute).
+    // not once per name looked for.
     // Valid until it is asked for another element; do not look up another element's
     // attributes while going through it.
     const std::vector<NamedAttribute>& attribute_list(const XMLElement* e) const;
-    // Forgets the element attribute_list read last: its tree is about to be freed, and a new
-    // element may be given its address.
-    void forget_attributes() const { listed = nullptr; }
 
     // The value of attribute `name` in any letter case, or null.
     const char* attribute(const XMLElement* e, const char* name) const;

@@ -2,15 +2,11 @@
 
 #include "xml/dialects.h"
 #include "xml/tag_balance.h"
-#include "xml/world_chunks.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
-
-#include <fstream>
-#include <sstream>
 
 namespace orrery {
 namespace {
@@ -234,93 +230,88 @@ std::string chain_text(const std::vector<std::string>& chain, const std::string&
     return out + shown(last);
 }
 
-} // namespace
-
-namespace xml {
-
-void read_included_file(ReaderContext& r, const XMLElement* e, const char* file, int group) {
-    if (!*file) {
-        r.error(e, "<group> attribute 'file' is empty; name the scene file to include");
-        return;
-    }
-    // Looked up once per folder and name, as model names are.
+// Finds the file a <group file="..."> names, looked up once per folder and name as model names
+// are. Null after reporting when it is not found or would be read inside itself or too deep.
+const xml::ReaderContext::IncludeLookup* find_include(xml::ReaderContext& r,
+                                                      const xml::XMLElement* e, const char* file) {
     auto [lookup, first_lookup] = r.include_lookups.try_emplace(folder_of(r.path()) + "\n" + file);
+    const FoundFile& where = lookup->second.where;
     if (first_lookup) {
         lookup->second.where = find_file(file, r.path(), r.options.search);
+        // Found past the first place: a file created in an earlier one would take its place,
+        // so --watch waits for those too, as it does for models. Not found: it waits for all.
+        const size_t waited = where.found() ? size_t(where.place) : where.tried.size();
+        r.scene.missing_files.insert(r.scene.missing_files.end(), where.tried.begin(),
+                                     where.tried.begin() + static_cast<std::ptrdiff_t>(waited));
         std::error_code ec;
-        const FoundFile& found = lookup->second.where;
-        if (found.found()) {
-            lookup->second.canonical = std::filesystem::weakly_canonical(found.path, ec).string();
-            // Found past the first place: a file created in an earlier one would take its
-            // place, so --watch waits for those too, as it does for models.
-            r.scene.missing_files.insert(r.scene.missing_files.end(), found.tried.begin(),
-                                         found.tried.begin() + found.place);
-        }
+        if (where.found())
+            lookup->second.canonical = std::filesystem::weakly_canonical(where.path, ec).string();
     }
-    const FoundFile& where = lookup->second.where;
     const std::string& canonical = lookup->second.canonical;
     if (!where.found()) {
-        if (first_lookup)
-            r.scene.missing_files.insert(r.scene.missing_files.end(), where.tried.begin(),
-                                         where.tried.end());
         r.error(e, std::string("cannot find the included scene '") + file + "' (looked for " +
                        list_tried(where) + ")");
-        return;
+        return nullptr;
     }
     if (std::find(r.include_chain.begin(), r.include_chain.end(), canonical) !=
         r.include_chain.end()) {
         r.error(e, "include cycle: " + chain_text(r.include_chain, canonical));
-        return;
+        return nullptr;
     }
     if (r.include_chain.size() >= size_t(kMaxIncludeDepth)) {
         r.error(e, "scene files nested " + std::to_string(r.include_chain.size() + 1) +
                        " deep (the scene and the files it includes) are more than the " +
                        std::to_string(kMaxIncludeDepth) + " orreryc allows");
-        return;
+        return nullptr;
     }
     if (first_lookup)
         report_found(r.diagnostics, r.path(), e->GetLineNum(), "included scene", file, where);
-    auto [entry, first_read] = r.included.try_emplace(canonical);
-    ReaderContext::IncludedFile& included = entry->second;
-    if (first_read) {
-        std::string text;
-        uint64_t size = 0;
-        const FileRead read = read_file_within(where.path, kMaxSceneFileBytes, text, size);
-        if (read != FileRead::Ok) {
-            r.error(e, read == FileRead::TooLarge
-                           ? too_large_text(("the included scene " + where.path).c_str(), size,
-                                            kMaxSceneFileBytes)
-                           : "cannot read the included scene " + where.path);
-            return;
-        }
-        auto doc = std::make_unique<tinyxml2::XMLDocument>(has_entities(text));
-        if (!parse_document(text, where.path, *doc, r.diagnostics, r.options.parse_milliseconds))
-            return;
-        if (!doc->RootElement()) {
-            r.diagnostics.error(where.path, 0, "the included file has no root element");
-            return;
-        }
-        included.doc = std::move(doc);
-        r.scene.files.push_back(where.path);
-        included.file = static_cast<int>(r.scene.files.size()) - 1;
+    return &lookup->second;
+}
+
+// Reads and parses an included file the first time it is named, listing it in Scene::files.
+// Its problems are reported here, once; `included.file` stays -1 when it cannot be read.
+void load_included(xml::ReaderContext& r, const xml::XMLElement* e, const std::string& path,
+                   xml::ReaderContext::IncludedFile& included) {
+    std::string text;
+    uint64_t size = 0;
+    const FileRead read = read_file_within(path, kMaxSceneFileBytes, text, size);
+    if (read != FileRead::Ok) {
+        r.error(e, read == FileRead::TooLarge
+                       ? too_large_text(("the included scene " + path).c_str(), size,
+                                        kMaxSceneFileBytes)
+                       : "cannot read the included scene " + path);
+        return;
     }
-    if (included.file < 0) return; // unreadable or malformed: reported at its first use
+    auto doc = std::make_unique<tinyxml2::XMLDocument>(has_entities(text));
+    if (!parse_document(text, path, *doc, r.diagnostics, r.options.parse_milliseconds)) return;
+    if (!doc->RootElement()) {
+        r.diagnostics.error(path, 0, "the included file has no root element");
+        return;
+    }
+    included.doc = std::move(doc);
+    r.scene.files.push_back(path);
+    included.file = static_cast<int>(r.scene.files.size()) - 1;
+}
+
+// Reads an included file's root under `group`. Its problems are reported once, not once per
+// <group file> that names it: the first reading records them, later ones drop those recorded.
+// (Those of the files it includes were kept or dropped by their own reading, and any that
+// differ, when a <group> root is read in another dialect, are kept.)
+void read_included_root(xml::ReaderContext& r, xml::ReaderContext::IncludedFile& included,
+                        const std::string& canonical, int group, bool first_read) {
     const int saved_file = r.file;
     const bool saved_dialect = r.world_dialect;
     r.file = included.file;
     r.include_chain.push_back(canonical);
     const size_t before = r.diagnostics.items.size();
     read_root(r, included.doc->RootElement(), group);
-    // Its problems are reported once, not once per <group file> that names it. (Those of the
-    // files it includes were kept or dropped by their own reading, and any that differ, when
-    // a <group> root is read in another dialect, are kept.)
     const std::string& path = r.path();
+    auto& items = r.diagnostics.items;
     if (first_read) {
-        for (size_t i = before; i < r.diagnostics.items.size(); ++i)
-            if (r.diagnostics.items[i].file == path)
-                included.reported.insert(format_diagnostic(r.diagnostics.items[i]));
+        for (size_t i = before; i < items.size(); ++i)
+            if (items[i].file == path) included.reported.insert(format_diagnostic(items[i]));
     } else {
-        auto& items = r.diagnostics.items;
         items.erase(std::remove_if(items.begin() + static_cast<std::ptrdiff_t>(before), items.end(),
                                    [&](const Diagnostic& d) {
                                        return d.file == path &&
@@ -333,62 +324,31 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
     r.world_dialect = saved_dialect;
 }
 
-} // namespace xml
+} // namespace
 
-namespace {
+namespace xml {
 
-// Reads a large <world> document a piece at a time (world_chunks.h) into `scene`, as
-// read_root would read it whole. False when it cannot be cut or a piece does not parse: the
-// caller then reads it whole, for tinyxml2's and our own account of what is wrong.
-bool read_world_in_pieces(const std::string& text, const xml::WorldChunks& chunks,
-                          const std::string& path, Diagnostics& diagnostics,
-                          const ReadOptions& options, Scene& scene) {
-    tinyxml2::XMLDocument doc(has_entities(text));
-    std::string piece;
-    xml::ReaderContext r{scene, diagnostics, options, 0,  {},    {},    true, {},
-                         {},    nullptr,     {},      {}, false, false, false};
-    std::error_code ec;
-    r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
-    xml::WorldReading reading;
-    for (size_t i = 0; i < chunks.pieces.size(); ++i) {
-        xml::piece_text(text, chunks, chunks.pieces[i], piece);
-        r.forget_attributes(); // the last piece's tree is freed: its addresses are reused
-        if (timed_parse(doc, piece.data(), piece.size(), options.parse_milliseconds) !=
-            tinyxml2::XML_SUCCESS)
-            return false;
-        const tinyxml2::XMLElement* root = doc.RootElement();
-        if (!root || root->NextSibling() || std::strcmp(root->Name(), "world") != 0) return false;
-        if (i == 0) r.check_attributes(root, {});
-        xml::read_world_parts(r, root, reading);
+void read_included_file(ReaderContext& r, const XMLElement* e, const char* file, int group) {
+    if (!*file) {
+        r.error(e, "<group> attribute 'file' is empty; name the scene file to include");
+        return;
     }
-    return true;
+    const ReaderContext::IncludeLookup* lookup = find_include(r, e, file);
+    if (!lookup) return;
+    auto [entry, first_read] = r.included.try_emplace(lookup->canonical);
+    ReaderContext::IncludedFile& included = entry->second;
+    if (first_read) load_included(r, e, lookup->where.path, included);
+    if (included.file < 0) return; // unreadable or malformed: reported at its first use
+    read_included_root(r, included, lookup->canonical, group, first_read);
 }
 
-} // namespace
+} // namespace xml
 
 Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics,
                       const ReadOptions& options) {
     Scene scene;
     scene.path = path;
     scene.files.push_back(path);
-    // Room for every group and model at once: a 100,000-group scene otherwise moves its
-    // tables a dozen times as they grow (a tenth of the read, profiled). The piece scan counts
-    // their tags on its way; a document read whole counts them below.
-    const std::optional<xml::WorldChunks> chunks = text.size() > options.piece_bytes
-                                                       ? xml::cut_world(text, options.piece_bytes)
-                                                       : std::nullopt;
-    if (chunks) {
-        Scene pieces = scene;
-        pieces.groups.reserve(chunks->groups);
-        pieces.models.reserve(chunks->models);
-        Diagnostics found;
-        if (read_world_in_pieces(text, *chunks, path, found, options, pieces)) {
-            diagnostics.items.insert(diagnostics.items.end(),
-                                     std::make_move_iterator(found.items.begin()),
-                                     std::make_move_iterator(found.items.end()));
-            return pieces;
-        }
-    }
     tinyxml2::XMLDocument doc(has_entities(text));
     if (!parse_document(text, path, doc, diagnostics, options.parse_milliseconds)) return scene;
     const tinyxml2::XMLElement* root = doc.RootElement();
@@ -396,10 +356,11 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
         diagnostics.error(path, 0, "the file has no root element; expected <world> or <scene>");
         return scene;
     }
+    // Room for every group and model at once: a scene of many groups otherwise moves its
+    // tables many times as they grow.
     scene.groups.reserve(count_tags(text, "<group"));
     scene.models.reserve(count_tags(text, "<model"));
-    xml::ReaderContext r{scene, diagnostics, options, 0,  {},    {},    true, {},
-                         {},    nullptr,     {},      {}, false, false, false};
+    xml::ReaderContext r(scene, diagnostics, options);
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     read_root(r, root, -1);

@@ -17,10 +17,6 @@ namespace orrery {
 struct ReadOptions {
     SearchPaths search;  // for files included with <group file="...">
     bool strict = false; // the statements' rules: leniencies become errors
-    // A <world> document longer than this is parsed a piece of about this size at a time
-    // (xml/world_chunks.h), each piece's tree in the memory of the one before, not all at
-    // once; the scene read is the same.
-    size_t piece_bytes = size_t(1) << 20;
     // Where given, the milliseconds spent inside tinyxml2's Parse are added to it (orreryc -v:
     // how much of reading the XML is tinyxml2's and how much is ours).
     double* parse_milliseconds = nullptr;

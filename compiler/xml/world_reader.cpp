@@ -140,8 +140,8 @@ void read_window(ReaderContext& r, const XMLElement* e) {
         char written[32];
         std::snprintf(written, sizeof written, "%.9g", double(wide ? width : height));
         r.error(e, "<window> " + std::string(wide ? "width " : "height ") + written +
-                       " is more than the " +
-                       std::to_string(kMaxWindowSize) + " pixels orreryc allows");
+                       " is more than the " + std::to_string(kMaxWindowSize) +
+                       " pixels orreryc allows");
         return;
     }
     if (width < 1 || height < 1) {
@@ -189,15 +189,8 @@ void read_world_group(ReaderContext& r, const XMLElement* group, int parent) {
 
 void read_world(ReaderContext& r, const XMLElement* world, int parent) {
     r.check_attributes(world, {});
-    WorldReading reading;
-    reading.parent = parent;
-    read_world_parts(r, world, reading);
-}
-
-void read_world_parts(ReaderContext& r, const XMLElement* world, WorldReading& reading) {
-    const int parent = reading.parent;
     const bool included = parent >= 0;
-    int& root_models = reading.root_models;
+    int root_models = -1; // <models> straight in <world>: the group they were given
     for (const XMLElement* e = world->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string_view name = r.element_name(e, kWorldParts);
         if (included &&
