@@ -206,13 +206,22 @@ void read_root(xml::ReaderContext& r, const tinyxml2::XMLElement* root, int pare
     }
 }
 
-// How many times `tag` appears in `text`: an upper bound on the elements to come, for
-// reserving (a miscount only costs a reallocation).
-size_t count_tags(const std::string& text, const char* tag) {
-    size_t n = 0;
-    const size_t length = std::strlen(tag);
-    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + length))
-        ++n;
+// Upper bounds on the <group> and <model> elements to come (<models> counts as a model), for
+// reserving; a miscount only costs a reallocation. One pass that stops at each '<', not one
+// search per name.
+struct TagCounts {
+    size_t groups = 0, models = 0;
+};
+TagCounts count_tags(const std::string& text) {
+    TagCounts n;
+    const char* p = text.data();
+    const char* const end = p + text.size();
+    while ((p = static_cast<const char*>(std::memchr(p, '<', static_cast<size_t>(end - p))))) {
+        ++p;
+        if (end - p < 5) break;
+        n.groups += std::memcmp(p, "group", 5) == 0;
+        n.models += std::memcmp(p, "model", 5) == 0;
+    }
     return n;
 }
 
@@ -344,11 +353,22 @@ void read_included_file(ReaderContext& r, const XMLElement* e, const char* file,
 
 } // namespace xml
 
-Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics,
-                      const ReadOptions& options) {
+namespace {
+
+Scene empty_scene(const std::string& path) {
     Scene scene;
     scene.path = path;
     scene.files.push_back(path);
+    return scene;
+}
+
+// Reads `text`. tinyxml2 parses a copy of it: where `release` is given (it is `text`, the
+// caller's to give up), it is freed once the copy is made and nothing more needs it, so that
+// the text, tinyxml2's copy and the tree many times their size are not all held while the tree
+// is read.
+Scene read_text(const std::string& text, std::string* release, const std::string& path,
+                Diagnostics& diagnostics, const ReadOptions& options) {
+    Scene scene = empty_scene(path);
     tinyxml2::XMLDocument doc(has_entities(text));
     if (!parse_document(text, path, doc, diagnostics, options.parse_milliseconds)) return scene;
     const tinyxml2::XMLElement* root = doc.RootElement();
@@ -358,13 +378,22 @@ Scene read_scene_text(const std::string& text, const std::string& path, Diagnost
     }
     // Room for every group and model at once: a scene of many groups otherwise moves its
     // tables many times as they grow.
-    scene.groups.reserve(count_tags(text, "<group"));
-    scene.models.reserve(count_tags(text, "<model"));
+    const TagCounts tags = count_tags(text);
+    scene.groups.reserve(tags.groups);
+    scene.models.reserve(tags.models);
+    if (release) std::string().swap(*release); // `text` is gone from here on
     xml::ReaderContext r(scene, diagnostics, options);
     std::error_code ec;
     r.include_chain.push_back(std::filesystem::weakly_canonical(path, ec).string());
     read_root(r, root, -1);
     return scene;
+}
+
+} // namespace
+
+Scene read_scene_text(const std::string& text, const std::string& path, Diagnostics& diagnostics,
+                      const ReadOptions& options) {
+    return read_text(text, nullptr, path, diagnostics, options);
 }
 
 Scene read_scene_file(const std::string& path, Diagnostics& diagnostics,
@@ -377,12 +406,9 @@ Scene read_scene_file(const std::string& path, Diagnostics& diagnostics,
                           read == FileRead::TooLarge
                               ? too_large_text("the scene file", size, kMaxSceneFileBytes)
                               : "cannot open the scene file");
-        Scene scene;
-        scene.path = path;
-        scene.files.push_back(path);
-        return scene;
+        return empty_scene(path);
     }
-    return read_scene_text(text, path, diagnostics, options);
+    return read_text(text, &text, path, diagnostics, options);
 }
 
 } // namespace orrery
