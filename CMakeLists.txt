@@ -15,6 +15,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(ORRERY_WERROR "Treat warnings in Orrery's own code as errors" OFF)
 option(ORRERY_BUILD_TESTS "Build the test suite" ON)
 option(ORRERY_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# OFF: the compiler side alone (orreryc, generator, texgen and the tests, benchmarks and fuzz
+# targets that need no GL), buildable on a machine without the GL, EGL, epoxy, GLFW, ImGui or
+# tinygltf development packages; none of them is looked for (tools/check_compiler_only).
+option(ORRERY_RUNTIME "Build the runtime (orrery, GL, windowing and glTF export)" ON)
 option(ORRERY_FUZZ "Build the libFuzzer targets (clang; tools/fuzz, docs/fuzzing.md)" OFF)
 if(ORRERY_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -40,12 +44,15 @@ find_package(tinyxml2 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
-# tinygltf (Debian's libtinygltf-dev: a shared library and a CMake config): orrery export only.
-find_package(TinyGLTF REQUIRED)
-find_package(glfw3 3.3 REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# The runtime's packages, looked for only when the runtime is built. tinygltf (Debian's
+# libtinygltf-dev: a shared library and a CMake config) is for orrery export only.
+if(ORRERY_RUNTIME)
+    find_package(TinyGLTF REQUIRED)
+    find_package(glfw3 3.3 REQUIRED)
+    find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+    pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+endif()
 # libsquish (Debian's libsquish-dev): BC1/BC3 texture compression, in the compiler only.
 # Debian's libsquish.pc has an empty prefix (Cflags -I/include), which makes pkg-config's
 # IMPORTED_TARGET fail to generate ("non-existent path"): the library is pkg-config's full
@@ -96,7 +103,7 @@ if(ORRERY_BUILD_BENCHMARKS)
     endif()
 endif()
 
-# The installable CMake package: bin/orreryc, bin/orrery, bin/generator and
+# The installable CMake package: bin/orreryc, bin/generator, bin/orrery (with the runtime) and
 # lib/cmake/Orrery/ (OrreryConfig.cmake, its version file, the exported tools and
 # orrery_add_scene()). Another project: find_package(Orrery REQUIRED), CMAKE_PREFIX_PATH=prefix.
 include(CMakePackageConfigHelpers)

@@ -1,5 +1,18 @@
 # Benchmarks (Google Benchmark). Results and the commands that reproduce them are in
 # docs/BENCHMARKS.md; nothing here is asserted by a test.
+# Vertex-cache quality of the emitted meshes against meshoptimizer's (bench/dense_geometry).
+add_executable(orrery_geometry_quality geometry_quality.cpp)
+target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_warnings)
+
+# BC1/BC3 compression, range fit against cluster fit, on any images (docs/BENCHMARKS.md).
+add_executable(orrery_texture_bench texture_compression_bench.cpp)
+target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_warnings)
+
+# The rest draws: built only with the runtime (ORRERY_RUNTIME).
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
+
 add_executable(orrery_bench pipeline_bench.cpp)
 target_link_libraries(orrery_bench PRIVATE orrery_compiler orrery_runtime benchmark::benchmark
                                            PkgConfig::EPOXY orrery_warnings)
@@ -18,11 +31,3 @@ add_executable(orrery_frame_bench frame_cost_bench.cpp)
 target_link_libraries(orrery_frame_bench PRIVATE orrery_compiler orrery_runtime benchmark::benchmark
                                                  PkgConfig::EPOXY orrery_warnings)
 target_compile_definitions(orrery_frame_bench PRIVATE ORRERY_BENCH_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-
-# Vertex-cache quality of the emitted meshes against meshoptimizer's (bench/dense_geometry).
-add_executable(orrery_geometry_quality geometry_quality.cpp)
-target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_warnings)
-
-# BC1/BC3 compression, range fit against cluster fit, on any images (docs/BENCHMARKS.md).
-add_executable(orrery_texture_bench texture_compression_bench.cpp)
-target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_warnings)

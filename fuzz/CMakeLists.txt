@@ -39,8 +39,6 @@ orrery_fuzz_target(model3d orrery_compiler)
 orrery_fuzz_target(patch orrery_compiler)
 orrery_fuzz_target(course_name orrery_compiler)
 orrery_fuzz_target(image orrery_compiler orrery_stb_image)
-orrery_fuzz_target(blob orrery_runtime)
-orrery_fuzz_target(gltf_export SEEDS blob orrery_export orrery_runtime)
 
 # Open (docs/fuzzing.md, "Open"): stb_image v2.27 shifts by 33 on corrupt JPEG entropy-coded
 # data (stbi__grow_buffer_unsafe, code_bits below 0) and passes a null pointer to memcpy for a
@@ -52,3 +50,10 @@ if(ORRERY_FUZZ)
         DIRECTORY ${PROJECT_SOURCE_DIR}/compiler
         PROPERTIES COMPILE_OPTIONS "-fno-sanitize=shift,nonnull-attribute")
 endif()
+
+# The blob and glTF targets need the runtime: built only with ORRERY_RUNTIME.
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
+orrery_fuzz_target(blob orrery_runtime)
+orrery_fuzz_target(gltf_export SEEDS blob orrery_export orrery_runtime)

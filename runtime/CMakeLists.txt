@@ -1,8 +1,15 @@
-# orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
-# windowed front-ends. Links no compiler code, no XML parser and no image decoder.
 # orrery_stb_image_write: the one copy of stb_image_write (PNG output).
 add_library(orrery_stb_image_write STATIC headless/stb_image_write_impl.cpp)
 target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
+
+# The rest needs GL, EGL, epoxy, GLFW, ImGui and tinygltf: built only with ORRERY_RUNTIME.
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
+
+# orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
+# the viewer's controls as plain data. Links no compiler code, no XML parser, no image decoder
+# and no windowing library (orrery_viewer below owns the window).
 
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
@@ -26,12 +33,13 @@ add_library(orrery_runtime STATIC
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm orrery_common
-    PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
+    PRIVATE PkgConfig::EPOXY orrery_stb_image_write orrery_warnings)
 
-# orrery_viewer: the window (GLFW) and the inspector panel (Dear ImGui). ImGui is linked here
-# only: never into orrery_runtime, `orrery render` or the tests that draw headless.
+# orrery_viewer: the window (GLFW, and its key codes as the controls' keys) and the inspector
+# panel (Dear ImGui). GLFW and ImGui are linked here only: never into orrery_runtime, `orrery
+# render` or the tests that draw headless.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(orrery_viewer STATIC view/viewer.cpp view/inspector_panel.cpp)
+add_library(orrery_viewer STATIC view/viewer.cpp view/glfw_keys.cpp view/inspector_panel.cpp)
 target_include_directories(orrery_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(orrery_viewer
     PUBLIC orrery_runtime

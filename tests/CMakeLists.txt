@@ -17,8 +17,11 @@ set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_anima
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
-    target_link_libraries(${name} PRIVATE orrery_compiler orrery_runtime orrery_animation GTest::gtest_main
+    target_link_libraries(${name} PRIVATE orrery_compiler orrery_animation GTest::gtest_main
                                           orrery_warnings)
+    if(ORRERY_RUNTIME)
+        target_link_libraries(${name} PRIVATE orrery_runtime)
+    endif()
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
         ORRERY_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
@@ -40,19 +43,41 @@ endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
+# The compiler side: these need no GL and build with -DORRERY_RUNTIME=OFF too.
 orrery_test(geometry_test)
 orrery_test(model_file_test)
 orrery_test(model_formats_test)
 orrery_test(scene_reader_test)
+orrery_test(patch_test)
+orrery_test(leniency_test)
+orrery_test(scene_files_test)
+orrery_test(limits_test)
+orrery_test(texture_compression_test)
+target_link_libraries(texture_compression_test PRIVATE orrery_squish)
+add_dependencies(scene_files_test orreryc)
+
+# The compiler side builds on a machine without the runtime's development packages: a scratch
+# -DORRERY_RUNTIME=OFF build with GL, EGL, epoxy, GLFW, ImGui and tinygltf hidden from CMake
+# and pkg-config (tools/check_compiler_only). Not under the sanitizers: it checks the build,
+# and one run of it is enough.
+add_test(NAME compiler_builds_without_runtime
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/check_compiler_only
+                 ${CMAKE_CURRENT_BINARY_DIR}/compiler_only)
+set_tests_properties(compiler_builds_without_runtime PROPERTIES
+    TIMEOUT 1200
+    LABELS "build;no_asan")
+
+# Everything below draws, reads blobs or runs `orrery`: built only with the runtime.
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
+
 orrery_test(blob_test)
 orrery_test(cli_test)
 orrery_test(render_test)
 orrery_test(course_scenes_test)
-orrery_test(patch_test)
 orrery_test(animation_test)
 orrery_test(dialect_test)
-orrery_test(leniency_test)
-orrery_test(scene_files_test)
 orrery_test(student_project_test)
 orrery_test(appearance_test)
 orrery_test(fidelity_test)
@@ -62,20 +87,18 @@ orrery_test(picking_test)
 orrery_test(course_animation_test)
 orrery_test(extensions_render_test)
 orrery_test(quantize_test)
-orrery_test(limits_test)
 orrery_test(output_faults_test)
 orrery_test(reload_test)
-orrery_test(texture_compression_test)
-target_link_libraries(texture_compression_test PRIVATE orrery_squish)
 orrery_test(compressed_render_test)
 orrery_test(gltf_export_test)
 target_link_libraries(gltf_export_test PRIVATE orrery_export TinyGLTF::TinyGLTF orrery_squish
                                                orrery_stb_image_write)
 add_dependencies(gltf_export_test orrery)
+# viewer_test checks the window's key codes too (view/glfw_keys.h, in orrery_viewer).
+target_link_libraries(viewer_test PRIVATE orrery_viewer)
 add_dependencies(viewer_test orreryc orrery)
 # The command-line tests run the real binaries.
 add_dependencies(cli_test orreryc orrery generator)
-add_dependencies(scene_files_test orreryc)
 add_dependencies(course_scenes_test orreryc orrery generator)
 
 # Conformance: the scoring functions on synthetic images, then the course's 2022/23 tests
@@ -105,3 +128,8 @@ set_tests_properties(cmake_package_example PROPERTIES TIMEOUT 180)
 # The runtime's dependency rule, checked on the binary itself.
 add_test(NAME runtime_links_no_compiler_code
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_links_test.sh $<TARGET_FILE:orrery>)
+# orrery_runtime links no windowing library: a test that links it without orrery_viewer needs
+# no libglfw, while `orrery` (the viewer) does, which shows that readelf read the right thing.
+add_test(NAME runtime_links_no_glfw
+         COMMAND bash -c "! readelf -d \"$0\" | grep -q 'NEEDED.*libglfw' && readelf -d \"$1\" | grep -q 'NEEDED.*libglfw'"
+                 $<TARGET_FILE:render_test> $<TARGET_FILE:orrery>)

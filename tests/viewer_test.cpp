@@ -8,6 +8,7 @@
 #include "test_util.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/glfw_keys.h"
 #include "view/viewer_controls.h"
 
 #define GLFW_INCLUDE_NONE
@@ -392,13 +393,14 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
     };
     for (const auto& [key, action] : expected) {
         SCOPED_TRACE("key " + std::to_string(key));
-        const KeyBinding b = binding_for_key(key);
-        EXPECT_EQ(b.key, key);
+        const KeyBinding b = binding_for_key(key_from_glfw(key));
+        EXPECT_EQ(b.key, key_from_glfw(key));
+        EXPECT_NE(b.key, Key::Unknown);
         EXPECT_EQ(static_cast<int>(b.action), static_cast<int>(action));
     }
     for (int i = 0; i < 8; ++i) {
         SCOPED_TRACE("light key " + std::to_string(i + 1));
-        const KeyBinding b = binding_for_key(GLFW_KEY_1 + i);
+        const KeyBinding b = binding_for_key(key_from_glfw(GLFW_KEY_1 + i));
         EXPECT_EQ(static_cast<int>(b.action), static_cast<int>(Action::ToggleLight));
         EXPECT_EQ(b.light, i);
     }
@@ -406,47 +408,78 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
     for (const int key : {GLFW_KEY_9, GLFW_KEY_0, GLFW_KEY_Q, GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S,
                           GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F2, GLFW_KEY_UNKNOWN}) {
         SCOPED_TRACE("key " + std::to_string(key));
-        EXPECT_EQ(static_cast<int>(binding_for_key(key).action), static_cast<int>(Action::None));
+        EXPECT_EQ(static_cast<int>(binding_for_key(key_from_glfw(key)).action),
+                  static_cast<int>(Action::None));
     }
+}
+
+TEST(ViewerKeys, GlfwKeyCodesTranslateOneToOne) {
+    for (int i = 0; i < 26; ++i)
+        EXPECT_EQ(key_from_glfw(GLFW_KEY_A + i), Key::A + i) << char('A' + i);
+    for (int i = 0; i < 10; ++i)
+        EXPECT_EQ(key_from_glfw(GLFW_KEY_0 + i), Key::Num0 + i) << i;
+    for (int i = 0; i < 12; ++i)
+        EXPECT_EQ(key_from_glfw(GLFW_KEY_F1 + i), Key::F1 + i) << "F" << i + 1;
+    const std::vector<std::pair<int, Key>> named = {
+        {GLFW_KEY_SPACE, Key::Space},
+        {GLFW_KEY_TAB, Key::Tab},
+        {GLFW_KEY_ESCAPE, Key::Escape},
+        {GLFW_KEY_EQUAL, Key::Equal},
+        {GLFW_KEY_MINUS, Key::Minus},
+        {GLFW_KEY_PERIOD, Key::Period},
+        {GLFW_KEY_COMMA, Key::Comma},
+        {GLFW_KEY_KP_ADD, Key::KeypadAdd},
+        {GLFW_KEY_KP_SUBTRACT, Key::KeypadSubtract},
+        {GLFW_KEY_LEFT_SHIFT, Key::LeftShift},
+    };
+    for (const auto& [code, key] : named)
+        EXPECT_EQ(key_from_glfw(code), key) << code;
+    // Codes the controls do not name: never mistaken for one they do.
+    for (const int code : {GLFW_KEY_UNKNOWN, GLFW_KEY_F13, GLFW_KEY_RIGHT_SHIFT, GLFW_KEY_ENTER,
+                           GLFW_KEY_KP_1, GLFW_KEY_SLASH, GLFW_KEY_LAST})
+        EXPECT_EQ(key_from_glfw(code), Key::Unknown) << code;
 }
 
 TEST(ViewerKeys, NoTwoBindingsShareAKey) {
-    std::map<int, int> seen;
+    std::map<Key, int> seen;
     for (const KeyBinding& b : key_bindings())
         ++seen[b.key];
     for (const auto& [key, n] : seen)
-        EXPECT_EQ(n, 1) << "key " << key << " bound " << n << " times";
+        EXPECT_EQ(n, 1) << "key " << static_cast<int>(key) << " bound " << n << " times";
     for (const KeyBinding& b : key_bindings())
-        EXPECT_NE(static_cast<int>(b.action), static_cast<int>(Action::None)) << "key " << b.key;
+        EXPECT_NE(static_cast<int>(b.action), static_cast<int>(Action::None))
+            << "key " << static_cast<int>(b.key);
 }
 
 // How the help shows a key.
-std::string key_label(int key) {
-    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_8) return "1 .. 8";
-    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, char('A' + key - GLFW_KEY_A));
+std::string key_label(Key key) {
+    if (key >= Key::Num1 && key <= Key::Num8) return "1 .. 8";
+    if (key >= Key::A && key <= Key::Z)
+        return std::string(1, char('A' + static_cast<int>(key) - static_cast<int>(Key::A)));
     switch (key) {
-    case GLFW_KEY_F1:
+    case Key::F1:
         return "F1";
-    case GLFW_KEY_F11:
+    case Key::F11:
         return "F11";
-    case GLFW_KEY_F12:
+    case Key::F12:
         return "F12";
-    case GLFW_KEY_TAB:
+    case Key::Tab:
         return "Tab";
-    case GLFW_KEY_ESCAPE:
+    case Key::Escape:
         return "Esc";
-    case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD:
+    case Key::Equal:
+    case Key::KeypadAdd:
         return "+";
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT:
+    case Key::Minus:
+    case Key::KeypadSubtract:
         return "-";
-    case GLFW_KEY_PERIOD:
+    case Key::Period:
         return ".";
-    case GLFW_KEY_COMMA:
+    case Key::Comma:
         return ",";
+    default:
+        return "?";
     }
-    return "?";
 }
 
 // The keys column of a help line, split into what it names: "F1, H" → {F1, H}.
@@ -478,7 +511,8 @@ TEST(ViewerKeys, EveryActionHasAHelpLine) {
         SCOPED_TRACE(b.help);
         // Its line shows this key.
         EXPECT_TRUE(key_names(line->keys).count(key_label(b.key)))
-            << "key " << b.key << " (" << key_label(b.key) << ") is not in '" << line->keys << "'";
+            << "key " << static_cast<int>(b.key) << " (" << key_label(b.key) << ") is not in '"
+            << line->keys << "'";
     }
     for (int a = static_cast<int>(Action::Quit); a <= static_cast<int>(Action::CameraSlower); ++a) {
         SCOPED_TRACE("action " + std::to_string(a));
@@ -542,9 +576,9 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
                                           Action::ResetCamera,  Action::Screenshot,
                                           Action::CameraFaster, Action::CameraSlower};
     std::vector<KeyBinding> all = key_bindings();
-    all.push_back(binding_for_key(GLFW_KEY_Q)); // Action::None
+    all.push_back(binding_for_key(Key::Q)); // Action::None
     for (const KeyBinding& b : all) {
-        SCOPED_TRACE("key " + std::to_string(b.key));
+        SCOPED_TRACE("key " + std::to_string(static_cast<int>(b.key)));
         ViewToggles toggles;
         TimeControl clock;
         clock.time = 3.5;
@@ -584,10 +618,10 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
 TEST(ViewerKeys, LightKeysAreIndependent) {
     ViewToggles toggles;
     TimeControl clock;
-    apply_action(binding_for_key(GLFW_KEY_3), toggles, clock);
-    apply_action(binding_for_key(GLFW_KEY_8), toggles, clock);
+    apply_action(binding_for_key(Key::Num3), toggles, clock);
+    apply_action(binding_for_key(Key::Num8), toggles, clock);
     EXPECT_EQ(toggles.light_mask, 0xFFu & ~(1u << 2) & ~(1u << 7));
-    apply_action(binding_for_key(GLFW_KEY_3), toggles, clock);
+    apply_action(binding_for_key(Key::Num3), toggles, clock);
     EXPECT_EQ(toggles.light_mask, 0xFFu & ~(1u << 7));
     EXPECT_TRUE(toggles.lighting) << "a single light is not all lighting";
 }
@@ -595,8 +629,9 @@ TEST(ViewerKeys, LightKeysAreIndependent) {
 // =============================================================================================
 // 3. Time control
 
-void press(int key, ViewToggles& toggles, TimeControl& clock) {
-    ASSERT_TRUE(apply_action(binding_for_key(key), toggles, clock)) << key;
+// A key pressed in the window: its GLFW code, as the viewer translates it.
+void press(int glfw_key, ViewToggles& toggles, TimeControl& clock) {
+    ASSERT_TRUE(apply_action(binding_for_key(key_from_glfw(glfw_key)), toggles, clock)) << glfw_key;
 }
 
 TEST(ViewerTime, AdvanceFollowsPauseRateAndDirection) {

@@ -2,11 +2,19 @@
 add_executable(generator generator.cpp)
 target_compile_definitions(generator PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(generator PRIVATE orrery_compiler orrery_cli orrery_warnings)
+# Install: the model tool in the Orrery package (Orrery::generator).
+add_executable(Orrery::generator ALIAS generator)
+install(TARGETS generator EXPORT OrreryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # texgen: the demo's procedural textures (stb_perlin), written into textures/.
 add_executable(texgen texgen.cpp)
 target_compile_definitions(texgen PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(texgen PRIVATE orrery_cli orrery_glm orrery_stb_image_write orrery_warnings)
+
+# The rest renders: built only with the runtime (ORRERY_RUNTIME).
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
 
 # orrery_conformance: every course test compiled, rendered and scored against its reference
 # screenshot (tools/conformance runs it). The scoring is a library so that its tests link it.
@@ -27,7 +35,3 @@ target_compile_definitions(orrery_conformance PRIVATE ORRERY_VERSION="${PROJECT_
 target_link_libraries(orrery_conformance
     PRIVATE orrery_conformance_lib orrery_compiler orrery_runtime orrery_stb orrery_cli
             orrery_warnings)
-
-# Install: the model tool in the Orrery package (Orrery::generator).
-add_executable(Orrery::generator ALIAS generator)
-install(TARGETS generator EXPORT OrreryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

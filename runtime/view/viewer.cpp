@@ -5,6 +5,7 @@
 #include "headless/headless.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/glfw_keys.h"
 #include "view/inspector_model.h"
 #include "view/inspector_panel.h"
 #include "view/text_overlay.h"
@@ -161,7 +162,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     ViewerState& s = state_of(window);
     if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
-    const KeyBinding binding = binding_for_key(key);
+    const KeyBinding binding = binding_for_key(key_from_glfw(key));
     const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
     if (apply_action(binding, s.toggles, s.clock)) {
         if (s.toggles.vsync != vsync) glfwSwapInterval(s.toggles.vsync ? 1 : 0);

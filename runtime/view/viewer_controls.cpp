@@ -1,8 +1,5 @@
 #include "view/viewer_controls.h"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
 #include <cstdio>
 
 namespace orrery {
@@ -10,38 +7,38 @@ namespace orrery {
 const std::vector<KeyBinding>& key_bindings() {
     static const std::vector<KeyBinding> bindings = [] {
         std::vector<KeyBinding> b = {
-            {GLFW_KEY_F1, Action::ToggleHelp, 0, "F1, H", "help overlay"},
-            {GLFW_KEY_H, Action::ToggleHelp, 0, "", ""},
-            {GLFW_KEY_C, Action::SwitchCamera, 0, "C, Tab", "orbit / FPS camera"},
-            {GLFW_KEY_TAB, Action::SwitchCamera, 0, "", ""},
-            {GLFW_KEY_R, Action::ResetCamera, 0, "R", "reset the camera to the scene's"},
-            {GLFW_KEY_EQUAL, Action::CameraFaster, 0, "+ / -", "camera speed up / down"},
-            {GLFW_KEY_KP_ADD, Action::CameraFaster, 0, "", ""},
-            {GLFW_KEY_MINUS, Action::CameraSlower, 0, "", ""},
-            {GLFW_KEY_KP_SUBTRACT, Action::CameraSlower, 0, "", ""},
-            {GLFW_KEY_Z, Action::ToggleWireframe, 0, "Z", "wireframe / filled"},
-            {GLFW_KEY_X, Action::ToggleAxes, 0, "X", "axes"},
-            {GLFW_KEY_N, Action::ToggleNormals, 0, "N", "normals"},
-            {GLFW_KEY_K, Action::TogglePaths, 0, "K", "Catmull-Rom paths"},
-            {GLFW_KEY_L, Action::ToggleLighting, 0, "L", "lighting on / off"},
+            {Key::F1, Action::ToggleHelp, 0, "F1, H", "help overlay"},
+            {Key::H, Action::ToggleHelp, 0, "", ""},
+            {Key::C, Action::SwitchCamera, 0, "C, Tab", "orbit / FPS camera"},
+            {Key::Tab, Action::SwitchCamera, 0, "", ""},
+            {Key::R, Action::ResetCamera, 0, "R", "reset the camera to the scene's"},
+            {Key::Equal, Action::CameraFaster, 0, "+ / -", "camera speed up / down"},
+            {Key::KeypadAdd, Action::CameraFaster, 0, "", ""},
+            {Key::Minus, Action::CameraSlower, 0, "", ""},
+            {Key::KeypadSubtract, Action::CameraSlower, 0, "", ""},
+            {Key::Z, Action::ToggleWireframe, 0, "Z", "wireframe / filled"},
+            {Key::X, Action::ToggleAxes, 0, "X", "axes"},
+            {Key::N, Action::ToggleNormals, 0, "N", "normals"},
+            {Key::K, Action::TogglePaths, 0, "K", "Catmull-Rom paths"},
+            {Key::L, Action::ToggleLighting, 0, "L", "lighting on / off"},
         };
         for (int i = 0; i < 8; ++i)
-            b.push_back({GLFW_KEY_1 + i, Action::ToggleLight, i, i == 0 ? "1 .. 8" : "",
+            b.push_back({Key::Num1 + i, Action::ToggleLight, i, i == 0 ? "1 .. 8" : "",
                          i == 0 ? "light 1 .. 8 on / off" : ""});
         const std::vector<KeyBinding> rest = {
-            {GLFW_KEY_G, Action::ToggleShading, 0, "G", "shading per vertex / per fragment"},
-            {GLFW_KEY_P, Action::TogglePause, 0, "P", "pause / resume"},
-            {GLFW_KEY_PERIOD, Action::TimeFaster, 0, ". / ,", "time x2 / /2"},
-            {GLFW_KEY_COMMA, Action::TimeSlower, 0, "", ""},
-            {GLFW_KEY_B, Action::TimeReverse, 0, "B", "run time backwards / forwards"},
-            {GLFW_KEY_T, Action::TimeReset, 0, "T", "time back to 0"},
-            {GLFW_KEY_I, Action::ToggleInspector, 0, "I",
+            {Key::G, Action::ToggleShading, 0, "G", "shading per vertex / per fragment"},
+            {Key::P, Action::TogglePause, 0, "P", "pause / resume"},
+            {Key::Period, Action::TimeFaster, 0, ". / ,", "time x2 / /2"},
+            {Key::Comma, Action::TimeSlower, 0, "", ""},
+            {Key::B, Action::TimeReverse, 0, "B", "run time backwards / forwards"},
+            {Key::T, Action::TimeReset, 0, "T", "time back to 0"},
+            {Key::I, Action::ToggleInspector, 0, "I",
              "inspector panel (click a model to select it)"},
-            {GLFW_KEY_O, Action::ToggleIsolate, 0, "O", "draw only the selected model"},
-            {GLFW_KEY_F12, Action::Screenshot, 0, "F12", "screenshot to PNG"},
-            {GLFW_KEY_V, Action::ToggleVsync, 0, "V", "vsync on / off"},
-            {GLFW_KEY_F11, Action::ToggleFullscreen, 0, "F11", "fullscreen"},
-            {GLFW_KEY_ESCAPE, Action::Quit, 0, "Esc", "quit"},
+            {Key::O, Action::ToggleIsolate, 0, "O", "draw only the selected model"},
+            {Key::F12, Action::Screenshot, 0, "F12", "screenshot to PNG"},
+            {Key::V, Action::ToggleVsync, 0, "V", "vsync on / off"},
+            {Key::F11, Action::ToggleFullscreen, 0, "F11", "fullscreen"},
+            {Key::Escape, Action::Quit, 0, "Esc", "quit"},
         };
         b.insert(b.end(), rest.begin(), rest.end());
         return b;
@@ -49,7 +46,7 @@ const std::vector<KeyBinding>& key_bindings() {
     return bindings;
 }
 
-KeyBinding binding_for_key(int key) {
+KeyBinding binding_for_key(Key key) {
     for (const KeyBinding& b : key_bindings())
         if (b.key == key) return b;
     return {key, Action::None, 0, "", ""};

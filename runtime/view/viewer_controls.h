@@ -1,6 +1,9 @@
 // Viewer controls as plain data: the key map, the toggles they flip and the animation clock.
 // No window and no GL, so every control can be tested without a display; viewer.cpp only
 // feeds keys in and reads the state out.
+//
+// Must not: include or link a windowing library. Keys are Orrery's own (Key below); the viewer
+// translates its window system's key codes to them.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +11,24 @@
 #include <vector>
 
 namespace orrery {
+
+// The keys the viewer knows: the letters, digits and function keys in order (so that A + n and
+// Num0 + n name the nth), and the few others the controls use. Unknown stands for every key
+// that is not listed.
+// clang-format off
+enum class Key {
+    Unknown,
+    A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q, R, S, T, U, V, W, X, Y, Z,
+    Num0, Num1, Num2, Num3, Num4, Num5, Num6, Num7, Num8, Num9,
+    F1, F2, F3, F4, F5, F6, F7, F8, F9, F10, F11, F12,
+    Space, Tab, Escape, Equal, Minus, Period, Comma, KeypadAdd, KeypadSubtract, LeftShift,
+};
+// clang-format on
+
+// The nth key after `first` (Key::A + 2 is C, Key::Num0 + 3 is 3).
+constexpr Key operator+(Key first, int n) {
+    return static_cast<Key>(static_cast<int>(first) + n);
+}
 
 enum class Action {
     None,
@@ -37,7 +58,7 @@ enum class Action {
 };
 
 struct KeyBinding {
-    int key; // a GLFW key code
+    Key key;
     Action action;
     int light;        // ToggleLight: which light
     const char* keys; // as the help shows them
@@ -47,7 +68,7 @@ struct KeyBinding {
 // Every binding, in the order the help lists them.
 const std::vector<KeyBinding>& key_bindings();
 // The binding for a pressed key, or one with Action::None.
-KeyBinding binding_for_key(int key);
+KeyBinding binding_for_key(Key key);
 // The help text, one binding per line.
 std::string controls_help();
 
