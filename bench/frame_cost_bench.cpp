@@ -1,8 +1,7 @@
-// Frame cost (issue 9, goal 4): the renderer's CPU per frame against the number of static
-// models and of animated nodes, animation evaluations per second on one core, and GPU
-// frustum culling on a scene whose models are mostly off-screen; and the 1024 x 1024 sphere's
-// map + verify (goal 3). docs/BENCHMARKS.md has the
-// results and what they mean.
+// Frame cost: the renderer's CPU per frame against the number of static models and of animated
+// nodes, animation evaluations per second on one core, and GPU frustum culling on a scene whose
+// models are mostly off-screen; and the 1024 x 1024 sphere's map + verify. docs/BENCHMARKS.md
+// has the results and what they mean.
 //
 //   build/bin/orrery_frame_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -131,7 +130,7 @@ void time_frames(benchmark::State& state, const orrery::Blob* blob, int items_pe
     state.counters["upload_ms"] = upload / n;
     state.counters["submit_ms"] = submit / n;
     // The mean (the Time column) takes in the odd frame where the thread was preempted by
-    // llvmpipe's threads finishing the last one on these two cores; the median does not.
+XX
     std::sort(cpu.begin(), cpu.end());
     state.counters["cpu_median_ms"] = cpu.empty() ? 0.0 : cpu[cpu.size() / 2];
     state.counters["nodes"] = blob->scene->nodes()->size();
@@ -238,7 +237,7 @@ BENCHMARK(BM_OffScreenGridFrame)
     ->Iterations(5)
     ->Unit(benchmark::kMillisecond);
 
-// Loading (issue 9, goal 3): the 1024 x 1024 sphere (2.1 million triangles, 58.8 MB) read and
+// Loading: the 1024 x 1024 sphere (2.1 million triangles, 58.8 MB) read and
 // verified as `orrery render` does, and verified alone from memory; bytes per second are the
 // index array's (the part verified element by element).
 const orrery::Blob* sphere_1024() {

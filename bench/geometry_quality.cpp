@@ -1,8 +1,10 @@
 // Per primitive: how well the order orreryc emits uses the GPU's vertex cache, next to what
 // meshopt_optimizeVertexCache (and meshopt_optimizeVertexFetch) make of the same mesh.
 //
-//   build/bin/orrery_geometry_quality [TEAPOT.patch]
+//   build/bin/orrery_geometry_quality [FILE.patch]
 //
+// With a Bezier patch file (docs/BENCHMARKS.md uses the course's teapot) its tessellations at
+// 4, 16 and 64 are rows too; without one the table has the built-in primitives only.
 // ACMR: vertices transformed per triangle with a FIFO cache of 16 (meshopt_analyzeVertexCache);
 // overfetch: vertex bytes read per vertex byte (meshopt_analyzeVertexFetch). bench/dense_geometry
 // prints this table beside its timings; tests/geometry_test.cpp asserts the 5% bound.
@@ -15,14 +17,14 @@
 #include <vector>
 
 int main(int argc, char** argv) {
-    const std::string teapot = argc > 1 ? argv[1] : "../shared/uminho/2022-23/teapot.patch";
+    const std::string patch = argc > 1 ? argv[1] : "";
     std::vector<std::string> specs = {
         "plane 2 16",        "plane 2 1024",        "box 2 16",          "box 2 256",
         "sphere 1 10 10",    "sphere 1 64 32",      "sphere 1 256 256",  "sphere 1 1024 1024",
         "cone 1 2 16 4",     "cone 1 2 256 256",    "torus 2 0.5 16 12", "torus 2 0.5 512 256",
         "cylinder 1 2 16 4", "cylinder 1 2 256 64", "ring 0.5 1 64",     "disc 1 64"};
     for (const char* t : {"4", "16", "64"})
-        specs.push_back("patch " + teapot + " " + t);
+        if (!patch.empty()) specs.push_back("patch " + patch + " " + t);
 
     std::printf("%-28s %9s %8s %8s %7s %9s %9s\n", "primitive", "triangles", "ACMR", "meshopt",
                 "ratio", "overfetch", "meshopt");

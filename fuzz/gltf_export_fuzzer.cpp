@@ -23,10 +23,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.samples_per_segment = 4;
     for (orrery::GltfContainer container :
          {orrery::GltfContainer::Binary, orrery::GltfContainer::Separate}) {
-        error.clear();
-        const std::optional<orrery::GltfExport> out =
-            orrery::export_gltf(*view, options, container, "scene.bin", error);
-        if (out.has_value() == !error.empty()) __builtin_trap(); // one or the other
+        const orrery::Result<orrery::GltfExport> out =
+            orrery::export_gltf(*view, options, container, "scene.bin");
+        if (!out && out.error().what.empty()) __builtin_trap(); // an error says what is wrong
         if (out && out->json_or_glb.empty()) __builtin_trap();
     }
     return 0;

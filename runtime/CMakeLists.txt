@@ -43,7 +43,8 @@ add_library(orrery_viewer STATIC view/viewer.cpp view/glfw_keys.cpp view/inspect
 target_include_directories(orrery_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(orrery_viewer
     PUBLIC orrery_runtime
-    PRIVATE PkgConfig::EPOXY glfw ${IMGUI_LINK_LIBRARIES} ${CMAKE_DL_LIBS} orrery_warnings)
+    PRIVATE PkgConfig::EPOXY glfw ${IMGUI_LINK_LIBRARIES} ${CMAKE_DL_LIBS} orrery_cli
+            orrery_warnings)
 
 # orrery_export: `orrery export`, a blob as glTF 2.0 (runtime/export/gltf_export.h). Its own
 # library so that the runtime library does not depend on tinygltf (Debian's libtinygltf-dev,
@@ -60,7 +61,7 @@ target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime
     PRIVATE TinyGLTF::TinyGLTF orrery_squish orrery_stb_image_write orrery_atomic_file
-            orrery_cli orrery_warnings)
+            orrery_warnings)
 
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

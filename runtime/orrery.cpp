@@ -66,6 +66,12 @@ int render(const orrery::Blob& blob, const std::string& input, const std::string
     return orrery::kExitOk;
 }
 
+// Prints `error` about the file at `path`; the status for bad input.
+int report(const std::string& path, const orrery::Error& error) {
+    std::cerr << orrery::error_message(path, error.line, error.what) << "\n";
+    return orrery::kExitBadInput;
+}
+
 bool export_path_ok(const std::string& path) {
     const auto ends_with = [&](const std::string& ext) {
         return path.size() > ext.size() &&
@@ -76,14 +82,15 @@ bool export_path_ok(const std::string& path) {
 
 int export_scene(const orrery::BlobView& blob, const std::string& input, const std::string& output,
                  const orrery::GltfExportOptions& options, bool verbose) {
-    std::string error;
-    std::optional<orrery::GltfExportStats> stats =
-        orrery::write_gltf(blob, input, output, options, error);
-    if (!stats) {
-        std::cerr << error << "\n";
-        return orrery::kExitBadInput;
-    }
+    const orrery::Result<orrery::GltfContainer> container = orrery::gltf_container_of(output);
+    if (!container) return report(output, container.error());
+    const orrery::Result<orrery::GltfExport> out =
+        orrery::export_gltf(blob, options, *container, orrery::gltf_bin_name(output));
+    if (!out) return report(input, out.error());
+    if (orrery::Result<void> written = orrery::write_gltf(output, *out); !written)
+        return report(output, written.error());
     if (!verbose) return orrery::kExitOk;
+    const orrery::GltfExportStats* stats = &out->stats;
     std::printf("%s: %zu nodes, %zu meshes, %zu materials, %zu textures, %zu lights\n",
                 output.c_str(), stats->nodes, stats->meshes, stats->materials, stats->textures,
                 stats->lights);

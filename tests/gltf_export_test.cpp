@@ -1,4 +1,4 @@
-// glTF export (issue 11): scenes compiled here (static, animated, lit, textured, quantised,
+// glTF export: scenes compiled here (static, animated, lit, textured, quantised,
 // compressed) and the repository's solar system are exported, checked against the glTF
 // validator's offline structural rules (gltf_checks.h), loaded back with tinygltf and compared
 // with the blob: vertices and indices, world matrices at several times against the runtime's
@@ -170,10 +170,8 @@ std::optional<Exported> export_blob(std::optional<Blob> blob,
     if (!blob) return std::nullopt;
     Exported e;
     e.blob = std::move(blob);
-    std::string error;
-    std::optional<GltfExport> out =
-        export_gltf(e.blob->view, options, GltfContainer::Binary, "", error);
-    EXPECT_TRUE(out) << error;
+    Result<GltfExport> out = export_gltf(e.blob->view, options, GltfContainer::Binary, "");
+    EXPECT_TRUE(out) << out.error().what;
     if (!out) return std::nullopt;
     e.out = std::move(*out);
     if (!load_glb(e.out.json_or_glb, e.model)) return std::nullopt;
@@ -578,9 +576,9 @@ TEST(GltfExport, TexturesArePngsOfTheSamePixels) {
 }
 
 TEST(GltfExport, NamesThatAreNotUtf8BecomeUtf8) {
-    // fuzz/gltf_export_fuzzer.cpp's first find: a texture named in bytes that are not UTF-8
-    // (as an ISO-8859-1 system writes "t\xe9xture.png") made nlohmann::json, inside tinygltf,
-    // throw, and `orrery export` end in std::terminate. Such a byte is now read as Latin-1.
+    // A texture named in bytes that are not UTF-8 (as an ISO-8859-1 system writes
+    // "t\xe9xture.png"): nlohmann::json, inside tinygltf, throws on them, which would end
+    // `orrery export` in std::terminate. Such a byte is read as Latin-1.
     write_alpha_png();
     std::filesystem::copy_file(tmp_path("gltf_alpha.png"), tmp_path("t\xe9xture.png"),
                                std::filesystem::copy_options::overwrite_existing);
@@ -597,10 +595,9 @@ TEST(GltfExport, NamesThatAreNotUtf8BecomeUtf8) {
     EXPECT_TRUE(test::contains(info, "t\xc3\xa9xture.png")) << info.substr(0, 600);
     EXPECT_FALSE(test::contains(info, "t\xe9xture.png"));
     // The .bin's name in a .gltf is a URI: a space and a non-ASCII byte are percent-encoded.
-    std::string error;
-    const std::optional<GltfExport> separate =
-        export_gltf(e->blob->view, {}, GltfContainer::Separate, "my sc\xe9ne.bin", error);
-    ASSERT_TRUE(separate) << error;
+    const Result<GltfExport> separate =
+        export_gltf(e->blob->view, {}, GltfContainer::Separate, "my sc\xe9ne.bin");
+    ASSERT_TRUE(separate) << separate.error().what;
     const std::string json(separate->json_or_glb.begin(), separate->json_or_glb.end());
     EXPECT_TRUE(test::contains(json, "\"uri\": \"my%20sc%E9ne.bin\"")) << json.substr(0, 400);
 }
@@ -693,16 +690,18 @@ TEST(GltfExport, RefusesAnAnimationTooLongToWrite) {
     ASSERT_TRUE(blob);
     GltfExportOptions options;
     options.duration = 1e6;
-    std::string error;
-    EXPECT_FALSE(export_gltf(blob->view, options, GltfContainer::Binary, "", error));
+    const Result<GltfExport> long_one = export_gltf(blob->view, options, GltfContainer::Binary, "");
+    ASSERT_FALSE(long_one);
+    const std::string& error = long_one.error().what;
     EXPECT_TRUE(test::contains(error, "keyframes")) << error;
     EXPECT_TRUE(test::contains(error, "--duration")) << error;
-    // More keyframes than a 64-bit integer holds (fuzz/gltf_export: a period of ~1e-30 s) are
-    // still a message, the count written as a double (it was converted to uint64_t: UBSan).
+    EXPECT_EQ(long_one.error().line, 0) << "a blob has no lines";
+    // More keyframes than a 64-bit integer holds (a period of ~1e-30 s) are still a message,
+    // the count written as a double rather than converted to an integer type it overflows.
     options.duration = 1e40;
-    error.clear();
-    EXPECT_FALSE(export_gltf(blob->view, options, GltfContainer::Binary, "", error));
-    EXPECT_TRUE(test::contains(error, "e+4")) << error;
+    const Result<GltfExport> longer = export_gltf(blob->view, options, GltfContainer::Binary, "");
+    ASSERT_FALSE(longer);
+    EXPECT_TRUE(test::contains(longer.error().what, "e+4")) << longer.error().what;
 }
 
 TEST(GltfExport, EmptySceneHasNoBuffer) {
@@ -730,9 +729,8 @@ TEST(GltfExport, CameraLookingAlongItsUpIsStillAValidRotation) {
 TEST(GltfExport, SameBlobSameBytes) {
     std::optional<Blob> blob = compile_blob("deterministic", kAnimated);
     ASSERT_TRUE(blob);
-    std::string error;
-    const auto a = export_gltf(blob->view, {}, GltfContainer::Binary, "", error);
-    const auto b = export_gltf(blob->view, {}, GltfContainer::Binary, "", error);
+    const auto a = export_gltf(blob->view, {}, GltfContainer::Binary, "");
+    const auto b = export_gltf(blob->view, {}, GltfContainer::Binary, "");
     ASSERT_TRUE(a && b);
     EXPECT_TRUE(a->json_or_glb == b->json_or_glb);
 }
@@ -816,10 +814,9 @@ TEST(GltfExport, FuzzCorpusBlobsExportOrAreRefused) {
             const std::optional<BlobView> view = view_blob(data, bytes.size(), error);
             if (!view) continue;
             ++verified;
-            std::optional<GltfExport> out =
-                export_gltf(*view, {}, GltfContainer::Binary, "", error);
+            Result<GltfExport> out = export_gltf(*view, {}, GltfContainer::Binary, "");
             if (!out) {
-                EXPECT_FALSE(error.empty());
+                EXPECT_FALSE(out.error().what.empty());
                 continue;
             }
             ++exported_ok;
@@ -860,6 +857,42 @@ TEST(GltfCommand, WritesGlbAndGltfWithBin) {
     EXPECT_TRUE(a.buffers[0].data == b.buffers[0].data)
         << "the same bytes in the .glb and the .bin";
     expect_valid(b);
+}
+
+TEST(GltfExport, OutputPathsNameTheirContainerAndBin) {
+    ASSERT_TRUE(gltf_container_of("a/scene.glb"));
+    EXPECT_EQ(*gltf_container_of("a/scene.glb"), GltfContainer::Binary);
+    ASSERT_TRUE(gltf_container_of("a.b/scene.gltf"));
+    EXPECT_EQ(*gltf_container_of("a.b/scene.gltf"), GltfContainer::Separate);
+    for (const char* bad : {"scene.obj", "scene", "a.glb/scene", "scene.glb.bak"}) {
+        const Result<GltfContainer> c = gltf_container_of(bad);
+        ASSERT_FALSE(c) << bad;
+        EXPECT_EQ(c.error().what, "the output must end in .glb or .gltf");
+    }
+    EXPECT_EQ(gltf_bin_name("a.b/my scene.gltf"), "my scene.bin");
+}
+
+TEST(GltfExport, AFailedBinLeavesNoGltf) {
+    std::optional<Blob> blob = compile_blob("bin_fails", kLit);
+    ASSERT_TRUE(blob);
+    const std::string gltf = tmp_path("gltf_bin_fails.gltf");
+    const std::string bin = tmp_path("gltf_bin_fails.bin");
+    std::remove(gltf.c_str());
+    std::filesystem::remove_all(bin);
+    std::filesystem::create_directory(bin); // a folder where the .bin should go
+    const Result<GltfExport> out =
+        export_gltf(blob->view, {}, GltfContainer::Separate, gltf_bin_name(gltf));
+    ASSERT_TRUE(out) << out.error().what;
+    ASSERT_FALSE(out->bin.empty());
+    const Result<void> written = write_gltf(gltf, *out);
+    ASSERT_FALSE(written);
+    EXPECT_TRUE(test::contains(written.error().what, "cannot write its buffer " + bin + ": "))
+        << written.error().what;
+    EXPECT_FALSE(test::file_exists(gltf)) << "the .gltf names a .bin that is not there";
+    std::filesystem::remove_all(bin);
+    ASSERT_TRUE(write_gltf(gltf, *out));
+    EXPECT_TRUE(test::file_exists(gltf));
+    EXPECT_EQ(test::read_text(bin), std::string(out->bin.begin(), out->bin.end()));
 }
 
 TEST(GltfCommand, BadUsageAndBadInput) {

@@ -103,9 +103,10 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
         }
         // A stamp of its own, so that no two versions share a modification time.
         fs::last_write_time(path, base + std::chrono::seconds(i));
-        std::unique_ptr<Blob> loaded;
-        const BlobWatcher::Event event = watcher.poll(double(i), loaded, error);
-        if (event == BlobWatcher::Event::Reloaded) {
+        std::optional<Result<Blob>> polled = watcher.poll(double(i));
+        ASSERT_TRUE(polled) << "reload " << i << " was not seen";
+        if (*polled) {
+            auto loaded = std::make_unique<Blob>(std::move(*polled).value());
             std::unique_ptr<Renderer> next;
             if (context) {
                 next = Renderer::create(loaded->view, error);
@@ -116,8 +117,7 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
             message.clear();
             ++reloaded;
         } else {
-            ASSERT_EQ(event, BlobWatcher::Event::Failed) << "reload " << i << " was not seen";
-            message = error;
+            message = polled->error().what;
             ++failed;
         }
         if (i == 100) after_100 = resident_bytes();

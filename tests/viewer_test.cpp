@@ -694,6 +694,21 @@ TEST(ViewerTime, HalvingAndDoublingRestoreTheRateExactly) {
 // =============================================================================================
 // 4. BlobWatcher
 
+enum class Polled { None, Reloaded, Failed };
+
+// One poll of `watcher`: a new version replaces `blob`, as the viewer swaps it in; a bad one
+// leaves `blob` as it was and sets `error` to what is wrong with it.
+Polled poll(BlobWatcher& watcher, double now, std::unique_ptr<Blob>& blob, std::string& error) {
+    std::optional<Result<Blob>> polled = watcher.poll(now);
+    if (!polled) return Polled::None;
+    if (!*polled) {
+        error = polled->error().what;
+        return Polled::Failed;
+    }
+    blob = std::make_unique<Blob>(std::move(*polled).value());
+    return Polled::Reloaded;
+}
+
 class Watcher : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -728,7 +743,7 @@ TEST_F(Watcher, NothingChangedIsNone) {
     std::string error;
     Blob* const original = blob_.get();
     for (double now : {0.0, 0.1, 5.0, 100.0})
-        EXPECT_EQ(watcher.poll(now, blob_, error), BlobWatcher::Event::None) << now;
+        EXPECT_EQ(poll(watcher, now, blob_, error), Polled::None) << now;
     EXPECT_EQ(blob_.get(), original);
     EXPECT_EQ(error, "");
 }
@@ -736,19 +751,19 @@ TEST_F(Watcher, NothingChangedIsNone) {
 TEST_F(Watcher, ChangedFileIsReloaded) {
     BlobWatcher watcher(blob_path_, 0.0);
     std::string error;
-    EXPECT_EQ(watcher.poll(0.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(poll(watcher, 0.0, blob_, error), Polled::None);
     ASSERT_EQ(width(), 320u);
     rewrite(second_);
-    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 1.0, blob_, error), Polled::Reloaded) << error;
     ASSERT_TRUE(blob_);
     EXPECT_EQ(blob_->scene->window()->width(), 640u);
     EXPECT_EQ(blob_->scene->window()->height(), 200u);
     EXPECT_EQ(blob_->file.size(), second_.size());
     // Once: the next poll sees no change.
-    EXPECT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(poll(watcher, 2.0, blob_, error), Polled::None);
     // And back again.
     rewrite(first_);
-    ASSERT_EQ(watcher.poll(3.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 3.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 320u);
 }
 
@@ -756,29 +771,28 @@ TEST_F(Watcher, BadNewBlobFailsAndKeepsTheOldOne) {
     BlobWatcher watcher(blob_path_, 0.0);
     std::string error;
     rewrite(second_);
-    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 1.0, blob_, error), Polled::Reloaded) << error;
     Blob* const good = blob_.get();
 
     rewrite("this is not a blob at all, just some garbage bytes in a file\n");
-    ASSERT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::Failed);
-    EXPECT_TRUE(contains(error, blob_path_)) << error;
-    EXPECT_TRUE(contains(error, "still showing the previous version")) << error;
+    ASSERT_EQ(poll(watcher, 2.0, blob_, error), Polled::Failed);
     EXPECT_TRUE(contains(error, "not an Orrery blob")) << error;
+    EXPECT_FALSE(contains(error, blob_path_)) << "the caller names the path: " << error;
     EXPECT_EQ(blob_.get(), good) << "the caller's blob was replaced";
     EXPECT_EQ(width(), 640u) << "the old blob is still readable";
 
     // It reports a bad version once, not every poll.
     error.clear();
-    EXPECT_EQ(watcher.poll(3.0, blob_, error), BlobWatcher::Event::None) << error;
+    EXPECT_EQ(poll(watcher, 3.0, blob_, error), Polled::None) << error;
 
     // A truncated real blob fails the same way.
     rewrite(second_.substr(0, second_.size() / 2));
-    EXPECT_EQ(watcher.poll(4.0, blob_, error), BlobWatcher::Event::Failed);
+    EXPECT_EQ(poll(watcher, 4.0, blob_, error), Polled::Failed);
     EXPECT_EQ(blob_.get(), good);
 
     // A good version afterwards is picked up.
     rewrite(first_);
-    ASSERT_EQ(watcher.poll(5.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 5.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 320u);
 }
 
@@ -792,7 +806,7 @@ TEST_F(Watcher, InPlaceOverwriteKeepsTheOldBlobReadable) {
             std::string error;
             write_text(blob_path_, "garbage written in place, as cp or a shell redirection does\n");
             fs::last_write_time(blob_path_, stamp_ + std::chrono::seconds(1));
-            const bool failed = watcher.poll(1.0, blob_, error) == BlobWatcher::Event::Failed;
+            const bool failed = poll(watcher, 1.0, blob_, error) == Polled::Failed;
             // Read all of the old blob, as the renderer does frame after frame.
             const std::string problem = verify_blob(blob_->file.data(), blob_->file.size());
             const bool intact = problem.empty() && blob_->scene->window()->width() == 320;
@@ -808,29 +822,29 @@ TEST_F(Watcher, DeletedFileFailsThenRecovers) {
     std::string error;
     Blob* const original = blob_.get();
     fs::remove(blob_path_);
-    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Failed);
-    EXPECT_TRUE(contains(error, blob_path_)) << error;
+    ASSERT_EQ(poll(watcher, 1.0, blob_, error), Polled::Failed);
+    EXPECT_FALSE(error.empty());
     EXPECT_EQ(blob_.get(), original);
     EXPECT_EQ(width(), 320u);
     rewrite(second_);
-    ASSERT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 2.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 640u);
 }
 
 TEST_F(Watcher, IntervalIsRespected) {
     BlobWatcher watcher(blob_path_, 10.0);
     std::string error;
-    EXPECT_EQ(watcher.poll(100.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(poll(watcher, 100.0, blob_, error), Polled::None);
     rewrite(second_);
-    EXPECT_EQ(watcher.poll(101.0, blob_, error), BlobWatcher::Event::None) << "within 10 s";
-    EXPECT_EQ(watcher.poll(109.9, blob_, error), BlobWatcher::Event::None) << "within 10 s";
+    EXPECT_EQ(poll(watcher, 101.0, blob_, error), Polled::None) << "within 10 s";
+    EXPECT_EQ(poll(watcher, 109.9, blob_, error), Polled::None) << "within 10 s";
     EXPECT_EQ(width(), 320u);
-    ASSERT_EQ(watcher.poll(110.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 110.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 640u);
     // The interval counts from the last check, not the last change.
     rewrite(first_);
-    EXPECT_EQ(watcher.poll(115.0, blob_, error), BlobWatcher::Event::None);
-    EXPECT_EQ(watcher.poll(120.5, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(poll(watcher, 115.0, blob_, error), Polled::None);
+    EXPECT_EQ(poll(watcher, 120.5, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 320u);
 }
 
@@ -839,7 +853,7 @@ TEST_F(Watcher, FirstPollChecksAtOnce) {
     BlobWatcher watcher(blob_path_, 0.25);
     rewrite(second_);
     std::string error;
-    EXPECT_EQ(watcher.poll(0.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(poll(watcher, 0.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 640u);
 }
 

@@ -14,8 +14,8 @@ namespace {
 
 // parse_primitive checks every parameter first and reads a patch's file last, so an error that
 // names the file is about its contents (or that it cannot be opened): bad input, not bad usage.
-// Returns that error in the form path[:line]: error: what, or nothing when the command line is
-// at fault.
+// Returns that error as error_message prints it (about the patch file, with its line), or
+// nothing when the command line is at fault.
 std::optional<std::string> patch_file_problem(const std::string& primitive,
                                               const std::vector<std::string>& args,
                                               const std::string& error) {

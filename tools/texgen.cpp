@@ -291,17 +291,20 @@ int main(int argc, char** argv) {
     };
     for (const Job& job : jobs) {
         if (!write(dir / job.name, job.small ? small_w : w, job.small ? small_h : h, job.surface)) {
-            std::cerr << (dir / job.name).string() << ": error: cannot write the PNG\n";
+            std::cerr << orrery::error_message((dir / job.name).string(), "cannot write the PNG")
+                      << "\n";
             return orrery::kExitBadInput;
         }
     }
     if (!write_ring(dir / "ring.png", 256)) {
-        std::cerr << (dir / "ring.png").string() << ": error: cannot write the PNG\n";
+        std::cerr << orrery::error_message((dir / "ring.png").string(), "cannot write the PNG")
+                  << "\n";
         return orrery::kExitBadInput;
     }
     // The sky: 2048×1024 at the default size, resampled by orreryc into six 512² cube faces.
     if (!write_starfield(dir / "starfield.png", 4 * size)) {
-        std::cerr << (dir / "starfield.png").string() << ": error: cannot write the PNG\n";
+        std::cerr << orrery::error_message((dir / "starfield.png").string(), "cannot write the PNG")
+                  << "\n";
         return orrery::kExitBadInput;
     }
     return orrery::kExitOk;

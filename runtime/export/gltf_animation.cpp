@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <tuple>
 
@@ -252,8 +251,8 @@ double chain_error(const fb::Scene& scene, const std::vector<OpNode>& ops,
 }
 
 // The keyframes the channels would take, or an error naming the op that takes the most.
-bool check_size(const fb::Scene& scene, const std::vector<OpNode>& animated,
-                const std::vector<OpSampling>& sampling, double duration, std::string& error) {
+Result<void> check_size(const fb::Scene& scene, const std::vector<OpNode>& animated,
+                        const std::vector<OpSampling>& sampling, double duration) {
     double total = 0, most = 0;
     size_t worst = 0;
     for (size_t k = 0; k < sampling.size(); ++k) {
@@ -263,33 +262,31 @@ bool check_size(const fb::Scene& scene, const std::vector<OpNode>& animated,
             (sampling[k].op->kind() == fb::AnimOpKind::Curve && sampling[k].op->align() ? 2 : 1);
         if (keys > most) most = keys, worst = k;
     }
-    if (total <= kMaxKeyframes) return true;
+    if (total <= kMaxKeyframes) return {};
     const fb::Node& node = *scene.nodes()->Get(animated[worst].blob_node);
-    // As a double: a period of 1e-30 s asks for more keyframes than any integer holds (found by
-    // fuzz/gltf_export_fuzzer.cpp: 1.4e39, UBSan, out of range of uint64_t).
+    // As a double: a period of 1e-30 s asks for more keyframes than any integer type holds.
     char keyframes[32];
     std::snprintf(keyframes, sizeof keyframes, "%.4g", total);
-    error = std::string("the animation would take ") + keyframes + " keyframes over " +
-            std::to_string(duration) + " s (the most for the op with a period of " +
-            std::to_string(sampling[worst].op->period()) + " s on the group at line " +
-            std::to_string(node.source_line()) + "); give a shorter --duration, a larger " +
-            "--tolerance or fewer --samples";
-    return false;
+    return Error{std::string("the animation would take ") + keyframes + " keyframes over " +
+                 std::to_string(duration) + " s (the most for the op with a period of " +
+                 std::to_string(sampling[worst].op->period()) + " s on the group at line " +
+                 std::to_string(node.source_line()) + "); give a shorter --duration, a larger " +
+                 "--tolerance or fewer --samples"};
 }
 
 } // namespace
 
-bool add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
-                   const GltfExportOptions& options, GltfExportStats& stats, std::string& error) {
+Result<void> add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
+                           const GltfExportOptions& options, GltfExportStats& stats) {
     const fb::Bounds& bounds = *scene.scene_bounds();
     const double diagonal =
         std::max(glm::length(to_dvec3(bounds.max()) - to_dvec3(bounds.min())), 1e-9);
     stats.tolerance = options.tolerance * diagonal;
-    if (animated.empty()) return true;
+    if (animated.empty()) return {};
     const std::vector<OpSampling> sampling =
         choose_samples(scene, animated, options, stats.tolerance, diagonal);
     const double duration = options.duration > 0 ? options.duration : scene_duration(sampling);
-    if (!check_size(scene, animated, sampling, duration, error)) return false;
+    if (Result<void> fits = check_size(scene, animated, sampling, duration); !fits) return fits;
     tinygltf::Animation animation;
     animation.name = "orrery";
     std::map<std::tuple<float, uint32_t>, std::pair<int, std::vector<float>>> inputs;
@@ -314,7 +311,7 @@ bool add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>
     stats.duration = duration;
     stats.max_error = chain_error(scene, animated, sampling);
     b.model.animations.push_back(std::move(animation));
-    return true;
+    return {};
 }
 
 } // namespace orrery::gltf

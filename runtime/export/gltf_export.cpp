@@ -3,7 +3,6 @@
 #include "export/gltf_export.h"
 
 #include "atomic_file.h"
-#include "cli.h"
 #include "export/gltf_internal.h"
 
 #include <exception>
@@ -26,18 +25,19 @@ void add_notes(const fb::Scene& scene, GltfExportStats& stats) {
                               "unlit filled triangles (KHR_materials_unlit)");
 }
 
-std::optional<gltf::Builder> build(const BlobView& blob, const GltfExportOptions& options,
-                                   GltfExportStats& stats, std::string& error) {
+Result<gltf::Builder> build(const BlobView& blob, const GltfExportOptions& options,
+                            GltfExportStats& stats) {
     const fb::Scene& scene = *blob.scene;
     gltf::Builder b;
     b.model.asset.version = "2.0";
     b.model.asset.generator =
         "orrery export (from " +
         (scene.generator() ? gltf::utf8_text(scene.generator()->string_view()) : "orreryc") + ")";
-    if (!gltf::add_materials(b, scene, blob, error)) return std::nullopt;
+    if (Result<void> r = gltf::add_materials(b, scene, blob); !r) return r.error();
     std::vector<gltf::OpNode> animated;
-    if (!gltf::add_nodes(b, scene, blob, animated, stats, error)) return std::nullopt;
-    if (!gltf::add_animation(b, scene, animated, options, stats, error)) return std::nullopt;
+    if (Result<void> r = gltf::add_nodes(b, scene, blob, animated, stats); !r) return r.error();
+    if (Result<void> r = gltf::add_animation(b, scene, animated, options, stats); !r)
+        return r.error();
     stats.materials = b.model.materials.size();
     stats.textures = b.model.textures.size();
     add_notes(scene, stats);
@@ -62,79 +62,78 @@ bool point_at_bin(std::string& json, const std::string& bin_name, size_t bytes) 
     return true;
 }
 
+// tinygltf's text for the model: the .glb, or the .gltf's JSON. Every string is UTF-8
+// (utf8_text) and every number finite, so nlohmann::json should not throw; should it still,
+// that is an error message, not std::terminate.
+Result<std::string> serialise(tinygltf::Model& model, bool binary) {
+    tinygltf::TinyGLTF writer;
+    std::ostringstream stream;
+    try {
+        if (!writer.WriteGltfSceneToStream(&model, stream, !binary, binary))
+            return Error{"tinygltf could not serialise the scene"};
+    } catch (const std::exception& e) {
+        return Error{std::string("tinygltf could not serialise the scene: ") + e.what()};
+    }
+    return stream.str();
+}
+
+Result<void> write_whole(const std::string& path, const std::vector<uint8_t>& bytes) {
+    std::string error;
+    if (!write_file_atomically(path, bytes, error)) return Error{error};
+    return {};
+}
+
+std::string bin_path_of(const std::string& path) {
+    return path.substr(0, path.rfind('.')) + ".bin";
+}
+
 } // namespace
 
-std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOptions& options,
-                                      GltfContainer container, const std::string& bin_name,
-                                      std::string& error) {
-    if (!(options.tolerance > 0) || !(options.duration >= 0)) {
-        error = "the tolerance must be positive and the duration not negative";
-        return std::nullopt;
-    }
+Result<GltfExport> export_gltf(const BlobView& blob, const GltfExportOptions& options,
+                               GltfContainer container, const std::string& bin_name) {
+    if (!(options.tolerance > 0) || !(options.duration >= 0))
+        return Error{"the tolerance must be positive and the duration not negative"};
     GltfExport out;
-    std::optional<gltf::Builder> b = build(blob, options, out.stats, error);
-    if (!b) return std::nullopt;
+    Result<gltf::Builder> b = build(blob, options, out.stats);
+    if (!b) return b.error();
+    const bool binary = container == GltfContainer::Binary;
     const bool has_buffer = !b->bin.empty(); // glTF forbids an empty buffer
     if (has_buffer) {
         tinygltf::Buffer buffer;
-        if (container == GltfContainer::Binary)
+        if (binary)
             buffer.data = std::move(b->bin);
         else
             out.bin = std::move(b->bin);
         b->model.buffers.push_back(std::move(buffer));
     }
-    tinygltf::TinyGLTF writer;
-    std::ostringstream stream;
-    const bool binary = container == GltfContainer::Binary;
-    // Every string is UTF-8 (utf8_text) and every number finite, so nlohmann::json should not
-    // throw; should it still, that is an error message, not std::terminate.
-    try {
-        if (!writer.WriteGltfSceneToStream(&b->model, stream, !binary, binary)) {
-            error = "tinygltf could not serialise the scene";
-            return std::nullopt;
-        }
-    } catch (const std::exception& e) {
-        error = std::string("tinygltf could not serialise the scene: ") + e.what();
-        return std::nullopt;
-    }
-    std::string text = stream.str();
-    if (!binary && has_buffer && !point_at_bin(text, bin_name, out.bin.size())) {
-        error = "the buffer's entry was not found in tinygltf's output";
-        return std::nullopt;
-    }
-    out.json_or_glb = bytes_of(text);
+    Result<std::string> text = serialise(b->model, binary);
+    if (!text) return text.error();
+    if (!binary && has_buffer && !point_at_bin(*text, bin_name, out.bin.size()))
+        return Error{"the buffer's entry was not found in tinygltf's output"};
+    out.json_or_glb = bytes_of(*text);
     return out;
 }
 
-std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::string& input,
-                                          const std::string& path, const GltfExportOptions& options,
-                                          std::string& message) {
+Result<GltfContainer> gltf_container_of(const std::string& path) {
     const size_t dot = path.rfind('.');
     const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-    if (ext != ".glb" && ext != ".gltf") {
-        message = error_message(path, "the output must end in .glb or .gltf");
-        return std::nullopt;
+    if (ext == ".glb") return GltfContainer::Binary;
+    if (ext == ".gltf") return GltfContainer::Separate;
+    return Error{"the output must end in .glb or .gltf"};
+}
+
+std::string gltf_bin_name(const std::string& path) {
+    const std::string bin = bin_path_of(path);
+    return bin.substr(bin.rfind('/') + 1);
+}
+
+Result<void> write_gltf(const std::string& path, const GltfExport& out) {
+    if (!out.bin.empty()) {
+        const std::string bin = bin_path_of(path);
+        if (Result<void> written = write_whole(bin, out.bin); !written)
+            return Error{"cannot write its buffer " + bin + ": " + written.error().what};
     }
-    std::string error;
-    const bool binary = ext == ".glb";
-    const std::string bin_path = path.substr(0, dot) + ".bin";
-    const std::string bin_name = bin_path.substr(bin_path.rfind('/') + 1);
-    std::optional<GltfExport> out = export_gltf(
-        blob, options, binary ? GltfContainer::Binary : GltfContainer::Separate, bin_name, error);
-    if (!out) {
-        message = error_message(input, error);
-        return std::nullopt;
-    }
-    // The .bin first: a .gltf never names a .bin that is not there whole.
-    if (!binary && !out->bin.empty() && !write_file_atomically(bin_path, out->bin, error)) {
-        message = error_message(bin_path, error);
-        return std::nullopt;
-    }
-    if (!write_file_atomically(path, out->json_or_glb, error)) {
-        message = error_message(path, error);
-        return std::nullopt;
-    }
-    return out->stats;
+    return write_whole(path, out.json_or_glb);
 }
 
 } // namespace orrery

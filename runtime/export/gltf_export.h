@@ -15,9 +15,9 @@
 #pragma once
 
 #include "blob/blob.h"
+#include "result.h"
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,16 +63,22 @@ struct GltfExport {
 };
 
 // The glTF asset of `blob`. `bin_name` is the .bin's file name the JSON refers to (Separate).
-// On failure returns nothing and sets `error` (what is wrong, without a path).
-std::optional<GltfExport> export_gltf(const BlobView& blob, const GltfExportOptions& options,
-                                      GltfContainer container, const std::string& bin_name,
-                                      std::string& error);
+// An error says what in the blob glTF cannot hold, or what in `options` is out of range; the
+// caller names the blob.
+Result<GltfExport> export_gltf(const BlobView& blob, const GltfExportOptions& options,
+                               GltfContainer container, const std::string& bin_name);
 
-// export_gltf of the blob read from `input`, written to `path` (.glb, or .gltf with its .bin
-// beside it, each through a temporary file and a rename). Returns the stats, or nothing with
-// `message` set to the whole diagnostic ("INPUT: error: ..." or "PATH: error: ...").
-std::optional<GltfExportStats> write_gltf(const BlobView& blob, const std::string& input,
-                                          const std::string& path, const GltfExportOptions& options,
-                                          std::string& message);
+// The container an output path asks for: .glb Binary, .gltf Separate; an error for any other
+// ending (the caller names `path`).
+Result<GltfContainer> gltf_container_of(const std::string& path);
+
+// The file name of the .bin written beside a .gltf at `path`, as its JSON refers to it.
+std::string gltf_bin_name(const std::string& path);
+
+// Writes an export to `path`: the .glb, or the .gltf with its .bin beside it, the .bin first so
+// that a .gltf never names a .bin that is not there whole; each through a temporary file and a
+// rename. An error says what could not be written (the caller names `path`; a failed .bin is
+// named in the message).
+Result<void> write_gltf(const std::string& path, const GltfExport& out);
 
 } // namespace orrery

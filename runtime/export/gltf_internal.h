@@ -3,6 +3,7 @@
 #pragma once
 
 #include "export/gltf_export.h"
+#include "result.h"
 #include "text/utf8_text.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -54,9 +55,9 @@ bool decompose(const glm::dmat4& m, std::vector<Trs>& out);
 // Sets a node's TRS fields, leaving out the identity ones.
 void set_trs(tinygltf::Node& node, const Trs& trs);
 
-// Materials (and the textures they use, as PNG images) in the blob's order. Returns false with
-// `error` set when a texture cannot be decoded.
-bool add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob, std::string& error);
+// Materials (and the textures they use, as PNG images) in the blob's order. An error when a
+// texture cannot be decoded.
+Result<void> add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob);
 
 // One accessor set per blob mesh; glTF meshes per (mesh, material) pair, made on demand.
 class MeshTable {
@@ -85,14 +86,14 @@ struct OpNode {
 
 // The node hierarchy: every blob node as a chain of TRS nodes (its static matrix, or each of
 // its ops), draws as meshes on it, lights and the camera. Fills `animated` with the glTF node
-// of each Spin and Curve op. Returns false with `error` set when a matrix cannot be written.
-bool add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
-               std::vector<OpNode>& animated, GltfExportStats& stats, std::string& error);
+// of each Spin and Curve op. An error when a matrix cannot be written.
+Result<void> add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
+                       std::vector<OpNode>& animated, GltfExportStats& stats);
 
-// The animation: one glTF animation whose channels drive the Spin and Curve op nodes. Returns
-// false with `error` set when it would take more keyframes than the exporter writes.
-bool add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
-                   const GltfExportOptions& options, GltfExportStats& stats, std::string& error);
+// The animation: one glTF animation whose channels drive the Spin and Curve op nodes. An error
+// when it would take more keyframes than the exporter writes.
+Result<void> add_animation(Builder& b, const fb::Scene& scene, const std::vector<OpNode>& animated,
+                           const GltfExportOptions& options, GltfExportStats& stats);
 
 // Helpers over the blob's plain structs.
 glm::dmat4 to_dmat4(const fb::Mat4& m);

@@ -91,8 +91,8 @@ void append_bytes(void* context, void* data, int size) {
 }
 
 // Level 0 of a texture as RGBA8, rows top-down.
-bool decode_level(const BlobView& blob, const fb::Texture& texture, const fb::TextureLevel& level,
-                  std::vector<uint8_t>& rgba, std::string& error) {
+Result<std::vector<uint8_t>> decode_level(const BlobView& blob, const fb::Texture& texture,
+                                          const fb::TextureLevel& level) {
     const size_t w = level.width(), h = level.height();
     std::vector<uint8_t> bottom_up(w * h * 4);
     const uint8_t* texels = blob.texels.data + level.offset();
@@ -104,26 +104,24 @@ bool decode_level(const BlobView& blob, const fb::Texture& texture, const fb::Te
             texture.format() == fb::TextureFormat::BC1 ? squish::kDxt1 : squish::kDxt5;
         squish::DecompressImage(bottom_up.data(), int(w), int(h), texels, flags);
     } else {
-        error = "texture of an unknown format";
-        return false;
+        return Error{"texture of an unknown format"};
     }
-    rgba.resize(bottom_up.size());
+    std::vector<uint8_t> rgba(bottom_up.size());
     for (size_t row = 0; row < h; ++row)
         std::memcpy(&rgba[row * w * 4], &bottom_up[(h - 1 - row) * w * 4], w * 4);
-    return true;
+    return rgba;
 }
 
-bool add_texture(Builder& b, const BlobView& blob, uint32_t index, std::string& error) {
+Result<void> add_texture(Builder& b, const BlobView& blob, uint32_t index) {
     const fb::Scene& scene = *blob.scene;
     const fb::Texture& texture = *scene.textures()->Get(index);
     const fb::TextureLevel& level = *scene.texture_levels()->Get(texture.first_level());
-    std::vector<uint8_t> rgba, png;
-    if (!decode_level(blob, texture, level, rgba, error)) return false;
+    const Result<std::vector<uint8_t>> rgba = decode_level(blob, texture, level);
+    if (!rgba) return rgba.error();
+    std::vector<uint8_t> png;
     const int w = int(level.width()), h = int(level.height());
-    if (!stbi_write_png_to_func(append_bytes, &png, w, h, 4, rgba.data(), w * 4)) {
-        error = "texture " + std::to_string(index) + " cannot be encoded as PNG";
-        return false;
-    }
+    if (!stbi_write_png_to_func(append_bytes, &png, w, h, 4, rgba->data(), w * 4))
+        return Error{"texture " + std::to_string(index) + " cannot be encoded as PNG"};
     tinygltf::Image image;
     image.name = "texture " + std::to_string(index);
     if (const auto* sources = scene.texture_sources(); sources && index < sources->size())
@@ -135,12 +133,12 @@ bool add_texture(Builder& b, const BlobView& blob, uint32_t index, std::string& 
     out.sampler = 0;
     out.source = int(index);
     b.model.textures.push_back(std::move(out));
-    return true;
+    return {};
 }
 
 } // namespace
 
-bool add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob, std::string& error) {
+Result<void> add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob) {
     const bool lit = scene.lights()->size() > 0;
     if (!lit && scene.materials()->size() > 0)
         b.model.extensionsUsed.push_back("KHR_materials_unlit");
@@ -151,7 +149,7 @@ bool add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob, std
                    b.model.materials.back().extensions.count("KHR_materials_emissive_strength");
     }
     if (strength) b.model.extensionsUsed.push_back("KHR_materials_emissive_strength");
-    if (scene.textures()->size() == 0) return true;
+    if (scene.textures()->size() == 0) return {};
     // As the runtime samples them: trilinear, repeat.
     tinygltf::Sampler sampler;
     sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
@@ -159,8 +157,8 @@ bool add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob, std
     sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
     b.model.samplers.push_back(sampler);
     for (uint32_t i = 0; i < scene.textures()->size(); ++i)
-        if (!add_texture(b, blob, i, error)) return false;
-    return true;
+        if (Result<void> added = add_texture(b, blob, i); !added) return added;
+    return {};
 }
 
 } // namespace orrery::gltf

@@ -30,13 +30,11 @@ class NodeBuilder {
     }
 
     // One or two TRS nodes under `parent` whose product is `m`; the last one's index.
-    int add_matrix(int parent, const glm::dmat4& m, const std::string& name,
-                   const tinygltf::Value& extras, std::string& error) {
+    Result<int> add_matrix(int parent, const glm::dmat4& m, const std::string& name,
+                           const tinygltf::Value& extras) {
         std::vector<Trs> parts;
-        if (!decompose(m, parts)) {
-            error = name + ": its matrix is not affine, which glTF cannot hold";
-            return -1;
-        }
+        if (!decompose(m, parts))
+            return Error{name + ": its matrix is not affine, which glTF cannot hold"};
         for (size_t k = 0; k < parts.size(); ++k) {
             tinygltf::Node node;
             node.name = parts.size() > 1 ? name + " part " + std::to_string(k) : name;
@@ -80,8 +78,8 @@ std::string node_name(const fb::Node& node, uint32_t index) {
 }
 
 // The glTF node of each blob node's world, built parent-first.
-bool add_blob_nodes(NodeBuilder& nb, const fb::Scene& scene, std::vector<int>& world_of,
-                    std::vector<OpNode>& animated, std::string& error) {
+Result<void> add_blob_nodes(NodeBuilder& nb, const fb::Scene& scene, std::vector<int>& world_of,
+                            std::vector<OpNode>& animated) {
     const auto& nodes = *scene.nodes();
     for (uint32_t i = 0; i < nodes.size(); ++i) {
         const fb::Node& node = *nodes.Get(i);
@@ -97,16 +95,19 @@ bool add_blob_nodes(NodeBuilder& nb, const fb::Scene& scene, std::vector<int>& w
                 under_parent = std::fabs(glm::determinant(glm::dmat3(pw))) > 1e-18;
                 if (under_parent) local = glm::inverse(pw) * local;
             }
-            last = nb.add_matrix(under_parent ? parent : -1, local, name, tag(i, "matrix"), error);
-            if (last < 0) return false;
+            const Result<int> added =
+                nb.add_matrix(under_parent ? parent : -1, local, name, tag(i, "matrix"));
+            if (!added) return added.error();
+            last = *added;
         }
         for (uint32_t k = 0; k < node.op_count(); ++k) {
             const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
             const std::string op_name = name + " op " + std::to_string(k);
             if (op.kind() == fb::AnimOpKind::Matrix) {
                 const glm::dmat4 m = to_dmat4(*scene.matrices()->Get(op.index()));
-                last = nb.add_matrix(last, m, op_name, tag(i, "matrix", int(k)), error);
-                if (last < 0) return false;
+                const Result<int> added = nb.add_matrix(last, m, op_name, tag(i, "matrix", int(k)));
+                if (!added) return added.error();
+                last = *added;
                 continue;
             }
             tinygltf::Node op_node;
@@ -118,7 +119,7 @@ bool add_blob_nodes(NodeBuilder& nb, const fb::Scene& scene, std::vector<int>& w
         }
         world_of.push_back(last);
     }
-    return true;
+    return {};
 }
 
 // The distinct (mesh, material) pairs drawn on each node, in draw order.
@@ -268,11 +269,11 @@ void add_camera(Builder& b, NodeBuilder& nb, const fb::Scene& scene) {
 
 } // namespace
 
-bool add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
-               std::vector<OpNode>& animated, GltfExportStats& stats, std::string& error) {
+Result<void> add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
+                       std::vector<OpNode>& animated, GltfExportStats& stats) {
     NodeBuilder nb(b);
     std::vector<int> world_of;
-    if (!add_blob_nodes(nb, scene, world_of, animated, error)) return false;
+    if (Result<void> added = add_blob_nodes(nb, scene, world_of, animated); !added) return added;
     for (uint32_t i = 0; i < world_of.size(); ++i)
         mark_world(b.model.nodes[world_of[i]], i);
     add_draws(b, nb, scene, blob, world_of);
@@ -286,7 +287,7 @@ bool add_nodes(Builder& b, const fb::Scene& scene, const BlobView& blob,
     stats.nodes = b.model.nodes.size();
     stats.meshes = b.model.meshes.size();
     stats.lights = b.model.lights.size();
-    return true;
+    return {};
 }
 
 } // namespace orrery::gltf

@@ -14,20 +14,16 @@ std::filesystem::file_time_type modified(const std::string& path) {
 BlobWatcher::BlobWatcher(std::string path, double interval_seconds)
     : path_(std::move(path)), interval_(interval_seconds), stamp_(modified(path_)) {}
 
-BlobWatcher::Event BlobWatcher::poll(double now, std::unique_ptr<Blob>& blob, std::string& error) {
-    if (now - last_check_ < interval_) return Event::None;
+std::optional<Result<Blob>> BlobWatcher::poll(double now) {
+    if (now - last_check_ < interval_) return std::nullopt;
     last_check_ = now;
     const std::filesystem::file_time_type t = modified(path_);
-    if (t == stamp_) return Event::None;
+    if (t == stamp_) return std::nullopt;
     stamp_ = t;
     std::string why;
     std::optional<Blob> loaded = load_blob(path_, why, LoadMode::Copy);
-    if (!loaded) {
-        error = path_ + ": error: " + why + " (still showing the previous version)";
-        return Event::Failed;
-    }
-    blob = std::make_unique<Blob>(std::move(*loaded));
-    return Event::Reloaded;
+    if (!loaded) return Result<Blob>(Error{why});
+    return Result<Blob>(std::move(*loaded));
 }
 
 } // namespace orrery

@@ -2,12 +2,16 @@
 // touching GL. A bad new blob is reported and the caller keeps drawing the old one. Blobs are
 // read into memory rather than mapped, so a file rewritten in place cannot change or cut short
 // the version on screen.
+//
+// Must not: call GL, print, or replace the caller's blob itself (the caller swaps it in after
+// whatever else must change with it, such as the renderer, has been made).
 #pragma once
 
 #include "blob/blob.h"
+#include "result.h"
 
 #include <filesystem>
-#include <memory>
+#include <optional>
 #include <string>
 
 namespace orrery {
@@ -17,12 +21,11 @@ class BlobWatcher {
     // Watches `path`, whose current version the caller has already loaded.
     BlobWatcher(std::string path, double interval_seconds);
 
-    enum class Event { None, Reloaded, Failed };
-
     // At most once per interval (by `now`, in seconds), checks the file's modification time;
-    // when it changed, loads it. Reloaded: `blob` holds the new version. Failed: `error` says
-    // why (with the path) and `blob` is untouched.
-    Event poll(double now, std::unique_ptr<Blob>& blob, std::string& error);
+    // when it changed, loads it. Nothing when there is nothing new; otherwise the new version,
+    // or what is wrong with it (the caller names the path). A bad version is reported once,
+    // not at every poll until the file changes again.
+    std::optional<Result<Blob>> poll(double now);
 
   private:
     std::string path_;

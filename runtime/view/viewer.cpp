@@ -11,6 +11,8 @@
 #include "view/text_overlay.h"
 #include "view/viewer_controls.h"
 
+#include "cli.h"
+
 #include <epoxy/gl.h>
 // epoxy provides the GL declarations; GLFW must not include its own.
 #define GLFW_INCLUDE_NONE
@@ -243,26 +245,23 @@ void move_fps(GLFWwindow* window, ViewerState& s, float dt) {
                step * (held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT)));
 }
 
+// A reload that failed: said on stderr and on screen until the next good one.
+void reload_failed(ViewerState& s, const Error& error) {
+    s.message =
+        error_message(s.path, error.line, error.what) + " (still showing the previous version)";
+    std::cerr << s.message << "\n";
+}
+
 // Reloads the blob if it changed. A bad new blob keeps the old one on screen and says why.
 void watch_blob(ViewerState& s, double now) {
     if (!s.watcher) return;
-    std::unique_ptr<Blob> blob;
+    std::optional<Result<Blob>> polled = s.watcher->poll(now);
+    if (!polled) return;
+    if (!*polled) return reload_failed(s, polled->error());
+    auto blob = std::make_unique<Blob>(std::move(*polled).value());
     std::string error;
-    BlobWatcher::Event event = s.watcher->poll(now, blob, error);
-    std::unique_ptr<Renderer> renderer;
-    if (event == BlobWatcher::Event::Reloaded) {
-        renderer = Renderer::create(blob->view, error);
-        if (!renderer) {
-            error = s.path + ": error: " + error + " (still showing the previous version)";
-            event = BlobWatcher::Event::Failed;
-        }
-    }
-    if (event == BlobWatcher::Event::Failed) {
-        s.message = error;
-        std::cerr << error << "\n";
-        return;
-    }
-    if (event != BlobWatcher::Event::Reloaded) return;
+    std::unique_ptr<Renderer> renderer = Renderer::create(blob->view, error);
+    if (!renderer) return reload_failed(s, Error{error});
     // The old renderer refers to the old blob: drop it first.
     s.renderer = std::move(renderer);
     s.blob = std::move(blob);
@@ -296,7 +295,7 @@ void take_screenshot(ViewerState& s, int width, int height) {
     if (written)
         std::cout << "screenshot: " << path << "\n";
     else
-        std::cerr << path << ": error: " << error << "\n";
+        std::cerr << error_message(path, error) << "\n";
     if (clock == &own) own.print(stdout);
 }
 
@@ -390,8 +389,9 @@ void scripted_click(ViewerState& s) {
 int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
                StageClock* stages) {
     if (!glfwInit()) {
-        std::cerr << "orrery: error: cannot open a window (no display?); use `orrery render` "
-                     "to draw headless\n";
+        std::cerr << error_message("orrery", "cannot open a window (no display?); use `orrery "
+                                             "render` to draw headless")
+                  << "\n";
         return 1;
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -403,7 +403,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         glfwCreateWindow(static_cast<int>(size.width()), static_cast<int>(size.height()),
                          ("orrery - " + path).c_str(), nullptr, nullptr);
     if (!window) {
-        std::cerr << "orrery: error: cannot create an OpenGL 4.5 core window\n";
+        std::cerr << error_message("orrery", "cannot create an OpenGL 4.5 core window") << "\n";
         glfwTerminate();
         return 1;
     }
@@ -430,7 +430,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         s.verbose = stages != nullptr;
         if (!s.renderer) {
             // As `orrery render` says it: the blob is what cannot be drawn.
-            std::cerr << path << ": error: " << error << "\n";
+            std::cerr << error_message(path, error) << "\n";
             status = 1;
         } else {
             s.home = scene_camera_pose(*s.blob->scene->camera());

@@ -16,14 +16,14 @@ namespace orrery {
 
 struct ViewerOptions {
     bool axes = false;
-    bool watch = false;          // reload the blob when the file changes, keeping the camera
+    bool watch = false;           // reload the blob when the file changes, keeping the camera
     double watch_interval = 0.25; // seconds between checks of the file's modification time
-    double start_time = 0.0;     // scene time at the first frame
-    bool paused = false;         // start with the clock stopped
-    int screenshot_after = -1;   // take a screenshot after this many frames and quit (tests)
-    std::string screenshot_path; // where screenshots go; empty: orrery-N.png in the cwd
-    bool cull = false;           // frustum-cull on the GPU
-    bool inspector = false;      // open the inspector panel at start
+    double start_time = 0.0;      // scene time at the first frame
+    bool paused = false;          // start with the clock stopped
+    int screenshot_after = -1;    // take a screenshot after this many frames and quit (tests)
+    std::string screenshot_path;  // where screenshots go; empty: orrery-N.png in the cwd
+    bool cull = false;            // frustum-cull on the GPU
+    bool inspector = false;       // open the inspector panel at start
     // Scripted left clicks at window pixels (x, y from the top-left), one per frame after the
     // first: the same path as a real click (tests, and showing a selection in a screenshot).
     std::vector<std::pair<int, int>> clicks;

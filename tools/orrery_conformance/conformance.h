@@ -8,6 +8,7 @@
 #pragma once
 
 #include "headless/headless.h"
+#include "result.h"
 
 #include <cstdint>
 #include <optional>
@@ -18,8 +19,9 @@ namespace orrery::conformance {
 
 // ---- image files (image_io.cpp) ----
 
-// Decodes a PNG (or any format stb_image reads) as RGBA8, top row first.
-std::optional<Image> read_image(const std::string& path, std::string& error);
+// Decodes a PNG (or any format stb_image reads) as RGBA8, top row first; an error says why it
+// cannot (the caller names `path`).
+Result<Image> read_image(const std::string& path);
 
 // ---- references (reference_crop.cpp) ----
 

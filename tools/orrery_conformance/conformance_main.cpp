@@ -3,10 +3,10 @@
 // and rendered (the scores are reported, not judged), 1 otherwise, 2 on bad usage.
 #include "conformance.h"
 
+#include "atomic_file.h"
 #include "blob/blob.h"
 #include "compile.h"
 #include "headless/headless.h"
-#include "pack/compiled_scene.h"
 
 #include "cli.h"
 
@@ -15,8 +15,11 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <map>
+#include <memory>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace orrery::conformance;
@@ -73,6 +76,37 @@ void score(TestResult& r, const orrery::Image& reference, const orrery::Image& o
     }
 }
 
+// Marks `r` failed: `what` went wrong with the file at `path`, said on stderr and in the report.
+void fail(TestResult& r, const std::string& path, const std::string& what) {
+    r.error = path + ": " + what;
+    std::cerr << orrery::error_message(path, what) << "\n";
+}
+
+// The compiler's first error, or a plain "compile failed".
+std::string first_error(const orrery::Diagnostics& diagnostics) {
+    for (const orrery::Diagnostic& d : diagnostics.items)
+        if (d.severity == orrery::Severity::Error) return orrery::format_diagnostic(d);
+    return "compile failed";
+}
+
+// Scores `ours` against the test's reference screenshot, when it has one that decodes, and
+// returns the side-by-side image.
+orrery::Image compare(TestResult& r, const orrery::Image& ours) {
+    orrery::Image reference;
+    if (!r.reference.empty()) {
+        const orrery::Result<orrery::Image> capture = read_image(r.reference);
+        if (capture) {
+            r.client = find_client_area(*capture);
+            reference = crop(*capture, r.client);
+            score(r, reference, ours);
+        } else {
+            std::cerr << r.reference << ": warning: " << capture.error().what << "\n";
+            r.reference.clear();
+        }
+    }
+    return side_by_side(reference, ours);
+}
+
 // Compiles, renders and scores one test; `side` gets its side-by-side image.
 TestResult run_test(const std::string& xml, const std::string& name, const fs::path& out_dir,
                     orrery::HeadlessContext* context, const std::string& context_error,
@@ -88,12 +122,7 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     orrery::CompileResult compiled = orrery::compile_scene(xml, diagnostics, options);
     if (compiled.blob.empty() || diagnostics.has_errors()) {
         std::cerr << diagnostics.to_string();
-        r.error = "compile failed";
-        for (const orrery::Diagnostic& d : diagnostics.items)
-            if (d.severity == orrery::Severity::Error) {
-                r.error = orrery::format_diagnostic(d);
-                break;
-            }
+        r.error = first_error(diagnostics);
         return r;
     }
     r.compiled = true;
@@ -101,14 +130,12 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     std::string error;
     const std::string blob_path = (out_dir / (name + ".orb")).string();
     if (!orrery::write_file_atomically(blob_path, compiled.blob, error)) {
-        r.error = blob_path + ": " + error;
-        std::cerr << r.error << "\n";
+        fail(r, blob_path, error);
         return r;
     }
     std::optional<orrery::Blob> blob = orrery::load_blob(blob_path, error);
     if (!blob) {
-        r.error = blob_path + ": " + error;
-        std::cerr << r.error << "\n";
+        fail(r, blob_path, error);
         return r;
     }
     r.kind = kind_from_blob(*blob->scene);
@@ -122,25 +149,11 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     request.paths = true;
     std::optional<orrery::RenderResult> frame = orrery::render_image(blob->view, request, error);
     if (!frame) {
-        r.error = xml + ": render failed: " + error;
-        std::cerr << r.error << "\n";
+        fail(r, xml, "render failed: " + error);
         return r;
     }
     r.rendered = true;
-
-    orrery::Image reference;
-    if (!r.reference.empty()) {
-        std::optional<orrery::Image> capture = read_image(r.reference, error);
-        if (capture) {
-            r.client = find_client_area(*capture);
-            reference = crop(*capture, r.client);
-            score(r, reference, frame->image);
-        } else {
-            std::cerr << r.reference << ": warning: " << error << "\n";
-            r.reference.clear();
-        }
-    }
-    side = side_by_side(reference, frame->image);
+    side = compare(r, frame->image);
     r.image = name + ".png";
     if (!write_png((out_dir / r.image).string(), side, error)) {
         std::cerr << (out_dir / r.image).string() << ": warning: " << error << "\n";
@@ -149,19 +162,22 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     return r;
 }
 
-} // namespace
+struct Options {
+    std::string dir;
+    std::string output = "build/conformance";
+    orrery::CompileOptions compile;
+};
 
-int main(int argc, char** argv) {
+// -1 to go on with `options`, else the status to exit with.
+int parse_options(int argc, char** argv, Options& options) {
     CLI::App app{"orrery_conformance: compiles and renders every test scene under a folder and "
                  "scores each frame against the reference screenshot beside it"};
     app.set_version_flag("--version", "orrery_conformance " ORRERY_VERSION);
-    std::string dir, output = "build/conformance";
-    app.add_option("dir", dir, "folder searched recursively for test XMLs")->required();
-    app.add_option("-o,--output", output, "folder for the blobs, images and reports")
+    app.add_option("dir", options.dir, "folder searched recursively for test XMLs")->required();
+    app.add_option("-o,--output", options.output, "folder for the blobs, images and reports")
         ->capture_default_str();
-    orrery::CompileOptions options;
-    app.add_flag("--quantize", options.quantize, "compile as orreryc --quantize does");
-    app.add_flag("--compress", options.compress_textures,
+    app.add_flag("--quantize", options.compile.quantize, "compile as orreryc --quantize does");
+    app.add_flag("--compress", options.compile.compress_textures,
                  "compile as orreryc --compress does (S3TC textures)");
     std::string quality = "range";
     app.add_option("--compress-quality", quality,
@@ -169,21 +185,56 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"range", "cluster"}))
         ->type_name("range|cluster");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
-    if (quality == "cluster") options.texture_quality = orrery::CompressionQuality::Cluster;
+    if (quality == "cluster") options.compile.texture_quality = orrery::CompressionQuality::Cluster;
+    return -1;
+}
 
+// The test XMLs under the folder, with the output folder made; otherwise an error about the
+// folder `path` names.
+orrery::Result<std::vector<std::string>> find_inputs(const Options& options, std::string& path) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
-        std::cerr << "orrery_conformance: error: " << dir << ": no such folder\n";
-        return orrery::kExitBadInput;
+    path = options.dir;
+    if (!fs::is_directory(options.dir, ec)) return orrery::Error{"no such folder"};
+    std::vector<std::string> xmls = find_test_xmls(options.dir);
+    if (xmls.empty()) return orrery::Error{"no .xml files"};
+    path = options.output;
+    fs::create_directories(options.output, ec);
+    if (ec) return orrery::Error{ec.message()};
+    return xmls;
+}
+
+// summary.png, summary.json and index.html in the output folder; false when a report (not
+// the picture, which is only a warning) could not be written.
+bool write_reports(const fs::path& out_dir, const std::vector<TestResult>& results,
+                   const std::vector<orrery::Image>& thumbnails) {
+    std::string error;
+    std::string summary_png = "summary.png";
+    if (thumbnails.empty() ||
+        !write_png((out_dir / summary_png).string(), contact_sheet(thumbnails, 2), error)) {
+        if (!thumbnails.empty())
+            std::cerr << (out_dir / summary_png).string() << ": warning: " << error << "\n";
+        summary_png.clear();
     }
-    const std::vector<std::string> xmls = find_test_xmls(dir);
-    if (xmls.empty()) {
-        std::cerr << "orrery_conformance: error: " << dir << ": no .xml files\n";
-        return orrery::kExitBadInput;
+    for (const auto& [name, text] : {std::pair{"summary.json", summary_json(results)},
+                                     std::pair{"index.html", index_html(results, summary_png)}}) {
+        const std::string path = (out_dir / name).string();
+        if (!orrery::write_file_atomically(path, {text.begin(), text.end()}, error)) {
+            std::cerr << orrery::error_message(path, error) << "\n";
+            return false;
+        }
     }
-    fs::create_directories(output, ec);
-    if (ec) {
-        std::cerr << "orrery_conformance: error: " << output << ": " << ec.message() << "\n";
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options options;
+    if (int status = parse_options(argc, argv, options); status >= 0) return status;
+    std::string at_fault;
+    const orrery::Result<std::vector<std::string>> xmls = find_inputs(options, at_fault);
+    if (!xmls) {
+        std::cerr << orrery::error_message(at_fault, xmls.error().what) << "\n";
         return orrery::kExitBadInput;
     }
 
@@ -192,39 +243,19 @@ int main(int argc, char** argv) {
         orrery::HeadlessContext::create(context_error);
     if (!context) {
         context_error = "no headless GL context: " + context_error;
-        std::cerr << "orrery_conformance: error: " << context_error << "\n";
+        std::cerr << orrery::error_message("orrery_conformance", context_error) << "\n";
     }
 
     std::vector<TestResult> results;
     std::vector<orrery::Image> thumbnails;
     std::set<std::string> used;
-    for (const std::string& xml : xmls) {
+    for (const std::string& xml : *xmls) {
         orrery::Image side;
-        results.push_back(run_test(xml, output_name(dir, xml, used), output, context.get(),
-                                   context_error, options, side));
+        results.push_back(run_test(xml, output_name(options.dir, xml, used), options.output,
+                                   context.get(), context_error, options.compile, side));
         if (side.width > 0) thumbnails.push_back(downscale(side, 3));
     }
-
-    std::string error;
-    const fs::path out_dir(output);
-    std::string summary_png = "summary.png";
-    if (thumbnails.empty() ||
-        !write_png((out_dir / summary_png).string(), contact_sheet(thumbnails, 2), error)) {
-        if (!thumbnails.empty())
-            std::cerr << (out_dir / summary_png).string() << ": warning: " << error << "\n";
-        summary_png.clear();
-    }
-    bool ok = true;
-    auto write_text = [&](const std::string& name, const std::string& text) {
-        return orrery::write_file_atomically((out_dir / name).string(), {text.begin(), text.end()},
-                                             error);
-    };
-    if (!write_text("summary.json", summary_json(results)) ||
-        !write_text("index.html", index_html(results, summary_png))) {
-        std::cerr << output << ": error: " << error << "\n";
-        ok = false;
-    }
-
+    bool ok = write_reports(options.output, results, thumbnails);
     std::cout << score_table(results);
     for (const TestResult& r : results)
         ok = ok && r.compiled && r.rendered;

@@ -6,14 +6,11 @@
 
 namespace orrery::conformance {
 
-std::optional<Image> read_image(const std::string& path, std::string& error) {
+Result<Image> read_image(const std::string& path) {
     int width = 0, height = 0, channels = 0;
     stbi_set_flip_vertically_on_load_thread(0);
     stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
-    if (!pixels) {
-        error = std::string("cannot decode the image: ") + stbi_failure_reason();
-        return std::nullopt;
-    }
+    if (!pixels) return Error{std::string("cannot decode the image: ") + stbi_failure_reason()};
     Image image;
     image.width = width;
     image.height = height;
