@@ -130,7 +130,8 @@ void time_frames(benchmark::State& state, const orrery::Blob* blob, int items_pe
     state.counters["upload_ms"] = upload / n;
     state.counters["submit_ms"] = submit / n;
     // The mean (the Time column) takes in the odd frame where the thread was preempted by
-XX
+    // llvmpipe's threads finishing the last one (on a machine with few cores); the median
+    // does not.
     std::sort(cpu.begin(), cpu.end());
     state.counters["cpu_median_ms"] = cpu.empty() ? 0.0 : cpu[cpu.size() / 2];
     state.counters["nodes"] = blob->scene->nodes()->size();
