@@ -384,6 +384,82 @@ void scripted_click(ViewerState& s) {
         click(s, x, y);
 }
 
+// One pass of the main loop: input, reload, the frame, the swap, the clock.
+void run_frame(ViewerState& s, double& last) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    const double dt = now - last;
+    last = now;
+    if (s.mode == CameraMode::Fps) move_fps(s.window, s, static_cast<float>(dt));
+    watch_blob(s, now);
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(s.window, &width, &height);
+    if (width > 0 && height > 0) {
+        if (++s.frames == s.options.screenshot_after) {
+            s.screenshot_requested = true;
+            glfwSetWindowShouldClose(s.window, GLFW_TRUE);
+        }
+        draw_frame(s, width, height);
+    }
+    glfwSwapBuffers(s.window);
+    scripted_click(s);
+    if (s.startup) {
+        s.startup->mark("present");
+        s.startup->print(stdout);
+        std::fflush(stdout);
+        s.startup = nullptr;
+    }
+    s.clock.advance(dt);
+    update_stats(s, now);
+}
+
+// Shows the blob in `window` until it closes; 1 when the blob cannot be drawn.
+int show(GLFWwindow* window, const std::string& path, Blob blob, const ViewerOptions& options,
+         StageClock* stages) {
+    ViewerState s;
+    s.path = path;
+    s.options = options;
+    s.window = window;
+    s.blob = std::make_unique<Blob>(std::move(blob));
+    if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, options.watch_interval);
+    std::string error;
+    s.renderer = Renderer::create(s.blob->view, error);
+    s.overlay = std::make_unique<TextOverlay>();
+    if (stages) {
+        glFinish();
+        stages->mark("upload");
+    }
+    s.startup = stages;
+    s.verbose = stages != nullptr;
+    if (!s.renderer) {
+        // As `orrery render` says it: the blob is what cannot be drawn.
+        std::cerr << error_message(path, error) << "\n";
+        return 1;
+    }
+    s.home = scene_camera_pose(*s.blob->scene->camera());
+    s.inspector = build_inspector_scene(s.blob->view);
+    s.gpu_timer = std::make_unique<GpuTimer>();
+    s.toggles.inspector = options.inspector;
+    s.toggles.axes = options.axes;
+    s.clock.time = options.start_time;
+    s.clock.paused = options.paused;
+    s.reset_camera();
+    glfwSetWindowUserPointer(window, &s);
+    glfwSetKeyCallback(window, on_key);
+    glfwSetMouseButtonCallback(window, on_mouse_button);
+    glfwSetCursorPosCallback(window, on_cursor);
+    glfwSetScrollCallback(window, on_scroll);
+    // After the callbacks: the ImGui backend chains to them.
+    if (options.inspector) s.panel = std::make_unique<InspectorPanel>(window);
+    std::cout << "controls (F1 shows them on screen):\n" << controls_help();
+
+    double last = glfwGetTime();
+    s.stats_start = last;
+    while (!glfwWindowShouldClose(window))
+        run_frame(s, last);
+    return 0;
+}
+
 } // namespace
 
 int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
@@ -410,77 +486,8 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     if (stages) stages->mark("context");
-
-    int status = 0;
-    {
-        ViewerState s;
-        s.path = path;
-        s.options = options;
-        s.window = window;
-        s.blob = std::make_unique<Blob>(std::move(blob));
-        if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, options.watch_interval);
-        std::string error;
-        s.renderer = Renderer::create(s.blob->view, error);
-        s.overlay = std::make_unique<TextOverlay>();
-        if (stages) {
-            glFinish();
-            stages->mark("upload");
-        }
-        s.startup = stages;
-        s.verbose = stages != nullptr;
-        if (!s.renderer) {
-            // As `orrery render` says it: the blob is what cannot be drawn.
-            std::cerr << error_message(path, error) << "\n";
-            status = 1;
-        } else {
-            s.home = scene_camera_pose(*s.blob->scene->camera());
-            s.inspector = build_inspector_scene(s.blob->view);
-            s.gpu_timer = std::make_unique<GpuTimer>();
-            s.toggles.inspector = options.inspector;
-            s.toggles.axes = options.axes;
-            s.clock.time = options.start_time;
-            s.clock.paused = options.paused;
-            s.reset_camera();
-            glfwSetWindowUserPointer(window, &s);
-            glfwSetKeyCallback(window, on_key);
-            glfwSetMouseButtonCallback(window, on_mouse_button);
-            glfwSetCursorPosCallback(window, on_cursor);
-            glfwSetScrollCallback(window, on_scroll);
-            // After the callbacks: the ImGui backend chains to them.
-            if (options.inspector) s.panel = std::make_unique<InspectorPanel>(window);
-            std::cout << "controls (F1 shows them on screen):\n" << controls_help();
-
-            double last = glfwGetTime();
-            s.stats_start = last;
-            while (!glfwWindowShouldClose(window)) {
-                glfwPollEvents();
-                const double now = glfwGetTime();
-                const double dt = now - last;
-                last = now;
-                if (s.mode == CameraMode::Fps) move_fps(window, s, static_cast<float>(dt));
-                watch_blob(s, now);
-                int width = 0, height = 0;
-                glfwGetFramebufferSize(window, &width, &height);
-                if (width > 0 && height > 0) {
-                    if (++s.frames == options.screenshot_after) {
-                        s.screenshot_requested = true;
-                        glfwSetWindowShouldClose(window, GLFW_TRUE);
-                    }
-                    draw_frame(s, width, height);
-                }
-                glfwSwapBuffers(window);
-                scripted_click(s);
-                if (s.startup) {
-                    s.startup->mark("present");
-                    s.startup->print(stdout);
-                    std::fflush(stdout);
-                    s.startup = nullptr;
-                }
-                s.clock.advance(dt);
-                update_stats(s, now);
-            }
-        }
-    }
+    // The viewer's GL objects (in show's state) go before the window and its context.
+    const int status = show(window, path, std::move(blob), options, stages);
     glfwDestroyWindow(window);
     glfwTerminate();
     return status;
