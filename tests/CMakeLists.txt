@@ -44,6 +44,7 @@ endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
 # The compiler side: these need no GL and build with -DORRERY_RUNTIME=OFF too.
+orrery_test(result_test)
 orrery_test(geometry_test)
 orrery_test(model_file_test)
 orrery_test(model_formats_test)
