@@ -1,8 +1,15 @@
-# orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
-# windowed front-ends. Links no compiler code, no XML parser and no image decoder.
 # orrery_stb_image_write: the one copy of stb_image_write (PNG output).
 add_library(orrery_stb_image_write STATIC headless/stb_image_write_impl.cpp)
 target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
+
+# The rest needs GL, EGL, epoxy, GLFW, ImGui and tinygltf: built only with ORRERY_RUNTIME.
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
+
+# orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
+# the viewer's controls as plain data. Links no compiler code, no XML parser, no image decoder
+# and no windowing library (orrery_viewer below owns the window).
 
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
@@ -32,16 +39,18 @@ add_library(orrery_runtime STATIC
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm orrery_common
-    PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
+    PRIVATE PkgConfig::EPOXY orrery_stb_image_write orrery_warnings)
 
-# orrery_viewer: the window (GLFW) and the inspector panel (Dear ImGui). ImGui is linked here
-# only: never into orrery_runtime, `orrery render` or the tests that draw headless.
+# orrery_viewer: the window (GLFW, and its key codes as the controls' keys) and the inspector
+# panel (Dear ImGui). GLFW and ImGui are linked here only: never into orrery_runtime, `orrery
+# render` or the tests that draw headless.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(orrery_viewer STATIC view/viewer.cpp view/inspector_panel.cpp)
+add_library(orrery_viewer STATIC view/viewer.cpp view/glfw_keys.cpp view/inspector_panel.cpp)
 target_include_directories(orrery_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(orrery_viewer
     PUBLIC orrery_runtime
-    PRIVATE PkgConfig::EPOXY glfw ${IMGUI_LINK_LIBRARIES} ${CMAKE_DL_LIBS} orrery_warnings)
+    PRIVATE PkgConfig::EPOXY glfw ${IMGUI_LINK_LIBRARIES} ${CMAKE_DL_LIBS} orrery_cli
+            orrery_warnings)
 
 # orrery_export: `orrery export`, a blob as glTF 2.0 (runtime/export/gltf_export.h). Its own
 # library so that the runtime library does not depend on tinygltf (Debian's libtinygltf-dev,
@@ -58,7 +67,7 @@ target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime
     PRIVATE TinyGLTF::TinyGLTF orrery_squish orrery_stb_image_write orrery_atomic_file
-            orrery_cli orrery_warnings)
+            orrery_warnings)
 
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

@@ -84,23 +84,22 @@ int render(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest&
     return orrery::kExitOk;
 }
 
-bool export_path_ok(const std::string& path) {
-    const auto ends_with = [&](const std::string& ext) {
-        return path.size() > ext.size() &&
-               path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
-    };
-    return ends_with(".glb") || ends_with(".gltf");
+// Prints `error` about the file at `path`; the status for bad input.
+int report(const std::string& path, const orrery::Error& error) {
+    std::cerr << orrery::error_message(path, error.line, error.what) << "\n";
+    return orrery::kExitBadInput;
 }
 
 int export_scene(const orrery::BlobView& blob, const Args& a) {
-    std::string message; // write_gltf's, already in the printed form
-    std::optional<orrery::GltfExportStats> stats =
-        orrery::write_gltf(blob, a.input, a.output, a.export_options, message);
-    if (!stats) {
-        std::cerr << message << "\n";
-        return orrery::kExitBadInput;
-    }
+    const orrery::Result<orrery::GltfContainer> container = orrery::gltf_container_of(a.output);
+    if (!container) return report(a.output, container.error());
+    const orrery::Result<orrery::GltfExport> out =
+        orrery::export_gltf(blob, a.export_options, *container, orrery::gltf_bin_name(a.output));
+    if (!out) return report(a.input, out.error());
+    if (orrery::Result<void> written = orrery::write_gltf(a.output, *out); !written)
+        return report(a.output, written.error());
     if (!a.verbose) return orrery::kExitOk;
+    const orrery::GltfExportStats* stats = &out->stats;
     std::printf("%s: %zu nodes, %zu meshes, %zu materials, %zu textures, %zu lights\n",
                 a.output.c_str(), stats->nodes, stats->meshes, stats->materials, stats->textures,
                 stats->lights);
@@ -274,7 +273,7 @@ int main(int argc, char** argv) {
     add_bench_and_info(app, c, a);
     add_export(app, c, a);
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
-    if (*c.export_cmd && !export_path_ok(a.output)) {
+    if (*c.export_cmd && !orrery::gltf_container_of(a.output)) {
         std::cerr << orrery::error_message("orrery", "the output must end in .glb or .gltf, not '" +
                                                          a.output + "'")
                   << "\n";

@@ -8,6 +8,7 @@
 #include "test_util.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/glfw_keys.h"
 #include "view/viewer_controls.h"
 
 #define GLFW_INCLUDE_NONE
@@ -392,13 +393,14 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
     };
     for (const auto& [key, action] : expected) {
         SCOPED_TRACE("key " + std::to_string(key));
-        const KeyBinding b = binding_for_key(key);
-        EXPECT_EQ(b.key, key);
+        const KeyBinding b = binding_for_key(key_from_glfw(key));
+        EXPECT_EQ(b.key, key_from_glfw(key));
+        EXPECT_NE(b.key, Key::Unknown);
         EXPECT_EQ(static_cast<int>(b.action), static_cast<int>(action));
     }
     for (int i = 0; i < 8; ++i) {
         SCOPED_TRACE("light key " + std::to_string(i + 1));
-        const KeyBinding b = binding_for_key(GLFW_KEY_1 + i);
+        const KeyBinding b = binding_for_key(key_from_glfw(GLFW_KEY_1 + i));
         EXPECT_EQ(static_cast<int>(b.action), static_cast<int>(Action::ToggleLight));
         EXPECT_EQ(b.light, i);
     }
@@ -406,47 +408,78 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
     for (const int key : {GLFW_KEY_9, GLFW_KEY_0, GLFW_KEY_Q, GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S,
                           GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F2, GLFW_KEY_UNKNOWN}) {
         SCOPED_TRACE("key " + std::to_string(key));
-        EXPECT_EQ(static_cast<int>(binding_for_key(key).action), static_cast<int>(Action::None));
+        EXPECT_EQ(static_cast<int>(binding_for_key(key_from_glfw(key)).action),
+                  static_cast<int>(Action::None));
     }
+}
+
+TEST(ViewerKeys, GlfwKeyCodesTranslateOneToOne) {
+    for (int i = 0; i < 26; ++i)
+        EXPECT_EQ(key_from_glfw(GLFW_KEY_A + i), Key::A + i) << char('A' + i);
+    for (int i = 0; i < 10; ++i)
+        EXPECT_EQ(key_from_glfw(GLFW_KEY_0 + i), Key::Num0 + i) << i;
+    for (int i = 0; i < 12; ++i)
+        EXPECT_EQ(key_from_glfw(GLFW_KEY_F1 + i), Key::F1 + i) << "F" << i + 1;
+    const std::vector<std::pair<int, Key>> named = {
+        {GLFW_KEY_SPACE, Key::Space},
+        {GLFW_KEY_TAB, Key::Tab},
+        {GLFW_KEY_ESCAPE, Key::Escape},
+        {GLFW_KEY_EQUAL, Key::Equal},
+        {GLFW_KEY_MINUS, Key::Minus},
+        {GLFW_KEY_PERIOD, Key::Period},
+        {GLFW_KEY_COMMA, Key::Comma},
+        {GLFW_KEY_KP_ADD, Key::KeypadAdd},
+        {GLFW_KEY_KP_SUBTRACT, Key::KeypadSubtract},
+        {GLFW_KEY_LEFT_SHIFT, Key::LeftShift},
+    };
+    for (const auto& [code, key] : named)
+        EXPECT_EQ(key_from_glfw(code), key) << code;
+    // Codes the controls do not name: never mistaken for one they do.
+    for (const int code : {GLFW_KEY_UNKNOWN, GLFW_KEY_F13, GLFW_KEY_RIGHT_SHIFT, GLFW_KEY_ENTER,
+                           GLFW_KEY_KP_1, GLFW_KEY_SLASH, GLFW_KEY_LAST})
+        EXPECT_EQ(key_from_glfw(code), Key::Unknown) << code;
 }
 
 TEST(ViewerKeys, NoTwoBindingsShareAKey) {
-    std::map<int, int> seen;
+    std::map<Key, int> seen;
     for (const KeyBinding& b : key_bindings())
         ++seen[b.key];
     for (const auto& [key, n] : seen)
-        EXPECT_EQ(n, 1) << "key " << key << " bound " << n << " times";
+        EXPECT_EQ(n, 1) << "key " << static_cast<int>(key) << " bound " << n << " times";
     for (const KeyBinding& b : key_bindings())
-        EXPECT_NE(static_cast<int>(b.action), static_cast<int>(Action::None)) << "key " << b.key;
+        EXPECT_NE(static_cast<int>(b.action), static_cast<int>(Action::None))
+            << "key " << static_cast<int>(b.key);
 }
 
 // How the help shows a key.
-std::string key_label(int key) {
-    if (key >= GLFW_KEY_1 && key <= GLFW_KEY_8) return "1 .. 8";
-    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return std::string(1, char('A' + key - GLFW_KEY_A));
+std::string key_label(Key key) {
+    if (key >= Key::Num1 && key <= Key::Num8) return "1 .. 8";
+    if (key >= Key::A && key <= Key::Z)
+        return std::string(1, char('A' + static_cast<int>(key) - static_cast<int>(Key::A)));
     switch (key) {
-    case GLFW_KEY_F1:
+    case Key::F1:
         return "F1";
-    case GLFW_KEY_F11:
+    case Key::F11:
         return "F11";
-    case GLFW_KEY_F12:
+    case Key::F12:
         return "F12";
-    case GLFW_KEY_TAB:
+    case Key::Tab:
         return "Tab";
-    case GLFW_KEY_ESCAPE:
+    case Key::Escape:
         return "Esc";
-    case GLFW_KEY_EQUAL:
-    case GLFW_KEY_KP_ADD:
+    case Key::Equal:
+    case Key::KeypadAdd:
         return "+";
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT:
+    case Key::Minus:
+    case Key::KeypadSubtract:
         return "-";
-    case GLFW_KEY_PERIOD:
+    case Key::Period:
         return ".";
-    case GLFW_KEY_COMMA:
+    case Key::Comma:
         return ",";
+    default:
+        return "?";
     }
-    return "?";
 }
 
 // The keys column of a help line, split into what it names: "F1, H" → {F1, H}.
@@ -478,7 +511,8 @@ TEST(ViewerKeys, EveryActionHasAHelpLine) {
         SCOPED_TRACE(b.help);
         // Its line shows this key.
         EXPECT_TRUE(key_names(line->keys).count(key_label(b.key)))
-            << "key " << b.key << " (" << key_label(b.key) << ") is not in '" << line->keys << "'";
+            << "key " << static_cast<int>(b.key) << " (" << key_label(b.key) << ") is not in '"
+            << line->keys << "'";
     }
     for (int a = static_cast<int>(Action::Quit); a <= static_cast<int>(Action::CameraSlower); ++a) {
         SCOPED_TRACE("action " + std::to_string(a));
@@ -542,9 +576,9 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
                                           Action::ResetCamera,  Action::Screenshot,
                                           Action::CameraFaster, Action::CameraSlower};
     std::vector<KeyBinding> all = key_bindings();
-    all.push_back(binding_for_key(GLFW_KEY_Q)); // Action::None
+    all.push_back(binding_for_key(Key::Q)); // Action::None
     for (const KeyBinding& b : all) {
-        SCOPED_TRACE("key " + std::to_string(b.key));
+        SCOPED_TRACE("key " + std::to_string(static_cast<int>(b.key)));
         ViewToggles toggles;
         TimeControl clock;
         clock.time = 3.5;
@@ -584,10 +618,10 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
 TEST(ViewerKeys, LightKeysAreIndependent) {
     ViewToggles toggles;
     TimeControl clock;
-    apply_action(binding_for_key(GLFW_KEY_3), toggles, clock);
-    apply_action(binding_for_key(GLFW_KEY_8), toggles, clock);
+    apply_action(binding_for_key(Key::Num3), toggles, clock);
+    apply_action(binding_for_key(Key::Num8), toggles, clock);
     EXPECT_EQ(toggles.light_mask, 0xFFu & ~(1u << 2) & ~(1u << 7));
-    apply_action(binding_for_key(GLFW_KEY_3), toggles, clock);
+    apply_action(binding_for_key(Key::Num3), toggles, clock);
     EXPECT_EQ(toggles.light_mask, 0xFFu & ~(1u << 7));
     EXPECT_TRUE(toggles.lighting) << "a single light is not all lighting";
 }
@@ -595,8 +629,9 @@ TEST(ViewerKeys, LightKeysAreIndependent) {
 // =============================================================================================
 // 3. Time control
 
-void press(int key, ViewToggles& toggles, TimeControl& clock) {
-    ASSERT_TRUE(apply_action(binding_for_key(key), toggles, clock)) << key;
+// A key pressed in the window: its GLFW code, as the viewer translates it.
+void press(int glfw_key, ViewToggles& toggles, TimeControl& clock) {
+    ASSERT_TRUE(apply_action(binding_for_key(key_from_glfw(glfw_key)), toggles, clock)) << glfw_key;
 }
 
 TEST(ViewerTime, AdvanceFollowsPauseRateAndDirection) {
@@ -659,6 +694,21 @@ TEST(ViewerTime, HalvingAndDoublingRestoreTheRateExactly) {
 // =============================================================================================
 // 4. BlobWatcher
 
+enum class Polled { None, Reloaded, Failed };
+
+// One poll of `watcher`: a new version replaces `blob`, as the viewer swaps it in; a bad one
+// leaves `blob` as it was and sets `error` to what is wrong with it.
+Polled poll(BlobWatcher& watcher, double now, std::unique_ptr<Blob>& blob, std::string& error) {
+    std::optional<Result<Blob>> polled = watcher.poll(now);
+    if (!polled) return Polled::None;
+    if (!*polled) {
+        error = polled->error().what;
+        return Polled::Failed;
+    }
+    blob = std::make_unique<Blob>(std::move(*polled).value());
+    return Polled::Reloaded;
+}
+
 class Watcher : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -691,7 +741,7 @@ TEST_F(Watcher, NothingChangedIsNone) {
     std::string error;
     Blob* const original = blob_.get();
     for (double now : {0.0, 0.1, 5.0, 100.0})
-        EXPECT_EQ(watcher.poll(now, blob_, error), BlobWatcher::Event::None) << now;
+        EXPECT_EQ(poll(watcher, now, blob_, error), Polled::None) << now;
     EXPECT_EQ(blob_.get(), original);
     EXPECT_EQ(error, "");
 }
@@ -699,19 +749,19 @@ TEST_F(Watcher, NothingChangedIsNone) {
 TEST_F(Watcher, ChangedFileIsReloaded) {
     BlobWatcher watcher(blob_path_, 0.0);
     std::string error;
-    EXPECT_EQ(watcher.poll(0.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(poll(watcher, 0.0, blob_, error), Polled::None);
     ASSERT_EQ(width(), 320u);
     rewrite(second_);
-    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 1.0, blob_, error), Polled::Reloaded) << error;
     ASSERT_TRUE(blob_);
     EXPECT_EQ(blob_->scene->window()->width(), 640u);
     EXPECT_EQ(blob_->scene->window()->height(), 200u);
     EXPECT_EQ(blob_->file.size(), second_.size());
     // Once: the next poll sees no change.
-    EXPECT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(poll(watcher, 2.0, blob_, error), Polled::None);
     // And back again.
     rewrite(first_);
-    ASSERT_EQ(watcher.poll(3.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 3.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 320u);
 }
 
@@ -719,29 +769,28 @@ TEST_F(Watcher, BadNewBlobFailsAndKeepsTheOldOne) {
     BlobWatcher watcher(blob_path_, 0.0);
     std::string error;
     rewrite(second_);
-    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 1.0, blob_, error), Polled::Reloaded) << error;
     Blob* const good = blob_.get();
 
     rewrite("this is not a blob at all, just some garbage bytes in a file\n");
-    ASSERT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::Failed);
-    EXPECT_TRUE(contains(error, blob_path_)) << error;
-    EXPECT_TRUE(contains(error, "still showing the previous version")) << error;
+    ASSERT_EQ(poll(watcher, 2.0, blob_, error), Polled::Failed);
     EXPECT_TRUE(contains(error, "not an Orrery blob")) << error;
+    EXPECT_FALSE(contains(error, blob_path_)) << "the caller names the path: " << error;
     EXPECT_EQ(blob_.get(), good) << "the caller's blob was replaced";
     EXPECT_EQ(width(), 640u) << "the old blob is still readable";
 
     // It reports a bad version once, not every poll.
     error.clear();
-    EXPECT_EQ(watcher.poll(3.0, blob_, error), BlobWatcher::Event::None) << error;
+    EXPECT_EQ(poll(watcher, 3.0, blob_, error), Polled::None) << error;
 
     // A truncated real blob fails the same way.
     rewrite(second_.substr(0, second_.size() / 2));
-    EXPECT_EQ(watcher.poll(4.0, blob_, error), BlobWatcher::Event::Failed);
+    EXPECT_EQ(poll(watcher, 4.0, blob_, error), Polled::Failed);
     EXPECT_EQ(blob_.get(), good);
 
     // A good version afterwards is picked up.
     rewrite(first_);
-    ASSERT_EQ(watcher.poll(5.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 5.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 320u);
 }
 
@@ -755,7 +804,7 @@ TEST_F(Watcher, InPlaceOverwriteKeepsTheOldBlobReadable) {
             std::string error;
             write_text(blob_path_, "garbage written in place, as cp or a shell redirection does\n");
             fs::last_write_time(blob_path_, stamp_ + std::chrono::seconds(1));
-            const bool failed = watcher.poll(1.0, blob_, error) == BlobWatcher::Event::Failed;
+            const bool failed = poll(watcher, 1.0, blob_, error) == Polled::Failed;
             // Read all of the old blob, as the renderer does frame after frame.
             const Result<void> verified = verify_blob(blob_->file.data(), blob_->file.size());
             const bool intact = verified && blob_->scene->window()->width() == 320;
@@ -773,29 +822,29 @@ TEST_F(Watcher, DeletedFileFailsThenRecovers) {
     std::string error;
     Blob* const original = blob_.get();
     fs::remove(blob_path_);
-    ASSERT_EQ(watcher.poll(1.0, blob_, error), BlobWatcher::Event::Failed);
-    EXPECT_TRUE(contains(error, blob_path_)) << error;
+    ASSERT_EQ(poll(watcher, 1.0, blob_, error), Polled::Failed);
+    EXPECT_FALSE(error.empty());
     EXPECT_EQ(blob_.get(), original);
     EXPECT_EQ(width(), 320u);
     rewrite(second_);
-    ASSERT_EQ(watcher.poll(2.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 2.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 640u);
 }
 
 TEST_F(Watcher, IntervalIsRespected) {
     BlobWatcher watcher(blob_path_, 10.0);
     std::string error;
-    EXPECT_EQ(watcher.poll(100.0, blob_, error), BlobWatcher::Event::None);
+    EXPECT_EQ(poll(watcher, 100.0, blob_, error), Polled::None);
     rewrite(second_);
-    EXPECT_EQ(watcher.poll(101.0, blob_, error), BlobWatcher::Event::None) << "within 10 s";
-    EXPECT_EQ(watcher.poll(109.9, blob_, error), BlobWatcher::Event::None) << "within 10 s";
+    EXPECT_EQ(poll(watcher, 101.0, blob_, error), Polled::None) << "within 10 s";
+    EXPECT_EQ(poll(watcher, 109.9, blob_, error), Polled::None) << "within 10 s";
     EXPECT_EQ(width(), 320u);
-    ASSERT_EQ(watcher.poll(110.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    ASSERT_EQ(poll(watcher, 110.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 640u);
     // The interval counts from the last check, not the last change.
     rewrite(first_);
-    EXPECT_EQ(watcher.poll(115.0, blob_, error), BlobWatcher::Event::None);
-    EXPECT_EQ(watcher.poll(120.5, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(poll(watcher, 115.0, blob_, error), Polled::None);
+    EXPECT_EQ(poll(watcher, 120.5, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 320u);
 }
 
@@ -804,7 +853,7 @@ TEST_F(Watcher, FirstPollChecksAtOnce) {
     BlobWatcher watcher(blob_path_, 0.25);
     rewrite(second_);
     std::string error;
-    EXPECT_EQ(watcher.poll(0.0, blob_, error), BlobWatcher::Event::Reloaded) << error;
+    EXPECT_EQ(poll(watcher, 0.0, blob_, error), Polled::Reloaded) << error;
     EXPECT_EQ(width(), 640u);
 }
 
