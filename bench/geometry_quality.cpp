@@ -6,8 +6,8 @@
 // ACMR: vertices transformed per triangle with a FIFO cache of 16 (meshopt_analyzeVertexCache);
 // overfetch: vertex bytes read per vertex byte (meshopt_analyzeVertexFetch). bench/dense_geometry
 // prints this table beside its timings; tests/geometry_test.cpp asserts the 5% bound.
-#include "geometry/primitives.h"
-#include "geometry/vertex_cache.h"
+#include "tessellate/primitives.h"
+#include "tessellate/vertex_cache.h"
 
 #include <cstdio>
 #include <sstream>

@@ -3,7 +3,7 @@
 //   build/bin/orrery_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "blob/blob.h"
 #include "compile.h"
-#include "geometry/primitives.h"
+#include "tessellate/primitives.h"
 #include "gl/renderer.h"
 #include "headless/headless.h"
 #include "view/camera.h"

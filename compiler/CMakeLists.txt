@@ -5,7 +5,8 @@ target_link_libraries(orrery_stb_image PUBLIC orrery_stb)
 # Wavefront OBJ models (Debian's libtinyobjloader-dev: a shared library and a CMake config).
 find_package(tinyobjloader CONFIG REQUIRED GLOBAL)
 
-# orrery_compiler: XML front-end, geometry, flattening and packing (everything offline).
+# orrery_compiler: the stages (xml, resolve with model_files, tessellate, cook, flatten, pack)
+# and compile.cpp, which runs them in order (everything offline).
 add_library(orrery_compiler STATIC
     ir/diagnostics.cpp
     xml/scene_reader.cpp
@@ -15,34 +16,34 @@ add_library(orrery_compiler STATIC
     xml/scene2017_reader.cpp
     xml/tag_balance.cpp
     xml/world_chunks.cpp
-    geometry/mesh.cpp
-    geometry/fresh_memory.cpp
-    geometry/vertex_cache.cpp
-    geometry/vertex_welder.cpp
-    geometry/index_chunks.cpp
-    geometry/face_grid.cpp
-    geometry/plane.cpp
-    geometry/box.cpp
-    geometry/sphere.cpp
-    geometry/cone.cpp
-    geometry/torus.cpp
-    geometry/cylinder.cpp
-    geometry/ring.cpp
-    geometry/bezier_patch.cpp
-    geometry/primitive_spec.cpp
-    geometry/model_file.cpp
-    geometry/model_formats.cpp
-    geometry/model_text.cpp
-    geometry/obj_reader.cpp
-    geometry/triangle_soup_reader.cpp
-    geometry/vertexes_faces_reader.cpp
-    geometry/sectioned_reader.cpp
-    geometry/vertex_normals.cpp
+    ir/mesh.cpp
     resolve/model_resolver.cpp
     resolve/file_search.cpp
+    model_files/model_file.cpp
+    model_files/model_formats.cpp
+    model_files/model_text.cpp
+    model_files/obj_reader.cpp
+    model_files/triangle_soup_reader.cpp
+    model_files/vertexes_faces_reader.cpp
+    model_files/sectioned_reader.cpp
+    model_files/vertex_normals.cpp
+    tessellate/tessellate.cpp
+    tessellate/vertex_cache.cpp
+    tessellate/vertex_welder.cpp
+    tessellate/face_grid.cpp
+    tessellate/plane.cpp
+    tessellate/box.cpp
+    tessellate/sphere.cpp
+    tessellate/cone.cpp
+    tessellate/torus.cpp
+    tessellate/cylinder.cpp
+    tessellate/ring.cpp
+    tessellate/bezier_patch.cpp
+    tessellate/primitive_spec.cpp
     flatten/flatten.cpp
     flatten/camera_framing.cpp
     pack/geometry_packer.cpp
+    pack/index_chunks.cpp
     pack/command_list.cpp
     pack/quantize.cpp
     pack/blob_writer.cpp

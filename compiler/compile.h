@@ -1,6 +1,9 @@
 // The compiler: scene XML in, .orb blob bytes out, through the stages in the folders beside
-// this file (xml → resolve → flatten → pack). Each stage is a plain function; this one only
-// runs them in order and stops at the first stage that reports errors.
+// this file: xml (the scene IR) → resolve (each model's source, read by model_files/) →
+// tessellate (every source a drawable mesh) → cook (textures and materials) → flatten (nodes,
+// draws, lights, bounds and the framed camera) → pack (arrays, command list, blob). Each stage
+// is a plain function from its input to its output; this one only runs them in order and stops
+// at the first stage that reports errors.
 #pragma once
 
 #include "cook/texture_compression.h"
@@ -19,7 +22,15 @@ struct StageTime {
     double milliseconds;
 };
 
+// Move-only: it owns the blob and everything that went into it, and a compile's result has one
+// owner.
 struct CompileResult {
+    CompileResult() = default;
+    CompileResult(CompileResult&&) = default;
+    CompileResult& operator=(CompileResult&&) = default;
+    CompileResult(const CompileResult&) = delete;
+    CompileResult& operator=(const CompileResult&) = delete;
+
     std::vector<StageTime> stages;         // how long each stage took, in order
     std::vector<uint8_t> blob;             // empty when the compile failed
     std::vector<std::string> inputs;       // every file read: the scene, then models and images
@@ -40,9 +51,8 @@ struct CompileOptions {
     // Textures and the skybox's faces written as S3TC blocks (BC1 opaque, BC3 with alpha),
     // about 1/8 (BC1) or 1/4 (BC3) of their RGBA8 bytes (cook/texture_compression.h).
     bool compress_textures = false;
-    // How hard each block is fitted when compressing: range fit by default (on test_4_6, 0.2 s
-    // against cluster fit's 6.9 s, for a conformance block score of 0.878 against 0.892; 0.895
-    // uncompressed).
+    // How hard each block is fitted when compressing: range fit by default, much faster than
+    // cluster fit for a conformance score close to it (docs/BENCHMARKS.md has the figures).
     CompressionQuality texture_quality = CompressionQuality::Range;
 };
 

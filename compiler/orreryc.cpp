@@ -1,6 +1,7 @@
 // orreryc: compiles a scene XML into an .orb blob, once or whenever its inputs change.
 #include "compile.h"
 
+#include "atomic_file.h"
 #include "cli.h"
 
 #include <algorithm>
@@ -77,8 +78,8 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
     std::cout << "  nodes " << s.flat.nodes.size() << " ("
               << s.flat.nodes.size() - s.flat.first_animated << " animated), meshes "
               << s.geometry.meshes.size() << ", vertices "
-              << s.geometry.vertices.size() + s.geometry.quantized_vertices.size() << ", triangles "
-              << (s.geometry.indices.size() + s.geometry.indices16.size()) / 3 << ", draws "
+              << s.geometry.vertex_count + s.geometry.quantized_vertices.size() << ", triangles "
+              << (s.geometry.index_count + s.geometry.indices16.size()) / 3 << ", draws "
               << s.commands.draws.size() << ", batches " << s.commands.batches.size()
               << ", materials " << s.materials.size() << ", textures " << s.textures.size()
               << ", lights " << s.lights.size() << "\n";
@@ -90,8 +91,8 @@ void print_report(const Options& o, const orrery::CompileResult& r) {
         for (const std::vector<orrery::MipLevel>& face : s.skybox->faces)
             for (const orrery::MipLevel& l : face)
                 texels += l.rgba.size();
-    std::cout << "  sections: vertices " << s.geometry.vertices.size() * 32 << " B, indices "
-              << s.geometry.indices.size() * 4 << " B, quantized vertices "
+    std::cout << "  sections: vertices " << s.geometry.vertex_count * 32 << " B, indices "
+              << s.geometry.index_count * 4 << " B, quantized vertices "
               << s.geometry.quantized_vertices.size() * 16 << " B, 16-bit indices "
               << s.geometry.indices16.size() * 2 << " B, commands "
               << s.commands.commands.size() * 20 << " B, texels " << texels << " B\n";

@@ -3,7 +3,7 @@
 // it with that format's reader.
 #include "fuzz_input.h"
 
-#include "geometry/model_formats.h"
+#include "model_files/model_formats.h"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // plan the packer makes before it) at tessellations 1 and 3, small enough to stay fast.
 #include "fuzz_input.h"
 
-#include "geometry/bezier_patch.h"
+#include "tessellate/bezier_patch.h"
 
 #include <string>
 

@@ -3,8 +3,8 @@
 #include "blob/blob.h"
 #include "blob_layout.h"
 #include "compile.h"
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -313,12 +313,27 @@ TEST_F(CompiledBlob, Meshes) {
 TEST_F(CompiledBlob, MatchesCompiledScene) {
     const CompiledScene& s = compiled_.result.scene;
     const BlobView& v = blob_->view;
-    ASSERT_EQ(v.vertices.size, s.geometry.vertices.size());
-    for (uint32_t i = 0; i < s.geometry.vertices.size(); ++i)
-        ASSERT_EQ(key_of(v.vertices[i]), key_of(s.geometry.vertices[i])) << i;
-    ASSERT_EQ(v.indices.size, s.geometry.indices.size());
-    EXPECT_TRUE(
-        std::equal(s.geometry.indices.begin(), s.geometry.indices.end(), v.indices.begin()));
+    const PackedGeometry& g = s.geometry;
+    ASSERT_EQ(v.vertices.size, g.vertex_count);
+    ASSERT_EQ(v.indices.size, g.index_count);
+    ASSERT_EQ(g.float_meshes.size(), g.meshes.size());
+    uint64_t vertices = 0, indices = 0;
+    for (size_t m = 0; m < g.meshes.size(); ++m) {
+        const MeshRange& range = g.meshes[m];
+        const Mesh& mesh = g.float_meshes[m];
+        ASSERT_EQ(range.vertex_count, mesh.vertices.size()) << "mesh " << m;
+        ASSERT_EQ(range.index_count, mesh.indices.size()) << "mesh " << m;
+        for (uint32_t i = 0; i < range.vertex_count; ++i)
+            ASSERT_EQ(key_of(v.vertices[range.base_vertex + i]), key_of(mesh.vertices[i]))
+                << "mesh " << m << " vertex " << i;
+        EXPECT_TRUE(std::equal(mesh.indices.begin(), mesh.indices.end(),
+                               v.indices.begin() + range.first_index))
+            << "mesh " << m;
+        vertices += range.vertex_count;
+        indices += range.index_count;
+    }
+    EXPECT_EQ(vertices, g.vertex_count) << "the ranges cover the arrays";
+    EXPECT_EQ(indices, g.index_count);
     EXPECT_EQ(compiled_.result.inputs.size(), 1u); // course names read no files
 }
 

@@ -1,6 +1,6 @@
 // The command-line tools, run as a user runs them: exit statuses, messages and files.
 #include "blob/blob.h"
-#include "geometry/model_file.h"
+#include "model_files/model_file.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // Geometry: the course primitives' counts, bounds, normals, winding, UVs and watertightness,
 // the parsing of primitive specs, and the order they are emitted in.
 #include "compile.h"
-#include "geometry/grid_strips.h"
-#include "geometry/mesh.h"
-#include "geometry/model_formats.h"
-#include "geometry/primitives.h"
-#include "geometry/vertex_cache.h"
+#include "tessellate/grid_strips.h"
+#include "ir/mesh.h"
+#include "model_files/model_formats.h"
+#include "tessellate/primitives.h"
+#include "tessellate/vertex_cache.h"
 #include "mesh_checks.h"
 #include "test_util.h"
 
@@ -562,7 +562,7 @@ TEST(PrimitiveSpec, ZeroRadius) {
 }
 
 // ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
-// Primitives come out of tessellation in the vertex cache's order (geometry/grid_strips.h),
+// Primitives come out of tessellation in the vertex cache's order (tessellate/grid_strips.h),
 // written straight into the blob, and are not reordered by meshoptimizer any more. The order may
 // change; the triangles (their corners and winding: which diagonal splits each quad), the cache's
 // efficiency and the model files' optimisation may not.
@@ -681,7 +681,7 @@ TEST(EmittedOrder, VertexCacheWithinFivePercentOfMeshoptimizer) {
     }
 }
 
-TEST(EmittedOrder, PlanAndInPlaceTessellationMatchTessellate) {
+TEST(EmittedOrder, PlanMatchesTessellate) {
     for (const Before& before : kBefore) {
         const PrimitiveSpec spec = spec_of(before.spec);
         const Mesh mesh = tessellate(spec);
@@ -690,13 +690,6 @@ TEST(EmittedOrder, PlanAndInPlaceTessellationMatchTessellate) {
         ASSERT_EQ(3 * plan.triangles, mesh.indices.size()) << before.spec;
         const Bounds bounds = mesh_bounds(mesh);
         EXPECT_EQ(std::memcmp(&plan.bounds, &bounds, sizeof bounds), 0) << before.spec;
-        std::vector<Vertex> vertices(mesh.vertices.size());
-        std::vector<uint32_t> indices(mesh.indices.size());
-        tessellate_into(spec, vertices.data(), indices.data());
-        EXPECT_EQ(
-            std::memcmp(vertices.data(), mesh.vertices.data(), vertices.size() * sizeof(Vertex)), 0)
-            << before.spec;
-        EXPECT_EQ(indices, mesh.indices) << before.spec;
     }
 }
 
@@ -774,37 +767,32 @@ TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
     ASSERT_FALSE(diagnostics.has_errors()) << diagnostics.to_string();
     const PackedGeometry& g = result.scene.geometry;
     ASSERT_EQ(g.meshes.size(), 2u);
-    auto vertices_of = [&](const MeshRange& r) {
-        return std::vector<Vertex>(g.vertices.begin() + r.base_vertex,
-                                   g.vertices.begin() + r.base_vertex + r.vertex_count);
-    };
-    auto indices_of = [&](const MeshRange& r) {
-        return std::vector<uint32_t>(g.indices.begin() + r.first_index,
-                                     g.indices.begin() + r.first_index + r.index_count);
-    };
+    ASSERT_EQ(g.float_meshes.size(), 2u);
+    auto vertices_of = [&](size_t m) { return g.float_meshes[m].vertices; };
+    auto indices_of = [&](size_t m) { return g.float_meshes[m].indices; };
     // The sphere as tessellate writes it, not reordered.
     const Mesh sphere = make_sphere(1.0f, 40, 20);
-    const std::vector<Vertex> sphere_vertices = vertices_of(g.meshes[0]);
+    const std::vector<Vertex> sphere_vertices = vertices_of(0);
     ASSERT_EQ(sphere_vertices.size(), sphere.vertices.size());
     EXPECT_EQ(std::memcmp(sphere_vertices.data(), sphere.vertices.data(),
                           sphere.vertices.size() * sizeof(Vertex)),
               0);
-    EXPECT_EQ(indices_of(g.meshes[0]), sphere.indices);
+    EXPECT_EQ(indices_of(0), sphere.indices);
     // The model file as meshoptimizer orders it (optimize_vertex_order: cache, then fetch).
     ModelFileResult read = read_model_text(obj);
     ASSERT_TRUE(read.mesh) << read.error;
     Mesh expected = *read.mesh;
     optimize_vertex_order(expected);
-    const std::vector<Vertex> grid_vertices = vertices_of(g.meshes[1]);
+    const std::vector<Vertex> grid_vertices = vertices_of(1);
     ASSERT_EQ(grid_vertices.size(), expected.vertices.size());
     EXPECT_EQ(std::memcmp(grid_vertices.data(), expected.vertices.data(),
                           expected.vertices.size() * sizeof(Vertex)),
               0);
-    EXPECT_EQ(indices_of(g.meshes[1]), expected.indices);
-    EXPECT_LT(cache_acmr(indices_of(g.meshes[1]), expected.vertices.size()),
+    EXPECT_EQ(indices_of(1), expected.indices);
+    EXPECT_LT(cache_acmr(indices_of(1), expected.vertices.size()),
               0.8f * cache_acmr(read.mesh->indices, read.mesh->vertices.size()))
         << "the shuffled file was reordered";
-    // Written straight into the blob, deterministically.
+    // The same blob each time.
     Diagnostics again;
     EXPECT_EQ(compile_scene(scene, again).blob, result.blob);
 }

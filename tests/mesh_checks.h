@@ -2,7 +2,7 @@
 // and UV validity, and watertightness of a mesh welded by exact position.
 #pragma once
 
-#include "geometry/mesh.h"
+#include "ir/mesh.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // The .3d model file: format_3d and parse_3d round trips and parse errors with their lines.
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 
 #include <gtest/gtest.h>
 

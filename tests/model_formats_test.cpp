@@ -1,10 +1,10 @@
-// Model files read by content (geometry/model_formats.h): detection, each format's reader, the
-// computed normals (geometry/vertex_normals.h) and every reader's errors with their lines. All
+// Model files read by content (model_files/model_formats.h): detection, each format's reader, the
+// computed normals (model_files/vertex_normals.h) and every reader's errors with their lines. All
 // the files are small ones written here for these tests.
-#include "geometry/model_file.h"
-#include "geometry/model_formats.h"
-#include "geometry/primitives.h"
-#include "geometry/vertex_normals.h"
+#include "model_files/model_file.h"
+#include "model_files/model_formats.h"
+#include "tessellate/primitives.h"
+#include "model_files/vertex_normals.h"
 #include "mesh_checks.h"
 #include "test_util.h"
 

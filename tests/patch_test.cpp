@@ -1,9 +1,9 @@
 // Bezier patches (the course's .patch format and its tessellation) and the generator's newer
 // primitives: torus, cylinder, ring and disc, through the library and through the binary.
-#include "geometry/bezier_patch.h"
-#include "geometry/mesh.h"
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
+#include "tessellate/bezier_patch.h"
+#include "ir/mesh.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 #include "mesh_checks.h"
 #include "test_util.h"
 
@@ -1047,7 +1047,7 @@ TEST(PatchParseError, CommentsDoNotHideBrokenLines) {
 }
 
 // ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
-// Patches come out in the vertex cache's order (each a strip grid, geometry/grid_strips.h),
+// Patches come out in the vertex cache's order (each a strip grid, tessellate/grid_strips.h),
 // welded as they are made and written straight into the blob; meshoptimizer no longer reorders
 // them. The order may change; the triangles and the cache's efficiency may not.
 

@@ -1,7 +1,7 @@
 // orreryc --quantize: index chunks, the quantisation grid, vertex encoding, which meshes are
 // quantised, and that a quantised blob verifies and draws the picture the float one draws.
-#include "geometry/index_chunks.h"
-#include "geometry/primitives.h"
+#include "pack/index_chunks.h"
+#include "tessellate/primitives.h"
 #include "pack/compiled_scene.h"
 #include "render_helpers.h"
 #include "test_util.h"

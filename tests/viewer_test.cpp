@@ -3,8 +3,8 @@
 // window itself under Xvfb, compared with a headless render of the same frame.
 #include "blob/blob.h"
 #include "compile.h"
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 #include "test_util.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
@@ -1336,8 +1336,8 @@ TEST_F(Orreryc, VerbosePrintsStagesAndCounts) {
     EXPECT_TRUE(contains(r.output, out + ": " + std::to_string(size) + " bytes")) << r.output;
     size_t last = 0;
     for (const char* stage :
-         {"read XML", "resolve and tessellate models", "cook textures and materials", "flatten",
-          "optimise and pack geometry", "frame camera, build command list", "serialise blob"}) {
+         {"read XML", "resolve models", "tessellate meshes", "cook textures and materials",
+          "flatten and frame camera", "pack geometry", "build command list", "serialise blob"}) {
         const size_t at = r.output.find(stage);
         EXPECT_NE(at, std::string::npos) << stage << "\n" << r.output;
         if (at == std::string::npos) continue;

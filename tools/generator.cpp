@@ -1,6 +1,6 @@
 // generator: the course's model tool. `generator sphere 1 10 10 sphere.3d` writes a .3d file.
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 #include "pack/compiled_scene.h"
 
 #include "cli.h"

@@ -1,7 +1,7 @@
 // Camera framing: completes a scene camera that leaves out its position or lookAt.
 #pragma once
 
-#include "geometry/mesh.h"
+#include "ir/mesh.h"
 #include "ir/scene.h"
 
 namespace orrery {

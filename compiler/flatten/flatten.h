@@ -9,7 +9,7 @@
 // files, no GL, no blob.
 #pragma once
 
-#include "geometry/mesh.h"
+#include "ir/mesh.h"
 #include "ir/scene.h"
 
 #include <glm/mat4x4.hpp>

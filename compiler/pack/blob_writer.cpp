@@ -1,9 +1,10 @@
 #include "pack/compiled_scene.h"
 
 #include "blob_layout.h"
-#include "geometry/fresh_memory.h"
 #include "ir/limits.h"
 #include "orrery_generated.h"
+
+#include "huge_pages.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -127,42 +128,45 @@ static_assert(FLATBUFFERS_LITTLEENDIAN, "the blob is little-endian, and so must 
 // The sections, in file order.
 enum SectionIndex { kVertices, kIndices, kQuantizedVertices, kIndices16, kTexels, kSectionCount };
 
-} // namespace
+// Where each section lies after the FlatBuffer: their places are known before anything is
+// written, because their sizes are.
+struct SectionPlan {
+    uint64_t size[kSectionCount] = {};
+    uint64_t offset[kSectionCount] = {};
+    uint64_t end = 0;
+    fb::Section section(SectionIndex i) const { return fb::Section(offset[i], size[i]); }
+};
 
-std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
-    error = too_large(s);
-    if (!error.empty()) return {};
-    flatbuffers::FlatBufferBuilder fbb(static_cast<size_t>(estimated_table_size(s)));
-    fbb.ForceDefaults(true); // every field present: byte layout does not depend on values
-
-    // The sections' places are known before anything is written: their sizes are.
+SectionPlan plan_sections(const CompiledScene& s) {
     const PackedGeometry& g = s.geometry;
-    uint64_t section_size[kSectionCount] = {};
-    section_size[kVertices] = g.vertex_count * sizeof(fb::Vertex);
-    section_size[kIndices] = g.index_count * sizeof(uint32_t);
-    section_size[kQuantizedVertices] = g.quantized_vertices.size() * sizeof(fb::QuantizedVertex);
-    section_size[kIndices16] = g.indices16.size() * sizeof(uint16_t);
-    section_size[kTexels] = texel_bytes(s);
-    uint64_t section_offset[kSectionCount] = {};
-    const uint64_t sections_end =
-        blob_layout::lay_out_sections(section_size, kSectionCount, section_offset);
-    auto section = [&](SectionIndex i) { return fb::Section(section_offset[i], section_size[i]); };
+    SectionPlan plan;
+    plan.size[kVertices] = g.vertex_count * sizeof(fb::Vertex);
+    plan.size[kIndices] = g.index_count * sizeof(uint32_t);
+    plan.size[kQuantizedVertices] = g.quantized_vertices.size() * sizeof(fb::QuantizedVertex);
+    plan.size[kIndices16] = g.indices16.size() * sizeof(uint16_t);
+    plan.size[kTexels] = texel_bytes(s);
+    plan.end = blob_layout::lay_out_sections(plan.size, kSectionCount, plan.offset);
+    return plan;
+}
 
-    auto meshes = create_structs<fb::Mesh>(fbb, s.geometry.meshes, [](const MeshRange& m) {
-        return fb::Mesh(m.first_index, m.index_count, m.base_vertex, m.vertex_count,
-                        to_fb(m.bounds), static_cast<fb::VertexFormat>(m.format), m.first_chunk,
-                        m.chunk_count);
-    });
-    auto chunks = create_structs<fb::MeshChunk>(fbb, s.geometry.chunks, [](const MeshChunk& c) {
-        return fb::MeshChunk(c.first_index, c.index_count, c.base_vertex, c.vertex_count);
-    });
-    // Animated nodes' ops go into three tables: the ops, the static matrices they refer to,
-    // and the curves' points.
+template <typename T> using Structs = flatbuffers::Offset<flatbuffers::Vector<const T*>>;
+using Strings = flatbuffers::Offset<flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>>;
+
+// Animated nodes' ops go into three tables beside the nodes: the ops, the static matrices they
+// refer to, and the curves' points.
+struct NodeTables {
+    Structs<fb::Node> nodes;
+    Structs<fb::AnimOp> ops;
+    Structs<fb::Mat4> matrices;
+    Structs<fb::Vec3> points;
+};
+
+NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat) {
     std::vector<fb::Node> node_table;
     std::vector<fb::AnimOp> ops;
     std::vector<fb::Mat4> matrices;
     std::vector<fb::Vec3> points;
-    for (const FlatNode& n : s.flat.nodes) {
+    for (const FlatNode& n : flat.nodes) {
         const uint32_t first_op = static_cast<uint32_t>(ops.size());
         for (const AnimOp& op : n.ops) {
             switch (op.kind) {
@@ -186,17 +190,23 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
         node_table.emplace_back(n.parent, static_cast<uint32_t>(n.line), first_op,
                                 static_cast<uint32_t>(n.ops.size()), to_fb(n.world));
     }
-    auto nodes = fbb.CreateVectorOfStructs(node_table);
-    auto anim_ops = fbb.CreateVectorOfStructs(ops);
-    auto anim_matrices = fbb.CreateVectorOfStructs(matrices);
-    auto curve_points = fbb.CreateVectorOfStructs(points);
-    auto lights = create_structs<fb::Light>(fbb, s.lights, [](const FlatLight& l) {
-        return fb::Light(static_cast<fb::LightType>(l.type), l.node, to_fb(l.position),
-                         to_fb(l.direction), l.cutoff_degrees, static_cast<uint32_t>(l.line),
-                         to_fb(l.diffuse), to_fb(l.specular), to_fb(l.ambient),
-                         l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation);
-    });
+    NodeTables out;
+    out.nodes = fbb.CreateVectorOfStructs(node_table);
+    out.ops = fbb.CreateVectorOfStructs(ops);
+    out.matrices = fbb.CreateVectorOfStructs(matrices);
+    out.points = fbb.CreateVectorOfStructs(points);
+    return out;
+}
 
+struct TextureTables {
+    Structs<fb::Texture> textures;
+    Structs<fb::TextureLevel> levels;
+    flatbuffers::Offset<fb::Skybox> skybox; // null without a sky
+};
+
+// The textures' levels, then the sky's faces, lie one after another in the texel section:
+// face by face, each face's levels largest first.
+TextureTables add_textures(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s) {
     std::vector<fb::Texture> textures;
     std::vector<fb::TextureLevel> levels;
     uint64_t texel_offset = 0;
@@ -209,53 +219,74 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
             texel_offset += l.rgba.size();
         }
     }
-    auto texture_table = fbb.CreateVectorOfStructs(textures);
-    auto level_table = fbb.CreateVectorOfStructs(levels);
-    // The sky's faces follow the textures in the texel array, face by face, each face's levels
-    // largest first.
+    TextureTables out;
+    out.textures = fbb.CreateVectorOfStructs(textures);
+    out.levels = fbb.CreateVectorOfStructs(levels);
+    if (!s.skybox) return out;
     std::vector<fb::TextureLevel> sky_levels;
-    if (s.skybox) {
-        for (const std::vector<MipLevel>& face : s.skybox->faces) {
-            for (const MipLevel& l : face) {
-                sky_levels.emplace_back(texel_offset, l.rgba.size(), l.width, l.height);
-                texel_offset += l.rgba.size();
-            }
+    for (const std::vector<MipLevel>& face : s.skybox->faces) {
+        for (const MipLevel& l : face) {
+            sky_levels.emplace_back(texel_offset, l.rgba.size(), l.width, l.height);
+            texel_offset += l.rgba.size();
         }
     }
-    flatbuffers::Offset<fb::Skybox> skybox;
-    if (s.skybox) {
-        auto sky_level_table = fbb.CreateVectorOfStructs(sky_levels);
-        auto sky_sources = fbb.CreateVectorOfStrings(s.skybox->sources);
-        skybox = fb::CreateSkybox(fbb, s.skybox->face_size(),
-                                  static_cast<uint32_t>(s.skybox->faces[0].size()), sky_level_table,
-                                  to_fb(s.skybox->layout), sky_sources,
+    auto sky_level_table = fbb.CreateVectorOfStructs(sky_levels);
+    auto sky_sources = fbb.CreateVectorOfStrings(s.skybox->sources);
+    out.skybox = fb::CreateSkybox(fbb, s.skybox->face_size(),
+                                  static_cast<uint32_t>(s.skybox->faces[0].size()),
+                                  sky_level_table, to_fb(s.skybox->layout), sky_sources,
                                   static_cast<uint32_t>(s.skybox->line),
                                   static_cast<fb::TextureFormat>(s.skybox->format));
-    }
-    auto materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
+    return out;
+}
+
+struct CommandTables {
+    Structs<fb::Material> materials;
+    Structs<fb::Draw> draws;
+    Structs<fb::DrawCommand> commands;
+    Structs<fb::Batch> batches;
+};
+
+CommandTables add_commands(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s) {
+    CommandTables out;
+    out.materials = create_structs<fb::Material>(fbb, s.materials, [](const Material& m) {
         return fb::Material(to_fb(m.diffuse), to_fb(m.ambient), to_fb(m.specular),
                             to_fb(m.emissive), to_fb(m.color), m.shininess, m.texture, 0, 0);
     });
-    auto draws = create_structs<fb::Draw>(fbb, s.commands.draws, [](const FlatDraw& d) {
+    out.draws = create_structs<fb::Draw>(fbb, s.commands.draws, [](const FlatDraw& d) {
         return fb::Draw(d.node, d.mesh, d.material, static_cast<uint32_t>(d.line));
     });
-    auto commands = create_structs<fb::DrawCommand>(
+    out.commands = create_structs<fb::DrawCommand>(
         fbb, s.commands.commands,
         [](const DrawCommand& c) {
             return fb::DrawCommand(c.count, c.instance_count, c.first_index, c.base_vertex,
                                    c.base_instance);
         },
         kCommandAlignment);
-    auto batches = create_structs<fb::Batch>(fbb, s.commands.batches, [](const Batch& b) {
+    out.batches = create_structs<fb::Batch>(fbb, s.commands.batches, [](const Batch& b) {
         return fb::Batch(static_cast<fb::Pipeline>(b.pipeline),
                          static_cast<fb::VertexFormat>(b.format), b.texture, b.first_command,
                          b.command_count);
     });
-    auto generator = fbb.CreateString("orreryc " ORRERY_VERSION);
-    auto source = fbb.CreateString(s.source);
-    auto mesh_sources = fbb.CreateVectorOfStrings(s.mesh_sources);
-    auto texture_sources = fbb.CreateVectorOfStrings(s.texture_sources);
-    auto source_files = fbb.CreateVectorOfStrings(s.source_files);
+    return out;
+}
+
+// What the inspector and messages name: the generator, the files read and, per node and per
+// draw, where it was written.
+struct SourceTables {
+    flatbuffers::Offset<flatbuffers::String> generator, source;
+    Strings mesh_sources, texture_sources, source_files;
+    flatbuffers::Offset<flatbuffers::Vector<uint32_t>> node_files, draw_files;
+    Strings node_transforms;
+};
+
+SourceTables add_sources(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s) {
+    SourceTables out;
+    out.generator = fbb.CreateString("orreryc " ORRERY_VERSION);
+    out.source = fbb.CreateString(s.source);
+    out.mesh_sources = fbb.CreateVectorOfStrings(s.mesh_sources);
+    out.texture_sources = fbb.CreateVectorOfStrings(s.texture_sources);
+    out.source_files = fbb.CreateVectorOfStrings(s.source_files);
     std::vector<uint32_t> node_file_table, draw_file_table;
     std::vector<flatbuffers::Offset<flatbuffers::String>> transform_texts;
     node_file_table.reserve(s.flat.nodes.size());
@@ -268,22 +299,48 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     draw_file_table.reserve(s.commands.draws.size());
     for (const FlatDraw& d : s.commands.draws)
         draw_file_table.push_back(static_cast<uint32_t>(d.source_file));
-    auto node_files = fbb.CreateVector(node_file_table);
-    auto draw_files = fbb.CreateVector(draw_file_table);
-    auto node_transforms = fbb.CreateVector(transform_texts);
+    out.node_files = fbb.CreateVector(node_file_table);
+    out.draw_files = fbb.CreateVector(draw_file_table);
+    out.node_transforms = fbb.CreateVector(transform_texts);
+    return out;
+}
+
+// The tables, in the order they have always been written: the bytes depend on it.
+void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
+               const SectionPlan& plan) {
+    auto meshes = create_structs<fb::Mesh>(fbb, s.geometry.meshes, [](const MeshRange& m) {
+        return fb::Mesh(m.first_index, m.index_count, m.base_vertex, m.vertex_count,
+                        to_fb(m.bounds), static_cast<fb::VertexFormat>(m.format), m.first_chunk,
+                        m.chunk_count);
+    });
+    auto chunks = create_structs<fb::MeshChunk>(fbb, s.geometry.chunks, [](const MeshChunk& c) {
+        return fb::MeshChunk(c.first_index, c.index_count, c.base_vertex, c.vertex_count);
+    });
+    const NodeTables nodes = add_nodes(fbb, s.flat);
+    auto lights = create_structs<fb::Light>(fbb, s.lights, [](const FlatLight& l) {
+        return fb::Light(static_cast<fb::LightType>(l.type), l.node, to_fb(l.position),
+                         to_fb(l.direction), l.cutoff_degrees, static_cast<uint32_t>(l.line),
+                         to_fb(l.diffuse), to_fb(l.specular), to_fb(l.ambient),
+                         l.constant_attenuation, l.linear_attenuation, l.quadratic_attenuation);
+    });
+    const TextureTables textures = add_textures(fbb, s);
+    const CommandTables commands = add_commands(fbb, s);
+    const SourceTables sources = add_sources(fbb, s);
 
     const fb::Window window(static_cast<uint32_t>(s.window.width),
                             static_cast<uint32_t>(s.window.height));
     const fb::Camera camera(to_fb(s.camera.position), to_fb(s.camera.look_at), to_fb(s.camera.up),
                             s.camera.fov_degrees, s.camera.near, s.camera.far);
     const fb::Bounds bounds = to_fb(s.bounds);
-    const fb::Section vertex_section = section(kVertices), index_section = section(kIndices),
-                      quantized_section = section(kQuantizedVertices),
-                      index16_section = section(kIndices16), texel_section = section(kTexels);
+    const fb::Section vertex_section = plan.section(kVertices),
+                      index_section = plan.section(kIndices),
+                      quantized_section = plan.section(kQuantizedVertices),
+                      index16_section = plan.section(kIndices16),
+                      texel_section = plan.section(kTexels);
 
     fb::SceneBuilder scene(fbb);
     scene.add_format_version(static_cast<uint32_t>(fb::FormatVersion::Current));
-    scene.add_generator(generator);
+    scene.add_generator(sources.generator);
     scene.add_window(&window);
     scene.add_camera(&camera);
     scene.add_vertices(&vertex_section);
@@ -293,50 +350,46 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
     scene.add_texels(&texel_section);
     scene.add_meshes(meshes);
     scene.add_mesh_chunks(chunks);
-    scene.add_nodes(nodes);
-    scene.add_materials(materials);
-    scene.add_draws(draws);
-    scene.add_commands(commands);
-    scene.add_batches(batches);
+    scene.add_nodes(nodes.nodes);
+    scene.add_materials(commands.materials);
+    scene.add_draws(commands.draws);
+    scene.add_commands(commands.commands);
+    scene.add_batches(commands.batches);
     scene.add_scene_bounds(&bounds);
-    scene.add_anim_ops(anim_ops);
-    scene.add_matrices(anim_matrices);
-    scene.add_curve_points(curve_points);
+    scene.add_anim_ops(nodes.ops);
+    scene.add_matrices(nodes.matrices);
+    scene.add_curve_points(nodes.points);
     scene.add_lights(lights);
-    scene.add_textures(texture_table);
-    scene.add_texture_levels(level_table);
-    scene.add_source(source);
-    scene.add_mesh_sources(mesh_sources);
-    scene.add_texture_sources(texture_sources);
-    if (s.skybox) scene.add_skybox(skybox);
-    scene.add_source_files(source_files);
-    scene.add_node_files(node_files);
-    scene.add_draw_files(draw_files);
-    scene.add_node_transforms(node_transforms);
+    scene.add_textures(textures.textures);
+    scene.add_texture_levels(textures.levels);
+    scene.add_source(sources.source);
+    scene.add_mesh_sources(sources.mesh_sources);
+    scene.add_texture_sources(sources.texture_sources);
+    if (s.skybox) scene.add_skybox(textures.skybox);
+    scene.add_source_files(sources.source_files);
+    scene.add_node_files(sources.node_files);
+    scene.add_draw_files(sources.draw_files);
+    scene.add_node_transforms(sources.node_transforms);
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
-    if (fbb.GetSize() - blob_layout::kPrefixBytes > blob_layout::kMaxFlatBufferBytes) {
-        error = "the scene's tables would be larger than the 2 GiB FlatBuffers can address";
-        return {};
+}
+
+// Each section written once, in place; the padding between them stays as `blob` has it (zero).
+void write_sections(const CompiledScene& s, const SectionPlan& plan, uint8_t* sections) {
+    const PackedGeometry& g = s.geometry;
+    Vertex* vertices = reinterpret_cast<Vertex*>(sections + plan.offset[kVertices]);
+    uint32_t* indices = reinterpret_cast<uint32_t*>(sections + plan.offset[kIndices]);
+    for (size_t i = 0; i < g.meshes.size(); ++i) {
+        const MeshRange& range = g.meshes[i];
+        if (range.format != VertexFormat::Float32) continue;
+        const Mesh& mesh = g.float_meshes[i];
+        std::copy(mesh.vertices.begin(), mesh.vertices.end(), vertices + range.base_vertex);
+        std::copy(mesh.indices.begin(), mesh.indices.end(), indices + range.first_index);
     }
-
-    // The FlatBuffer, zero padding, then each section written once in place (the padding
-    // between them stays zero: value-initialised memory).
-    const uint64_t base = blob_layout::section_base(fbb.GetSize() - blob_layout::kPrefixBytes);
-    std::vector<uint8_t> blob;
-    resize_fresh(blob, static_cast<size_t>(base + sections_end));
-    std::memcpy(blob.data(), fbb.GetBufferPointer(), fbb.GetSize());
-    auto place = [&](SectionIndex i) { return blob.data() + base + section_offset[i]; };
-
-    Vertex* vertex_out = reinterpret_cast<Vertex*>(place(kVertices));
-    uint32_t* index_out = reinterpret_cast<uint32_t*>(place(kIndices));
-    write_geometry(s.geometry, vertex_out, index_out);
-    s.geometry.vertices = {vertex_out, static_cast<size_t>(s.geometry.vertex_count)};
-    s.geometry.indices = {index_out, static_cast<size_t>(s.geometry.index_count)};
     std::copy(g.quantized_vertices.begin(), g.quantized_vertices.end(),
-              reinterpret_cast<QuantizedVertex*>(place(kQuantizedVertices)));
+              reinterpret_cast<QuantizedVertex*>(sections + plan.offset[kQuantizedVertices]));
     std::copy(g.indices16.begin(), g.indices16.end(),
-              reinterpret_cast<uint16_t*>(place(kIndices16)));
-    uint8_t* texel_out = place(kTexels);
+              reinterpret_cast<uint16_t*>(sections + plan.offset[kIndices16]));
+    uint8_t* texel_out = sections + plan.offset[kTexels];
     for (const CookedTexture& t : s.textures)
         for (const MipLevel& l : t.levels)
             texel_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_out);
@@ -344,6 +397,29 @@ std::vector<uint8_t> write_blob(CompiledScene& s, std::string& error) {
         for (const std::vector<MipLevel>& face : s.skybox->faces)
             for (const MipLevel& l : face)
                 texel_out = std::copy(l.rgba.begin(), l.rgba.end(), texel_out);
+}
+
+} // namespace
+
+Result<std::vector<uint8_t>> write_blob(const CompiledScene& s) {
+    const std::string too_big = too_large(s);
+    if (!too_big.empty()) return Error{too_big};
+    flatbuffers::FlatBufferBuilder fbb(static_cast<size_t>(estimated_table_size(s)));
+    fbb.ForceDefaults(true); // every field present: byte layout does not depend on values
+    const SectionPlan plan = plan_sections(s);
+    add_scene(fbb, s, plan);
+    if (fbb.GetSize() - blob_layout::kPrefixBytes > blob_layout::kMaxFlatBufferBytes)
+        return Error{"the scene's tables would be larger than the 2 GiB FlatBuffers can address"};
+
+    // The FlatBuffer, zero padding, then the sections.
+    const uint64_t base = blob_layout::section_base(fbb.GetSize() - blob_layout::kPrefixBytes);
+    const size_t size = static_cast<size_t>(base + plan.end);
+    std::vector<uint8_t> blob;
+    blob.reserve(size);
+    advise_huge_pages(blob.data(), size);
+    blob.resize(size);
+    std::memcpy(blob.data(), fbb.GetBufferPointer(), fbb.GetSize());
+    write_sections(s, plan, blob.data() + base);
     return blob;
 }
 

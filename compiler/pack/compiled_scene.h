@@ -1,5 +1,5 @@
-// Packing: the last compiler stage. Lays every mesh into one vertex and one index buffer,
-// turns the draws into the command list, and serialises it all as the .orb blob.
+// Packing: the last compiler stage. Lays every mesh out in one vertex and one index array per
+// vertex format, turns the draws into the command list, and serialises it all as the .orb blob.
 //
 // CompiledScene is the plain-data mirror of schema/orrery.fbs that the earlier stages fill in;
 // only blob_writer.cpp knows FlatBuffers. Nothing here reads files or touches GL.
@@ -7,11 +7,11 @@
 
 #include "cook/cook.h"
 #include "flatten/flatten.h"
-#include "geometry/mesh.h"
-#include "geometry/primitives.h"
+#include "ir/mesh.h"
 #include "ir/scene.h"
+#include "tessellate/tessellate.h"
 
-#include "atomic_file.h"
+#include "result.h"
 
 #include <glm/vec4.hpp>
 
@@ -74,39 +74,17 @@ struct Batch {
     uint32_t command_count = 0;
 };
 
-// A read-only view of one of the blob's arrays.
-template <typename T> class BlobArray {
-  public:
-    BlobArray() = default;
-    BlobArray(const T* data, size_t size) : data_(data), size_(size) {}
-    const T* data() const { return data_; }
-    size_t size() const { return size_; }
-    bool empty() const { return size_ == 0; }
-    const T& operator[](size_t i) const { return data_[i]; }
-    const T* begin() const { return data_; }
-    const T* end() const { return data_ + size_; }
-
-  private:
-    const T* data_ = nullptr;
-    size_t size_ = 0;
-};
-
-// The geometry is written once, straight into the blob: a dense mesh is the blob, and a copy of
-// it beside the blob would double the compiler's memory (and the time it takes to touch it).
+// The geometry as pack lays it out: every range's place in its format's arrays, and what goes
+// there. Owns all of it; write_blob copies it into the blob.
 struct PackedGeometry {
     std::vector<MeshRange> meshes;
     std::vector<MeshChunk> chunks; // every mesh's, in mesh order
-    // What each range is made from, until write_blob writes it into the blob and empties this:
-    // a primitive is tessellated there, in place; a made mesh (already reordered) is copied.
-    std::vector<MeshSource> pending;
-    // The blob's vertex and index arrays once write_blob has written them. They point into the
-    // blob it returned, so they stay valid while that vector's storage does (a move keeps it).
-    BlobArray<Vertex> vertices;
-    BlobArray<uint32_t> indices;
+    // Per range, its vertices and indices while it is Float32 (written into the blob's float
+    // arrays at base_vertex and first_index); empty once quantize_geometry moved it.
+    std::vector<Mesh> float_meshes;
     uint64_t vertex_count = 0; // of all the Float32 ranges
     uint64_t index_count = 0;
-    // The Quantized16 meshes' arrays, whole (quantize_geometry makes them); copied into the
-    // blob's own sections.
+    // The Quantized16 meshes' arrays, whole (quantize_geometry makes them).
     std::vector<QuantizedVertex> quantized_vertices;
     std::vector<uint16_t> indices16;
 };
@@ -134,11 +112,10 @@ struct CompiledScene {
     Bounds bounds;
 };
 
-// Lays the meshes out one after another in the shared buffers (mesh i of the input is range i
-// of the output) with their bounds, and reorders each mesh read from a model file for the vertex
-// cache and vertex fetch (meshoptimizer); primitives are tessellated in that order already
-// (grid_strips.h). Nothing is written yet: write_blob writes each mesh into the blob.
-PackedGeometry pack_geometry(std::vector<MeshSource> meshes);
+// Lays the meshes out one after another in the shared arrays (mesh i of the input is range i
+// of the output), each drawn whole as one chunk. Past 2^32 vertices or indices the ranges wrap;
+// write_blob refuses such a scene from the 64-bit totals.
+PackedGeometry pack_geometry(std::vector<TessellatedMesh> meshes);
 
 // What quantize_geometry needs to know of the scene: where its camera sees each draw from.
 struct QuantizeView {
@@ -166,16 +143,10 @@ QuantizedVertex quantize_vertex(const Vertex& v, const Bounds& grid);
 // orreryc --quantize: moves each mesh whose 16-bit positions stay within a quarter of a pixel
 // of the float ones at the scene's camera, for every draw of it (stretched by the draw's world
 // matrix, at the nearest the draw comes to the camera), and whose texture coordinates lie in
-// 0..1, into the Quantized16 arrays, cut into chunks that 16-bit indices reach (tessellating a
-// primitive there); lays the other meshes out again in the float arrays. Run after framing,
-// before build_command_list.
+// 0..1, into the Quantized16 arrays, cut into chunks that 16-bit indices reach; lays the other
+// meshes out again in the float arrays. Run after framing, before build_command_list.
 QuantizeStats quantize_geometry(PackedGeometry& geometry, const std::vector<FlatDraw>& draws,
                                 const QuantizeView& view);
-
-// Writes every pending mesh into `vertices` and `indices` (geometry.vertex_count and
-// index_count of them, the blob's arrays), tessellating primitives in place, and empties
-// geometry.pending.
-void write_geometry(PackedGeometry& geometry, Vertex* vertices, uint32_t* indices);
 
 // Sorts the draws by render state and mesh, gives each chunk of a draw's mesh its own command
 // (and its own copy of the draw), and cuts them into batches. `scene_pipeline` is the
@@ -185,10 +156,9 @@ CommandList build_command_list(std::vector<FlatDraw> draws, const std::vector<Me
                                const std::vector<MeshChunk>& chunks,
                                const std::vector<Material>& materials, Pipeline scene_pipeline);
 
-// The blob's bytes (schema/blob_layout.h: the FlatBuffer, then the big arrays in sections).
-// Fails (returns empty, sets `error`) when its tables would pass FlatBuffers' 2 GiB or a count
-// would pass what GL's draw commands can address. Writes the pending geometry straight into the
-// blob (write_geometry) and points scene.geometry.vertices and indices at it there.
-std::vector<uint8_t> write_blob(CompiledScene& scene, std::string& error);
+// The blob's bytes (schema/blob_layout.h: the FlatBuffer, then the big arrays in sections), in
+// memory of their own. Fails when its tables would pass FlatBuffers' 2 GiB or a count would
+// pass what GL's draw commands can address.
+Result<std::vector<uint8_t>> write_blob(const CompiledScene& scene);
 
 } // namespace orrery

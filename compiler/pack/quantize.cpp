@@ -1,6 +1,6 @@
 #include "pack/compiled_scene.h"
 
-#include "geometry/index_chunks.h"
+#include "pack/index_chunks.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -171,23 +171,13 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
     // others are laid out again one after another in the float ones.
     std::vector<MeshChunk> chunks;
     uint64_t float_vertices = 0, float_indices = 0;
-    // Scratch for a primitive's float mesh, kept for the next one.
-    std::vector<Vertex> scratch_vertices;
-    std::vector<uint32_t> scratch_indices;
     for (size_t i = 0; i < g.meshes.size(); ++i) {
         MeshRange& range = g.meshes[i];
-        MeshSource& source = g.pending[i];
-        const Vertex* vertices = source.mesh.vertices.data();
-        const uint32_t* indices = source.mesh.indices.data();
+        Mesh& mesh = g.float_meshes[i];
+        const Vertex* vertices = mesh.vertices.data();
+        const uint32_t* indices = mesh.indices.data();
         const Bounds grid = quantization_grid(range.bounds);
         bool fits = range.index_count > 0 && positions_fit(grid, draws_of[i], stretch, view);
-        if (fits && source.primitive) {
-            scratch_vertices.resize(std::max<size_t>(scratch_vertices.size(), range.vertex_count));
-            scratch_indices.resize(std::max<size_t>(scratch_indices.size(), range.index_count));
-            tessellate_into(*source.primitive, scratch_vertices.data(), scratch_indices.data());
-            vertices = scratch_vertices.data();
-            indices = scratch_indices.data();
-        }
         // Texture coordinates are stored as fractions of 0..1: tiling ones keep floats.
         fits = fits && uvs_in_unit_square(vertices, range.vertex_count);
         if (!fits) {
@@ -220,7 +210,7 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
         for (size_t k = 0; k < cut.vertices.size(); ++k)
             out[k] = encode(vertices[cut.vertices[k]], scale);
         g.indices16.insert(g.indices16.end(), cut.indices.begin(), cut.indices.end());
-        source = {}; // nothing of it is left to write into the float arrays
+        mesh = {}; // nothing of it is left to write into the float arrays
         ++stats.quantized_meshes;
     }
     g.chunks = std::move(chunks);

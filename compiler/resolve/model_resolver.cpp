@@ -1,6 +1,6 @@
 #include "resolve/model_resolver.h"
 
-#include "geometry/model_formats.h"
+#include "model_files/model_formats.h"
 #include "ir/limits.h"
 
 #include <algorithm>

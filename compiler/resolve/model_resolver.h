@@ -10,8 +10,8 @@
 // files; knows nothing of transforms, GL or the blob.
 #pragma once
 
-#include "geometry/mesh.h"
-#include "geometry/primitives.h"
+#include "ir/mesh.h"
+#include "tessellate/primitives.h"
 #include "ir/diagnostics.h"
 #include "ir/scene.h"
 #include "resolve/file_search.h"

@@ -1,5 +1,5 @@
 // Elements that read the same in both dialects: lights, curves, rotations, model sources.
-#include "geometry/primitives.h"
+#include "tessellate/primitives.h"
 #include "xml/reader_context.h"
 
 #include <glm/vector_relational.hpp>

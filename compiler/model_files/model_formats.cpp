@@ -1,0 +1,198 @@
+#include "model_files/model_formats.h"
+
+#include "model_files/model_file.h"
+#include "model_files/model_readers.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <exception>
+#include <new>
+
+namespace orrery {
+namespace {
+
+constexpr ModelFormat kFormats[] = {ModelFormat::Orrery3d, ModelFormat::Obj,
+                                    ModelFormat::TriangleSoup, ModelFormat::VertexesFaces,
+                                    ModelFormat::SectionedIndexed};
+
+// What each format's first meaningful line looks like, for the error about a file that is none.
+const char* format_start(ModelFormat format) {
+    switch (format) {
+    case ModelFormat::Orrery3d:
+        return "'3d 1'";
+    case ModelFormat::Obj:
+        return "v, vn, vt, f, o, g, mtllib ... lines";
+    case ModelFormat::TriangleSoup:
+        return "lines of numbers, an optional count first";
+    case ModelFormat::VertexesFaces:
+        return "a '# Vertexes' line, then v lines of 8 numbers";
+    case ModelFormat::SectionedIndexed:
+        return "'Vertices: N'";
+    }
+    return "";
+}
+
+bool is_obj_statement(std::string_view word) {
+    for (const char* s : {"v", "vn", "vt", "vp", "f", "l", "p", "o", "g", "s", "usemtl", "mtllib"})
+        if (word == s) return true;
+    return false;
+}
+
+// 'v' and 8 numbers: a vertex of the '# Vertexes' format (an OBJ vertex has 3, 4, 6 or 7).
+bool is_eight_number_vertex(std::string_view line) {
+    const std::vector<std::string_view> words = split_words(line, true);
+    if (words.size() != 9 || words[0] != "v") return false;
+    double value = 0.0;
+    for (size_t i = 1; i < words.size(); ++i)
+        if (!parse_number(words[i], value)) return false;
+    return true;
+}
+
+// Detection as documented in model_formats.h. `first` is set to the line that decided, or to
+// nothing (number 0) for a file with no meaningful line.
+std::optional<ModelFormat> detect(const std::string& text, TextLine& first) {
+    first = {};
+    LineReader lines(text, false);
+    TextLine line;
+    while (lines.next(line)) {
+        if (line.text[0] == '#') {
+            if (is_vertexes_faces_marker(line.text, false)) {
+                LineReader peek(lines.rest, true);
+                TextLine next;
+                if (peek.next(next) && is_eight_number_vertex(next.text))
+                    return ModelFormat::VertexesFaces;
+            }
+            continue;
+        }
+        first = line;
+        const std::vector<std::string_view> words = split_words(line.text, false);
+        if (words[0] == "3d") return ModelFormat::Orrery3d;
+        if (is_obj_statement(words[0])) return ModelFormat::Obj;
+        if (is_section_header(line.text)) return ModelFormat::SectionedIndexed;
+        std::vector<double> numbers;
+        std::string_view bad;
+        if (parse_number_line(line.text, numbers, bad)) return ModelFormat::TriangleSoup;
+        return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::string formats_tried() {
+    std::string out;
+    for (ModelFormat format : kFormats) {
+        out += out.empty() ? "" : "; ";
+        out += std::string(model_format_name(format)) + ", starting with " + format_start(format);
+    }
+    return out;
+}
+
+// What every reader promises, checked once more here so that no reader's slip reaches the
+// blob: whole triangles, indices in range, finite positions, unit normals.
+bool mesh_is_valid(const Mesh& mesh) {
+    if (mesh.indices.size() % 3 != 0) return false;
+    for (uint32_t i : mesh.indices)
+        if (i >= mesh.vertices.size()) return false;
+    for (const Vertex& v : mesh.vertices) {
+        for (int k = 0; k < 3; ++k)
+            if (!std::isfinite(v.position[k]) || !std::isfinite(v.normal[k])) return false;
+        if (!std::isfinite(v.uv.x) || !std::isfinite(v.uv.y)) return false;
+        if (std::fabs(glm::length(v.normal) - 1.0f) > 1e-4f) return false;
+    }
+    return true;
+}
+
+ModelFileResult read_detected(const std::string& text, ModelFormat format) {
+    ModelFileResult result;
+    result.recognised = true;
+    result.format = format;
+    ReadReport report;
+    switch (format) {
+    case ModelFormat::Orrery3d:
+        result.mesh = parse_3d(text, report.error_line, report.error);
+        break;
+    case ModelFormat::Obj:
+        result.mesh = read_obj(text, report);
+        break;
+    case ModelFormat::TriangleSoup:
+        result.mesh = read_triangle_soup(text, report);
+        break;
+    case ModelFormat::VertexesFaces:
+        result.mesh = read_vertexes_faces(text, report);
+        break;
+    case ModelFormat::SectionedIndexed:
+        result.mesh = read_sectioned(text, report);
+        break;
+    }
+    result.error_line = report.error_line;
+    result.note = report.note;
+    if (result.mesh && !mesh_is_valid(*result.mesh)) {
+        result.mesh.reset();
+        result.error_line = 0;
+        report.error = "the reader made an invalid mesh (an index out of range or a normal that "
+                       "is not unit length)";
+    }
+    if (!result.mesh) {
+        if (report.error.empty()) report.error = "cannot be read";
+        // The format is named, since it was judged from the content and may surprise.
+        if (format != ModelFormat::Orrery3d)
+            report.error += std::string(" (read as ") + model_format_name(format) + ")";
+        result.error = report.error;
+    }
+    return result;
+}
+
+} // namespace
+
+const char* model_format_name(ModelFormat format) {
+    switch (format) {
+    case ModelFormat::Orrery3d:
+        return "Orrery .3d";
+    case ModelFormat::Obj:
+        return "Wavefront OBJ";
+    case ModelFormat::TriangleSoup:
+        return "triangle soup (x y z per line)";
+    case ModelFormat::VertexesFaces:
+        return "'# Vertexes'/'# Faces' sections";
+    case ModelFormat::SectionedIndexed:
+        return "sectioned indexed text (Vertices:/Normals:/TexCoords:/Indices:)";
+    }
+    return "unknown";
+}
+
+std::optional<ModelFormat> detect_model_format(const std::string& text) {
+    TextLine first;
+    return detect(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text, first);
+}
+
+ModelFileResult read_model_text(const std::string& file_text) {
+    try {
+        // Windows editors start UTF-8 files with a byte order mark; it is no part of line 1.
+        const bool bom = file_text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+        const std::string without_bom = bom ? file_text.substr(3) : std::string();
+        const std::string& text = bom ? without_bom : file_text;
+        TextLine first;
+        const std::optional<ModelFormat> format = detect(text, first);
+        if (format) return read_detected(text, *format);
+        ModelFileResult result;
+        result.error_line = first.number;
+        result.error = first.number == 0
+                           ? "not a model file: it has nothing but blank lines and comments "
+                             "(formats tried: " +
+                                 formats_tried() + ")"
+                           : "not a model file Orrery reads: its first line " +
+                                 quote_line(first.text) +
+                                 " starts none of the formats tried: " + formats_tried();
+        return result;
+    } catch (const std::bad_alloc&) {
+        ModelFileResult result;
+        result.error = "not enough memory to read the model";
+        return result;
+    } catch (const std::exception& e) {
+        ModelFileResult result;
+        result.error = std::string("cannot be read: ") + e.what();
+        return result;
+    }
+}
+
+} // namespace orrery
