@@ -48,14 +48,14 @@ struct Flattened {
 
 Flattened flatten_scene(const Scene& scene, const ResolvedModels& models,
                         const CookedAppearance& appearance,
-                        const std::vector<TessellatedMesh>& meshes) {
+                        const std::vector<PreparedMesh>& meshes) {
     Flattened out;
     out.flat = flatten_groups(scene.groups);
     out.lights = flatten_lights(scene.lights, out.flat);
     out.draws = make_draws(scene.models, out.flat, models.model_mesh, appearance.model_material);
     std::vector<Bounds> bounds;
     bounds.reserve(meshes.size());
-    for (const TessellatedMesh& m : meshes)
+    for (const PreparedMesh& m : meshes)
         bounds.push_back(m.bounds);
     const SceneBounds world = scene_bounds(out.flat, out.draws, bounds);
     out.bounds = world.bounds;
@@ -95,8 +95,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     add_files(result, models);
     if (diagnostics.has_errors()) return result;
 
-    std::vector<TessellatedMesh> meshes = tessellate_meshes(std::move(models.meshes));
-    clock.mark("tessellate meshes");
+    std::vector<PreparedMesh> meshes = tessellate_meshes(std::move(models.meshes));
+    clock.mark("tessellate: plan primitives, order meshes");
 
     CookedAppearance appearance = cook_appearance(scene, options.search, diagnostics);
     clock.mark("cook textures and materials");
@@ -140,7 +140,7 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     clock.mark("build command list");
 
     Result<std::vector<uint8_t>> blob = write_blob(out);
-    clock.mark("serialise blob");
+    clock.mark("serialise blob, tessellating primitives");
     if (blob) result.blob = std::move(blob).value();
     else diagnostics.error(scene_path, 0, blob.error().what);
     return result;

@@ -320,7 +320,7 @@ TEST_F(CompiledBlob, MatchesCompiledScene) {
     uint64_t vertices = 0, indices = 0;
     for (size_t m = 0; m < g.meshes.size(); ++m) {
         const MeshRange& range = g.meshes[m];
-        const Mesh& mesh = g.float_meshes[m];
+        const Mesh mesh = drawn_mesh(g.float_meshes[m]);
         ASSERT_EQ(range.vertex_count, mesh.vertices.size()) << "mesh " << m;
         ASSERT_EQ(range.index_count, mesh.indices.size()) << "mesh " << m;
         for (uint32_t i = 0; i < range.vertex_count; ++i)

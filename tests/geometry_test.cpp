@@ -681,7 +681,7 @@ TEST(EmittedOrder, VertexCacheWithinFivePercentOfMeshoptimizer) {
     }
 }
 
-TEST(EmittedOrder, PlanMatchesTessellate) {
+TEST(EmittedOrder, PlanAndInPlaceTessellationMatchTessellate) {
     for (const Before& before : kBefore) {
         const PrimitiveSpec spec = spec_of(before.spec);
         const Mesh mesh = tessellate(spec);
@@ -690,6 +690,13 @@ TEST(EmittedOrder, PlanMatchesTessellate) {
         ASSERT_EQ(3 * plan.triangles, mesh.indices.size()) << before.spec;
         const Bounds bounds = mesh_bounds(mesh);
         EXPECT_EQ(std::memcmp(&plan.bounds, &bounds, sizeof bounds), 0) << before.spec;
+        std::vector<Vertex> vertices(mesh.vertices.size());
+        std::vector<uint32_t> indices(mesh.indices.size());
+        tessellate_into(spec, vertices.data(), indices.data());
+        EXPECT_EQ(
+            std::memcmp(vertices.data(), mesh.vertices.data(), vertices.size() * sizeof(Vertex)), 0)
+            << before.spec;
+        EXPECT_EQ(indices, mesh.indices) << before.spec;
     }
 }
 
@@ -768,8 +775,8 @@ TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
     const PackedGeometry& g = result.scene.geometry;
     ASSERT_EQ(g.meshes.size(), 2u);
     ASSERT_EQ(g.float_meshes.size(), 2u);
-    auto vertices_of = [&](size_t m) { return g.float_meshes[m].vertices; };
-    auto indices_of = [&](size_t m) { return g.float_meshes[m].indices; };
+    auto vertices_of = [&](size_t m) { return drawn_mesh(g.float_meshes[m]).vertices; };
+    auto indices_of = [&](size_t m) { return drawn_mesh(g.float_meshes[m]).indices; };
     // The sphere as tessellate writes it, not reordered.
     const Mesh sphere = make_sphere(1.0f, 40, 20);
     const std::vector<Vertex> sphere_vertices = vertices_of(0);
@@ -792,7 +799,7 @@ TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
     EXPECT_LT(cache_acmr(indices_of(1), expected.vertices.size()),
               0.8f * cache_acmr(read.mesh->indices, read.mesh->vertices.size()))
         << "the shuffled file was reordered";
-    // The same blob each time.
+    // Written straight into the blob, deterministically.
     Diagnostics again;
     EXPECT_EQ(compile_scene(scene, again).blob, result.blob);
 }

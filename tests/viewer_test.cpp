@@ -1336,7 +1336,7 @@ TEST_F(Orreryc, VerbosePrintsStagesAndCounts) {
     EXPECT_TRUE(contains(r.output, out + ": " + std::to_string(size) + " bytes")) << r.output;
     size_t last = 0;
     for (const char* stage :
-         {"read XML", "resolve models", "tessellate meshes", "cook textures and materials",
+         {"read XML", "resolve models", "tessellate", "cook textures and materials",
           "flatten and frame camera", "pack geometry", "build command list", "serialise blob"}) {
         const size_t at = r.output.find(stage);
         EXPECT_NE(at, std::string::npos) << stage << "\n" << r.output;

@@ -381,9 +381,14 @@ void write_sections(const CompiledScene& s, const SectionPlan& plan, uint8_t* se
     for (size_t i = 0; i < g.meshes.size(); ++i) {
         const MeshRange& range = g.meshes[i];
         if (range.format != VertexFormat::Float32) continue;
-        const Mesh& mesh = g.float_meshes[i];
-        std::copy(mesh.vertices.begin(), mesh.vertices.end(), vertices + range.base_vertex);
-        std::copy(mesh.indices.begin(), mesh.indices.end(), indices + range.first_index);
+        const PreparedMesh& m = g.float_meshes[i];
+        if (m.primitive) {
+            tessellate_into(*m.primitive, vertices + range.base_vertex,
+                            indices + range.first_index);
+            continue;
+        }
+        std::copy(m.mesh.vertices.begin(), m.mesh.vertices.end(), vertices + range.base_vertex);
+        std::copy(m.mesh.indices.begin(), m.mesh.indices.end(), indices + range.first_index);
     }
     std::copy(g.quantized_vertices.begin(), g.quantized_vertices.end(),
               reinterpret_cast<QuantizedVertex*>(sections + plan.offset[kQuantizedVertices]));

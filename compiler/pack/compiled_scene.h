@@ -75,13 +75,14 @@ struct Batch {
 };
 
 // The geometry as pack lays it out: every range's place in its format's arrays, and what goes
-// there. Owns all of it; write_blob copies it into the blob.
+// there. Owns all of it; write_blob writes it into the blob.
 struct PackedGeometry {
     std::vector<MeshRange> meshes;
     std::vector<MeshChunk> chunks; // every mesh's, in mesh order
-    // Per range, its vertices and indices while it is Float32 (written into the blob's float
-    // arrays at base_vertex and first_index); empty once quantize_geometry moved it.
-    std::vector<Mesh> float_meshes;
+    // Per range, what write_blob writes at its base_vertex and first_index while it is Float32:
+    // a made mesh, copied, or a primitive, tessellated there. Empty once quantize_geometry has
+    // moved the range into the Quantized16 arrays.
+    std::vector<PreparedMesh> float_meshes;
     uint64_t vertex_count = 0; // of all the Float32 ranges
     uint64_t index_count = 0;
     // The Quantized16 meshes' arrays, whole (quantize_geometry makes them).
@@ -115,7 +116,7 @@ struct CompiledScene {
 // Lays the meshes out one after another in the shared arrays (mesh i of the input is range i
 // of the output), each drawn whole as one chunk. Past 2^32 vertices or indices the ranges wrap;
 // write_blob refuses such a scene from the 64-bit totals.
-PackedGeometry pack_geometry(std::vector<TessellatedMesh> meshes);
+PackedGeometry pack_geometry(std::vector<PreparedMesh> meshes);
 
 // What quantize_geometry needs to know of the scene: where its camera sees each draw from.
 struct QuantizeView {
@@ -143,7 +144,8 @@ QuantizedVertex quantize_vertex(const Vertex& v, const Bounds& grid);
 // orreryc --quantize: moves each mesh whose 16-bit positions stay within a quarter of a pixel
 // of the float ones at the scene's camera, for every draw of it (stretched by the draw's world
 // matrix, at the nearest the draw comes to the camera), and whose texture coordinates lie in
-// 0..1, into the Quantized16 arrays, cut into chunks that 16-bit indices reach; lays the other
+// 0..1, into the Quantized16 arrays, cut into chunks that 16-bit indices reach (tessellating a
+// primitive there); lays the other
 // meshes out again in the float arrays. Run after framing, before build_command_list.
 QuantizeStats quantize_geometry(PackedGeometry& geometry, const std::vector<FlatDraw>& draws,
                                 const QuantizeView& view);

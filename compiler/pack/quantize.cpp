@@ -171,13 +171,23 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
     // others are laid out again one after another in the float ones.
     std::vector<MeshChunk> chunks;
     uint64_t float_vertices = 0, float_indices = 0;
+    // Scratch for a primitive's float mesh, kept for the next one.
+    std::vector<Vertex> scratch_vertices;
+    std::vector<uint32_t> scratch_indices;
     for (size_t i = 0; i < g.meshes.size(); ++i) {
         MeshRange& range = g.meshes[i];
-        Mesh& mesh = g.float_meshes[i];
-        const Vertex* vertices = mesh.vertices.data();
-        const uint32_t* indices = mesh.indices.data();
+        PreparedMesh& mesh = g.float_meshes[i];
+        const Vertex* vertices = mesh.mesh.vertices.data();
+        const uint32_t* indices = mesh.mesh.indices.data();
         const Bounds grid = quantization_grid(range.bounds);
         bool fits = range.index_count > 0 && positions_fit(grid, draws_of[i], stretch, view);
+        if (fits && mesh.primitive) {
+            scratch_vertices.resize(std::max<size_t>(scratch_vertices.size(), range.vertex_count));
+            scratch_indices.resize(std::max<size_t>(scratch_indices.size(), range.index_count));
+            tessellate_into(*mesh.primitive, scratch_vertices.data(), scratch_indices.data());
+            vertices = scratch_vertices.data();
+            indices = scratch_indices.data();
+        }
         // Texture coordinates are stored as fractions of 0..1: tiling ones keep floats.
         fits = fits && uvs_in_unit_square(vertices, range.vertex_count);
         if (!fits) {

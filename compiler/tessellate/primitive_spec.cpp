@@ -252,6 +252,13 @@ TessellationPlan plan_tessellation(const PrimitiveSpec& spec) {
     });
 }
 
+void tessellate_into(const PrimitiveSpec& spec, Vertex* vertices, uint32_t* indices) {
+    if (spec.kind == PrimitiveKind::Patch)
+        return tessellate_patches_into(spec.patches, static_cast<int>(spec.params[0]), vertices,
+                                       indices);
+    with_grid(spec, [&](const auto& grid) { grid.tessellate({vertices, indices, nullptr}); });
+}
+
 std::string primitive_key(const PrimitiveSpec& spec) {
     std::string key = primitive_name(spec.kind);
     if (!spec.file.empty()) key += " " + spec.file;

@@ -74,6 +74,11 @@ struct TessellationPlan {
 };
 TessellationPlan plan_tessellation(const PrimitiveSpec& spec);
 
+// Writes what tessellate returns into vertices[0 .. plan.vertices) and
+// indices[0 .. 3 · plan.triangles): write_blob hands it the blob's own arrays, so that a dense
+// mesh is written once, where it stays.
+void tessellate_into(const PrimitiveSpec& spec, Vertex* vertices, uint32_t* indices);
+
 // A model as resolution hands it to tessellation: a mesh read from a model file, or a primitive
 // to tessellate.
 struct MeshSource {

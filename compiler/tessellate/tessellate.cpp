@@ -4,24 +4,32 @@
 
 namespace orrery {
 
-std::vector<TessellatedMesh> tessellate_meshes(std::vector<MeshSource> sources) {
-    std::vector<TessellatedMesh> out;
+std::vector<PreparedMesh> tessellate_meshes(std::vector<MeshSource> sources) {
+    std::vector<PreparedMesh> out;
     out.reserve(sources.size());
     for (MeshSource& source : sources) {
-        TessellatedMesh t;
+        PreparedMesh m;
         if (source.primitive) {
-            t.mesh = tessellate(*source.primitive);
-            t.bounds = mesh_bounds(t.mesh);
+            const TessellationPlan plan = plan_tessellation(*source.primitive);
+            m.vertex_count = plan.vertices;
+            m.index_count = 3 * plan.triangles;
+            m.bounds = plan.bounds;
+            m.primitive = std::move(source.primitive);
         } else {
             // A model file's triangles come in whatever order its writer chose.
-            t.bounds = mesh_bounds(source.mesh);
-            t.mesh = std::move(source.mesh);
-            optimize_vertex_order(t.mesh);
+            m.bounds = mesh_bounds(source.mesh);
+            m.mesh = std::move(source.mesh);
+            optimize_vertex_order(m.mesh);
+            m.vertex_count = m.mesh.vertices.size();
+            m.index_count = m.mesh.indices.size();
         }
-        source = {}; // its memory goes back before the next mesh takes more
-        out.push_back(std::move(t));
+        out.push_back(std::move(m));
     }
     return out;
+}
+
+Mesh drawn_mesh(const PreparedMesh& mesh) {
+    return mesh.primitive ? tessellate(*mesh.primitive) : mesh.mesh;
 }
 
 } // namespace orrery
