@@ -34,11 +34,9 @@ int main(int argc, char** argv) {
         in >> name;
         while (in >> word)
             args.push_back(word);
-        std::string error;
-        const std::optional<orrery::PrimitiveSpec> spec =
-            orrery::parse_primitive(name, args, error);
+        const orrery::Result<orrery::PrimitiveSpec> spec = orrery::parse_primitive(name, args);
         if (!spec) {
-            std::printf("%-28s skipped: %s\n", text.c_str(), error.c_str());
+            std::printf("%-28s skipped: %s\n", text.c_str(), spec.error().what.c_str());
             continue;
         }
         const orrery::Mesh emitted = orrery::tessellate(*spec);

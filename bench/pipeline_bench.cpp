@@ -3,9 +3,9 @@
 //   build/bin/orrery_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "blob/blob.h"
 #include "compile.h"
-#include "tessellate/primitives.h"
 #include "gl/renderer.h"
 #include "headless/headless.h"
+#include "tessellate/primitives.h"
 #include "view/camera.h"
 
 #include <epoxy/gl.h>

@@ -56,7 +56,8 @@ target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
     PUBLIC orrery_glm orrery_atomic_file orrery_common
-    PRIVATE orrery_schema orrery_animation orrery_stb_image tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
+    PRIVATE orrery_schema orrery_animation orrery_stb_image orrery_cli tinyxml2::tinyxml2
+            meshoptimizer::meshoptimizer
             tinyobjloader::tinyobjloader orrery_squish
             orrery_warnings)
 

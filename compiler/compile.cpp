@@ -141,8 +141,10 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
 
     Result<std::vector<uint8_t>> blob = write_blob(out);
     clock.mark("serialise blob, tessellating primitives");
-    if (blob) result.blob = std::move(blob).value();
-    else diagnostics.error(scene_path, 0, blob.error().what);
+    if (blob)
+        result.blob = std::move(blob).value();
+    else
+        diagnostics.error(scene_path, 0, blob.error().what);
     return result;
 }
 

@@ -11,8 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // Written in a scene in a folder that does not exist, with no -I: bezier_N.3d and
     // teapot_N.3d look for .patch files there, above it and in the current directory.
     const std::string referencing = "/nonexistent-orrery-fuzz/scene.xml";
-    orrery::PrimitiveSpec spec;
-    std::string error;
-    (void)orrery::parse_course_model_name(name, referencing, orrery::SearchPaths{}, spec, error);
+    (void)orrery::parse_course_model_name(name, referencing, orrery::SearchPaths{});
     return 0;
 }

@@ -10,11 +10,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     (void)orrery::detect_model_format(text);
-    const orrery::ModelFileResult result = orrery::read_model_text(text);
-    if (result.mesh) {
+    const orrery::Result<orrery::ModelFile> result = orrery::read_model_text(text);
+    if (result) {
         // Every index of a mesh that was read must name one of its vertices.
-        for (uint32_t index : result.mesh->indices)
-            if (index >= result.mesh->vertices.size()) __builtin_trap();
+        for (uint32_t index : result->mesh.indices)
+            if (index >= result->mesh.vertices.size()) __builtin_trap();
     }
     return 0;
 }

@@ -245,10 +245,8 @@ TEST_F(Cli, GeneratorWritesModel) {
     ASSERT_TRUE(file_exists(path("out.3d")));
     const std::string text = read_text(path("out.3d"));
     EXPECT_EQ(text.rfind("# generator sphere 1 10 10\n", 0), 0u) << text.substr(0, 80);
-    int line = 0;
-    std::string error;
-    std::optional<Mesh> mesh = parse_3d(text, line, error);
-    ASSERT_TRUE(mesh) << line << ": " << error;
+    const Result<Mesh> mesh = parse_3d(text);
+    ASSERT_TRUE(mesh) << mesh.error().line << ": " << mesh.error().what;
     EXPECT_EQ(mesh->vertices.size(), 2u * 10 + 11u * 9);
     EXPECT_EQ(mesh->indices.size() / 3, 2u * 10 * 9);
     EXPECT_TRUE(temp_files().empty());
@@ -268,10 +266,8 @@ TEST_F(Cli, GeneratorEachPrimitive) {
         const test::CommandResult r =
             run(generator(std::string(c.args) + " " + sh_quote(path("m.3d"))));
         EXPECT_EQ(r.status, 0) << c.args << ": " << r.output;
-        int line = 0;
-        std::string error;
-        std::optional<Mesh> mesh = parse_3d(read_text(path("m.3d")), line, error);
-        ASSERT_TRUE(mesh) << c.args << ": " << line << ": " << error;
+        const Result<Mesh> mesh = parse_3d(read_text(path("m.3d")));
+        ASSERT_TRUE(mesh) << c.args << ": " << mesh.error().line << ": " << mesh.error().what;
         EXPECT_EQ(mesh->vertices.size(), c.vertices) << c.args;
         EXPECT_EQ(mesh->indices.size() / 3, c.triangles) << c.args;
     }

@@ -1,12 +1,12 @@
 // Geometry: the course primitives' counts, bounds, normals, winding, UVs and watertightness,
 // the parsing of primitive specs, and the order they are emitted in.
 #include "compile.h"
-#include "tessellate/grid_strips.h"
 #include "ir/mesh.h"
+#include "mesh_checks.h"
 #include "model_files/model_formats.h"
+#include "tessellate/grid_strips.h"
 #include "tessellate/primitives.h"
 #include "tessellate/vertex_cache.h"
-#include "mesh_checks.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>
@@ -124,18 +124,18 @@ std::string describe(const Mesh& mesh, size_t triangle) {
 }
 
 PrimitiveSpec parse_ok(const std::string& name, const std::vector<std::string>& args) {
-    std::string error;
-    std::optional<PrimitiveSpec> spec = parse_primitive(name, args, error);
-    EXPECT_TRUE(spec) << error;
-    return spec.value_or(PrimitiveSpec{});
+    Result<PrimitiveSpec> spec = parse_primitive(name, args);
+    EXPECT_TRUE(spec) << spec.error().what;
+    return spec ? *spec : PrimitiveSpec{};
 }
 
 std::string parse_error(const std::string& name, const std::vector<std::string>& args) {
-    std::string error;
-    std::optional<PrimitiveSpec> spec = parse_primitive(name, args, error);
+    Result<PrimitiveSpec> spec = parse_primitive(name, args);
     EXPECT_FALSE(spec) << name << " parsed";
-    EXPECT_FALSE(error.empty());
-    return error;
+    if (spec) return {};
+    EXPECT_FALSE(spec.error().what.empty());
+    EXPECT_EQ(spec.error().line, 0);
+    return spec.error().what;
 }
 
 bool same_mesh(const Mesh& a, const Mesh& b) {
@@ -561,7 +561,7 @@ TEST(PrimitiveSpec, ZeroRadius) {
     parse_error("box", {"0.0", "1"});
 }
 
-// ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
+// ---- the emitted order (dense geometry) -------------------------------------------------------
 // Primitives come out of tessellation in the vertex cache's order (tessellate/grid_strips.h),
 // written straight into the blob, and are not reordered by meshoptimizer any more. The order may
 // change; the triangles (their corners and winding: which diagonal splits each quad), the cache's
@@ -786,9 +786,9 @@ TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
               0);
     EXPECT_EQ(indices_of(0), sphere.indices);
     // The model file as meshoptimizer orders it (optimize_vertex_order: cache, then fetch).
-    ModelFileResult read = read_model_text(obj);
-    ASSERT_TRUE(read.mesh) << read.error;
-    Mesh expected = *read.mesh;
+    Result<ModelFile> read = read_model_text(obj);
+    ASSERT_TRUE(read) << read.error().what;
+    Mesh expected = read->mesh;
     optimize_vertex_order(expected);
     const std::vector<Vertex> grid_vertices = vertices_of(1);
     ASSERT_EQ(grid_vertices.size(), expected.vertices.size());
@@ -797,7 +797,7 @@ TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
               0);
     EXPECT_EQ(indices_of(1), expected.indices);
     EXPECT_LT(cache_acmr(indices_of(1), expected.vertices.size()),
-              0.8f * cache_acmr(read.mesh->indices, read.mesh->vertices.size()))
+              0.8f * cache_acmr(read->mesh.indices, read->mesh.vertices.size()))
         << "the shuffled file was reordered";
     // Written straight into the blob, deterministically.
     Diagnostics again;

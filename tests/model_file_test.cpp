@@ -22,7 +22,13 @@ struct ParseResult {
 
 ParseResult parse(const std::string& text) {
     ParseResult r;
-    r.mesh = parse_3d(text, r.line, r.error);
+    Result<Mesh> mesh = parse_3d(text);
+    if (mesh) {
+        r.mesh = std::move(mesh).value();
+    } else {
+        r.line = mesh.error().line;
+        r.error = mesh.error().what;
+    }
     return r;
 }
 

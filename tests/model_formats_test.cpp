@@ -1,11 +1,11 @@
 // Model files read by content (model_files/model_formats.h): detection, each format's reader, the
 // computed normals (model_files/vertex_normals.h) and every reader's errors with their lines. All
 // the files are small ones written here for these tests.
+#include "mesh_checks.h"
 #include "model_files/model_file.h"
 #include "model_files/model_formats.h"
-#include "tessellate/primitives.h"
 #include "model_files/vertex_normals.h"
-#include "mesh_checks.h"
+#include "tessellate/primitives.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>
@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,8 +26,34 @@ using test::contains;
 using test::face_normal;
 using test::indices_valid;
 
-ModelFileResult read(const std::string& text) {
-    return read_model_text(text);
+// read_model_text's answer, flattened for the checks below: the format is the one detection
+// finds, kept on failure too, so that a test can say which reader refused the file.
+struct ReadOutcome {
+    std::optional<Mesh> mesh;
+    bool recognised = false;
+    ModelFormat format{};
+    int error_line = 0;
+    std::string error;
+    std::string note;
+};
+
+ReadOutcome read(const std::string& text) {
+    ReadOutcome out;
+    const std::optional<ModelFormat> detected = detect_model_format(text);
+    out.recognised = detected.has_value();
+    if (detected) out.format = *detected;
+    Result<ModelFile> r = read_model_text(text);
+    if (!r) {
+        out.error_line = r.error().line;
+        out.error = r.error().what;
+        return out;
+    }
+    EXPECT_TRUE(out.recognised) << "read without being detected";
+    EXPECT_EQ(r->format, out.format) << model_format_name(r->format);
+    out.format = r->format;
+    out.note = r->note;
+    out.mesh = std::move(r->mesh);
+    return out;
 }
 
 // Every normal finite and of unit length, every position finite, indices in range.
@@ -46,7 +73,7 @@ ModelFileResult read(const std::string& text) {
 
 // Reads `text`, expecting a mesh in `format`.
 Mesh read_ok(const std::string& text, ModelFormat format) {
-    const ModelFileResult r = read(text);
+    const ReadOutcome r = read(text);
     EXPECT_TRUE(r.recognised) << r.error;
     EXPECT_EQ(r.format, format) << model_format_name(r.format);
     EXPECT_TRUE(r.mesh) << "line " << r.error_line << ": " << r.error;
@@ -60,7 +87,7 @@ Mesh read_ok(const std::string& text, ModelFormat format) {
 void expect_error(const std::string& text, ModelFormat format, int line,
                   const std::string& message) {
     SCOPED_TRACE(text.substr(0, 200));
-    const ModelFileResult r = read(text);
+    const ReadOutcome r = read(text);
     EXPECT_FALSE(r.mesh);
     EXPECT_TRUE(r.recognised);
     EXPECT_EQ(r.format, format) << model_format_name(r.format);
@@ -138,7 +165,7 @@ TEST(ModelFormatDetect, EachFormatByItsFirstLines) {
 }
 
 TEST(ModelFormatDetect, UnknownFileNamesEveryFormatAndQuotesItsFirstLine) {
-    const ModelFileResult r = read("# a comment\n\nsolid my_mesh\n  facet normal 0 0 1\n");
+    const ReadOutcome r = read("# a comment\n\nsolid my_mesh\n  facet normal 0 0 1\n");
     EXPECT_FALSE(r.mesh);
     EXPECT_FALSE(r.recognised);
     EXPECT_EQ(r.error_line, 3);
@@ -148,14 +175,14 @@ TEST(ModelFormatDetect, UnknownFileNamesEveryFormatAndQuotesItsFirstLine) {
         EXPECT_TRUE(contains(r.error, model_format_name(f))) << r.error;
 
     // A long first line is cut to about 60 characters; unprintable bytes show as '?'.
-    const ModelFileResult long_line = read(std::string(100, 'x') + "\n");
+    const ReadOutcome long_line = read(std::string(100, 'x') + "\n");
     EXPECT_TRUE(contains(long_line.error, "'" + std::string(60, 'x') + "...'")) << long_line.error;
     EXPECT_FALSE(contains(long_line.error, std::string(61, 'x')));
-    const ModelFileResult binary = read(std::string("\x89PNG\r\n\x1a\n", 8));
+    const ReadOutcome binary = read(std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_TRUE(contains(binary.error, "'?PNG'")) << binary.error;
 
     // A file of nothing but comments names the formats too, for the file as a whole.
-    const ModelFileResult empty = read("# nothing\n\n   \n");
+    const ReadOutcome empty = read("# nothing\n\n   \n");
     EXPECT_FALSE(empty.recognised);
     EXPECT_EQ(empty.error_line, 0);
     EXPECT_TRUE(contains(empty.error, "blank lines and comments")) << empty.error;
@@ -181,7 +208,7 @@ TEST(ModelFormatDetect, ByContentWhateverTheName) {
 
 TEST(ModelFormat3d, ReadsAsParse3dDoes) {
     const Mesh sphere = make_sphere(1.0f, 8, 5);
-    const ModelFileResult r = read(format_3d(sphere, "generator sphere 1 8 5"));
+    const ReadOutcome r = read(format_3d(sphere, "generator sphere 1 8 5"));
     ASSERT_TRUE(r.mesh) << r.error;
     EXPECT_EQ(r.format, ModelFormat::Orrery3d);
     EXPECT_TRUE(r.note.empty()) << r.note;
@@ -222,7 +249,7 @@ std::string obj_cube(bool relative) {
 }
 
 TEST(ModelFormatObj, CubeOfQuadsIsWeldedAndTriangulated) {
-    const ModelFileResult r = read(obj_cube(false));
+    const ReadOutcome r = read(obj_cube(false));
     ASSERT_TRUE(r.mesh) << r.error_line << ": " << r.error;
     const Mesh& mesh = *r.mesh;
     EXPECT_TRUE(valid_mesh(mesh));
@@ -285,7 +312,7 @@ TEST(ModelFormatObj, EachFaceForm) {
     EXPECT_EQ(plain.vertices[2].uv, glm::vec2(0.0f));
     EXPECT_EQ(with_normal.vertices[1].uv, glm::vec2(0.0f));
 
-    const ModelFileResult r = read(v + "f 1 2 3\n");
+    const ReadOutcome r = read(v + "f 1 2 3\n");
     EXPECT_TRUE(contains(r.note, "normals computed, smooth within 60 degrees")) << r.note;
     EXPECT_TRUE(contains(r.note, "texture coordinates absent, set to 0")) << r.note;
 }
@@ -385,7 +412,7 @@ TEST(ModelFormatObj, Errors) {
 // ---- triangle soup ----------------------------------------------------------------------------
 
 TEST(ModelFormatSoup, ThreeLinesATriangle) {
-    const ModelFileResult r = read("0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n2 1 0\n");
+    const ReadOutcome r = read("0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n2 1 0\n");
     ASSERT_TRUE(r.mesh) << r.error;
     const Mesh& mesh = *r.mesh;
     EXPECT_EQ(r.format, ModelFormat::TriangleSoup);
@@ -405,10 +432,10 @@ TEST(ModelFormatSoup, ThreeLinesATriangle) {
 
 TEST(ModelFormatSoup, CountFirstOfVerticesOrTriangles) {
     const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 0 1\n0 1 1\n";
-    const ModelFileResult vertices = read("6\n" + body);
+    const ReadOutcome vertices = read("6\n" + body);
     ASSERT_TRUE(vertices.mesh) << vertices.error;
     EXPECT_TRUE(contains(vertices.note, "number of vertices")) << vertices.note;
-    const ModelFileResult triangles = read("2\n" + body);
+    const ReadOutcome triangles = read("2\n" + body);
     ASSERT_TRUE(triangles.mesh) << triangles.error;
     EXPECT_TRUE(contains(triangles.note, "number of triangles")) << triangles.note;
     EXPECT_EQ(vertices.mesh->indices, triangles.mesh->indices);
@@ -427,7 +454,7 @@ TEST(ModelFormatSoup, CommasAndMoreNumbersPerLine) {
     EXPECT_EQ(position_of(commas, 0, 2), glm::vec3(7, 8, 9.5f));
 
     // x y z nx ny nz: normals given (renormalised), not computed.
-    const ModelFileResult six = read("0 0 0 0 2 0\n1 0 0 0 2 0\n0 1 0 0 2 0\n");
+    const ReadOutcome six = read("0 0 0 0 2 0\n1 0 0 0 2 0\n0 1 0 0 2 0\n");
     ASSERT_TRUE(six.mesh) << six.error;
     for (const Vertex& v : six.mesh->vertices)
         EXPECT_EQ(v.normal, glm::vec3(0, 1, 0));
@@ -523,7 +550,7 @@ const char* const kVertexesHead = "# Vertexes\n"
                                   "# Faces\n";
 
 TEST(ModelFormatVertexesFaces, ZeroBasedFaces) {
-    const ModelFileResult r = read(std::string(kVertexesHead) + "f 0 1 2\nf 0 2 3\n");
+    const ReadOutcome r = read(std::string(kVertexesHead) + "f 0 1 2\nf 0 2 3\n");
     ASSERT_TRUE(r.mesh) << r.error_line << ": " << r.error;
     EXPECT_EQ(r.format, ModelFormat::VertexesFaces);
     const Mesh& mesh = *r.mesh;
@@ -536,16 +563,16 @@ TEST(ModelFormatVertexesFaces, ZeroBasedFaces) {
 }
 
 TEST(ModelFormatVertexesFaces, OneBasedWhenTheLargestIsTheCount) {
-    const ModelFileResult r = read(std::string(kVertexesHead) + "f 1 2 3\nf 1 3 4\n");
+    const ReadOutcome r = read(std::string(kVertexesHead) + "f 1 2 3\nf 1 3 4\n");
     ASSERT_TRUE(r.mesh) << r.error;
     EXPECT_EQ(r.mesh->indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
     EXPECT_TRUE(contains(r.note, "counted from 1")) << r.note;
     // No 0 and the largest below the count: 0-based, as the format says.
-    const ModelFileResult zero_based = read(std::string(kVertexesHead) + "f 1 2 3\n");
+    const ReadOutcome zero_based = read(std::string(kVertexesHead) + "f 1 2 3\n");
     ASSERT_TRUE(zero_based.mesh) << zero_based.error;
     EXPECT_EQ(zero_based.mesh->indices, (std::vector<uint32_t>{1, 2, 3}));
     // A quad line becomes a fan.
-    const ModelFileResult quad = read(std::string(kVertexesHead) + "f 0 1 2 3\n");
+    const ReadOutcome quad = read(std::string(kVertexesHead) + "f 0 1 2 3\n");
     ASSERT_TRUE(quad.mesh) << quad.error;
     EXPECT_EQ(quad.mesh->indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
 }
@@ -566,8 +593,8 @@ TEST(ModelFormatVertexesFaces, Errors) {
 // ---- sectioned indexed text -------------------------------------------------------------------
 
 TEST(ModelFormatSectioned, PositionsAndIndicesOnly) {
-    const ModelFileResult r = read("Vertices: 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
-                                   "Indices: 6\n0 1 2\n0 2 3\n");
+    const ReadOutcome r = read("Vertices: 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+                               "Indices: 6\n0 1 2\n0 2 3\n");
     ASSERT_TRUE(r.mesh) << r.error_line << ": " << r.error;
     EXPECT_EQ(r.format, ModelFormat::SectionedIndexed);
     EXPECT_TRUE(valid_mesh(*r.mesh));
@@ -587,7 +614,7 @@ TEST(ModelFormatSectioned, AllSectionsInAnyOrder) {
                              "TexCoords: 4\n0 0\n1 0\n1 1\n0 1\n"
                              "normals: 4\n0 0 1\n0 0 1\n0 0 1\n0 0 3\n"
                              "Vertices: 4\n0, 0, 0\n2, 0, 0\n2, 2, 0\n0, 2, 0\n";
-    const ModelFileResult r = read(text);
+    const ReadOutcome r = read(text);
     ASSERT_TRUE(r.mesh) << r.error_line << ": " << r.error;
     EXPECT_TRUE(r.note.empty()) << r.note;
     const Mesh& mesh = *r.mesh;
@@ -598,7 +625,7 @@ TEST(ModelFormatSectioned, AllSectionsInAnyOrder) {
     EXPECT_EQ(mesh.vertices[1].uv, glm::vec2(1, 0));
 
     // "Indices: 2" counting triangles is accepted too.
-    const ModelFileResult triangles =
+    const ReadOutcome triangles =
         read("Vertices: 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\nIndices: 2\n0 1 2\n0 2 3\n");
     ASSERT_TRUE(triangles.mesh) << triangles.error;
     EXPECT_TRUE(contains(triangles.note, "number of triangles")) << triangles.note;
@@ -690,7 +717,7 @@ TEST(ModelFormatRobust, CutOrGarbledFilesNeverCrash) {
     };
     size_t meshes = 0, errors = 0;
     auto check = [&](const std::string& text) {
-        const ModelFileResult r = read(text);
+        const ReadOutcome r = read(text);
         if (r.mesh) {
             ++meshes;
             EXPECT_TRUE(valid_mesh(*r.mesh)) << text;

@@ -1,10 +1,10 @@
 // Bezier patches (the course's .patch format and its tessellation) and the generator's newer
 // primitives: torus, cylinder, ring and disc, through the library and through the binary.
-#include "tessellate/bezier_patch.h"
 #include "ir/mesh.h"
-#include "model_files/model_file.h"
-#include "tessellate/primitives.h"
 #include "mesh_checks.h"
+#include "model_files/model_file.h"
+#include "tessellate/bezier_patch.h"
+#include "tessellate/primitives.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>
@@ -48,7 +48,7 @@ using test::write_text;
 
 const std::string kTeapotPath = ORRERY_SHARED_DIR "/uminho/2022-23/teapot.patch";
 
-// The example of ../shared/uminho/2022-23/patch-format.txt without its "<- ..." annotations.
+// The example of the course's statement of the .patch format, without its "<- ..." annotations.
 // The statement announces 28 control points but prints 27: the teapot's point 27,
 // "-1.5, 0, 2.4", is missing at the end. It is restored here.
 const char* const kExample = "2\n"
@@ -92,7 +92,13 @@ struct ParseOutcome {
 
 ParseOutcome parse(const std::string& text) {
     ParseOutcome out;
-    out.set = parse_patch_file(text, out.line, out.error);
+    Result<PatchSet> set = parse_patch_file(text);
+    if (set) {
+        out.set = std::move(set).value();
+    } else {
+        out.line = set.error().line;
+        out.error = set.error().what;
+    }
     return out;
 }
 
@@ -357,9 +363,9 @@ TEST(PatchParseError, CountsFarPastTheFileAllocateNothingFirst) {
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "AddressSanitizer's shadow memory rules out an address-space limit";
 #endif
-    // fuzz/patch: a few lines claiming 2^20 patches, or 2^24 control points, sized their arrays
-    // by the count (64 MB, 192 MB) before finding the file short. Within 32 MB of address
-    // space they fail with their messages.
+    // A few lines claiming 2^20 patches, or 2^24 control points, must not size the arrays by
+    // the count before the file is found short: within 32 MB of address space they fail with
+    // their messages.
     const std::string indices = "0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0\n";
     EXPECT_EQ(parse_error_within("1048576\n" + indices, 32 << 20),
               "the file ends before every patch is given");
@@ -689,9 +695,8 @@ TEST(PatchPrimitive, PatchAndBezierReadTheFile) {
     std::string keys[2];
     for (int k = 0; k < 2; ++k) {
         const std::string name = k == 0 ? "patch" : "bezier";
-        std::string error;
-        std::optional<PrimitiveSpec> spec = parse_primitive(name, {path, "10"}, error);
-        ASSERT_TRUE(spec) << name << ": " << error;
+        Result<PrimitiveSpec> spec = parse_primitive(name, {path, "10"});
+        ASSERT_TRUE(spec) << name << ": " << spec.error().what;
         EXPECT_EQ(spec->kind, PrimitiveKind::Patch);
         EXPECT_EQ(spec->file, path);
         EXPECT_EQ(spec->params, std::vector<double>{10.0});
@@ -715,21 +720,21 @@ TEST(PatchPrimitive, Errors) {
     write_text(good, kExample);
     const std::string bad = tmp_path("patch_bad.patch");
     write_text(bad, "1\n0 1 2\n");
-    std::string error;
-    EXPECT_FALSE(parse_primitive("patch", {tmp_path("patch_missing.patch"), "10"}, error));
+    // The message of a parse that must fail ("" if it did not).
+    auto error_of = [](const std::string& name, const std::vector<std::string>& args) {
+        Result<PrimitiveSpec> spec = parse_primitive(name, args);
+        EXPECT_FALSE(spec) << name << " parsed";
+        return spec ? std::string() : spec.error().what;
+    };
+    std::string error = error_of("patch", {tmp_path("patch_missing.patch"), "10"});
     EXPECT_NE(error.find("patch_missing.patch"), std::string::npos) << error;
-    error.clear();
-    EXPECT_FALSE(parse_primitive("bezier", {bad, "10"}, error));
+    error = error_of("bezier", {bad, "10"});
     EXPECT_NE(error.find(bad + ":2:"), std::string::npos) << error;
-    error.clear();
-    EXPECT_FALSE(parse_primitive("patch", {good, "0"}, error));
+    error = error_of("patch", {good, "0"});
     EXPECT_NE(error.find("tessellation"), std::string::npos) << error;
-    error.clear();
-    EXPECT_FALSE(parse_primitive("patch", {good, "2.5"}, error));
+    error = error_of("patch", {good, "2.5"});
     EXPECT_NE(error.find("tessellation"), std::string::npos) << error;
-    error.clear();
-    EXPECT_FALSE(parse_primitive("patch", {good}, error));
-    EXPECT_FALSE(error.empty());
+    EXPECT_FALSE(error_of("patch", {good}).empty());
 }
 
 // ---- the generator binary -------------------------------------------------------------------
@@ -739,11 +744,10 @@ std::optional<Mesh> run_generator(const std::string& args, const std::string& ou
     const test::CommandResult r = test::run(bin_path("generator") + " " + args + " " + out);
     EXPECT_EQ(r.status, 0) << args << ": " << r.output;
     if (r.status != 0) return std::nullopt;
-    int line = 0;
-    std::string error;
-    std::optional<Mesh> mesh = parse_3d(read_text(out), line, error);
-    EXPECT_TRUE(mesh) << out << ":" << line << ": " << error;
-    return mesh;
+    Result<Mesh> mesh = parse_3d(read_text(out));
+    EXPECT_TRUE(mesh) << out << ":" << mesh.error().line << ": " << mesh.error().what;
+    if (!mesh) return std::nullopt;
+    return std::move(mesh).value();
 }
 
 TEST(PatchGenerator, PatchAndBezierWriteTheSameFile) {
@@ -925,9 +929,8 @@ TEST(PatchGeneratorDisc, CountsAndTwoSided) {
         if (slices % 4 == 0) expect_bounds(mesh, {-2.0f, 0.0f, -2.0f}, {2.0f, 0.0f, 2.0f});
     }
     // "disc radius slices" is make_ring(0, radius, slices).
-    std::string error;
-    std::optional<PrimitiveSpec> spec = parse_primitive("disc", {"2", "8"}, error);
-    ASSERT_TRUE(spec) << error;
+    Result<PrimitiveSpec> spec = parse_primitive("disc", {"2", "8"});
+    ASSERT_TRUE(spec) << spec.error().what;
     EXPECT_EQ(tessellate(*spec).indices, make_ring(0.0f, 2.0f, 8).indices);
     EXPECT_EQ(primitive_triangle_count(*spec), 16u);
 }
@@ -1046,7 +1049,7 @@ TEST(PatchParseError, CommentsDoNotHideBrokenLines) {
     EXPECT_NE(only_comments.error.find("number of patches"), std::string::npos);
 }
 
-// ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
+// ---- the emitted order (dense geometry) -------------------------------------------------------
 // Patches come out in the vertex cache's order (each a strip grid, tessellate/grid_strips.h),
 // welded as they are made and written straight into the blob; meshoptimizer no longer reorders
 // them. The order may change; the triangles and the cache's efficiency may not.

@@ -1,9 +1,9 @@
 // orreryc --quantize: index chunks, the quantisation grid, vertex encoding, which meshes are
 // quantised, and that a quantised blob verifies and draws the picture the float one draws.
-#include "pack/index_chunks.h"
-#include "tessellate/primitives.h"
 #include "pack/compiled_scene.h"
+#include "pack/index_chunks.h"
 #include "render_helpers.h"
+#include "tessellate/primitives.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>

@@ -1,8 +1,8 @@
 // generator: the course's model tool. `generator sphere 1 10 10 sphere.3d` writes a .3d file.
 #include "model_files/model_file.h"
 #include "tessellate/primitives.h"
-#include "pack/compiled_scene.h"
 
+#include "atomic_file.h"
 #include "cli.h"
 
 #include <iostream>
@@ -51,18 +51,19 @@ int main(int argc, char** argv) {
 
     const std::string output = rest.back();
     rest.pop_back();
-    std::string error;
-    std::optional<orrery::PrimitiveSpec> spec = orrery::parse_primitive(primitive, rest, error);
+    const orrery::Result<orrery::PrimitiveSpec> spec = orrery::parse_primitive(primitive, rest);
     if (!spec) {
-        if (std::optional<std::string> message = patch_file_problem(primitive, rest, error)) {
+        const std::string& what = spec.error().what;
+        if (std::optional<std::string> message = patch_file_problem(primitive, rest, what)) {
             std::cerr << *message << "\n";
             return orrery::kExitBadInput;
         }
-        std::cerr << orrery::error_message("generator", error) << "\n";
+        std::cerr << orrery::error_message("generator", what) << "\n";
         return orrery::kExitBadUsage;
     }
     const orrery::Mesh mesh = orrery::tessellate(*spec);
     const std::string text = orrery::format_3d(mesh, "generator " + orrery::primitive_key(*spec));
+    std::string error;
     if (!orrery::write_file_atomically(output, std::vector<uint8_t>(text.begin(), text.end()),
                                        error)) {
         std::cerr << orrery::error_message(output, error) << "\n";

@@ -138,8 +138,8 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
     }
     // Static groups first, then animated ones; the IR's parent-first order holds within each
     // part, and no static group has an animated parent.
-    // Every table sized once: grown by doubling, the node table alone was moved and its new
-    // pages zeroed by the kernel 17 times for 100,000 groups (perf: 5% of the compile).
+    // Every table sized once: grown by doubling, the node table of a large scene would be moved,
+    // and its new pages zeroed by the kernel, again and again.
     std::vector<size_t> order;
     order.reserve(groups.size());
     for (size_t i = 0; i < groups.size(); ++i)

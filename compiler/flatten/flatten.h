@@ -51,7 +51,7 @@ struct FlatDraw {
     uint32_t mesh = 0;
     uint32_t material = 0;
     int line = 0;
-    bool lines = false; // the model asked to be drawn as lines (lines="true")
+    bool lines = false;  // the model asked to be drawn as lines (lines="true")
     int source_file = 0; // index into Scene::files: where its <model> is
 };
 

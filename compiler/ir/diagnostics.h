@@ -20,7 +20,8 @@ struct Diagnostic {
     std::string message;
 };
 
-// "file:line: error: message" (the line is left out when it is 0).
+// "file:line: error: message" (the line is left out when it is 0): an error through cli.h's
+// error_message, the one form every program prints; a warning or a note in the same shape.
 std::string format_diagnostic(const Diagnostic& d);
 
 struct Diagnostics {

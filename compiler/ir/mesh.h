@@ -1,8 +1,9 @@
-// Geometry: indexed triangle meshes with unit normals and UVs, and the primitives that make them.
+// The mesh every compiler stage passes on: indexed triangles with unit normals and UVs, and the
+// bounds of its positions. Part of ir/, the values between the stages.
 //
-// Every function here takes its parameters and returns a Mesh by value: no file access beyond
-// the .3d reader and writer, no global state, nothing about XML or the blob. Front faces are
-// counter-clockwise; UVs follow GL's convention (v = 0 at the bottom of an image).
+// Plain data and two functions on it; no file access, no global state, nothing about XML or the
+// blob. Front faces are counter-clockwise; UVs follow GL's convention (v = 0 at the bottom of an
+// image).
 #pragma once
 
 #include <glm/vec2.hpp>

@@ -14,8 +14,6 @@
 namespace orrery {
 namespace {
 
-// Files larger than this are refused before we allocate for them.
-
 // Walks the text line by line, skipping blank lines and `#` comments.
 struct LineCursor {
     const char* p;
@@ -99,13 +97,11 @@ std::string format_3d(const Mesh& mesh, const std::string& comment) {
     return out;
 }
 
-std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::string& error) {
+Result<Mesh> parse_3d(const std::string& text) {
     LineCursor cursor{text.data(), text.data() + text.size()};
     const char *begin = nullptr, *stop = nullptr;
-    auto fail = [&](const std::string& message) {
-        error_line = cursor.line;
-        error = message;
-        return std::nullopt;
+    auto fail = [&](std::string message) -> Result<Mesh> {
+        return Error{std::move(message), cursor.line};
     };
 
     if (!cursor.next(begin, stop) || std::string(begin, stop) != "3d 1")
@@ -119,9 +115,8 @@ std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::stri
                     std::to_string(kMaxModelCount) + " orreryc allows");
 
     // The arrays grow as lines are read, reserved only as far as the rest of the text could
-    // fill them (a vertex line is at least 15 bytes, a triangle line at least 5): a 40-byte file
-    // claiming 40 million vertices (found by fuzz/model3d_fuzzer.cpp) made 1.3 GB and took
-    // seconds before it was found short.
+    // fill them (a vertex line is at least 15 bytes, a triangle line at least 5): a short file
+    // that claims millions of vertices is found short before it allocates for them.
     const auto lines_left = [&](uint64_t min_bytes) {
         return uint64_t(cursor.end - cursor.p) / min_bytes + 1;
     };

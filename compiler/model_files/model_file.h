@@ -6,7 +6,8 @@
 
 #include "ir/mesh.h"
 
-#include <optional>
+#include "result.h"
+
 #include <string>
 
 namespace orrery {
@@ -17,8 +18,8 @@ inline constexpr int k3dVersion = 1;
 // The file's text; `comment` (may be empty) becomes a leading `# ...` line.
 std::string format_3d(const Mesh& mesh, const std::string& comment);
 
-// Parses .3d text. On failure returns nothing and sets `error_line` (1-based, 0 for the file as
-// a whole) and `error` to what is wrong.
-std::optional<Mesh> parse_3d(const std::string& text, int& error_line, std::string& error);
+// Parses .3d text; an error names what is wrong and its line (1-based, 0 for the file as a
+// whole).
+Result<Mesh> parse_3d(const std::string& text);
 
 } // namespace orrery

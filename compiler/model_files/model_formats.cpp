@@ -102,44 +102,36 @@ bool mesh_is_valid(const Mesh& mesh) {
     return true;
 }
 
-ModelFileResult read_detected(const std::string& text, ModelFormat format) {
-    ModelFileResult result;
-    result.recognised = true;
-    result.format = format;
-    ReadReport report;
+Result<Mesh> read_as(const std::string& text, ModelFormat format, ReadNotes& notes) {
     switch (format) {
     case ModelFormat::Orrery3d:
-        result.mesh = parse_3d(text, report.error_line, report.error);
-        break;
+        return parse_3d(text);
     case ModelFormat::Obj:
-        result.mesh = read_obj(text, report);
-        break;
+        return read_obj(text, notes);
     case ModelFormat::TriangleSoup:
-        result.mesh = read_triangle_soup(text, report);
-        break;
+        return read_triangle_soup(text, notes);
     case ModelFormat::VertexesFaces:
-        result.mesh = read_vertexes_faces(text, report);
-        break;
+        return read_vertexes_faces(text, notes);
     case ModelFormat::SectionedIndexed:
-        result.mesh = read_sectioned(text, report);
-        break;
+        return read_sectioned(text, notes);
     }
-    result.error_line = report.error_line;
-    result.note = report.note;
-    if (result.mesh && !mesh_is_valid(*result.mesh)) {
-        result.mesh.reset();
-        result.error_line = 0;
-        report.error = "the reader made an invalid mesh (an index out of range or a normal that "
-                       "is not unit length)";
-    }
-    if (!result.mesh) {
-        if (report.error.empty()) report.error = "cannot be read";
+    return Error{"cannot be read"};
+}
+
+Result<ModelFile> read_detected(const std::string& text, ModelFormat format) {
+    ReadNotes notes;
+    Result<Mesh> mesh = read_as(text, format, notes);
+    if (mesh && !mesh_is_valid(*mesh))
+        mesh = Error{"the reader made an invalid mesh (an index out of range or a normal that is "
+                     "not unit length)"};
+    if (!mesh) {
+        Error error = mesh.error();
         // The format is named, since it was judged from the content and may surprise.
         if (format != ModelFormat::Orrery3d)
-            report.error += std::string(" (read as ") + model_format_name(format) + ")";
-        result.error = report.error;
+            error.what += std::string(" (read as ") + model_format_name(format) + ")";
+        return error;
     }
-    return result;
+    return ModelFile{std::move(mesh).value(), format, std::move(notes.text)};
 }
 
 } // namespace
@@ -165,7 +157,7 @@ std::optional<ModelFormat> detect_model_format(const std::string& text) {
     return detect(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text, first);
 }
 
-ModelFileResult read_model_text(const std::string& file_text) {
+Result<ModelFile> read_model_text(const std::string& file_text) {
     try {
         // Windows editors start UTF-8 files with a byte order mark; it is no part of line 1.
         const bool bom = file_text.compare(0, 3, "\xEF\xBB\xBF") == 0;
@@ -174,24 +166,17 @@ ModelFileResult read_model_text(const std::string& file_text) {
         TextLine first;
         const std::optional<ModelFormat> format = detect(text, first);
         if (format) return read_detected(text, *format);
-        ModelFileResult result;
-        result.error_line = first.number;
-        result.error = first.number == 0
-                           ? "not a model file: it has nothing but blank lines and comments "
-                             "(formats tried: " +
-                                 formats_tried() + ")"
-                           : "not a model file Orrery reads: its first line " +
-                                 quote_line(first.text) +
-                                 " starts none of the formats tried: " + formats_tried();
-        return result;
+        if (first.number == 0)
+            return Error{"not a model file: it has nothing but blank lines and comments "
+                         "(formats tried: " +
+                         formats_tried() + ")"};
+        return Error{"not a model file Orrery reads: its first line " + quote_line(first.text) +
+                         " starts none of the formats tried: " + formats_tried(),
+                     first.number};
     } catch (const std::bad_alloc&) {
-        ModelFileResult result;
-        result.error = "not enough memory to read the model";
-        return result;
+        return Error{"not enough memory to read the model"};
     } catch (const std::exception& e) {
-        ModelFileResult result;
-        result.error = std::string("cannot be read: ") + e.what();
-        return result;
+        return Error{std::string("cannot be read: ") + e.what()};
     }
 }
 

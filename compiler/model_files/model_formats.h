@@ -1,12 +1,18 @@
-// Model files by content: whatever a student's generator (or Blender) wrote, recognised from its
-// first meaningful lines, never from its name, and read into a Mesh.
+// Model files by content, the public face of model_files/: whatever a student's generator (or
+// Blender) wrote, recognised from its first meaningful lines, never from its name, and read into
+// a Mesh. Resolution calls it; the folder also holds the readers behind it (model_readers.h),
+// the .3d format that `generator` writes (model_file.h) and the normals computed for a file
+// that has none (vertex_normals.h).
 //
-// Takes the file's text and returns a mesh or a located error; no file access (the caller reads
-// the file), no exception escapes, nothing about XML, scenes or the blob. The formats and the
-// detection rule are in docs/3d-format.md ("Other model files the compiler reads").
+// Takes the file's text and returns a mesh or a located error (Result); must not read files
+// (the caller does), let an exception escape, or know about XML, scenes, primitives or the
+// blob. The formats and the detection rule are in docs/3d-format.md ("Other model files the
+// compiler reads").
 #pragma once
 
 #include "ir/mesh.h"
+
+#include "result.h"
 
 #include <optional>
 #include <string>
@@ -18,15 +24,13 @@ enum class ModelFormat { Orrery3d, Obj, TriangleSoup, VertexesFaces, SectionedIn
 // "Orrery .3d", "Wavefront OBJ", ...: for messages.
 const char* model_format_name(ModelFormat format);
 
-struct ModelFileResult {
-    std::optional<Mesh> mesh; // empty on failure
-    ModelFormat format{};     // the format recognised (when `recognised`)
-    bool recognised = false;  // false: none of the formats matched
-    int error_line = 0;       // 1-based; 0: the file as a whole
-    std::string error;        // what is wrong; for an unrecognised file, every format tried and
-                              // the first line quoted
-    std::string note; // what was assumed or computed, e.g. "normals computed, smooth within 60
-                      // degrees"; may be set with a mesh (worth a note to the user) or without
+// A model file read: its mesh, the format its content was recognised as, and what the reader
+// assumed or computed, worth a note to the user (e.g. "normals computed, smooth within 60
+// degrees"; empty when nothing was).
+struct ModelFile {
+    Mesh mesh;
+    ModelFormat format{};
+    std::string note;
 };
 
 // The format of the text, from its first meaningful lines (cheap: it reads a line or two);
@@ -45,7 +49,9 @@ struct ModelFileResult {
 std::optional<ModelFormat> detect_model_format(const std::string& text);
 
 // Detects the format and reads the text with that format's reader. To be called with the whole
-// file's bytes, as read (binary mode): CRLF and a byte order mark are fine.
-ModelFileResult read_model_text(const std::string& text);
+// file's bytes, as read (binary mode): CRLF and a byte order mark are fine. An error says what
+// is wrong and where (its line, 0 for the file as a whole); for a file in none of the formats,
+// it lists every format tried and quotes the first line.
+Result<ModelFile> read_model_text(const std::string& text);
 
 } // namespace orrery

@@ -121,11 +121,11 @@ glm::vec3 unit_normal(glm::vec3 n) {
 
 Mesh assemble_mesh(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                    const std::vector<glm::vec2>& uvs, std::vector<uint32_t> indices, bool weld,
-                   ReadReport& report) {
+                   ReadNotes& notes) {
     if (normals.empty())
-        report.add_note("normals computed, smooth within " +
-                        std::to_string(static_cast<int>(kCreaseAngleDegrees)) + " degrees");
-    if (uvs.empty()) report.add_note("texture coordinates absent, set to 0");
+        notes.add("normals computed, smooth within " +
+                  std::to_string(static_cast<int>(kCreaseAngleDegrees)) + " degrees");
+    if (uvs.empty()) notes.add("texture coordinates absent, set to 0");
     if (normals.empty()) return compute_vertex_normals(positions, uvs, indices);
 
     Mesh mesh;

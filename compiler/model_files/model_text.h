@@ -11,8 +11,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include <cstdint>
 #include "ir/limits.h"
+#include <cstdint>
 
 #include <optional>
 #include <string>
@@ -24,13 +24,12 @@ namespace orrery {
 // Counts (vertices, triangles, indices) above kMaxModelCount (ir/limits.h) are refused before
 // anything is allocated for them, as parse_3d refuses its own.
 
-// What a reader reports besides its mesh: where and what went wrong, or what it assumed.
-struct ReadReport {
-    int error_line = 0; // 1-based; 0: the file as a whole
-    std::string error;
-    std::string note;
+// What a reader assumed or computed, worth a note to the user beside its mesh ("normals
+// computed, smooth within 60 degrees"); notes are joined with "; ".
+struct ReadNotes {
+    std::string text;
 
-    void add_note(const std::string& text) { note += (note.empty() ? "" : "; ") + text; }
+    void add(const std::string& note) { text += (text.empty() ? "" : "; ") + note; }
 };
 
 // A line with its leading and trailing blanks (spaces, tabs, CR) removed.
@@ -90,6 +89,6 @@ glm::vec3 unit_normal(glm::vec3 n);
 // which repeats every shared corner).
 Mesh assemble_mesh(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                    const std::vector<glm::vec2>& uvs, std::vector<uint32_t> indices, bool weld,
-                   ReadReport& report);
+                   ReadNotes& notes);
 
 } // namespace orrery

@@ -1,8 +1,8 @@
 // Wavefront OBJ: tinyobjloader parses and triangulates; our own pass first checks what it takes
 // on trust, so that every mistake is an error with its line instead of a silent 0 or a skipped
 // face.
-#include "model_files/model_readers.h"
 #include "ir/limits.h"
+#include "model_files/model_readers.h"
 
 #include <meshoptimizer.h>
 #include <tiny_obj_loader.h>
@@ -44,31 +44,56 @@ bool resolve_index(std::string_view word, uint64_t defined, uint64_t& out, std::
     return true;
 }
 
+// What is wrong with one face corner (v, v/vt, v//vn or v/vt/vn, each index defined before the
+// line); empty when nothing is.
+std::string check_corner(std::string_view corner, const ObjCounts& counts) {
+    std::string_view part[3];
+    size_t parts = 0;
+    bool too_many = false;
+    for (size_t at = 0;;) {
+        const size_t slash = corner.find('/', at);
+        if (parts == 3) {
+            too_many = true;
+            break;
+        }
+        part[parts++] = corner.substr(at, slash == std::string_view::npos ? slash : slash - at);
+        if (slash == std::string_view::npos) break;
+        at = slash + 1;
+    }
+    const std::string quoted = "face corner '" + std::string(corner) + "' ";
+    if (too_many || part[0].empty() || (parts == 3 && part[2].empty()) ||
+        (parts == 2 && part[1].empty()))
+        return quoted + "is not v, v/vt, v//vn or v/vt/vn";
+    uint64_t index = 0;
+    std::string why;
+    if (!resolve_index(part[0], counts.positions, index, why, "vertex") ||
+        (!part[1].empty() &&
+         !resolve_index(part[1], counts.uvs, index, why, "texture coordinate")) ||
+        (parts == 3 && !resolve_index(part[2], counts.normals, index, why, "normal")))
+        return quoted + why;
+    return {};
+}
+
 // tinyobjloader reads a malformed number as 0, keeps a face whose index is out of range (with a
 // warning) and ends with no line for either; this pass finds them first, with their lines.
-bool check_obj_lines(const std::string& text, ObjCounts& counts, ReadReport& report) {
+Result<void> check_obj_lines(const std::string& text, ObjCounts& counts) {
     LineReader lines(text);
     TextLine line;
-    auto fail = [&](const std::string& message) {
-        report.error_line = line.number;
-        report.error = message;
-        return false;
+    auto fail = [&](std::string message) -> Result<void> {
+        return Error{std::move(message), line.number};
     };
+    // What is wrong with a statement's numbers; empty when nothing is.
     auto numbers = [&](const std::vector<std::string_view>& words, size_t least, size_t most,
-                       const char* what) {
-        if (words.size() - 1 < least || words.size() - 1 > most) {
-            report.error = std::string(what);
-            return false;
-        }
+                       const char* what) -> std::string {
+        if (words.size() - 1 < least || words.size() - 1 > most) return what;
         for (size_t i = 1; i < words.size(); ++i) {
             double value = 0.0;
-            if (!parse_number(words[i], value)) {
-                report.error = "'" + std::string(words[i]) + "' is not a finite number";
-                return false;
-            }
+            if (!parse_number(words[i], value))
+                return "'" + std::string(words[i]) + "' is not a finite number";
         }
-        return true;
+        return {};
     };
+    std::string wrong;
     std::vector<std::string_view> words;
     while (lines.next(line)) {
         split_words(line.text, false, words);
@@ -78,25 +103,28 @@ bool check_obj_lines(const std::string& text, ObjCounts& counts, ReadReport& rep
                 return fail("a vertex ('v') has 8 numbers; OBJ's are x y z [w] or x y z r g b "
                             "(v x y z nx ny nz u v is the '# Vertexes' format, which starts with a "
                             "'# Vertexes' line)");
-            if (!numbers(words, 3, 7, "a vertex ('v') needs x y z (and at most w or r g b)"))
-                return fail(report.error);
+            wrong = numbers(words, 3, 7, "a vertex ('v') needs x y z (and at most w or r g b)");
+            if (!wrong.empty()) return fail(wrong);
             if (++counts.positions > kMaxModelCount)
-                return fail("more than the " + std::to_string(kMaxModelCount) + " vertices orreryc allows");
+                return fail("more than the " + std::to_string(kMaxModelCount) +
+                            " vertices orreryc allows");
         } else if (keyword == "vn") {
-            if (!numbers(words, 3, 3, "a normal ('vn') needs 3 numbers: x y z"))
-                return fail(report.error);
+            wrong = numbers(words, 3, 3, "a normal ('vn') needs 3 numbers: x y z");
+            if (!wrong.empty()) return fail(wrong);
             double x = 0, y = 0, z = 0;
             parse_number(words[1], x);
             parse_number(words[2], y);
             parse_number(words[3], z);
             if (x == 0 && y == 0 && z == 0) return fail("a normal ('vn') is zero");
             if (++counts.normals > kMaxModelCount)
-                return fail("more than the " + std::to_string(kMaxModelCount) + " normals orreryc allows");
+                return fail("more than the " + std::to_string(kMaxModelCount) +
+                            " normals orreryc allows");
         } else if (keyword == "vt") {
-            if (!numbers(words, 1, 3, "a texture coordinate ('vt') needs u [v [w]]"))
-                return fail(report.error);
+            wrong = numbers(words, 1, 3, "a texture coordinate ('vt') needs u [v [w]]");
+            if (!wrong.empty()) return fail(wrong);
             if (++counts.uvs > kMaxModelCount)
-                return fail("more than the " + std::to_string(kMaxModelCount) + " texture coordinates orreryc allows");
+                return fail("more than the " + std::to_string(kMaxModelCount) +
+                            " texture coordinates orreryc allows");
         } else if (keyword == "f") {
             if (words.size() < 4) return fail("a face ('f') needs at least 3 corners");
             if (words.size() - 1 > kMaxFaceCorners)
@@ -104,41 +132,17 @@ bool check_obj_lines(const std::string& text, ObjCounts& counts, ReadReport& rep
                             " corners, more than the " + std::to_string(kMaxFaceCorners) +
                             " orreryc allows");
             for (size_t i = 1; i < words.size(); ++i) {
-                const std::string_view corner = words[i];
-                // v, v/vt, v//vn or v/vt/vn: at most three parts.
-                std::string_view part[3];
-                size_t parts = 0;
-                bool too_many = false;
-                for (size_t at = 0;;) {
-                    const size_t slash = corner.find('/', at);
-                    if (parts == 3) {
-                        too_many = true;
-                        break;
-                    }
-                    part[parts++] =
-                        corner.substr(at, slash == std::string_view::npos ? slash : slash - at);
-                    if (slash == std::string_view::npos) break;
-                    at = slash + 1;
-                }
-                const std::string quoted = "face corner '" + std::string(corner) + "' ";
-                if (too_many || part[0].empty() || (parts == 3 && part[2].empty()) ||
-                    (parts == 2 && part[1].empty()))
-                    return fail(quoted + "is not v, v/vt, v//vn or v/vt/vn");
-                uint64_t index = 0;
-                std::string why;
-                if (!resolve_index(part[0], counts.positions, index, why, "vertex") ||
-                    (!part[1].empty() &&
-                     !resolve_index(part[1], counts.uvs, index, why, "texture coordinate")) ||
-                    (parts == 3 && !resolve_index(part[2], counts.normals, index, why, "normal")))
-                    return fail(quoted + why);
+                const std::string why = check_corner(words[i], counts);
+                if (!why.empty()) return fail(why);
             }
             counts.triangles += words.size() - 3;
             if (counts.triangles > kMaxModelCount)
-                return fail("more than the " + std::to_string(kMaxModelCount) + " triangles orreryc allows");
+                return fail("more than the " + std::to_string(kMaxModelCount) +
+                            " triangles orreryc allows");
         }
         // Everything else (o, g, s, usemtl, mtllib, l, p, ...) carries nothing we draw.
     }
-    return true;
+    return {};
 }
 
 // tinyobjloader's messages name their line as "line 12." or "line: 12" (after other uses of
@@ -158,64 +162,10 @@ struct CornerKey {
     int v, vn, vt;
 };
 
-} // namespace
-
-std::optional<Mesh> read_obj(const std::string& text, ReadReport& report) {
-    ObjCounts counts;
-    if (!check_obj_lines(text, counts, report)) return std::nullopt;
-    if (counts.triangles == 0) {
-        report.error = "no faces ('f' lines): nothing to draw";
-        return std::nullopt;
-    }
-
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    // From the text, with no .mtl text: a mtllib line finds no materials and is only a warning,
-    // so a missing .mtl beside the file is no error (materials come from the scene).
-    if (!reader.ParseFromString(text, std::string(), config)) {
-        std::string message = reader.Error();
-        while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
-            message.pop_back();
-        report.error_line = line_in_message(message);
-        report.error = "tinyobjloader: " + message;
-        return std::nullopt;
-    }
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
-    const size_t position_count = attrib.vertices.size() / 3;
-    const size_t normal_count = attrib.normals.size() / 3;
-    const size_t uv_count = attrib.texcoords.size() / 2;
-
-    size_t corners = 0, with_normal = 0, with_uv = 0;
-    for (const tinyobj::shape_t& shape : reader.GetShapes())
-        for (const tinyobj::index_t& i : shape.mesh.indices) {
-            // Checked above already; tinyobjloader's output is checked again rather than trusted.
-            if (i.vertex_index < 0 || size_t(i.vertex_index) >= position_count ||
-                (i.normal_index >= 0 && size_t(i.normal_index) >= normal_count) ||
-                (i.texcoord_index >= 0 && size_t(i.texcoord_index) >= uv_count)) {
-                report.error = "tinyobjloader returned an index out of range";
-                return std::nullopt;
-            }
-            ++corners;
-            with_normal += i.normal_index >= 0;
-            with_uv += i.texcoord_index >= 0;
-        }
-    if (corners == 0) {
-        report.error = "every face is a degenerate polygon that triangulation left empty";
-        return std::nullopt;
-    }
-    if (corners / 3 < counts.triangles)
-        report.add_note(std::to_string(counts.triangles - corners / 3) +
-                        " triangles of degenerate or self-intersecting polygons were lost in "
-                        "triangulation");
-    const bool normals_given = with_normal == corners;
-    if (with_normal > 0 && !normals_given) report.add_note("normals missing on some faces");
-    if (with_uv > 0 && with_uv < corners)
-        report.add_note("texture coordinates missing on some faces, set to 0");
-
-    // One vertex per distinct (position, normal, uv) index triple; without normals, per
-    // (position, uv) pair, the normals computed afterwards.
+// One vertex per distinct (position, normal, uv) index triple; without normals, per
+// (position, uv) pair, the normals computed afterwards.
+Mesh obj_mesh(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
+              size_t corners, bool normals_given, bool uvs_given, ReadNotes& notes) {
     auto position = [&](int i) {
         return glm::vec3(attrib.vertices[3 * i], attrib.vertices[3 * i + 1],
                          attrib.vertices[3 * i + 2]);
@@ -226,7 +176,7 @@ std::optional<Mesh> read_obj(const std::string& text, ReadReport& report) {
     };
     std::vector<CornerKey> keys;
     keys.reserve(corners);
-    for (const tinyobj::shape_t& shape : reader.GetShapes())
+    for (const tinyobj::shape_t& shape : shapes)
         for (const tinyobj::index_t& i : shape.mesh.indices)
             keys.push_back({i.vertex_index, normals_given ? i.normal_index : -1, i.texcoord_index});
     // Ids in order of first use, so the vertices come in the file's order.
@@ -250,12 +200,62 @@ std::optional<Mesh> read_obj(const std::string& text, ReadReport& report) {
         }
     }
     if (!normals_given) {
-        if (with_uv == 0) uvs.clear(); // assemble_mesh notes that they are absent
-        return assemble_mesh(positions, {}, uvs, std::move(indices), false, report);
+        if (!uvs_given) uvs.clear(); // assemble_mesh notes that they are absent
+        return assemble_mesh(positions, {}, uvs, std::move(indices), false, notes);
     }
-    if (with_uv == 0) report.add_note("texture coordinates absent, set to 0");
+    if (!uvs_given) notes.add("texture coordinates absent, set to 0");
     mesh.indices = std::move(indices);
     return mesh;
+}
+
+} // namespace
+
+Result<Mesh> read_obj(const std::string& text, ReadNotes& notes) {
+    ObjCounts counts;
+    if (Result<void> checked = check_obj_lines(text, counts); !checked) return checked.error();
+    if (counts.triangles == 0) return Error{"no faces ('f' lines): nothing to draw"};
+
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;
+    tinyobj::ObjReader reader;
+    // From the text, with no .mtl text: a mtllib line finds no materials and is only a warning,
+    // so a missing .mtl beside the file is no error (materials come from the scene).
+    if (!reader.ParseFromString(text, std::string(), config)) {
+        std::string message = reader.Error();
+        while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+            message.pop_back();
+        return Error{"tinyobjloader: " + message, line_in_message(message)};
+    }
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    const size_t position_count = attrib.vertices.size() / 3;
+    const size_t normal_count = attrib.normals.size() / 3;
+    const size_t uv_count = attrib.texcoords.size() / 2;
+
+    size_t corners = 0, with_normal = 0, with_uv = 0;
+    for (const tinyobj::shape_t& shape : reader.GetShapes())
+        for (const tinyobj::index_t& i : shape.mesh.indices) {
+            // Checked above already; tinyobjloader's output is checked again rather than trusted.
+            if (i.vertex_index < 0 || size_t(i.vertex_index) >= position_count ||
+                (i.normal_index >= 0 && size_t(i.normal_index) >= normal_count) ||
+                (i.texcoord_index >= 0 && size_t(i.texcoord_index) >= uv_count))
+                return Error{"tinyobjloader returned an index out of range"};
+            ++corners;
+            with_normal += i.normal_index >= 0;
+            with_uv += i.texcoord_index >= 0;
+        }
+    if (corners == 0)
+        return Error{"every face is a degenerate polygon that triangulation left empty"};
+    if (corners / 3 < counts.triangles)
+        notes.add(std::to_string(counts.triangles - corners / 3) +
+                  " triangles of degenerate or self-intersecting polygons were lost in "
+                  "triangulation");
+    const bool normals_given = with_normal == corners;
+    if (with_normal > 0 && !normals_given) notes.add("normals missing on some faces");
+    if (with_uv > 0 && with_uv < corners)
+        notes.add("texture coordinates missing on some faces, set to 0");
+
+    return obj_mesh(attrib, reader.GetShapes(), corners, normals_given, with_uv > 0, notes);
 }
 
 } // namespace orrery

@@ -6,13 +6,11 @@
 
 namespace orrery {
 
-std::optional<Mesh> read_triangle_soup(const std::string& text, ReadReport& report) {
+Result<Mesh> read_triangle_soup(const std::string& text, ReadNotes& notes) {
     LineReader lines(text);
     TextLine line;
-    auto fail = [&](int at, const std::string& message) {
-        report.error_line = at;
-        report.error = message;
-        return std::nullopt;
+    auto fail = [](int at, std::string message) -> Result<Mesh> {
+        return Error{std::move(message), at};
     };
 
     std::vector<glm::vec3> positions, normals;
@@ -55,7 +53,8 @@ std::optional<Mesh> read_triangle_soup(const std::string& text, ReadReport& repo
                                          std::to_string(width) + ": every line must have as many");
         }
         if (positions.size() >= kMaxModelCount)
-            return fail(line.number, "more than the " + std::to_string(kMaxModelCount) + " vertices orreryc allows");
+            return fail(line.number, "more than the " + std::to_string(kMaxModelCount) +
+                                         " vertices orreryc allows");
         positions.push_back(glm::vec3(f[0], f[1], f[2]));
         if (width >= 6) {
             const glm::vec3 n(f[3], f[4], f[5]);
@@ -72,11 +71,11 @@ std::optional<Mesh> read_triangle_soup(const std::string& text, ReadReport& repo
         // The count on the first line may be of vertex lines or of triangles (three lines each):
         // generators write either. Whichever matches is taken; neither is an error.
         if (count == vertex_lines)
-            report.add_note("the first line's " + std::to_string(count) +
-                            " taken as the number of vertices");
+            notes.add("the first line's " + std::to_string(count) +
+                      " taken as the number of vertices");
         else if (count * 3 == vertex_lines)
-            report.add_note("the first line's " + std::to_string(count) +
-                            " taken as the number of triangles");
+            notes.add("the first line's " + std::to_string(count) +
+                      " taken as the number of triangles");
         else
             return fail(count_line, "the first line says " + std::to_string(count) + ", but " +
                                         std::to_string(vertex_lines) +
@@ -90,7 +89,7 @@ std::optional<Mesh> read_triangle_soup(const std::string& text, ReadReport& repo
     std::vector<uint32_t> indices(vertex_lines);
     for (uint32_t i = 0; i < vertex_lines; ++i)
         indices[i] = i;
-    return assemble_mesh(positions, normals, uvs, std::move(indices), true, report);
+    return assemble_mesh(positions, normals, uvs, std::move(indices), true, notes);
 }
 
 } // namespace orrery

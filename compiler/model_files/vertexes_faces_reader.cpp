@@ -29,15 +29,13 @@ bool is_vertexes_faces_marker(std::string_view line, bool faces) {
            (faces && equals_lowercase(line, "faces"));
 }
 
-std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& report) {
+Result<Mesh> read_vertexes_faces(const std::string& text, ReadNotes& notes) {
     // The section lines are '#' lines; they are read, not skipped, and say nothing a 'v' or an
     // 'f' does not: any other '#' line is a comment.
     LineReader lines(text, false);
     TextLine line;
-    auto fail = [&](int at, const std::string& message) {
-        report.error_line = at;
-        report.error = message;
-        return std::nullopt;
+    auto fail = [](int at, std::string message) -> Result<Mesh> {
+        return Error{std::move(message), at};
     };
 
     std::vector<glm::vec3> positions, normals;
@@ -56,8 +54,8 @@ std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& rep
             if (f.size() != 8)
                 return fail(line.number, "a vertex line needs 8 numbers: v x y z nx ny nz u v");
             if (positions.size() >= kMaxModelCount)
-                return fail(line.number,
-                            "more than the " + std::to_string(kMaxModelCount) + " vertices orreryc allows");
+                return fail(line.number, "more than the " + std::to_string(kMaxModelCount) +
+                                             " vertices orreryc allows");
             positions.push_back(glm::vec3(f[0], f[1], f[2]));
             const glm::vec3 n(f[3], f[4], f[5]);
             if (n == glm::vec3(0.0f)) return fail(line.number, "a vertex normal is zero");
@@ -78,8 +76,8 @@ std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& rep
                 corner[k < 2 ? k : 2] = index;
                 if (k < 2) continue;
                 if (triangle_line.size() >= kMaxModelCount)
-                    return fail(line.number,
-                                "more than the " + std::to_string(kMaxModelCount) + " triangles orreryc allows");
+                    return fail(line.number, "more than the " + std::to_string(kMaxModelCount) +
+                                                 " triangles orreryc allows");
                 indices.insert(indices.end(),
                                {static_cast<uint32_t>(corner[0]), static_cast<uint32_t>(corner[1]),
                                 static_cast<uint32_t>(corner[2])});
@@ -97,8 +95,8 @@ std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& rep
     // The format counts from 0, but some generators count from 1 (index_base's rule).
     const uint32_t base = index_base(indices, positions.size());
     if (base == 1)
-        report.add_note("indices taken as counted from 1 (none is 0 and the largest is the "
-                        "number of vertices)");
+        notes.add("indices taken as counted from 1 (none is 0 and the largest is the "
+                  "number of vertices)");
     for (size_t i = 0; i < indices.size(); ++i) {
         indices[i] -= base;
         if (indices[i] >= positions.size())
@@ -107,7 +105,7 @@ std::optional<Mesh> read_vertexes_faces(const std::string& text, ReadReport& rep
                             ", but there are only " + std::to_string(positions.size()) +
                             " (counted from " + std::to_string(base) + ")");
     }
-    return assemble_mesh(positions, normals, uvs, std::move(indices), false, report);
+    return assemble_mesh(positions, normals, uvs, std::move(indices), false, notes);
 }
 
 } // namespace orrery

@@ -232,11 +232,10 @@ TextureTables add_textures(flatbuffers::FlatBufferBuilder& fbb, const CompiledSc
     }
     auto sky_level_table = fbb.CreateVectorOfStructs(sky_levels);
     auto sky_sources = fbb.CreateVectorOfStrings(s.skybox->sources);
-    out.skybox = fb::CreateSkybox(fbb, s.skybox->face_size(),
-                                  static_cast<uint32_t>(s.skybox->faces[0].size()),
-                                  sky_level_table, to_fb(s.skybox->layout), sky_sources,
-                                  static_cast<uint32_t>(s.skybox->line),
-                                  static_cast<fb::TextureFormat>(s.skybox->format));
+    out.skybox = fb::CreateSkybox(
+        fbb, s.skybox->face_size(), static_cast<uint32_t>(s.skybox->faces[0].size()),
+        sky_level_table, to_fb(s.skybox->layout), sky_sources,
+        static_cast<uint32_t>(s.skybox->line), static_cast<fb::TextureFormat>(s.skybox->format));
     return out;
 }
 

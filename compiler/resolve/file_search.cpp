@@ -1,8 +1,8 @@
 #include "resolve/file_search.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cerrno>
+#include <cstdint>
 #include <filesystem>
 #include <strings.h>
 
@@ -197,7 +197,7 @@ bool read_whole_file(const std::string& path, std::string& bytes) {
 FileRead read_file_within(const std::string& path, uint64_t max_bytes, std::string& bytes,
                           uint64_t& size) {
     // One read into a string sized from the file, not a stream into a growing buffer that is
-    // copied again (perf: 6% of compiling a 19 MB scene, and 3x its size in fresh memory).
+    // copied again (and takes several times the file's size in fresh memory while it grows).
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return FileRead::Unreadable;
     struct stat info {};

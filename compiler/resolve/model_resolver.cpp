@@ -1,7 +1,7 @@
 #include "resolve/model_resolver.h"
 
-#include "model_files/model_formats.h"
 #include "ir/limits.h"
+#include "model_files/model_formats.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -12,9 +12,6 @@
 namespace orrery {
 namespace fs = std::filesystem;
 namespace {
-
-// Meshes past this many triangles are refused: the blob format and a sane memory budget end
-// well before, and a typo in a course name (sphere_1_100000_100000) must not exhaust memory.
 
 std::vector<std::string> split(const std::string& text, char separator) {
     std::vector<std::string> parts;
@@ -84,13 +81,14 @@ std::vector<fs::path> patch_folders(const fs::path& name_folder,
 
 } // namespace
 
-bool parse_course_model_name(const std::string& file_name, const std::string& referencing_file,
-                             const SearchPaths& search, PrimitiveSpec& spec, std::string& error) {
-    error.clear();
+Result<std::optional<PrimitiveSpec>> parse_course_model_name(const std::string& file_name,
+                                                             const std::string& referencing_file,
+                                                             const SearchPaths& search) {
+    const std::optional<PrimitiveSpec> not_a_course_name;
     const fs::path path(file_name);
-    if (path.extension() != ".3d") return false;
+    if (path.extension() != ".3d") return not_a_course_name;
     std::vector<std::string> parts = split(path.stem().string(), '_');
-    if (parts.size() < 2) return false;
+    if (parts.size() < 2) return not_a_course_name;
     Request request{parts[0], std::vector<std::string>(parts.begin() + 1, parts.end())};
 
     const std::vector<fs::path> folders =
@@ -99,12 +97,10 @@ bool parse_course_model_name(const std::string& file_name, const std::string& re
         // bezier_10.3d names no patch file: use the one in the first folder that has any.
         for (const fs::path& where : folders) {
             std::vector<fs::path> patches = patch_files_in(where);
-            if (patches.size() > 1) {
-                error = "several .patch files are in " + shown(where) +
-                        "; name one with <model primitive=\"patch\" file=\"...\" "
-                        "tessellation=\"N\"/>";
-                return false;
-            }
+            if (patches.size() > 1)
+                return Error{"several .patch files are in " + shown(where) +
+                             "; name one with <model primitive=\"patch\" file=\"...\" "
+                             "tessellation=\"N\"/>"};
             if (patches.size() == 1) {
                 request.args.insert(request.args.begin(), patches[0].string());
                 break;
@@ -114,8 +110,7 @@ bool parse_course_model_name(const std::string& file_name, const std::string& re
             std::string looked;
             for (const fs::path& f : folders)
                 looked += (looked.empty() ? "" : ", ") + shown(f);
-            error = "no .patch file for the Bezier model is in " + looked;
-            return false;
+            return Error{"no .patch file for the Bezier model is in " + looked};
         }
     } else if (request.args.size() == 1 && primitive_parameters(request.primitive).empty()) {
         // teapot_10.3d: a patch file's name and a tessellation.
@@ -127,14 +122,13 @@ bool parse_course_model_name(const std::string& file_name, const std::string& re
                 break;
             }
         }
-        if (patch.empty()) return false;
+        if (patch.empty()) return not_a_course_name;
         request = {"patch", {patch.string(), request.args[0]}};
     }
-    if (primitive_parameters(request.primitive).empty()) return false;
-    std::optional<PrimitiveSpec> parsed = parse_primitive(request.primitive, request.args, error);
-    if (!parsed) return false;
-    spec = std::move(*parsed);
-    return true;
+    if (primitive_parameters(request.primitive).empty()) return not_a_course_name;
+    Result<PrimitiveSpec> parsed = parse_primitive(request.primitive, request.args);
+    if (!parsed) return parsed.error();
+    return std::optional<PrimitiveSpec>(std::move(parsed).value());
 }
 
 namespace {
@@ -224,7 +218,7 @@ class Resolver {
                             " triangles, more than the " + std::to_string(kMaxTrianglesPerMesh) +
                             " orreryc allows in one mesh");
         if (spec.kind == PrimitiveKind::Patch) out_.inputs.push_back(spec.file);
-        // Tessellated by the packer, straight into the blob.
+        // Planned by tessellate_meshes, written by write_blob straight into the blob.
         return add_mesh(key, MeshSource{{}, spec}, "tessellated");
     }
 
@@ -254,9 +248,11 @@ class Resolver {
             note_found_elsewhere(model, "patch file", it->second, patch);
             request.args.push_back(patch.path);
         }
-        std::optional<PrimitiveSpec> spec;
-        if (error.empty()) spec = parse_primitive(request.primitive, request.args, error);
-        if (spec) return mesh_for_spec(model, *spec);
+        if (error.empty()) {
+            Result<PrimitiveSpec> spec = parse_primitive(request.primitive, request.args);
+            if (spec) return mesh_for_spec(model, *spec);
+            error = spec.error().what;
+        }
         return fail(written_in, model.line, error);
     }
 
@@ -303,21 +299,19 @@ class Resolver {
         }
         // A file of this name, created later, would take the place of the course name.
         out_.missing.insert(out_.missing.end(), where.tried.begin(), where.tried.end());
-        PrimitiveSpec spec;
-        std::string error;
-        if (parse_course_model_name(model.file, written_in, search_, spec, error))
-            return mesh_for_spec(model, spec);
-        if (error.empty()) {
-            const FoundFile guess = find_by_name(model.file, written_in, where);
-            if (guess.found()) {
-                note_found_elsewhere(model, "model", model.file, guess);
-                return read_file(model, guess.path);
-            }
+        Result<std::optional<PrimitiveSpec>> course =
+            parse_course_model_name(model.file, written_in, search_);
+        if (!course)
+            return fail(
+                written_in, model.line,
+                "model '" + model.file +
+                    "' is not a file, and as a course name it is wrong: " + course.error().what);
+        if (*course) return mesh_for_spec(model, **course);
+        const FoundFile guess = find_by_name(model.file, written_in, where);
+        if (guess.found()) {
+            note_found_elsewhere(model, "model", model.file, guess);
+            return read_file(model, guess.path);
         }
-        if (!error.empty())
-            return fail(written_in, model.line,
-                        "model '" + model.file +
-                            "' is not a file, and as a course name it is wrong: " + error);
         return fail(written_in, model.line,
                     "cannot find '" + model.file + "' (looked for " + list_tried(where) +
                         "; a course name such as sphere_1_10_10.3d or box_2_3.3d is made "
@@ -346,16 +340,16 @@ class Resolver {
                                                   kMaxModelFileBytes)
                                  : "cannot read " + path));
         // By content, whatever the extension: students' generators write many formats.
-        ModelFileResult parsed = read_model_text(text);
-        if (!parsed.mesh)
-            return fail(path, parsed.error_line,
-                        parsed.error + " (model '" + model.file + "', " +
+        Result<ModelFile> parsed = read_model_text(text);
+        if (!parsed)
+            return fail(path, parsed.error().line,
+                        parsed.error().what + " (model '" + model.file + "', " +
                             scene_.file_of(model.source_file) + " line " +
                             std::to_string(model.line) + ")");
         failed_file_.clear();
-        std::string format = model_format_name(parsed.format);
-        if (!parsed.note.empty()) format += "; " + parsed.note;
-        return add_mesh(key, MeshSource{std::move(*parsed.mesh), std::nullopt}, format);
+        std::string format = model_format_name(parsed->format);
+        if (!parsed->note.empty()) format += "; " + parsed->note;
+        return add_mesh(key, MeshSource{std::move(parsed->mesh), std::nullopt}, format);
     }
 
     // The folder of scene file `index`, worked out once per file, not once per model.

@@ -10,12 +10,15 @@
 // files; knows nothing of transforms, GL or the blob.
 #pragma once
 
-#include "ir/mesh.h"
-#include "tessellate/primitives.h"
 #include "ir/diagnostics.h"
+#include "ir/mesh.h"
 #include "ir/scene.h"
 #include "resolve/file_search.h"
+#include "tessellate/primitives.h"
 
+#include "result.h"
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,11 +36,12 @@ struct ResolvedModels {
 // Parses a course model name written in `referencing_file`: "cone_1_2_4_3.3d" (any primitive
 // and its parameters), "bezier_10.3d" (the one .patch file in the first of these folders that
 // has any: the model's own folder, the folder above it, then each -I folder and the current
-// directory) or "teapot_10.3d" (teapot.patch looked for the same way). Returns false with
-// `error` empty when the name is not in the course convention at all, or with `error` set when
-// it is but its parameters are wrong.
-bool parse_course_model_name(const std::string& file_name, const std::string& referencing_file,
-                             const SearchPaths& search, PrimitiveSpec& spec, std::string& error);
+// directory) or "teapot_10.3d" (teapot.patch looked for the same way). Returns nothing when the
+// name is not in the course convention at all, and an error when it is but its parameters are
+// wrong.
+Result<std::optional<PrimitiveSpec>> parse_course_model_name(const std::string& file_name,
+                                                             const std::string& referencing_file,
+                                                             const SearchPaths& search);
 
 ResolvedModels resolve_models(const Scene& scene, const SearchPaths& search,
                               Diagnostics& diagnostics);

@@ -1,9 +1,9 @@
 #include "tessellate/bezier_patch.h"
 
+#include "ir/limits.h"
 #include "tessellate/grid_strips.h"
 #include "tessellate/grid_target.h"
 #include "tessellate/vertex_welder.h"
-#include "ir/limits.h"
 
 #include <algorithm>
 
@@ -175,16 +175,15 @@ glm::vec3 sample_position(const std::array<glm::vec3, 16>& p, int a, int b, int 
 
 } // namespace
 
-std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_line,
-                                         std::string& error) {
+Result<PatchSet> parse_patch_file(const std::string& text) {
     const Lines lines = split_lines(text);
     size_t at = 0;
     std::vector<double> numbers;
-    auto fail = [&](const std::string& message) {
-        error_line = at < lines.number.size() ? lines.number[at]
-                                              : (lines.number.empty() ? 1 : lines.number.back());
-        error = message;
-        return std::nullopt;
+    auto fail = [&](std::string message) -> Result<PatchSet> {
+        const int line = at < lines.number.size()
+                             ? lines.number[at]
+                             : (lines.number.empty() ? 1 : lines.number.back());
+        return Error{std::move(message), line};
     };
     std::string count_error; // a count past its limit; empty: no count at all
     auto read_count = [&](const char* what, uint64_t limit, uint64_t& count) {
@@ -210,8 +209,8 @@ std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_lin
     if (!read_count("patches", kMaxPatches, patch_count))
         return fail(count_error.empty() ? "expected the number of patches on the first line"
                                         : count_error);
-    // Sized by the lines left, not by the count alone: one line of a few bytes claiming 2^20
-    // patches and 2^24 points allocated 190 MB before finding the file short (fuzz/patch).
+    // Sized by the lines left, not by the count alone: a line of a few bytes claiming a million
+    // patches must not allocate for them before the file is found short.
     set.patches.resize(std::min<uint64_t>(patch_count, lines.text.size() - at));
     for (auto& patch : set.patches) {
         if (!read_numbers(lines.text[at], numbers, true) || numbers.size() != 16)
@@ -343,10 +342,9 @@ struct ColumnQuad {
 };
 
 // The samples of one tessellation: each patch a strip grid (grid_strips.h) of v across and u
-// down, so that the mesh comes out in the vertex cache's order and the packer keeps it.
-// Evaluating a patch is most of tessellating it (perf: 28% of compiling the teapot at 64, the
-// rest mostly process start and page faults), so its columns' sums are found once and its rows
-// are evaluated four samples at a time.
+// down, so that the mesh comes out in the vertex cache's order and needs no reordering.
+// Evaluating a patch is most of tessellating it, so its columns' sums are found once and its
+// rows are evaluated four samples at a time.
 class PatchSampler {
   public:
     PatchSampler(int tessellation)

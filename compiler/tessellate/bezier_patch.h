@@ -1,8 +1,10 @@
-// Bezier patches: the course's .patch file (../shared/uminho/2022-23/patch-format.txt) and its
-// tessellation into an indexed mesh.
+// Bezier patches: the course's .patch file (a patch count, the patches' control point indices,
+// a point count, the points) and its tessellation into an indexed mesh.
 #pragma once
 
 #include "ir/mesh.h"
+
+#include "result.h"
 
 #include <array>
 #include <optional>
@@ -20,9 +22,8 @@ struct PatchSet {
 // patch, a point count, one "x, y, z" line per point. Tolerates tabs, blank lines, CRLF and a
 // missing final newline; "//", "#" and "<-" start a comment anywhere on a line (a line that is
 // only a comment counts as blank), and a patch line's 16 indices may be followed by any words.
-// On failure sets `error_line` (1-based) and `error`.
-std::optional<PatchSet> parse_patch_file(const std::string& text, int& error_line,
-                                         std::string& error);
+// An error says what is wrong and on which line (1-based).
+Result<PatchSet> parse_patch_file(const std::string& text);
 
 // Each patch becomes a (tessellation + 1)² grid of samples over (u, v) ∈ [0,1]², u running
 // down the rows of control points and v along them. Normals are ∂B/∂v × ∂B/∂u normalised (outwards
@@ -42,7 +43,7 @@ struct PatchPlan {
 PatchPlan plan_patches(const PatchSet& set, int tessellation);
 
 // Writes tessellate_patches' mesh into vertices[0 .. plan_patches().vertex_count) and
-// indices[0 .. 3 · patch_triangle_count()): the packer hands it the blob's own arrays.
+// indices[0 .. 3 · patch_triangle_count()): write_blob hands it the blob's own arrays.
 void tessellate_patches_into(const PatchSet& set, int tessellation, Vertex* vertices,
                              uint32_t* indices);
 

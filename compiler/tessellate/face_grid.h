@@ -1,4 +1,4 @@
-// Internal to geometry: the square grid that plane and box faces are made of.
+// Internal to tessellate/: the square grid that plane and box faces are made of.
 #pragma once
 
 #include "tessellate/grid_strips.h"

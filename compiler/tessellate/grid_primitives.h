@@ -1,4 +1,4 @@
-// Internal to geometry: every primitive but the Bezier patch, as a grid whose size is known
+// Internal to tessellate/: every primitive but the Bezier patch, as a grid whose size is known
 // before it is tessellated, so that it can be tessellated straight into its final place (the
 // blob's arrays) and its bounds found without storing it. Each is implemented in the primitive's
 // own file; make_* (primitives.h) tessellates one into a Mesh.

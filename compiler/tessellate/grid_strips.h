@@ -1,8 +1,8 @@
-// Internal to geometry: the order in which grid primitives write their cells and vertices, so
-// that they come out ready for the GPU's post-transform vertex cache and need no reordering.
+// Internal to tessellate/: the order in which grid primitives write their cells and vertices,
+// so that they come out ready for the GPU's post-transform vertex cache and need no reordering.
 //
-// meshopt_optimizeVertexCache used to reorder every generated mesh afterwards: 330 ms of the
-// 757 ms that a 1024² sphere took to compile. A grid has a good order by construction: its cells
+// Reordering every generated mesh with meshopt_optimizeVertexCache afterwards would take longer
+// than the rest of compiling a dense primitive. A grid has a good order by construction: its cells
 // visited in strips kStripWidth cells wide, each strip one line of cells after another. Drawing a
 // line of a strip fetches the kStripWidth + 1 vertices of its far side and reuses those of its
 // near side, fetched by the line before, so about (kStripWidth + 1) / (2 · kStripWidth) vertices

@@ -1,4 +1,4 @@
-// Internal to geometry: where a grid primitive is tessellated to.
+// Internal to tessellate/: where a grid primitive is tessellated to.
 #pragma once
 
 #include "ir/mesh.h"
@@ -9,7 +9,7 @@
 
 namespace orrery {
 
-// A grid primitive writes its vertices and indices in place (the packer hands it the blob's own
+// A grid primitive writes its vertices and indices in place (write_blob hands it the blob's own
 // arrays, so that each vertex is written once, where it stays) or, with `vertices` null, only
 // finds the bounds of its positions: the same arithmetic in the same order, so they are exactly
 // the bounds of what it will write, found before there is anywhere to write it.

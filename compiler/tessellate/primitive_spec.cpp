@@ -1,7 +1,7 @@
 #include "tessellate/primitives.h"
 
-#include "tessellate/grid_primitives.h"
 #include "ir/limits.h"
+#include "tessellate/grid_primitives.h"
 
 #include <cerrno>
 #include <cmath>
@@ -82,30 +82,22 @@ std::string format_number(double value) {
     return buffer;
 }
 
-bool load_patches(PrimitiveSpec& spec, std::string& error) {
-    std::ifstream in(spec.file, std::ios::binary);
-    if (!in) {
-        error = "cannot open the patch file '" + spec.file + "'";
-        return false;
-    }
+// The patch file's control points. Its errors name the file (and the line), since they are
+// reported where the primitive is named.
+Result<PatchSet> load_patch_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return Error{"cannot open the patch file '" + path + "'"};
     std::error_code ec;
-    const uint64_t size = std::filesystem::file_size(spec.file, ec);
-    if (!ec && size > kMaxPatchFileBytes) {
-        error = spec.file + ": the patch file is " + std::to_string(size) + " bytes, more than the " +
-                byte_size_text(kMaxPatchFileBytes) + " orreryc allows";
-        return false;
-    }
+    const uint64_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxPatchFileBytes)
+        return Error{path + ": the patch file is " + std::to_string(size) +
+                     " bytes, more than the " + byte_size_text(kMaxPatchFileBytes) +
+                     " orreryc allows"};
     std::ostringstream text;
     text << in.rdbuf();
-    int line = 0;
-    std::string message;
-    std::optional<PatchSet> set = parse_patch_file(text.str(), line, message);
-    if (!set) {
-        error = spec.file + ":" + std::to_string(line) + ": " + message;
-        return false;
-    }
-    spec.patches = std::move(*set);
-    return true;
+    Result<PatchSet> set = parse_patch_file(text.str());
+    if (!set) return Error{path + ":" + std::to_string(set.error().line) + ": " + set.error().what};
+    return set;
 }
 
 } // namespace
@@ -143,20 +135,17 @@ std::string primitive_usage_all() {
     return out;
 }
 
-std::optional<PrimitiveSpec>
-parse_primitive(const std::string& name, const std::vector<std::string>& args, std::string& error) {
+Result<PrimitiveSpec> parse_primitive(const std::string& name,
+                                      const std::vector<std::string>& args) {
     const PrimitiveInfo* found = nullptr;
     for (const PrimitiveInfo& p : primitive_table())
         if (name == p.name) found = &p;
-    if (!found) {
-        error = "unknown primitive '" + name + "'; known primitives are:\n" + primitive_usage_all();
-        return std::nullopt;
-    }
-    if (args.size() != found->params.size()) {
-        error = name + " takes " + std::to_string(found->params.size()) + " parameters (" +
-                primitive_usage(found->kind) + "), not " + std::to_string(args.size());
-        return std::nullopt;
-    }
+    if (!found)
+        return Error{"unknown primitive '" + name + "'; known primitives are:\n" +
+                     primitive_usage_all()};
+    if (args.size() != found->params.size())
+        return Error{name + " takes " + std::to_string(found->params.size()) + " parameters (" +
+                     primitive_usage(found->kind) + "), not " + std::to_string(args.size())};
     PrimitiveSpec spec{found->kind, {}, {}, {}};
     for (size_t i = 0; i < args.size(); ++i) {
         const ParamInfo& p = found->params[i];
@@ -165,37 +154,32 @@ parse_primitive(const std::string& name, const std::vector<std::string>& args, s
             continue;
         }
         double value = 0;
-        if (!parse_number(args[i], value)) {
-            error = name + " " + p.name + " must be a number, not '" + args[i] + "'";
-            return std::nullopt;
-        }
-        if (p.type == ParamType::Count && value == std::floor(value) && value > kMaxDivisions) {
-            error = name + " " + p.name + " " + args[i] + " is more than the " +
-                    std::to_string(kMaxDivisions) + " orreryc allows";
-            return std::nullopt;
-        }
+        if (!parse_number(args[i], value))
+            return Error{name + " " + p.name + " must be a number, not '" + args[i] + "'"};
+        if (p.type == ParamType::Count && value == std::floor(value) && value > kMaxDivisions)
+            return Error{name + " " + p.name + " " + args[i] + " is more than the " +
+                         std::to_string(kMaxDivisions) + " orreryc allows"};
         const bool bad_count =
             p.type == ParamType::Count &&
             (value != std::floor(value) || value < p.min || value > kMaxDivisions);
-        if (bad_count) {
-            error = name + " " + p.name + " must be a whole number from " + format_number(p.min) +
-                    " to " + std::to_string(kMaxDivisions) + ", not '" + args[i] + "'";
-            return std::nullopt;
-        }
+        if (bad_count)
+            return Error{name + " " + p.name + " must be a whole number from " +
+                         format_number(p.min) + " to " + std::to_string(kMaxDivisions) + ", not '" +
+                         args[i] + "'"};
         if ((p.type == ParamType::Length && !(value > 0)) ||
-            (p.type == ParamType::Offset && !(value >= 0))) {
-            error = name + " " + p.name + " must be " +
-                    (p.type == ParamType::Length ? "greater than 0" : "0 or more") + ", not '" +
-                    args[i] + "'";
-            return std::nullopt;
-        }
+            (p.type == ParamType::Offset && !(value >= 0)))
+            return Error{name + " " + p.name + " must be " +
+                         (p.type == ParamType::Length ? "greater than 0" : "0 or more") +
+                         ", not '" + args[i] + "'"};
         spec.params.push_back(value);
     }
-    if (spec.kind == PrimitiveKind::Ring && !(spec.params[1] > spec.params[0])) {
-        error = "ring outer radius must be greater than its inner radius";
-        return std::nullopt;
+    if (spec.kind == PrimitiveKind::Ring && !(spec.params[1] > spec.params[0]))
+        return Error{"ring outer radius must be greater than its inner radius"};
+    if (spec.kind == PrimitiveKind::Patch) {
+        Result<PatchSet> patches = load_patch_file(spec.file);
+        if (!patches) return patches.error();
+        spec.patches = std::move(patches).value();
     }
-    if (spec.kind == PrimitiveKind::Patch && !load_patches(spec, error)) return std::nullopt;
     return spec;
 }
 

@@ -9,6 +9,8 @@
 #include "ir/mesh.h"
 #include "tessellate/bezier_patch.h"
 
+#include "result.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,10 +53,10 @@ std::string primitive_usage_all();
 std::vector<std::string> primitive_parameters(const std::string& name);
 
 // Parses `name` and its parameters as the generator takes them (a patch's file is read here,
-// so that tessellate needs no file access). On failure returns nothing and sets `error` to a
-// sentence naming the parameter at fault.
-std::optional<PrimitiveSpec>
-parse_primitive(const std::string& name, const std::vector<std::string>& args, std::string& error);
+// so that tessellate needs no file access). An error is a sentence naming the parameter at
+// fault (or, for a patch file, the file and its line).
+Result<PrimitiveSpec> parse_primitive(const std::string& name,
+                                      const std::vector<std::string>& args);
 
 // Triangles the spec will produce, computed without tessellating (for limits).
 uint64_t primitive_triangle_count(const PrimitiveSpec& spec);

@@ -1,4 +1,4 @@
-// Internal to geometry: directions around the Y axis, shared by sphere and cone.
+// Internal to tessellate/: directions around the Y axis, shared by sphere and cone.
 #pragma once
 
 #include <glm/vec2.hpp>

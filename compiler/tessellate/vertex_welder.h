@@ -1,5 +1,5 @@
-// Internal to geometry: stores vertices as they are made, each distinct one (position, normal and
-// uv bit for bit) once. It is what weld_identical_vertices does to a finished mesh, without a
+// Internal to tessellate/: stores vertices as they are made, each distinct one (position, normal
+// and uv bit for bit) once. It is what weld_identical_vertices does to a finished mesh, without a
 // copy of the mesh to weld and a remapping pass: profiled on the teapot at tessellation 64,
 // meshoptimizer's weld (its hash table comparing through memcmp calls) took a third of orreryc's
 // time, more than evaluating the patches.
