@@ -6,6 +6,29 @@
 
 namespace orrery {
 
+namespace {
+
+// The count on the first line may be of vertex lines or of triangles (three lines each):
+// generators write either. Whichever matches is taken; neither is an error.
+Result<void> check_count(uint64_t count, uint64_t vertex_lines, int count_line, ReadNotes& notes) {
+    if (count == vertex_lines) {
+        notes.add("the first line's " + std::to_string(count) + " taken as the number of vertices");
+        return {};
+    }
+    if (count * 3 == vertex_lines) {
+        notes.add("the first line's " + std::to_string(count) +
+                  " taken as the number of triangles");
+        return {};
+    }
+    return Error{"the first line says " + std::to_string(count) + ", but " +
+                     std::to_string(vertex_lines) +
+                     " vertex lines follow: it must count them or the triangles they make (three "
+                     "lines each)",
+                 count_line};
+}
+
+} // namespace
+
 Result<Mesh> read_triangle_soup(const std::string& text, ReadNotes& notes) {
     LineReader lines(text);
     TextLine line;
@@ -68,19 +91,8 @@ Result<Mesh> read_triangle_soup(const std::string& text, ReadNotes& notes) {
     const uint64_t vertex_lines = positions.size();
     if (vertex_lines == 0) return fail(count_line, "no vertex lines: nothing to draw");
     if (has_count) {
-        // The count on the first line may be of vertex lines or of triangles (three lines each):
-        // generators write either. Whichever matches is taken; neither is an error.
-        if (count == vertex_lines)
-            notes.add("the first line's " + std::to_string(count) +
-                      " taken as the number of vertices");
-        else if (count * 3 == vertex_lines)
-            notes.add("the first line's " + std::to_string(count) +
-                      " taken as the number of triangles");
-        else
-            return fail(count_line, "the first line says " + std::to_string(count) + ", but " +
-                                        std::to_string(vertex_lines) +
-                                        " vertex lines follow: it must count them or the "
-                                        "triangles they make (three lines each)");
+        const Result<void> counted = check_count(count, vertex_lines, count_line, notes);
+        if (!counted) return counted.error();
     }
     if (vertex_lines % 3 != 0)
         return fail(last_line, std::to_string(vertex_lines) +
