@@ -8,6 +8,7 @@
 #include "headless/headless.h"
 #include "pack/compiled_scene.h"
 
+#include "atomic_file.h"
 #include "cli.h"
 
 #include <algorithm>
