@@ -15,7 +15,6 @@ add_library(orrery_compiler STATIC
     xml/world_reader.cpp
     xml/scene2017_reader.cpp
     xml/tag_balance.cpp
-    xml/world_chunks.cpp
     ir/mesh.cpp
     resolve/model_resolver.cpp
     resolve/file_search.cpp
@@ -55,7 +54,7 @@ add_library(orrery_compiler STATIC
 target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
-    PUBLIC orrery_glm orrery_atomic_file orrery_common
+    PUBLIC orrery_glm orrery_atomic_file orrery_common orrery_gpu_contract
     PRIVATE orrery_schema orrery_animation orrery_stb_image orrery_cli tinyxml2::tinyxml2
             meshoptimizer::meshoptimizer
             tinyobjloader::tinyobjloader orrery_squish

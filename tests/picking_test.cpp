@@ -29,12 +29,12 @@ struct Frame {
 
 std::optional<Frame> make_frame(const BlobView& blob, int width, int height, double time = 0.0) {
     Frame f;
-    std::string error;
-    f.renderer = Renderer::create(blob, error);
-    if (!f.renderer) {
-        ADD_FAILURE() << error;
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(blob);
+    if (!made) {
+        ADD_FAILURE() << made.error().what;
         return std::nullopt;
     }
+    f.renderer = std::move(*made);
     f.target = std::make_unique<OffscreenTarget>(width, height);
     f.target->bind();
     const fb::Camera& camera = *blob.scene->camera();
@@ -300,9 +300,8 @@ TEST_F(PickingTest, DemoScenePickCostsAboutAFrame) {
     CompileResult compiled =
         compile_scene(std::string(ORRERY_SOURCE_DIR) + "/scenes/solar_system.xml", diagnostics);
     ASSERT_FALSE(compiled.blob.empty()) << diagnostics.to_string();
-    std::string error;
-    std::optional<BlobView> blob = view_blob(compiled.blob.data(), compiled.blob.size(), error);
-    ASSERT_TRUE(blob) << error;
+    Result<BlobView> blob = view_blob(compiled.blob.data(), compiled.blob.size());
+    ASSERT_TRUE(blob) << blob.error().what;
     std::optional<Frame> f = make_frame(*blob, 1280, 720, 8.0);
     ASSERT_TRUE(f);
     using Clock = std::chrono::steady_clock;
