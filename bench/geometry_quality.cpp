@@ -8,8 +8,8 @@
 // ACMR: vertices transformed per triangle with a FIFO cache of 16 (meshopt_analyzeVertexCache);
 // overfetch: vertex bytes read per vertex byte (meshopt_analyzeVertexFetch). bench/dense_geometry
 // prints this table beside its timings; tests/geometry_test.cpp asserts the 5% bound.
-#include "geometry/primitives.h"
-#include "geometry/vertex_cache.h"
+#include "tessellate/primitives.h"
+#include "tessellate/vertex_cache.h"
 
 #include <cstdio>
 #include <sstream>
@@ -36,11 +36,9 @@ int main(int argc, char** argv) {
         in >> name;
         while (in >> word)
             args.push_back(word);
-        std::string error;
-        const std::optional<orrery::PrimitiveSpec> spec =
-            orrery::parse_primitive(name, args, error);
+        const orrery::Result<orrery::PrimitiveSpec> spec = orrery::parse_primitive(name, args);
         if (!spec) {
-            std::printf("%-28s skipped: %s\n", text.c_str(), error.c_str());
+            std::printf("%-28s skipped: %s\n", text.c_str(), spec.error().what.c_str());
             continue;
         }
         const orrery::Mesh emitted = orrery::tessellate(*spec);

@@ -1,7 +1,7 @@
 #include "pack/compiled_scene.h"
 
-#include "geometry/index_chunks.h"
 #include "gpu_contract.h"
+#include "pack/index_chunks.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -179,15 +179,15 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
     std::vector<uint32_t> scratch_indices;
     for (size_t i = 0; i < g.meshes.size(); ++i) {
         MeshRange& range = g.meshes[i];
-        MeshSource& source = g.pending[i];
-        const Vertex* vertices = source.mesh.vertices.data();
-        const uint32_t* indices = source.mesh.indices.data();
+        PreparedMesh& mesh = g.float_meshes[i];
+        const Vertex* vertices = mesh.mesh.vertices.data();
+        const uint32_t* indices = mesh.mesh.indices.data();
         const Bounds grid = quantization_grid(range.bounds);
         bool fits = range.index_count > 0 && positions_fit(grid, draws_of[i], stretch, view);
-        if (fits && source.primitive) {
+        if (fits && mesh.primitive) {
             scratch_vertices.resize(std::max<size_t>(scratch_vertices.size(), range.vertex_count));
             scratch_indices.resize(std::max<size_t>(scratch_indices.size(), range.index_count));
-            tessellate_into(*source.primitive, scratch_vertices.data(), scratch_indices.data());
+            tessellate_into(*mesh.primitive, scratch_vertices.data(), scratch_indices.data());
             vertices = scratch_vertices.data();
             indices = scratch_indices.data();
         }
@@ -223,7 +223,7 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
         for (size_t k = 0; k < cut.vertices.size(); ++k)
             out[k] = encode(vertices[cut.vertices[k]], scale);
         g.indices16.insert(g.indices16.end(), cut.indices.begin(), cut.indices.end());
-        source = {}; // nothing of it is left to write into the float arrays
+        mesh = {}; // nothing of it is left to write into the float arrays
         ++stats.quantized_meshes;
     }
     g.chunks = std::move(chunks);

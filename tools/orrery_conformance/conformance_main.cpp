@@ -8,6 +8,7 @@
 #include "compile.h"
 #include "headless/headless.h"
 
+#include "atomic_file.h"
 #include "cli.h"
 
 #include <algorithm>
