@@ -26,3 +26,9 @@ target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_war
 # BC1/BC3 compression, range fit against cluster fit, on any images (docs/BENCHMARKS.md).
 add_executable(orrery_texture_bench texture_compression_bench.cpp)
 target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_warnings)
+
+# The floor of any tinyxml2 reader: Parse of a whole file, a fresh XMLDocument each run, built
+# -O2 against the system libtinyxml2 and nothing of ours (tools/bench, bench/many_groups).
+add_executable(orrery_parse_floor parse_floor.cpp)
+target_link_libraries(orrery_parse_floor PRIVATE tinyxml2::tinyxml2 orrery_warnings)
+target_compile_options(orrery_parse_floor PRIVATE -O2)
