@@ -63,19 +63,23 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
     for (size_t i = 0; i < garbage.size(); ++i)
         garbage[i] = uint8_t(i * 2654435761u >> 13);
 
-    std::string context_error;
-    std::unique_ptr<HeadlessContext> context = HeadlessContext::create(context_error);
-    if (!context) std::cout << "no headless GL context (" << context_error << "): no Renderer\n";
+    Result<std::unique_ptr<HeadlessContext>> made_context = HeadlessContext::create();
+    if (!made_context)
+        std::cout << "no headless GL context (" << made_context.error().what << "): no Renderer\n";
+    std::unique_ptr<HeadlessContext> context = made_context ? std::move(*made_context) : nullptr;
 
     const std::string path = dir + "/scene.orb";
     write_bytes(path, a, a.size());
     std::string error;
-    std::optional<Blob> first = load_blob(path, error, LoadMode::Copy);
-    ASSERT_TRUE(first) << error;
+    Result<Blob> first = load_blob(path, LoadMode::Copy);
+    ASSERT_TRUE(first) << first.error().what;
     // What the viewer keeps: the blob on screen, its renderer, the last reload error.
     std::unique_ptr<Blob> shown = std::make_unique<Blob>(std::move(*first));
     std::unique_ptr<Renderer> renderer;
-    if (context) renderer = Renderer::create(shown->view, error);
+    if (context) {
+        Result<std::unique_ptr<Renderer>> made = Renderer::create(shown->view);
+        if (made) renderer = std::move(*made);
+    }
     std::string message;
 
     BlobWatcher watcher(path, 0.0);
@@ -103,21 +107,22 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
         }
         // A stamp of its own, so that no two versions share a modification time.
         fs::last_write_time(path, base + std::chrono::seconds(i));
-        std::unique_ptr<Blob> loaded;
-        const BlobWatcher::Event event = watcher.poll(double(i), loaded, error);
-        if (event == BlobWatcher::Event::Reloaded) {
+        std::optional<Result<Blob>> polled = watcher.poll(double(i));
+        ASSERT_TRUE(polled) << "reload " << i << " was not seen";
+        if (*polled) {
+            auto loaded = std::make_unique<Blob>(std::move(*polled).value());
             std::unique_ptr<Renderer> next;
             if (context) {
-                next = Renderer::create(loaded->view, error);
-                ASSERT_TRUE(next) << error;
+                Result<std::unique_ptr<Renderer>> made = Renderer::create(loaded->view);
+                ASSERT_TRUE(made) << made.error().what;
+                next = std::move(*made);
             }
             renderer = std::move(next); // the old renderer refers to the old blob: first
             shown = std::move(loaded);
             message.clear();
             ++reloaded;
         } else {
-            ASSERT_EQ(event, BlobWatcher::Event::Failed) << "reload " << i << " was not seen";
-            message = error;
+            message = polled->error().what;
             ++failed;
         }
         if (i == 100) after_100 = resident_bytes();

@@ -5,10 +5,13 @@
 #include "headless/headless.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/glfw_keys.h"
 #include "view/inspector_model.h"
 #include "view/inspector_panel.h"
 #include "view/text_overlay.h"
 #include "view/viewer_controls.h"
+
+#include "cli.h"
 
 #include <epoxy/gl.h>
 // epoxy provides the GL declarations; GLFW must not include its own.
@@ -161,7 +164,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     if (action != GLFW_PRESS) return;
     ViewerState& s = state_of(window);
     if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
-    const KeyBinding binding = binding_for_key(key);
+    const KeyBinding binding = binding_for_key(key_from_glfw(key));
     const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
     if (apply_action(binding, s.toggles, s.clock)) {
         if (s.toggles.vsync != vsync) glfwSwapInterval(s.toggles.vsync ? 1 : 0);
@@ -242,26 +245,23 @@ void move_fps(GLFWwindow* window, ViewerState& s, float dt) {
                step * (held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT)));
 }
 
+// A reload that failed: said on stderr and on screen until the next good one.
+void reload_failed(ViewerState& s, const Error& error) {
+    s.message =
+        error_message(s.path, error.line, error.what) + " (still showing the previous version)";
+    std::cerr << s.message << "\n";
+}
+
 // Reloads the blob if it changed. A bad new blob keeps the old one on screen and says why.
 void watch_blob(ViewerState& s, double now) {
     if (!s.watcher) return;
-    std::unique_ptr<Blob> blob;
-    std::string error;
-    BlobWatcher::Event event = s.watcher->poll(now, blob, error);
-    std::unique_ptr<Renderer> renderer;
-    if (event == BlobWatcher::Event::Reloaded) {
-        renderer = Renderer::create(blob->view, error);
-        if (!renderer) {
-            error = s.path + ": error: " + error + " (still showing the previous version)";
-            event = BlobWatcher::Event::Failed;
-        }
-    }
-    if (event == BlobWatcher::Event::Failed) {
-        s.message = error;
-        std::cerr << error << "\n";
-        return;
-    }
-    if (event != BlobWatcher::Event::Reloaded) return;
+    std::optional<Result<Blob>> polled = s.watcher->poll(now);
+    if (!polled) return;
+    if (!*polled) return reload_failed(s, polled->error());
+    auto blob = std::make_unique<Blob>(std::move(*polled).value());
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(blob->view);
+    if (!made) return reload_failed(s, made.error());
+    std::unique_ptr<Renderer> renderer = std::move(made).value();
     // The old renderer refers to the old blob: drop it first.
     s.renderer = std::move(renderer);
     s.blob = std::move(blob);
@@ -289,13 +289,12 @@ void take_screenshot(ViewerState& s, int width, int height) {
     const Image image = read_pixels(width, height);
     if (clock) clock->mark("readback");
     const std::string path = next_screenshot_path(s);
-    std::string error;
-    const bool written = write_png(path, image, error);
+    const Result<void> written = write_png(path, image);
     if (clock) clock->mark("encode");
     if (written)
         std::cout << "screenshot: " << path << "\n";
     else
-        std::cerr << path << ": error: " << error << "\n";
+        std::cerr << error_message(path, written.error().what) << "\n";
     if (clock == &own) own.print(stdout);
 }
 
@@ -384,13 +383,90 @@ void scripted_click(ViewerState& s) {
         click(s, x, y);
 }
 
+// One pass of the main loop: input, reload, the frame, the swap, the clock.
+void run_frame(ViewerState& s, double& last) {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    const double dt = now - last;
+    last = now;
+    if (s.mode == CameraMode::Fps) move_fps(s.window, s, static_cast<float>(dt));
+    watch_blob(s, now);
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(s.window, &width, &height);
+    if (width > 0 && height > 0) {
+        if (++s.frames == s.options.screenshot_after) {
+            s.screenshot_requested = true;
+            glfwSetWindowShouldClose(s.window, GLFW_TRUE);
+        }
+        draw_frame(s, width, height);
+    }
+    glfwSwapBuffers(s.window);
+    scripted_click(s);
+    if (s.startup) {
+        s.startup->mark("present");
+        s.startup->print(stdout);
+        std::fflush(stdout);
+        s.startup = nullptr;
+    }
+    s.clock.advance(dt);
+    update_stats(s, now);
+}
+
+// Shows the blob in `window` until it closes; 1 when the blob cannot be drawn.
+int show(GLFWwindow* window, const std::string& path, Blob blob, const ViewerOptions& options,
+         StageClock* stages) {
+    ViewerState s;
+    s.path = path;
+    s.options = options;
+    s.window = window;
+    s.blob = std::make_unique<Blob>(std::move(blob));
+    if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, options.watch_interval);
+    Result<std::unique_ptr<Renderer>> made = Renderer::create(s.blob->view);
+    if (made) s.renderer = std::move(made).value();
+    s.overlay = std::make_unique<TextOverlay>();
+    if (stages) {
+        glFinish();
+        stages->mark("upload");
+    }
+    s.startup = stages;
+    s.verbose = stages != nullptr;
+    if (!s.renderer) {
+        // As `orrery render` says it: the blob is what cannot be drawn.
+        std::cerr << error_message(path, made.error().what) << "\n";
+        return 1;
+    }
+    s.home = scene_camera_pose(*s.blob->scene->camera());
+    s.inspector = build_inspector_scene(s.blob->view);
+    s.gpu_timer = std::make_unique<GpuTimer>();
+    s.toggles.inspector = options.inspector;
+    s.toggles.axes = options.axes;
+    s.clock.time = options.start_time;
+    s.clock.paused = options.paused;
+    s.reset_camera();
+    glfwSetWindowUserPointer(window, &s);
+    glfwSetKeyCallback(window, on_key);
+    glfwSetMouseButtonCallback(window, on_mouse_button);
+    glfwSetCursorPosCallback(window, on_cursor);
+    glfwSetScrollCallback(window, on_scroll);
+    // After the callbacks: the ImGui backend chains to them.
+    if (options.inspector) s.panel = std::make_unique<InspectorPanel>(window);
+    std::cout << "controls (F1 shows them on screen):\n" << controls_help();
+
+    double last = glfwGetTime();
+    s.stats_start = last;
+    while (!glfwWindowShouldClose(window))
+        run_frame(s, last);
+    return 0;
+}
+
 } // namespace
 
 int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
                StageClock* stages) {
     if (!glfwInit()) {
-        std::cerr << "orrery: error: cannot open a window (no display?); use `orrery render` "
-                     "to draw headless\n";
+        std::cerr << error_message("orrery", "cannot open a window (no display?); use `orrery "
+                                             "render` to draw headless")
+                  << "\n";
         return 1;
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -402,84 +478,15 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
         glfwCreateWindow(static_cast<int>(size.width()), static_cast<int>(size.height()),
                          ("orrery - " + path).c_str(), nullptr, nullptr);
     if (!window) {
-        std::cerr << "orrery: error: cannot create an OpenGL 4.5 core window\n";
+        std::cerr << error_message("orrery", "cannot create an OpenGL 4.5 core window") << "\n";
         glfwTerminate();
         return 1;
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     if (stages) stages->mark("context");
-
-    int status = 0;
-    {
-        ViewerState s;
-        s.path = path;
-        s.options = options;
-        s.window = window;
-        s.blob = std::make_unique<Blob>(std::move(blob));
-        if (options.watch) s.watcher = std::make_unique<BlobWatcher>(path, options.watch_interval);
-        std::string error;
-        s.renderer = Renderer::create(s.blob->view, error);
-        s.overlay = std::make_unique<TextOverlay>();
-        if (stages) {
-            glFinish();
-            stages->mark("upload");
-        }
-        s.startup = stages;
-        s.verbose = stages != nullptr;
-        if (!s.renderer) {
-            // As `orrery render` says it: the blob is what cannot be drawn.
-            std::cerr << path << ": error: " << error << "\n";
-            status = 1;
-        } else {
-            s.home = scene_camera_pose(*s.blob->scene->camera());
-            s.inspector = build_inspector_scene(s.blob->view);
-            s.gpu_timer = std::make_unique<GpuTimer>();
-            s.toggles.inspector = options.inspector;
-            s.toggles.axes = options.axes;
-            s.clock.time = options.start_time;
-            s.clock.paused = options.paused;
-            s.reset_camera();
-            glfwSetWindowUserPointer(window, &s);
-            glfwSetKeyCallback(window, on_key);
-            glfwSetMouseButtonCallback(window, on_mouse_button);
-            glfwSetCursorPosCallback(window, on_cursor);
-            glfwSetScrollCallback(window, on_scroll);
-            // After the callbacks: the ImGui backend chains to them.
-            if (options.inspector) s.panel = std::make_unique<InspectorPanel>(window);
-            std::cout << "controls (F1 shows them on screen):\n" << controls_help();
-
-            double last = glfwGetTime();
-            s.stats_start = last;
-            while (!glfwWindowShouldClose(window)) {
-                glfwPollEvents();
-                const double now = glfwGetTime();
-                const double dt = now - last;
-                last = now;
-                if (s.mode == CameraMode::Fps) move_fps(window, s, static_cast<float>(dt));
-                watch_blob(s, now);
-                int width = 0, height = 0;
-                glfwGetFramebufferSize(window, &width, &height);
-                if (width > 0 && height > 0) {
-                    if (++s.frames == options.screenshot_after) {
-                        s.screenshot_requested = true;
-                        glfwSetWindowShouldClose(window, GLFW_TRUE);
-                    }
-                    draw_frame(s, width, height);
-                }
-                glfwSwapBuffers(window);
-                scripted_click(s);
-                if (s.startup) {
-                    s.startup->mark("present");
-                    s.startup->print(stdout);
-                    std::fflush(stdout);
-                    s.startup = nullptr;
-                }
-                s.clock.advance(dt);
-                update_stats(s, now);
-            }
-        }
-    }
+    // The viewer's GL objects (in show's state) go before the window and its context.
+    const int status = show(window, path, std::move(blob), options, stages);
     glfwDestroyWindow(window);
     glfwTerminate();
     return status;
