@@ -8,6 +8,12 @@ target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_war
 add_executable(orrery_texture_bench texture_compression_bench.cpp)
 target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_warnings)
 
+# The floor of any tinyxml2 reader: Parse of a whole file, a fresh XMLDocument each run, built
+# -O2 against the system libtinyxml2 and nothing of ours (tools/bench, bench/many_groups).
+add_executable(orrery_parse_floor parse_floor.cpp)
+target_link_libraries(orrery_parse_floor PRIVATE tinyxml2::tinyxml2 orrery_warnings)
+target_compile_options(orrery_parse_floor PRIVATE -O2)
+
 # The rest draws: built only with the runtime (ORRERY_RUNTIME).
 if(NOT ORRERY_RUNTIME)
     return()
