@@ -12,6 +12,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -571,6 +574,63 @@ TEST(Review, ABadAttributeNamesItsElementInTheScenesWords) {
     EXPECT_EQ(count(r.diagnostics, Severity::Error, 2, "an attribute is badly formed"), 1) << text;
     EXPECT_NE(text.find("in <model>"), std::string::npos) << text;
     EXPECT_EQ(text.find("XMLElement"), std::string::npos) << text;
+}
+
+} // namespace
+} // namespace orrery
+
+namespace orrery {
+namespace {
+
+// What `orrery info` and the inspector show of a group's transforms is written with
+// std::to_chars; it must be the text printf's %g gave, number for number, so that a blob's
+// bytes do not change.
+std::string printf_g(double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+TEST(DescribeTransforms, NumbersAreWrittenAsPrintfWritesThem) {
+    std::vector<float> values = {0.0f,  -0.0f,   1.0f,    -1.0f,   0.5f,    1e-5f,  1.5e-5f,
+                                 1e6f,  999999.5f, 1234567.0f, 0.1f, 3.14159265f, -2.5e-7f,
+                                 1e30f, -1e-30f, 100000.0f, 99999.95f};
+    uint32_t state = 12345;
+    for (int i = 0; i < 20000; ++i) { // random bit patterns, finite ones only
+        state = state * 1664525u + 1013904223u;
+        float f;
+        std::memcpy(&f, &state, sizeof f);
+        if (std::isfinite(f)) values.push_back(f);
+    }
+    for (float v : values) {
+        TransformOp op;
+        op.kind = TransformKind::Scale;
+        op.vector = glm::vec3(v, -v, v * 0.5f);
+        const std::string expected = "scale " + printf_g(v) + " " + printf_g(-v) + " " +
+                                     printf_g(v * 0.5f);
+        ASSERT_EQ(describe_transforms({op}), expected) << "value " << printf_g(v);
+    }
+}
+
+TEST(DescribeTransforms, EveryKindOfOpOnItsOwnLine) {
+    TransformOp rotate;
+    rotate.kind = TransformKind::Rotate;
+    rotate.angle_degrees = 45.0f;
+    rotate.vector = glm::vec3(0.0f, 1.0f, 0.0f);
+    TransformOp spin;
+    spin.kind = TransformKind::Spin;
+    spin.period = 10.0f;
+    spin.vector = glm::vec3(0.0f, 0.0f, 1.0f);
+    TransformOp curve;
+    curve.kind = TransformKind::Curve;
+    curve.period = 2.5f;
+    curve.align = true;
+    curve.points.resize(4);
+    TransformOp translate;
+    translate.vector = glm::vec3(1.25f, -3.0f, 0.0f);
+    EXPECT_EQ(describe_transforms({rotate, spin, curve, translate}),
+              "rotate 45 about 0 1 0\nrotate time=10 about 0 0 1\n"
+              "translate time=2.5 align through 4 points\ntranslate 1.25 -3 0");
 }
 
 } // namespace

@@ -8,7 +8,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
-#include <cstdio>
+#include <charconv>
+#include <string>
 
 namespace orrery {
 namespace {
@@ -76,29 +77,52 @@ glm::mat4 op_matrix(const AnimOp& op, double time) {
 
 namespace {
 
-std::string describe_transform(const TransformOp& t) {
-    char text[160];
-    const glm::vec3& v = t.vector;
+// Appends `value` as printf's "%g" writes it. std::to_chars with the general format and a
+// precision is specified to give printf's characters, without printf's locale and format
+// parsing: this runs for every op of every group, and large scenes have 100,000s of them.
+void append_g(std::string& out, double value) {
+    char text[32];
+    const std::to_chars_result r =
+        std::to_chars(text, text + sizeof text, value, std::chars_format::general, 6);
+    out.append(text, r.ptr);
+}
+
+void append_vector(std::string& out, const glm::vec3& v) {
+    for (int i = 0; i < 3; ++i) {
+        out += ' ';
+        append_g(out, v[i]);
+    }
+}
+
+void append_transform(std::string& out, const TransformOp& t) {
     switch (t.kind) {
     case TransformKind::Translate:
-        std::snprintf(text, sizeof text, "translate %g %g %g", v.x, v.y, v.z);
-        break;
+        out += "translate";
+        append_vector(out, t.vector);
+        return;
     case TransformKind::Rotate:
-        std::snprintf(text, sizeof text, "rotate %g about %g %g %g", t.angle_degrees, v.x, v.y,
-                      v.z);
-        break;
+        out += "rotate ";
+        append_g(out, t.angle_degrees);
+        out += " about";
+        append_vector(out, t.vector);
+        return;
     case TransformKind::Scale:
-        std::snprintf(text, sizeof text, "scale %g %g %g", v.x, v.y, v.z);
-        break;
+        out += "scale";
+        append_vector(out, t.vector);
+        return;
     case TransformKind::Spin:
-        std::snprintf(text, sizeof text, "rotate time=%g about %g %g %g", t.period, v.x, v.y, v.z);
-        break;
+        out += "rotate time=";
+        append_g(out, t.period);
+        out += " about";
+        append_vector(out, t.vector);
+        return;
     case TransformKind::Curve:
-        std::snprintf(text, sizeof text, "translate time=%g%s through %zu points", t.period,
-                      t.align ? " align" : "", t.points.size());
-        break;
+        out += "translate time=";
+        append_g(out, t.period);
+        out += t.align ? " align" : "";
+        out += " through " + std::to_string(t.points.size()) + " points";
+        return;
     }
-    return text;
 }
 
 } // namespace
@@ -107,7 +131,7 @@ std::string describe_transforms(const std::vector<TransformOp>& transforms) {
     std::string out;
     for (const TransformOp& t : transforms) {
         if (!out.empty()) out += '\n';
-        out += describe_transform(t);
+        append_transform(out, t);
     }
     return out;
 }
