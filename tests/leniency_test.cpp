@@ -592,9 +592,9 @@ std::string printf_g(double value) {
 }
 
 TEST(DescribeTransforms, NumbersAreWrittenAsPrintfWritesThem) {
-    std::vector<float> values = {0.0f,  -0.0f,   1.0f,    -1.0f,   0.5f,    1e-5f,  1.5e-5f,
-                                 1e6f,  999999.5f, 1234567.0f, 0.1f, 3.14159265f, -2.5e-7f,
-                                 1e30f, -1e-30f, 100000.0f, 99999.95f};
+    std::vector<float> values = {0.0f,     -0.0f, 1.0f,      -1.0f,      0.5f,     1e-5f,
+                                 1.5e-5f,  1e6f,  999999.5f, 1234567.0f, 0.1f,     3.14159265f,
+                                 -2.5e-7f, 1e30f, -1e-30f,   100000.0f,  99999.95f};
     uint32_t state = 12345;
     for (int i = 0; i < 20000; ++i) { // random bit patterns, finite ones only
         state = state * 1664525u + 1013904223u;
@@ -606,8 +606,8 @@ TEST(DescribeTransforms, NumbersAreWrittenAsPrintfWritesThem) {
         TransformOp op;
         op.kind = TransformKind::Scale;
         op.vector = glm::vec3(v, -v, v * 0.5f);
-        const std::string expected = "scale " + printf_g(v) + " " + printf_g(-v) + " " +
-                                     printf_g(v * 0.5f);
+        const std::string expected =
+            "scale " + printf_g(v) + " " + printf_g(-v) + " " + printf_g(v * 0.5f);
         ASSERT_EQ(describe_transforms({op}), expected) << "value " << printf_g(v);
     }
 }
