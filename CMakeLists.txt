@@ -56,6 +56,11 @@ add_library(orrery_squish INTERFACE)
 target_include_directories(orrery_squish SYSTEM INTERFACE ${SQUISH_INCLUDE_DIR})
 target_link_libraries(orrery_squish INTERFACE ${SQUISH_LINK_LIBRARIES})
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+# The trusted image and JSON libraries (Debian's libpng-dev, libjpeg62-turbo-dev and
+# nlohmann-json3-dev): PNG and JPEG in and out, `orrery info --json` and the conformance report.
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(orrery_stb INTERFACE)
 target_include_directories(orrery_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})

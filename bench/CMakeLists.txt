@@ -25,4 +25,4 @@ target_link_libraries(orrery_geometry_quality PRIVATE orrery_compiler orrery_war
 
 # BC1/BC3 compression, range fit against cluster fit, on any images (docs/BENCHMARKS.md).
 add_executable(orrery_texture_bench texture_compression_bench.cpp)
-target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_warnings)
+target_link_libraries(orrery_texture_bench PRIVATE orrery_compiler orrery_cli orrery_warnings)

@@ -4,6 +4,7 @@
 // base level. docs/BENCHMARKS.md, "Compact blobs: textures".
 //
 //   orrery_texture_bench [--runs N] IMAGE...
+#include "cli.h"
 #include "cook/cook.h"
 #include "cook/texture_compression.h"
 
@@ -51,12 +52,13 @@ int main(int argc, char** argv) {
                 "BCn B", "range ms", "range dB", "cluster ms", "clust dB");
     double total_range = 0, total_cluster = 0;
     for (const std::string& path : images) {
-        std::string error;
-        const CookedTexture texture = cook_texture(path, error);
-        if (texture.levels.empty()) {
-            std::fprintf(stderr, "%s: %s\n", path.c_str(), error.c_str());
+        const Result<CookedTexture> cooked = cook_texture(path);
+        if (!cooked) {
+            std::fprintf(stderr, "%s\n",
+                         error_message(path, cooked.error().line, cooked.error().what).c_str());
             return 1;
         }
+        const CookedTexture& texture = *cooked;
         size_t raw = 0;
         for (const MipLevel& level : texture.levels)
             raw += level.rgba.size();

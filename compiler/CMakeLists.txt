@@ -1,7 +1,3 @@
-# orrery_stb_image: the one copy of stb_image's decoder (never linked by the runtime).
-add_library(orrery_stb_image STATIC cook/stb_image_impl.cpp)
-target_link_libraries(orrery_stb_image PUBLIC orrery_stb)
-
 # Wavefront OBJ models (Debian's libtinyobjloader-dev: a shared library and a CMake config).
 find_package(tinyobjloader CONFIG REQUIRED GLOBAL)
 
@@ -47,6 +43,9 @@ add_library(orrery_compiler STATIC
     pack/quantize.cpp
     pack/blob_writer.cpp
     cook/textures.cpp
+    cook/png_decoder.cpp
+    cook/jpeg_decoder.cpp
+    cook/stb_image_impl.cpp
     cook/materials.cpp
     cook/skybox.cpp
     cook/texture_compression.cpp
@@ -55,7 +54,7 @@ target_include_directories(orrery_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(orrery_compiler PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(orrery_compiler
     PUBLIC orrery_glm orrery_atomic_file orrery_common
-    PRIVATE orrery_schema orrery_animation orrery_stb_image tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
+    PRIVATE orrery_schema orrery_animation orrery_stb PNG::PNG JPEG::JPEG tinyxml2::tinyxml2 meshoptimizer::meshoptimizer
             tinyobjloader::tinyobjloader orrery_squish
             orrery_warnings)
 

@@ -38,17 +38,6 @@ orrery_fuzz_target(xml orrery_compiler)
 orrery_fuzz_target(model3d orrery_compiler)
 orrery_fuzz_target(patch orrery_compiler)
 orrery_fuzz_target(course_name orrery_compiler)
-orrery_fuzz_target(image orrery_compiler orrery_stb_image)
+orrery_fuzz_target(image orrery_compiler)
 orrery_fuzz_target(blob orrery_runtime)
 orrery_fuzz_target(gltf_export SEEDS blob orrery_export orrery_runtime)
-
-# Open (docs/fuzzing.md, "Open"): stb_image v2.27 shifts by 33 on corrupt JPEG entropy-coded
-# data (stbi__grow_buffer_unsafe, code_bits below 0) and passes a null pointer to memcpy for a
-# zero-length PNG chunk (tests/fuzz/open/image/). Neither is a memory error, and neither is
-# ours to fix short of a newer stb_image; in the fuzz build only, those two checks are off in
-# stb_image's one translation unit so that the image target can get past them.
-if(ORRERY_FUZZ)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/compiler/cook/stb_image_impl.cpp
-        DIRECTORY ${PROJECT_SOURCE_DIR}/compiler
-        PROPERTIES COMPILE_OPTIONS "-fno-sanitize=shift,nonnull-attribute")
-endif()

@@ -1,13 +1,13 @@
 // Appearance: textures (decoding, sharing, mip chains, row order), materials and lights as the
 // compiler stores them in the blob, and what the runtime's lighting makes of them in headless
-// renders. Every image is written here with stb_image_write; expectations come from the
+// renders. Every image is written here (stb_image_write; libpng and libjpeg for the formats'
+// variants); expectations come from the
 // course's fixed-function lighting formulas, not from the renderer.
 #include <stb/stb_image_write.h>
 
 #include "blob/blob.h"
 #include "compile.h"
 #include "cook/cook.h"
-#include "cook/stb_image_guard.h"
 #include "headless/headless.h"
 #include "test_util.h"
 
@@ -18,6 +18,10 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdio> // jpeglib.h needs FILE declared first
+#include <jpeglib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -371,22 +375,32 @@ TEST(AppearTextures, MissingAndUndecodableAreErrorsAtTheTextureLine) {
     EXPECT_EQ(errors[0].file, dir + "/scene.xml");
 }
 
-TEST(AppearTextures, JpegHuffmanTableOfMoreThan256CodesIsRefusedBeforeDecoding) {
-    // tests/fuzz/regressions/image/jpeg_dht_*.jpg: stb_image v2.27 stored the table's code
-    // sizes past its 257-entry array (fuzz/image_fuzzer.cpp, UBSan); the second has fill bytes
-    // before its SOI marker, which stb_image passes over. The cook stage refuses both first
-    // (cook/stb_image_guard.h), as a texture and as a skybox.
-    for (const char* name :
-         {"jpeg_dht_more_than_256_codes.jpg", "jpeg_dht_after_fill_bytes_before_soi.jpg"}) {
-        std::ifstream in(std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/regressions/image/" + name,
-                         std::ios::binary);
-        const std::string jpeg{std::istreambuf_iterator<char>(in),
-                               std::istreambuf_iterator<char>()};
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+Result<MipLevel> decode(const std::string& bytes) {
+    return decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+}
+
+const std::string kFuzzData = std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/";
+
+TEST(AppearTextures, BrokenJpegsAreRefusedWithLibjpegsReason) {
+    // tests/fuzz/regressions/image/jpeg_*.jpg: each once read past an array inside stb_image
+    // v2.27 (fuzz/image_fuzzer.cpp, UBSan). libjpeg-turbo refuses them, and the message
+    // reaches the texture's and the skybox's line.
+    const std::pair<const char*, const char*> cases[] = {
+        {"jpeg_dht_more_than_256_codes.jpg", "Bogus Huffman table definition"},
+        {"jpeg_dht_after_fill_bytes_before_soi.jpg", "Not a JPEG file: starts with 0xff 0xff"},
+        {"jpeg_scan_uses_undefined_huffman_table.jpg", "Huffman table 0x02 was not defined"},
+    };
+    for (const auto& [name, reason] : cases) {
+        const std::string jpeg = read_bytes(kFuzzData + "regressions/image/" + name);
         ASSERT_FALSE(jpeg.empty()) << name;
-        const char* reason = nullptr;
-        EXPECT_FALSE(
-            stb_image_can_read(reinterpret_cast<const uint8_t*>(jpeg.data()), jpeg.size(), reason))
-            << name;
+        const Result<MipLevel> image = decode(jpeg);
+        ASSERT_FALSE(image) << name;
+        EXPECT_EQ(image.error().what, std::string("cannot decode the image: ") + reason);
         const std::string dir = scene_dir("bad_jpeg");
         write_text(dir + "/bad.jpg", jpeg);
         for (const char* element : {"<group><models><model file=\"plane_1_1.3d\">"
@@ -395,57 +409,207 @@ TEST(AppearTextures, JpegHuffmanTableOfMoreThan256CodesIsRefusedBeforeDecoding) 
             std::unique_ptr<Compiled> c =
                 compile_in(dir, std::string("<world>\n") + element + "\n</world>\n");
             EXPECT_TRUE(c->result.blob.empty()) << name << " " << element;
-            EXPECT_NE(c->diagnostics.to_string().find("more than 256 codes"), std::string::npos)
+            EXPECT_EQ(
+                std::count_if(c->diagnostics.items.begin(), c->diagnostics.items.end(),
+                              [](const Diagnostic& d) { return d.severity == Severity::Error; }),
+                1)
+                << c->diagnostics.to_string();
+            EXPECT_NE(c->diagnostics.to_string().find(reason), std::string::npos)
                 << name << ": " << c->diagnostics.to_string();
         }
     }
-    // A good JPEG still decodes.
-    std::string error;
-    const std::string good_path =
-        std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/corpus/image/rgb8x6.jpg";
-    EXPECT_EQ(cook_texture(good_path, error).levels.size(), 4u) << error;
+    // A good JPEG still decodes, to its full chain.
+    const Result<CookedTexture> good = cook_texture(kFuzzData + "corpus/image/rgb8x6.jpg");
+    ASSERT_TRUE(good) << good.error().what;
+    EXPECT_EQ(good->levels.size(), 4u);
 }
 
-TEST(AppearTextures, JpegScanWithAnUndefinedHuffmanTableIsRefusedBeforeDecoding) {
-    // tests/fuzz/regressions/image/jpeg_scan_uses_undefined_huffman_table.jpg: its scan decodes
-    // a component with AC table 2, which no DHT defined; stb_image v2.27 indexed its values with
-    // uncleared heap memory (fuzz/image_fuzzer.cpp, UBSan).
-    const std::string source = std::string(ORRERY_SOURCE_DIR) + "/tests/fuzz/";
-    auto read = [](const std::string& path) {
-        std::ifstream in(path, std::ios::binary);
-        return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    };
-    const std::string bad =
-        read(source + "regressions/image/jpeg_scan_uses_undefined_huffman_table.jpg");
-    ASSERT_FALSE(bad.empty());
-    const char* reason = nullptr;
-    EXPECT_FALSE(
-        stb_image_can_read(reinterpret_cast<const uint8_t*>(bad.data()), bad.size(), reason));
-    ASSERT_NE(reason, nullptr);
-    EXPECT_STREQ(reason, "Corrupt JPEG: a scan uses a Huffman table that no DHT defined");
-    std::string error;
-    EXPECT_TRUE(
-        cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bad.data()), bad.size(), error)
-            .levels.empty());
-    EXPECT_NE(error.find("no DHT defined"), std::string::npos) << error;
+TEST(AppearTextures, ProgressiveJpegDecodesToItsBaselinesPixels) {
+    // jpegtran -progressive of rgb8x6.jpg: the same coefficients, so the same pixels (no block
+    // smoothing), and the same as the baseline file.
+    const Result<MipLevel> progressive =
+        decode(read_bytes(kFuzzData + "corpus/image/rgb8x6_progressive.jpg"));
+    const Result<MipLevel> baseline = decode(read_bytes(kFuzzData + "corpus/image/rgb8x6.jpg"));
+    ASSERT_TRUE(progressive) << progressive.error().what;
+    ASSERT_TRUE(baseline) << baseline.error().what;
+    EXPECT_EQ(progressive->width, 8u);
+    EXPECT_EQ(progressive->height, 6u);
+    EXPECT_EQ(progressive->rgba, baseline->rgba);
+}
 
-    // A progressive JPEG (jpegtran -progressive of rgb8x6.jpg) names AC table 0 in its first DC
-    // scan before any DHT defines it, and decodes no AC there: it is read, to the same pixels
-    // as the baseline file it came from.
-    const std::string progressive = read(source + "corpus/image/rgb8x6_progressive.jpg");
-    const std::string baseline = read(source + "corpus/image/rgb8x6.jpg");
-    ASSERT_FALSE(progressive.empty());
-    reason = nullptr;
-    EXPECT_TRUE(stb_image_can_read(reinterpret_cast<const uint8_t*>(progressive.data()),
-                                   progressive.size(), reason))
-        << reason;
-    const CookedTexture a = cook_texture_from_memory(
-        reinterpret_cast<const uint8_t*>(progressive.data()), progressive.size(), error);
-    const CookedTexture b = cook_texture_from_memory(
-        reinterpret_cast<const uint8_t*>(baseline.data()), baseline.size(), error);
-    ASSERT_EQ(a.levels.size(), 4u) << error;
-    ASSERT_EQ(b.levels.size(), 4u);
-    EXPECT_EQ(a.levels[0].rgba, b.levels[0].rgba);
+TEST(AppearTextures, ImageSizeIsCheckedFromTheHeaderBeforeDecoding) {
+    // huge_header.png claims 60000² in 68 bytes: refused from IHDR, nothing allocated for it.
+    const Result<MipLevel> huge = decode(read_bytes(kFuzzData + "corpus/image/huge_header.png"));
+    ASSERT_FALSE(huge);
+    EXPECT_EQ(huge.error().what,
+              "the image is 60000x60000, more than the 16384 pixels a side orreryc allows");
+    // bmp_zero_width.bmp: stb_image would return pixels for it; it has none.
+    const Result<MipLevel> empty =
+        decode(read_bytes(kFuzzData + "regressions/image/bmp_zero_width.bmp"));
+    ASSERT_FALSE(empty);
+    EXPECT_EQ(empty.error().what, "the image is 0x1283: it has no pixels");
+    // A caller's own pixel bound (the fuzzer's) is checked the same way.
+    const std::string ring = read_bytes(kFuzzData + "corpus/image/ring.png");
+    const Result<CookedTexture> bounded =
+        cook_texture_from_memory(reinterpret_cast<const uint8_t*>(ring.data()), ring.size(), 1000);
+    ASSERT_FALSE(bounded);
+    EXPECT_EQ(bounded.error().what, "the image is 256x4, more than the 1000 pixels asked for");
+    // A top-down BMP (its header's height negative) is within bounds and decodes.
+    const Result<MipLevel> topdown =
+        decode(read_bytes(kFuzzData + "corpus/image/rgba5x3_topdown.bmp"));
+    ASSERT_TRUE(topdown) << topdown.error().what;
+    EXPECT_EQ(topdown->height, 3u);
+}
+
+TEST(AppearTextures, FormerlyOpenStbFindingsDecodeOrAreRefused) {
+    // Inputs on which stb_image v2.27 shifted by 33 and passed a null pointer to memcpy (UBSan):
+    // libjpeg-turbo decodes the corrupt scan as far as it goes, libpng refuses the bad CRC.
+    const Result<MipLevel> jpeg =
+        decode(read_bytes(kFuzzData + "regressions/image/stb_jpeg_code_bits_shift_33.jpg"));
+    ASSERT_TRUE(jpeg) << jpeg.error().what;
+    EXPECT_EQ(jpeg->rgba.size(), size_t(jpeg->width) * jpeg->height * 4);
+    const Result<MipLevel> png =
+        decode(read_bytes(kFuzzData + "regressions/image/stb_png_memcpy_null_zero_length.png"));
+    ASSERT_FALSE(png);
+    EXPECT_EQ(png.error().what, "cannot decode the image: IHDR: CRC error");
+}
+
+// ---- PNG and JPEG variants, written with libpng and libjpeg ---------------------------------
+
+void append_png_bytes(png_structp png, png_bytep data, size_t size) {
+    auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+    out->append(reinterpret_cast<const char*>(data), size);
+}
+void flush_png(png_structp) {}
+
+// A PNG of `width`×`height` in colour type `type` and `depth` bits, rows given packed as the
+// format stores them; `palette` and `trns` when not empty.
+std::string png_of(uint32_t width, uint32_t height, int type, int depth,
+                   const std::vector<std::vector<uint8_t>>& rows, bool interlaced = false,
+                   const std::vector<png_color>& palette = {},
+                   const std::vector<uint8_t>& trns = {}, const png_color_16* key = nullptr) {
+    std::string out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return "";
+    }
+    png_set_write_fn(png, &out, append_png_bytes, flush_png);
+    png_set_IHDR(png, info, width, height, depth, type,
+                 interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (!palette.empty()) png_set_PLTE(png, info, palette.data(), int(palette.size()));
+    if (!trns.empty() || key)
+        png_set_tRNS(png, info, trns.empty() ? nullptr : trns.data(), int(trns.size()), key);
+    png_write_info(png, info);
+    std::vector<png_bytep> pointers;
+    for (const auto& row : rows)
+        pointers.push_back(const_cast<png_bytep>(row.data()));
+    png_write_image(png, pointers.data());
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return out;
+}
+
+std::vector<uint8_t> pixel_at(const MipLevel& image, uint32_t x, uint32_t y) {
+    const uint8_t* p = &image.rgba[(size_t(y) * image.width + x) * 4];
+    return {p[0], p[1], p[2], p[3]};
+}
+
+TEST(AppearTextures, EveryPngColourTypeDecodesToRgba8) {
+    using V = std::vector<uint8_t>;
+    // 16-bit RGB keeps each sample's high byte.
+    Result<MipLevel> image =
+        decode(png_of(1, 1, PNG_COLOR_TYPE_RGB, 16, {{0xAB, 0xCD, 0x12, 0x34, 0xFF, 0x01}}));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 0, 0), (V{0xAB, 0x12, 0xFF, 255}));
+    // 16-bit grey + alpha.
+    image = decode(png_of(1, 1, PNG_COLOR_TYPE_GRAY_ALPHA, 16, {{0x80, 0x01, 0x40, 0xFF}}));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 0, 0), (V{0x80, 0x80, 0x80, 0x40}));
+    // 8-bit grey + alpha.
+    image = decode(png_of(2, 1, PNG_COLOR_TYPE_GRAY_ALPHA, 8, {{10, 20, 30, 40}}));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 1, 0), (V{30, 30, 30, 40}));
+    // 2-bit grey scales to 0..255: 0, 1, 2, 3 are 0, 0x55, 0xAA, 0xFF.
+    image = decode(png_of(4, 1, PNG_COLOR_TYPE_GRAY, 2, {{0x1B}}));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 1, 0), (V{0x55, 0x55, 0x55, 255}));
+    EXPECT_EQ(pixel_at(*image, 3, 0), (V{0xFF, 0xFF, 0xFF, 255}));
+    // A 4-bit palette with tRNS: the second entry half transparent, the third without alpha.
+    image = decode(png_of(3, 1, PNG_COLOR_TYPE_PALETTE, 4, {{0x01, 0x20}}, false,
+                          {{1, 2, 3}, {40, 50, 60}, {7, 8, 9}}, {255, 128}));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 0, 0), (V{1, 2, 3, 255}));
+    EXPECT_EQ(pixel_at(*image, 1, 0), (V{40, 50, 60, 128}));
+    EXPECT_EQ(pixel_at(*image, 2, 0), (V{7, 8, 9, 255}));
+    // An RGB colour key: that colour transparent, every other opaque.
+    const png_color_16 key{0, 5, 6, 7, 0};
+    image = decode(png_of(2, 1, PNG_COLOR_TYPE_RGB, 8, {{5, 6, 7, 5, 6, 8}}, false, {}, {}, &key));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 0, 0), (V{5, 6, 7, 0}));
+    EXPECT_EQ(pixel_at(*image, 1, 0), (V{5, 6, 8, 255}));
+}
+
+TEST(AppearTextures, InterlacedPngDecodesToTheSamePixels) {
+    std::vector<std::vector<uint8_t>> rows(11);
+    for (uint32_t y = 0; y < 11; ++y)
+        for (uint32_t x = 0; x < 13; ++x)
+            rows[y].insert(rows[y].end(),
+                           {uint8_t(17 * x), uint8_t(29 * y), uint8_t(x * y), uint8_t(255 - x)});
+    const Result<MipLevel> plain = decode(png_of(13, 11, PNG_COLOR_TYPE_RGBA, 8, rows));
+    const Result<MipLevel> adam7 = decode(png_of(13, 11, PNG_COLOR_TYPE_RGBA, 8, rows, true));
+    ASSERT_TRUE(plain) << plain.error().what;
+    ASSERT_TRUE(adam7) << adam7.error().what;
+    EXPECT_EQ(plain->rgba, adam7->rgba);
+    EXPECT_EQ(pixel_at(*adam7, 12, 10), (std::vector<uint8_t>{204, 34, 120, 243}));
+}
+
+// A flat `width`×`height` JPEG of one colour in `space` (JCS_GRAYSCALE: 1 sample, JCS_CMYK: 4),
+// at quality 100 so that flat blocks come back exact.
+std::string jpeg_of(J_COLOR_SPACE space, int components, const std::vector<uint8_t>& sample,
+                    uint32_t width = 16, uint32_t height = 16) {
+    jpeg_compress_struct cinfo{};
+    jpeg_error_mgr errors{};
+    cinfo.err = jpeg_std_error(&errors);
+    jpeg_create_compress(&cinfo);
+    unsigned char* buffer = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&cinfo, &buffer, &size);
+    cinfo.image_width = width;
+    cinfo.image_height = height;
+    cinfo.input_components = components;
+    cinfo.in_color_space = space;
+    jpeg_set_defaults(&cinfo);
+    jpeg_set_quality(&cinfo, 100, TRUE);
+    jpeg_start_compress(&cinfo, TRUE);
+    std::vector<uint8_t> row;
+    for (uint32_t x = 0; x < width; ++x)
+        row.insert(row.end(), sample.begin(), sample.end());
+    while (cinfo.next_scanline < height) {
+        JSAMPROW pointer = row.data();
+        jpeg_write_scanlines(&cinfo, &pointer, 1);
+    }
+    jpeg_finish_compress(&cinfo);
+    jpeg_destroy_compress(&cinfo);
+    std::string out(reinterpret_cast<const char*>(buffer), size);
+    free(buffer);
+    return out;
+}
+
+TEST(AppearTextures, GreyAndCmykJpegsDecodeToRgba8) {
+    Result<MipLevel> image = decode(jpeg_of(JCS_GRAYSCALE, 1, {90}));
+    ASSERT_TRUE(image) << image.error().what;
+    EXPECT_EQ(pixel_at(*image, 5, 5), (std::vector<uint8_t>{90, 90, 90, 255}));
+    // Adobe's CMYK as stored (inverted): each channel times K / 255, as stb_image did.
+    image = decode(jpeg_of(JCS_CMYK, 4, {200, 100, 0, 128}));
+    ASSERT_TRUE(image) << image.error().what;
+    const std::vector<uint8_t> rgba = pixel_at(*image, 5, 5);
+    EXPECT_NEAR(rgba[0], 100, 1); // 200 · 128 / 255
+    EXPECT_NEAR(rgba[1], 50, 1);
+    EXPECT_NEAR(rgba[2], 0, 1);
+    EXPECT_EQ(rgba[3], 255);
 }
 
 // ---- materials, batches, lights -------------------------------------------------------------

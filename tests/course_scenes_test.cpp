@@ -4,11 +4,10 @@
 // The references are window captures: a title bar and a frame around the 512×512 client
 // area. The score is a line-pixel F1 within 2 px between the reference's white pixels and
 // ours; the axes are coloured, so they count in neither.
+#include "cook/cook.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
-
-#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -48,14 +47,16 @@ struct Rgba {
 };
 
 bool decode_png(const std::string& path, Rgba& out, std::string& error) {
-    int channels = 0;
-    stbi_uc* data = stbi_load(path.c_str(), &out.width, &out.height, &channels, 4);
-    if (!data) {
-        error = std::string("cannot decode ") + path + ": " + stbi_failure_reason();
+    const std::string bytes = test::read_text(path);
+    Result<MipLevel> image =
+        decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    if (!image) {
+        error = "cannot decode " + path + ": " + image.error().what;
         return false;
     }
-    out.pixels.assign(data, data + size_t(out.width) * out.height * 4);
-    stbi_image_free(data);
+    out.width = int(image->width);
+    out.height = int(image->height);
+    out.pixels = std::move(image->rgba);
     return true;
 }
 

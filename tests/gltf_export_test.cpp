@@ -16,7 +16,6 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 #include <squish.h>
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
@@ -154,8 +153,6 @@ std::optional<Blob> compile_blob(const std::string& name, const std::string& xml
 }
 
 bool load_glb(const std::vector<uint8_t>& glb, tinygltf::Model& model) {
-    // The compiler's texture cooking leaves stb_image's flip-on-load set on this thread.
-    stbi_set_flip_vertically_on_load_thread(0);
     tinygltf::TinyGLTF loader;
     std::string error, warning;
     const bool ok =

@@ -179,9 +179,9 @@ TEST(TextureCompression, CourseTexturesDecodeClose) {
     if (!std::filesystem::exists(kPhase4))
         GTEST_SKIP() << "the course material is not here (" << kPhase4 << ")";
     for (const char* name : {"earth.jpg", "relva.jpg", "teapot.jpg", "box.jpg", "cone.jpg"}) {
-        std::string error;
-        const CookedTexture texture = cook_texture(kPhase4 + "/" + name, error);
-        ASSERT_FALSE(texture.levels.empty()) << name << ": " << error;
+        const Result<CookedTexture> cooked = cook_texture(kPhase4 + "/" + name);
+        ASSERT_TRUE(cooked) << name << ": " << cooked.error().what;
+        const CookedTexture& texture = *cooked;
         const CompressedChain chain = compress_chain(texture.levels);
         EXPECT_EQ(chain.format, TextureFormat::BC1) << name;
         EXPECT_GT(compressed_psnr(texture.levels[0], chain.format, chain.levels[0].bytes.data()),

@@ -3,6 +3,7 @@
 // window itself under Xvfb, compared with a headless render of the same frame.
 #include "blob/blob.h"
 #include "compile.h"
+#include "cook/cook.h"
 #include "geometry/model_file.h"
 #include "geometry/primitives.h"
 #include "test_util.h"
@@ -18,7 +19,6 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include <gtest/gtest.h>
@@ -1419,14 +1419,14 @@ struct Picture {
 };
 
 std::optional<Picture> decode(const std::string& path) {
-    int w = 0, h = 0, channels = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
-    if (!data) return std::nullopt;
+    const std::string bytes = test::read_text(path);
+    Result<MipLevel> image =
+        decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    if (!image) return std::nullopt;
     Picture p;
-    p.width = w;
-    p.height = h;
-    p.rgba.assign(data, data + size_t(w) * h * 4);
-    stbi_image_free(data);
+    p.width = int(image->width);
+    p.height = int(image->height);
+    p.rgba = std::move(image->rgba);
     return p;
 }
 

@@ -1,5 +1,6 @@
 // Cooking: the appearance of every model made ready for the GPU. Each distinct image is
-// decoded once (JPEG, PNG, BMP, TGA through stb_image), flipped to GL's bottom-up rows and
+// decoded once (PNG through libpng, JPEG through libjpeg-turbo, BMP and TGA through
+// stb_image), flipped to GL's bottom-up rows and
 // given its full mip chain; each distinct material (colours, shininess, texture, and the unlit
 // colour a model or its groups set) becomes one entry of the material table; the skybox
 // becomes a cube map of six square faces with their mip chains. Reads image files; knows
@@ -7,8 +8,10 @@
 #pragma once
 
 #include "ir/diagnostics.h"
+#include "ir/limits.h"
 #include "ir/scene.h"
 #include "resolve/file_search.h"
+#include "result.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -76,18 +79,23 @@ struct CookedAppearance {
     std::vector<std::string> missing;         // image files looked for and not found
 };
 
-// Decodes an image file and builds its mip chain. On failure returns an empty texture and
-// sets `error`.
-CookedTexture cook_texture(const std::string& path, std::string& error);
+// Every pixel an image may have (kMaxImageSize a side).
+inline constexpr uint64_t kMaxImagePixels = uint64_t(kMaxImageSize) * kMaxImageSize;
 
-// False, with `error` naming the bound, when the image file is larger than kMaxImageFileBytes
-// or its header says it is more than kMaxImageSize pixels a side (ir/limits.h): checked before
-// anything is decoded. An unreadable header passes, for the decoder to report.
-bool check_image_bounds(const std::string& path, std::string& error);
+// An image file's bytes (PNG, JPEG, BMP or TGA, told apart by their first bytes) decoded to
+// RGBA8, rows top first as the file stores them. The size its header states is checked before
+// a pixel is allocated: an Error for an image with no pixel, more than kMaxImageSize a side
+// (ir/limits.h) or more than `max_pixels` (a bound of the caller's own, such as a fuzzer's).
+Result<MipLevel> decode_image(const uint8_t* bytes, size_t size,
+                              uint64_t max_pixels = kMaxImagePixels);
 
-// cook_texture on an image file's bytes already in memory (the image fuzzer, fuzz/): the same
-// decoder, size check and mip chain.
-CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::string& error);
+// Reads an image file (refusing one larger than kMaxImageFileBytes before reading it) and
+// cooks it as cook_texture_from_memory does.
+Result<CookedTexture> cook_texture(const std::string& path);
+
+// decode_image, the rows turned bottom-up for GL, and the full mip chain.
+Result<CookedTexture> cook_texture_from_memory(const uint8_t* bytes, size_t size,
+                                               uint64_t max_pixels = kMaxImagePixels);
 
 // Builds the next level down of a mip chain: a 2×2 box filter (odd edges fold into the last
 // texel), as glGenerateMipmap would.

@@ -92,13 +92,14 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
         if (auto same = texture_by_content.find(bytes); same != texture_by_content.end()) {
             index = same->second;
         } else {
-            std::string error;
-            CookedTexture texture = cook_texture(where.path, error);
-            if (texture.levels.empty()) {
+            Result<CookedTexture> cooked = cook_texture_from_memory(
+                reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+            if (!cooked) {
                 diagnostics.error(written_in, model.texture_line,
-                                  "texture '" + model.texture + "': " + error);
+                                  "texture '" + model.texture + "': " + cooked.error().what);
                 return -1;
             }
+            CookedTexture& texture = *cooked;
             texture.line = model.texture_line;
             index = static_cast<int>(out.textures.size());
             out.textures.push_back(std::move(texture));

@@ -2,10 +2,7 @@
 // resampled (an equirectangular panorama) or cut (a cube cross) into six, then a mip chain for
 // each face.
 #include "cook/cook.h"
-#include "cook/stb_image_guard.h"
 #include "resolve/file_search.h"
-
-#include <stb_image.h>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -20,45 +17,16 @@ namespace {
 
 const char* const kFaceNames[6] = {"right", "left", "top", "bottom", "front", "back"};
 
-// Decodes an image with its rows top first, as the file stores them: a cube face's t = 0 row is
-// its top, so faces are not flipped the way textures are.
-bool decode_top_first(const std::string& path, MipLevel& image, std::string& error) {
-    // Read whole and checked (stb_image_guard.h) before stb_image sees the bytes.
+// Reads and decodes an image with its rows top first, as the file stores them: a cube face's
+// t = 0 row is its top, so faces are not flipped the way textures are.
+Result<MipLevel> decode_top_first(const std::string& path) {
     std::string bytes;
-    if (!read_whole_file(path, bytes)) {
-        error = "cannot decode the image: can't fopen"; // what stbi_load said
-        return false;
-    }
-    const char* reason = nullptr;
-    if (bytes.size() > size_t(std::numeric_limits<int>::max()) ||
-        !stb_image_can_read(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), reason)) {
-        error = std::string("cannot decode the image: ") + (reason ? reason : "larger than 2 GiB");
-        return false;
-    }
-    int width = 0, height = 0, channels = 0;
-    if (!check_image_bounds(path, error)) return false;
-    stbi_set_flip_vertically_on_load_thread(0);
-    stbi_uc* pixels =
-        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                              static_cast<int>(bytes.size()), &width, &height, &channels, 4);
-    if (!pixels) {
-        error = std::string("cannot decode the image: ") + stbi_failure_reason();
-        return false;
-    }
-    // stb_image returns pixels for a BMP that says it is 0 pixels wide (image_fuzzer:
-    // the mip chain then read texels of an empty level); such an image has no texel.
-    if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize) {
-        stbi_image_free(pixels);
-        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", more than the " + std::to_string(kMaxImageSize) +
-                " pixels a side orreryc allows";
-        return false;
-    }
-    image.width = static_cast<uint32_t>(width);
-    image.height = static_cast<uint32_t>(height);
-    image.rgba.assign(pixels, pixels + size_t(width) * height * 4);
-    stbi_image_free(pixels);
-    return true;
+    uint64_t size = 0;
+    const FileRead read = read_file_within(path, kMaxImageFileBytes, bytes, size);
+    if (read == FileRead::TooLarge)
+        return Error{too_large_text("the image file", size, kMaxImageFileBytes)};
+    if (read != FileRead::Ok) return Error{"cannot read the image file"};
+    return decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
 }
 
 std::string size_text(uint32_t width, uint32_t height) {
@@ -216,13 +184,13 @@ std::optional<CookedSkybox> cook_skybox(const Scene& scene, const SearchPaths& s
         }
         report_found(diagnostics, written_in, sky.line, "skybox image", name, where);
         inputs.push_back(where.path);
-        MipLevel image;
-        std::string error;
-        if (!decode_top_first(where.path, image, error)) {
-            diagnostics.error(written_in, sky.line, "skybox image '" + name + "': " + error);
+        Result<MipLevel> image = decode_top_first(where.path);
+        if (!image) {
+            diagnostics.error(written_in, sky.line,
+                              "skybox image '" + name + "': " + image.error().what);
             return nullptr;
         }
-        entry->second = std::move(image);
+        entry->second = std::move(*image);
         return &*entry->second;
     };
 

@@ -1,34 +1,35 @@
 #include "cook/cook.h"
-#include "cook/stb_image_guard.h"
+#include "cook/image_decoders.h"
 #include "resolve/file_search.h"
-
-#include <stb_image.h>
 
 #include <algorithm>
 #include <cstring>
-#include <filesystem>
-#include <limits>
 
 namespace orrery {
 
-bool check_image_bounds(const std::string& path, std::string& error) {
-    std::error_code ec;
-    const uint64_t bytes = std::filesystem::file_size(path, ec);
-    if (!ec && bytes > kMaxImageFileBytes) {
-        error = "the image file is " + std::to_string(bytes) + " bytes, more than the " +
-                byte_size_text(kMaxImageFileBytes) + " orreryc allows";
-        return false;
-    }
-    // From the header alone, before a pixel is decoded or allocated.
-    int width = 0, height = 0, channels = 0;
-    if (stbi_info(path.c_str(), &width, &height, &channels) &&
-        (width > kMaxImageSize || height > kMaxImageSize)) {
-        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", more than the " + std::to_string(kMaxImageSize) +
-                " pixels a side orreryc allows";
-        return false;
-    }
-    return true;
+Result<void> check_image_size(uint64_t width, uint64_t height, uint64_t max_pixels) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width < 1 || height < 1) return Error{"the image is " + size + ": it has no pixels"};
+    if (width > uint64_t(kMaxImageSize) || height > uint64_t(kMaxImageSize))
+        return Error{"the image is " + size + ", more than the " + std::to_string(kMaxImageSize) +
+                     " pixels a side orreryc allows"};
+    if (width * height > max_pixels)
+        return Error{"the image is " + size + ", more than the " + std::to_string(max_pixels) +
+                     " pixels asked for"};
+    return {};
+}
+
+Error decode_error(const std::string& reason) {
+    return Error{"cannot decode the image: " + reason};
+}
+
+Result<MipLevel> decode_image(const uint8_t* bytes, size_t size, uint64_t max_pixels) {
+    static const uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (size >= 8 && std::memcmp(bytes, kPng, 8) == 0) return decode_png(bytes, size, max_pixels);
+    // Every JPEG starts with the SOI marker, FF D8; anything else beginning with FF goes to
+    // libjpeg too, whose refusal says what it starts with.
+    if (size >= 2 && bytes[0] == 0xFF) return decode_jpeg(bytes, size, max_pixels);
+    return decode_bmp_tga(bytes, size, max_pixels); // BMP's "BM", or TGA, which has no signature
 }
 
 MipLevel downsample(const MipLevel& level) {
@@ -54,82 +55,32 @@ MipLevel downsample(const MipLevel& level) {
     return out;
 }
 
-namespace {
+Result<CookedTexture> cook_texture(const std::string& path) {
+    std::string bytes;
+    uint64_t size = 0;
+    const FileRead read = read_file_within(path, kMaxImageFileBytes, bytes, size);
+    if (read == FileRead::TooLarge)
+        return Error{too_large_text("the image file", size, kMaxImageFileBytes)};
+    if (read != FileRead::Ok) return Error{"cannot read the image file"};
+    return cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+}
 
-// What cook_texture and cook_texture_from_memory share once stb_image has decoded (or failed
-// to decode) an image: the size check and the mip chain. Frees `pixels`.
-CookedTexture cook_decoded(stbi_uc* pixels, int width, int height, std::string& error) {
+Result<CookedTexture> cook_texture_from_memory(const uint8_t* bytes, size_t size,
+                                               uint64_t max_pixels) {
+    Result<MipLevel> decoded = decode_image(bytes, size, max_pixels);
+    if (!decoded) return decoded.error();
+    MipLevel& base = *decoded;
+    // GL puts row 0 at the bottom: the rows are turned over so that v = 0 is the image's
+    // bottom edge.
+    const size_t row = size_t(base.width) * 4;
+    for (size_t top = 0, bottom = base.height - 1; top < bottom; ++top, --bottom)
+        std::swap_ranges(base.rgba.begin() + top * row, base.rgba.begin() + (top + 1) * row,
+                         base.rgba.begin() + bottom * row);
     CookedTexture texture;
-    if (!pixels) {
-        error = std::string("cannot decode the image: ") + stbi_failure_reason();
-        return texture;
-    }
-    // stb_image returns pixels for a BMP that says it is 0 pixels wide (image_fuzzer:
-    // the mip chain then read texels of an empty level); such an image has no texel.
-    if (width < 1 || height < 1) {
-        stbi_image_free(pixels);
-        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ": it has no pixels";
-        return texture;
-    }
-    if (width > kMaxImageSize || height > kMaxImageSize) { // a header stbi_info could not read
-        stbi_image_free(pixels);
-        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", more than the " + std::to_string(kMaxImageSize) +
-                " pixels a side orreryc allows";
-        return texture;
-    }
-    MipLevel base;
-    base.width = static_cast<uint32_t>(width);
-    base.height = static_cast<uint32_t>(height);
-    base.rgba.assign(pixels, pixels + size_t(width) * height * 4);
-    stbi_image_free(pixels);
     texture.levels.push_back(std::move(base));
     while (texture.levels.back().width > 1 || texture.levels.back().height > 1)
         texture.levels.push_back(downsample(texture.levels.back()));
     return texture;
-}
-
-} // namespace
-
-CookedTexture cook_texture(const std::string& path, std::string& error) {
-    if (!check_image_bounds(path, error)) return {};
-    // Read whole, so that the bytes can be checked (stb_image_guard.h) before stb_image sees
-    // them.
-    std::string bytes;
-    if (!read_whole_file(path, bytes)) {
-        error = "cannot decode the image: can't fopen"; // what stbi_load said
-        return {};
-    }
-    return cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(),
-                                    error);
-}
-
-CookedTexture cook_texture_from_memory(const uint8_t* bytes, size_t size, std::string& error) {
-    if (size > size_t(std::numeric_limits<int>::max())) {
-        error = "cannot decode the image: larger than 2 GiB";
-        return {};
-    }
-    const char* reason = nullptr;
-    if (!stb_image_can_read(bytes, size, reason)) {
-        error = std::string("cannot decode the image: ") + reason;
-        return {};
-    }
-    int width = 0, height = 0, channels = 0;
-    // From the header alone, before a pixel is decoded or allocated (check_image_bounds for
-    // bytes that came from no file).
-    if (stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels) &&
-        (width > kMaxImageSize || height > kMaxImageSize)) {
-        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", more than the " + std::to_string(kMaxImageSize) +
-                " pixels a side orreryc allows";
-        return {};
-    }
-    // GL puts row 0 at the bottom: decode flipped so that v = 0 is the image's bottom edge.
-    stbi_set_flip_vertically_on_load_thread(1);
-    stbi_uc* pixels =
-        stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 4);
-    return cook_decoded(pixels, width, height, error);
 }
 
 } // namespace orrery

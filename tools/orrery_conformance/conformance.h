@@ -18,7 +18,7 @@ namespace orrery::conformance {
 
 // ---- image files (image_io.cpp) ----
 
-// Decodes a PNG (or any format stb_image reads) as RGBA8, top row first.
+// Decodes a PNG (or any image the compiler reads: cook/cook.h) as RGBA8, top row first.
 std::optional<Image> read_image(const std::string& path, std::string& error);
 
 // ---- references (reference_crop.cpp) ----

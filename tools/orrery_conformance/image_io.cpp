@@ -1,24 +1,32 @@
-// The one translation unit of the tool with stb_image compiled in (static: the compiler's
-// texture cooking has its own). PNGs are written with the runtime's orrery::write_png.
+// Screenshots and reference images read with the compiler's decoder (cook/cook.h: PNG through
+// libpng, JPEG through libjpeg-turbo), top row first. PNGs are written with the runtime's
+// orrery::write_png.
 #include "conformance.h"
 
-#include <stb_image.h>
+#include "cook/cook.h"
+
+#include <fstream>
+#include <iterator>
 
 namespace orrery::conformance {
 
 std::optional<Image> read_image(const std::string& path, std::string& error) {
-    int width = 0, height = 0, channels = 0;
-    stbi_set_flip_vertically_on_load_thread(0);
-    stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
-    if (!pixels) {
-        error = std::string("cannot decode the image: ") + stbi_failure_reason();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        error = "cannot open the image";
+        return std::nullopt;
+    }
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    Result<MipLevel> decoded =
+        decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    if (!decoded) {
+        error = decoded.error().what;
         return std::nullopt;
     }
     Image image;
-    image.width = width;
-    image.height = height;
-    image.rgba.assign(pixels, pixels + size_t(width) * height * 4);
-    stbi_image_free(pixels);
+    image.width = int(decoded->width);
+    image.height = int(decoded->height);
+    image.rgba = std::move(decoded->rgba);
     return image;
 }
 
