@@ -1,6 +1,7 @@
 # orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
 # windowed front-ends. Links no compiler code, no XML parser and no image decoder.
-# orrery_stb_image_write: the one copy of stb_image_write (PNG output).
+# orrery_stb_image_write: the one copy of stb_image_write, for the glTF export's embedded PNGs,
+# texgen and the tests' images (the runtime's own PNGs go through libpng).
 add_library(orrery_stb_image_write STATIC headless/stb_image_write_impl.cpp)
 target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
 
@@ -26,7 +27,7 @@ add_library(orrery_runtime STATIC
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm orrery_common
-    PRIVATE PkgConfig::EPOXY glfw orrery_stb_image_write orrery_warnings)
+    PRIVATE PkgConfig::EPOXY glfw orrery_stb PNG::PNG nlohmann_json::nlohmann_json orrery_warnings)
 
 # orrery_viewer: the window (GLFW) and the inspector panel (Dear ImGui). ImGui is linked here
 # only: never into orrery_runtime, `orrery render` or the tests that draw headless.

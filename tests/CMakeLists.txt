@@ -18,7 +18,7 @@ set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_anima
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
     target_link_libraries(${name} PRIVATE orrery_compiler orrery_runtime orrery_animation GTest::gtest_main
-                                          orrery_warnings)
+                                          orrery_stb_image_write orrery_warnings)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE
         ORRERY_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

@@ -9,6 +9,7 @@
 #include "info/blob_info.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -92,9 +93,12 @@ TEST_F(CompressedRender, LooksLikeTheUncompressedScene) {
     const std::string info = describe_blob_text(b, packed->file.size());
     EXPECT_TRUE(contains(info, "512x256, 10 levels (line 11), BC1, 87400 B")) << info;
     EXPECT_TRUE(contains(info, "64x64, 7 levels (line 16), BC3, 5488 B")) << info;
-    const std::string json = describe_blob_json(b, packed->file.size());
-    EXPECT_TRUE(contains(json, "\"levels\": 10, \"format\": \"BC1\", \"bytes\": 87400}")) << json;
-    EXPECT_TRUE(contains(json, "\"format\": \"BC1\", \"bytes\": 1048656}")) << "the sky: " << json;
+    const nlohmann::json json = nlohmann::json::parse(describe_blob_json(b, packed->file.size()));
+    EXPECT_EQ(json["textures"][0]["levels"], 10) << json;
+    EXPECT_EQ(json["textures"][0]["format"], "BC1") << json;
+    EXPECT_EQ(json["textures"][0]["bytes"], 87400) << json;
+    EXPECT_EQ(json["skybox"]["format"], "BC1") << "the sky: " << json;
+    EXPECT_EQ(json["skybox"]["bytes"], 1048656) << "the sky: " << json;
     EXPECT_TRUE(contains(describe_blob_text(a, plain->file.size()),
                          "512x256, 10 levels (line 11), RGBA8, 699052 B"));
 

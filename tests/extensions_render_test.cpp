@@ -26,6 +26,7 @@
 #include <glm/vec3.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -983,11 +984,10 @@ TEST_F(SkyRender, InfoAndDeterminism) {
                                "back.png, 6 faces of 16x16, 5 levels (line 8), RGBA8, "
                                "8184 B"))
         << text;
-    const std::string json = describe_blob_json(s, a.blob.size());
-    EXPECT_TRUE(contains(json, "\"skybox\": {\"layout\": \"faces\", \"face_size\": 16, "
-                               "\"levels\": 5, \"sources\": [\"right.png\", \"left.png\", "
-                               "\"top.png\", \"bottom.png\", \"front.png\", \"back.png\"], "
-                               "\"line\": 8, \"format\": \"RGBA8\", \"bytes\": 8184}"))
+    const nlohmann::json json = nlohmann::json::parse(describe_blob_json(s, a.blob.size()));
+    EXPECT_EQ(json["skybox"], nlohmann::json::parse(R"({"layout": "faces", "face_size": 16,
+        "levels": 5, "sources": ["right.png", "left.png", "top.png", "bottom.png", "front.png",
+        "back.png"], "line": 8, "format": "RGBA8", "bytes": 8184})"))
         << json;
     // 6 faces × (16² + 8² + 4² + 2² + 1) texels × 4 bytes, after no texture.
     EXPECT_EQ(s.texels()->size(), 6u * (256 + 64 + 16 + 4 + 1) * 4);

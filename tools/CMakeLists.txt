@@ -20,7 +20,7 @@ target_include_directories(orrery_conformance_lib
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/orrery_conformance)
 target_link_libraries(orrery_conformance_lib
     PUBLIC orrery_runtime
-    PRIVATE orrery_compiler orrery_warnings)
+    PRIVATE orrery_compiler nlohmann_json::nlohmann_json orrery_warnings)
 
 add_executable(orrery_conformance orrery_conformance/conformance_main.cpp)
 target_compile_definitions(orrery_conformance PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")

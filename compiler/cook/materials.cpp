@@ -53,6 +53,27 @@ std::string material_key(const Material& m) {
     return key;
 }
 
+// A model's material, its texture aside.
+Material model_material(const Model& model,
+                        const std::vector<std::optional<glm::vec3>>& group_colors) {
+    Material m;
+    m.diffuse = glm::vec4(model.material.diffuse, 1.0f);
+    m.ambient = glm::vec4(model.material.ambient, 1.0f);
+    m.specular = glm::vec4(model.material.specular, 1.0f);
+    m.emissive = glm::vec4(model.material.emissive, 1.0f);
+    m.shininess = model.material.shininess;
+    if (const std::optional<glm::vec3> color = drawn_color(model, group_colors)) {
+        m.color = glm::vec4(*color, 1.0f);
+        // Lit, a colour without a material of its own stands for the statement's default
+        // material in that colour: diffuse the colour, ambient a quarter of it (200:50).
+        if (!model.has_material) {
+            m.diffuse = glm::vec4(*color, 1.0f);
+            m.ambient = glm::vec4(*color * 0.25f, 1.0f);
+        }
+    }
+    return m;
+}
+
 } // namespace
 
 CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
@@ -124,21 +145,7 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
     const std::vector<std::optional<glm::vec3>> colors = group_colors(scene);
     std::map<std::string, int> material_index; // material_key → index into out.materials
     for (const Model& model : scene.models) {
-        Material m;
-        m.diffuse = glm::vec4(model.material.diffuse, 1.0f);
-        m.ambient = glm::vec4(model.material.ambient, 1.0f);
-        m.specular = glm::vec4(model.material.specular, 1.0f);
-        m.emissive = glm::vec4(model.material.emissive, 1.0f);
-        m.shininess = model.material.shininess;
-        if (const std::optional<glm::vec3> color = drawn_color(model, colors)) {
-            m.color = glm::vec4(*color, 1.0f);
-            // Lit, a colour without a material of its own stands for the statement's default
-            // material in that colour: diffuse the colour, ambient a quarter of it (200:50).
-            if (!model.has_material) {
-                m.diffuse = glm::vec4(*color, 1.0f);
-                m.ambient = glm::vec4(*color * 0.25f, 1.0f);
-            }
-        }
+        Material m = model_material(model, colors);
         if (!model.texture.empty()) m.texture = texture_for(model);
         // The table stays in first-use order, which keeps blobs byte-identical across runs.
         const auto [entry, fresh] =

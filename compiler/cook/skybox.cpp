@@ -163,93 +163,107 @@ std::array<MipLevel, 6> cut_cross(const MipLevel& image, SkyboxLayout layout) {
     return faces;
 }
 
-std::optional<CookedSkybox> cook_skybox(const Scene& scene, const SearchPaths& search,
-                                        Diagnostics& diagnostics, std::vector<std::string>& inputs,
-                                        std::vector<std::string>& missing) {
-    const Skybox& sky = *scene.skybox;
-    const std::string& written_in = scene.file_of(sky.source_file);
-    // Each name is looked for and decoded once: one error for a missing file, however many
-    // faces name it.
+namespace {
+
+// Finds and decodes the skybox's images, each name once: one error for a missing file, however
+// many faces name it. Errors go to `diagnostics` at the <skybox>'s line.
+struct SkyImages {
+    const Skybox& sky;
+    const std::string& written_in;
+    const SearchPaths& search;
+    Diagnostics& diagnostics;
+    std::vector<std::string>& inputs;
+    std::vector<std::string>& missing;
     std::map<std::string, std::optional<MipLevel>> images;
-    auto load = [&](const std::string& name) -> const MipLevel* {
+
+    // The decoded image, or null after reporting why not.
+    const MipLevel* load(const std::string& name) {
         auto [entry, fresh] = images.try_emplace(name);
         if (!fresh) return entry->second ? &*entry->second : nullptr;
         const FoundFile where = find_file(name, written_in, search);
         if (!where.found()) {
             missing.insert(missing.end(), where.tried.begin(), where.tried.end());
-            diagnostics.error(written_in, sky.line,
-                              "cannot find the skybox image '" + name + "' (looked for " +
-                                  list_tried(where) + ")");
+            error("cannot find the skybox image '" + name + "' (looked for " + list_tried(where) +
+                  ")");
             return nullptr;
         }
         report_found(diagnostics, written_in, sky.line, "skybox image", name, where);
         inputs.push_back(where.path);
         Result<MipLevel> image = decode_top_first(where.path);
         if (!image) {
-            diagnostics.error(written_in, sky.line,
-                              "skybox image '" + name + "': " + image.error().what);
+            error("skybox image '" + name + "': " + image.error().what);
             return nullptr;
         }
         entry->second = std::move(*image);
         return &*entry->second;
-    };
+    }
+    void error(const std::string& message) { diagnostics.error(written_in, sky.line, message); }
+};
 
+// The six faces of a one-image skybox (a panorama or a cube cross); sets out.layout.
+std::optional<std::array<MipLevel, 6>> faces_of_one_image(SkyImages& images, CookedSkybox& out) {
+    const std::string& file = images.sky.file;
+    out.sources = {file};
+    const MipLevel* image = images.load(file);
+    if (!image) return std::nullopt;
+    if (!skybox_layout_of(image->width, image->height, out.layout)) {
+        images.error("the skybox image '" + file + "' is " +
+                     size_text(image->width, image->height) +
+                     ": one image must be an equirectangular panorama of about 2:1 (such as "
+                     "2048x1024), a horizontal cube cross of 4:3 (such as 2048x1536) or a "
+                     "vertical cube cross of 3:4 (such as 1536x2048)");
+        return std::nullopt;
+    }
+    return out.layout == SkyboxLayout::Equirectangular
+               ? equirect_to_faces(*image, std::max(1u, image->width / 4))
+               : cut_cross(*image, out.layout);
+}
+
+// The six faces named one by one, each decoded as it is: all present, square and of one size.
+std::optional<std::array<MipLevel, 6>> six_faces(SkyImages& images, CookedSkybox& out) {
+    const Skybox& sky = images.sky;
+    out.layout = SkyboxLayout::Faces;
+    std::array<MipLevel, 6> faces;
+    bool complete = true;
+    for (int f = 0; f < 6; ++f) {
+        out.sources.push_back(sky.faces[f]);
+        if (sky.faces[f].empty()) {
+            images.error(std::string("the skybox names no image for its ") + kFaceNames[f] +
+                         " face (it needs all six, or one file=\"...\")");
+            complete = false;
+            continue;
+        }
+        const MipLevel* image = images.load(sky.faces[f]);
+        if (image) faces[f] = *image;
+        complete = complete && image;
+    }
+    if (!complete) return std::nullopt;
+    bool same = true;
+    for (const MipLevel& face : faces)
+        same = same && face.width == face.height && face.width == faces[0].width;
+    if (same) return faces;
+    std::string sizes;
+    for (int f = 0; f < 6; ++f)
+        sizes += std::string(f ? ", " : "") + kFaceNames[f] + " " + sky.faces[f] + " " +
+                 size_text(faces[f].width, faces[f].height);
+    images.error("the six skybox faces must be squares of one size, but they are " + sizes);
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<CookedSkybox> cook_skybox(const Scene& scene, const SearchPaths& search,
+                                        Diagnostics& diagnostics, std::vector<std::string>& inputs,
+                                        std::vector<std::string>& missing) {
+    const Skybox& sky = *scene.skybox;
+    SkyImages images{sky, scene.file_of(sky.source_file), search, diagnostics, inputs, missing, {}};
     CookedSkybox out;
     out.line = sky.line;
-    std::array<MipLevel, 6> faces;
-    if (!sky.file.empty()) {
-        out.sources = {sky.file};
-        const MipLevel* image = load(sky.file);
-        if (!image) return std::nullopt;
-        if (!skybox_layout_of(image->width, image->height, out.layout)) {
-            diagnostics.error(written_in, sky.line,
-                              "the skybox image '" + sky.file + "' is " +
-                                  size_text(image->width, image->height) +
-                                  ": one image must be an equirectangular panorama of about 2:1 "
-                                  "(such as 2048x1024), a horizontal cube cross of 4:3 (such as "
-                                  "2048x1536) or a vertical cube cross of 3:4 (such as 1536x2048)");
-            return std::nullopt;
-        }
-        faces = out.layout == SkyboxLayout::Equirectangular
-                    ? equirect_to_faces(*image, std::max(1u, image->width / 4))
-                    : cut_cross(*image, out.layout);
-    } else {
-        out.layout = SkyboxLayout::Faces;
-        bool complete = true;
-        for (int f = 0; f < 6; ++f) {
-            out.sources.push_back(sky.faces[f]);
-            if (sky.faces[f].empty()) {
-                diagnostics.error(written_in, sky.line,
-                                  std::string("the skybox names no image for its ") +
-                                      kFaceNames[f] +
-                                      " face (it needs all six, or one file=\"...\")");
-                complete = false;
-                continue;
-            }
-            const MipLevel* image = load(sky.faces[f]);
-            if (!image) {
-                complete = false;
-                continue;
-            }
-            faces[f] = *image;
-        }
-        if (!complete) return std::nullopt;
-        bool same = true;
-        for (const MipLevel& face : faces)
-            same = same && face.width == face.height && face.width == faces[0].width;
-        if (!same) {
-            std::string sizes;
-            for (int f = 0; f < 6; ++f)
-                sizes += std::string(f ? ", " : "") + kFaceNames[f] + " " + sky.faces[f] + " " +
-                         size_text(faces[f].width, faces[f].height);
-            diagnostics.error(written_in, sky.line,
-                              "the six skybox faces must be squares of one size, but they are " +
-                                  sizes);
-            return std::nullopt;
-        }
-    }
+    std::optional<std::array<MipLevel, 6>> faces =
+        sky.file.empty() ? six_faces(images, out) : faces_of_one_image(images, out);
+    if (!faces) return std::nullopt;
     for (int f = 0; f < 6; ++f)
-        out.faces[f] = mip_chain(std::move(faces[f]));
+        out.faces[f] = mip_chain(std::move((*faces)[f]));
     return out;
 }
 

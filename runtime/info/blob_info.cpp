@@ -2,7 +2,10 @@
 
 #include "text/utf8_text.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -171,39 +174,10 @@ const char* texture_format_name(fb::TextureFormat format) {
     return "unknown";
 }
 
-std::string json_quote(const std::string& text) {
-    std::string out = "\"";
-    for (char c : utf8_text(text)) { // JSON is UTF-8; a Latin-1 file name is not
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            out += buffer;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
+namespace {
 
-std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
-    std::ostringstream out;
-    out << "format version " << s.format_version() << ", written by "
-        << (s.generator() ? s.generator()->str() : "?") << " from "
-        << (s.source() ? s.source()->str() : "?") << "\n";
-    out << "window " << s.window()->width() << "x" << s.window()->height() << ", camera at ("
-        << s.camera()->position().x() << ", " << s.camera()->position().y() << ", "
-        << s.camera()->position().z() << ") looking at (" << s.camera()->look_at().x() << ", "
-        << s.camera()->look_at().y() << ", " << s.camera()->look_at().z() << "), fov "
-        << s.camera()->fov_y_degrees() << "\n";
-    out << file_size << " bytes, " << triangle_count(s) << " triangles drawn in "
-        << s.batches()->size() << " batches\n\nsections:\n";
-    for (const Section& section : sections(s))
-        out << "  " << section.name << ": " << section.count << " (" << section.bytes
-            << " bytes)\n";
-
+// Meshes, materials, textures, the skybox and the lights, as describe_blob_text lists them.
+void text_assets(const fb::Scene& s, std::ostringstream& out) {
     out << "\nmeshes:\n";
     for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
         const fb::Mesh& m = *s.meshes()->Get(i);
@@ -250,7 +224,10 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
             << rgb(l->ambient()) << ", attenuation " << l->constant_attenuation() << " "
             << l->linear_attenuation() << " " << l->quadratic_attenuation() << " (line "
             << l->source_line() << ")\n";
+}
 
+// The node tree with its models, and the batches.
+void text_graph(const fb::Scene& s, std::ostringstream& out) {
     out << "\nnodes:\n";
     const std::vector<int> depth = node_depths(s);
     std::vector<std::vector<uint32_t>> draws_of(s.nodes()->size());
@@ -282,91 +259,154 @@ std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
             << ", commands " << b.first_command() << ".." << b.first_command() + b.command_count()
             << "\n";
     }
+}
+
+} // namespace
+
+std::string describe_blob_text(const fb::Scene& s, size_t file_size) {
+    std::ostringstream out;
+    out << "format version " << s.format_version() << ", written by "
+        << (s.generator() ? s.generator()->str() : "?") << " from "
+        << (s.source() ? s.source()->str() : "?") << "\n";
+    out << "window " << s.window()->width() << "x" << s.window()->height() << ", camera at ("
+        << s.camera()->position().x() << ", " << s.camera()->position().y() << ", "
+        << s.camera()->position().z() << ") looking at (" << s.camera()->look_at().x() << ", "
+        << s.camera()->look_at().y() << ", " << s.camera()->look_at().z() << "), fov "
+        << s.camera()->fov_y_degrees() << "\n";
+    out << file_size << " bytes, " << triangle_count(s) << " triangles drawn in "
+        << s.batches()->size() << " batches\n\nsections:\n";
+    for (const Section& section : sections(s))
+        out << "  " << section.name << ": " << section.count << " (" << section.bytes
+            << " bytes)\n";
+
+    text_assets(s, out);
+    text_graph(s, out);
     return out.str();
 }
 
-std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
-    std::ostringstream out;
-    out << "{\n  \"format_version\": " << s.format_version()
-        << ",\n  \"generator\": " << json_quote(s.generator() ? s.generator()->str() : "")
-        << ",\n  \"source\": " << json_quote(s.source() ? s.source()->str() : "")
-        << ",\n  \"bytes\": " << file_size << ",\n  \"window\": {\"width\": " << s.window()->width()
-        << ", \"height\": " << s.window()->height() << "},\n  \"triangles\": " << triangle_count(s)
-        << ",\n  \"sections\": {";
-    const std::vector<Section> list = sections(s);
-    for (size_t i = 0; i < list.size(); ++i)
-        out << (i ? ", " : "") << "\"" << list[i].name << "\": {\"count\": " << list[i].count
-            << ", \"bytes\": " << list[i].bytes << "}";
-    out << "},\n  \"meshes\": [";
+namespace {
+
+using Json = nlohmann::ordered_json; // keys in the order written, as tools read them
+
+// A float as the text output shows it (six significant digits), so that JSON and text agree.
+double shown(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", double(value));
+    return std::strtod(text, nullptr);
+}
+
+Json json_rgb(const fb::Vec3& v) {
+    return Json::array({shown(v.x()), shown(v.y()), shown(v.z())});
+}
+
+// A blob string as JSON text: JSON is UTF-8, and a Latin-1 file name is not.
+std::string json_text(const std::string& bytes) {
+    return utf8_text(bytes);
+}
+
+Json json_meshes(const fb::Scene& s) {
+    Json meshes = Json::array();
     for (uint32_t i = 0; i < s.meshes()->size(); ++i) {
         const fb::Mesh& m = *s.meshes()->Get(i);
-        out << (i ? ", " : "") << "{\"source\": " << json_quote(string_at(s.mesh_sources(), i))
-            << ", \"vertices\": " << m.vertex_count() << ", \"triangles\": " << m.index_count() / 3
-            << ", \"format\": \""
-            << (m.format() == fb::VertexFormat::Quantized16 ? "quantized16" : "float32")
-            << "\", \"chunks\": " << m.chunk_count() << "}";
+        meshes.push_back(
+            {{"source", json_text(string_at(s.mesh_sources(), i))},
+             {"vertices", m.vertex_count()},
+             {"triangles", m.index_count() / 3},
+             {"format", m.format() == fb::VertexFormat::Quantized16 ? "quantized16" : "float32"},
+             {"chunks", m.chunk_count()}});
     }
-    out << "],\n  \"textures\": [";
+    return meshes;
+}
+
+Json json_textures(const fb::Scene& s) {
+    Json textures = Json::array();
     for (uint32_t i = 0; i < s.textures()->size(); ++i) {
         const fb::Texture& t = *s.textures()->Get(i);
         const fb::TextureLevel& base = *s.texture_levels()->Get(t.first_level());
-        out << (i ? ", " : "") << "{\"source\": " << json_quote(string_at(s.texture_sources(), i))
-            << ", \"width\": " << base.width() << ", \"height\": " << base.height()
-            << ", \"levels\": " << t.level_count() << ", \"format\": \""
-            << texture_format_name(t.format()) << "\", \"bytes\": "
-            << level_bytes(s.texture_levels(), t.first_level(), t.level_count()) << "}";
+        textures.push_back(
+            {{"source", json_text(string_at(s.texture_sources(), i))},
+             {"width", base.width()},
+             {"height", base.height()},
+             {"levels", t.level_count()},
+             {"format", texture_format_name(t.format())},
+             {"bytes", level_bytes(s.texture_levels(), t.first_level(), t.level_count())}});
     }
-    out << "],\n  \"skybox\": ";
-    if (const fb::Skybox* sky = s.skybox()) {
-        out << "{\"layout\": \"" << layout_name(sky->layout())
-            << "\", \"face_size\": " << sky->face_size() << ", \"levels\": " << sky->level_count()
-            << ", \"sources\": [";
-        if (sky->sources())
-            for (uint32_t i = 0; i < sky->sources()->size(); ++i)
-                out << (i ? ", " : "") << json_quote(sky->sources()->Get(i)->str());
-        out << "], \"line\": " << sky->source_line() << ", \"format\": \""
-            << texture_format_name(sky->format()) << "\", \"bytes\": "
-            << level_bytes(sky->levels(), 0, sky->levels() ? sky->levels()->size() : 0) << "}";
-    } else {
-        out << "null";
-    }
-    out << ",\n  \"lights\": [";
-    auto json_rgb = [](const fb::Vec3& v) {
-        std::ostringstream text;
-        text << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-        return text.str();
-    };
-    for (uint32_t i = 0; i < s.lights()->size(); ++i) {
-        const fb::Light& l = *s.lights()->Get(i);
-        out << (i ? ", " : "") << "{\"type\": \"" << light_name(l.type())
-            << "\", \"node\": " << l.node() << ", \"diffuse\": " << json_rgb(l.diffuse())
-            << ", \"specular\": " << json_rgb(l.specular())
-            << ", \"ambient\": " << json_rgb(l.ambient()) << ", \"attenuation\": ["
-            << l.constant_attenuation() << ", " << l.linear_attenuation() << ", "
-            << l.quadratic_attenuation() << "], \"line\": " << l.source_line() << "}";
-    }
-    out << "],\n  \"nodes\": [";
-    for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
-        const fb::Node& n = *s.nodes()->Get(i);
-        out << (i ? ",\n    " : "\n    ") << "{\"parent\": " << n.parent()
-            << ", \"line\": " << n.source_line()
-            << ", \"animated\": " << (n.op_count() ? "true" : "false") << "}";
-    }
-    out << "],\n  \"draws\": [";
-    for (uint32_t i = 0; i < s.draws()->size(); ++i) {
-        const fb::Draw& d = *s.draws()->Get(i);
-        out << (i ? ", " : "") << "{\"node\": " << d.node() << ", \"mesh\": " << d.mesh()
-            << ", \"material\": " << d.material() << ", \"line\": " << d.source_line() << "}";
-    }
-    out << "],\n  \"batches\": [";
-    for (uint32_t i = 0; i < s.batches()->size(); ++i) {
-        const fb::Batch& b = *s.batches()->Get(i);
-        out << (i ? ", " : "") << "{\"pipeline\": \"" << pipeline_name(b.pipeline())
-            << "\", \"texture\": " << b.texture() << ", \"first_command\": " << b.first_command()
-            << ", \"command_count\": " << b.command_count() << "}";
-    }
-    out << "]\n}\n";
-    return out.str();
+    return textures;
+}
+
+Json json_skybox(const fb::Scene& s) {
+    const fb::Skybox* sky = s.skybox();
+    if (!sky) return nullptr;
+    Json sources = Json::array();
+    if (sky->sources())
+        for (uint32_t i = 0; i < sky->sources()->size(); ++i)
+            sources.push_back(json_text(sky->sources()->Get(i)->str()));
+    return {{"layout", layout_name(sky->layout())},
+            {"face_size", sky->face_size()},
+            {"levels", sky->level_count()},
+            {"sources", sources},
+            {"line", sky->source_line()},
+            {"format", texture_format_name(sky->format())},
+            {"bytes", level_bytes(sky->levels(), 0, sky->levels() ? sky->levels()->size() : 0)}};
+}
+
+Json json_lights(const fb::Scene& s) {
+    Json lights = Json::array();
+    for (const fb::Light* l : *s.lights())
+        lights.push_back({{"type", light_name(l->type())},
+                          {"node", l->node()},
+                          {"diffuse", json_rgb(l->diffuse())},
+                          {"specular", json_rgb(l->specular())},
+                          {"ambient", json_rgb(l->ambient())},
+                          {"attenuation", Json::array({shown(l->constant_attenuation()),
+                                                       shown(l->linear_attenuation()),
+                                                       shown(l->quadratic_attenuation())})},
+                          {"line", l->source_line()}});
+    return lights;
+}
+
+// Nodes, draws and batches: the scene graph and what is drawn.
+void add_graph(const fb::Scene& s, Json& out) {
+    Json nodes = Json::array(), draws = Json::array(), batches = Json::array();
+    for (const fb::Node* n : *s.nodes())
+        nodes.push_back({{"parent", n->parent()},
+                         {"line", n->source_line()},
+                         {"animated", n->op_count() != 0}});
+    for (const fb::Draw* d : *s.draws())
+        draws.push_back({{"node", d->node()},
+                         {"mesh", d->mesh()},
+                         {"material", d->material()},
+                         {"line", d->source_line()}});
+    for (const fb::Batch* b : *s.batches())
+        batches.push_back({{"pipeline", pipeline_name(b->pipeline())},
+                           {"texture", b->texture()},
+                           {"first_command", b->first_command()},
+                           {"command_count", b->command_count()}});
+    out["nodes"] = std::move(nodes);
+    out["draws"] = std::move(draws);
+    out["batches"] = std::move(batches);
+}
+
+} // namespace
+
+std::string describe_blob_json(const fb::Scene& s, size_t file_size) {
+    Json out;
+    out["format_version"] = s.format_version();
+    out["generator"] = json_text(s.generator() ? s.generator()->str() : "");
+    out["source"] = json_text(s.source() ? s.source()->str() : "");
+    out["bytes"] = file_size;
+    out["window"] = {{"width", s.window()->width()}, {"height", s.window()->height()}};
+    out["triangles"] = triangle_count(s);
+    Json sections_json = Json::object();
+    for (const Section& section : sections(s))
+        sections_json[section.name] = {{"count", section.count}, {"bytes", section.bytes}};
+    out["sections"] = std::move(sections_json);
+    out["meshes"] = json_meshes(s);
+    out["textures"] = json_textures(s);
+    out["skybox"] = json_skybox(s);
+    out["lights"] = json_lights(s);
+    add_graph(s, out);
+    return out.dump(2) + "\n";
 }
 
 } // namespace orrery

@@ -1,5 +1,6 @@
 // Blob inspection: what is inside a verified blob, as text for people or JSON for tools
-// (`orrery info`). Reads the blob only; no GL.
+// (`orrery info`; the JSON through nlohmann-json, file names as UTF-8). Reads the blob only;
+// no GL.
 #pragma once
 
 #include "orrery_generated.h"
@@ -20,8 +21,5 @@ std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers:
 
 // "RGBA8", "BC1" or "BC3" (`orrery info`, the inspector).
 const char* texture_format_name(fb::TextureFormat format);
-
-// `text` as a JSON string literal, quotes included (also used by tools that write JSON).
-std::string json_quote(const std::string& text);
 
 } // namespace orrery

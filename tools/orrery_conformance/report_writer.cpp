@@ -1,9 +1,12 @@
 // The reports: summary.json for machines, index.html for people, a table for the terminal.
 #include "conformance.h"
 
-#include "info/blob_info.h"
+#include "text/utf8_text.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -82,10 +85,45 @@ const std::vector<Column>& columns() {
     return kColumns;
 }
 
-void json_line_score(std::ostringstream& out, const char* name, const std::optional<LineScore>& s) {
-    out << ", \"" << name << "_f1\": " << (s ? number(s->f1) : "null");
-    out << ", \"" << name << "_precision\": " << (s ? number(s->precision) : "null");
-    out << ", \"" << name << "_recall\": " << (s ? number(s->recall) : "null");
+using Json = nlohmann::ordered_json; // keys in the order written
+
+// A score as the table shows it, rounded to `digits` decimals.
+double rounded(double value, int digits = 4) {
+    return std::strtod(number(value, digits).c_str(), nullptr);
+}
+
+void json_line_score(Json& out, const std::string& name, const std::optional<LineScore>& s) {
+    out[name + "_f1"] = s ? Json(rounded(s->f1)) : Json(nullptr);
+    out[name + "_precision"] = s ? Json(rounded(s->precision)) : Json(nullptr);
+    out[name + "_recall"] = s ? Json(rounded(s->recall)) : Json(nullptr);
+}
+
+Json text_or_null(const std::string& text) {
+    return text.empty() ? Json(nullptr) : Json(utf8_text(text));
+}
+
+Json test_json(const TestResult& r) {
+    Json out;
+    out["name"] = utf8_text(r.name);
+    out["phase"] = r.phase;
+    out["kind"] = kind_name(r.kind);
+    json_line_score(out, "geometry", r.geometry);
+    json_line_score(out, "axes", r.axes);
+    out["block_error"] = r.block ? Json(rounded(r.block->error)) : Json(nullptr);
+    out["block_black_error"] = r.block ? Json(rounded(r.block->black_error)) : Json(nullptr);
+    out["block_score"] = r.block ? Json(rounded(r.block->score)) : Json(nullptr);
+    json_line_score(out, "silhouette", r.silhouette);
+    out["compiled"] = r.compiled;
+    out["rendered"] = r.rendered;
+    out["xml"] = utf8_text(r.xml);
+    out["reference"] = text_or_null(r.reference);
+    out["reference_client_area"] =
+        r.reference.empty()
+            ? Json(nullptr)
+            : Json::array({r.client.x, r.client.y, r.client.width, r.client.height});
+    out["image"] = text_or_null(r.image);
+    out["error"] = text_or_null(r.error);
+    return out;
 }
 
 } // namespace
@@ -103,33 +141,10 @@ int test_phase(const std::string& xml_path) {
 }
 
 std::string summary_json(const std::vector<TestResult>& results) {
-    std::ostringstream out;
-    out << "{\"tests\": [";
-    for (size_t i = 0; i < results.size(); ++i) {
-        const TestResult& r = results[i];
-        out << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_quote(r.name)
-            << ", \"phase\": " << r.phase << ", \"kind\": " << json_quote(kind_name(r.kind));
-        json_line_score(out, "geometry", r.geometry);
-        json_line_score(out, "axes", r.axes);
-        out << ", \"block_error\": " << (r.block ? number(r.block->error) : "null");
-        out << ", \"block_black_error\": " << (r.block ? number(r.block->black_error) : "null");
-        out << ", \"block_score\": " << (r.block ? number(r.block->score) : "null");
-        json_line_score(out, "silhouette", r.silhouette);
-        out << ", \"compiled\": " << (r.compiled ? "true" : "false")
-            << ", \"rendered\": " << (r.rendered ? "true" : "false")
-            << ", \"xml\": " << json_quote(r.xml)
-            << ", \"reference\": " << (r.reference.empty() ? "null" : json_quote(r.reference))
-            << ", \"reference_client_area\": ";
-        if (r.reference.empty())
-            out << "null";
-        else
-            out << "[" << r.client.x << ", " << r.client.y << ", " << r.client.width << ", "
-                << r.client.height << "]";
-        out << ", \"image\": " << (r.image.empty() ? "null" : json_quote(r.image))
-            << ", \"error\": " << (r.error.empty() ? "null" : json_quote(r.error)) << "}";
-    }
-    out << "\n]}\n";
-    return out.str();
+    Json tests = Json::array();
+    for (const TestResult& r : results)
+        tests.push_back(test_json(r));
+    return Json{{"tests", std::move(tests)}}.dump(2) + "\n";
 }
 
 std::string index_html(const std::vector<TestResult>& results, const std::string& summary_png) {
