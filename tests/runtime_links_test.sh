@@ -5,7 +5,7 @@ set -euo pipefail
 binary=$1
 symbols=$(nm -C "$binary")
 status=0
-for forbidden in 'tinyxml2::' 'stbi_load' 'stbi__jpeg' 'orrery::compile_scene' 'orrery::read_scene' 'orrery::tessellate'; do
+for forbidden in 'tinyxml2::' 'stbi_load' 'stbi__jpeg' 'png_read_info' 'jpeg_read_header' 'orrery::decode_image' 'orrery::compile_scene' 'orrery::read_scene' 'orrery::tessellate'; do
   if grep -q -- "$forbidden" <<<"$symbols"; then
     echo "FAIL: $binary contains $forbidden"
     status=1
