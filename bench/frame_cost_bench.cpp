@@ -1,8 +1,7 @@
-// Frame cost (issue 9, goal 4): the renderer's CPU per frame against the number of static
-// models and of animated nodes, animation evaluations per second on one core, and GPU
-// frustum culling on a scene whose models are mostly off-screen; and the 1024 x 1024 sphere's
-// map + verify (goal 3). docs/BENCHMARKS.md has the
-// results and what they mean.
+// Frame cost: the renderer's CPU per frame against the number of static models and of animated
+// nodes, animation evaluations per second on one core, and GPU frustum culling on a scene whose
+// models are mostly off-screen; and the 1024 x 1024 sphere's map + verify. docs/BENCHMARKS.md
+// has the results and what they mean.
 //
 //   build/bin/orrery_frame_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -74,8 +73,7 @@ const orrery::Blob* blob_for(const std::string& name, const std::string& xml) {
     std::ofstream(path + ".orb", std::ios::binary)
         .write(reinterpret_cast<const char*>(r.blob.data()),
                static_cast<std::streamsize>(r.blob.size()));
-    std::string error;
-    std::optional<orrery::Blob> blob = orrery::load_blob(path + ".orb", error);
+    orrery::Result<orrery::Blob> blob = orrery::load_blob(path + ".orb");
     if (!blob) return nullptr;
     return (blobs[name] = std::make_unique<orrery::Blob>(std::move(*blob))).get();
 }
@@ -85,8 +83,8 @@ orrery::HeadlessContext* context() {
     static std::unique_ptr<orrery::HeadlessContext> context = [] {
         const char* glthread = std::getenv("ORRERY_BENCH_GLTHREAD");
         if (!glthread || std::string(glthread) != "0") setenv("mesa_glthread", "true", 0);
-        std::string error;
-        return orrery::HeadlessContext::create(error);
+        auto made = orrery::HeadlessContext::create();
+        return made ? std::move(*made) : nullptr;
     }();
     return context.get();
 }
@@ -98,12 +96,12 @@ void time_frames(benchmark::State& state, const orrery::Blob* blob, int items_pe
         state.SkipWithError("no headless context or the scene did not compile");
         return;
     }
-    std::string error;
-    std::unique_ptr<orrery::Renderer> renderer = orrery::Renderer::create(blob->view, error);
-    if (!renderer) {
-        state.SkipWithError(error.c_str());
+    orrery::Result<std::unique_ptr<orrery::Renderer>> made = orrery::Renderer::create(blob->view);
+    if (!made) {
+        state.SkipWithError(made.error().what.c_str());
         return;
     }
+    std::unique_ptr<orrery::Renderer> renderer = std::move(*made);
     const orrery::OffscreenTarget target(256, 256);
     target.bind();
     orrery::FrameParams params;
@@ -131,7 +129,8 @@ void time_frames(benchmark::State& state, const orrery::Blob* blob, int items_pe
     state.counters["upload_ms"] = upload / n;
     state.counters["submit_ms"] = submit / n;
     // The mean (the Time column) takes in the odd frame where the thread was preempted by
-    // llvmpipe's threads finishing the last one on these two cores; the median does not.
+    // llvmpipe's threads finishing the last one (on a machine with few cores); the median
+    // does not.
     std::sort(cpu.begin(), cpu.end());
     state.counters["cpu_median_ms"] = cpu.empty() ? 0.0 : cpu[cpu.size() / 2];
     state.counters["nodes"] = blob->scene->nodes()->size();
@@ -214,12 +213,11 @@ void BM_OffScreenGridFrame(benchmark::State& state) {
     request.cull = state.range(0) != 0;
     request.frames = 3;
     request.width = request.height = 512;
-    std::string error;
     double gpu = 0, drawn = 0, total = 0;
     for (auto _ : state) {
-        std::optional<orrery::BenchResult> r = orrery::bench_frames(blob->view, request, error);
+        orrery::Result<orrery::BenchResult> r = orrery::bench_frames(blob->view, request);
         if (!r) {
-            state.SkipWithError(error.c_str());
+            state.SkipWithError(r.error().what.c_str());
             return;
         }
         state.SetIterationTime(r->frame_ms / 1000.0);
@@ -238,7 +236,7 @@ BENCHMARK(BM_OffScreenGridFrame)
     ->Iterations(5)
     ->Unit(benchmark::kMillisecond);
 
-// Loading (issue 9, goal 3): the 1024 x 1024 sphere (2.1 million triangles, 58.8 MB) read and
+// Loading: the 1024 x 1024 sphere (2.1 million triangles, 58.8 MB) read and
 // verified as `orrery render` does, and verified alone from memory; bytes per second are the
 // index array's (the part verified element by element).
 const orrery::Blob* sphere_1024() {
@@ -253,9 +251,8 @@ void BM_MapAndVerifySphere1024(benchmark::State& state) {
         return;
     }
     const std::string path = std::string(ORRERY_BENCH_TMP_DIR) + "/sphere_1024.orb";
-    std::string error;
     for (auto _ : state)
-        benchmark::DoNotOptimize(orrery::load_blob(path, error));
+        benchmark::DoNotOptimize(orrery::load_blob(path));
     state.SetBytesProcessed(state.iterations() * int64_t(blob->view.indices.bytes()));
 }
 BENCHMARK(BM_MapAndVerifySphere1024)->Unit(benchmark::kMillisecond);
@@ -267,7 +264,7 @@ void BM_VerifySphere1024(benchmark::State& state) {
         return;
     }
     for (auto _ : state)
-        benchmark::DoNotOptimize(orrery::verify_blob(blob->file.data(), blob->file.size()));
+        benchmark::DoNotOptimize(orrery::verify_blob(blob->file.data(), blob->file.size()).ok());
     state.SetBytesProcessed(state.iterations() * int64_t(blob->view.indices.bytes()));
 }
 BENCHMARK(BM_VerifySphere1024)->Unit(benchmark::kMillisecond);

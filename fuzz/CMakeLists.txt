@@ -39,5 +39,10 @@ orrery_fuzz_target(model3d orrery_compiler)
 orrery_fuzz_target(patch orrery_compiler)
 orrery_fuzz_target(course_name orrery_compiler)
 orrery_fuzz_target(image orrery_compiler)
+
+# The blob and glTF targets need the runtime: built only with ORRERY_RUNTIME.
+if(NOT ORRERY_RUNTIME)
+    return()
+endif()
 orrery_fuzz_target(blob orrery_runtime)
 orrery_fuzz_target(gltf_export SEEDS blob orrery_export orrery_runtime)

@@ -1,6 +1,6 @@
 // The command-line tools, run as a user runs them: exit statuses, messages and files.
 #include "blob/blob.h"
-#include "geometry/model_file.h"
+#include "model_files/model_file.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -155,9 +155,8 @@ TEST_F(Cli, GoodCompileWritesBlob) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output, "") << "a clean compile prints nothing";
     ASSERT_TRUE(file_exists(path("scene.orb")));
-    std::string error;
-    std::optional<Blob> blob = load_blob(path("scene.orb"), error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(path("scene.orb"));
+    ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->meshes()->size(), 2u);
     EXPECT_EQ(blob->scene->draws()->size(), 2u);
     EXPECT_TRUE(temp_files().empty()) << temp_files().front();
@@ -182,9 +181,8 @@ TEST_F(Cli, CompressWritesBc1Textures) {
     ASSERT_EQ(run(orreryc("--compress " + sh_quote(s) + " -o " + sh_quote(again))).status, 0);
     EXPECT_EQ(read_text(packed), read_text(again)) << "the same bytes every run";
     EXPECT_LT(fs::file_size(packed) * 4, fs::file_size(plain));
-    std::string error;
-    std::optional<Blob> blob = load_blob(packed, error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(packed);
+    ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->textures()->Get(0)->format(), fb::TextureFormat::BC1);
 
     r = run(
@@ -245,10 +243,8 @@ TEST_F(Cli, GeneratorWritesModel) {
     ASSERT_TRUE(file_exists(path("out.3d")));
     const std::string text = read_text(path("out.3d"));
     EXPECT_EQ(text.rfind("# generator sphere 1 10 10\n", 0), 0u) << text.substr(0, 80);
-    int line = 0;
-    std::string error;
-    std::optional<Mesh> mesh = parse_3d(text, line, error);
-    ASSERT_TRUE(mesh) << line << ": " << error;
+    const Result<Mesh> mesh = parse_3d(text);
+    ASSERT_TRUE(mesh) << mesh.error().line << ": " << mesh.error().what;
     EXPECT_EQ(mesh->vertices.size(), 2u * 10 + 11u * 9);
     EXPECT_EQ(mesh->indices.size() / 3, 2u * 10 * 9);
     EXPECT_TRUE(temp_files().empty());
@@ -268,10 +264,8 @@ TEST_F(Cli, GeneratorEachPrimitive) {
         const test::CommandResult r =
             run(generator(std::string(c.args) + " " + sh_quote(path("m.3d"))));
         EXPECT_EQ(r.status, 0) << c.args << ": " << r.output;
-        int line = 0;
-        std::string error;
-        std::optional<Mesh> mesh = parse_3d(read_text(path("m.3d")), line, error);
-        ASSERT_TRUE(mesh) << c.args << ": " << line << ": " << error;
+        const Result<Mesh> mesh = parse_3d(read_text(path("m.3d")));
+        ASSERT_TRUE(mesh) << c.args << ": " << mesh.error().line << ": " << mesh.error().what;
         EXPECT_EQ(mesh->vertices.size(), c.vertices) << c.args;
         EXPECT_EQ(mesh->indices.size() / 3, c.triangles) << c.args;
     }
@@ -284,9 +278,8 @@ TEST_F(Cli, GeneratorOutputCompiles) {
                            "</world>");
     const test::CommandResult r = run(orreryc(sh_quote(s)));
     EXPECT_EQ(r.status, 0) << r.output;
-    std::string error;
-    std::optional<Blob> blob = load_blob(path("scene.orb"), error);
-    ASSERT_TRUE(blob) << error;
+    Result<Blob> blob = load_blob(path("scene.orb"));
+    ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->meshes()->Get(0)->index_count(), 3u * 2 * 8 * 2);
 }
 

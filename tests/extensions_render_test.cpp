@@ -477,10 +477,12 @@ class ExtRender : public test::HeadlessTest {
             return std::nullopt;
         }
         write_text(dir + "/scene.orb", std::string(compiled.blob.begin(), compiled.blob.end()));
-        std::string error;
-        std::optional<Blob> blob = load_blob(dir + "/scene.orb", error);
-        if (!blob) ADD_FAILURE() << "the blob does not load: " << error;
-        return blob;
+        Result<Blob> blob = load_blob(dir + "/scene.orb");
+        if (!blob) {
+            ADD_FAILURE() << "the blob does not load: " << blob.error().what;
+            return std::nullopt;
+        }
+        return std::move(*blob);
     }
 
     // From the scene's camera.
@@ -506,12 +508,12 @@ class SkyRender : public ExtRender {
     std::vector<Image> draw_views(const BlobView& scene, const std::vector<View>& views, int size,
                                   float fov, bool axes = false) {
         std::vector<Image> images;
-        std::string error;
-        std::unique_ptr<Renderer> renderer = Renderer::create(scene, error);
-        if (!renderer) {
-            ADD_FAILURE() << error;
+        Result<std::unique_ptr<Renderer>> made = Renderer::create(scene);
+        if (!made) {
+            ADD_FAILURE() << made.error().what;
             return images;
         }
+        std::unique_ptr<Renderer> renderer = std::move(*made);
         OffscreenTarget target(size, size);
         EXPECT_TRUE(target.complete());
         for (const View& v : views) {

@@ -1,12 +1,12 @@
 // Geometry: the course primitives' counts, bounds, normals, winding, UVs and watertightness,
 // the parsing of primitive specs, and the order they are emitted in.
 #include "compile.h"
-#include "geometry/grid_strips.h"
-#include "geometry/mesh.h"
-#include "geometry/model_formats.h"
-#include "geometry/primitives.h"
-#include "geometry/vertex_cache.h"
+#include "ir/mesh.h"
 #include "mesh_checks.h"
+#include "model_files/model_formats.h"
+#include "tessellate/grid_strips.h"
+#include "tessellate/primitives.h"
+#include "tessellate/vertex_cache.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>
@@ -124,18 +124,18 @@ std::string describe(const Mesh& mesh, size_t triangle) {
 }
 
 PrimitiveSpec parse_ok(const std::string& name, const std::vector<std::string>& args) {
-    std::string error;
-    std::optional<PrimitiveSpec> spec = parse_primitive(name, args, error);
-    EXPECT_TRUE(spec) << error;
-    return spec.value_or(PrimitiveSpec{});
+    Result<PrimitiveSpec> spec = parse_primitive(name, args);
+    EXPECT_TRUE(spec) << spec.error().what;
+    return spec ? *spec : PrimitiveSpec{};
 }
 
 std::string parse_error(const std::string& name, const std::vector<std::string>& args) {
-    std::string error;
-    std::optional<PrimitiveSpec> spec = parse_primitive(name, args, error);
+    Result<PrimitiveSpec> spec = parse_primitive(name, args);
     EXPECT_FALSE(spec) << name << " parsed";
-    EXPECT_FALSE(error.empty());
-    return error;
+    if (spec) return {};
+    EXPECT_FALSE(spec.error().what.empty());
+    EXPECT_EQ(spec.error().line, 0);
+    return spec.error().what;
 }
 
 bool same_mesh(const Mesh& a, const Mesh& b) {
@@ -561,8 +561,8 @@ TEST(PrimitiveSpec, ZeroRadius) {
     parse_error("box", {"0.0", "1"});
 }
 
-// ---- the emitted order (issue 9, dense geometry) ---------------------------------------------
-// Primitives come out of tessellation in the vertex cache's order (geometry/grid_strips.h),
+// ---- the emitted order (dense geometry) -------------------------------------------------------
+// Primitives come out of tessellation in the vertex cache's order (tessellate/grid_strips.h),
 // written straight into the blob, and are not reordered by meshoptimizer any more. The order may
 // change; the triangles (their corners and winding: which diagonal splits each quad), the cache's
 // efficiency and the model files' optimisation may not.
@@ -774,35 +774,30 @@ TEST(EmittedOrder, BlobHoldsTheEmittedPrimitiveAndTheOptimisedModelFile) {
     ASSERT_FALSE(diagnostics.has_errors()) << diagnostics.to_string();
     const PackedGeometry& g = result.scene.geometry;
     ASSERT_EQ(g.meshes.size(), 2u);
-    auto vertices_of = [&](const MeshRange& r) {
-        return std::vector<Vertex>(g.vertices.begin() + r.base_vertex,
-                                   g.vertices.begin() + r.base_vertex + r.vertex_count);
-    };
-    auto indices_of = [&](const MeshRange& r) {
-        return std::vector<uint32_t>(g.indices.begin() + r.first_index,
-                                     g.indices.begin() + r.first_index + r.index_count);
-    };
+    ASSERT_EQ(g.float_meshes.size(), 2u);
+    auto vertices_of = [&](size_t m) { return drawn_mesh(g.float_meshes[m]).vertices; };
+    auto indices_of = [&](size_t m) { return drawn_mesh(g.float_meshes[m]).indices; };
     // The sphere as tessellate writes it, not reordered.
     const Mesh sphere = make_sphere(1.0f, 40, 20);
-    const std::vector<Vertex> sphere_vertices = vertices_of(g.meshes[0]);
+    const std::vector<Vertex> sphere_vertices = vertices_of(0);
     ASSERT_EQ(sphere_vertices.size(), sphere.vertices.size());
     EXPECT_EQ(std::memcmp(sphere_vertices.data(), sphere.vertices.data(),
                           sphere.vertices.size() * sizeof(Vertex)),
               0);
-    EXPECT_EQ(indices_of(g.meshes[0]), sphere.indices);
+    EXPECT_EQ(indices_of(0), sphere.indices);
     // The model file as meshoptimizer orders it (optimize_vertex_order: cache, then fetch).
-    ModelFileResult read = read_model_text(obj);
-    ASSERT_TRUE(read.mesh) << read.error;
-    Mesh expected = *read.mesh;
+    Result<ModelFile> read = read_model_text(obj);
+    ASSERT_TRUE(read) << read.error().what;
+    Mesh expected = read->mesh;
     optimize_vertex_order(expected);
-    const std::vector<Vertex> grid_vertices = vertices_of(g.meshes[1]);
+    const std::vector<Vertex> grid_vertices = vertices_of(1);
     ASSERT_EQ(grid_vertices.size(), expected.vertices.size());
     EXPECT_EQ(std::memcmp(grid_vertices.data(), expected.vertices.data(),
                           expected.vertices.size() * sizeof(Vertex)),
               0);
-    EXPECT_EQ(indices_of(g.meshes[1]), expected.indices);
-    EXPECT_LT(cache_acmr(indices_of(g.meshes[1]), expected.vertices.size()),
-              0.8f * cache_acmr(read.mesh->indices, read.mesh->vertices.size()))
+    EXPECT_EQ(indices_of(1), expected.indices);
+    EXPECT_LT(cache_acmr(indices_of(1), expected.vertices.size()),
+              0.8f * cache_acmr(read->mesh.indices, read->mesh.vertices.size()))
         << "the shuffled file was reordered";
     // Written straight into the blob, deterministically.
     Diagnostics again;

@@ -1,6 +1,6 @@
 // The .3d model file: format_3d and parse_3d round trips and parse errors with their lines.
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +22,13 @@ struct ParseResult {
 
 ParseResult parse(const std::string& text) {
     ParseResult r;
-    r.mesh = parse_3d(text, r.line, r.error);
+    Result<Mesh> mesh = parse_3d(text);
+    if (mesh) {
+        r.mesh = std::move(mesh).value();
+    } else {
+        r.line = mesh.error().line;
+        r.error = mesh.error().what;
+    }
     return r;
 }
 

@@ -1,8 +1,8 @@
 // generator: the course's model tool. `generator sphere 1 10 10 sphere.3d` writes a .3d file.
-#include "geometry/model_file.h"
-#include "geometry/primitives.h"
-#include "pack/compiled_scene.h"
+#include "model_files/model_file.h"
+#include "tessellate/primitives.h"
 
+#include "atomic_file.h"
 #include "cli.h"
 
 #include <iostream>
@@ -14,8 +14,8 @@ namespace {
 
 // parse_primitive checks every parameter first and reads a patch's file last, so an error that
 // names the file is about its contents (or that it cannot be opened): bad input, not bad usage.
-// Returns that error in the form path[:line]: error: what, or nothing when the command line is
-// at fault.
+// Returns that error as error_message prints it (about the patch file, with its line), or
+// nothing when the command line is at fault.
 std::optional<std::string> patch_file_problem(const std::string& primitive,
                                               const std::vector<std::string>& args,
                                               const std::string& error) {
@@ -51,21 +51,22 @@ int main(int argc, char** argv) {
 
     const std::string output = rest.back();
     rest.pop_back();
-    std::string error;
-    std::optional<orrery::PrimitiveSpec> spec = orrery::parse_primitive(primitive, rest, error);
+    const orrery::Result<orrery::PrimitiveSpec> spec = orrery::parse_primitive(primitive, rest);
     if (!spec) {
-        if (std::optional<std::string> message = patch_file_problem(primitive, rest, error)) {
+        const std::string& what = spec.error().what;
+        if (std::optional<std::string> message = patch_file_problem(primitive, rest, what)) {
             std::cerr << *message << "\n";
             return orrery::kExitBadInput;
         }
-        std::cerr << orrery::error_message("generator", error) << "\n";
+        std::cerr << orrery::error_message("generator", what) << "\n";
         return orrery::kExitBadUsage;
     }
     const orrery::Mesh mesh = orrery::tessellate(*spec);
     const std::string text = orrery::format_3d(mesh, "generator " + orrery::primitive_key(*spec));
-    if (!orrery::write_file_atomically(output, std::vector<uint8_t>(text.begin(), text.end()),
-                                       error)) {
-        std::cerr << orrery::error_message(output, error) << "\n";
+    if (orrery::Result<void> written = orrery::write_file_atomically(
+            output, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+        !written) {
+        std::cerr << orrery::error_message(output, written.error().what) << "\n";
         return orrery::kExitBadInput;
     }
     return orrery::kExitOk;

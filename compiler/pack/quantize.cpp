@@ -1,6 +1,7 @@
 #include "pack/compiled_scene.h"
 
-#include "geometry/index_chunks.h"
+#include "gpu_contract.h"
+#include "pack/index_chunks.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -14,6 +15,8 @@ namespace orrery {
 namespace {
 
 constexpr float kMaxErrorPixels = 0.25f;
+// Steps of a quantised position per axis, as the vertex shader decodes it.
+constexpr double kSteps = gpu::kQuantizedSteps;
 
 // An upper bound of how much `m` can stretch a vector: its Frobenius norm bounds its largest
 // singular value, and the bound of a product is at most the product of the bounds.
@@ -66,7 +69,7 @@ Bounds world_box(const Bounds& b, const glm::mat4& world) {
 // plane, in front of which nothing is drawn).
 bool positions_fit(const Bounds& grid, const std::vector<const FlatDraw*>& draws,
                    const std::vector<float>& stretch, const QuantizeView& view) {
-    const glm::vec3 half_step = (grid.max - grid.min) / (2.0f * 65535.0f);
+    const glm::vec3 half_step = (grid.max - grid.min) / (2.0f * float(kSteps));
     const float model_error = glm::length(half_step);
     const float pixels_per_unit_at_1 =
         view.height_pixels / (2.0f * std::tan(glm::radians(view.camera.fov_degrees) / 2.0f));
@@ -150,7 +153,7 @@ Bounds quantization_grid(const Bounds& b) {
         const double step = std::exp2(std::ceil(std::log2(extent / 65534.0)));
         const double low = std::floor(double(b.min[a]) / step) * step;
         grid.min[a] = static_cast<float>(low);
-        grid.max[a] = static_cast<float>(low + 65535.0 * step);
+        grid.max[a] = static_cast<float>(low + kSteps * step);
     }
     return grid;
 }
@@ -176,15 +179,15 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
     std::vector<uint32_t> scratch_indices;
     for (size_t i = 0; i < g.meshes.size(); ++i) {
         MeshRange& range = g.meshes[i];
-        MeshSource& source = g.pending[i];
-        const Vertex* vertices = source.mesh.vertices.data();
-        const uint32_t* indices = source.mesh.indices.data();
+        PreparedMesh& mesh = g.float_meshes[i];
+        const Vertex* vertices = mesh.mesh.vertices.data();
+        const uint32_t* indices = mesh.mesh.indices.data();
         const Bounds grid = quantization_grid(range.bounds);
         bool fits = range.index_count > 0 && positions_fit(grid, draws_of[i], stretch, view);
-        if (fits && source.primitive) {
+        if (fits && mesh.primitive) {
             scratch_vertices.resize(std::max<size_t>(scratch_vertices.size(), range.vertex_count));
             scratch_indices.resize(std::max<size_t>(scratch_indices.size(), range.index_count));
-            tessellate_into(*source.primitive, scratch_vertices.data(), scratch_indices.data());
+            tessellate_into(*mesh.primitive, scratch_vertices.data(), scratch_indices.data());
             vertices = scratch_vertices.data();
             indices = scratch_indices.data();
         }
@@ -220,7 +223,7 @@ QuantizeStats quantize_geometry(PackedGeometry& g, const std::vector<FlatDraw>& 
         for (size_t k = 0; k < cut.vertices.size(); ++k)
             out[k] = encode(vertices[cut.vertices[k]], scale);
         g.indices16.insert(g.indices16.end(), cut.indices.begin(), cut.indices.end());
-        source = {}; // nothing of it is left to write into the float arrays
+        mesh = {}; // nothing of it is left to write into the float arrays
         ++stats.quantized_meshes;
     }
     g.chunks = std::move(chunks);

@@ -10,19 +10,13 @@
 
 namespace orrery::conformance {
 
-std::optional<Image> read_image(const std::string& path, std::string& error) {
+Result<Image> read_image(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = "cannot open the image";
-        return std::nullopt;
-    }
+    if (!in) return Error{"cannot open the image"};
     const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     Result<MipLevel> decoded =
         decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-    if (!decoded) {
-        error = decoded.error().what;
-        return std::nullopt;
-    }
+    if (!decoded) return decoded.error();
     Image image;
     image.width = int(decoded->width);
     image.height = int(decoded->height);
