@@ -1,4 +1,5 @@
-# orrery_stb_image_write: the one copy of stb_image_write (PNG output).
+# orrery_stb_image_write: the one copy of stb_image_write, for the glTF export's embedded PNGs,
+# texgen and the tests' images (the runtime's own PNGs go through libpng).
 add_library(orrery_stb_image_write STATIC headless/stb_image_write_impl.cpp)
 target_link_libraries(orrery_stb_image_write PUBLIC orrery_stb)
 
@@ -10,7 +11,6 @@ endif()
 # orrery_runtime: blob mapping and verification, GL upload and replay, cameras, headless and
 # the viewer's controls as plain data. Links no compiler code, no XML parser, no image decoder
 # and no windowing library (orrery_viewer below owns the window).
-
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
     blob/blob_verifier.cpp
@@ -39,7 +39,7 @@ add_library(orrery_runtime STATIC
 target_include_directories(orrery_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm orrery_common
-    PRIVATE PkgConfig::EPOXY orrery_stb_image_write orrery_warnings)
+    PRIVATE PkgConfig::EPOXY orrery_stb PNG::PNG nlohmann_json::nlohmann_json orrery_warnings)
 
 # orrery_viewer: the window (GLFW, and its key codes as the controls' keys) and the inspector
 # panel (Dear ImGui). GLFW and ImGui are linked here only: never into orrery_runtime, `orrery

@@ -2,10 +2,7 @@
 // resampled (an equirectangular panorama) or cut (a cube cross) into six, then a mip chain for
 // each face.
 #include "cook/cook.h"
-#include "cook/stb_image_guard.h"
 #include "resolve/file_search.h"
-
-#include <stb_image.h>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -20,45 +17,16 @@ namespace {
 
 const char* const kFaceNames[6] = {"right", "left", "top", "bottom", "front", "back"};
 
-// Decodes an image with its rows top first, as the file stores them: a cube face's t = 0 row is
-// its top, so faces are not flipped the way textures are.
-bool decode_top_first(const std::string& path, MipLevel& image, std::string& error) {
-    // Read whole and checked (stb_image_guard.h) before stb_image sees the bytes.
+// Reads and decodes an image with its rows top first, as the file stores them: a cube face's
+// t = 0 row is its top, so faces are not flipped the way textures are.
+Result<MipLevel> decode_top_first(const std::string& path) {
     std::string bytes;
-    if (!read_whole_file(path, bytes)) {
-        error = "cannot decode the image: can't fopen"; // what stbi_load said
-        return false;
-    }
-    const char* reason = nullptr;
-    if (bytes.size() > size_t(std::numeric_limits<int>::max()) ||
-        !stb_image_can_read(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), reason)) {
-        error = std::string("cannot decode the image: ") + (reason ? reason : "larger than 2 GiB");
-        return false;
-    }
-    int width = 0, height = 0, channels = 0;
-    if (!check_image_bounds(path, error)) return false;
-    stbi_set_flip_vertically_on_load_thread(0);
-    stbi_uc* pixels =
-        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                              static_cast<int>(bytes.size()), &width, &height, &channels, 4);
-    if (!pixels) {
-        error = std::string("cannot decode the image: ") + stbi_failure_reason();
-        return false;
-    }
-    // stb_image returns pixels for a BMP that says it is 0 pixels wide (image_fuzzer:
-    // the mip chain then read texels of an empty level); such an image has no texel.
-    if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize) {
-        stbi_image_free(pixels);
-        error = "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", more than the " + std::to_string(kMaxImageSize) +
-                " pixels a side orreryc allows";
-        return false;
-    }
-    image.width = static_cast<uint32_t>(width);
-    image.height = static_cast<uint32_t>(height);
-    image.rgba.assign(pixels, pixels + size_t(width) * height * 4);
-    stbi_image_free(pixels);
-    return true;
+    uint64_t size = 0;
+    const FileRead read = read_file_within(path, kMaxImageFileBytes, bytes, size);
+    if (read == FileRead::TooLarge)
+        return Error{too_large_text("the image file", size, kMaxImageFileBytes)};
+    if (read != FileRead::Ok) return Error{"cannot read the image file"};
+    return decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
 }
 
 std::string size_text(uint32_t width, uint32_t height) {
@@ -195,93 +163,107 @@ std::array<MipLevel, 6> cut_cross(const MipLevel& image, SkyboxLayout layout) {
     return faces;
 }
 
-std::optional<CookedSkybox> cook_skybox(const Scene& scene, const SearchPaths& search,
-                                        Diagnostics& diagnostics, std::vector<std::string>& inputs,
-                                        std::vector<std::string>& missing) {
-    const Skybox& sky = *scene.skybox;
-    const std::string& written_in = scene.file_of(sky.source_file);
-    // Each name is looked for and decoded once: one error for a missing file, however many
-    // faces name it.
+namespace {
+
+// Finds and decodes the skybox's images, each name once: one error for a missing file, however
+// many faces name it. Errors go to `diagnostics` at the <skybox>'s line.
+struct SkyImages {
+    const Skybox& sky;
+    const std::string& written_in;
+    const SearchPaths& search;
+    Diagnostics& diagnostics;
+    std::vector<std::string>& inputs;
+    std::vector<std::string>& missing;
     std::map<std::string, std::optional<MipLevel>> images;
-    auto load = [&](const std::string& name) -> const MipLevel* {
+
+    // The decoded image, or null after reporting why not.
+    const MipLevel* load(const std::string& name) {
         auto [entry, fresh] = images.try_emplace(name);
         if (!fresh) return entry->second ? &*entry->second : nullptr;
         const FoundFile where = find_file(name, written_in, search);
         if (!where.found()) {
             missing.insert(missing.end(), where.tried.begin(), where.tried.end());
-            diagnostics.error(written_in, sky.line,
-                              "cannot find the skybox image '" + name + "' (looked for " +
-                                  list_tried(where) + ")");
+            error("cannot find the skybox image '" + name + "' (looked for " + list_tried(where) +
+                  ")");
             return nullptr;
         }
         report_found(diagnostics, written_in, sky.line, "skybox image", name, where);
         inputs.push_back(where.path);
-        MipLevel image;
-        std::string error;
-        if (!decode_top_first(where.path, image, error)) {
-            diagnostics.error(written_in, sky.line, "skybox image '" + name + "': " + error);
+        Result<MipLevel> image = decode_top_first(where.path);
+        if (!image) {
+            error("skybox image '" + name + "': " + image.error().what);
             return nullptr;
         }
-        entry->second = std::move(image);
+        entry->second = std::move(*image);
         return &*entry->second;
-    };
+    }
+    void error(const std::string& message) { diagnostics.error(written_in, sky.line, message); }
+};
 
+// The six faces of a one-image skybox (a panorama or a cube cross); sets out.layout.
+std::optional<std::array<MipLevel, 6>> faces_of_one_image(SkyImages& images, CookedSkybox& out) {
+    const std::string& file = images.sky.file;
+    out.sources = {file};
+    const MipLevel* image = images.load(file);
+    if (!image) return std::nullopt;
+    if (!skybox_layout_of(image->width, image->height, out.layout)) {
+        images.error("the skybox image '" + file + "' is " +
+                     size_text(image->width, image->height) +
+                     ": one image must be an equirectangular panorama of about 2:1 (such as "
+                     "2048x1024), a horizontal cube cross of 4:3 (such as 2048x1536) or a "
+                     "vertical cube cross of 3:4 (such as 1536x2048)");
+        return std::nullopt;
+    }
+    return out.layout == SkyboxLayout::Equirectangular
+               ? equirect_to_faces(*image, std::max(1u, image->width / 4))
+               : cut_cross(*image, out.layout);
+}
+
+// The six faces named one by one, each decoded as it is: all present, square and of one size.
+std::optional<std::array<MipLevel, 6>> six_faces(SkyImages& images, CookedSkybox& out) {
+    const Skybox& sky = images.sky;
+    out.layout = SkyboxLayout::Faces;
+    std::array<MipLevel, 6> faces;
+    bool complete = true;
+    for (int f = 0; f < 6; ++f) {
+        out.sources.push_back(sky.faces[f]);
+        if (sky.faces[f].empty()) {
+            images.error(std::string("the skybox names no image for its ") + kFaceNames[f] +
+                         " face (it needs all six, or one file=\"...\")");
+            complete = false;
+            continue;
+        }
+        const MipLevel* image = images.load(sky.faces[f]);
+        if (image) faces[f] = *image;
+        complete = complete && image;
+    }
+    if (!complete) return std::nullopt;
+    bool same = true;
+    for (const MipLevel& face : faces)
+        same = same && face.width == face.height && face.width == faces[0].width;
+    if (same) return faces;
+    std::string sizes;
+    for (int f = 0; f < 6; ++f)
+        sizes += std::string(f ? ", " : "") + kFaceNames[f] + " " + sky.faces[f] + " " +
+                 size_text(faces[f].width, faces[f].height);
+    images.error("the six skybox faces must be squares of one size, but they are " + sizes);
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<CookedSkybox> cook_skybox(const Scene& scene, const SearchPaths& search,
+                                        Diagnostics& diagnostics, std::vector<std::string>& inputs,
+                                        std::vector<std::string>& missing) {
+    const Skybox& sky = *scene.skybox;
+    SkyImages images{sky, scene.file_of(sky.source_file), search, diagnostics, inputs, missing, {}};
     CookedSkybox out;
     out.line = sky.line;
-    std::array<MipLevel, 6> faces;
-    if (!sky.file.empty()) {
-        out.sources = {sky.file};
-        const MipLevel* image = load(sky.file);
-        if (!image) return std::nullopt;
-        if (!skybox_layout_of(image->width, image->height, out.layout)) {
-            diagnostics.error(written_in, sky.line,
-                              "the skybox image '" + sky.file + "' is " +
-                                  size_text(image->width, image->height) +
-                                  ": one image must be an equirectangular panorama of about 2:1 "
-                                  "(such as 2048x1024), a horizontal cube cross of 4:3 (such as "
-                                  "2048x1536) or a vertical cube cross of 3:4 (such as 1536x2048)");
-            return std::nullopt;
-        }
-        faces = out.layout == SkyboxLayout::Equirectangular
-                    ? equirect_to_faces(*image, std::max(1u, image->width / 4))
-                    : cut_cross(*image, out.layout);
-    } else {
-        out.layout = SkyboxLayout::Faces;
-        bool complete = true;
-        for (int f = 0; f < 6; ++f) {
-            out.sources.push_back(sky.faces[f]);
-            if (sky.faces[f].empty()) {
-                diagnostics.error(written_in, sky.line,
-                                  std::string("the skybox names no image for its ") +
-                                      kFaceNames[f] +
-                                      " face (it needs all six, or one file=\"...\")");
-                complete = false;
-                continue;
-            }
-            const MipLevel* image = load(sky.faces[f]);
-            if (!image) {
-                complete = false;
-                continue;
-            }
-            faces[f] = *image;
-        }
-        if (!complete) return std::nullopt;
-        bool same = true;
-        for (const MipLevel& face : faces)
-            same = same && face.width == face.height && face.width == faces[0].width;
-        if (!same) {
-            std::string sizes;
-            for (int f = 0; f < 6; ++f)
-                sizes += std::string(f ? ", " : "") + kFaceNames[f] + " " + sky.faces[f] + " " +
-                         size_text(faces[f].width, faces[f].height);
-            diagnostics.error(written_in, sky.line,
-                              "the six skybox faces must be squares of one size, but they are " +
-                                  sizes);
-            return std::nullopt;
-        }
-    }
+    std::optional<std::array<MipLevel, 6>> faces =
+        sky.file.empty() ? six_faces(images, out) : faces_of_one_image(images, out);
+    if (!faces) return std::nullopt;
     for (int f = 0; f < 6; ++f)
-        out.faces[f] = mip_chain(std::move(faces[f]));
+        out.faces[f] = mip_chain(std::move((*faces)[f]));
     return out;
 }
 

@@ -19,8 +19,8 @@ namespace orrery::conformance {
 
 // ---- image files (image_io.cpp) ----
 
-// Decodes a PNG (or any format stb_image reads) as RGBA8, top row first; an error says why it
-// cannot (the caller names `path`).
+// Decodes a PNG (or any image the compiler reads: cook/cook.h) as RGBA8, top row first; an
+// error says why it cannot (the caller names `path`).
 Result<Image> read_image(const std::string& path);
 
 // ---- references (reference_crop.cpp) ----
