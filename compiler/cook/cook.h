@@ -89,8 +89,12 @@ inline constexpr uint64_t kMaxImagePixels = uint64_t(kMaxImageSize) * kMaxImageS
 Result<MipLevel> decode_image(const uint8_t* bytes, size_t size,
                               uint64_t max_pixels = kMaxImagePixels);
 
-// Reads an image file (refusing one larger than kMaxImageFileBytes before reading it) and
-// cooks it as cook_texture_from_memory does.
+// Reads an image file and decodes it as decode_image does; a file larger than
+// kMaxImageFileBytes is refused before it is read.
+Result<MipLevel> decode_image_file(const std::string& path);
+
+// Reads an image file, bounded as decode_image_file does, and cooks it as
+// cook_texture_from_memory does.
 Result<CookedTexture> cook_texture(const std::string& path);
 
 // decode_image, the rows turned bottom-up for GL, and the full mip chain.

@@ -17,18 +17,6 @@ namespace {
 
 const char* const kFaceNames[6] = {"right", "left", "top", "bottom", "front", "back"};
 
-// Reads and decodes an image with its rows top first, as the file stores them: a cube face's
-// t = 0 row is its top, so faces are not flipped the way textures are.
-Result<MipLevel> decode_top_first(const std::string& path) {
-    std::string bytes;
-    uint64_t size = 0;
-    const FileRead read = read_file_within(path, kMaxImageFileBytes, bytes, size);
-    if (read == FileRead::TooLarge)
-        return Error{too_large_text("the image file", size, kMaxImageFileBytes)};
-    if (read != FileRead::Ok) return Error{"cannot read the image file"};
-    return decode_image(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-}
-
 std::string size_text(uint32_t width, uint32_t height) {
     return std::to_string(width) + "x" + std::to_string(height);
 }
@@ -189,7 +177,9 @@ struct SkyImages {
         }
         report_found(diagnostics, written_in, sky.line, "skybox image", name, where);
         inputs.push_back(where.path);
-        Result<MipLevel> image = decode_top_first(where.path);
+        // Rows top first, as the file stores them: a cube face's t = 0 row is its top, so
+        // faces are not flipped the way textures are.
+        Result<MipLevel> image = decode_image_file(where.path);
         if (!image) {
             error("skybox image '" + name + "': " + image.error().what);
             return nullptr;

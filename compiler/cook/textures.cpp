@@ -55,14 +55,31 @@ MipLevel downsample(const MipLevel& level) {
     return out;
 }
 
-Result<CookedTexture> cook_texture(const std::string& path) {
+namespace {
+
+// The bytes of an image file, refused before they are read when there are too many.
+Result<std::string> read_image_file(const std::string& path) {
     std::string bytes;
     uint64_t size = 0;
     const FileRead read = read_file_within(path, kMaxImageFileBytes, bytes, size);
     if (read == FileRead::TooLarge)
         return Error{too_large_text("the image file", size, kMaxImageFileBytes)};
     if (read != FileRead::Ok) return Error{"cannot read the image file"};
-    return cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    return bytes;
+}
+
+} // namespace
+
+Result<MipLevel> decode_image_file(const std::string& path) {
+    const Result<std::string> bytes = read_image_file(path);
+    if (!bytes) return bytes.error();
+    return decode_image(reinterpret_cast<const uint8_t*>(bytes->data()), bytes->size());
+}
+
+Result<CookedTexture> cook_texture(const std::string& path) {
+    const Result<std::string> bytes = read_image_file(path);
+    if (!bytes) return bytes.error();
+    return cook_texture_from_memory(reinterpret_cast<const uint8_t*>(bytes->data()), bytes->size());
 }
 
 Result<CookedTexture> cook_texture_from_memory(const uint8_t* bytes, size_t size,
