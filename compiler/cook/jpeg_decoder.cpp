@@ -20,7 +20,7 @@ struct JpegErrors {
 };
 
 // libjpeg must not return from error_exit: the message is kept and the decode longjmps back
-// to decode_scanlines' setjmp.
+// to the setjmp of the step that called it.
 [[noreturn]] void on_error(j_common_ptr cinfo) {
     auto* errors = reinterpret_cast<JpegErrors*>(cinfo->err);
     errors->manager.format_message(cinfo, errors->message);
@@ -47,46 +47,70 @@ void cmyk_to_rgba(std::vector<uint8_t>& rgba) {
     }
 }
 
-// The decode between libjpeg's setjmp and its longjmp: no object with a destructor lives in
-// this frame, so a longjmp out of libjpeg skips none; `image` and `status` are the caller's.
-// 0: decoded; 1: libjpeg failed (JpegErrors::message); 2: the header's size is refused.
-int decode_scanlines(jpeg_decompress_struct& cinfo, JpegErrors& errors, const uint8_t* bytes,
-                     size_t size, uint64_t max_pixels, MipLevel& image, Result<void>& status) {
-    if (setjmp(errors.jump)) return 1;
+// The steps below each run between a setjmp and libjpeg's longjmp. They call libjpeg only and
+// create no C++ object (a longjmp would skip its destructor, and a compiler may keep such an
+// object's locals in registers that the longjmp clobbers); every allocation happens between
+// them, in decode_jpeg. Each returns false when libjpeg failed (JpegErrors::message).
+
+bool read_header(jpeg_decompress_struct& cinfo, JpegErrors& errors, const uint8_t* bytes,
+                 size_t size) {
+    if (setjmp(errors.jump)) return false;
     jpeg_create_decompress(&cinfo);
     jpeg_mem_src(&cinfo, bytes, static_cast<unsigned long>(size));
     jpeg_read_header(&cinfo, TRUE);
-    status = check_image_size(cinfo.image_width, cinfo.image_height, max_pixels);
-    if (!status) return 2;
-    const bool cmyk = cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK;
+    return true;
+}
+
+bool start_decompress(jpeg_decompress_struct& cinfo, JpegErrors& errors, bool cmyk) {
+    if (setjmp(errors.jump)) return false;
     cinfo.out_color_space = cmyk ? JCS_CMYK : JCS_EXT_RGBA;
     cinfo.do_block_smoothing = FALSE; // a progressive JPEG's pixels are its baseline twin's
     jpeg_start_decompress(&cinfo);
-    image.width = cinfo.output_width;
-    image.height = cinfo.output_height;
-    image.rgba.resize(size_t(image.width) * image.height * 4);
+    return true;
+}
+
+bool read_scanlines(jpeg_decompress_struct& cinfo, JpegErrors& errors, uint8_t* rgba) {
+    if (setjmp(errors.jump)) return false;
     while (cinfo.output_scanline < cinfo.output_height) {
-        JSAMPROW row = image.rgba.data() + size_t(cinfo.output_scanline) * image.width * 4;
+        JSAMPROW row = rgba + size_t(cinfo.output_scanline) * cinfo.output_width * 4;
         jpeg_read_scanlines(&cinfo, &row, 1);
     }
-    if (cmyk) cmyk_to_rgba(image.rgba);
-    return 0;
+    return true;
 }
+
+// The decompressor with its error manager; destroyed whatever step it stopped at
+// (jpeg_destroy_decompress frees what exists: nothing, if creating it failed).
+struct JpegReader {
+    jpeg_decompress_struct cinfo{};
+    JpegErrors errors;
+    JpegReader() {
+        cinfo.err = jpeg_std_error(&errors.manager);
+        errors.manager.error_exit = on_error;
+        errors.manager.emit_message = on_message;
+    }
+    ~JpegReader() { jpeg_destroy_decompress(&cinfo); }
+    JpegReader(const JpegReader&) = delete;
+    JpegReader& operator=(const JpegReader&) = delete;
+};
 
 } // namespace
 
 Result<MipLevel> decode_jpeg(const uint8_t* bytes, size_t size, uint64_t max_pixels) {
-    jpeg_decompress_struct cinfo{};
-    JpegErrors errors;
-    cinfo.err = jpeg_std_error(&errors.manager);
-    errors.manager.error_exit = on_error;
-    errors.manager.emit_message = on_message;
+    JpegReader reader;
+    jpeg_decompress_struct& cinfo = reader.cinfo;
+    if (!read_header(cinfo, reader.errors, bytes, size)) return decode_error(reader.errors.message);
+    if (Result<void> allowed = check_image_size(cinfo.image_width, cinfo.image_height, max_pixels);
+        !allowed)
+        return allowed.error();
+    const bool cmyk = cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK;
+    if (!start_decompress(cinfo, reader.errors, cmyk)) return decode_error(reader.errors.message);
     MipLevel image;
-    Result<void> status;
-    const int outcome = decode_scanlines(cinfo, errors, bytes, size, max_pixels, image, status);
-    jpeg_destroy_decompress(&cinfo);
-    if (outcome == 1) return decode_error(errors.message);
-    if (outcome == 2) return status.error();
+    image.width = cinfo.output_width;
+    image.height = cinfo.output_height;
+    image.rgba.resize(size_t(image.width) * image.height * 4);
+    if (!read_scanlines(cinfo, reader.errors, image.rgba.data()))
+        return decode_error(reader.errors.message);
+    if (cmyk) cmyk_to_rgba(image.rgba);
     return image;
 }
 

@@ -30,7 +30,7 @@ void read_bytes(png_structp png, png_bytep out, size_t count) {
 }
 
 // libpng must not return from its error callback: the message is kept and the decode
-// longjmps back to decode_rows' setjmp.
+// longjmps back to the setjmp of the step that called it.
 [[noreturn]] void on_error(png_structp png, png_const_charp message) {
     auto* in = static_cast<PngInput*>(png_get_error_ptr(png));
     std::snprintf(in->message, sizeof in->message, "%s", message);
@@ -49,49 +49,56 @@ void ask_for_rgba8(png_structp png, png_infop info) {
     png_read_update_info(png, info);
 }
 
-// The decode between libpng's setjmp and its longjmp: no object with a destructor lives in
-// this frame, so a longjmp out of libpng skips none; `image`, `rows` and `status` are the
-// caller's. 0: decoded; 1: libpng failed (PngInput::message); 2: the header's size is refused
-// (`status`).
-int decode_rows(png_structp png, png_infop info, MipLevel& image, std::vector<png_bytep>& rows,
-                uint64_t max_pixels, Result<void>& status) {
-    if (setjmp(png_jmpbuf(png))) return 1;
+// The steps below each run between a setjmp and libpng's longjmp. They call libpng only and
+// create no C++ object (a longjmp would skip its destructor, and a compiler may keep such an
+// object's locals in registers that the longjmp clobbers); every allocation happens between
+// them, in decode_png. Each returns false when libpng failed (PngInput::message).
+
+bool read_header(png_structp png, png_infop info, png_uint_32& width, png_uint_32& height) {
+    if (setjmp(png_jmpbuf(png))) return false;
     png_read_info(png, info);
-    const png_uint_32 width = png_get_image_width(png, info);
-    const png_uint_32 height = png_get_image_height(png, info);
-    status = check_image_size(width, height, max_pixels);
-    if (!status) return 2;
+    width = png_get_image_width(png, info);
+    height = png_get_image_height(png, info);
     ask_for_rgba8(png, info);
     if (png_get_rowbytes(png, info) != size_t(width) * 4) png_error(png, "not 4 bytes a pixel");
-    image.width = width;
-    image.height = height;
-    image.rgba.resize(size_t(width) * height * 4);
-    rows.resize(height);
-    for (png_uint_32 y = 0; y < height; ++y)
-        rows[y] = image.rgba.data() + size_t(y) * width * 4;
-    png_read_image(png, rows.data());
-    return 0;
+    return true;
 }
+
+bool read_pixels(png_structp png, png_bytep* rows) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_read_image(png, rows);
+    return true;
+}
+
+// libpng's read and info structs, destroyed together.
+struct PngReader {
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    ~PngReader() { png_destroy_read_struct(&png, info ? &info : nullptr, nullptr); }
+};
 
 } // namespace
 
 Result<MipLevel> decode_png(const uint8_t* bytes, size_t size, uint64_t max_pixels) {
     PngInput in{bytes, size};
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &in, on_error, on_warning);
-    if (!png) return decode_error("out of memory");
-    png_infop info = png_create_info_struct(png);
-    if (!info) {
-        png_destroy_read_struct(&png, nullptr, nullptr);
-        return decode_error("out of memory");
-    }
-    png_set_read_fn(png, &in, read_bytes);
+    PngReader reader;
+    reader.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &in, on_error, on_warning);
+    if (!reader.png) return decode_error("out of memory");
+    reader.info = png_create_info_struct(reader.png);
+    if (!reader.info) return decode_error("out of memory");
+    png_set_read_fn(reader.png, &in, read_bytes);
+    png_uint_32 width = 0, height = 0;
+    if (!read_header(reader.png, reader.info, width, height)) return decode_error(in.message);
+    if (Result<void> allowed = check_image_size(width, height, max_pixels); !allowed)
+        return allowed.error();
     MipLevel image;
-    std::vector<png_bytep> rows;
-    Result<void> status;
-    const int outcome = decode_rows(png, info, image, rows, max_pixels, status);
-    png_destroy_read_struct(&png, &info, nullptr);
-    if (outcome == 1) return decode_error(in.message);
-    if (outcome == 2) return status.error();
+    image.width = width;
+    image.height = height;
+    image.rgba.resize(size_t(width) * height * 4);
+    std::vector<png_bytep> rows(height);
+    for (png_uint_32 y = 0; y < height; ++y)
+        rows[y] = image.rgba.data() + size_t(y) * width * 4;
+    if (!read_pixels(reader.png, rows.data())) return decode_error(in.message);
     return image;
 }
 
