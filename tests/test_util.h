@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace orrery::test {
 
@@ -18,8 +19,13 @@ inline std::string bin_path(const std::string& tool) {
     return std::string(ORRERY_BIN_DIR) + "/" + tool;
 }
 
+// Writes a temporary file beside `path` and renames it over `path`. ctest runs a suite's tests
+// in processes side by side, and many write the same scene or blob: a rewrite in place would
+// cut short a file another test is reading or has mapped (SIGBUS), a rename never does.
 inline void write_text(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
+    const std::string temporary = path + ".test-tmp-" + std::to_string(::getpid());
+    { std::ofstream(temporary, std::ios::binary) << text; }
+    std::rename(temporary.c_str(), path.c_str());
 }
 
 inline std::string read_text(const std::string& path) {
