@@ -9,8 +9,8 @@
 // calling thread, used as the benchmark's manual time. llvmpipe does the GPU's vertex work on
 // the thread that calls a draw, inside the call, so by default the context runs Mesa's glthread
 // (mesa_glthread=true), which moves the driver to a thread of its own as a GPU would be: then
-// submit is what the application pays. ORRERY_BENCH_GLTHREAD=0 measures without it (submit
-// then holds llvmpipe's geometry work). Each frame is finished (glFinish) outside the timing.
+// submit is what the application pays. Mesa's own mesa_glthread=false, set before the run,
+// measures without it (submit then holds llvmpipe's geometry work). Each frame is finished (glFinish) outside the timing.
 #include "anim/node_animator.h"
 #include "blob/blob.h"
 #include "compile.h"
@@ -78,11 +78,11 @@ const orrery::Blob* blob_for(const std::string& name, const std::string& xml) {
     return (blobs[name] = std::make_unique<orrery::Blob>(std::move(*blob))).get();
 }
 
-// One headless context for the whole run, with glthread unless ORRERY_BENCH_GLTHREAD=0.
+// One headless context for the whole run, with Mesa's glthread unless the environment already
+// says whether to use it (mesa_glthread, Mesa's own variable).
 orrery::HeadlessContext* context() {
     static std::unique_ptr<orrery::HeadlessContext> context = [] {
-        const char* glthread = std::getenv("ORRERY_BENCH_GLTHREAD");
-        if (!glthread || std::string(glthread) != "0") setenv("mesa_glthread", "true", 0);
+        setenv("mesa_glthread", "true", 0);
         auto made = orrery::HeadlessContext::create();
         return made ? std::move(*made) : nullptr;
     }();
