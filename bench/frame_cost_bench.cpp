@@ -10,7 +10,8 @@
 // the thread that calls a draw, inside the call, so by default the context runs Mesa's glthread
 // (mesa_glthread=true), which moves the driver to a thread of its own as a GPU would be: then
 // submit is what the application pays. Mesa's own mesa_glthread=false, set before the run,
-// measures without it (submit then holds llvmpipe's geometry work). Each frame is finished (glFinish) outside the timing.
+// measures without it (submit then holds llvmpipe's geometry work). Each frame is finished
+// (glFinish) outside the timing.
 #include "anim/node_animator.h"
 #include "blob/blob.h"
 #include "compile.h"
