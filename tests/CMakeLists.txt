@@ -111,6 +111,10 @@ add_dependencies(course_scenes_test orreryc orrery generator)
 # the course material is absent.
 orrery_test(conformance_scores_test)
 target_link_libraries(conformance_scores_test PRIVATE orrery_conformance_lib)
+# orrery_conformance --compare, which the browser tests (tests/web/) score screenshots with.
+orrery_test(image_compare_test)
+target_link_libraries(image_compare_test PRIVATE orrery_conformance_lib nlohmann_json::nlohmann_json)
+add_dependencies(image_compare_test orrery_conformance)
 add_test(NAME conformance_2022_23
     COMMAND bash -c "[ -d \"$1\" ] || { echo \"$1: absent, skipping\"; exit 77; }; exec \"$0\" \"$1\" -o \"$2\""
             $<TARGET_FILE:orrery_conformance> ${ORRERY_SHARED_DIR}/uminho/2022-23

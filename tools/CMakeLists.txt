@@ -22,6 +22,7 @@ add_library(orrery_conformance_lib STATIC
     orrery_conformance/image_io.cpp
     orrery_conformance/reference_crop.cpp
     orrery_conformance/image_scores.cpp
+    orrery_conformance/image_compare.cpp
     orrery_conformance/composite.cpp
     orrery_conformance/report_writer.cpp)
 target_include_directories(orrery_conformance_lib

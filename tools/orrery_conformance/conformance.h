@@ -75,6 +75,23 @@ struct BlockScore {
 // average what they cover).
 BlockScore block_score(const Image& ours, const Image& reference, int block = 8);
 
+// ---- one frame against another (image_compare.cpp) ----
+
+// Every score of one frame against a reference of the same size: the block score for lit
+// frames, the line F1 of white geometry for wireframe ones, the silhouette F1 for both.
+struct Comparison {
+    int width = 0, height = 0;
+    BlockScore block;
+    LineScore geometry;
+    LineScore silhouette;
+};
+
+// An error when the sizes differ: a frame drawn at the wrong size is a fault to report, not a
+// partial overlap to score.
+Result<Comparison> compare_images(const Image& ours, const Image& reference);
+std::string comparison_json(const Comparison& c); // one JSON object and a newline
+std::string comparison_text(const Comparison& c); // lines of "name value" for people
+
 // ---- images for people (composite.cpp) ----
 
 // |a − b| × 2 per channel over the overlapping area, opaque.

@@ -1,6 +1,10 @@
 // orrery_conformance: compiles every test XML under a folder, renders it headless and scores
 // the frame against the course's reference screenshot. Exit status 0 when every test compiled
 // and rendered (the scores are reported, not judged), 1 otherwise, 2 on bad usage.
+//
+// `orrery_conformance --compare OURS.png REF.png [--json]` scores one image against another of
+// the same size instead (the browser tests' screenshots against `orrery render`): exit status 0
+// with the scores printed, 1 when an image cannot be read or the sizes differ.
 #include "conformance.h"
 
 #include "atomic_file.h"
@@ -168,6 +172,8 @@ struct Options {
     std::string dir;
     std::string output = "build/conformance";
     orrery::CompileOptions compile;
+    std::vector<std::string> compare; // OURS and REF, or empty for a folder run
+    bool json = false;
 };
 
 // -1 to go on with `options`, else the status to exit with.
@@ -175,7 +181,14 @@ int parse_options(int argc, char** argv, Options& options) {
     CLI::App app{"orrery_conformance: compiles and renders every test scene under a folder and "
                  "scores each frame against the reference screenshot beside it"};
     app.set_version_flag("--version", "orrery_conformance " ORRERY_VERSION);
-    app.add_option("dir", options.dir, "folder searched recursively for test XMLs")->required();
+    CLI::Option* dir =
+        app.add_option("dir", options.dir, "folder searched recursively for test XMLs");
+    app.add_option("--compare", options.compare,
+                   "score OURS against REF (two images of one size) instead of a folder run")
+        ->expected(2)
+        ->type_name("OURS REF")
+        ->excludes(dir);
+    app.add_flag("--json", options.json, "with --compare: the scores as one JSON object");
     app.add_option("-o,--output", options.output, "folder for the blobs, images and reports")
         ->capture_default_str();
     app.add_flag("--quantize", options.compile.quantize, "compile as orreryc --quantize does");
@@ -187,6 +200,12 @@ int parse_options(int argc, char** argv, Options& options) {
         ->check(CLI::IsMember({"range", "cluster"}))
         ->type_name("range|cluster");
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
+    if (options.dir.empty() && options.compare.empty()) {
+        std::cerr << orrery::error_message("orrery_conformance",
+                                           "a folder or --compare OURS REF is required")
+                  << "\n";
+        return orrery::kExitBadUsage;
+    }
     if (quality == "cluster") options.compile.texture_quality = orrery::CompressionQuality::Cluster;
     return -1;
 }
@@ -231,11 +250,35 @@ bool write_reports(const fs::path& out_dir, const std::vector<TestResult>& resul
     return true;
 }
 
+// --compare: both images read, then scored; the scores on stdout.
+int compare_files(const Options& options) {
+    const std::string& ours_path = options.compare[0];
+    const std::string& reference_path = options.compare[1];
+    const orrery::Result<orrery::Image> ours = read_image(ours_path);
+    if (!ours) {
+        std::cerr << orrery::error_message(ours_path, ours.error().what) << "\n";
+        return orrery::kExitBadInput;
+    }
+    const orrery::Result<orrery::Image> reference = read_image(reference_path);
+    if (!reference) {
+        std::cerr << orrery::error_message(reference_path, reference.error().what) << "\n";
+        return orrery::kExitBadInput;
+    }
+    const orrery::Result<Comparison> scores = compare_images(*ours, *reference);
+    if (!scores) {
+        std::cerr << orrery::error_message(ours_path, scores.error().what) << "\n";
+        return orrery::kExitBadInput;
+    }
+    std::cout << (options.json ? comparison_json(*scores) : comparison_text(*scores));
+    return orrery::kExitOk;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     Options options;
     if (int status = parse_options(argc, argv, options); status >= 0) return status;
+    if (!options.compare.empty()) return compare_files(options);
     std::string at_fault;
     const orrery::Result<std::vector<std::string>> xmls = find_inputs(options, at_fault);
     if (!xmls) {
