@@ -62,17 +62,25 @@ add_library(orrery_export STATIC
     export/gltf_materials.cpp
     export/gltf_nodes.cpp
     export/gltf_animation.cpp
-    export/gltf_uri.cpp)
+    export/gltf_uri.cpp
+    export/html_page.cpp
+    export/page_encoding.cpp
+    export/sky_faces.cpp)
 target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(ZLIB REQUIRED)
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime
     PRIVATE TinyGLTF::TinyGLTF orrery_squish orrery_stb_image_write orrery_atomic_file
-            orrery_warnings)
+            ZLIB::ZLIB orrery_warnings)
+
+# orrery_web_bundle: the page's script and style, bundled from web/ at build time
+# (cmake/OrreryWebBundle.cmake; -DORRERY_WEB=OFF builds orrery without them).
+include(${PROJECT_SOURCE_DIR}/cmake/OrreryWebBundle.cmake)
 
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orrery PRIVATE orrery_viewer orrery_runtime orrery_export orrery_cli
-                             orrery_warnings)
+target_link_libraries(orrery PRIVATE orrery_viewer orrery_runtime orrery_export
+                             orrery_web_bundle orrery_cli orrery_warnings)
 
 # Install: the viewer in the Orrery package (Orrery::orrery).
 add_executable(Orrery::orrery ALIAS orrery)

@@ -1,6 +1,8 @@
 // orrery: draws a compiled .orb blob, in a window (`view`) or headless to a PNG (`render`).
 #include "blob/blob.h"
 #include "export/gltf_export.h"
+#include "export/html_page.h"
+#include "export/web_bundle.h"
 #include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "info/blob_info.h"
@@ -90,7 +92,45 @@ int report(const std::string& path, const orrery::Error& error) {
     return orrery::kExitBadInput;
 }
 
+void print_export_stats(const std::string& output, const orrery::GltfExportStats& s) {
+    std::printf("%s: %zu nodes, %zu meshes, %zu materials, %zu textures, %zu lights\n",
+                output.c_str(), s.nodes, s.meshes, s.materials, s.textures, s.lights);
+    if (s.channels > 0)
+        std::printf("animation: %.6g s, %zu channels, %zu keyframes, %u-%u keys per curve segment "
+                    "or spin period, estimated error %.3g (tolerance %.3g)\n",
+                    s.duration, s.channels, s.keyframes, s.min_samples, s.max_samples, s.max_error,
+                    s.tolerance);
+    for (const std::string& note : s.notes)
+        std::printf("note: %s\n", note.c_str());
+}
+
+// The file name without its folder, as the page's title.
+std::string file_name(const std::string& path) {
+    return path.substr(path.rfind('/') + 1);
+}
+
+int export_page(const orrery::BlobView& blob, const Args& a) {
+    const std::optional<orrery::WebBundle> bundle = orrery::built_in_web_bundle();
+    if (!bundle)
+        return report(a.output, orrery::Error{"this orrery was built without the web page "
+                                              "(-DORRERY_WEB=OFF): it writes .glb and .gltf only"});
+    orrery::HtmlPageOptions options;
+    options.gltf = a.export_options;
+    options.title = file_name(a.input);
+    const orrery::Result<orrery::HtmlPage> page = orrery::make_html_page(blob, options, *bundle);
+    if (!page) return report(a.input, page.error());
+    if (orrery::Result<void> written = orrery::write_html_page(a.output, *page); !written)
+        return report(a.output, written.error());
+    if (!a.verbose) return orrery::kExitOk;
+    print_export_stats(a.output, page->stats);
+    std::printf("page: %zu bytes: scene data %zu (glb %zu, sky %zu before encoding), code %zu\n",
+                page->html.size(), page->embedded_bytes, page->glb_bytes, page->sky_bytes,
+                page->code_bytes);
+    return orrery::kExitOk;
+}
+
 int export_scene(const orrery::BlobView& blob, const Args& a) {
+    if (orrery::is_html_path(a.output)) return export_page(blob, a);
     const orrery::Result<orrery::GltfContainer> container = orrery::gltf_container_of(a.output);
     if (!container) return report(a.output, container.error());
     const orrery::Result<orrery::GltfExport> out =
@@ -98,18 +138,7 @@ int export_scene(const orrery::BlobView& blob, const Args& a) {
     if (!out) return report(a.input, out.error());
     if (orrery::Result<void> written = orrery::write_gltf(a.output, *out); !written)
         return report(a.output, written.error());
-    if (!a.verbose) return orrery::kExitOk;
-    const orrery::GltfExportStats* stats = &out->stats;
-    std::printf("%s: %zu nodes, %zu meshes, %zu materials, %zu textures, %zu lights\n",
-                a.output.c_str(), stats->nodes, stats->meshes, stats->materials, stats->textures,
-                stats->lights);
-    if (stats->channels > 0)
-        std::printf("animation: %.6g s, %zu channels, %zu keyframes, %u-%u keys per curve segment "
-                    "or spin period, estimated error %.3g (tolerance %.3g)\n",
-                    stats->duration, stats->channels, stats->keyframes, stats->min_samples,
-                    stats->max_samples, stats->max_error, stats->tolerance);
-    for (const std::string& note : stats->notes)
-        std::printf("note: %s\n", note.c_str());
+    if (a.verbose) print_export_stats(a.output, out->stats);
     return orrery::kExitOk;
 }
 
@@ -204,11 +233,13 @@ void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {
 
 void add_export(CLI::App& app, Commands& c, Args& a) {
     CLI::App* export_cmd = c.export_cmd =
-        app.add_subcommand("export", "write the scene as glTF 2.0 (.glb, or .gltf + .bin)");
+        app.add_subcommand("export", "write the scene as glTF 2.0 (.glb, or .gltf + .bin) or as "
+                                     "a web page (.html)");
     orrery::GltfExportOptions& options = a.export_options;
     export_cmd->add_option("scene", a.input, "compiled scene (.orb)")->required();
     export_cmd
-        ->add_option("-o,--output", a.output, "scene.glb, or scene.gltf (scene.bin beside it)")
+        ->add_option("-o,--output", a.output,
+                     "scene.glb, scene.gltf (scene.bin beside it) or scene.html (one page)")
         ->required();
     export_cmd
         ->add_option("--duration", options.duration,
@@ -273,8 +304,9 @@ int main(int argc, char** argv) {
     add_bench_and_info(app, c, a);
     add_export(app, c, a);
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
-    if (*c.export_cmd && !orrery::gltf_container_of(a.output)) {
-        std::cerr << orrery::error_message("orrery", "the output must end in .glb or .gltf, not '" +
+    if (*c.export_cmd && !orrery::gltf_container_of(a.output) && !orrery::is_html_path(a.output)) {
+        std::cerr << orrery::error_message("orrery", "the output must end in .glb, .gltf or "
+                                                     ".html, not '" +
                                                          a.output + "'")
                   << "\n";
         return orrery::kExitBadUsage;
