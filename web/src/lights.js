@@ -51,7 +51,7 @@ export function sceneLights(root) {
 
 const toEye = new Matrix4();
 const axis = new Vector3();
-const NONE = new Vector4(); // a directional light is never attenuated
+const NONE = new Vector4(0, 0, 0, 0); // a directional light is never attenuated
 
 // Writes the enabled lights into `uniforms` as seen from `camera` (matrices up to date).
 export function updateLights(uniforms, lights, enabled, camera) {
@@ -73,7 +73,7 @@ export function updateLights(uniforms, lights, enabled, camera) {
     uniforms.u_lightDiffuse.value[k].copy(l.diffuse);
     uniforms.u_lightSpecular.value[k].copy(l.specular);
     uniforms.u_lightAmbient.value[k].copy(l.ambient);
-    uniforms.u_lightAttenuation.value[k].copy(l.type === "directional" ? NONE : l.attenuation);
+    uniforms.u_lightAttenuation.value[k].copy(l.type === 'directional' ? NONE : l.attenuation);
   });
   uniforms.u_lightCount.value = count;
 }

@@ -65,6 +65,7 @@ async function start() {
   const app = makeApp({ renderer, canvas, gltf, background: skyTexture(faces), fragment, size, ui });
   resize(app, size);
   installControls(app);
+  window.orrery = app; // for the console and tests: the same object the controls get
   window.addEventListener('hashchange', () =>
     applyFragment(app, parseFragment(window.location.hash), windowSize),
   );
