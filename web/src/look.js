@@ -5,10 +5,6 @@ import { Color, FrontSide, NoColorSpace, ShaderMaterial, Vector3, Vector4 } from
 import { edgeGeometry } from './edges.js';
 import { fragmentShader, vertexShader } from './shaders.js';
 
-// Pixels of edge inside each triangle: two triangles share an inner edge, so lines come out
-// about as wide as GL's one-pixel lines.
-const EDGE_WIDTH = 0.55;
-
 function rgb(values, fallback) {
   return values ? new Vector3(values[0], values[1], values[2]) : fallback;
 }
@@ -35,7 +31,6 @@ function fixedFunction(source, shared) {
       u_emissive: { value: rgb(gl.emissive, new Vector3()) },
       u_shininess: { value: gl.shininess || 0 },
       u_color: { value: rgb(gl.color, new Vector3(base.r, base.g, base.b)) },
-      u_edgeWidth: { value: EDGE_WIDTH },
       u_texture: { value: map },
     },
     defines: {},
@@ -51,6 +46,7 @@ function applyDefines(material, look) {
   if (look.edges) defines.EDGES = '';
   if (material.userData.textured && look.lit) defines.TEXTURED = '';
   material.defines = defines;
+  material.wireframe = look.edges;
   material.needsUpdate = true;
 }
 

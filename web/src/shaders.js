@@ -1,8 +1,10 @@
 // The runtime's fixed-function look as GLSL for three.js's ShaderMaterial: the lighting
 // equation of runtime/gl/shaders.cpp (`shade`), term for term and in the same order, per vertex
 // (PER_VERTEX, as `orrery render` and the course) or per fragment. LIT off: the scene has no
-// lights and draws the material's unlit colour. EDGES: only the edges of the (front-facing)
-// triangles, from a barycentric attribute, as glPolygonMode(GL_LINE) with back faces culled.
+// lights and draws the material's unlit colour. EDGES: the triangles' edges as GL lines (the
+// material's `wireframe`, on geometry where each vertex knows its triangle: edges.js), those of
+// back-facing triangles dropped in the vertex shader, as glPolygonMode(GL_LINE) with back faces
+// culled draws them.
 
 export const MAX_LIGHTS = 8;
 
@@ -55,8 +57,19 @@ varying vec3 v_eyeNormal;
 varying vec2 v_uv;
 varying vec4 v_color;
 #ifdef EDGES
-attribute vec3 barycentric;
-varying vec3 v_barycentric;
+attribute vec3 triangle0;
+attribute vec3 triangle1;
+attribute vec3 triangle2;
+// Whether the vertex's triangle faces the viewer (counter-clockwise on screen, as GL's default
+// front face): the sign of the determinant of its clip-space x, y, w, which holds for
+// triangles that cross the eye plane too.
+bool frontFacing() {
+  mat4 toClip = projectionMatrix * modelViewMatrix;
+  vec4 a = toClip * vec4(triangle0, 1.0);
+  vec4 b = toClip * vec4(triangle1, 1.0);
+  vec4 c = toClip * vec4(triangle2, 1.0);
+  return determinant(mat3(a.xyw, b.xyw, c.xyw)) > 0.0;
+}
 #endif
 void main() {
   vec4 eye = modelViewMatrix * vec4(position, 1.0);
@@ -64,22 +77,21 @@ void main() {
   v_eyePosition = eye.xyz;
   v_eyeNormal = normal_;
   v_uv = uv;
-#ifdef EDGES
-  v_barycentric = barycentric;
-#endif
 #if defined(LIT) && defined(PER_VERTEX)
   v_color = shade(eye.xyz, normal_);
 #else
   v_color = vec4(1.0);
 #endif
   gl_Position = projectionMatrix * eye;
+#ifdef EDGES
+  if (!frontFacing()) gl_Position = vec4(0.0, 0.0, -2.0, 1.0);  // clipped: not drawn
+#endif
 }
 `;
 
 export const fragmentShader = /* glsl */ `
 ${common}
 uniform vec3 u_color;       // unlit: what the wireframe draws
-uniform float u_edgeWidth;  // pixels either side of an edge, inside the triangle
 #ifdef TEXTURED
 uniform sampler2D u_texture;
 #endif
@@ -87,14 +99,7 @@ varying vec3 v_eyePosition;
 varying vec3 v_eyeNormal;
 varying vec2 v_uv;
 varying vec4 v_color;
-#ifdef EDGES
-varying vec3 v_barycentric;
-#endif
 void main() {
-#ifdef EDGES
-  vec3 pixels = v_barycentric / max(fwidth(v_barycentric), vec3(1e-6));
-  if (min(pixels.x, min(pixels.y, pixels.z)) > u_edgeWidth) discard;
-#endif
 #ifndef LIT
   gl_FragColor = vec4(u_color, 1.0);
 #else
