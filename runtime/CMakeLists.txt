@@ -62,16 +62,17 @@ add_library(orrery_export STATIC
     export/gltf_materials.cpp
     export/gltf_nodes.cpp
     export/gltf_animation.cpp
-    export/gltf_uri.cpp
-    export/html_page.cpp
-    export/page_encoding.cpp
-    export/sky_faces.cpp)
+    export/gltf_uri.cpp)
 target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(ZLIB REQUIRED)
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime
     PRIVATE TinyGLTF::TinyGLTF orrery_squish orrery_stb_image_write orrery_atomic_file
-            ZLIB::ZLIB orrery_warnings)
+            orrery_warnings)
+# The web page export (export/html_page.h): the glb gzip'd with zlib, the sky's faces as PNGs.
+find_package(ZLIB REQUIRED)
+target_sources(orrery_export PRIVATE export/html_page.cpp export/page_encoding.cpp
+                                     export/sky_faces.cpp)
+target_link_libraries(orrery_export PRIVATE ZLIB::ZLIB)
 
 # orrery_web_bundle: the page's script and style, bundled from web/ at build time
 # (cmake/OrreryWebBundle.cmake; -DORRERY_WEB=OFF builds orrery without them).
