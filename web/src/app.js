@@ -1,6 +1,6 @@
 // The app object the controls get (installControls(app), web/src/controls/index.js): the
 // renderer, the scene and its cameras, the clock the render loop advances, the look's switches.
-import * as THREE from 'three';
+import { THREE } from './three_subset.js';
 import { installLook } from './look.js';
 import { lightUniforms, sceneLights } from './lights.js';
 import { sceneCamera } from './camera.js';
@@ -38,7 +38,8 @@ export function makeApp({ renderer, canvas, gltf, background, fragment, size, ui
       duration: duration(gltf),
     },
     view: {
-      wireframe: !lit,
+      // As orrery view's Z: flips the scene's own look (edges without lights, filled with).
+      wireframe: false,
       axes: fragment.axes,
       paths: fragment.paths,
       lighting: true,
@@ -53,7 +54,7 @@ export function makeApp({ renderer, canvas, gltf, background, fragment, size, ui
     lightUniforms: shared,
     setWireframe(on) {
       app.view.wireframe = Boolean(on);
-      look.setEdges(on);
+      look.setEdges(app.view.wireframe === lit);
     },
     setLighting(on) {
       app.view.lighting = Boolean(on);

@@ -47,7 +47,7 @@ function applyFragment(app, fragment, windowSize) {
   if (fragment.speed !== undefined) app.clock.speed = fragment.speed;
   app.view.axes = fragment.axes;
   app.view.paths = fragment.paths;
-  if (fragment.wireframe) app.setWireframe(true);
+  app.setWireframe(fragment.wireframe);
   resize(app, canvasSize(fragment, windowSize, window));
 }
 
