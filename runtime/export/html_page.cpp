@@ -4,6 +4,7 @@
 #include "export/page_encoding.h"
 #include "export/sky_faces.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace orrery {
@@ -119,6 +120,14 @@ Result<HtmlPage> make_html_page(const BlobView& blob, const HtmlPageOptions& opt
     page.embedded_bytes = parts.glb_text.size() + parts.sky.size();
     page.code_bytes = page.html.size() - page.embedded_bytes;
     page.stats = std::move(gltf->stats);
+    // The glTF leaves the sky out; the page carries it as the background.
+    if (!faces->empty()) {
+        std::vector<std::string>& notes = page.stats.notes;
+        notes.erase(std::remove_if(
+                        notes.begin(), notes.end(),
+                        [](const std::string& note) { return note.rfind("the skybox", 0) == 0; }),
+                    notes.end());
+    }
     return page;
 }
 
