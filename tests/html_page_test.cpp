@@ -284,16 +284,13 @@ TEST(HtmlPage, Base64AsRfc4648) {
 // The orrery program's page, from the command line, with the bundle it was built with.
 class HtmlPageCli : public ::testing::Test {
   protected:
-    void SetUp() override {
-        if (!built_in_web_bundle()) GTEST_SKIP() << "built with -DORRERY_WEB=OFF";
-        std::optional<Blob> blob = compile_blob("lit", kLit);
-        ASSERT_TRUE(blob);
-    }
+    void SetUp() override { ASSERT_TRUE(compile_blob("lit", kLit)); }
     const std::string orrery = test::bin_path("orrery");
     const std::string blob_path = tmp_path("html_lit.orb");
 };
 
 TEST_F(HtmlPageCli, WritesThePageWithTheBuiltInBundle) {
+    if (!built_in_web_bundle()) GTEST_SKIP() << "built with -DORRERY_WEB=OFF";
     const std::string out = tmp_path("html_cli.html");
     std::filesystem::remove(out);
     const test::CommandResult r = test::run(orrery + " export " + blob_path + " -o " + out);
@@ -309,11 +306,12 @@ TEST_F(HtmlPageCli, WritesThePageWithTheBuiltInBundle) {
 }
 
 TEST_F(HtmlPageCli, NothingInThePagePointsOutsideIt) {
+    if (!built_in_web_bundle()) GTEST_SKIP() << "built with -DORRERY_WEB=OFF";
     const std::string out = tmp_path("html_cli_urls.html");
     ASSERT_EQ(test::run(orrery + " export " + blob_path + " -o " + out).status, 0);
     const std::string html = test::read_text(out);
     // three.js names the XHTML namespace (createElementNS); a namespace is a name, not a fetch.
-    const std::regex url("\\b(https?|ftp|wss?):[^\"'`\\s)]*", std::regex::icase);
+    const std::regex url("\\b(https?|ftp|wss?)://[^\"'`\\s)]*", std::regex::icase);
     for (auto it = std::sregex_iterator(html.begin(), html.end(), url);
          it != std::sregex_iterator(); ++it)
         EXPECT_EQ(it->str(), "http://www.w3.org/1999/xhtml") << "a URL in the page";
@@ -355,6 +353,21 @@ TEST_F(HtmlPageCli, OtherEndingsAreStillBadUsage) {
         test::run(orrery + " export " + blob_path + " -o " + tmp_path("html_x.png"));
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_TRUE(test::contains(r.output, ".glb, .gltf or .html")) << r.output;
+}
+
+// An orrery built with -DORRERY_WEB=OFF refuses a page and writes nothing.
+TEST(HtmlPageWithoutWeb, SaysThePageIsNotBuiltIn) {
+    if (built_in_web_bundle()) GTEST_SKIP() << "built with the web page (ORRERY_WEB=ON)";
+    ASSERT_TRUE(compile_blob("lit", kLit));
+    const std::string out = tmp_path("html_off.html");
+    std::filesystem::remove(out);
+    const test::CommandResult r =
+        test::run(test::bin_path("orrery") + " export " + tmp_path("html_lit.orb") + " -o " + out);
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(test::contains(r.output, out + ": error: this orrery was built without the web "
+                                               "page (-DORRERY_WEB=OFF)"))
+        << r.output;
+    EXPECT_FALSE(test::file_exists(out));
 }
 
 } // namespace

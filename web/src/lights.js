@@ -20,7 +20,8 @@ export function lightUniforms() {
 }
 
 function lightIndex(light, fallback) {
-  const match = /^light (\d+)/.exec(light.name || '');
+  // GLTFLoader names it after the glTF light ("light N"), spaces made underscores.
+  const match = /^light[ _](\d+)/.exec(light.name || '');
   return match ? Number(match[1]) : fallback;
 }
 
