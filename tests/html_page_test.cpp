@@ -305,6 +305,18 @@ TEST_F(HtmlPageCli, WritesThePageWithTheBuiltInBundle) {
     EXPECT_EQ(test::read_text(out), html) << "the same blob, the same page";
 }
 
+TEST_F(HtmlPageCli, ThePagesOwnCodeStaysUnderOneMegabyte) {
+    const std::optional<WebBundle> bundle = built_in_web_bundle();
+    if (!bundle) GTEST_SKIP() << "built with -DORRERY_WEB=OFF";
+    std::optional<Blob> blob = compile_blob("lit", kLit);
+    ASSERT_TRUE(blob);
+    Result<HtmlPage> page = make_html_page(blob->view, {}, *bundle);
+    ASSERT_TRUE(page) << page.error().what;
+    // Everything but the scene's data: markup, style, three.js and the viewer.
+    EXPECT_LT(page->code_bytes, 1000000u);
+    EXPECT_GT(page->code_bytes, bundle->script.size());
+}
+
 TEST_F(HtmlPageCli, NothingInThePagePointsOutsideIt) {
     if (!built_in_web_bundle()) GTEST_SKIP() << "built with -DORRERY_WEB=OFF";
     const std::string out = tmp_path("html_cli_urls.html");
