@@ -305,8 +305,8 @@ int main(int argc, char** argv) {
     add_export(app, c, a);
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
     if (*c.export_cmd && !orrery::gltf_container_of(a.output) && !orrery::is_html_path(a.output)) {
-        std::cerr << orrery::error_message("orrery", "the output must end in .glb, .gltf or "
-                                                     ".html, not '" +
+        std::cerr << orrery::error_message("orrery", "the output must end in .glb or .gltf "
+                                                     "(glTF) or .html (a web page), not '" +
                                                          a.output + "'")
                   << "\n";
         return orrery::kExitBadUsage;

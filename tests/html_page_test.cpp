@@ -364,7 +364,8 @@ TEST_F(HtmlPageCli, OtherEndingsAreStillBadUsage) {
     const test::CommandResult r =
         test::run(orrery + " export " + blob_path + " -o " + tmp_path("html_x.png"));
     EXPECT_EQ(r.status, 2) << r.output;
-    EXPECT_TRUE(test::contains(r.output, ".glb, .gltf or .html")) << r.output;
+    EXPECT_TRUE(test::contains(r.output, "must end in .glb or .gltf (glTF) or .html (a web page)"))
+        << r.output;
 }
 
 // An orrery built with -DORRERY_WEB=OFF refuses a page and writes nothing.
