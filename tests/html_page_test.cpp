@@ -156,6 +156,8 @@ TEST(HtmlPage, CarriesTheWindowTheCanvasAndTheBundleInline) {
     const std::string html = page_text(*page);
     EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
     EXPECT_TRUE(test::contains(html, "<meta charset=\"utf-8\">"));
+    EXPECT_TRUE(test::contains(html, "<link rel=\"icon\" href=\"data:,\">"))
+        << "no favicon request";
     EXPECT_TRUE(test::contains(html, "<title>a &lt;scene&gt; &amp; more</title>"));
     EXPECT_TRUE(test::contains(html, "<canvas id=\"orrery-canvas\">"));
     EXPECT_TRUE(test::contains(html, "<div id=\"orrery-ui\">"));
@@ -327,10 +329,10 @@ TEST_F(HtmlPageCli, NothingInThePagePointsOutsideIt) {
     for (auto it = std::sregex_iterator(html.begin(), html.end(), url);
          it != std::sregex_iterator(); ++it)
         EXPECT_EQ(it->str(), "http://www.w3.org/1999/xhtml") << "a URL in the page";
-    // Markup or CSS that would load a file: src=, href=, url(, @import; a protocol-relative
-    // address ("//host.tld/...") anywhere.
+    // Markup or CSS that would load a file: src=, href= (but to a data: URL), url(, @import; a
+    // protocol-relative address ("//host.tld/...") anywhere.
     const std::regex loads(
-        "(\\bsrc\\s*=|\\bhref\\s*=|url\\(|@import|[\"'`(=]\\s*//[a-z0-9-]+\\.[a-z])",
+        "(\\bsrc\\s*=|\\bhref\\s*=\\s*\"(?!data:)|url\\(|@import|[\"'`(=]\\s*//[a-z0-9-]+\\.[a-z])",
         std::regex::icase);
     const std::string markup = html.substr(0, html.find("<script>\n"));
     EXPECT_FALSE(std::regex_search(markup, loads)) << "the markup and style load nothing";

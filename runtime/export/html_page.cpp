@@ -64,7 +64,9 @@ std::string assemble(const PageParts& parts, const WebBundle& bundle, const std:
     page.reserve(parts.glb_text.size() + parts.sky.size() + bundle.script.size() + 4096);
     page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-            "<meta name=\"generator\" content=\"orrery export\">\n<title>";
+            "<meta name=\"generator\" content=\"orrery export\">\n"
+            // An empty icon of its own: otherwise a browser asks the server for /favicon.ico.
+            "<link rel=\"icon\" href=\"data:,\">\n<title>";
     page += html_escaped(title);
     page += "</title>\n<style>\n";
     page += bundle.style;
