@@ -1,7 +1,7 @@
 // The fixed-function look: every material GLTFLoader made is replaced by a ShaderMaterial that
 // runs the runtime's lighting equation (shaders.js) with the exact GL colours glTF's
 // extras.orrery carries; scenes without lights draw their unlit colour as edges.
-import { Color, FrontSide, NoColorSpace, ShaderMaterial, Vector3, Vector4 } from 'three';
+import { BackSide, Color, FrontSide, NoColorSpace, ShaderMaterial, Vector3, Vector4 } from 'three';
 import { edgeGeometry } from './edges.js';
 import { fragmentShader, vertexShader } from './shaders.js';
 
@@ -54,11 +54,19 @@ function applyDefines(material, look) {
 export function installLook(root, shared, lit) {
   const meshes = [];
   const made = new Map();
+  root.updateMatrixWorld(true);
   root.traverse((object) => {
     if (!object.isMesh) return;
-    const source = object.material;
-    if (!made.has(source)) made.set(source, fixedFunction(source, shared));
-    object.material = made.get(source);
+    // The runtime culls clockwise triangles whatever the model's matrix; three.js turns its
+    // front face round for a mirrored model, which BackSide turns back.
+    const mirrored = object.matrixWorld.determinant() < 0;
+    const key = `${object.material.uuid}${mirrored ? ' mirrored' : ''}`;
+    if (!made.has(key)) {
+      const material = fixedFunction(object.material, shared);
+      material.side = mirrored ? BackSide : FrontSide;
+      made.set(key, material);
+    }
+    object.material = made.get(key);
     meshes.push({ mesh: object, filled: object.geometry });
   });
   const materials = [...made.values()];
