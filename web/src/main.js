@@ -69,10 +69,10 @@ async function start() {
   window.addEventListener('hashchange', () =>
     applyFragment(app, parseFragment(window.location.hash), windowSize),
   );
-  if (!fragment.size)
-    window.addEventListener('resize', () =>
-      resize(app, canvasSize(app.fragment, windowSize, window)),
-    );
+  // Without a size in the fragment the canvas follows the browser's window.
+  window.addEventListener('resize', () => {
+    if (!app.fragment.size) resize(app, canvasSize(app.fragment, windowSize, window));
+  });
   startLoop(app, document);
 }
 
