@@ -62,11 +62,13 @@ add_library(orrery_export STATIC
     export/gltf_materials.cpp
     export/gltf_nodes.cpp
     export/gltf_animation.cpp
-    export/gltf_uri.cpp)
+    export/gltf_uri.cpp
+    export/gltf_meshopt.cpp
+    export/gltf_json.cpp)
 target_include_directories(orrery_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_export
     PUBLIC orrery_runtime
-    PRIVATE TinyGLTF::TinyGLTF orrery_squish orrery_stb_image_write orrery_atomic_file
+    PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer orrery_squish orrery_stb_image_write orrery_atomic_file
             orrery_warnings)
 
 add_executable(orrery orrery.cpp)

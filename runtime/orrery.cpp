@@ -223,6 +223,9 @@ void add_export(CLI::App& app, Commands& c, Args& a) {
             "--samples", options.samples_per_segment,
             "keyframes per curve segment and spin period (default: as the tolerance needs)")
         ->check(CLI::Range(1, 4096));
+    export_cmd->add_flag(
+        "--compress-mesh", options.compress_mesh,
+        "quantise and meshopt-encode meshes and keyframes (EXT_meshopt_compression)");
     export_cmd->add_flag("-v,--verbose", a.verbose, "print what was written and the sampling");
 }
 

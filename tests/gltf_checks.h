@@ -40,6 +40,37 @@ template <typename T> std::vector<T> accessor_values(const tinygltf::Model& m, i
     return out;
 }
 
+// Accessor `index`'s components as floats: FLOAT as it is, the integer types of
+// KHR_mesh_quantization as their values, or as glTF's normalised reading (max(c / 127, -1),
+// c / 255, max(c / 32767, -1), c / 65535) when the accessor is `normalized`.
+inline std::vector<float> accessor_floats(const tinygltf::Model& m, int index) {
+    const tinygltf::Accessor& a = m.accessors[index];
+    const bool n = a.normalized;
+    std::vector<float> out;
+    switch (a.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return accessor_values<float>(m, index);
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        for (int8_t c : accessor_values<int8_t>(m, index))
+            out.push_back(n ? std::max(c / 127.0f, -1.0f) : float(c));
+        return out;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        for (uint8_t c : accessor_values<uint8_t>(m, index))
+            out.push_back(n ? c / 255.0f : float(c));
+        return out;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        for (int16_t c : accessor_values<int16_t>(m, index))
+            out.push_back(n ? std::max(c / 32767.0f, -1.0f) : float(c));
+        return out;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        for (uint16_t c : accessor_values<uint16_t>(m, index))
+            out.push_back(n ? c / 65535.0f : float(c));
+        return out;
+    default:
+        return out;
+    }
+}
+
 inline std::vector<uint32_t> index_values(const tinygltf::Model& m, int index) {
     const int type = m.accessors[index].componentType;
     std::vector<uint32_t> out;
@@ -110,13 +141,48 @@ class GltfValidator {
         return a.componentType == component && a.type == type;
     }
 
+    // glTF's own types, and KHR_mesh_quantization's when the model uses it.
+    bool quantization() const {
+        return std::count(m_.extensionsUsed.begin(), m_.extensionsUsed.end(),
+                          "KHR_mesh_quantization") > 0;
+    }
+
+    bool attribute_type_allowed(const std::string& name, const tinygltf::Accessor& a) const {
+        const int c = a.componentType;
+        const bool floats = c == TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized;
+        const bool signed_norm =
+            (c == TINYGLTF_COMPONENT_TYPE_BYTE || c == TINYGLTF_COMPONENT_TYPE_SHORT) &&
+            a.normalized;
+        const bool small_int =
+            c == TINYGLTF_COMPONENT_TYPE_BYTE || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+            c == TINYGLTF_COMPONENT_TYPE_SHORT || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+        const bool q = quantization();
+        if (name == "POSITION") return a.type == TINYGLTF_TYPE_VEC3 && (floats || (q && small_int));
+        if (name == "NORMAL") return a.type == TINYGLTF_TYPE_VEC3 && (floats || (q && signed_norm));
+        if (name == "TEXCOORD_0") {
+            const bool unsigned_norm = (c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                        c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+                                       a.normalized;
+            return a.type == TINYGLTF_TYPE_VEC2 && (floats || unsigned_norm || (q && small_int));
+        }
+        return false;
+    }
+
+    // Whether core glTF allows the attribute's type without KHR_mesh_quantization.
+    static bool quantization_free(const std::string& name, const tinygltf::Accessor& a) {
+        if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) return true;
+        return name == "TEXCOORD_0" && a.normalized &&
+               (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    }
+
     void position_bounds(int accessor, const std::string& where) {
         const tinygltf::Accessor& a = m_.accessors[accessor];
         if (a.minValues.size() != 3 || a.maxValues.size() != 3) {
             fail(where + ": POSITION without min and max");
             return;
         }
-        const std::vector<float> p = accessor_values<float>(m_, accessor);
+        const std::vector<float> p = accessor_floats(m_, accessor);
         for (int k = 0; k < 3; ++k) {
             float lo = INFINITY, hi = -INFINITY;
             for (size_t i = k; i < p.size(); i += 3)
@@ -134,20 +200,20 @@ class GltfValidator {
                 return fail(where + ": " + name + " names no accessor");
             if (m_.accessors[accessor].count != m_.accessors[position->second].count)
                 fail(where + ": " + name + " has another count than POSITION");
-            const bool ok = name == "POSITION" || name == "NORMAL"
-                                ? is(accessor, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3)
-                            : name == "TEXCOORD_0"
-                                ? is(accessor, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2)
-                                : false;
-            if (!ok) fail(where + ": " + name + " of a wrong componentType or type");
+            if (!attribute_type_allowed(name, m_.accessors[accessor]))
+                fail(where + ": " + name + " of a wrong componentType or type");
         }
         if (!accessor_in_range(size_t(position->second))) return;
         position_bounds(position->second, where);
         if (const auto n = p.attributes.find("NORMAL"); n != p.attributes.end()) {
-            const std::vector<float> v = accessor_values<float>(m_, n->second);
+            // Quantised normals are unit up to their rounding (glTF: "unit length").
+            const std::vector<float> v = accessor_floats(m_, n->second);
+            const float slack =
+                m_.accessors[n->second].componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ? 5e-4f
+                                                                                       : 2e-3f;
             for (size_t i = 0; i + 2 < v.size(); i += 3)
                 if (std::fabs(std::sqrt(v[i] * v[i] + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]) -
-                              1.0f) > 5e-4f)
+                              1.0f) > slack)
                     return fail(where + ": a NORMAL is not of unit length");
         }
         if (p.indices < 0) return;
@@ -227,14 +293,29 @@ class GltfValidator {
             float(in.minValues[0]) != t.front() || float(in.maxValues[0]) != t.back() ||
             t.front() < 0)
             fail(where + ": input min/max missing or wrong");
-        const int type = path == "rotation" ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3;
-        if (!is(s.output, TINYGLTF_COMPONENT_TYPE_FLOAT, type))
+        if (!output_type_allowed(path, m_.accessors[s.output]))
             fail(where + ": output of a wrong componentType or type for " + path);
         if (m_.accessors[s.output].count != in.count)
             fail(where + ": output count is not the input's");
         if (s.interpolation != "LINEAR" && s.interpolation != "STEP")
             fail(where + ": interpolation " + s.interpolation);
         (void)a;
+    }
+
+    // Rotations float or normalised signed integers (what the export writes of glTF's list),
+    // translations float, or with KHR_mesh_quantization any 8- or 16-bit integer type.
+    bool output_type_allowed(const std::string& path, const tinygltf::Accessor& a) const {
+        const int c = a.componentType;
+        const bool floats = c == TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized;
+        const bool small_int =
+            c == TINYGLTF_COMPONENT_TYPE_BYTE || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+            c == TINYGLTF_COMPONENT_TYPE_SHORT || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+        if (path == "rotation")
+            return a.type == TINYGLTF_TYPE_VEC4 &&
+                   (floats ||
+                    ((c == TINYGLTF_COMPONENT_TYPE_BYTE || c == TINYGLTF_COMPONENT_TYPE_SHORT) &&
+                     a.normalized));
+        return a.type == TINYGLTF_TYPE_VEC3 && (floats || (quantization() && small_int));
     }
 
     void animations() {
@@ -267,6 +348,16 @@ class GltfValidator {
             for (const auto& [name, value] : n.extensions)
                 used.insert(name);
         if (!m_.lights.empty()) used.insert("KHR_lights_punctual");
+        for (const tinygltf::Mesh& mesh : m_.meshes)
+            for (const tinygltf::Primitive& p : mesh.primitives)
+                for (const auto& [name, accessor] : p.attributes)
+                    if (!quantization_free(name, m_.accessors[accessor]))
+                        used.insert("KHR_mesh_quantization");
+        for (const tinygltf::Animation& a : m_.animations)
+            for (const tinygltf::AnimationSampler& s : a.samplers)
+                if (m_.accessors[s.output].type == TINYGLTF_TYPE_VEC3 &&
+                    m_.accessors[s.output].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+                    used.insert("KHR_mesh_quantization");
         const std::set<std::string> listed(m_.extensionsUsed.begin(), m_.extensionsUsed.end());
         for (const std::string& e : used)
             if (!listed.count(e)) fail("extension " + e + " is used but not in extensionsUsed");
@@ -372,7 +463,7 @@ class GltfPlayer {
         for (const tinygltf::AnimationChannel& ch : a.channels) {
             const tinygltf::AnimationSampler& s = a.samplers[ch.sampler];
             const std::vector<float> in = accessor_values<float>(m_, s.input);
-            const std::vector<float> out = accessor_values<float>(m_, s.output);
+            const std::vector<float> out = accessor_floats(m_, s.output);
             const size_t k = std::upper_bound(in.begin(), in.end(), float(time)) - in.begin();
             const size_t i0 = k == 0 ? 0 : std::min(k - 1, in.size() - 1);
             const size_t i1 = std::min(i0 + 1, in.size() - 1);

@@ -25,6 +25,11 @@ namespace {
 constexpr uint32_t kMaxKeysPerPeriod = 1u << 20;
 constexpr double kMaxKeyframes = 2e7; // over all channels: about 300 MB of floats
 
+// The compressed export's key precision (the quaternion filter's bits per component, the
+// exponential filter's mantissa bits).
+constexpr int kRotationBits = 16;
+constexpr int kTranslationBits = 16;
+
 struct Pose {
     glm::dvec3 translation;
     glm::dquat rotation;
@@ -184,11 +189,34 @@ std::vector<float> key_times(double period, uint32_t keys, double duration) {
 }
 
 int add_times(Builder& b, const std::vector<float>& times) {
-    const int index = add_accessor(b, times.data(), times.size(), TINYGLTF_COMPONENT_TYPE_FLOAT,
-                                   TINYGLTF_TYPE_SCALAR, 0);
+    const int index =
+        b.compress
+            ? add_meshopt_accessor(b, times.data(), times.size(), 4, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                   TINYGLTF_TYPE_SCALAR, MeshoptFilter::None, 0)
+            : add_accessor(b, times.data(), times.size(), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                           TINYGLTF_TYPE_SCALAR, 0);
     b.model.accessors[index].minValues = {times.front()};
     b.model.accessors[index].maxValues = {times.back()};
     return index;
+}
+
+// Rotations as 16-bit normalised shorts through the quaternion filter (the decoder rebuilds
+// the largest component as positive, so neighbouring keys may lie in opposite hemispheres:
+// glTF's LINEAR rotation is a slerp, which takes the shorter way between them); translations
+// as floats through the exponential filter, a mantissa of kTranslationBits bits shared by x,
+// y and z (an error of at most 2^-kTranslationBits of the largest of the three).
+int add_compressed_keys(Builder& b, const std::vector<float>& values, int type) {
+    if (type == TINYGLTF_TYPE_VEC4) {
+        const std::vector<int16_t> q = quaternions(values, kRotationBits);
+        const int index =
+            add_meshopt_accessor(b, q.data(), values.size() / 4, 8, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                 type, MeshoptFilter::Quaternion, 0);
+        b.model.accessors[index].normalized = true;
+        return index;
+    }
+    const std::vector<uint32_t> e = exponential3(values, kTranslationBits);
+    return add_meshopt_accessor(b, e.data(), values.size() / 3, 12, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                type, MeshoptFilter::Exponential, 0);
 }
 
 void add_channel(Builder& b, tinygltf::Animation& animation, int node, const char* path, int input,
@@ -196,8 +224,9 @@ void add_channel(Builder& b, tinygltf::Animation& animation, int node, const cha
     const int components = type == TINYGLTF_TYPE_VEC4 ? 4 : 3;
     tinygltf::AnimationSampler sampler;
     sampler.input = input;
-    sampler.output = add_accessor(b, values.data(), values.size() / components,
-                                  TINYGLTF_COMPONENT_TYPE_FLOAT, type, 0);
+    sampler.output = b.compress ? add_compressed_keys(b, values, type)
+                                : add_accessor(b, values.data(), values.size() / components,
+                                               TINYGLTF_COMPONENT_TYPE_FLOAT, type, 0);
     sampler.interpolation = "LINEAR";
     animation.samplers.push_back(sampler);
     tinygltf::AnimationChannel channel;

@@ -29,6 +29,7 @@ Result<gltf::Builder> build(const BlobView& blob, const GltfExportOptions& optio
                             GltfExportStats& stats) {
     const fb::Scene& scene = *blob.scene;
     gltf::Builder b;
+    b.compress = options.compress_mesh;
     b.model.asset.version = "2.0";
     b.model.asset.generator =
         "orrery export (from " +
@@ -38,6 +39,11 @@ Result<gltf::Builder> build(const BlobView& blob, const GltfExportOptions& optio
     if (Result<void> r = gltf::add_nodes(b, scene, blob, animated, stats); !r) return r.error();
     if (Result<void> r = gltf::add_animation(b, scene, animated, options, stats); !r)
         return r.error();
+    if (!b.meshopt.empty())
+        for (const char* e : {"EXT_meshopt_compression", "KHR_mesh_quantization"}) {
+            b.model.extensionsUsed.push_back(e);
+            b.model.extensionsRequired.push_back(e);
+        }
     stats.materials = b.model.materials.size();
     stats.textures = b.model.textures.size();
     add_notes(scene, stats);
@@ -91,6 +97,17 @@ Result<GltfExport> export_gltf(const BlobView& blob, const GltfExportOptions& op
     Result<gltf::Builder> b = build(blob, options, out.stats);
     if (!b) return b.error();
     const bool binary = container == GltfContainer::Binary;
+    if (options.compress_mesh) {
+        // tinygltf's JSON without buffers; compact_gltf adds them and the container.
+        Result<std::string> text = serialise(b->model, false);
+        if (!text) return text.error();
+        Result<std::vector<uint8_t>> file =
+            gltf::compact_gltf(*text, *b, binary, gltf::uri_of_file_name(bin_name));
+        if (!file) return file.error();
+        out.json_or_glb = std::move(*file);
+        if (!binary) out.bin = std::move(b->bin);
+        return out;
+    }
     const bool has_buffer = !b->bin.empty(); // glTF forbids an empty buffer
     if (has_buffer) {
         tinygltf::Buffer buffer;

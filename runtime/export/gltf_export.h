@@ -33,6 +33,9 @@ struct GltfExportOptions {
     // Keyframes per Catmull-Rom segment and per spin period; 0: the fewest (a power of two)
     // that keep the error under `tolerance`.
     uint32_t samples_per_segment = 0;
+    // Geometry and animation keys quantised (KHR_mesh_quantization) and meshopt-encoded
+    // (EXT_meshopt_compression), numbers in the JSON as short as float32 allows.
+    bool compress_mesh = false;
 };
 
 struct GltfExportStats {

@@ -19,10 +19,28 @@
 
 namespace orrery::gltf {
 
+// How EXT_meshopt_compression decodes a buffer view (its `mode` and `filter`).
+enum class MeshoptMode { Attributes, Triangles };
+enum class MeshoptFilter { None, Octahedral, Quaternion, Exponential };
+
+// A buffer view whose bytes are meshopt-encoded in buffer 0 and decode into the fallback
+// buffer (buffer 1), where the view itself lies (tinygltf 2.7 writes no bufferView or buffer
+// extensions, so they are added to its JSON afterwards: gltf_json.cpp).
+struct MeshoptView {
+    int buffer_view = -1;
+    size_t offset = 0, length = 0; // the encoded bytes in buffer 0
+    size_t stride = 0, count = 0;  // the decoded elements
+    MeshoptMode mode = MeshoptMode::Attributes;
+    MeshoptFilter filter = MeshoptFilter::None;
+};
+
 // The model and its binary buffer, filled in by the functions below in a fixed order.
 struct Builder {
     tinygltf::Model model;
     std::vector<uint8_t> bin; // buffer 0
+    bool compress = false;    // GltfExportOptions::compress_mesh
+    size_t fallback_size = 0; // the decoded views' bytes (buffer 1)
+    std::vector<MeshoptView> meshopt;
 };
 
 // Blob text as the UTF-8 that JSON requires (nlohmann::json, inside tinygltf, throws on
@@ -39,6 +57,32 @@ int add_buffer_view(Builder& b, const void* bytes, size_t size, int target);
 // A new accessor over a new buffer view of `count` elements; returns its index.
 int add_accessor(Builder& b, const void* bytes, size_t count, int component_type, int type,
                  int target);
+
+// Encodes `count` elements of `stride` bytes (already filtered when `filter` is not None) as
+// a new meshopt-compressed buffer view; returns its index. Vertex attributes (`target`
+// ARRAY_BUFFER) get the stride as their byteStride.
+int add_meshopt_view(Builder& b, const void* bytes, size_t count, size_t stride, MeshoptMode mode,
+                     MeshoptFilter filter, int target);
+
+// A new accessor over a new meshopt buffer view (add_meshopt_view); returns its index.
+int add_meshopt_accessor(Builder& b, const void* bytes, size_t count, size_t stride,
+                         int component_type, int type, MeshoptFilter filter, int target);
+
+// The filters' encodings (meshoptimizer's), 4 floats in per element: unit vectors as
+// octahedral 16-bit snorm x, y (z, w as the filter leaves them), unit quaternions as 16-bit
+// components, vectors of 3 as 8-bit exponent and `bits`-bit mantissas (12 bytes each).
+std::vector<int16_t> octahedral(const std::vector<float>& xyzw, int bits);
+std::vector<int16_t> quaternions(const std::vector<float>& xyzw, int bits);
+std::vector<uint32_t> exponential3(const std::vector<float>& xyz, int bits);
+// What a reader decodes of exponential3's output.
+std::vector<float> decoded_exponential3(std::vector<uint32_t> encoded);
+
+// The serialised model with what tinygltf does not write: EXT_meshopt_compression on the
+// buffer views and the two buffers (buffer 0 as the .glb's chunk or at `bin_uri`), numbers as
+// the shortest text that reads back to the same float32; the .glb when `binary`, else the
+// .gltf's JSON. An error when the JSON cannot be made.
+Result<std::vector<uint8_t>> compact_gltf(const std::string& tinygltf_json, const Builder& b,
+                                          bool binary, const std::string& bin_uri);
 
 // A translation, rotation and scale whose product is a matrix (or part of one).
 struct Trs {
@@ -59,6 +103,12 @@ void set_trs(tinygltf::Node& node, const Trs& trs);
 // texture cannot be decoded.
 Result<void> add_materials(Builder& b, const fb::Scene& scene, const BlobView& blob);
 
+// A blob mesh's vertices as glTF reads them (texture coordinates with v = 0 at the top).
+struct FloatMesh {
+    std::vector<float> positions, normals, texcoords; // 3, 3, 2 per vertex
+    std::vector<uint32_t> indices;                    // relative to the mesh's first vertex
+};
+
 // One accessor set per blob mesh; glTF meshes per (mesh, material) pair, made on demand.
 class MeshTable {
   public:
@@ -71,6 +121,8 @@ class MeshTable {
         int position = -1, normal = -1, texcoord = -1, indices = -1;
     };
     const Attributes& attributes(uint32_t mesh);
+    // Quantised and meshopt-encoded (Builder::compress).
+    void add_compressed(Attributes& a, const FloatMesh& m);
     Builder& builder_;
     const BlobView& blob_;
     std::vector<Attributes> attributes_;

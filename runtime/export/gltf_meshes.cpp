@@ -12,10 +12,10 @@
 namespace orrery::gltf {
 namespace {
 
-struct FloatMesh {
-    std::vector<float> positions, normals, texcoords; // 3, 3, 2 per vertex
-    std::vector<uint32_t> indices;                    // relative to the mesh's first vertex
-};
+// 12 of the 16 bits: an error under 0.05 degrees, which per-vertex lighting does not show,
+// and fewer distinct low bits for the codec to store.
+constexpr int kNormalBits = 12;
+constexpr int kPositionBits = 16;
 
 void push_vertex(FloatMesh& out, const glm::vec3& p, glm::vec3 n, float u, float v) {
     const float length = glm::length(n);
@@ -82,6 +82,21 @@ void set_position_bounds(tinygltf::Accessor& accessor, const std::vector<float>&
     accessor.maxValues = {hi.x, hi.y, hi.z};
 }
 
+// Positions through the exponential filter: floats whose x, y and z share one exponent and
+// keep kPositionBits bits of mantissa, an error of at most 2^-kPositionBits of the largest
+// coordinate; min and max are the values a reader decodes.
+std::vector<uint32_t> filtered_positions(const std::vector<float>& p,
+                                         tinygltf::Accessor& accessor) {
+    std::vector<uint32_t> out = exponential3(p, kPositionBits);
+    std::vector<float> decoded = decoded_exponential3(out);
+    set_position_bounds(accessor, decoded);
+    return out;
+}
+
+bool in_unit_square(const std::vector<float>& uv) {
+    return std::all_of(uv.begin(), uv.end(), [](float x) { return x >= 0.0f && x <= 1.0f; });
+}
+
 } // namespace
 
 int add_buffer_view(Builder& b, const void* bytes, size_t size, int target) {
@@ -110,6 +125,49 @@ int add_accessor(Builder& b, const void* bytes, size_t count, int component_type
     return int(b.model.accessors.size() - 1);
 }
 
+void MeshTable::add_compressed(Attributes& a, const FloatMesh& m) {
+    const size_t n = m.positions.size() / 3;
+    tinygltf::Accessor bounds;
+    const std::vector<uint32_t> p = filtered_positions(m.positions, bounds);
+    a.position = add_meshopt_accessor(builder_, p.data(), n, 12, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                      TINYGLTF_TYPE_VEC3, MeshoptFilter::Exponential,
+                                      TINYGLTF_TARGET_ARRAY_BUFFER);
+    builder_.model.accessors[a.position].minValues = bounds.minValues;
+    builder_.model.accessors[a.position].maxValues = bounds.maxValues;
+    std::vector<float> xyzw;
+    for (size_t i = 0; i < n; ++i)
+        xyzw.insert(xyzw.end(),
+                    {m.normals[i * 3], m.normals[i * 3 + 1], m.normals[i * 3 + 2], 0.0f});
+    const std::vector<int16_t> normals = octahedral(xyzw, kNormalBits);
+    a.normal = add_meshopt_accessor(builder_, normals.data(), n, 8, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                    TINYGLTF_TYPE_VEC3, MeshoptFilter::Octahedral,
+                                    TINYGLTF_TARGET_ARRAY_BUFFER);
+    builder_.model.accessors[a.normal].normalized = true;
+    if (in_unit_square(m.texcoords)) {
+        std::vector<uint16_t> uv;
+        for (float x : m.texcoords)
+            uv.push_back(uint16_t(std::lround(x * 65535.0f)));
+        a.texcoord = add_meshopt_accessor(
+            builder_, uv.data(), n, 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TYPE_VEC2,
+            MeshoptFilter::None, TINYGLTF_TARGET_ARRAY_BUFFER);
+        builder_.model.accessors[a.texcoord].normalized = true;
+    } else {
+        a.texcoord = add_meshopt_accessor(builder_, m.texcoords.data(), n, 8,
+                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2,
+                                          MeshoptFilter::None, TINYGLTF_TARGET_ARRAY_BUFFER);
+    }
+    if (n <= 65535) {
+        const std::vector<uint16_t> small(m.indices.begin(), m.indices.end());
+        a.indices = add_meshopt_accessor(
+            builder_, small.data(), small.size(), 2, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+            TINYGLTF_TYPE_SCALAR, MeshoptFilter::None, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    } else {
+        a.indices = add_meshopt_accessor(builder_, m.indices.data(), m.indices.size(), 4,
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                         MeshoptFilter::None, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    }
+}
+
 const MeshTable::Attributes& MeshTable::attributes(uint32_t index) {
     const fb::Scene& scene = *blob_.scene;
     if (attributes_.empty()) attributes_.resize(scene.meshes()->size());
@@ -119,6 +177,10 @@ const MeshTable::Attributes& MeshTable::attributes(uint32_t index) {
     const FloatMesh m = mesh.format() == fb::VertexFormat::Float32
                             ? float_mesh(blob_, mesh)
                             : quantized_mesh(blob_, scene, mesh);
+    if (builder_.compress) {
+        add_compressed(a, m);
+        return a;
+    }
     const size_t n = mesh.vertex_count();
     a.position = add_accessor(builder_, m.positions.data(), n, TINYGLTF_COMPONENT_TYPE_FLOAT,
                               TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
