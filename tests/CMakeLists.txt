@@ -97,6 +97,10 @@ orrery_test(gltf_export_test)
 target_link_libraries(gltf_export_test PRIVATE orrery_export TinyGLTF::TinyGLTF orrery_squish
                                                orrery_stb_image_write)
 add_dependencies(gltf_export_test orrery)
+orrery_test(gltf_compression_test)
+target_link_libraries(gltf_compression_test PRIVATE orrery_export TinyGLTF::TinyGLTF
+                                                    meshoptimizer::meshoptimizer)
+add_dependencies(gltf_compression_test orrery)
 # viewer_test checks the window's key codes too (view/glfw_keys.h, in orrery_viewer).
 target_link_libraries(viewer_test PRIVATE orrery_viewer)
 add_dependencies(viewer_test orreryc orrery)
