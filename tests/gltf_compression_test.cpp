@@ -32,7 +32,7 @@ using test::tmp_path;
 
 // The exporter's precision (runtime/export: 16 mantissa bits for positions and translations,
 // 12-bit octahedral normals, 16-bit quaternion components and texture coordinates).
-constexpr double kMantissaError = 1.0 / 32768.0; // of the vector's largest component, 2x slack
+constexpr double kMantissaError = 1.0 / 32768.0; // the filter's bound: of the largest component
 constexpr double kNormalError = 2e-3;            // radians
 constexpr double kUvError = 1.0 / 65535.0;
 constexpr double kQuaternionError = 1e-4; // per component
@@ -219,8 +219,8 @@ void compare_nodes(const tinygltf::Model& p, const tinygltf::Model& d, double li
                 const double error = glm::length(glm::dvec3(wa[i] * glm::dvec4(x, 1.0)) -
                                                  glm::dvec3(wb[i] * glm::dvec4(x, 1.0)));
                 if (!(error <= limit))
-                    return out.push_back("node " + std::to_string(i) + " at t=" +
-                                         std::to_string(t) + ": a point off by " +
+                    return out.push_back("node " + std::to_string(i) +
+                                         " at t=" + std::to_string(t) + ": a point off by " +
                                          std::to_string(error));
             }
     }

@@ -204,7 +204,7 @@ int add_times(Builder& b, const std::vector<float>& times) {
 // the largest component as positive, so neighbouring keys may lie in opposite hemispheres:
 // glTF's LINEAR rotation is a slerp, which takes the shorter way between them); translations
 // as floats through the exponential filter, a mantissa of kTranslationBits bits shared by x,
-// y and z (an error of at most 2^-kTranslationBits of the largest of the three).
+// y and z (an error of at most 2^(1 - kTranslationBits) of the largest of the three).
 int add_compressed_keys(Builder& b, const std::vector<float>& values, int type) {
     if (type == TINYGLTF_TYPE_VEC4) {
         const std::vector<int16_t> q = quaternions(values, kRotationBits);

@@ -6,7 +6,10 @@
 // `extras`, emissive past 1 as KHR_materials_emissive_strength), textures as PNG (S3TC levels
 // decoded), the node hierarchy as TRS nodes, lights as KHR_lights_punctual, the camera, and the
 // animation sampled into glTF channels within a tolerance of the scene's size (docs/gltf-export.md
-// says how each part maps).
+// says how each part maps). With `compress_mesh`, the same asset with its vertices, indices and
+// keys quantised (KHR_mesh_quantization) and encoded by meshoptimizer (EXT_meshopt_compression,
+// both required, no uncompressed copy) and its JSON numbers as short as float32 allows
+// (docs/gltf-export.md, "Compression", gives the formats and their errors).
 //
 // Must not: read anything but the verified BlobView; call GL; write a partial file (the output
 // is written whole, through a temporary file, or not at all); depend on the time or the machine

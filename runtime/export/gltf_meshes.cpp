@@ -83,7 +83,7 @@ void set_position_bounds(tinygltf::Accessor& accessor, const std::vector<float>&
 }
 
 // Positions through the exponential filter: floats whose x, y and z share one exponent and
-// keep kPositionBits bits of mantissa, an error of at most 2^-kPositionBits of the largest
+// keep kPositionBits bits of mantissa, an error of at most 2^(1 - kPositionBits) of the largest
 // coordinate; min and max are the values a reader decodes.
 std::vector<uint32_t> filtered_positions(const std::vector<float>& p,
                                          tinygltf::Accessor& accessor) {
