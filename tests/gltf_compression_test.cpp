@@ -17,9 +17,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -236,7 +238,10 @@ std::vector<std::string> differences(const Pair& pair, const fb::Scene& scene) {
     std::vector<std::string> out;
     compare_meshes(pair.plain, pair.decoded, out);
     compare_animation(pair.plain, pair.decoded, out);
-    const double size = std::max(diagonal(scene), 1e-6);
+    // The scene's size, or where it draws nothing (lights alone), the reach of its nodes.
+    double size = diagonal(scene);
+    for (const glm::dmat4& w : test::GltfPlayer(pair.plain).worlds(0))
+        size = std::max(size, 2 * glm::length(glm::dvec3(w[3])));
     const double duration = std::max(pair.plain_out.stats.duration, 1.0);
     std::vector<double> times;
     for (int k = 0; k <= 12; ++k)
@@ -256,7 +261,9 @@ void expect_same(const Pair& pair, const fb::Scene& scene) {
     expect_valid(pair.decoded);
     for (const std::string& d : differences(pair, scene))
         ADD_FAILURE() << d;
-    EXPECT_LT(pair.compressed_out.json_or_glb.size(), pair.plain_out.json_or_glb.size());
+    if (!pair.plain.meshes.empty()) { // the fallback buffer's JSON outweighs a few keys
+        EXPECT_LT(pair.compressed_out.json_or_glb.size(), pair.plain_out.json_or_glb.size());
+    }
 }
 
 std::optional<Blob> compile_file(const std::string& xml, const std::string& name) {
@@ -331,6 +338,50 @@ TEST(GltfCompressionCourse, Phase3And4ScenesDecodeToThePlainExport) {
         ASSERT_TRUE(pair);
         expect_same(*pair, *blob->scene);
     }
+}
+
+// A scene whose only data is keyframes needs EXT_meshopt_compression alone.
+TEST(GltfCompression, KeyframesAloneNeedNoMeshQuantization) {
+    const std::string xml = "<world>" + test::camera() +
+                            "<lights><light type=\"point\" posX=\"1\" posY=\"0\" posZ=\"0\"/>"
+                            "</lights><group><transform><rotate time=\"4\" x=\"0\" y=\"1\" "
+                            "z=\"0\"/></transform><lights><light type=\"point\" posX=\"2\" "
+                            "posY=\"0\" posZ=\"0\"/></lights></group></world>";
+    std::optional<Blob> blob = compile_blob("compression_keys_only", xml);
+    ASSERT_TRUE(blob);
+    std::optional<Pair> pair = export_both(blob->view);
+    ASSERT_TRUE(pair);
+    ASSERT_TRUE(pair->decoded.meshes.empty());
+    ASSERT_FALSE(pair->decoded.animations.empty());
+    expect_same(*pair, *blob->scene);
+    EXPECT_TRUE(pair->decoded.extensionsRequired.empty());
+}
+
+// The blob fuzzer's corpus: every blob that verifies and exports plain exports compressed too,
+// and decodes to the same asset.
+TEST(GltfCompression, FuzzCorpusBlobsDecodeToThePlainExport) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(ORRERY_SOURCE_DIR) / "tests" / "fuzz";
+    int compared = 0;
+    for (const char* dir : {"corpus/blob", "regressions/blob"}) {
+        if (!fs::exists(root / dir)) continue;
+        for (const auto& entry : fs::directory_iterator(root / dir)) {
+            SCOPED_TRACE(entry.path().string());
+            const std::string bytes = test::read_text(entry.path().string());
+            std::unique_ptr<uint8_t[]> copy(new uint8_t[bytes.size() + 64]);
+            uint8_t* data = copy.get() + (64 - reinterpret_cast<uintptr_t>(copy.get()) % 64) % 64;
+            std::memcpy(data, bytes.data(), bytes.size());
+            const Result<BlobView> view = view_blob(data, bytes.size());
+            if (!view || !export_gltf(*view, {}, GltfContainer::Binary, "")) continue;
+            std::optional<Pair> pair = export_both(*view);
+            ASSERT_TRUE(pair);
+            expect_valid(pair->decoded);
+            for (const std::string& d : differences(*pair, *view->scene))
+                ADD_FAILURE() << d;
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 0);
 }
 
 // ---- the comparison and the validator can fail ----

@@ -98,6 +98,7 @@ inline std::vector<uint8_t> decompressed_glb(const std::vector<uint8_t>& glb, st
     nlohmann::json& j = parts.json;
     const size_t base = (parts.bin.size() + 3) & ~size_t(3);
     std::vector<uint8_t> decoded_all;
+    if (!j.contains("buffers")) return glb; // no data at all: nothing to decode
     for (nlohmann::json& view : j["bufferViews"]) {
         if (!view.contains("extensions") || !view["extensions"].contains("EXT_meshopt_compression"))
             continue;

@@ -39,11 +39,15 @@ Result<gltf::Builder> build(const BlobView& blob, const GltfExportOptions& optio
     if (Result<void> r = gltf::add_nodes(b, scene, blob, animated, stats); !r) return r.error();
     if (Result<void> r = gltf::add_animation(b, scene, animated, options, stats); !r)
         return r.error();
-    if (!b.meshopt.empty())
-        for (const char* e : {"EXT_meshopt_compression", "KHR_mesh_quantization"}) {
-            b.model.extensionsUsed.push_back(e);
-            b.model.extensionsRequired.push_back(e);
-        }
+    // Compressed meshes' normals are normalised shorts, which only KHR_mesh_quantization
+    // allows; keyframes alone need only the meshopt extension.
+    std::vector<const char*> required;
+    if (!b.meshopt.empty()) required.push_back("EXT_meshopt_compression");
+    if (b.compress && !b.model.meshes.empty()) required.push_back("KHR_mesh_quantization");
+    for (const char* e : required) {
+        b.model.extensionsUsed.push_back(e);
+        b.model.extensionsRequired.push_back(e);
+    }
     stats.materials = b.model.materials.size();
     stats.textures = b.model.textures.size();
     add_notes(scene, stats);
