@@ -295,7 +295,9 @@ TEST(GltfCompression, ExportTestScenesDecodeToThePlainExport) {
                   {"lit", test::kLit, {}},
                   {"textured", test::kTextured, {}},
                   {"quantized", test::kAnimated, quantized},
-                  {"bc", test::kTextured, textures}};
+                  {"bc", test::kTextured, textures},
+                  {"empty", test::kEmpty, {}},
+                  {"camera_down", test::kCameraDown, {}}};
     for (const auto& s : scenes) {
         SCOPED_TRACE(s.name);
         std::optional<Blob> blob =
@@ -304,8 +306,10 @@ TEST(GltfCompression, ExportTestScenesDecodeToThePlainExport) {
         std::optional<Pair> pair = export_both(blob->view);
         ASSERT_TRUE(pair);
         expect_same(*pair, *blob->scene);
-        EXPECT_EQ(pair->decoded.extensionsRequired,
-                  std::vector<std::string>{"KHR_mesh_quantization"});
+        const std::vector<std::string> required =
+            pair->decoded.meshes.empty() ? std::vector<std::string>{}
+                                         : std::vector<std::string>{"KHR_mesh_quantization"};
+        EXPECT_EQ(pair->decoded.extensionsRequired, required);
     }
 }
 

@@ -597,7 +597,7 @@ TEST(GltfExport, RefusesAnAnimationTooLongToWrite) {
 }
 
 TEST(GltfExport, EmptySceneHasNoBuffer) {
-    std::optional<Exported> e = exported("empty", "<world>" + camera() + "</world>");
+    std::optional<Exported> e = exported("empty", test::kEmpty);
     ASSERT_TRUE(e);
     expect_valid(e->model);
     EXPECT_TRUE(e->model.buffers.empty());
@@ -605,10 +605,7 @@ TEST(GltfExport, EmptySceneHasNoBuffer) {
 }
 
 TEST(GltfExport, CameraLookingAlongItsUpIsStillAValidRotation) {
-    const std::string xml = "<world><camera><position x=\"0\" y=\"10\" z=\"0\"/><lookAt x=\"0\" "
-                            "y=\"0\" z=\"0\"/><up x=\"0\" y=\"1\" z=\"0\"/></camera>"
-                            "<group><models><model file=\"box_1_2.3d\"/></models></group></world>";
-    std::optional<Exported> e = exported("camera_down", xml);
+    std::optional<Exported> e = exported("camera_down", test::kCameraDown);
     ASSERT_TRUE(e);
     expect_valid(e->model);
     const std::vector<glm::dmat4> w = test::GltfPlayer(e->model).worlds(0);

@@ -101,6 +101,14 @@ inline const std::string kTextured = "<world>" + camera() + R"(
 </group>
 </world>)";
 
+inline const std::string kEmpty = "<world>" + camera() + "</world>";
+
+// A camera looking down its own up vector.
+inline const std::string kCameraDown =
+    "<world><camera><position x=\"0\" y=\"10\" z=\"0\"/><lookAt x=\"0\" y=\"0\" z=\"0\"/>"
+    "<up x=\"0\" y=\"1\" z=\"0\"/></camera>"
+    "<group><models><model file=\"box_1_2.3d\"/></models></group></world>";
+
 // A 48x20 RGBA image whose alpha varies (BC3 when compressed), beside the test scenes.
 inline void write_alpha_png() {
     std::vector<uint8_t> rgba(48 * 20 * 4);
