@@ -39,7 +39,12 @@ export class Axes {
     }
 
     show(on) {
-        this.object.visible = on;
         this.app.view.axes = on;
+        this.refresh();
+    }
+
+    // app.view.axes is the state: the core sets it from the fragment too.
+    refresh() {
+        this.object.visible = !!this.app.view.axes;
     }
 }

@@ -43,7 +43,8 @@ export class CameraRig {
         if (this.mode === 'fps') {
             // Orbit what the FPS camera looks at, as far ahead as the orbit camera last was.
             const position = this.fps.position.clone();
-            const target = position.clone().addScaledVector(this.fps.forward(), this.orbit.distance);
+            const ahead = this.fps.forward().multiplyScalar(this.orbit.distance);
+            const target = position.clone().add(ahead);
             this.orbit = new OrbitCamera(this.THREE, { position, target, up: this.fps.up });
             this.mode = 'orbit';
         } else {

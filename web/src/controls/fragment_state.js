@@ -1,6 +1,6 @@
 // The parts of the URL fragment the controls own: camera=, axes, paths and help. The core
 // parses the fragment (app.fragment) and applies time, pause, speed, size and wireframe; a
-// link sets the whole view, so what the fragment leaves out is off.
+// link sets the whole view, so what the fragment leaves out is off (the scene's camera).
 
 export function applyFragment(controls) {
     const { app, rig } = controls;
@@ -9,10 +9,6 @@ export function applyFragment(controls) {
     controls.axes.show(!!f.axes);
     controls.paths.show(!!f.paths);
     controls.help.show(!!f.help);
-    if (!!f.wireframe !== !!app.view.wireframe) {
-        app.setWireframe(!!f.wireframe);
-        app.view.wireframe = !!f.wireframe;
-    }
 }
 
 // Re-applied on hashchange, after the core's own listener has parsed the new fragment.

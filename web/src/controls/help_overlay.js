@@ -5,7 +5,7 @@ import { element } from './dom.js';
 import { keyHelpLines } from './key_bindings.js';
 
 const POINTER_LINES = [
-    ['mouse', 'left-drag looks (FPS) or orbits; wheel zooms (orbit) or sets the walking speed (FPS)'],
+    ['mouse', 'left-drag looks (FPS) or orbits; wheel zooms (orbit) or sets the walk speed (FPS)'],
     ['', 'right- or middle-drag pans'],
     ['touch', 'one finger looks (FPS) or orbits; pinch zooms (orbit) or walks (FPS)'],
     ['', 'two fingers moving together pan'],
@@ -13,14 +13,15 @@ const POINTER_LINES = [
     ['Space / Shift', 'up / down (FPS camera)'],
 ];
 
+function row([keys, what]) {
+    return element('tr', {}, [
+        element('th', { textContent: keys }),
+        element('td', { textContent: what }),
+    ]);
+}
+
 function table(lines) {
-    return element(
-        'table',
-        {},
-        lines.map(([keys, what]) =>
-            element('tr', {}, [element('th', { textContent: keys }), element('td', { textContent: what })]),
-        ),
-    );
+    return element('table', {}, lines.map(row));
 }
 
 export class HelpOverlay {

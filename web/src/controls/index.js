@@ -16,6 +16,16 @@ import { injectStyle } from './style.js';
 import { Timeline } from './timeline.js';
 import { ViewButtons } from './view_buttons.js';
 
+// The camera node's extras: on the scene camera, or on the glTF camera it was copied from.
+function cameraExtras(app) {
+    const glTFCamera = app.gltf.cameras && app.gltf.cameras[0];
+    for (const camera of [app.sceneCamera, glTFCamera]) {
+        const extras = camera && camera.userData && camera.userData.orrery;
+        if (extras) return extras;
+    }
+    return {};
+}
+
 function buildBar(app, controls, run) {
     const timeline = new Timeline(app, run);
     const view = new ViewButtons(app, run, (name) => controls.rig.setName(name));
@@ -28,12 +38,19 @@ function buildBar(app, controls, run) {
     return { bar, timeline, view, fps };
 }
 
+// The bar as wide as the canvas above it, so that the two read as one viewer.
+function fitBar(bar, canvas) {
+    const width = `${canvas.clientWidth}px`;
+    if (bar.style.width !== width) bar.style.width = width;
+}
+
 export function installControls(app) {
     injectStyle();
     const { THREE } = app;
+    const home = scenePose(THREE, app.sceneCamera, app.bounds, cameraExtras(app));
     const controls = {
         app,
-        rig: new CameraRig(THREE, scenePose(THREE, app.sceneCamera, app.bounds)),
+        rig: new CameraRig(THREE, home),
         axes: new Axes(app),
         paths: new Paths(app),
         help: new HelpOverlay(app.canvas),
@@ -50,9 +67,12 @@ export function installControls(app) {
         const [forward, right, upward] = keys.walkAxes();
         controls.rig.walk(dt, forward, right, upward);
         controls.rig.apply(app.camera);
+        controls.axes.refresh();
+        controls.paths.refresh();
         timeline.refresh();
         view.refresh(controls.rig.name, controls.help.open);
         controls.help.place();
+        fitBar(bar, app.canvas);
         fps.frame(dt);
     });
     // The first frame is drawn from the fragment's camera, before any onFrame has run.

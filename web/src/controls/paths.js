@@ -63,7 +63,14 @@ export class Paths {
     }
 
     show(on) {
-        for (const line of this.lines) line.visible = on;
         this.app.view.paths = on;
+        this.refresh();
+    }
+
+    // app.view.paths is the state: the core sets it from the fragment too.
+    refresh() {
+        const on = !!this.app.view.paths;
+        if (this.lines.length && this.lines[0].visible === on) return;
+        for (const line of this.lines) line.visible = on;
     }
 }

@@ -28,8 +28,19 @@ function inferUp(THREE, side, cameraUp) {
     return cameraUp.clone();
 }
 
-// How far ahead the lookAt point is: where the view ray passes closest to the scene's centre.
+// How far ahead `point` is along the view ray, where the ray passes through it (to rounding).
+function throughPoint(THREE, position, forward, point) {
+    const to = point.clone().sub(position);
+    const along = to.dot(forward);
+    const off = to.addScaledVector(forward, -along).length();
+    return along > 1e-3 && off <= 1e-4 * along ? along : null;
+}
+
+// How far ahead the lookAt point is: at the origin where the camera looks through it (most
+// scenes look at it), else where the view ray passes closest to the scene's centre.
 function inferDistance(THREE, position, forward, bounds) {
+    const origin = throughPoint(THREE, position, forward, new THREE.Vector3());
+    if (origin !== null) return origin;
     if (!bounds || bounds.isEmpty()) return 5;
     const centre = bounds.getCenter(new THREE.Vector3());
     const along = centre.sub(position).dot(forward);
@@ -37,14 +48,14 @@ function inferDistance(THREE, position, forward, bounds) {
     return Math.max(bounds.getSize(new THREE.Vector3()).length() / 2, 1e-3);
 }
 
-export function scenePose(THREE, sceneCamera, bounds) {
+// `extras` is the camera node's extras.orrery, if any.
+export function scenePose(THREE, sceneCamera, bounds, extras = {}) {
     sceneCamera.updateMatrixWorld(true);
     const position = sceneCamera.getWorldPosition(new THREE.Vector3());
     const rotation = sceneCamera.getWorldQuaternion(new THREE.Quaternion());
     const forward = new THREE.Vector3(0, 0, -1).applyQuaternion(rotation);
     const cameraUp = new THREE.Vector3(0, 1, 0).applyQuaternion(rotation);
     const side = new THREE.Vector3(1, 0, 0).applyQuaternion(rotation);
-    const extras = (sceneCamera.userData && sceneCamera.userData.orrery) || {};
     const up = vectorOf(THREE, extras.up) || inferUp(THREE, side, cameraUp);
     const target =
         vectorOf(THREE, extras.look_at) ||

@@ -69,9 +69,8 @@ export class Timeline {
         const key = values.join(' ');
         if (this.speed.dataset.values === key) return;
         this.speed.dataset.values = key;
-        this.speed.replaceChildren(
-            ...values.map((v) => element('option', { value: String(v), textContent: speedLabel(v) })),
-        );
+        const option = (v) => element('option', { value: String(v), textContent: speedLabel(v) });
+        this.speed.replaceChildren(...values.map(option));
     }
 
     refresh() {
@@ -80,7 +79,8 @@ export class Timeline {
         setPressed(this.play, !clock.paused);
         setPressed(this.reverse, !!clock.reverse);
         const shown = wrap(clock.time, clock.duration);
-        if (!this.scrubbing && Number(this.slider.value) !== shown) this.slider.value = String(shown);
+        const slider = this.slider;
+        if (!this.scrubbing && Number(slider.value) !== shown) slider.value = String(shown);
         setText(this.readout, `${shown.toFixed(2)} / ${(clock.duration || 0).toFixed(2)} s`);
         this.speedOptions(clock.speed);
         if (this.speed.value !== String(clock.speed)) this.speed.value = String(clock.speed);
