@@ -39,7 +39,13 @@ export class PointerInput {
         if (event.pointerType === 'mouse' && event.button > 2) return;
         const pan = event.pointerType === 'mouse' && event.button !== 0;
         this.pointers.set(event.pointerId, { x: event.clientX, y: event.clientY, pan });
-        this.canvas.setPointerCapture(event.pointerId);
+        // The drag goes on outside the canvas; a pointer the browser no longer tracks cannot be
+        // captured, and then the drag simply ends at the canvas' edge.
+        try {
+            this.canvas.setPointerCapture(event.pointerId);
+        } catch {
+            // nothing to capture
+        }
         // Keys go to the page, not to the last button clicked.
         if (document.activeElement && document.activeElement.blur) document.activeElement.blur();
         event.preventDefault();

@@ -4,7 +4,8 @@
 const CSS = `
 .orrery-bar { display: flex; flex-wrap: wrap; align-items: center; justify-content: center;
   gap: 4px 12px; box-sizing: border-box; min-width: min(100vw, 320px); padding: 4px 6px; font: 13px system-ui, sans-serif; color: #ddd; background: #1b1b1f; }
-.orrery-group { display: inline-flex; flex-wrap: wrap; align-items: center; gap: 4px; }
+.orrery-group { display: inline-flex; flex-wrap: wrap; align-items: center; justify-content: center;
+  gap: 4px; }
 .orrery-bar button, .orrery-bar select { font: inherit; color: inherit; background: #2c2c33;
   border: 1px solid #444; border-radius: 3px; padding: 3px 8px; min-height: 28px; }
 .orrery-bar button[aria-pressed="true"] { background: #3d5a80; border-color: #6d8fc0; }

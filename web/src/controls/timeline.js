@@ -54,12 +54,12 @@ export class Timeline {
         });
         slider.addEventListener('input', () => (this.clock.time = Number(slider.value)));
         slider.addEventListener('pointerdown', () => (this.scrubbing = true));
-        const release = () => {
+        // After a drag the keys go back to the viewer; after an arrow key the slider keeps them.
+        slider.addEventListener('pointerup', () => {
             this.scrubbing = false;
             slider.blur();
-        };
-        slider.addEventListener('pointerup', release);
-        slider.addEventListener('change', release);
+        });
+        slider.addEventListener('change', () => (this.scrubbing = false));
         return slider;
     }
 
