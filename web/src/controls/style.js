@@ -9,7 +9,8 @@ const CSS = `
 .orrery-bar button, .orrery-bar select { font: inherit; color: inherit; background: #2c2c33;
   border: 1px solid #444; border-radius: 3px; padding: 3px 8px; min-height: 28px; }
 .orrery-bar button[aria-pressed="true"] { background: #3d5a80; border-color: #6d8fc0; }
-.orrery-bar input[type="range"] { width: min(40vw, 320px); }
+.orrery-timeline { flex: 1 1 auto; }
+.orrery-bar input[type="range"] { flex: 1 1 120px; min-width: 60px; max-width: 360px; }
 .orrery-readout { font-variant-numeric: tabular-nums; white-space: nowrap; }
 #orrery-help { position: fixed; box-sizing: border-box; overflow: auto; z-index: 10;
   margin: 0; padding: 12px 16px; font: 13px system-ui, sans-serif; color: #eee;

@@ -3,7 +3,7 @@
 import { button, element, setPressed } from './dom.js';
 
 const CAMERAS = [
-    ['scene', 'Scene camera'],
+    ['scene', 'Scene'],
     ['orbit', 'Orbit'],
     ['fps', 'FPS'],
 ];
