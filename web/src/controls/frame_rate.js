@@ -1,5 +1,5 @@
-// The frame rate in the bar: frames counted over about half a second, as `orrery view`'s
-// title shows it, so the number is steady enough to read.
+// The frame rate in the bar: frames counted over about half a second and the mean frame time,
+// as `orrery view`'s title shows them, so the numbers are steady enough to read.
 import { element, setText } from './dom.js';
 
 const INTERVAL = 0.5; // seconds
@@ -20,7 +20,9 @@ export class FrameRate {
         ++this.frames;
         this.seconds += dt;
         if (this.seconds < INTERVAL) return;
-        setText(this.element, `${Math.round(this.frames / this.seconds)} fps`);
+        const fps = Math.round(this.frames / this.seconds);
+        const ms = ((1000 * this.seconds) / this.frames).toFixed(1);
+        setText(this.element, `${fps} fps  ${ms} ms`);
         this.frames = 0;
         this.seconds = 0;
     }

@@ -75,7 +75,7 @@ export function installControls(app) {
         fitBar(bar, app.canvas);
         fps.frame(dt);
     });
-    // The first frame is drawn from the fragment's camera, before any onFrame has run.
+    // Placed now as well, so that the camera is the fragment's whatever the core does first.
     controls.rig.apply(app.camera);
     return controls;
 }

@@ -11,7 +11,7 @@ const CSS = `
 .orrery-bar button[aria-pressed="true"] { background: #3d5a80; border-color: #6d8fc0; }
 .orrery-timeline { flex: 1 1 auto; }
 .orrery-bar input[type="range"] { flex: 1 1 120px; min-width: 60px; max-width: 360px; }
-.orrery-readout { font-variant-numeric: tabular-nums; white-space: nowrap; }
+.orrery-readout { font-variant-numeric: tabular-nums; white-space: pre; }
 #orrery-help { position: fixed; box-sizing: border-box; overflow: auto; z-index: 10;
   margin: 0; padding: 12px 16px; font: 13px system-ui, sans-serif; color: #eee;
   background: rgba(10, 10, 14, 0.86); cursor: pointer; }
