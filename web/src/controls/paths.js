@@ -33,15 +33,27 @@ function pathLine(THREE, values, material) {
     return line;
 }
 
+// The objects a track can name (GLTFLoader names each track after its node's unique name, or
+// its uuid when it has none), found in one walk rather than one search per track.
+function objectsByName(root) {
+    const objects = new Map();
+    root.traverse((o) => {
+        objects.set(o.uuid, o);
+        if (o.name && !objects.has(o.name)) objects.set(o.name, o);
+    });
+    return objects;
+}
+
 // The translation tracks of every clip with the objects they move.
 function translationTracks(app) {
     const { PropertyBinding } = app.THREE;
+    const objects = objectsByName(app.gltf.scene);
     const found = [];
     for (const clip of app.gltf.animations || []) {
         for (const track of clip.tracks) {
             const parsed = PropertyBinding.parseTrackName(track.name);
             if (parsed.propertyName !== 'position') continue;
-            const node = PropertyBinding.findNode(app.gltf.scene, parsed.nodeName);
+            const node = objects.get(parsed.nodeName);
             if (node && node.parent) found.push({ track, node });
         }
     }
