@@ -59,7 +59,8 @@ export function installControls(app) {
     const { bar, timeline, view, fps } = buildBar(app, controls, run);
     app.ui.append(bar, controls.help.element);
     const keys = new KeyInput(window, (binding) => run(binding.action, binding.light));
-    new PointerInput(app.canvas, controls.rig);
+    controls.keys = keys;
+    controls.pointer = new PointerInput(app.canvas, controls.rig);
     applyFragment(controls);
     followFragment(controls);
 
