@@ -200,6 +200,25 @@ std::vector<std::vector<glm::dvec3>> node_points(const tinygltf::Model& m) {
     return out;
 }
 
+// The same extras, numbers compared as the float32 both exports hold: the compressed JSON
+// writes each number as the shortest text of its float, the plain one as a double.
+bool same_extras(const tinygltf::Value& a, const tinygltf::Value& b) {
+    if (a.IsNumber() && b.IsNumber())
+        return float(a.GetNumberAsDouble()) == float(b.GetNumberAsDouble());
+    if (a.Type() != b.Type()) return false;
+    if (a.IsArray()) {
+        if (a.ArrayLen() != b.ArrayLen()) return false;
+        for (size_t i = 0; i < a.ArrayLen(); ++i)
+            if (!same_extras(a.Get(int(i)), b.Get(int(i)))) return false;
+        return true;
+    }
+    if (!a.IsObject()) return a == b;
+    if (a.Keys() != b.Keys()) return false;
+    for (const std::string& key : a.Keys())
+        if (!same_extras(a.Get(key), b.Get(key))) return false;
+    return true;
+}
+
 // The same node tree, names and extras, and world matrices that place each node's points
 // (node_points) within `limit` of each other at each of `times`.
 void compare_nodes(const tinygltf::Model& p, const tinygltf::Model& d, double limit,
@@ -209,7 +228,7 @@ void compare_nodes(const tinygltf::Model& p, const tinygltf::Model& d, double li
         const tinygltf::Node& a = p.nodes[i];
         const tinygltf::Node& b = d.nodes[i];
         if (a.name != b.name || a.children != b.children || a.mesh != b.mesh ||
-            !(a.extras == b.extras))
+            !same_extras(a.extras, b.extras))
             return out.push_back("node " + std::to_string(i) + ": another name, tree or extras");
     }
     const test::GltfPlayer pa(p), pb(d);

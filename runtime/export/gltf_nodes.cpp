@@ -264,6 +264,14 @@ void add_camera(Builder& b, NodeBuilder& nb, const fb::Scene& scene) {
     trs.translation = to_dvec3(c.position());
     trs.rotation = camera_rotation(trs.translation, to_dvec3(c.look_at()), to_dvec3(c.up()));
     set_trs(node, trs);
+    // glTF keeps only the camera's pose; the web page's orbit camera turns about the lookAt
+    // point with the scene's up, as orrery view's does, so both travel as data.
+    tinygltf::Value::Object o;
+    o["look_at"] = number_array({c.look_at().x(), c.look_at().y(), c.look_at().z()});
+    o["up"] = number_array({c.up().x(), c.up().y(), c.up().z()});
+    tinygltf::Value::Object extras;
+    extras["orrery"] = tinygltf::Value(std::move(o));
+    node.extras = tinygltf::Value(std::move(extras));
     nb.add(-1, std::move(node));
 }
 
