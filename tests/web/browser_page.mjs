@@ -7,8 +7,9 @@ import { chromiumPath, webModule } from './environment.mjs';
 
 // Software WebGL (SwiftShader) with no GPU and no display; nothing of Chromium's own phones home.
 // puppeteer-core is loaded here, not on import, so that a test can skip before without it.
-export function launchBrowser() {
-  return webModule('puppeteer-core').launch({
+export async function launchBrowser() {
+  const puppeteer = await webModule('puppeteer-core');
+  return puppeteer.launch({
     executablePath: chromiumPath,
     headless: true,
     args: [

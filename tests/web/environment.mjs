@@ -10,7 +10,7 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
 // ctest's SKIP_RETURN_CODE for every web test.
 export const SKIP = 77;
@@ -39,9 +39,12 @@ export function requireBrowserSetup() {
 
 const webRequire = createRequire(path.join(webDir, 'package.json'));
 
-// An npm package from web/node_modules.
-export function webModule(name) {
-  return webRequire(name);
+// An npm package from web/node_modules: its default export (module.exports for CommonJS).
+// Imported, not required: puppeteer-core is an ES module, which node 18 (Debian 12's) cannot
+// require().
+export async function webModule(name) {
+  const loaded = await import(pathToFileURL(webRequire.resolve(name)).href);
+  return loaded.default ?? loaded;
 }
 
 // Runs one of Orrery's binaries; throws with its output when it fails.

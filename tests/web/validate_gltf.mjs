@@ -32,7 +32,8 @@ export function glbOf(file) {
 // The validator's report on one file: { file, errors, warnings, issues } where issues are its
 // error and warning messages, each as the validator words it.
 export async function validateFile(file) {
-  const report = await webModule('gltf-validator').validateBytes(new Uint8Array(glbOf(file)), {
+  const validator = await webModule('gltf-validator');
+  const report = await validator.validateBytes(new Uint8Array(glbOf(file)), {
     maxIssues: 100,
     uri: path.basename(file),
   });
