@@ -51,7 +51,11 @@ async function pageFirstFrameMs(browser, url, width, height) {
       if (document.documentElement.dataset.orreryReady !== '1') return;
       window.__orreryReadyAt = performance.now();
       observer.disconnect();
-    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-orrery-ready'] });
+    }).observe(document, {
+      subtree: true,
+      attributes: true,
+      attributeFilter: ['data-orrery-ready'],
+    });
   });
   await page.goto(url, { waitUntil: 'load', timeout: 300000 });
   await page.waitForFunction(() => window.__orreryReadyAt !== undefined, {
@@ -77,7 +81,8 @@ async function main() {
   const args = parseArgs(process.argv.slice(2));
   const [width, height] = args.size.split('x').map(Number);
   const runs = Number(args.runs);
-  const url = `${pathToFileURL(path.resolve(args.page)).href}#t=${args.time}&paused&size=${args.size}`;
+  const fragment = `#t=${args.time}&paused&size=${args.size}`;
+  const url = pathToFileURL(path.resolve(args.page)).href + fragment;
   const png = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'web_first_frame_')), 'f.png');
   const browser = await launchBrowser();
   const pageMs = [], renders = [];
@@ -99,12 +104,15 @@ async function main() {
       page_first_frame_ms: { cold, median: median(pageMs), all: pageMs },
       orrery_render_ms: { median: median(renders), all: renders },
     };
+    const page = result.page_first_frame_ms.median.toFixed(0);
+    const render = result.orrery_render_ms.median.toFixed(0);
     if (args.json) console.log(JSON.stringify(result));
     else
-      console.log(`${result.page} ${args.size} t=${args.time}, ${result.browser}, medians of ${runs}:\n` +
-        `  page, navigation start to first frame: ${result.page_first_frame_ms.median.toFixed(0)} ms ` +
-        `(the first, cold: ${cold.toFixed(0)} ms)\n` +
-        `  orrery render, process wall:           ${result.orrery_render_ms.median.toFixed(0)} ms`);
+      console.log(
+        `${result.page} ${args.size} t=${args.time}, ${result.browser}, medians of ${runs}:\n` +
+          `  page, navigation start to first frame: ${page} ms (the first, cold: ` +
+          `${cold.toFixed(0)} ms)\n  orrery render, process wall:           ${render} ms`,
+      );
   } finally {
     await browser.close();
     fs.rmSync(path.dirname(png), { recursive: true, force: true });

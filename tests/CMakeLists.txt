@@ -120,7 +120,8 @@ orrery_test(conformance_scores_test)
 target_link_libraries(conformance_scores_test PRIVATE orrery_conformance_lib)
 # orrery_conformance --compare, which the browser tests (tests/web/) score screenshots with.
 orrery_test(image_compare_test)
-target_link_libraries(image_compare_test PRIVATE orrery_conformance_lib nlohmann_json::nlohmann_json)
+target_link_libraries(image_compare_test PRIVATE orrery_conformance_lib
+                                         nlohmann_json::nlohmann_json)
 add_dependencies(image_compare_test orrery_conformance)
 add_test(NAME conformance_2022_23
     COMMAND bash -c "[ -d \"$1\" ] || { echo \"$1: absent, skipping\"; exit 77; }; exec \"$0\" \"$1\" -o \"$2\""
@@ -144,7 +145,7 @@ set(ORRERY_WEB_ENVIRONMENT ${ORRERY_TEST_ENVIRONMENT}
     "ORRERY_SHARED_DIR=${ORRERY_SHARED_DIR}")
 function(orrery_web_test name script)
     add_test(NAME ${name}
-        COMMAND bash -c "command -v node >/dev/null || { echo 'node: absent, skipping'; exit 77; }; exec node \"$@\""
+        COMMAND bash -c "command -v node >/dev/null || { echo 'no node, skipping'; exit 77; }; exec node \"$@\""
                 web_test ${CMAKE_CURRENT_SOURCE_DIR}/web/${script} ${ARGN})
     set_tests_properties(${name} PROPERTIES
         SKIP_RETURN_CODE 77

@@ -52,7 +52,8 @@ export function tool(name, args) {
   try {
     return execFileSync(path.join(binDir, name), args, { encoding: 'utf8', stdio: 'pipe' });
   } catch (e) {
-    throw new Error(`${name} ${args.join(' ')} failed (status ${e.status}):\n${e.stdout}${e.stderr}`);
+    const output = `${e.stdout}${e.stderr}`;
+    throw new Error(`${name} ${args.join(' ')} failed (status ${e.status}):\n${output}`);
   }
 }
 

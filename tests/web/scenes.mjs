@@ -68,7 +68,8 @@ function prepareScene(scene) {
   entry.frames = scene.frames.map((frame) => {
     const reference = referencePath(scene, frame);
     const size = `${frame.width}x${frame.height}`;
-    tool('orrery', ['render', entry.orb, '--time', String(frame.t), '--size', size, '-o', reference]);
+    const time = String(frame.t);
+    tool('orrery', ['render', entry.orb, '--time', time, '--size', size, '-o', reference]);
     return { ...frame, reference };
   });
   return entry;

@@ -39,7 +39,10 @@ export async function validateFile(file) {
   });
   const issues = report.issues.messages
     .filter((m) => m.severity <= 1)
-    .map((m) => `${m.severity === 0 ? 'error' : 'warning'} ${m.code} at ${m.pointer || m.offset}: ${m.message}`);
+    .map((m) => {
+      const severity = m.severity === 0 ? 'error' : 'warning';
+      return `${severity} ${m.code} at ${m.pointer || m.offset}: ${m.message}`;
+    });
   return { file, errors: report.issues.numErrors, warnings: report.issues.numWarnings, issues };
 }
 
