@@ -26,8 +26,9 @@ export async function launchBrowser() {
 
 const withoutFragment = (url) => url.split('#')[0];
 
-// Loads on a slow machine (two cores, software WebGL) take seconds; this only bounds a hang.
-export const READY_TIMEOUT_MS = 120000;
+// Loads on a slow machine (two cores, software WebGL) take seconds; this only bounds a hang,
+// short enough that the course's six scenes stay inside ctest's 600 s when every one hangs.
+export const READY_TIMEOUT_MS = 60000;
 
 // Opens `url` in a new page of `browser` with a viewport of `viewport` CSS px at device scale 1.
 // Returns the page and `problems`, which collects every request the page should not make and
