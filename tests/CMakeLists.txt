@@ -138,35 +138,38 @@ set_tests_properties(conformance_2022_23 PROPERTIES
 # exports and renders every scene they open into web/ here once; each test then runs one
 # browser, one at a time (RESOURCE_LOCK: SwiftShader draws on the CPU). They skip (77) without
 # node, chromium or web/node_modules, and web_look_course without ../shared. Not under the
-# sanitizers: what they check is the page, and the C++ they run is tested there already.
-set(ORRERY_WEB_ENVIRONMENT ${ORRERY_TEST_ENVIRONMENT}
-    "ORRERY_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-    "ORRERY_WEB_WORK=${CMAKE_CURRENT_BINARY_DIR}/web"
-    "ORRERY_SHARED_DIR=${ORRERY_SHARED_DIR}")
-function(orrery_web_test name script)
-    add_test(NAME ${name}
-        COMMAND bash -c "command -v node >/dev/null || { echo 'no node, skipping'; exit 77; }; exec node \"$@\""
-                web_test ${CMAKE_CURRENT_SOURCE_DIR}/web/${script} ${ARGN})
-    set_tests_properties(${name} PROPERTIES
-        SKIP_RETURN_CODE 77
-        TIMEOUT 600
-        LABELS "web;no_asan"
-        ENVIRONMENT "${ORRERY_WEB_ENVIRONMENT}")
-endfunction()
-orrery_web_test(web_scenes prepare_scenes.mjs)
-set_tests_properties(web_scenes PROPERTIES FIXTURES_SETUP web_scenes)
-foreach(test IN ITEMS
-        "web_look_demo look_test.mjs demo"
-        "web_look_wireframe look_test.mjs wireframe"
-        "web_look_course look_test.mjs course"
-        "web_controls controls_test.mjs"
-        "web_served_page served_page_test.mjs"
-        "web_gltf_validation gltf_validation_test.mjs")
-    separate_arguments(args UNIX_COMMAND "${test}")
-    orrery_web_test(${args})
-    list(GET args 0 name)
-    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED web_scenes RESOURCE_LOCK chromium)
-endforeach()
+# sanitizers: what they check is the page, and the C++ they run is tested there already. With
+# -DORRERY_WEB=OFF orrery writes no page, and they are left out.
+if(ORRERY_WEB)
+    set(ORRERY_WEB_ENVIRONMENT ${ORRERY_TEST_ENVIRONMENT}
+        "ORRERY_BIN_DIR=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+        "ORRERY_WEB_WORK=${CMAKE_CURRENT_BINARY_DIR}/web"
+        "ORRERY_SHARED_DIR=${ORRERY_SHARED_DIR}")
+    function(orrery_web_test name script)
+        add_test(NAME ${name}
+            COMMAND bash -c "command -v node >/dev/null || { echo 'no node, skipping'; exit 77; }; exec node \"$@\""
+                    web_test ${CMAKE_CURRENT_SOURCE_DIR}/web/${script} ${ARGN})
+        set_tests_properties(${name} PROPERTIES
+            SKIP_RETURN_CODE 77
+            TIMEOUT 600
+            LABELS "web;no_asan"
+            ENVIRONMENT "${ORRERY_WEB_ENVIRONMENT}")
+    endfunction()
+    orrery_web_test(web_scenes prepare_scenes.mjs)
+    set_tests_properties(web_scenes PROPERTIES FIXTURES_SETUP web_scenes)
+    foreach(test IN ITEMS
+            "web_look_demo look_test.mjs demo"
+            "web_look_wireframe look_test.mjs wireframe"
+            "web_look_course look_test.mjs course"
+            "web_controls controls_test.mjs"
+            "web_served_page served_page_test.mjs"
+            "web_gltf_validation gltf_validation_test.mjs")
+        separate_arguments(args UNIX_COMMAND "${test}")
+        orrery_web_test(${args})
+        list(GET args 0 name)
+        set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED web_scenes RESOURCE_LOCK chromium)
+    endforeach()
+endif()
 
 # The installed CMake package: this build tree installed into a scratch prefix, then
 # tests/cmake_example built against it (find_package(Orrery), orrery_add_scene()) and rebuilt
