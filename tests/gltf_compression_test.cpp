@@ -345,13 +345,8 @@ TEST(GltfCompression, SolarSystemDecodesToThePlainExport) {
 
 TEST(GltfCompressionCourse, Phase3And4ScenesDecodeToThePlainExport) {
     namespace fs = std::filesystem;
-    const fs::path root = fs::path(ORRERY_SHARED_DIR) / "uminho" / "2022-23";
-    if (!fs::exists(root / "test_files_phase_3")) GTEST_SKIP() << "no course material at " << root;
-    std::vector<fs::path> scenes;
-    for (const char* phase : {"test_files_phase_3", "test_files_phase_4"})
-        for (const auto& entry : fs::directory_iterator(root / phase))
-            if (entry.path().extension() == ".xml") scenes.push_back(entry.path());
-    std::sort(scenes.begin(), scenes.end());
+    const std::vector<fs::path> scenes = test::course_phase_3_and_4_scenes();
+    if (scenes.empty()) GTEST_SKIP() << "no course material at " << ORRERY_SHARED_DIR;
     ASSERT_GE(scenes.size(), 4u);
     for (const fs::path& xml : scenes) {
         SCOPED_TRACE(xml.string());

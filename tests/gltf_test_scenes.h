@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -137,6 +139,20 @@ inline std::optional<Blob> compile_blob(const std::string& name, const std::stri
         return std::nullopt;
     }
     return std::move(*blob);
+}
+
+// The course's phase 3 and 4 test scenes (curves, timed rotations, lights, textures), sorted;
+// none when the course material is not beside the checkout.
+inline std::vector<std::filesystem::path> course_phase_3_and_4_scenes() {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(ORRERY_SHARED_DIR) / "uminho" / "2022-23";
+    std::vector<fs::path> scenes;
+    if (!fs::exists(root / "test_files_phase_3")) return scenes;
+    for (const char* phase : {"test_files_phase_3", "test_files_phase_4"})
+        for (const auto& entry : fs::directory_iterator(root / phase))
+            if (entry.path().extension() == ".xml") scenes.push_back(entry.path());
+    std::sort(scenes.begin(), scenes.end());
+    return scenes;
 }
 
 } // namespace orrery::test

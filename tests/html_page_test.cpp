@@ -9,6 +9,7 @@
 #include "export/html_page.h"
 #include "export/page_encoding.h"
 #include "export/web_bundle.h"
+#include "gltf_test_scenes.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -43,25 +44,6 @@ const std::string kLit = std::string("<world><window width=\"320\" height=\"200\
 
 // A test bundle: the page's own code is not what these tests check (tests/web/ runs it).
 const WebBundle kBundle{"console.log('page');", "body { margin: 0; }"};
-
-std::optional<Blob> compile_blob(const std::string& name, const std::string& xml) {
-    const std::string scene_path = tmp_path("html_" + name + ".xml");
-    const std::string blob_path = tmp_path("html_" + name + ".orb");
-    test::write_text(scene_path, xml);
-    Diagnostics diagnostics;
-    CompileResult compiled = compile_scene(scene_path, diagnostics);
-    if (diagnostics.has_errors() || compiled.blob.empty()) {
-        ADD_FAILURE() << name << " does not compile:\n" << diagnostics.to_string();
-        return std::nullopt;
-    }
-    test::write_text(blob_path, std::string(compiled.blob.begin(), compiled.blob.end()));
-    Result<Blob> blob = load_blob(blob_path);
-    if (!blob) {
-        ADD_FAILURE() << name << ": " << blob.error().what;
-        return std::nullopt;
-    }
-    return std::move(*blob);
-}
 
 // The text of <script id="ID" ...>TEXT</script>, and its opening tag.
 struct Script {
@@ -124,7 +106,7 @@ std::vector<uint8_t> reference_glb(const Blob& blob) {
 }
 
 TEST(HtmlPage, HoldsOneGlbThatDecodesToExportGltfsBytes) {
-    std::optional<Blob> blob = compile_blob("lit", kLit);
+    std::optional<Blob> blob = test::compile_blob("html_lit", kLit);
     ASSERT_TRUE(blob);
     const std::vector<uint8_t> glb = reference_glb(*blob);
     ASSERT_GT(glb.size(), 100u);
@@ -147,7 +129,7 @@ TEST(HtmlPage, HoldsOneGlbThatDecodesToExportGltfsBytes) {
 }
 
 TEST(HtmlPage, CarriesTheWindowTheCanvasAndTheBundleInline) {
-    std::optional<Blob> blob = compile_blob("lit", kLit);
+    std::optional<Blob> blob = test::compile_blob("html_lit", kLit);
     ASSERT_TRUE(blob);
     HtmlPageOptions options;
     options.title = "a <scene> & more";
@@ -191,8 +173,8 @@ std::string write_sky_faces() {
 }
 
 TEST(HtmlPage, SkyFacesAreMirroredForThreesCubeTexture) {
-    std::optional<Blob> blob =
-        compile_blob("sky", std::string("<world>") + kCamera + write_sky_faces() + "</world>");
+    std::optional<Blob> blob = test::compile_blob("html_sky", std::string("<world>") + kCamera +
+                                                                  write_sky_faces() + "</world>");
     ASSERT_TRUE(blob);
     ASSERT_TRUE(blob->scene->skybox());
     Result<HtmlPage> page = make_html_page(blob->view, {}, kBundle);
@@ -232,7 +214,7 @@ TEST(HtmlPage, SkyFacesAreMirroredForThreesCubeTexture) {
 }
 
 TEST(HtmlPage, RefusesAScenePastTheLimitNamingBothSizes) {
-    std::optional<Blob> blob = compile_blob("lit", kLit);
+    std::optional<Blob> blob = test::compile_blob("html_lit", kLit);
     ASSERT_TRUE(blob);
     const size_t glb = reference_glb(*blob).size();
     HtmlPageOptions options;
@@ -256,7 +238,7 @@ TEST(HtmlPage, RefusesAScenePastTheLimitNamingBothSizes) {
 }
 
 TEST(HtmlPage, TheSameBlobGivesTheSamePage) {
-    std::optional<Blob> blob = compile_blob("lit", kLit);
+    std::optional<Blob> blob = test::compile_blob("html_lit", kLit);
     ASSERT_TRUE(blob);
     Result<HtmlPage> first = make_html_page(blob->view, {}, kBundle);
     Result<HtmlPage> second = make_html_page(blob->view, {}, kBundle);
@@ -286,9 +268,9 @@ TEST(HtmlPage, Base64AsRfc4648) {
 // The orrery program's page, from the command line, with the bundle it was built with.
 class HtmlPageCli : public ::testing::Test {
   protected:
-    void SetUp() override { ASSERT_TRUE(compile_blob("lit", kLit)); }
+    void SetUp() override { ASSERT_TRUE(test::compile_blob("html_lit", kLit)); }
     const std::string orrery = test::bin_path("orrery");
-    const std::string blob_path = tmp_path("html_lit.orb");
+    const std::string blob_path = tmp_path("gltf_html_lit.orb");
 };
 
 TEST_F(HtmlPageCli, WritesThePageWithTheBuiltInBundle) {
@@ -301,7 +283,7 @@ TEST_F(HtmlPageCli, WritesThePageWithTheBuiltInBundle) {
     const std::optional<WebBundle> bundle = built_in_web_bundle();
     EXPECT_TRUE(test::contains(html, "<script>\n" + std::string(bundle->script) + "</script>"));
     EXPECT_EQ(scripts_with_id(html, "orrery-glb").size(), 1u);
-    EXPECT_TRUE(test::contains(html, "<title>html_lit.orb</title>"));
+    EXPECT_TRUE(test::contains(html, "<title>gltf_html_lit.orb</title>"));
     const test::CommandResult again = test::run(orrery + " export " + blob_path + " -o " + out);
     ASSERT_EQ(again.status, 0) << again.output;
     EXPECT_EQ(test::read_text(out), html) << "the same blob, the same page";
@@ -310,7 +292,7 @@ TEST_F(HtmlPageCli, WritesThePageWithTheBuiltInBundle) {
 TEST_F(HtmlPageCli, ThePagesOwnCodeStaysUnderOneMegabyte) {
     const std::optional<WebBundle> bundle = built_in_web_bundle();
     if (!bundle) GTEST_SKIP() << "built with -DORRERY_WEB=OFF";
-    std::optional<Blob> blob = compile_blob("lit", kLit);
+    std::optional<Blob> blob = test::compile_blob("html_lit", kLit);
     ASSERT_TRUE(blob);
     Result<HtmlPage> page = make_html_page(blob->view, {}, *bundle);
     ASSERT_TRUE(page) << page.error().what;
@@ -373,11 +355,11 @@ TEST_F(HtmlPageCli, OtherEndingsAreStillBadUsage) {
 // An orrery built with -DORRERY_WEB=OFF refuses a page and writes nothing.
 TEST(HtmlPageWithoutWeb, SaysThePageIsNotBuiltIn) {
     if (built_in_web_bundle()) GTEST_SKIP() << "built with the web page (ORRERY_WEB=ON)";
-    ASSERT_TRUE(compile_blob("lit", kLit));
+    ASSERT_TRUE(test::compile_blob("html_lit", kLit));
     const std::string out = tmp_path("html_off.html");
     std::filesystem::remove(out);
-    const test::CommandResult r =
-        test::run(test::bin_path("orrery") + " export " + tmp_path("html_lit.orb") + " -o " + out);
+    const test::CommandResult r = test::run(test::bin_path("orrery") + " export " +
+                                            tmp_path("gltf_html_lit.orb") + " -o " + out);
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(test::contains(r.output, out + ": error: this orrery was built without the web "
                                                "page (-DORRERY_WEB=OFF)"))

@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "export/page_encoding.h"
 #include "export/sky_faces.h"
+#include "html_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,29 +15,6 @@ std::string mebibytes(uint64_t bytes) {
     char text[64];
     std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1 << 20));
     return text;
-}
-
-std::string html_escaped(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
 }
 
 // The sky's JSON: {"faces": [six base64 PNGs]} in three.js's CubeTexture order, or null.
@@ -67,7 +45,7 @@ std::string assemble(const PageParts& parts, const WebBundle& bundle, const std:
             "<meta name=\"generator\" content=\"orrery export\">\n"
             // An empty icon of its own: otherwise a browser asks the server for /favicon.ico.
             "<link rel=\"icon\" href=\"data:,\">\n<title>";
-    page += html_escaped(title);
+    page += html_escape(title);
     page += "</title>\n<style>\n";
     page += bundle.style;
     page += "</style>\n</head>\n<body>\n<div id=\"orrery-stage\"><canvas id=\"orrery-canvas\">"

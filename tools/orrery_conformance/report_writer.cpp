@@ -1,6 +1,7 @@
 // The reports: summary.json for machines, index.html for people, a table for the terminal.
 #include "conformance.h"
 
+#include "html_text.h"
 #include "text/utf8_text.h"
 
 #include <nlohmann/json.hpp>
@@ -19,29 +20,6 @@ std::string number(double value, int digits = 4) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.*f", digits, value);
     return buf;
-}
-
-std::string html_escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '&':
-            out += "&amp;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
 }
 
 const char* kind_name(TestKind kind) {

@@ -1,6 +1,6 @@
 // The app object the controls get (installControls(app), web/src/controls/index.js): the
 // renderer, the scene and its cameras, the clock the render loop advances, the look's switches.
-import { THREE } from './three_subset.js';
+import * as THREE from './three_subset.js';
 import { installLook } from './look.js';
 import { lightUniforms, sceneLights } from './lights.js';
 import { sceneCamera } from './camera.js';

@@ -1,7 +1,7 @@
-// The part of three.js the viewer uses, as app.THREE: named imports, so that esbuild leaves
-// the rest of three.js out of the page (docs/web-page.md has the sizes). A class the controls
-// need must be listed here.
-import {
+// The part of three.js the viewer uses, as app.THREE (`import * as THREE` of this module):
+// named re-exports, so that esbuild leaves the rest of three.js out of the page
+// (docs/web-page.md has the sizes). A class the controls need must be listed here.
+export {
   AnimationMixer,
   Box3,
   BufferAttribute,
@@ -40,43 +40,3 @@ import {
   Vector4,
   WebGLRenderer,
 } from 'three';
-
-export const THREE = Object.freeze({
-  AnimationMixer,
-  Box3,
-  BufferAttribute,
-  BufferGeometry,
-  Clock,
-  Color,
-  CubeTexture,
-  Euler,
-  Float32BufferAttribute,
-  Group,
-  Line,
-  LineBasicMaterial,
-  LineLoop,
-  LineSegments,
-  MathUtils,
-  Matrix3,
-  Matrix4,
-  Mesh,
-  MeshBasicMaterial,
-  Object3D,
-  OrthographicCamera,
-  PerspectiveCamera,
-  Plane,
-  Points,
-  PointsMaterial,
-  PropertyBinding,
-  Quaternion,
-  Ray,
-  Raycaster,
-  Scene,
-  ShaderMaterial,
-  Sphere,
-  Spherical,
-  Vector2,
-  Vector3,
-  Vector4,
-  WebGLRenderer,
-});
