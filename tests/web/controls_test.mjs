@@ -1,7 +1,8 @@
 // The page's controls change the picture as they should: the time slider (and the frame it
 // shows scores against `orrery render` at that time), the fragment and a hashchange give the
 // same picture as the slider, the play button pauses (two frames after it are identical) and
-// resumes (the picture moves again), and C then a drag moves the camera.
+// resumes (the picture moves again), C then a drag moves the camera and R brings back the
+// scene's own frame, and on a touch screen one finger and a pinch move the camera.
 import { pathToFileURL } from 'node:url';
 
 import { canvasShot, framesDrawn, launchBrowser, openPage, settle, waitReady } from
@@ -19,8 +20,9 @@ const [demo] = preparedScenes('demo');
 const [wire] = preparedScenes('wireframe');
 
 // Opens `scene`'s page with `fragment`, waits for its first frame and returns the page.
-async function open(scene, fragment, what) {
-  const { page, problems } = await openPage(browser, pathToFileURL(scene.html).href + fragment);
+async function open(scene, fragment, what, viewport = undefined) {
+  const url = pathToFileURL(scene.html).href + fragment;
+  const { page, problems } = await openPage(browser, url, viewport);
   await waitReady(page);
   return { page, problems, what };
 }
@@ -110,22 +112,59 @@ async function drag(page, dx, dy) {
   await page.mouse.up();
 }
 
-// The paused wireframe scene: C switches from the scene's camera, and a drag then moves it.
+// The paused wireframe scene: C switches from the scene's camera, a drag then moves it, and R
+// brings back the scene's own frame, pixel for pixel.
 async function cameraSwitch() {
   const size = `${wire.frames[1].width}x${wire.frames[1].height}`;
   const paused = await open(wire, `#t=${wire.frames[1].t}&paused&size=${size}`, 'camera');
   const { page } = paused;
+  await shotAfterChange(page, 'camera_scene');
   await page.keyboard.press('KeyC');
   const switched = await shotAfterChange(page, 'camera_switched');
   await drag(page, 120, 40);
   const dragged = await shotAfterChange(page, 'camera_dragged');
   checks.expect(!dragged.equals(switched), 'C then a drag across the canvas moves the camera');
+  await page.keyboard.press('KeyR');
+  await shotAfterChange(page, 'camera_reset');
+  const same = samePicture('camera_reset', 'camera_scene');
+  checks.expect(same.same, "R brings back the scene's camera: the first frame again", same.detail);
   checks.expectNoProblems(paused.problems, paused.what);
+  await page.close();
+}
+
+// Touch points moved from `from` to `to` (one [x, y] per finger) in steps, as a hand moves.
+async function touchMove(cdp, from, to) {
+  const at = (k) => from.map(([x, y], i) => ({
+    x: x + ((to[i][0] - x) * k) / 8, y: y + ((to[i][1] - y) * k) / 8, id: i }));
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+  for (let k = 1; k <= 8; ++k)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(k) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+}
+
+// On a phone-sized touch screen: one finger across the canvas turns the camera, and a pinch
+// then zooms it: each changes the picture.
+async function touch() {
+  const viewport = { width: 400, height: 700, hasTouch: true, isMobile: true };
+  const opened = await open(wire, `#t=${wire.frames[1].t}&paused&size=360x300`, 'touch', viewport);
+  const { page } = opened;
+  const box = await (await page.$('#orrery-canvas')).boundingBox();
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  const cdp = await page.createCDPSession();
+  const before = await shotAfterChange(page, 'touch_before');
+  await touchMove(cdp, [[x, y]], [[x + 80, y + 20]]);
+  const turned = await shotAfterChange(page, 'touch_turned');
+  checks.expect(!turned.equals(before), 'one finger across the canvas turns the camera');
+  await touchMove(cdp, [[x - 30, y], [x + 30, y]], [[x - 90, y], [x + 90, y]]);
+  const pinched = await shotAfterChange(page, 'touch_pinched');
+  checks.expect(!pinched.equals(turned), 'a pinch zooms the camera');
+  checks.expectNoProblems(opened.problems, opened.what);
   await page.close();
 }
 
 await checks.attempt('slider and fragment', sliderAndFragment);
 await checks.attempt('play and pause', playAndPause);
 await checks.attempt('camera switch', cameraSwitch);
+await checks.attempt('touch', touch);
 await browser.close();
 checks.exit();
