@@ -21,6 +21,10 @@ add_library(orrery_compiler STATIC
     model_files/triangle_soup_reader.cpp
     model_files/vertexes_faces_reader.cpp
     model_files/sectioned_reader.cpp
+    model_files/index_line_reader.cpp
+    model_files/comma_triples_reader.cpp
+    model_files/xml_model_reader.cpp
+    model_files/float_dump_reader.cpp
     model_files/vertex_normals.cpp
     tessellate/tessellate.cpp
     tessellate/vertex_cache.cpp

@@ -1,6 +1,7 @@
 // Fuzz target `model3d`: a model file's bytes through read_model_text, which detects the
-// format (.3d, OBJ, triangle soup, '# Vertexes'/'# Faces', sectioned indexed text) and reads
-// it with that format's reader.
+// format (.3d, OBJ, triangle soup, '# Vertexes'/'# Faces', sectioned indexed text, the index
+// line format, comma triples, XML model files, the binary float dumps) and reads it with that
+// format's reader.
 #include "fuzz_input.h"
 
 #include "model_files/model_formats.h"

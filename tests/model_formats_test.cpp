@@ -5,6 +5,7 @@
 #include "model_files/model_file.h"
 #include "model_files/model_formats.h"
 #include "model_files/vertex_normals.h"
+#include "model_read_checks.h"
 #include "tessellate/primitives.h"
 #include "test_util.h"
 
@@ -25,75 +26,6 @@ namespace {
 using test::contains;
 using test::face_normal;
 using test::indices_valid;
-
-// read_model_text's answer, flattened for the checks below: the format is the one detection
-// finds, kept on failure too, so that a test can say which reader refused the file.
-struct ReadOutcome {
-    std::optional<Mesh> mesh;
-    bool recognised = false;
-    ModelFormat format{};
-    int error_line = 0;
-    std::string error;
-    std::string note;
-};
-
-ReadOutcome read(const std::string& text) {
-    ReadOutcome out;
-    const std::optional<ModelFormat> detected = detect_model_format(text);
-    out.recognised = detected.has_value();
-    if (detected) out.format = *detected;
-    Result<ModelFile> r = read_model_text(text);
-    if (!r) {
-        out.error_line = r.error().line;
-        out.error = r.error().what;
-        return out;
-    }
-    EXPECT_TRUE(out.recognised) << "read without being detected";
-    EXPECT_EQ(r->format, out.format) << model_format_name(r->format);
-    out.format = r->format;
-    out.note = r->note;
-    out.mesh = std::move(r->mesh);
-    return out;
-}
-
-// Every normal finite and of unit length, every position finite, indices in range.
-::testing::AssertionResult valid_mesh(const Mesh& mesh) {
-    if (::testing::AssertionResult r = indices_valid(mesh); !r) return r;
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const Vertex& v = mesh.vertices[i];
-        for (int k = 0; k < 3; ++k)
-            if (!std::isfinite(v.position[k]) || !std::isfinite(v.normal[k]))
-                return ::testing::AssertionFailure() << "vertex " << i << " is not finite";
-        if (std::fabs(glm::length(v.normal) - 1.0f) > 1e-5f)
-            return ::testing::AssertionFailure()
-                   << "vertex " << i << " normal length " << glm::length(v.normal);
-    }
-    return ::testing::AssertionSuccess();
-}
-
-// Reads `text`, expecting a mesh in `format`.
-Mesh read_ok(const std::string& text, ModelFormat format) {
-    const ReadOutcome r = read(text);
-    EXPECT_TRUE(r.recognised) << r.error;
-    EXPECT_EQ(r.format, format) << model_format_name(r.format);
-    EXPECT_TRUE(r.mesh) << "line " << r.error_line << ": " << r.error;
-    if (!r.mesh) return {};
-    EXPECT_TRUE(valid_mesh(*r.mesh));
-    return *r.mesh;
-}
-
-// Reads `text`, expecting it to be recognised as `format` and to fail on `line` with a message
-// containing `message`.
-void expect_error(const std::string& text, ModelFormat format, int line,
-                  const std::string& message) {
-    SCOPED_TRACE(text.substr(0, 200));
-    const ReadOutcome r = read(text);
-    EXPECT_FALSE(r.mesh);
-    EXPECT_TRUE(r.recognised);
-    EXPECT_EQ(r.format, format) << model_format_name(r.format);
-    EXPECT_EQ(r.error_line, line) << r.error;
-    EXPECT_TRUE(contains(r.error, message)) << r.error;
-}
 
 glm::vec3 position_of(const Mesh& mesh, size_t triangle, int k) {
     return mesh.vertices[mesh.indices[triangle * 3 + k]].position;
@@ -715,29 +647,7 @@ TEST(ModelFormatRobust, CutOrGarbledFilesNeverCrash) {
         "TexCoords: 4\n0 0\n1 0\n1 1\n0 1\nIndices: 6\n0 1 2 0 2 3\n",
         format_3d(make_plane(1.0f, 1), ""),
     };
-    size_t meshes = 0, errors = 0;
-    auto check = [&](const std::string& text) {
-        const ReadOutcome r = read(text);
-        if (r.mesh) {
-            ++meshes;
-            EXPECT_TRUE(valid_mesh(*r.mesh)) << text;
-        } else {
-            ++errors;
-            EXPECT_FALSE(r.error.empty()) << text;
-        }
-    };
-    for (const std::string& sample : samples) {
-        for (size_t cut = 0; cut <= sample.size(); ++cut)
-            check(sample.substr(0, cut));
-        for (size_t at = 0; at < sample.size(); ++at)
-            for (char c : {'0', '9', '-', '/', ' ', '\n', 'x', '#', ',', ':', '\0'}) {
-                std::string garbled = sample;
-                garbled[at] = c;
-                check(garbled);
-            }
-    }
-    EXPECT_GT(meshes, 0u);
-    EXPECT_GT(errors, 0u);
+    expect_cut_or_garbled_never_crash(samples);
 }
 
 } // namespace

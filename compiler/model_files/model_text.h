@@ -26,10 +26,18 @@ namespace orrery {
 
 // What a reader assumed or computed, worth a note to the user beside its mesh ("normals
 // computed, smooth within 60 degrees"); notes are joined with "; ".
+// What a reader repaired in the file, worth a warning at its line (0: the whole file).
+struct ReadWarning {
+    int line = 0;
+    std::string what;
+};
+
 struct ReadNotes {
     std::string text;
+    std::vector<ReadWarning> warnings;
 
     void add(const std::string& note) { text += (text.empty() ? "" : "; ") + note; }
+    void warn(int line, std::string what) { warnings.push_back({line, std::move(what)}); }
 };
 
 // A line with its leading and trailing blanks (spaces, tabs, CR) removed.

@@ -18,7 +18,39 @@ namespace {
 struct ObjCounts {
     uint64_t positions = 0, normals = 0, uvs = 0;
     uint64_t triangles = 0; // what the faces make once triangulated
+    // Normals written as NaN or infinity ("vn -nan -nan -nan"): exporters write them for
+    // degenerate faces, and the file's other normals are then not to be trusted either.
+    uint64_t not_finite_normals = 0;
+    int first_not_finite_line = 0;
+    std::string first_not_finite_word;
 };
+
+// A number as printf, iostreams or MSVC write NaN and infinity: "nan", "-nan", "nan(ind)",
+// "inf", "-1.#IND", "1.#QNAN", "-1.#INF00" (any case).
+bool is_not_finite_spelling(std::string_view word) {
+    std::string lower;
+    for (char c : word)
+        lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    if (!lower.empty() && (lower[0] == '-' || lower[0] == '+')) lower.erase(0, 1);
+    if (lower.compare(0, 3, "nan") == 0 || lower.compare(0, 3, "inf") == 0) return true;
+    return lower.find(".#ind") != std::string::npos || lower.find(".#inf") != std::string::npos ||
+           lower.find(".#qnan") != std::string::npos || lower.find(".#snan") != std::string::npos;
+}
+
+// A "vn" line whose three words are numbers, at least one of them NaN or infinite.
+bool is_not_finite_normal(const std::vector<std::string_view>& words) {
+    if (words.size() != 4) return false;
+    bool any = false;
+    double value = 0.0;
+    for (size_t i = 1; i < 4; ++i) {
+        if (is_not_finite_spelling(words[i])) {
+            any = true;
+        } else if (!parse_number(words[i], value)) {
+            return false;
+        }
+    }
+    return any;
+}
 
 // An OBJ index: 1-based, or negative to count back from the last element defined so far.
 // On success `out` is 0-based.
@@ -108,6 +140,14 @@ Result<void> check_obj_lines(const std::string& text, ObjCounts& counts) {
             if (++counts.positions > kMaxModelCount)
                 return fail("more than the " + std::to_string(kMaxModelCount) +
                             " vertices orreryc allows");
+        } else if (keyword == "vn" && is_not_finite_normal(words)) {
+            if (counts.not_finite_normals++ == 0) {
+                counts.first_not_finite_line = line.number;
+                counts.first_not_finite_word = std::string(line.text);
+            }
+            if (++counts.normals > kMaxModelCount)
+                return fail("more than the " + std::to_string(kMaxModelCount) +
+                            " normals orreryc allows");
         } else if (keyword == "vn") {
             wrong = numbers(words, 3, 3, "a normal ('vn') needs 3 numbers: x y z");
             if (!wrong.empty()) return fail(wrong);
@@ -250,8 +290,16 @@ Result<Mesh> read_obj(const std::string& text, ReadNotes& notes) {
         notes.add(std::to_string(counts.triangles - corners / 3) +
                   " triangles of degenerate or self-intersecting polygons were lost in "
                   "triangulation");
-    const bool normals_given = with_normal == corners;
-    if (with_normal > 0 && !normals_given) notes.add("normals missing on some faces");
+    const bool normals_given = with_normal == corners && counts.not_finite_normals == 0;
+    if (counts.not_finite_normals > 0)
+        notes.warn(counts.first_not_finite_line,
+                   std::to_string(counts.not_finite_normals) + " of the " +
+                       std::to_string(counts.normals) +
+                       " normals ('vn') are not finite, the first " +
+                       quote_line(counts.first_not_finite_word) +
+                       ": every normal of the file is computed instead");
+    else if (with_normal > 0 && !normals_given)
+        notes.add("normals missing on some faces");
     if (with_uv > 0 && with_uv < corners)
         notes.add("texture coordinates missing on some faces, set to 0");
 

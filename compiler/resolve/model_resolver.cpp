@@ -347,6 +347,9 @@ class Resolver {
                             scene_.file_of(model.source_file) + " line " +
                             std::to_string(model.line) + ")");
         failed_file_.clear();
+        // What the reader repaired (normals that were NaN, ...): a warning at its line.
+        for (const ReadWarning& warning : parsed->warnings)
+            diagnostics_.warning(path, warning.line, warning.what);
         std::string format = model_format_name(parsed->format);
         if (!parsed->note.empty()) format += "; " + parsed->note;
         return add_mesh(key, MeshSource{std::move(parsed->mesh), std::nullopt}, format);
