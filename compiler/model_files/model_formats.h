@@ -47,25 +47,26 @@ struct ModelFile {
     std::vector<ReadWarning> warnings;
 };
 
-// The format of the text, from its first meaningful lines (cheap: it reads a line or two);
-// nothing when none matches.
+// The format of the text, from its first meaningful lines (cheap: it reads a line or two, or a
+// binary dump's header and record markers); nothing when none matches.
 //
 // First the binary float dumps, which have no lines: a little-endian int32 N then exactly
 // N x 32 bytes (position, normal, UV floats) or N x 12 (positions), or else, with no header,
 // 40-byte vertex records, the size a multiple of 120, every record's w 1.0 and id 0. Only an
 // exact size makes either (model_readers.h, float_dump_format).
 //
-// Then a UTF-8 byte order mark is passed over. Then so are blank lines and lines starting with '#',
-// except that a '#' line reading "Vertexes" or "Vertices" (any case, an optional ':') whose next
-// meaningful line is 'v' and 8 numbers starts the '# Vertexes'/'# Faces' format. Then the first
-// other line decides:
+// Then a UTF-8 byte order mark is passed over, and so are blank lines and lines starting with
+// '#', except that a '#' line reading "Vertexes" or "Vertices" (any case, an optional ':') whose
+// next meaningful line is 'v' and 8 numbers starts the '# Vertexes'/'# Faces' format. Then the
+// first other line decides, tried in this order:
 //   "<model" (an XML element)                                         XML model file
 //   first word "3d"                                                   Orrery .3d
 //   first word an OBJ statement (v vn vt vp f l p o g s usemtl mtllib) Wavefront OBJ
 //   "Vertices:", "Normals:", "TexCoords:" or "Indices:" (any case; also "Vertexes:", "UVs:")
 //                                                                     sectioned indexed text
+//   whole numbers each followed by a comma, and the next line one whole number
+//                                                                     index line and sections
 //   "t:", "n:" or "v:" first, or three words, each x,y,z              comma triples
-//   whole numbers each followed by a comma, next line one whole number index line and sections
 //   nothing but numbers (separated by spaces, tabs or commas)         triangle soup
 // Anything else is none of them.
 std::optional<ModelFormat> detect_model_format(const std::string& text);
@@ -73,7 +74,8 @@ std::optional<ModelFormat> detect_model_format(const std::string& text);
 // Detects the format and reads the text with that format's reader. To be called with the whole
 // file's bytes, as read (binary mode): CRLF and a byte order mark are fine. An error says what
 // is wrong and where (its line, 0 for the file as a whole); for a file in none of the formats,
-// it lists every format tried and quotes the first line.
+// it lists every format tried and quotes the first line, or for binary bytes that look like a
+// float dump cut short, says so.
 Result<ModelFile> read_model_text(const std::string& text);
 
 } // namespace orrery
