@@ -103,7 +103,9 @@ TEST(ModelFormatDetect, UnknownFileNamesEveryFormatAndQuotesItsFirstLine) {
     EXPECT_EQ(r.error_line, 3);
     EXPECT_TRUE(contains(r.error, "'solid my_mesh'")) << r.error;
     for (ModelFormat f : {ModelFormat::Orrery3d, ModelFormat::Obj, ModelFormat::TriangleSoup,
-                          ModelFormat::VertexesFaces, ModelFormat::SectionedIndexed})
+                          ModelFormat::VertexesFaces, ModelFormat::SectionedIndexed,
+                          ModelFormat::IndexLine, ModelFormat::CommaTriples, ModelFormat::XmlModel,
+                          ModelFormat::FloatDump, ModelFormat::VertexRecords})
         EXPECT_TRUE(contains(r.error, model_format_name(f))) << r.error;
 
     // A long first line is cut to about 60 characters; unprintable bytes show as '?'.

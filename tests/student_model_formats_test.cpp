@@ -68,6 +68,9 @@ TEST(StudentFormatIndexLine, Errors) {
                  "a line of positions needs 3 numbers");
     expect_error("0,1,\n3\n0 0 0\n0 0 1\n1 0 0\n", ModelFormat::IndexLine, 1,
                  "2 indices do not make whole triangles");
+    // Counts past the limit are refused before anything is allocated for them.
+    expect_error("0,1,2,\n300000000\n0 0 0\n", ModelFormat::IndexLine, 2,
+                 "the count 300000000 is more than the 268435456 orreryc allows");
     // An index line needs a count after it; "0,1,2," alone is a soup's line.
     EXPECT_EQ(detect_model_format("0,1,2,\n0,1,2,\n"), ModelFormat::TriangleSoup);
 }
@@ -162,6 +165,9 @@ TEST(StudentFormatXml, Errors) {
     std::string wrong_size = text;
     wrong_size.replace(wrong_size.find("size=\"3\""), 8, "size=\"6\"");
     expect_error(wrong_size, ModelFormat::XmlModel, 1, "size=\"6\" but 3 <point> elements follow");
+    std::string huge = text;
+    huge.replace(huge.find("size=\"3\""), 8, "size=\"300000000\"");
+    expect_error(huge, ModelFormat::XmlModel, 1, "is not a number of points up to 268435456");
     std::string lines = text;
     lines.replace(lines.find("type=\"4\""), 8, "type=\"5\"");
     expect_error(lines, ModelFormat::XmlModel, 1, "is not 4 (GL_TRIANGLES)");
@@ -354,6 +360,35 @@ TEST(StudentFormatObjNanNormals, OrrerycWarnsAtTheLine) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(contains(r.output, obj + ":4: warning: 1 of the 1 normals ('vn') are not finite"))
         << r.output;
+}
+
+// ---- through orreryc -------------------------------------------------------------------------
+
+// Each format written to a file named as the course names models (.3d), read from the disk by
+// its content.
+TEST(StudentFormatFiles, OrrerycReadsEachByContent) {
+    const std::vector<std::pair<std::string, ModelFormat>> files = {
+        {kIndexLine, ModelFormat::IndexLine},
+        {"t: 0,0,0 0,0,1 1,0,0\nn: 0,1,0 0,1,0 0,1,0\nv: 0,0 0,1 1,0\n", ModelFormat::CommaTriples},
+        {kXmlModel, ModelFormat::XmlModel},
+        {counted_dump(true), ModelFormat::FloatDump},
+        {vertex_records(), ModelFormat::VertexRecords},
+    };
+    for (size_t i = 0; i < files.size(); ++i) {
+        const std::string name = "student_format_" + std::to_string(i) + ".3d";
+        SCOPED_TRACE(name);
+        test::write_text(test::tmp_path(name), files[i].first);
+        const std::string scene = test::tmp_path("student_format_" + std::to_string(i) + ".xml");
+        test::write_text(scene, "<world>\n<group>\n<models><model file=\"" + name +
+                                    "\"/></models>\n</group>\n</world>\n");
+        const test::CommandResult r = test::run(
+            test::sh_quote(test::bin_path("orreryc")) + " -v " + test::sh_quote(scene) + " -o " +
+            test::sh_quote(test::tmp_path("student_format_" + std::to_string(i) + ".orb")));
+        EXPECT_EQ(r.status, 0) << r.output;
+        EXPECT_TRUE(contains(r.output, std::string("(") + model_format_name(files[i].second)))
+            << r.output;
+        EXPECT_TRUE(contains(r.output, "vertices 3, triangles 1,")) << r.output;
+    }
 }
 
 // ---- robustness -------------------------------------------------------------------------------
