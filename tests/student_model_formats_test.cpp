@@ -174,6 +174,10 @@ TEST(StudentFormatXml, Errors) {
     std::string bad_point = text;
     bad_point.replace(bad_point.find("z=\"1\""), 5, "z=\"one\"");
     expect_error(bad_point, ModelFormat::XmlModel, 3, "a <point> needs z=, a finite number");
+    std::string zero = text;
+    zero.replace(zero.find("<point x=\"0\" y=\"1\" z=\"0\"/>"), 27,
+                 "<point x=\"0\" y=\"0\" z=\"0\"/>");
+    expect_error(zero, ModelFormat::XmlModel, 6, "a normal is zero");
     std::string short_normals = text;
     short_normals.erase(short_normals.find("        <point x=\"0\" y=\"1\" z=\"0\"/>\n"), 35);
     expect_error(short_normals, ModelFormat::XmlModel, 5, "<normals> has 2 points for 3");

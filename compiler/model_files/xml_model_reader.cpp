@@ -14,9 +14,11 @@ constexpr int kGlTriangles = 4;
 constexpr const char* kXyz[] = {"x", "y", "z"};
 
 // Reads the first `count` of x, y, z of every <point> child of `parent` into `out`. In the
-// <model> itself (`in_model`), its <normals> and <texture> lists are passed over.
+// <model> itself (`in_model`), its <normals> and <texture> lists are passed over; in
+// <normals>, a zero one is refused at its line.
 Result<void> read_points(const tinyxml2::XMLElement* parent, int count, bool in_model,
                          std::vector<double>& out) {
+    const bool normals = std::string_view(parent->Name()) == "normals";
     const char* const* names = kXyz;
     for (const tinyxml2::XMLElement* p = parent->FirstChildElement(); p;
          p = p->NextSiblingElement()) {
@@ -40,6 +42,9 @@ Result<void> read_points(const tinyxml2::XMLElement* parent, int count, bool in_
             return Error{"more than the " + std::to_string(kMaxModelCount) +
                              " points orreryc allows",
                          p->GetLineNum()};
+        const double* last = &out[out.size() - count];
+        if (normals && last[0] == 0.0 && last[1] == 0.0 && last[2] == 0.0)
+            return Error{"a normal is zero", p->GetLineNum()};
     }
     return {};
 }
@@ -114,12 +119,8 @@ Result<Mesh> read_xml_model(const std::string& text, ReadNotes& notes) {
     std::vector<glm::vec2> uvs(numbers[2].size() / 2);
     for (size_t i = 0; i < vertex_count; ++i)
         positions[i] = glm::vec3(numbers[0][3 * i], numbers[0][3 * i + 1], numbers[0][3 * i + 2]);
-    for (size_t i = 0; i < normals.size(); ++i) {
+    for (size_t i = 0; i < normals.size(); ++i)
         normals[i] = glm::vec3(numbers[1][3 * i], numbers[1][3 * i + 1], numbers[1][3 * i + 2]);
-        if (normals[i] == glm::vec3(0.0f))
-            return Error{"normal " + std::to_string(i) + " is zero",
-                         model->FirstChildElement("normals")->GetLineNum()};
-    }
     for (size_t i = 0; i < uvs.size(); ++i)
         uvs[i] = glm::vec2(numbers[2][2 * i], numbers[2][2 * i + 1]);
     std::vector<uint32_t> indices(vertex_count);
