@@ -175,7 +175,7 @@ TEST(StudentFormatXml, Errors) {
     bad_point.replace(bad_point.find("z=\"1\""), 5, "z=\"one\"");
     expect_error(bad_point, ModelFormat::XmlModel, 3, "a <point> needs z=, a finite number");
     std::string zero = text;
-    zero.replace(zero.find("<point x=\"0\" y=\"1\" z=\"0\"/>"), 27,
+    zero.replace(zero.find("<point x=\"0\" y=\"1\" z=\"0\"/>"), 26,
                  "<point x=\"0\" y=\"0\" z=\"0\"/>");
     expect_error(zero, ModelFormat::XmlModel, 6, "a normal is zero");
     std::string short_normals = text;
