@@ -32,6 +32,8 @@ add_library(orrery_runtime STATIC
     info/blob_info.cpp
     text/utf8_text.cpp
     view/camera.cpp
+    view/camera_xml.cpp
+    view/xml_elements.cpp
     view/viewer_controls.cpp
     view/text_overlay.cpp
     view/blob_watcher.cpp

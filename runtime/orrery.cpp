@@ -7,14 +7,19 @@
 #include "headless/headless.h"
 #include "info/blob_info.h"
 #include "stage_clock.h"
+#include "view/camera_xml.h"
 #include "view/viewer.h"
 
 #include "cli.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,6 +48,7 @@ struct Args {
     double time = 0.0;
     bool cull = false, paths = false, normals = false;
     std::string shading = "vertex", polygon = "scene";
+    std::string camera; // --camera: a <camera> element, or a file that holds one
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
     orrery::BenchRequest bench;
@@ -212,6 +218,9 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
         ->check(CLI::IsMember({"vertex", "fragment"}));
     render->add_option("--polygon", a.polygon, "fill or line (default: the scene's look)")
         ->check(CLI::IsMember({"scene", "fill", "line"}));
+    render->add_option("--camera", a.camera,
+                       "draw through this <camera> element (as orrery view's F2 prints it), or "
+                       "the one in this file (the element alone or a whole scene)");
 }
 
 void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {
@@ -282,6 +291,29 @@ std::optional<orrery::RenderRequest> render_request(const Args& a) {
     return request;
 }
 
+// The camera `option` gives (the element's text, or the name of a file that holds it), read
+// over the blob's camera into `out`; the bad-input status, reported, when it cannot be read.
+int read_camera_option(const std::string& option, const orrery::fb::Camera& blob_camera,
+                       std::optional<orrery::fb::Camera>& out) {
+    const size_t first = option.find_first_not_of(" \t\r\n");
+    const bool inline_text = first != std::string::npos && option[first] == '<';
+    std::string text = option;
+    const std::string path = inline_text ? "--camera" : option;
+    if (!inline_text) {
+        std::ifstream file(option, std::ios::binary);
+        std::ostringstream contents;
+        if (file) contents << file.rdbuf();
+        if (!file || file.bad())
+            return fail(
+                path, orrery::Error{std::string("cannot read the file: ") + std::strerror(errno)});
+        text = contents.str();
+    }
+    const orrery::Result<orrery::fb::Camera> camera = orrery::read_camera_xml(text, blob_camera);
+    if (!camera) return fail(path, camera.error());
+    out = *camera;
+    return orrery::kExitOk;
+}
+
 // Maps (or, for a watched blob, copies) and verifies the input, marking "map" and "verify".
 orrery::Result<orrery::Blob> load(const std::string& input, bool copy, orrery::StageClock& clock) {
     // A watched blob may be rewritten in place: the viewer then keeps a copy, not a mapping.
@@ -330,5 +362,9 @@ int main(int argc, char** argv) {
     if (*c.export_cmd) return export_scene(blob->view, a);
     if (*c.bench) return bench(*blob, a, *request);
     if (*c.view) return view(std::move(*blob), a, stages);
-    return render(*blob, a, *request, stages);
+    orrery::RenderRequest through = *request;
+    if (!a.camera.empty())
+        if (int status = read_camera_option(a.camera, *blob->scene->camera(), through.camera))
+            return status;
+    return render(*blob, a, through, stages);
 }

@@ -390,6 +390,7 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
         {GLFW_KEY_F11, Action::ToggleFullscreen}, {GLFW_KEY_ESCAPE, Action::Quit},
         {GLFW_KEY_EQUAL, Action::CameraFaster},   {GLFW_KEY_KP_ADD, Action::CameraFaster},
         {GLFW_KEY_MINUS, Action::CameraSlower},   {GLFW_KEY_KP_SUBTRACT, Action::CameraSlower},
+        {GLFW_KEY_F2, Action::PrintCamera},
     };
     for (const auto& [key, action] : expected) {
         SCOPED_TRACE("key " + std::to_string(key));
@@ -406,7 +407,7 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
     }
     // Keys with no binding, WASD and Space (held, not pressed) among them.
     for (const int key : {GLFW_KEY_9, GLFW_KEY_0, GLFW_KEY_Q, GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S,
-                          GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F2, GLFW_KEY_UNKNOWN}) {
+                          GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F3, GLFW_KEY_UNKNOWN}) {
         SCOPED_TRACE("key " + std::to_string(key));
         EXPECT_EQ(static_cast<int>(binding_for_key(key_from_glfw(key)).action),
                   static_cast<int>(Action::None));
@@ -459,6 +460,8 @@ std::string key_label(Key key) {
     switch (key) {
     case Key::F1:
         return "F1";
+    case Key::F2:
+        return "F2";
     case Key::F11:
         return "F11";
     case Key::F12:
@@ -572,9 +575,9 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
         {Action::ToggleInspector, {"inspector"}},
         {Action::ToggleIsolate, {"isolate"}},
     };
-    const std::set<Action> viewer_only = {Action::Quit,         Action::SwitchCamera,
-                                          Action::ResetCamera,  Action::Screenshot,
-                                          Action::CameraFaster, Action::CameraSlower};
+    const std::set<Action> viewer_only = {
+        Action::Quit,       Action::SwitchCamera, Action::ResetCamera, Action::PrintCamera,
+        Action::Screenshot, Action::CameraFaster, Action::CameraSlower};
     std::vector<KeyBinding> all = key_bindings();
     all.push_back(binding_for_key(Key::Q)); // Action::None
     for (const KeyBinding& b : all) {

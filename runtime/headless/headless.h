@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,7 @@ struct RenderRequest {
     bool paths = false;   // draw the Catmull-Rom curves
     bool normals = false; // draw the vertex normals
     bool cull = false;    // frustum-cull on the GPU (the same picture, fewer triangles drawn)
+    std::optional<fb::Camera> camera; // drawn through instead of the blob's (--camera)
 };
 
 struct RenderResult {

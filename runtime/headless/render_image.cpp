@@ -74,10 +74,10 @@ Result<RenderResult> render_image(const BlobView& blob, const RenderRequest& req
                      " offscreen framebuffer"};
     target.bind();
 
-    const CameraPose pose = scene_camera_pose(*scene.camera());
+    const fb::Camera& camera = request.camera ? *request.camera : *scene.camera();
     FrameParams params;
-    params.view = view_matrix(pose);
-    params.projection = projection_matrix(*scene.camera(), width, height);
+    params.view = view_matrix(scene_camera_pose(camera));
+    params.projection = projection_matrix(camera, width, height);
     params.width = width;
     params.height = height;
     params.axes = request.axes;

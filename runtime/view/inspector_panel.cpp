@@ -127,13 +127,18 @@ void draw_lights(const InspectorScene& scene, ViewToggles& toggles) {
     }
 }
 
-void draw_camera(const InspectorScene& scene) {
+void draw_camera(const InspectorScene& scene, const std::string& view_camera) {
     if (!ImGui::CollapsingHeader("Camera")) return;
     const InspectorCamera& c = scene.camera;
     text_vec3("position", c.position);
     text_vec3("look at ", c.look_at);
     text_vec3("up      ", c.up);
     ImGui::Text("fov %.3g deg, near %.3g, far %.3g", c.fov_y_degrees, c.near_plane, c.far_plane);
+    ImGui::Separator();
+    ImGui::TextUnformatted("The view now (F2 prints it):");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("copy")) ImGui::SetClipboardText(view_camera.c_str());
+    ImGui::TextUnformatted(view_camera.c_str(), view_camera.c_str() + view_camera.size());
 }
 
 void draw_clock(TimeControl& clock) {
@@ -203,7 +208,7 @@ void InspectorPanel::press_next_frame(double x, double y) {
 
 void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& history,
                           TimeControl& clock, ViewToggles& toggles, InspectorSelection& selection,
-                          int width, int height) {
+                          const std::string& view_camera, int width, int height) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (press_frames_ > 0) {
@@ -226,7 +231,7 @@ void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& histo
     draw_clock(clock);
     draw_stats(scene, history);
     draw_lights(scene, toggles);
-    draw_camera(scene);
+    draw_camera(scene, view_camera);
     ImGui::End();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -12,6 +12,7 @@
 #include "view/viewer_controls.h"
 
 #include <optional>
+#include <string>
 
 struct GLFWwindow;
 
@@ -34,8 +35,11 @@ class InspectorPanel {
     InspectorPanel& operator=(const InspectorPanel&) = delete;
 
     // One frame of the panel, drawn into the bound framebuffer of width x height pixels.
+    // `view_camera` is the current view as a <camera> element (view/camera_xml.h), shown
+    // under the scene's camera with a button that copies it to the clipboard.
     void draw(const InspectorScene& scene, const FrameHistory& history, TimeControl& clock,
-              ViewToggles& toggles, InspectorSelection& selection, int width, int height);
+              ViewToggles& toggles, InspectorSelection& selection, const std::string& view_camera,
+              int width, int height);
     // Whether window point (x, y) was on the panel in the last frame drawn.
     bool covers(double x, double y) const;
     // A scripted click of the left button at (x, y): pressed on the next frame, released there

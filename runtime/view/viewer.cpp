@@ -5,6 +5,7 @@
 #include "headless/headless.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/camera_xml.h"
 #include "view/glfw_keys.h"
 #include "view/inspector_model.h"
 #include "view/inspector_panel.h"
@@ -182,6 +183,9 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     case Action::ResetCamera:
         s.reset_camera();
         break;
+    case Action::PrintCamera:
+        std::cout << camera_xml(s.pose(), *s.blob->scene->camera()) << std::flush;
+        break;
     case Action::CameraFaster:
         if (s.mode == CameraMode::Orbit) s.orbit.zoom(1.0f);
         s.speed *= 1.5f;
@@ -350,7 +354,8 @@ void draw_frame(ViewerState& s, int width, int height) {
 
     if (s.toggles.inspector) {
         if (!s.panel) s.panel = std::make_unique<InspectorPanel>(s.window);
-        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, width, height);
+        const std::string view = camera_xml(s.pose(), *s.blob->scene->camera());
+        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, view, width, height);
         if (s.selection.changed) {
             select_model(s, s.selection.model);
             s.selection.changed = false;

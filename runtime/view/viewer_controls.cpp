@@ -12,6 +12,7 @@ const std::vector<KeyBinding>& key_bindings() {
             {Key::C, Action::SwitchCamera, 0, "C, Tab", "orbit / FPS camera"},
             {Key::Tab, Action::SwitchCamera, 0, "", ""},
             {Key::R, Action::ResetCamera, 0, "R", "reset the camera to the scene's"},
+            {Key::F2, Action::PrintCamera, 0, "F2", "print the view as a <camera> element"},
             {Key::Equal, Action::CameraFaster, 0, "+ / -", "camera speed up / down"},
             {Key::KeypadAdd, Action::CameraFaster, 0, "", ""},
             {Key::Minus, Action::CameraSlower, 0, "", ""},

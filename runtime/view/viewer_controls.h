@@ -36,6 +36,7 @@ enum class Action {
     ToggleHelp,
     SwitchCamera,
     ResetCamera,
+    PrintCamera, // the view as a <camera> element, on stdout
     ToggleWireframe,
     ToggleAxes,
     ToggleNormals,
