@@ -48,6 +48,10 @@ struct ViewerState {
     GLFWwindow* window = nullptr;
 
     CameraPose home;
+    // Until the camera is moved the view is `home` to the bit, not the orbit camera's
+    // rebuilding of it from angles: the first frame is `orrery render`'s, and F2 prints the
+    // scene's own <camera>.
+    bool at_home = true;
     CameraMode mode = CameraMode::Orbit;
     FpsCamera fps;
     OrbitCamera orbit;
@@ -89,8 +93,12 @@ struct ViewerState {
         orbit = OrbitCamera::from_pose(home);
         // A walking speed that crosses the view distance in about five seconds.
         speed = std::max(glm::length(home.position - home.target) / 5.0f, 0.1f);
+        at_home = true;
     }
-    CameraPose pose() const { return mode == CameraMode::Fps ? fps.pose() : orbit.pose(); }
+    CameraPose pose() const {
+        if (at_home) return home;
+        return mode == CameraMode::Fps ? fps.pose() : orbit.pose();
+    }
 };
 
 ViewerState& state_of(GLFWwindow* window) {
@@ -99,6 +107,7 @@ ViewerState& state_of(GLFWwindow* window) {
 
 void switch_camera(ViewerState& s) {
     // Switch without a jump: the new camera starts where the old one is.
+    s.at_home = false;
     if (s.mode == CameraMode::Fps) {
         // Orbit what the FPS camera looks at, as far ahead as the orbit camera last was.
         const glm::vec3 target = s.fps.position + s.orbit.distance * s.fps.forward();
@@ -109,6 +118,11 @@ void switch_camera(ViewerState& s) {
         s.mode = CameraMode::Fps;
     }
     std::cout << (s.mode == CameraMode::Fps ? "camera: FPS\n" : "camera: orbit\n");
+}
+
+void zoom(ViewerState& s, float steps) {
+    s.orbit.zoom(steps);
+    s.at_home = false;
 }
 
 // Returns false when there is no monitor to go fullscreen on.
@@ -187,11 +201,11 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
         std::cout << camera_xml(s.pose(), *s.blob->scene->camera()) << std::flush;
         break;
     case Action::CameraFaster:
-        if (s.mode == CameraMode::Orbit) s.orbit.zoom(1.0f);
+        if (s.mode == CameraMode::Orbit) zoom(s, 1.0f);
         s.speed *= 1.5f;
         break;
     case Action::CameraSlower:
-        if (s.mode == CameraMode::Orbit) s.orbit.zoom(-1.0f);
+        if (s.mode == CameraMode::Orbit) zoom(s, -1.0f);
         s.speed /= 1.5f;
         break;
     case Action::Screenshot:
@@ -226,6 +240,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
     const float dy = static_cast<float>(y - s.last_y) * kMouseRadiansPerPixel;
     s.last_x = x;
     s.last_y = y;
+    s.at_home = false;
     if (s.mode == CameraMode::Fps)
         s.fps.turn(-dx, -dy);
     else
@@ -236,7 +251,7 @@ void on_scroll(GLFWwindow* window, double, double dy) {
     ViewerState& s = state_of(window);
     if (s.panel && s.toggles.inspector && s.panel->wants_mouse()) return;
     if (s.mode == CameraMode::Orbit)
-        s.orbit.zoom(static_cast<float>(dy));
+        zoom(s, static_cast<float>(dy));
     else
         s.speed *= dy > 0 ? 1.25f : 0.8f;
 }
@@ -244,9 +259,12 @@ void on_scroll(GLFWwindow* window, double, double dy) {
 void move_fps(GLFWwindow* window, ViewerState& s, float dt) {
     auto held = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS ? 1.0f : 0.0f; };
     const float step = s.speed * dt;
-    s.fps.move(step * (held(GLFW_KEY_W) - held(GLFW_KEY_S)),
-               step * (held(GLFW_KEY_D) - held(GLFW_KEY_A)),
-               step * (held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT)));
+    const float forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
+    const float right = held(GLFW_KEY_D) - held(GLFW_KEY_A);
+    const float upward = held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT);
+    if (forward == 0.0f && right == 0.0f && upward == 0.0f) return;
+    s.at_home = false;
+    s.fps.move(step * forward, step * right, step * upward);
 }
 
 // A reload that failed: said on stderr and on screen until the next good one.
