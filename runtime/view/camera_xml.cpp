@@ -25,8 +25,9 @@ std::string vector_element(const char* name, const glm::vec3& v) {
 }
 
 bool same_name(const std::string& a, const char* b) {
-    return std::equal(a.begin(), a.end(), b, b + std::char_traits<char>::length(b),
-                      [](char x, char y) { return std::tolower(x) == std::tolower(y); });
+    return std::equal(
+        a.begin(), a.end(), b, b + std::char_traits<char>::length(b),
+        [](unsigned char x, unsigned char y) { return std::tolower(x) == std::tolower(y); });
 }
 
 // A plain decimal number as orreryc reads one (strtod, then float), or an error.
