@@ -51,6 +51,7 @@ struct Args {
     std::string camera; // --camera: a <camera> element, or a file that holds one
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
+    std::vector<std::string> keys;   // key names, as the help shows them
     orrery::BenchRequest bench;
     orrery::GltfExportOptions export_options;
 };
@@ -168,6 +169,8 @@ int view(orrery::Blob blob, Args& a, orrery::StageClock* stages) {
         std::sscanf(text.c_str(), "%d,%d", &x, &y);
         a.viewer.clicks.emplace_back(x, y);
     }
+    for (const std::string& name : a.keys)
+        a.viewer.keys.push_back(orrery::key_from_name(name));
     return orrery::run_viewer(a.input, std::move(blob), a.viewer, stages);
 }
 
@@ -197,6 +200,14 @@ void add_view(CLI::App& app, Commands& c, Args& a) {
             return std::sscanf(text.c_str(), "%d,%d%c", &x, &y, &end) == 2 && x >= 0 && y >= 0
                        ? std::string()
                        : "expected X,Y in pixels, e.g. 160,120";
+        });
+    view->add_option("--key", a.keys,
+                     "KEY: a scripted key press (as the help names it: F2, R, +), one per "
+                     "frame after the first (repeatable; for tests)")
+        ->check([](const std::string& name) {
+            return orrery::key_from_name(name) != orrery::Key::Unknown
+                       ? std::string()
+                       : "expected a key as the help names it, e.g. F2, R, +";
         });
 }
 

@@ -9,6 +9,7 @@
 #include "test_util.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/camera_xml.h"
 #include "view/glfw_keys.h"
 #include "view/viewer_controls.h"
 
@@ -500,6 +501,21 @@ std::set<std::string> key_names(const std::string& keys) {
     }
     names.erase("/");
     return names;
+}
+
+// `orrery view --key NAME` names keys as the help shows them.
+TEST(ViewerKeys, KeyNamesAreTheHelpsLabels) {
+    for (const KeyBinding& b : key_bindings()) {
+        if (b.key == Key::KeypadAdd || b.key == Key::KeypadSubtract) continue; // "+", "-"
+        if (b.key >= Key::Num1 && b.key <= Key::Num8) continue;                // "1 .. 8"
+        EXPECT_EQ(key_from_name(key_label(b.key)), b.key) << key_label(b.key);
+    }
+    EXPECT_EQ(key_from_name("+"), Key::Equal);
+    EXPECT_EQ(key_from_name("r"), Key::R);
+    EXPECT_EQ(key_from_name("3"), Key::Num3);
+    EXPECT_EQ(key_from_name("F2"), Key::F2);
+    for (const char* name : {"", "F13", "F0", "RR", "esc", "Enter", "?"})
+        EXPECT_EQ(key_from_name(name), Key::Unknown) << name;
 }
 
 TEST(ViewerKeys, EveryActionHasAHelpLine) {
@@ -1721,6 +1737,37 @@ TEST_F(Window, StartTimeIsTheFrameTime) {
     expect_same(*shot, *ref);
     // The box has gone a third of the way round: another picture.
     EXPECT_GT(compare(*shot, *at_zero).differing, shot->rgba.size() / 4 / 1000);
+}
+
+// F2 prints the view through the same function as the tests' round trips: at first the scene's
+// camera to the bit (the orbit camera rebuilt from its angles would say y="29.9999962"), after
+// a zoom step the orbit camera's, as OrbitCamera computes it.
+TEST_F(Window, F2PrintsTheViewAsACameraElement) {
+    const std::string blob = compile("f2", R"(<world>
+<window width="160" height="120" />
+<camera><position x="0" y="30" z="46" /><lookAt x="0" y="-5" z="0" />
+<projection fov="50" near="0.3" far="500" /></camera>
+<group><models><model file="box_1_2.3d" /></models></group>
+</world>)");
+    Result<Blob> loaded = load_blob(blob);
+    ASSERT_TRUE(loaded) << loaded.error().what;
+    const fb::Camera camera = *loaded->scene->camera();
+    const CameraPose home = scene_camera_pose(camera);
+    OrbitCamera orbit = OrbitCamera::from_pose(home);
+    orbit.zoom(1.0f);
+    const std::string shot = dir_ + "/f2.png";
+    const test::CommandResult v =
+        run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+            " --key F2 --key + --key F2 --screenshot " + sh_quote(shot) + " --screenshot-after 6");
+    ASSERT_EQ(v.status, 0) << v.output;
+    const std::string first = camera_xml(home, camera), zoomed = camera_xml(orbit.pose(), camera);
+    ASSERT_NE(first, zoomed);
+    const size_t at = v.output.find(first);
+    EXPECT_NE(at, std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(zoomed, at + first.size()), std::string::npos) << v.output;
+    const test::CommandResult bad =
+        run(sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) + " --key F99");
+    EXPECT_EQ(bad.status, 2) << bad.output;
 }
 
 TEST_F(Window, BadBlobIsRefusedBeforeOpeningAWindow) {

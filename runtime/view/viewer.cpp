@@ -85,6 +85,7 @@ struct ViewerState {
     bool have_frame = false;
     double press_x = 0.0, press_y = 0.0;
     size_t next_click = 0; // in options.clicks
+    size_t next_key = 0;   // in options.keys
     // Windowed placement, restored when leaving fullscreen.
     int windowed[4] = {0, 0, 0, 0};
 
@@ -175,11 +176,9 @@ void click(ViewerState& s, double x, double y) {
     print_selection(s);
 }
 
-void on_key(GLFWwindow* window, int key, int, int action, int) {
-    if (action != GLFW_PRESS) return;
-    ViewerState& s = state_of(window);
-    if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
-    const KeyBinding binding = binding_for_key(key_from_glfw(key));
+// A key pressed, from the window or scripted (--key).
+void press_key(ViewerState& s, Key key) {
+    const KeyBinding binding = binding_for_key(key);
     const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
     if (apply_action(binding, s.toggles, s.clock)) {
         if (s.toggles.vsync != vsync) glfwSwapInterval(s.toggles.vsync ? 1 : 0);
@@ -189,7 +188,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     }
     switch (binding.action) {
     case Action::Quit:
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        glfwSetWindowShouldClose(s.window, GLFW_TRUE);
         break;
     case Action::SwitchCamera:
         switch_camera(s);
@@ -214,6 +213,13 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     default:
         break;
     }
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    ViewerState& s = state_of(window);
+    if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
+    press_key(s, key_from_glfw(key));
 }
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
@@ -425,6 +431,8 @@ void run_frame(ViewerState& s, double& last) {
     }
     glfwSwapBuffers(s.window);
     scripted_click(s);
+    if (s.have_frame && s.next_key < s.options.keys.size())
+        press_key(s, s.options.keys[s.next_key++]);
     if (s.startup) {
         s.startup->mark("present");
         s.startup->print(stdout);

@@ -7,6 +7,7 @@
 
 #include "blob/blob.h"
 #include "stage_clock.h"
+#include "view/viewer_controls.h"
 
 #include <string>
 #include <utility>
@@ -27,6 +28,9 @@ struct ViewerOptions {
     // Scripted left clicks at window pixels (x, y from the top-left), one per frame after the
     // first: the same path as a real click (tests, and showing a selection in a screenshot).
     std::vector<std::pair<int, int>> clicks;
+    // Scripted key presses, one per frame after the first, after that frame's click: the
+    // same path as a pressed key (tests: F2's <camera> on stdout).
+    std::vector<Key> keys;
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.

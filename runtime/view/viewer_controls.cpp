@@ -1,6 +1,8 @@
 #include "view/viewer_controls.h"
 
+#include <cctype>
 #include <cstdio>
+#include <utility>
 
 namespace orrery {
 
@@ -51,6 +53,21 @@ KeyBinding binding_for_key(Key key) {
     for (const KeyBinding& b : key_bindings())
         if (b.key == key) return b;
     return {key, Action::None, 0, "", ""};
+}
+
+Key key_from_name(std::string_view name) {
+    if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0])))
+        return Key::A + (std::toupper(static_cast<unsigned char>(name[0])) - 'A');
+    if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return Key::Num0 + (name[0] - '0');
+    for (int i = 0; i < 12; ++i)
+        if (name == "F" + std::to_string(i + 1)) return Key::F1 + i;
+    static const std::pair<const char*, Key> kNamed[] = {
+        {"Space", Key::Space}, {"Tab", Key::Tab},  {"Esc", Key::Escape}, {"+", Key::Equal},
+        {"-", Key::Minus},     {".", Key::Period}, {",", Key::Comma},    {"Shift", Key::LeftShift},
+    };
+    for (const auto& [text, key] : kNamed)
+        if (name == text) return key;
+    return Key::Unknown;
 }
 
 std::string controls_help() {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace orrery {
@@ -72,6 +73,9 @@ const std::vector<KeyBinding>& key_bindings();
 KeyBinding binding_for_key(Key key);
 // The help text, one binding per line.
 std::string controls_help();
+// A key as the help names it ("F2", "R", "1", "Tab", "Esc", "Space", "+", "-", ".", ","), a
+// letter in either case; Key::Unknown for any other name. For `orrery view --key`.
+Key key_from_name(std::string_view name);
 
 // The animation clock: scene time advances by real time × rate unless paused.
 struct TimeControl {
