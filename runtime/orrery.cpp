@@ -229,9 +229,13 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
         ->check(CLI::IsMember({"vertex", "fragment"}));
     render->add_option("--polygon", a.polygon, "fill or line (default: the scene's look)")
         ->check(CLI::IsMember({"scene", "fill", "line"}));
-    render->add_option("--camera", a.camera,
-                       "draw through this <camera> element (as orrery view's F2 prints it), or "
-                       "the one in this file (the element alone or a whole scene)");
+    render
+        ->add_option("--camera", a.camera,
+                     "draw through this <camera> element (as orrery view's F2 prints it), or "
+                     "the one in this file (the element alone or a whole scene)")
+        ->check([](const std::string& text) {
+            return text.empty() ? "expected a <camera> element or a file's name" : "";
+        });
 }
 
 void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {

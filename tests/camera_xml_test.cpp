@@ -291,6 +291,8 @@ TEST_F(CameraOption, BadCameraIsBadInputWithItsLine) {
     EXPECT_FALSE(test::file_exists(path("bad.png")));
     r = render(orb, path("bad.png"), "--camera");
     EXPECT_EQ(r.status, 2) << r.output;
+    r = render(orb, path("bad.png"), "--camera ''");
+    EXPECT_EQ(r.status, 2) << r.output;
 }
 
 } // namespace
