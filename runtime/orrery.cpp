@@ -7,14 +7,19 @@
 #include "headless/headless.h"
 #include "info/blob_info.h"
 #include "stage_clock.h"
+#include "view/camera_xml.h"
 #include "view/viewer.h"
 
 #include "cli.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,8 +48,10 @@ struct Args {
     double time = 0.0;
     bool cull = false, paths = false, normals = false;
     std::string shading = "vertex", polygon = "scene";
+    std::string camera; // --camera: a <camera> element, or a file that holds one
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
+    std::vector<std::string> keys;   // key names, as the help shows them
     orrery::BenchRequest bench;
     orrery::GltfExportOptions export_options;
 };
@@ -162,6 +169,8 @@ int view(orrery::Blob blob, Args& a, orrery::StageClock* stages) {
         std::sscanf(text.c_str(), "%d,%d", &x, &y);
         a.viewer.clicks.emplace_back(x, y);
     }
+    for (const std::string& name : a.keys)
+        a.viewer.keys.push_back(orrery::key_from_name(name));
     return orrery::run_viewer(a.input, std::move(blob), a.viewer, stages);
 }
 
@@ -192,6 +201,14 @@ void add_view(CLI::App& app, Commands& c, Args& a) {
                        ? std::string()
                        : "expected X,Y in pixels, e.g. 160,120";
         });
+    view->add_option("--key", a.keys,
+                     "KEY: a scripted key press (as the help names it: F2, R, +), one per "
+                     "frame after the first (repeatable; for tests)")
+        ->check([](const std::string& name) {
+            return orrery::key_from_name(name) != orrery::Key::Unknown
+                       ? std::string()
+                       : "expected a key as the help names it, e.g. F2, R, +";
+        });
 }
 
 void add_render(CLI::App& app, Commands& c, Args& a) {
@@ -212,6 +229,13 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
         ->check(CLI::IsMember({"vertex", "fragment"}));
     render->add_option("--polygon", a.polygon, "fill or line (default: the scene's look)")
         ->check(CLI::IsMember({"scene", "fill", "line"}));
+    render
+        ->add_option("--camera", a.camera,
+                     "draw through this <camera> element (as orrery view's F2 prints it), or "
+                     "the one in this file (the element alone or a whole scene)")
+        ->check([](const std::string& text) {
+            return text.empty() ? "expected a <camera> element or a file's name" : "";
+        });
 }
 
 void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {
@@ -282,6 +306,29 @@ std::optional<orrery::RenderRequest> render_request(const Args& a) {
     return request;
 }
 
+// The camera `option` gives (the element's text, or the name of a file that holds it), read
+// over the blob's camera into `out`; the bad-input status, reported, when it cannot be read.
+int read_camera_option(const std::string& option, const orrery::fb::Camera& blob_camera,
+                       std::optional<orrery::fb::Camera>& out) {
+    const size_t first = option.find_first_not_of(" \t\r\n");
+    const bool inline_text = first != std::string::npos && option[first] == '<';
+    std::string text = option;
+    const std::string path = inline_text ? "--camera" : option;
+    if (!inline_text) {
+        std::ifstream file(option, std::ios::binary);
+        std::ostringstream contents;
+        if (file) contents << file.rdbuf();
+        if (!file || file.bad())
+            return fail(
+                path, orrery::Error{std::string("cannot read the file: ") + std::strerror(errno)});
+        text = contents.str();
+    }
+    const orrery::Result<orrery::fb::Camera> camera = orrery::read_camera_xml(text, blob_camera);
+    if (!camera) return fail(path, camera.error());
+    out = *camera;
+    return orrery::kExitOk;
+}
+
 // Maps (or, for a watched blob, copies) and verifies the input, marking "map" and "verify".
 orrery::Result<orrery::Blob> load(const std::string& input, bool copy, orrery::StageClock& clock) {
     // A watched blob may be rewritten in place: the viewer then keeps a copy, not a mapping.
@@ -330,5 +377,9 @@ int main(int argc, char** argv) {
     if (*c.export_cmd) return export_scene(blob->view, a);
     if (*c.bench) return bench(*blob, a, *request);
     if (*c.view) return view(std::move(*blob), a, stages);
-    return render(*blob, a, *request, stages);
+    orrery::RenderRequest through = *request;
+    if (!a.camera.empty())
+        if (int status = read_camera_option(a.camera, *blob->scene->camera(), through.camera))
+            return status;
+    return render(*blob, a, through, stages);
 }

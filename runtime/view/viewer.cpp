@@ -5,6 +5,7 @@
 #include "headless/headless.h"
 #include "view/blob_watcher.h"
 #include "view/camera.h"
+#include "view/camera_xml.h"
 #include "view/glfw_keys.h"
 #include "view/inspector_model.h"
 #include "view/inspector_panel.h"
@@ -47,6 +48,10 @@ struct ViewerState {
     GLFWwindow* window = nullptr;
 
     CameraPose home;
+    // Until the camera is moved the view is `home` to the bit, not the orbit camera's
+    // rebuilding of it from angles: the first frame is `orrery render`'s, and F2 prints the
+    // scene's own <camera>.
+    bool at_home = true;
     CameraMode mode = CameraMode::Orbit;
     FpsCamera fps;
     OrbitCamera orbit;
@@ -80,6 +85,7 @@ struct ViewerState {
     bool have_frame = false;
     double press_x = 0.0, press_y = 0.0;
     size_t next_click = 0; // in options.clicks
+    size_t next_key = 0;   // in options.keys
     // Windowed placement, restored when leaving fullscreen.
     int windowed[4] = {0, 0, 0, 0};
 
@@ -88,8 +94,12 @@ struct ViewerState {
         orbit = OrbitCamera::from_pose(home);
         // A walking speed that crosses the view distance in about five seconds.
         speed = std::max(glm::length(home.position - home.target) / 5.0f, 0.1f);
+        at_home = true;
     }
-    CameraPose pose() const { return mode == CameraMode::Fps ? fps.pose() : orbit.pose(); }
+    CameraPose pose() const {
+        if (at_home) return home;
+        return mode == CameraMode::Fps ? fps.pose() : orbit.pose();
+    }
 };
 
 ViewerState& state_of(GLFWwindow* window) {
@@ -98,6 +108,7 @@ ViewerState& state_of(GLFWwindow* window) {
 
 void switch_camera(ViewerState& s) {
     // Switch without a jump: the new camera starts where the old one is.
+    s.at_home = false;
     if (s.mode == CameraMode::Fps) {
         // Orbit what the FPS camera looks at, as far ahead as the orbit camera last was.
         const glm::vec3 target = s.fps.position + s.orbit.distance * s.fps.forward();
@@ -108,6 +119,11 @@ void switch_camera(ViewerState& s) {
         s.mode = CameraMode::Fps;
     }
     std::cout << (s.mode == CameraMode::Fps ? "camera: FPS\n" : "camera: orbit\n");
+}
+
+void zoom(ViewerState& s, float steps) {
+    s.orbit.zoom(steps);
+    s.at_home = false;
 }
 
 // Returns false when there is no monitor to go fullscreen on.
@@ -160,11 +176,9 @@ void click(ViewerState& s, double x, double y) {
     print_selection(s);
 }
 
-void on_key(GLFWwindow* window, int key, int, int action, int) {
-    if (action != GLFW_PRESS) return;
-    ViewerState& s = state_of(window);
-    if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
-    const KeyBinding binding = binding_for_key(key_from_glfw(key));
+// A key pressed, from the window or scripted (--key).
+void press_key(ViewerState& s, Key key) {
+    const KeyBinding binding = binding_for_key(key);
     const bool vsync = s.toggles.vsync, fullscreen = s.toggles.fullscreen;
     if (apply_action(binding, s.toggles, s.clock)) {
         if (s.toggles.vsync != vsync) glfwSwapInterval(s.toggles.vsync ? 1 : 0);
@@ -174,7 +188,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     }
     switch (binding.action) {
     case Action::Quit:
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        glfwSetWindowShouldClose(s.window, GLFW_TRUE);
         break;
     case Action::SwitchCamera:
         switch_camera(s);
@@ -182,12 +196,15 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     case Action::ResetCamera:
         s.reset_camera();
         break;
+    case Action::PrintCamera:
+        std::cout << camera_xml(s.pose(), *s.blob->scene->camera()) << std::flush;
+        break;
     case Action::CameraFaster:
-        if (s.mode == CameraMode::Orbit) s.orbit.zoom(1.0f);
+        if (s.mode == CameraMode::Orbit) zoom(s, 1.0f);
         s.speed *= 1.5f;
         break;
     case Action::CameraSlower:
-        if (s.mode == CameraMode::Orbit) s.orbit.zoom(-1.0f);
+        if (s.mode == CameraMode::Orbit) zoom(s, -1.0f);
         s.speed /= 1.5f;
         break;
     case Action::Screenshot:
@@ -196,6 +213,13 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
     default:
         break;
     }
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    ViewerState& s = state_of(window);
+    if (s.panel && s.toggles.inspector && s.panel->wants_keyboard()) return;
+    press_key(s, key_from_glfw(key));
 }
 
 void on_mouse_button(GLFWwindow* window, int button, int action, int) {
@@ -222,6 +246,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
     const float dy = static_cast<float>(y - s.last_y) * kMouseRadiansPerPixel;
     s.last_x = x;
     s.last_y = y;
+    s.at_home = false;
     if (s.mode == CameraMode::Fps)
         s.fps.turn(-dx, -dy);
     else
@@ -232,7 +257,7 @@ void on_scroll(GLFWwindow* window, double, double dy) {
     ViewerState& s = state_of(window);
     if (s.panel && s.toggles.inspector && s.panel->wants_mouse()) return;
     if (s.mode == CameraMode::Orbit)
-        s.orbit.zoom(static_cast<float>(dy));
+        zoom(s, static_cast<float>(dy));
     else
         s.speed *= dy > 0 ? 1.25f : 0.8f;
 }
@@ -240,9 +265,12 @@ void on_scroll(GLFWwindow* window, double, double dy) {
 void move_fps(GLFWwindow* window, ViewerState& s, float dt) {
     auto held = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS ? 1.0f : 0.0f; };
     const float step = s.speed * dt;
-    s.fps.move(step * (held(GLFW_KEY_W) - held(GLFW_KEY_S)),
-               step * (held(GLFW_KEY_D) - held(GLFW_KEY_A)),
-               step * (held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT)));
+    const float forward = held(GLFW_KEY_W) - held(GLFW_KEY_S);
+    const float right = held(GLFW_KEY_D) - held(GLFW_KEY_A);
+    const float upward = held(GLFW_KEY_SPACE) - held(GLFW_KEY_LEFT_SHIFT);
+    if (forward == 0.0f && right == 0.0f && upward == 0.0f) return;
+    s.at_home = false;
+    s.fps.move(step * forward, step * right, step * upward);
 }
 
 // A reload that failed: said on stderr and on screen until the next good one.
@@ -350,7 +378,8 @@ void draw_frame(ViewerState& s, int width, int height) {
 
     if (s.toggles.inspector) {
         if (!s.panel) s.panel = std::make_unique<InspectorPanel>(s.window);
-        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, width, height);
+        const std::string view = camera_xml(s.pose(), *s.blob->scene->camera());
+        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, view, width, height);
         if (s.selection.changed) {
             select_model(s, s.selection.model);
             s.selection.changed = false;
@@ -402,6 +431,8 @@ void run_frame(ViewerState& s, double& last) {
     }
     glfwSwapBuffers(s.window);
     scripted_click(s);
+    if (s.have_frame && s.next_key < s.options.keys.size())
+        press_key(s, s.options.keys[s.next_key++]);
     if (s.startup) {
         s.startup->mark("present");
         s.startup->print(stdout);

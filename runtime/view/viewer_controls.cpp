@@ -1,6 +1,8 @@
 #include "view/viewer_controls.h"
 
+#include <cctype>
 #include <cstdio>
+#include <utility>
 
 namespace orrery {
 
@@ -12,6 +14,7 @@ const std::vector<KeyBinding>& key_bindings() {
             {Key::C, Action::SwitchCamera, 0, "C, Tab", "orbit / FPS camera"},
             {Key::Tab, Action::SwitchCamera, 0, "", ""},
             {Key::R, Action::ResetCamera, 0, "R", "reset the camera to the scene's"},
+            {Key::F2, Action::PrintCamera, 0, "F2", "print the view as a <camera> element"},
             {Key::Equal, Action::CameraFaster, 0, "+ / -", "camera speed up / down"},
             {Key::KeypadAdd, Action::CameraFaster, 0, "", ""},
             {Key::Minus, Action::CameraSlower, 0, "", ""},
@@ -50,6 +53,21 @@ KeyBinding binding_for_key(Key key) {
     for (const KeyBinding& b : key_bindings())
         if (b.key == key) return b;
     return {key, Action::None, 0, "", ""};
+}
+
+Key key_from_name(std::string_view name) {
+    if (name.size() == 1 && std::isalpha(static_cast<unsigned char>(name[0])))
+        return Key::A + (std::toupper(static_cast<unsigned char>(name[0])) - 'A');
+    if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return Key::Num0 + (name[0] - '0');
+    for (int i = 0; i < 12; ++i)
+        if (name == "F" + std::to_string(i + 1)) return Key::F1 + i;
+    static const std::pair<const char*, Key> kNamed[] = {
+        {"Space", Key::Space}, {"Tab", Key::Tab},  {"Esc", Key::Escape}, {"+", Key::Equal},
+        {"-", Key::Minus},     {".", Key::Period}, {",", Key::Comma},    {"Shift", Key::LeftShift},
+    };
+    for (const auto& [text, key] : kNamed)
+        if (name == text) return key;
+    return Key::Unknown;
 }
 
 std::string controls_help() {
