@@ -23,6 +23,9 @@ add_library(orrery_runtime STATIC
     gl/cull_pass.cpp
     gl/picking_pass.cpp
     gl/debug_views.cpp
+    gl/debug_lines.cpp
+    gl/lights_view.cpp
+    gl/frames_view.cpp
     gl/renderer.cpp
     gl/gpu_timer.cpp
     headless/egl_context.cpp

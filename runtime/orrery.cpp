@@ -43,6 +43,7 @@ struct Args {
     double time = 0.0;
     bool cull = false, paths = false, normals = false;
     std::string shading = "vertex", polygon = "scene";
+    std::vector<std::string> show; // --show's debug views
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
     orrery::BenchRequest bench;
@@ -210,8 +211,15 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
     render->add_flag("--normals", a.normals, "draw the vertex normals");
     render->add_option("--shading", a.shading, "lighting per vertex (as the course) or fragment")
         ->check(CLI::IsMember({"vertex", "fragment"}));
-    render->add_option("--polygon", a.polygon, "fill or line (default: the scene's look)")
-        ->check(CLI::IsMember({"scene", "fill", "line"}));
+    render->add_option("--polygon", a.polygon, "fill, line or point (default: the scene's look)")
+        ->check(CLI::IsMember({"scene", "fill", "line", "point"}));
+    render
+        ->add_option("--show", a.show,
+                     "debug views, comma-separated: lights, faces, uv, frames, points (as "
+                     "--polygon point), wireframe (--polygon line), normals, axes, paths")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"lights", "faces", "uv", "frames", "points", "wireframe", "normals",
+                               "axes", "paths"}));
 }
 
 void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {
@@ -260,6 +268,22 @@ void add_export(CLI::App& app, Commands& c, Args& a) {
     export_cmd->add_flag("-v,--verbose", a.verbose, "print what was written and the sampling");
 }
 
+// --show's views into `request`; a view that is also a flag (--axes) or a --polygon mode
+// sets the same thing.
+void apply_show(const std::vector<std::string>& show, orrery::RenderRequest& request) {
+    for (const std::string& name : show) {
+        if (name == "lights") request.lights = true;
+        if (name == "faces") request.faces = true;
+        if (name == "uv") request.uv = true;
+        if (name == "frames") request.frames = true;
+        if (name == "normals") request.normals = true;
+        if (name == "axes") request.axes = true;
+        if (name == "paths") request.paths = true;
+        if (name == "points") request.polygon = orrery::PolygonOverride::Point;
+        if (name == "wireframe") request.polygon = orrery::PolygonOverride::Line;
+    }
+}
+
 // The render settings the command line gives, or a usage error (printed) for a bad --size.
 std::optional<orrery::RenderRequest> render_request(const Args& a) {
     orrery::RenderRequest request;
@@ -269,9 +293,11 @@ std::optional<orrery::RenderRequest> render_request(const Args& a) {
     request.normals = a.normals;
     request.cull = a.cull;
     request.shading = a.shading == "fragment" ? orrery::Shading::Fragment : orrery::Shading::Vertex;
-    request.polygon = a.polygon == "fill"   ? orrery::PolygonOverride::Fill
-                      : a.polygon == "line" ? orrery::PolygonOverride::Line
-                                            : orrery::PolygonOverride::Scene;
+    request.polygon = a.polygon == "fill"    ? orrery::PolygonOverride::Fill
+                      : a.polygon == "line"  ? orrery::PolygonOverride::Line
+                      : a.polygon == "point" ? orrery::PolygonOverride::Point
+                                             : orrery::PolygonOverride::Scene;
+    apply_show(a.show, request);
     if (!a.size.empty() && !parse_size(a.size, request.width, request.height)) {
         std::cerr << orrery::error_message("orrery", "--size must be WIDTHxHEIGHT between 1x1 and "
                                                      "16384x16384, not '" +

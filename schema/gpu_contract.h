@@ -53,6 +53,8 @@ inline constexpr uint32_t kPositionAttribute = 0;
 inline constexpr uint32_t kNormalAttribute = 1;
 inline constexpr uint32_t kUvAttribute = 2;
 inline constexpr uint32_t kDrawAttribute = 3;
+// The debug lines' per-vertex colour (lights, frames): their program reads no normal.
+inline constexpr uint32_t kLineColorAttribute = 1;
 // Uniform locations. Each program uses only some; two that never share a program may share a
 // location.
 inline constexpr uint32_t kTexturedUniform = 0;     // lit: whether the batch is textured

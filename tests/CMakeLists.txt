@@ -13,7 +13,7 @@ set(ORRERY_TEST_ENVIRONMENT
 # "<unknown module>" and no suppression can name them.
 set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
     course_scenes_test extensions_render_test fidelity_test quantize_test render_test
-    student_project_test viewer_test picking_test syscalls_test)
+    student_project_test viewer_test picking_test syscalls_test debug_views_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -86,6 +86,7 @@ orrery_test(fidelity_test)
 orrery_test(viewer_test)
 orrery_test(inspector_test)
 orrery_test(picking_test)
+orrery_test(debug_views_test)
 orrery_test(course_animation_test)
 orrery_test(extensions_render_test)
 orrery_test(quantize_test)

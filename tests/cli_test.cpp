@@ -445,5 +445,34 @@ TEST_F(Cli, RenderBadSize) {
     }
 }
 
+// --show names the debug views; the ones that are also flags or --polygon modes draw the same
+// picture byte for byte, and an unknown name is a usage error that names the option.
+TEST_F(Cli, RenderShowsDebugViews) {
+    const std::string s = scene("scene.xml", kGoodScene);
+    ASSERT_EQ(run(orreryc(sh_quote(s))).status, 0);
+    const auto render_to = [&](const std::string& png, const std::string& options) {
+        const test::CommandResult r =
+            run(orrery_bin("render " + sh_quote(path("scene.orb")) + " -o " + sh_quote(path(png)) +
+                           " --size 64x48 " + options));
+        EXPECT_EQ(r.status, 0) << options << ": " << r.output;
+        return test::read_text(path(png));
+    };
+    const std::string plain = render_to("plain.png", "");
+    for (const char* view : {"lights", "faces", "uv", "frames"})
+        EXPECT_FALSE(render_to(std::string(view) + ".png", std::string("--show ") + view).empty());
+    EXPECT_NE(render_to("faces.png", "--show faces"), plain);
+    EXPECT_NE(render_to("uv.png", "--show uv"), plain);
+    EXPECT_EQ(render_to("points.png", "--show points"), render_to("point.png", "--polygon point"));
+    EXPECT_EQ(render_to("wire.png", "--show wireframe"), render_to("line.png", "--polygon line"));
+    EXPECT_EQ(render_to("aliases.png", "--show normals,axes,paths"),
+              render_to("flags.png", "--normals --axes --paths"));
+    const test::CommandResult bad =
+        run(orrery_bin("render " + sh_quote(path("scene.orb")) + " -o " +
+                       sh_quote(path("bad.png")) + " --show faces,sparkles"));
+    EXPECT_EQ(bad.status, 2) << bad.output;
+    EXPECT_TRUE(contains(bad.output, "--show")) << bad.output;
+    EXPECT_FALSE(file_exists(path("bad.png")));
+}
+
 } // namespace
 } // namespace orrery

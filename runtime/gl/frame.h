@@ -11,7 +11,7 @@
 namespace orrery {
 
 enum class Shading { Vertex, Fragment };
-enum class PolygonOverride { Scene, Fill, Line };
+enum class PolygonOverride { Scene, Fill, Line, Point };
 
 struct FrameParams {
     glm::mat4 view{1.0f};
@@ -26,7 +26,11 @@ struct FrameParams {
     uint32_t light_mask = 0xFF; // bit i: light i on
     bool normals = false;       // a short line along every vertex normal
     bool paths = false;         // the Catmull-Rom curves animated nodes run along
-    bool cull = false;          // GPU frustum culling: a compute pass keeps visible draws only
+    bool lights = false;        // each light's position, direction and spot cone, in its colour
+    bool faces = false;         // front faces blue, back faces red, nothing culled
+    bool uv = false;     // every model's UVs as a checker with a gradient instead of its look
+    bool frames = false; // every animated node's axes, and the align frame along its curves
+    bool cull = false;   // GPU frustum culling: a compute pass keeps visible draws only
     // The inspector's selection: draw (command) indices, outlined on top of the frame. The
     // caller keeps the indices alive for the call; an index past the draws is ignored.
     BlobSpan<uint32_t> selection;

@@ -12,6 +12,9 @@
 namespace orrery {
 namespace {
 
+// Pixels across each vertex in point mode: big enough to see on a high-density screen.
+constexpr float kPointSize = 3.0f;
+
 double milliseconds_between(std::chrono::steady_clock::time_point from,
                             std::chrono::steady_clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
@@ -55,6 +58,16 @@ Result<void> build_needed_programs(const fb::Scene& scene, ProgramCache& program
     return {};
 }
 
+// The program batch `b` draws with under `params`.
+ShaderProgram batch_program(const BatchRange& b, const FrameParams& params) {
+    // The faces and uv views replace every batch's look, lit or not; faces wins over uv.
+    if (params.faces) return ShaderProgram::Faces;
+    if (params.uv) return ShaderProgram::Uv;
+    if (b.pipeline == fb::Pipeline::Wireframe) return ShaderProgram::Wireframe;
+    return params.shading == Shading::Vertex ? ShaderProgram::LitVertex
+                                             : ShaderProgram::LitFragment;
+}
+
 } // namespace
 
 bool vertex_array_drawable(const std::string& gl_renderer, uint64_t count, uint64_t stride) {
@@ -66,7 +79,8 @@ bool vertex_array_drawable(const std::string& gl_renderer, uint64_t count, uint6
 Renderer::Renderer(const BlobView& blob)
     : scene_(*blob.scene), animator_(*blob.scene), buffers_(upload_scene(blob, animator_.worlds())),
       sky_(SkyPass::upload(blob)), axes_(AxesView::make()), normals_(*blob.scene),
-      paths_(PathsView::upload(*blob.scene)) {}
+      paths_(PathsView::upload(*blob.scene)), lights_(*blob.scene), frames_(*blob.scene),
+      lines_(DebugLines::make()) {}
 
 Result<std::unique_ptr<Renderer>> Renderer::create(const BlobView& blob) {
     if (Result<void> usable = check_context(blob); !usable) return usable.error();
@@ -116,11 +130,20 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, buffers_.commands.get());
     if (params.normals) stats.draw_calls += normals_.draw(buffers_, programs_);
     if (params.paths) stats.draw_calls += paths_.draw(programs_, animator_, params.time);
+    stats.draw_calls += draw_lines(params);
     stats.draw_calls += picking_.draw_outline(buffers_, programs_, params);
     glBindVertexArray(0);
     stats.triangles = buffers_.triangles;
     stats.submit_ms = milliseconds_between(uploaded, Clock::now());
     return stats;
+}
+
+uint32_t Renderer::draw_lines(const FrameParams& params) {
+    if (!params.lights && !params.frames) return 0;
+    lines_.clear();
+    if (params.lights) lights_.add_lines(scene_, animator_.worlds(), params.light_mask, lines_);
+    if (params.frames) frames_.add_lines(scene_, animator_, params.time, lines_);
+    return lines_.draw(programs_);
 }
 
 uint32_t Renderer::draw_batches(const FrameParams& params) {
@@ -130,9 +153,14 @@ uint32_t Renderer::draw_batches(const FrameParams& params) {
         cull_.run(buffers_, programs_);
     else
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, buffers_.commands.get());
-    glEnable(GL_CULL_FACE);
+    // The faces view shows the back faces culling would hide.
+    if (params.faces)
+        glDisable(GL_CULL_FACE);
+    else
+        glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glFrontFace(GL_CCW);
+    glPointSize(params.polygon == PolygonOverride::Point ? kPointSize : 1.0f);
     if (params.isolate) return draw_selection_only(params);
     uint32_t calls = 0;
     for (size_t i = 0; i < buffers_.batches.size(); ++i) {
@@ -154,15 +182,14 @@ bool Renderer::bind_batch(const BatchRange& b, const FrameParams& params) {
     const bool lines = params.polygon == PolygonOverride::Scene
                            ? b.pipeline != fb::Pipeline::Lit
                            : params.polygon == PolygonOverride::Line;
-    const ShaderProgram which = !lit                                ? ShaderProgram::Wireframe
-                                : params.shading == Shading::Vertex ? ShaderProgram::LitVertex
-                                                                    : ShaderProgram::LitFragment;
-    const GLuint id = programs_.get(which);
+    const GLuint id = programs_.get(batch_program(b, params));
     if (!id) return false;
     glUseProgram(id);
     bind_vertex_format(buffers_, b.format);
-    glPolygonMode(GL_FRONT_AND_BACK, lines ? GL_LINE : GL_FILL);
-    if (lit) {
+    glPolygonMode(GL_FRONT_AND_BACK, params.polygon == PolygonOverride::Point ? GL_POINT
+                                     : lines                                  ? GL_LINE
+                                                                              : GL_FILL);
+    if (lit && !params.faces && !params.uv) {
         glUniform1i(gpu::kTexturedUniform, b.texture >= 0);
         if (b.texture >= 0)
             glBindTextureUnit(gpu::kSceneTextureUnit, buffers_.textures[b.texture].get());

@@ -13,8 +13,11 @@
 #include "anim/node_animator.h"
 #include "blob/blob.h"
 #include "gl/cull_pass.h"
+#include "gl/debug_lines.h"
 #include "gl/debug_views.h"
 #include "gl/frame.h"
+#include "gl/frames_view.h"
+#include "gl/lights_view.h"
 #include "gl/picking_pass.h"
 #include "gl/scene_buffers.h"
 #include "gl/shaders.h"
@@ -43,9 +46,9 @@ class Renderer {
   public:
     // Uploads `blob` (which must come from view_blob or load_blob and outlive the renderer: the
     // renderer keeps its Scene) and builds the programs its batches and sky need; the debug
-    // views' programs (axes, normals, paths, per-fragment shading) and the culling pass are
-    // built the first time a frame asks for them. The error says what the context lacks or
-    // why a shader failed.
+    // views' programs (axes, normals, paths, lines, faces, uv, per-fragment shading) and the
+    // culling pass are built the first time a frame asks for them. The error says what the context
+    // lacks or why a shader failed.
     static Result<std::unique_ptr<Renderer>> create(const BlobView& blob);
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -80,6 +83,8 @@ class Renderer {
     // calls.
     uint32_t draw_batches(const FrameParams& params);
     uint32_t draw_selection_only(const FrameParams& params);
+    // The lights and frames views' lines, over everything; returns the draw calls.
+    uint32_t draw_lines(const FrameParams& params);
 
     const fb::Scene& scene_;
     NodeAnimator animator_;
@@ -91,6 +96,9 @@ class Renderer {
     AxesView axes_;
     NormalsView normals_;
     PathsView paths_;
+    LightsView lights_;
+    FramesView frames_;
+    DebugLines lines_; // what the lights and frames views draw this frame
 };
 
 } // namespace orrery

@@ -271,6 +271,36 @@ out vec4 f_color;
 void main() { f_color = vec4(1.0, 0.8, 0.1, 1.0); }
 )";
 
+// Front faces (counter-clockwise on screen, as GL_CCW says) blue, back faces red.
+const char* const kFacesFragment = R"(
+out vec4 f_color;
+void main() { f_color = gl_FrontFacing ? vec4(0.0, 0.0, 1.0, 1.0) : vec4(1.0, 0.0, 0.0, 1.0); }
+)";
+
+// An 8 x 8 checker per unit of UV (blue full in the cells whose corner is (0, 0), half in the
+// others) times a ramp, red along u and green along v: a seam breaks the ramp, stretching
+// stretches the cells, and a flipped V turns the green ramp upside down.
+const char* const kUvFragment = R"(
+in vec2 v_uv;
+out vec4 f_color;
+void main() {
+    vec2 cell = floor(v_uv * 8.0);
+    float checker = mod(cell.x + cell.y, 2.0) == 0.0 ? 1.0 : 0.5;
+    f_color = vec4(checker * vec3(fract(v_uv), 1.0), 1.0);
+}
+)";
+
+// Debug lines: world-space points, each with its own colour.
+const char* const kLinesVertex = R"(
+layout(location = POSITION_ATTRIBUTE) in vec3 a_position;
+layout(location = LINE_COLOR_ATTRIBUTE) in vec3 a_color;
+out vec3 v_color;
+void main() {
+    v_color = a_color;
+    gl_Position = projection * view * vec4(a_position, 1.0);
+}
+)";
+
 const char* const kAxesFragment = R"(
 in vec3 v_color;
 out vec4 f_color;
@@ -363,6 +393,7 @@ std::string contract_prelude() {
         {"NORMAL_ATTRIBUTE", gpu::kNormalAttribute},
         {"UV_ATTRIBUTE", gpu::kUvAttribute},
         {"DRAW_ATTRIBUTE", gpu::kDrawAttribute},
+        {"LINE_COLOR_ATTRIBUTE", gpu::kLineColorAttribute},
         {"TEXTURED_UNIFORM", gpu::kTexturedUniform},
         {"NORMAL_LENGTH_UNIFORM", gpu::kNormalLengthUniform},
         {"MODEL_UNIFORM", gpu::kModelUniform},
@@ -418,6 +449,12 @@ Stages stages(ShaderProgram program) {
         return {kOutlineVertex, nullptr, kOutlineFragment};
     case ShaderProgram::Cull:
         return {nullptr, nullptr, nullptr, kCullCompute};
+    case ShaderProgram::Faces:
+        return {kSceneVertex, nullptr, kFacesFragment};
+    case ShaderProgram::Uv:
+        return {kSceneVertex, nullptr, kUvFragment};
+    case ShaderProgram::Lines:
+        return {kLinesVertex, nullptr, kAxesFragment};
     case ShaderProgram::Count:
         break;
     }

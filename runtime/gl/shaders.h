@@ -16,7 +16,8 @@ namespace orrery {
 // course's fixed-function references were made) and per fragment. Sky draws the skybox. Cull
 // is a compute program: the frustum test of every draw and the visible commands it writes.
 // Id writes each fragment's draw index + 1 (picking, the selection's mask); Outline draws the
-// selection's outline from that mask, over the frame.
+// selection's outline from that mask, over the frame. Faces and Uv replace a batch's look in
+// the debug views of those names; Lines draws coloured world-space lines (lights, frames).
 enum class ShaderProgram {
     Wireframe,
     LitVertex,
@@ -28,6 +29,9 @@ enum class ShaderProgram {
     Id,
     Outline,
     Cull,
+    Faces,
+    Uv,
+    Lines,
     Count
 };
 

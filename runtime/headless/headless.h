@@ -66,7 +66,11 @@ struct RenderRequest {
     PolygonOverride polygon = PolygonOverride::Scene;
     bool paths = false;   // draw the Catmull-Rom curves
     bool normals = false; // draw the vertex normals
-    bool cull = false;    // frustum-cull on the GPU (the same picture, fewer triangles drawn)
+    bool lights = false;  // the debug views of those names (FrameParams)
+    bool faces = false;
+    bool uv = false;
+    bool frames = false;
+    bool cull = false; // frustum-cull on the GPU (the same picture, fewer triangles drawn)
 };
 
 struct RenderResult {

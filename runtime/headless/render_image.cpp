@@ -86,6 +86,10 @@ Result<RenderResult> render_image(const BlobView& blob, const RenderRequest& req
     params.polygon = request.polygon;
     params.paths = request.paths;
     params.normals = request.normals;
+    params.lights = request.lights;
+    params.faces = request.faces;
+    params.uv = request.uv;
+    params.frames = request.frames;
     params.cull = request.cull;
     const FrameStats stats = renderer->draw_frame(params);
     if (stages) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <set>
+#include <utility>
 
 namespace orrery {
 namespace {
@@ -106,6 +107,20 @@ void draw_selected(const InspectorScene& scene, const InspectorSelection& select
                     m.texture_width, m.texture_height, m.texture_format.c_str());
     else
         ImGui::TextDisabled("no texture");
+}
+
+// The debug views' toggles, as their keys flip them.
+void draw_views(ViewToggles& toggles) {
+    if (!ImGui::CollapsingHeader("Debug views")) return;
+    const std::pair<const char*, bool*> views[] = {
+        {"axes (X)", &toggles.axes},           {"normals (N)", &toggles.normals},
+        {"paths (K)", &toggles.paths},         {"lights (J)", &toggles.lights},
+        {"faces (F)", &toggles.faces},         {"uv (U)", &toggles.uv},
+        {"frames (Y)", &toggles.frames},       {"points (M)", &toggles.points},
+        {"wireframe (Z)", &toggles.wireframe},
+    };
+    for (const auto& [label, on] : views)
+        ImGui::Checkbox(label, on);
 }
 
 void draw_lights(const InspectorScene& scene, ViewToggles& toggles) {
@@ -225,6 +240,7 @@ void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& histo
     draw_selected(scene, selection);
     draw_clock(clock);
     draw_stats(scene, history);
+    draw_views(toggles);
     draw_lights(scene, toggles);
     draw_camera(scene);
     ImGui::End();

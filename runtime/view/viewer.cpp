@@ -325,13 +325,18 @@ void draw_frame(ViewerState& s, int width, int height) {
     params.axes = s.toggles.axes;
     params.shading = s.toggles.fragment_shading ? Shading::Fragment : Shading::Vertex;
     const bool lit_scene = s.blob->scene->lights()->size() > 0;
-    params.polygon = !s.toggles.wireframe ? PolygonOverride::Scene
-                     : lit_scene          ? PolygonOverride::Line
-                                          : PolygonOverride::Fill;
+    params.polygon = s.toggles.points       ? PolygonOverride::Point
+                     : !s.toggles.wireframe ? PolygonOverride::Scene
+                     : lit_scene            ? PolygonOverride::Line
+                                            : PolygonOverride::Fill;
     params.lighting = s.toggles.lighting;
     params.light_mask = s.toggles.light_mask;
     params.normals = s.toggles.normals;
     params.paths = s.toggles.paths;
+    params.lights = s.toggles.lights;
+    params.faces = s.toggles.faces;
+    params.uv = s.toggles.uv;
+    params.frames = s.toggles.frames;
     params.cull = s.options.cull;
     params.selection = {s.selected_draws.data(), s.selected_draws.size()};
     params.isolate = s.toggles.isolate && !s.selected_draws.empty();

@@ -20,6 +20,11 @@ const std::vector<KeyBinding>& key_bindings() {
             {Key::X, Action::ToggleAxes, 0, "X", "axes"},
             {Key::N, Action::ToggleNormals, 0, "N", "normals"},
             {Key::K, Action::TogglePaths, 0, "K", "Catmull-Rom paths"},
+            {Key::J, Action::ToggleLightsView, 0, "J", "lights: position, direction, spot cone"},
+            {Key::F, Action::ToggleFacesView, 0, "F", "faces: front blue, back red, no culling"},
+            {Key::U, Action::ToggleUvView, 0, "U", "UV checker instead of textures"},
+            {Key::Y, Action::ToggleFramesView, 0, "Y", "frames: animated groups' axes"},
+            {Key::M, Action::TogglePoints, 0, "M", "points (polygon point mode)"},
             {Key::L, Action::ToggleLighting, 0, "L", "lighting on / off"},
         };
         for (int i = 0; i < 8; ++i)
@@ -80,6 +85,21 @@ bool apply_action(const KeyBinding& binding, ViewToggles& t, TimeControl& time) 
         return true;
     case Action::TogglePaths:
         t.paths = !t.paths;
+        return true;
+    case Action::ToggleLightsView:
+        t.lights = !t.lights;
+        return true;
+    case Action::ToggleFacesView:
+        t.faces = !t.faces;
+        return true;
+    case Action::ToggleUvView:
+        t.uv = !t.uv;
+        return true;
+    case Action::ToggleFramesView:
+        t.frames = !t.frames;
+        return true;
+    case Action::TogglePoints:
+        t.points = !t.points;
         return true;
     case Action::ToggleLighting:
         t.lighting = !t.lighting;

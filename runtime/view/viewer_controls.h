@@ -40,6 +40,11 @@ enum class Action {
     ToggleAxes,
     ToggleNormals,
     TogglePaths,
+    ToggleLightsView,
+    ToggleFacesView,
+    ToggleUvView,
+    ToggleFramesView,
+    TogglePoints,
     ToggleLighting,
     ToggleLight, // with a light index 0..7
     ToggleShading,
@@ -89,6 +94,11 @@ struct ViewToggles {
     bool axes = false;
     bool normals = false;
     bool paths = false;
+    bool lights = false; // the debug views of those names (gl/frame.h's FrameParams)
+    bool faces = false;
+    bool uv = false;
+    bool frames = false;
+    bool points = false; // point polygon mode, over the scene's look and the wireframe
     bool lighting = true;
     uint32_t light_mask = 0xFF; // bit i: light i on
     bool fragment_shading = false;

@@ -1,0 +1,50 @@
+#include "gl/frames_view.h"
+
+#include "animation.h"
+
+#include <glm/geometric.hpp>
+
+namespace orrery {
+namespace {
+
+// The axes of `frame` from its origin, each `length` long whatever the frame's scale.
+void add_axes(const glm::mat4& frame, float length, DebugLines& lines) {
+    const glm::vec3 origin(frame[3]);
+    for (int axis = 0; axis < 3; ++axis) {
+        const glm::vec3 direction(frame[axis]);
+        const float scale = glm::length(direction);
+        if (!(scale > 1e-20f)) continue; // scaled to nothing: no direction to show
+        glm::vec3 color(0.0f);
+        color[axis] = 1.0f;
+        lines.add(origin, origin + (length / scale) * direction, color);
+    }
+}
+
+} // namespace
+
+FramesView::FramesView(const fb::Scene& scene)
+    : length_(kFrameAxisFraction * scene_extent(scene)) {}
+
+void FramesView::add_lines(const fb::Scene& scene, const NodeAnimator& animator, double time,
+                           DebugLines& lines) const {
+    static_assert(sizeof(fb::Vec3) == sizeof(glm::vec3));
+    const glm::vec3* points = reinterpret_cast<const glm::vec3*>(scene.curve_points()->data());
+    const auto& nodes = *scene.nodes();
+    for (uint32_t n = animator.first_animated(); n < nodes.size(); ++n) {
+        const fb::Node& node = *nodes.Get(n);
+        if (node.op_count() == 0) continue; // static under an animated parent
+        add_axes(animator.worlds()[n], length_, lines);
+        for (uint32_t k = 0; k < node.op_count(); ++k) {
+            const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
+            if (op.kind() != fb::AnimOpKind::Curve) continue;
+            const glm::mat4 placement = animator.prefix(n, k, time);
+            // A period of 1 makes the time the loop fraction.
+            for (int i = 0; i < kCurveFrames; ++i)
+                add_axes(placement * anim::curve_matrix(points + op.index(), op.count(), 1.0, true,
+                                                        double(i) / kCurveFrames),
+                         length_, lines);
+        }
+    }
+}
+
+} // namespace orrery

@@ -1,0 +1,30 @@
+// Internal to gl/: the frames debug view. Every animated node (one with time-dependent ops)
+// gets its local axes at its world origin, X red, Y green, Z blue; and along every curve it
+// runs, the curve's align frame (X the tangent, Y up, Z the side) at kCurveFrames points, as
+// <translate align="true"> would turn a model there.
+#pragma once
+
+#include "anim/node_animator.h"
+#include "gl/debug_lines.h"
+#include "orrery_generated.h"
+
+namespace orrery {
+
+// Align frames drawn along each curve.
+inline constexpr int kCurveFrames = 16;
+// Each axis's length, as a fraction of the scene's extent (scene_extent).
+inline constexpr float kFrameAxisFraction = 0.08f;
+
+class FramesView {
+  public:
+    explicit FramesView(const fb::Scene& scene);
+    // Appends the axes of every animated node and the frames along its curves at `time`
+    // (the animator evaluated at it).
+    void add_lines(const fb::Scene& scene, const NodeAnimator& animator, double time,
+                   DebugLines& lines) const;
+
+  private:
+    float length_ = kFrameAxisFraction; // each axis's length, in world units
+};
+
+} // namespace orrery

@@ -1,0 +1,351 @@
+// The debug views (lights, faces, uv, frames, point mode), rendered headless: each changes the
+// pixels it should and no others. Every scene here is small and written for the view it tests.
+#include "gl/debug_lines.h"
+#include "gl/frames_view.h"
+#include "gl/lights_view.h"
+#include "render_helpers.h"
+#include "view/viewer_controls.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace orrery {
+namespace {
+
+using test::HeadlessTest;
+
+constexpr int kWidth = 160;
+constexpr int kHeight = 120;
+constexpr float kFov = 60.0f;
+
+using Rgb = std::array<int, 3>;
+constexpr Rgb kBlack = {0, 0, 0};
+constexpr Rgb kFront = {0, 0, 255};
+constexpr Rgb kBack = {255, 0, 0};
+
+Rgb rgb_at(const Image& image, int x, int y) {
+    const uint8_t* p = image.pixel(x, y);
+    return {p[0], p[1], p[2]};
+}
+
+int count_of(const Image& image, const Rgb& colour) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            n += rgb_at(image, x, y) == colour;
+    return n;
+}
+
+std::string vec_xml(const char* tag, glm::vec3 v) {
+    return std::string("<") + tag + " x=\"" + std::to_string(v.x) + "\" y=\"" +
+           std::to_string(v.y) + "\" z=\"" + std::to_string(v.z) + "\" />";
+}
+
+// A scene seen from `eye` towards `target`, 160x120, fov 60, near 0.1.
+std::string scene_xml(glm::vec3 eye, glm::vec3 target, const std::string& body) {
+    return "<world>\n<window width=\"160\" height=\"120\" />\n<camera>" + vec_xml("position", eye) +
+           vec_xml("lookAt", target) + vec_xml("up", {0, 1, 0}) +
+           "<projection fov=\"60\" near=\"0.1\" far=\"1000\" /></camera>\n" + body + "</world>\n";
+}
+
+std::string group_xml(const std::string& transforms, const std::string& models) {
+    return "<group>\n<transform>" + transforms + "</transform>\n<models>" + models +
+           "</models>\n</group>\n";
+}
+
+// Where world point `p` lands, in pixels from the top-left (the pixel centre's coordinates).
+glm::vec2 project(const glm::mat4& view_projection, glm::vec3 p) {
+    const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return {(ndc.x * 0.5f + 0.5f) * kWidth, (0.5f - ndc.y * 0.5f) * kHeight};
+}
+
+// Whether a pixel of `colour` lies within `radius` pixels of `at`.
+bool colour_near(const Image& image, glm::vec2 at, int radius, const Rgb& colour) {
+    const int cx = test::pixel_of(at.x), cy = test::pixel_of(at.y);
+    for (int y = cy - radius; y <= cy + radius; ++y)
+        for (int x = cx - radius; x <= cx + radius; ++x)
+            if (test::inside(image, x, y) && rgb_at(image, x, y) == colour) return true;
+    return false;
+}
+
+class DebugViewsTest : public HeadlessTest {
+  protected:
+    DebugViewsTest() : HeadlessTest("debug_views_") {}
+
+    std::optional<Image> render(const std::string& name, const BlobView& blob,
+                                RenderRequest request = {}) {
+        std::optional<RenderResult> result = render_and_keep(name, blob, request);
+        if (!result) return std::nullopt;
+        return result->image;
+    }
+};
+
+// Every pixel is `colour` or the black background; returns how many are `colour`.
+int only_colour(const Image& image, const Rgb& colour) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const Rgb c = rgb_at(image, x, y);
+            EXPECT_TRUE(c == colour || c == kBlack)
+                << "pixel " << x << "," << y << " is " << c[0] << " " << c[1] << " " << c[2];
+            if (c != colour && c != kBlack) return -1;
+            n += c == colour;
+        }
+    return n;
+}
+
+const char* const kLight =
+    "<lights><light type=\"point\" posx=\"5\" posy=\"8\" posz=\"6\" /></lights>\n";
+
+TEST_F(DebugViewsTest, FacesOfABoxSeenFromOutsideAreAllFront) {
+    const std::string box = "<model file=\"box_2_1.3d\" />";
+    std::optional<Blob> blob =
+        compile("outside", scene_xml({4, 3, 5}, {0, 0, 0}, kLight + group_xml("", box)));
+    ASSERT_TRUE(blob);
+    RenderRequest faces;
+    faces.faces = true;
+    std::optional<Image> image = render("outside", blob->view, faces);
+    ASSERT_TRUE(image);
+    const int front = only_colour(*image, kFront);
+    EXPECT_GT(front, kWidth * kHeight / 20) << "the box covers part of the frame";
+    // The view replaces the lit look: without it no pixel is pure blue.
+    std::optional<Image> plain = render("outside_plain", blob->view);
+    ASSERT_TRUE(plain);
+    EXPECT_EQ(count_of(*plain, kFront), 0);
+    EXPECT_EQ(count_of(*plain, kBlack), kWidth * kHeight - front) << "the same pixels covered";
+}
+
+TEST_F(DebugViewsTest, FacesOfABoxSeenFromInsideAreAllBack) {
+    const std::string box = "<model file=\"box_20_1.3d\" />";
+    std::optional<Blob> blob =
+        compile("inside", scene_xml({1, 2, 3}, {0, 0, -10}, kLight + group_xml("", box)));
+    ASSERT_TRUE(blob);
+    RenderRequest faces;
+    faces.faces = true;
+    std::optional<Image> image = render("inside", blob->view, faces);
+    ASSERT_TRUE(image);
+    EXPECT_EQ(count_of(*image, kBack), kWidth * kHeight) << "the walls all round, seen from inside";
+    // Plain, culling hides them all.
+    std::optional<Image> plain = render("inside_plain", blob->view);
+    ASSERT_TRUE(plain);
+    EXPECT_EQ(count_of(*plain, kBlack), kWidth * kHeight);
+}
+
+TEST_F(DebugViewsTest, AMirroredModelShowsItsBackFaces) {
+    const std::string box = "<model file=\"box_2_1.3d\" />";
+    std::optional<Blob> blob = compile(
+        "mirrored", scene_xml({4, 3, 5}, {0, 0, 0},
+                              kLight + group_xml("<scale x=\"-1\" y=\"1\" z=\"1\" />", box)));
+    ASSERT_TRUE(blob);
+    RenderRequest faces;
+    faces.faces = true;
+    std::optional<Image> image = render("mirrored", blob->view, faces);
+    ASSERT_TRUE(image);
+    EXPECT_GT(only_colour(*image, kBack), kWidth * kHeight / 20);
+}
+
+TEST_F(DebugViewsTest, LightsDrawInTheirColourAtTheirPositionAndNowhereElse) {
+    const glm::vec3 eye(0, 2, 12), spot(3, 2, 0), point(-3, 2, 0);
+    const std::string lights =
+        "<lights><light type=\"spot\" posx=\"3\" posy=\"2\" posz=\"0\" dirx=\"0\" diry=\"-1\" "
+        "dirz=\"0\" cutoff=\"30\" r=\"1\" g=\"0\" b=\"1\" />"
+        "<light type=\"point\" posx=\"-3\" posy=\"2\" posz=\"0\" r=\"0\" g=\"1\" b=\"1\" />"
+        "</lights>\n";
+    std::optional<Blob> blob =
+        compile("lights", scene_xml(eye, {0, 0, 0},
+                                    lights + group_xml("<translate x=\"0\" y=\"-2\" z=\"0\" />",
+                                                       "<model file=\"box_2_1.3d\" />")));
+    ASSERT_TRUE(blob);
+    std::optional<Image> plain = render("lights_plain", blob->view);
+    RenderRequest request;
+    request.lights = true;
+    std::optional<Image> shown = render("lights", blob->view, request);
+    ASSERT_TRUE(plain && shown);
+
+    const glm::mat4 vp =
+        test::view_projection_of(eye, {0, 0, 0}, {0, 1, 0}, kFov, kWidth, kHeight, 0.1f);
+    EXPECT_TRUE(colour_near(*shown, project(vp, spot), 1, {255, 0, 255}));
+    EXPECT_TRUE(colour_near(*shown, project(vp, point), 1, {0, 255, 255}));
+    // Each light's lines stay within its arrow's reach of it.
+    const float reach = kLightArrowFraction * scene_extent(*blob->scene);
+    std::vector<std::array<int, 4>> regions; // x0, y0, x1, y1
+    for (const glm::vec3& light : {spot, point}) {
+        glm::vec2 low(1e9f), high(-1e9f);
+        for (int k = 0; k < 8; ++k) {
+            const glm::vec3 corner =
+                light + reach * glm::vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+            low = glm::min(low, project(vp, corner));
+            high = glm::max(high, project(vp, corner));
+        }
+        regions.push_back({test::pixel_of(low.x) - 2, test::pixel_of(low.y) - 2,
+                           test::pixel_of(high.x) + 2, test::pixel_of(high.y) + 2});
+    }
+    int changed_inside = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            const bool inside = std::any_of(regions.begin(), regions.end(), [&](const auto& r) {
+                return x >= r[0] && y >= r[1] && x <= r[2] && y <= r[3];
+            });
+            const bool changed = rgb_at(*plain, x, y) != rgb_at(*shown, x, y);
+            if (inside)
+                changed_inside += changed;
+            else
+                EXPECT_FALSE(changed) << "pixel " << x << "," << y << " outside the lights' reach";
+        }
+    EXPECT_GT(changed_inside, 30) << "the marker, arrow and cone";
+}
+
+// A quad over x, y in [-1, 1] at z = 0, its UVs (x + 1) / 2 and (y + 1) / 2, or V flipped.
+std::string quad_obj(bool flip_v) {
+    const char* v =
+        flip_v ? "vt 0 1\nvt 1 1\nvt 1 0\nvt 0 0\n" : "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+    return std::string("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n") + v +
+           "vn 0 0 1\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+}
+
+TEST_F(DebugViewsTest, UvShowsTheCheckerAndItsRampsAndAFlippedV) {
+    const glm::vec3 eye(0, 0, 2.2f);
+    for (const bool flip : {false, true}) {
+        SCOPED_TRACE(flip ? "V flipped" : "V as written");
+        const std::string stem = flip ? "uv_flipped" : "uv";
+        test::write_text(test::tmp_path("debug_views_" + stem + ".obj"), quad_obj(flip));
+        Image texture;
+        texture.width = texture.height = 2;
+        texture.rgba.assign(16, 90);
+        ASSERT_TRUE(write_png(test::tmp_path("debug_views_uv.png"), texture));
+        const std::string model = "<model file=\"debug_views_" + stem +
+                                  ".obj\"><texture file=\"debug_views_uv.png\" /></model>";
+        std::optional<Blob> blob =
+            compile(stem, scene_xml(eye, {0, 0, 0}, kLight + group_xml("", model)));
+        ASSERT_TRUE(blob);
+        RenderRequest request;
+        request.uv = true;
+        std::optional<Image> image = render(stem, blob->view, request);
+        ASSERT_TRUE(image);
+        const glm::mat4 vp =
+            test::view_projection_of(eye, {0, 0, 0}, {0, 1, 0}, kFov, kWidth, kHeight, 0.1f);
+        for (int i = 0; i < 8; ++i)
+            for (int j = 0; j < 8; ++j) {
+                // Cell (i, j)'s centre, in UV and on the quad.
+                const float u = (i + 0.5f) / 8.0f, v = (j + 0.5f) / 8.0f;
+                const float vv = flip ? 1.0f - v : v;
+                const glm::vec2 at = project(vp, {2.0f * u - 1.0f, 2.0f * v - 1.0f, 0.0f});
+                const Rgb got = rgb_at(*image, test::pixel_of(at.x), test::pixel_of(at.y));
+                const int cell_j = flip ? 7 - j : j;
+                const float checker = (i + cell_j) % 2 == 0 ? 1.0f : 0.5f;
+                const Rgb want = {int(std::lround(255 * checker * u)),
+                                  int(std::lround(255 * checker * vv)),
+                                  int(std::lround(255 * checker))};
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_NEAR(got[c], want[c], 6) << "cell " << i << "," << j << " channel " << c;
+            }
+    }
+}
+
+TEST_F(DebugViewsTest, FramesDrawEachAnimatedGroupsAxesAndTheCurvesAlignFrames) {
+    const glm::vec3 eye(4, 5, 8), spun(2, 0, 0);
+    const std::string curve = "<translate time=\"8\" align=\"true\"><point x=\"0\" y=\"0\" "
+                              "z=\"3\" /><point x=\"3\" y=\"0\" z=\"0\" /><point x=\"0\" y=\"0\" "
+                              "z=\"-3\" /><point x=\"-3\" y=\"0\" z=\"0\" /></translate>";
+    const std::string sphere = "<model file=\"sphere_0.2_8_8.3d\" />";
+    std::optional<Blob> blob =
+        compile("frames",
+                scene_xml(eye, {0, 0, 0},
+                          kLight +
+                              group_xml("<translate x=\"2\" y=\"0\" z=\"0\" /><rotate time=\"10\" "
+                                        "x=\"0\" y=\"1\" z=\"0\" />",
+                                        sphere) +
+                              group_xml(curve, sphere)));
+    ASSERT_TRUE(blob);
+    std::optional<Image> plain = render("frames_plain", blob->view);
+    RenderRequest request;
+    request.frames = true;
+    std::optional<Image> image = render("frames", blob->view, request);
+    ASSERT_TRUE(plain && image);
+    const glm::mat4 vp =
+        test::view_projection_of(eye, {0, 0, 0}, {0, 1, 0}, kFov, kWidth, kHeight, 0.1f);
+    const float length = kFrameAxisFraction * scene_extent(*blob->scene);
+    const Rgb colours[] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec3 along(0.0f);
+        along[axis] = 0.5f * length;
+        EXPECT_TRUE(colour_near(*image, project(vp, spun + along), 1, colours[axis]))
+            << "the spinning group's axis " << axis;
+        EXPECT_FALSE(colour_near(*plain, project(vp, spun + along), 1, colours[axis]));
+    }
+    // At each control point (loop fractions 0, 1/4, ...: frames 0, 4, ...) the align frame's
+    // axes are drawn, whatever their directions.
+    for (const glm::vec3& p :
+         {glm::vec3(0, 0, 3), glm::vec3(3, 0, 0), glm::vec3(0, 0, -3), glm::vec3(-3, 0, 0)}) {
+        const float radius =
+            glm::length(project(vp, p + glm::vec3(length, 0, 0)) - project(vp, p)) + 2.0f;
+        for (const Rgb& colour : colours)
+            EXPECT_TRUE(colour_near(*image, project(vp, p), int(radius), colour))
+                << "a frame at " << p.x << "," << p.z;
+    }
+}
+
+TEST_F(DebugViewsTest, PointModeDrawsOnlyTheVertices) {
+    const glm::vec3 eye(4, 3, 5);
+    std::optional<Blob> blob =
+        compile("points",
+                scene_xml(eye, {0, 0, 0}, kLight + group_xml("", "<model file=\"box_2_1.3d\" />")));
+    ASSERT_TRUE(blob);
+    RenderRequest request;
+    request.polygon = PolygonOverride::Point;
+    std::optional<Image> image = render("points", blob->view, request);
+    ASSERT_TRUE(image);
+    const glm::mat4 vp =
+        test::view_projection_of(eye, {0, 0, 0}, {0, 1, 0}, kFov, kWidth, kHeight, 0.1f);
+    std::vector<glm::vec2> corners;
+    for (int k = 0; k < 8; ++k)
+        corners.push_back(project(vp, {k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1}));
+    int drawn = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            if (rgb_at(*image, x, y) == kBlack) continue;
+            ++drawn;
+            const glm::vec2 centre(x + 0.5f, y + 0.5f);
+            const bool at_vertex = std::any_of(corners.begin(), corners.end(), [&](glm::vec2 c) {
+                return std::abs(c.x - centre.x) <= 2.0f && std::abs(c.y - centre.y) <= 2.0f;
+            });
+            EXPECT_TRUE(at_vertex) << "pixel " << x << "," << y << " is not at a vertex";
+        }
+    EXPECT_GT(drawn, 0);
+    EXPECT_LE(drawn, 8 * 9) << "at most 3x3 pixels per corner";
+}
+
+TEST(DebugViewKeys, EachViewHasAKeyInTheHelpThatFlipsIt) {
+    struct Case {
+        Key key;
+        bool ViewToggles::*toggle;
+        const char* help;
+    };
+    const Case cases[] = {{Key::J, &ViewToggles::lights, "lights"},
+                          {Key::F, &ViewToggles::faces, "faces"},
+                          {Key::U, &ViewToggles::uv, "UV checker"},
+                          {Key::Y, &ViewToggles::frames, "frames"},
+                          {Key::M, &ViewToggles::points, "points"}};
+    for (const Case& c : cases) {
+        ViewToggles toggles;
+        TimeControl time;
+        EXPECT_TRUE(apply_action(binding_for_key(c.key), toggles, time));
+        EXPECT_TRUE(toggles.*c.toggle) << c.help;
+        EXPECT_TRUE(apply_action(binding_for_key(c.key), toggles, time));
+        EXPECT_FALSE(toggles.*c.toggle) << c.help;
+        EXPECT_NE(controls_help().find(c.help), std::string::npos) << c.help;
+    }
+}
+
+} // namespace
+} // namespace orrery
