@@ -4,6 +4,7 @@
 #include "gl/frames_view.h"
 #include "gl/lights_view.h"
 #include "render_helpers.h"
+#include "view/camera.h"
 #include "view/viewer_controls.h"
 
 #include <glm/geometric.hpp>
@@ -252,20 +253,83 @@ TEST_F(DebugViewsTest, UvShowsTheCheckerAndItsRampsAndAFlippedV) {
     }
 }
 
-TEST_F(DebugViewsTest, FramesDrawEachAnimatedGroupsAxesAndTheCurvesAlignFrames) {
-    const glm::vec3 eye(4, 5, 8), spun(2, 0, 0);
-    const std::string curve = "<translate time=\"8\" align=\"true\"><point x=\"0\" y=\"0\" "
-                              "z=\"3\" /><point x=\"3\" y=\"0\" z=\"0\" /><point x=\"0\" y=\"0\" "
-                              "z=\"-3\" /><point x=\"-3\" y=\"0\" z=\"0\" /></translate>";
+// A group spinning at (2, 0, 0) and one on an aligned loop through (0, 0, 3), (3, 0, 0), ...
+const glm::vec3 kFramesEye(4, 5, 8), kSpun(2, 0, 0);
+const glm::vec3 kLoop[] = {{0, 0, 3}, {3, 0, 0}, {0, 0, -3}, {-3, 0, 0}};
+
+std::string frames_scene() {
+    std::string curve = "<translate time=\"8\" align=\"true\">";
+    for (const glm::vec3& p : kLoop)
+        curve += vec_xml("point", p);
+    curve += "</translate>";
     const std::string sphere = "<model file=\"sphere_0.2_8_8.3d\" />";
-    std::optional<Blob> blob =
-        compile("frames",
-                scene_xml(eye, {0, 0, 0},
-                          kLight +
-                              group_xml("<translate x=\"2\" y=\"0\" z=\"0\" /><rotate time=\"10\" "
-                                        "x=\"0\" y=\"1\" z=\"0\" />",
-                                        sphere) +
-                              group_xml(curve, sphere)));
+    return scene_xml(kFramesEye, {0, 0, 0},
+                     kLight +
+                         group_xml("<translate x=\"2\" y=\"0\" z=\"0\" /><rotate time=\"10\" "
+                                   "x=\"0\" y=\"1\" z=\"0\" />",
+                                   sphere) +
+                         group_xml(curve, sphere));
+}
+
+const Rgb kAxisColours[] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+
+// Whether the spinning group's axes are drawn (at time 0 they are the world's).
+bool spun_axes_drawn(const Image& image, const glm::mat4& vp, float length) {
+    for (int axis = 0; axis < 3; ++axis) {
+        glm::vec3 along(0.0f);
+        along[axis] = 0.5f * length;
+        if (!colour_near(image, project(vp, kSpun + along), 1, kAxisColours[axis])) return false;
+    }
+    return true;
+}
+
+// Whether red, green and blue are all drawn within an axis's length of loop point `p`.
+bool loop_frame_drawn(const Image& image, const glm::mat4& vp, float length, glm::vec3 p) {
+    const float radius =
+        glm::length(project(vp, p + glm::vec3(length, 0, 0)) - project(vp, p)) + 2.0f;
+    for (const Rgb& colour : kAxisColours)
+        if (!colour_near(image, project(vp, p), int(radius), colour)) return false;
+    return true;
+}
+
+TEST_F(DebugViewsTest, FramesWithASelectionAreTheSelectedGroupsAlone) {
+    std::optional<Blob> blob = compile("frames_selected", frames_scene());
+    ASSERT_TRUE(blob);
+    const fb::Scene& scene = *blob->scene;
+    // The draw under the spinning group: its node's ops hold the spin.
+    uint32_t spun_draw = scene.draws()->size();
+    for (uint32_t d = 0; d < scene.draws()->size(); ++d) {
+        const fb::Node& node = *scene.nodes()->Get(scene.draws()->Get(d)->node());
+        for (uint32_t k = 0; k < node.op_count(); ++k)
+            if (scene.anim_ops()->Get(node.first_op() + k)->kind() == fb::AnimOpKind::Spin)
+                spun_draw = d;
+    }
+    ASSERT_LT(spun_draw, scene.draws()->size());
+    Result<std::unique_ptr<Renderer>> renderer = Renderer::create(blob->view);
+    ASSERT_TRUE(renderer) << renderer.error().what;
+    OffscreenTarget target(kWidth, kHeight);
+    ASSERT_TRUE(target.complete());
+    target.bind();
+    FrameParams params;
+    params.view = view_matrix(scene_camera_pose(*scene.camera()));
+    params.projection = projection_matrix(*scene.camera(), kWidth, kHeight);
+    params.width = kWidth;
+    params.height = kHeight;
+    params.frames = true;
+    params.selection = {&spun_draw, 1};
+    (*renderer)->draw_frame(params);
+    const Image image = read_pixels(kWidth, kHeight);
+    keep("frames_selected", image);
+    const glm::mat4 vp = params.projection * params.view;
+    const float length = kFrameAxisFraction * scene_extent(scene);
+    EXPECT_TRUE(spun_axes_drawn(image, vp, length));
+    for (const glm::vec3& p : kLoop)
+        EXPECT_FALSE(loop_frame_drawn(image, vp, length, p)) << "the unselected curve's frames";
+}
+
+TEST_F(DebugViewsTest, FramesDrawEachAnimatedGroupsAxesAndTheCurvesAlignFrames) {
+    const glm::vec3 eye = kFramesEye;
+    std::optional<Blob> blob = compile("frames", frames_scene());
     ASSERT_TRUE(blob);
     std::optional<Image> plain = render("frames_plain", blob->view);
     RenderRequest request;
@@ -275,23 +339,13 @@ TEST_F(DebugViewsTest, FramesDrawEachAnimatedGroupsAxesAndTheCurvesAlignFrames) 
     const glm::mat4 vp =
         test::view_projection_of(eye, {0, 0, 0}, {0, 1, 0}, kFov, kWidth, kHeight, 0.1f);
     const float length = kFrameAxisFraction * scene_extent(*blob->scene);
-    const Rgb colours[] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
-    for (int axis = 0; axis < 3; ++axis) {
-        glm::vec3 along(0.0f);
-        along[axis] = 0.5f * length;
-        EXPECT_TRUE(colour_near(*image, project(vp, spun + along), 1, colours[axis]))
-            << "the spinning group's axis " << axis;
-        EXPECT_FALSE(colour_near(*plain, project(vp, spun + along), 1, colours[axis]));
-    }
+    EXPECT_TRUE(spun_axes_drawn(*image, vp, length)) << "the spinning group's axes";
+    EXPECT_FALSE(spun_axes_drawn(*plain, vp, length));
     // At each control point (loop fractions 0, 1/4, ...: frames 0, 4, ...) the align frame's
     // axes are drawn, whatever their directions.
-    for (const glm::vec3& p :
-         {glm::vec3(0, 0, 3), glm::vec3(3, 0, 0), glm::vec3(0, 0, -3), glm::vec3(-3, 0, 0)}) {
-        const float radius =
-            glm::length(project(vp, p + glm::vec3(length, 0, 0)) - project(vp, p)) + 2.0f;
-        for (const Rgb& colour : colours)
-            EXPECT_TRUE(colour_near(*image, project(vp, p), int(radius), colour))
-                << "a frame at " << p.x << "," << p.z;
+    for (const glm::vec3& p : kLoop) {
+        EXPECT_TRUE(loop_frame_drawn(*image, vp, length, p)) << "a frame at " << p.x << "," << p.z;
+        EXPECT_FALSE(loop_frame_drawn(*plain, vp, length, p));
     }
 }
 

@@ -20,30 +20,55 @@ void add_axes(const glm::mat4& frame, float length, DebugLines& lines) {
     }
 }
 
+// The nearest group at or above draw `draw`'s node that has time-dependent ops; -1 for none
+// (or a draw past the table).
+int32_t animated_group_of(const fb::Scene& scene, uint32_t draw) {
+    if (draw >= scene.draws()->size()) return -1;
+    int32_t n = static_cast<int32_t>(scene.draws()->Get(draw)->node());
+    while (n >= 0 && scene.nodes()->Get(uint32_t(n))->op_count() == 0)
+        n = scene.nodes()->Get(uint32_t(n))->parent();
+    return n;
+}
+
 } // namespace
 
 FramesView::FramesView(const fb::Scene& scene)
     : length_(kFrameAxisFraction * scene_extent(scene)) {}
 
 void FramesView::add_lines(const fb::Scene& scene, const NodeAnimator& animator, double time,
-                           DebugLines& lines) const {
+                           BlobSpan<uint32_t> selection, DebugLines& lines) const {
+    const auto& nodes = *scene.nodes();
+    if (selection.size == 0) {
+        for (uint32_t n = animator.first_animated(); n < nodes.size(); ++n)
+            if (nodes.Get(n)->op_count() > 0) add_node(scene, animator, time, n, lines);
+        return;
+    }
+    for (size_t i = 0; i < selection.size; ++i) {
+        const int32_t group = animated_group_of(scene, selection[i]);
+        if (group < 0) continue;
+        // Two selected models of one group draw its frames once.
+        bool seen = false;
+        for (size_t j = 0; j < i && !seen; ++j)
+            seen = animated_group_of(scene, selection[j]) == group;
+        if (!seen) add_node(scene, animator, time, uint32_t(group), lines);
+    }
+}
+
+void FramesView::add_node(const fb::Scene& scene, const NodeAnimator& animator, double time,
+                          uint32_t n, DebugLines& lines) const {
     static_assert(sizeof(fb::Vec3) == sizeof(glm::vec3));
     const glm::vec3* points = reinterpret_cast<const glm::vec3*>(scene.curve_points()->data());
-    const auto& nodes = *scene.nodes();
-    for (uint32_t n = animator.first_animated(); n < nodes.size(); ++n) {
-        const fb::Node& node = *nodes.Get(n);
-        if (node.op_count() == 0) continue; // static under an animated parent
-        add_axes(animator.worlds()[n], length_, lines);
-        for (uint32_t k = 0; k < node.op_count(); ++k) {
-            const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
-            if (op.kind() != fb::AnimOpKind::Curve) continue;
-            const glm::mat4 placement = animator.prefix(n, k, time);
-            // A period of 1 makes the time the loop fraction.
-            for (int i = 0; i < kCurveFrames; ++i)
-                add_axes(placement * anim::curve_matrix(points + op.index(), op.count(), 1.0, true,
-                                                        double(i) / kCurveFrames),
-                         length_, lines);
-        }
+    const fb::Node& node = *scene.nodes()->Get(n);
+    add_axes(animator.worlds()[n], length_, lines);
+    for (uint32_t k = 0; k < node.op_count(); ++k) {
+        const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
+        if (op.kind() != fb::AnimOpKind::Curve) continue;
+        const glm::mat4 placement = animator.prefix(n, k, time);
+        // A period of 1 makes the time the loop fraction.
+        for (int i = 0; i < kCurveFrames; ++i)
+            add_axes(placement * anim::curve_matrix(points + op.index(), op.count(), 1.0, true,
+                                                    double(i) / kCurveFrames),
+                     length_, lines);
     }
 }
 

@@ -142,7 +142,7 @@ uint32_t Renderer::draw_lines(const FrameParams& params) {
     if (!params.lights && !params.frames) return 0;
     lines_.clear();
     if (params.lights) lights_.add_lines(scene_, animator_.worlds(), params.light_mask, lines_);
-    if (params.frames) frames_.add_lines(scene_, animator_, params.time, lines_);
+    if (params.frames) frames_.add_lines(scene_, animator_, params.time, params.selection, lines_);
     return lines_.draw(programs_);
 }
 
