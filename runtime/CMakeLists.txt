@@ -25,6 +25,7 @@ add_library(orrery_runtime STATIC
     gl/debug_views.cpp
     gl/renderer.cpp
     gl/gpu_timer.cpp
+    gl/gl_debug.cpp
     headless/egl_context.cpp
     headless/render_image.cpp
     headless/frame_bench.cpp

@@ -41,7 +41,7 @@ struct Args {
     std::string input, output, size;
     bool axes = false, stats = false, verbose = false, json = false;
     double time = 0.0;
-    bool cull = false, paths = false, normals = false;
+    bool cull = false, paths = false, normals = false, debug_gl = false;
     std::string shading = "vertex", polygon = "scene";
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
@@ -64,7 +64,10 @@ int fail(const std::string& path, const orrery::Error& error) {
 // `stages` is null unless -v asked for the stage timings.
 int render(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest& request,
            orrery::StageClock* stages) {
-    const auto context = orrery::HeadlessContext::create();
+    orrery::HeadlessOptions context_options;
+    context_options.debug = a.debug_gl;
+    context_options.debug_echo = &std::cerr;
+    const auto context = orrery::HeadlessContext::create(context_options);
     if (!context) return fail("orrery", context.error());
     if (stages) stages->mark("context");
     const orrery::Result<orrery::RenderResult> result =
@@ -182,6 +185,8 @@ void add_view(CLI::App& app, Commands& c, Args& a) {
     view->add_flag("-v,--verbose", a.verbose, "print the start-up stages and their timings");
     view->add_flag("--cull", viewer.cull, "frustum-cull on the GPU (a compute pass)");
     view->add_flag("--inspector", viewer.inspector, "open the inspector panel at start (key I)");
+    view->add_flag("--debug-gl", viewer.debug_gl,
+                   "a GL debug context: print each GL debug message (errors, warnings) to stderr");
     view->add_option("--click", a.clicks,
                      "X,Y: a scripted left click at that window pixel, one per frame after the "
                      "first (repeatable; for tests and screenshots)")
@@ -208,6 +213,8 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
     render->add_flag("--cull", a.cull, "frustum-cull on the GPU (the same picture)");
     render->add_flag("--paths", a.paths, "draw the Catmull-Rom curves animated models follow");
     render->add_flag("--normals", a.normals, "draw the vertex normals");
+    render->add_flag("--debug-gl", a.debug_gl,
+                     "a GL debug context: print each GL debug message to stderr");
     render->add_option("--shading", a.shading, "lighting per vertex (as the course) or fragment")
         ->check(CLI::IsMember({"vertex", "fragment"}));
     render->add_option("--polygon", a.polygon, "fill or line (default: the scene's look)")

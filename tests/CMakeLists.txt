@@ -13,7 +13,7 @@ set(ORRERY_TEST_ENVIRONMENT
 # "<unknown module>" and no suppression can name them.
 set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
     course_scenes_test extensions_render_test fidelity_test quantize_test render_test
-    student_project_test viewer_test picking_test syscalls_test)
+    student_project_test viewer_test picking_test syscalls_test gl_debug_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -97,6 +97,12 @@ orrery_test(gltf_export_test)
 target_link_libraries(gltf_export_test PRIVATE orrery_export TinyGLTF::TinyGLTF orrery_squish
                                                orrery_stb_image_write)
 add_dependencies(gltf_export_test orrery)
+orrery_test(gl_debug_test)
+target_link_libraries(gl_debug_test PRIVATE PkgConfig::EPOXY)
+add_dependencies(gl_debug_test orreryc orrery)
+orrery_test(scene_names_test)
+target_link_libraries(scene_names_test PRIVATE orrery_export TinyGLTF::TinyGLTF
+                                               nlohmann_json::nlohmann_json)
 orrery_test(gltf_compression_test)
 target_link_libraries(gltf_compression_test PRIVATE orrery_export TinyGLTF::TinyGLTF
                                                     meshoptimizer::meshoptimizer)

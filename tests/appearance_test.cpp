@@ -9,6 +9,7 @@
 #include "compile.h"
 #include "cook/cook.h"
 #include "headless/headless.h"
+#include "render_helpers.h"
 #include "test_util.h"
 
 #include <glm/geometric.hpp>
@@ -771,7 +772,7 @@ TEST(AppearLights, StoredWithTypePositionDirectionCutoffAndNode) {
 class AppearRender : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
+        Result<std::unique_ptr<HeadlessContext>> context = test::make_test_context();
         error_ = new std::string(context ? "" : context.error().what);
         if (context) context_ = context->release();
     }
@@ -781,8 +782,12 @@ class AppearRender : public ::testing::Test {
         delete error_;
         error_ = nullptr;
     }
-    void SetUp() override { ASSERT_NE(context_, nullptr) << "no headless context: " << *error_; }
+    void SetUp() override {
+        ASSERT_NE(context_, nullptr) << "no headless context: " << *error_;
+        if (GlDebugLog* log = context_->debug_log()) log->take_errors(); // an earlier test's
+    }
     void TearDown() override {
+        if (context_) test::expect_no_gl_errors(*context_);
         if (!HasFailure()) return;
         const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
         for (size_t i = 0; i < images_.size(); ++i) {

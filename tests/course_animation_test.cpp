@@ -2,6 +2,7 @@
 // points, inside a group spinning about Y every 3 s. At t = 0, T/4 and T/2 the teapot must be at
 // the loop's control points (turned by the spin), on screen where the camera puts them, and
 // the whole motion must repeat every 30 s (both periods at once). Skips without ../shared.
+#include "render_helpers.h"
 #include "test_util.h"
 
 #include "anim/node_animator.h"
@@ -99,7 +100,7 @@ TEST_F(CourseAnimation, MotionRepeatsEveryThirtySeconds) {
 }
 
 TEST_F(CourseAnimation, RenderedTeapotSitsOnTheProjectedPoint) {
-    Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
+    Result<std::unique_ptr<HeadlessContext>> context = test::make_test_context();
     ASSERT_TRUE(context) << context.error().what;
     for (int k = 0; k < 3; ++k) {
         const double time = k * kCurvePeriod / 4;
@@ -121,6 +122,7 @@ TEST_F(CourseAnimation, RenderedTeapotSitsOnTheProjectedPoint) {
                             << centre.y << ")";
         EXPECT_EQ(far, 0) << "t = " << time;
     }
+    test::expect_no_gl_errors(**context);
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 #include "compile.h"
 #include "gl/renderer.h"
 #include "headless/headless.h"
+#include "render_helpers.h"
 #include "test_util.h"
 #include "view/blob_watcher.h"
 
@@ -63,7 +64,7 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
     for (size_t i = 0; i < garbage.size(); ++i)
         garbage[i] = uint8_t(i * 2654435761u >> 13);
 
-    Result<std::unique_ptr<HeadlessContext>> made_context = HeadlessContext::create();
+    Result<std::unique_ptr<HeadlessContext>> made_context = test::make_test_context();
     if (!made_context)
         std::cout << "no headless GL context (" << made_context.error().what << "): no Renderer\n";
     std::unique_ptr<HeadlessContext> context = made_context ? std::move(*made_context) : nullptr;
@@ -142,6 +143,8 @@ TEST(Reload, ThousandReloadsKeepMemoryFlat) {
 #else
     EXPECT_LE(double(at_end), double(after_100) * 1.05);
 #endif
+    renderer.reset();
+    if (context) test::expect_no_gl_errors(*context);
 }
 
 } // namespace

@@ -90,6 +90,26 @@ inline void write_images_of_failed_test(const std::string& prefix,
     }
 }
 
+// The context every test that draws uses: a debug context, its GL debug messages kept.
+inline Result<std::unique_ptr<HeadlessContext>> make_test_context() {
+    HeadlessOptions options;
+    options.debug = true;
+    return HeadlessContext::create(options);
+}
+
+// Fails the current test once per GL error the context reported since the last check (a wrong
+// enum, a bad buffer range, a program that did not link, ...), and forgets what was reported.
+// A context without debug output fails too: the check would otherwise pass unseen.
+inline void expect_no_gl_errors(const HeadlessContext& context) {
+    GlDebugLog* log = context.debug_log();
+    if (!log || !log->active()) {
+        ADD_FAILURE() << "the headless context has no GL debug output";
+        return;
+    }
+    for (const GlDebugMessage& error : log->take_errors())
+        ADD_FAILURE() << error.describe();
+}
+
 // A fixture base: one headless context for the whole suite, as `orrery render` has one; the
 // images a test rendered are written out when it fails, named after `prefix`.
 class HeadlessTest : public ::testing::Test {
@@ -97,7 +117,7 @@ class HeadlessTest : public ::testing::Test {
     explicit HeadlessTest(std::string prefix) : prefix_(std::move(prefix)) {}
 
     static void SetUpTestSuite() {
-        Result<std::unique_ptr<HeadlessContext>> context = HeadlessContext::create();
+        Result<std::unique_ptr<HeadlessContext>> context = make_test_context();
         context_error_ = new std::string(context ? "" : context.error().what);
         if (context) context_ = context->release();
     }
@@ -110,10 +130,13 @@ class HeadlessTest : public ::testing::Test {
 
     void SetUp() override {
         ASSERT_NE(context_, nullptr) << "no headless GL context: " << *context_error_;
+        if (GlDebugLog* log = context_->debug_log()) log->take_errors(); // an earlier test's
     }
 
-    // On failure, every image the test rendered is written beside the other temp files.
+    // Any GL error the test caused fails it. On failure, every image the test rendered is
+    // written beside the other temp files.
     void TearDown() override {
+        if (context_) expect_no_gl_errors(*context_);
         if (!HasFailure()) return;
         write_images_of_failed_test(prefix_, images_);
     }

@@ -1558,18 +1558,21 @@ class Window : public ::testing::Test {
     std::optional<Picture> view(const std::string& blob, const std::string& options,
                                 const std::string& shot) {
         const test::CommandResult v =
-            run(xvfb() + sh_quote(bin_path("orrery")) + " view " + sh_quote(blob) +
+            run(xvfb() + sh_quote(bin_path("orrery")) + " view --debug-gl " + sh_quote(blob) +
                 " --screenshot " + sh_quote(shot) + " --screenshot-after 3 " + options);
         EXPECT_EQ(v.status, 0) << v.output;
+        EXPECT_FALSE(contains(v.output, "GL debug: error")) << v.output;
+        EXPECT_FALSE(contains(v.output, "no debug output")) << v.output;
         EXPECT_TRUE(contains(v.output, "screenshot: " + shot)) << v.output;
         EXPECT_TRUE(contains(v.output, "controls")) << v.output;
         return decode(shot);
     }
     std::optional<Picture> render(const std::string& blob, const std::string& options,
                                   const std::string& png) {
-        const test::CommandResult h = run(sh_quote(bin_path("orrery")) + " render " +
+        const test::CommandResult h = run(sh_quote(bin_path("orrery")) + " render --debug-gl " +
                                           sh_quote(blob) + " -o " + sh_quote(png) + " " + options);
         EXPECT_EQ(h.status, 0) << h.output;
+        EXPECT_FALSE(contains(h.output, "GL debug: error")) << h.output;
         return decode(png);
     }
     void expect_same(const Picture& a, const Picture& b) {
@@ -1671,6 +1674,35 @@ TEST_F(Window, InspectorClickPicksTheModelUnderTheCursor) {
     EXPECT_GT(orange_a, 150u) << "an outline around sphere A";
     EXPECT_EQ(orange_elsewhere, 0u) << "no outline anywhere else (B was deselected)";
     EXPECT_GT(panel, size_t(380 * 480 / 2)) << "the panel covers the right of the window";
+}
+
+// name= on the groups and models: a pick prints the model's name and its group's. Under
+// --debug-gl, with the panel drawn, GL reports no error.
+TEST_F(Window, APickPrintsTheNames) {
+    std::string xml = kPickScene;
+    const auto name = [&](const std::string& what, const std::string& with) {
+        const size_t at = xml.find(what);
+        ASSERT_NE(at, std::string::npos) << what;
+        xml.replace(at, what.size(), with);
+    };
+    name("<group><transform><translate x=\"-5\"",
+         "<group name=\"Left\"><transform><translate x=\"-5\"");
+    name("<model file=\"sphere_1_24_16.3d\" />",
+         "<model file=\"sphere_1_24_16.3d\" name=\"Ball A\" />");
+    const std::string blob = compile("named_pick", xml);
+    const std::string source = dir_ + "/named_pick.xml";
+    const test::CommandResult v = run(
+        xvfb() + sh_quote(bin_path("orrery")) + " view --debug-gl " + sh_quote(blob) +
+        " --inspector --paused --click 112,240 --click 216,240 --screenshot-after 4 --screenshot " +
+        sh_quote(dir_ + "/named_pick.png"));
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_TRUE(contains(v.output, "picked: " + source + ":7 (model ")) << v.output;
+    EXPECT_TRUE(contains(v.output, " \"Ball A\" in \"Left\", sphere 1 24 16)\n")) << v.output;
+    // B has no name and neither has its group nor the one above it.
+    EXPECT_TRUE(contains(v.output, "picked: " + source + ":10 (model ")) << v.output;
+    EXPECT_FALSE(contains(v.output, "in \"Left\", box")) << v.output;
+    EXPECT_FALSE(contains(v.output, "GL debug: error")) << v.output;
+    EXPECT_FALSE(contains(v.output, "no debug output")) << v.output;
 }
 
 // Scripted clicks over the panel go to ImGui as the mouse's would: after A is picked in the

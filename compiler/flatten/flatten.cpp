@@ -183,6 +183,7 @@ FlatScene flatten_groups(const std::vector<Group>& groups) {
         node.line = groups[g].line;
         node.source_file = groups[g].source_file;
         node.transforms = describe_transforms(groups[g].transforms);
+        node.name = groups[g].name;
         if (animated[g]) {
             node.ops = group_ops(groups[g].transforms);
             // An animated node with no ops of its own (a static child of a moving group)
@@ -209,7 +210,7 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
                          static_cast<uint32_t>(model_mesh[i]),
                          static_cast<uint32_t>(model_material[i]), models[i].line, models[i].lines,
-                         models[i].source_file});
+                         models[i].source_file, models[i].name});
     }
     return draws;
 }

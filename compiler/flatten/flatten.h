@@ -38,6 +38,7 @@ struct FlatNode {
     int line = 0;
     int source_file = 0;    // index into Scene::files: where its <group> is
     std::string transforms; // the group's transforms as written, one per line (the inspector)
+    std::string name{};     // the group's name=, empty: none
 };
 
 struct FlatScene {
@@ -53,6 +54,7 @@ struct FlatDraw {
     int line = 0;
     bool lines = false;  // the model asked to be drawn as lines (lines="true")
     int source_file = 0; // index into Scene::files: where its <model> is
+    std::string name{};  // the model's name=, empty: none
 };
 
 struct FlatLight {

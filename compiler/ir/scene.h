@@ -70,6 +70,7 @@ struct Group {
     std::optional<glm::vec3> color;
     int source_file = 0; // index into Scene::files
     int line = 0;
+    std::string name; // name="..." as written; empty: none
 };
 
 // Fixed-function material, colours in 0..1. The defaults are the statement's: diffuse 200,
@@ -99,6 +100,7 @@ struct Model {
     int source_file =
         0; // index into Scene::files: the file it was written in (names are relative to it)
     int line = 0;
+    std::string name; // name="..." as written; empty: none
 };
 
 enum class LightType { Point, Directional, Spot };
@@ -130,7 +132,6 @@ struct Skybox {
     int source_file = 0; // index into Scene::files: names are relative to it
     int line = 0;
 };
-
 
 struct Scene {
     std::string path; // the scene file, for diagnostics and resolving relative names

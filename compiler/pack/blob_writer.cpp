@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <string>
+#include <unordered_map>
 
 namespace orrery {
 namespace {
@@ -81,7 +83,9 @@ uint64_t string_bytes(const std::vector<std::string>& strings) {
 uint64_t inspector_bytes(const CompiledScene& s) {
     uint64_t total = string_bytes(s.source_files) + 4 * uint64_t(s.commands.draws.size());
     for (const FlatNode& node : s.flat.nodes)
-        total += 4 + 12 + node.transforms.size();
+        total += 4 + 12 + node.transforms.size() + 4 + 12 + node.name.size();
+    for (const FlatDraw& d : s.commands.draws)
+        total += 4 + 12 + d.name.size();
     return total;
 }
 
@@ -278,7 +282,34 @@ struct SourceTables {
     Strings mesh_sources, texture_sources, source_files;
     flatbuffers::Offset<flatbuffers::Vector<uint32_t>> node_files, draw_files;
     Strings node_transforms;
+    Strings names; // all three unset when the scene names nothing
+    flatbuffers::Offset<flatbuffers::Vector<int32_t>> node_names, draw_names;
 };
+
+// Each distinct name once, in order of first use, and per node and per draw its index (-1:
+// none). Unset when nothing is named, so that a scene without names writes the bytes it always
+// has.
+void add_names(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s, SourceTables& out) {
+    std::vector<std::string> names;
+    std::unordered_map<std::string, int32_t> index_of;
+    const auto index = [&](const std::string& name) -> int32_t {
+        if (name.empty()) return -1;
+        const auto [it, added] = index_of.emplace(name, static_cast<int32_t>(names.size()));
+        if (added) names.push_back(name);
+        return it->second;
+    };
+    std::vector<int32_t> node_names, draw_names;
+    node_names.reserve(s.flat.nodes.size());
+    for (const FlatNode& node : s.flat.nodes)
+        node_names.push_back(index(node.name));
+    draw_names.reserve(s.commands.draws.size());
+    for (const FlatDraw& d : s.commands.draws)
+        draw_names.push_back(index(d.name));
+    if (names.empty()) return;
+    out.names = fbb.CreateVectorOfStrings(names);
+    out.node_names = fbb.CreateVector(node_names);
+    out.draw_names = fbb.CreateVector(draw_names);
+}
 
 SourceTables add_sources(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s) {
     SourceTables out;
@@ -302,6 +333,7 @@ SourceTables add_sources(flatbuffers::FlatBufferBuilder& fbb, const CompiledScen
     out.node_files = fbb.CreateVector(node_file_table);
     out.draw_files = fbb.CreateVector(draw_file_table);
     out.node_transforms = fbb.CreateVector(transform_texts);
+    add_names(fbb, s, out);
     return out;
 }
 
@@ -370,6 +402,11 @@ void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
     scene.add_node_files(sources.node_files);
     scene.add_draw_files(sources.draw_files);
     scene.add_node_transforms(sources.node_transforms);
+    if (!sources.names.IsNull()) {
+        scene.add_names(sources.names);
+        scene.add_node_names(sources.node_names);
+        scene.add_draw_names(sources.draw_names);
+    }
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
 }
 

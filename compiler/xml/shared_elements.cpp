@@ -295,9 +295,11 @@ bool room_for_group(ReaderContext& r, int parent, int line) {
 } // namespace
 
 int add_group(ReaderContext& r, const XMLElement* e, int parent) {
-    r.check_attributes(e, {"file"});
+    r.check_attributes(e, {"file", "name"});
     if (!room_for_group(r, parent, e->GetLineNum())) return -1;
-    return add_implicit_group(r, parent, e->GetLineNum());
+    const int index = add_implicit_group(r, parent, e->GetLineNum());
+    if (const char* name = r.attribute(e, "name")) r.scene.groups[size_t(index)].name = name;
+    return index;
 }
 
 bool room_for_model(ReaderContext& r, const XMLElement* e) {
@@ -493,8 +495,9 @@ void read_model_list(ReaderContext& r, const XMLElement* models, int group,
 
 namespace {
 
-// Our extensions on <model>: r g b, the colour it is drawn in, and lines="true".
-constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines"};
+// Our extensions on <model>: r g b, the colour it is drawn in, and lines="true"; and name=,
+// which student scenes write and the inspector, picking and the glTF export show.
+constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines", "name"};
 
 bool is_model_extension(const char* name) {
     return std::any_of(std::begin(kModelExtensions), std::end(kModelExtensions),
@@ -508,6 +511,7 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
     model.source_file = r.file;
     if (std::optional<glm::vec3> rgb = read_color_attributes(r, e)) model.color = rgb;
     model.lines = r.boolean(e, "lines", false);
+    if (const char* name = r.attribute(e, "name")) model.name = name;
     const char* file = r.attribute(e, "file");
     const char* primitive = r.attribute(e, "primitive");
     if (primitive && *primitive) {

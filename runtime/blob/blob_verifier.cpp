@@ -269,6 +269,29 @@ Result<void> verify_source_files(const BlobView& v) {
     return {};
 }
 
+// The names of groups and models: absent all together, or a string table and one entry per
+// node and per draw, each -1 or an index into it.
+Result<void> verify_names(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.names() && !s.node_names() && !s.draw_names()) return {};
+    if (!s.names() || !s.node_names() || !s.draw_names())
+        return Error{
+            "the name tables are incomplete: names, node names and draw names go together"};
+    const int64_t names = s.names()->size();
+    auto check = [names](const flatbuffers::Vector<int32_t>& table, size_t expected,
+                         const char* what, const char* per) -> Result<void> {
+        if (table.size() != expected)
+            return Error{std::string("the ") + what + " table does not have one entry per " + per};
+        for (uint32_t i = 0; i < table.size(); ++i)
+            if (table.Get(i) < -1 || table.Get(i) >= names)
+                return Error{item(what, i) + " refers to a name that does not exist"};
+        return {};
+    };
+    if (Result<void> nodes = check(*s.node_names(), s.nodes()->size(), "node name", "node"); !nodes)
+        return nodes;
+    return check(*s.draw_names(), s.draws()->size(), "draw name", "draw");
+}
+
 Result<void> verify_batches(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     const auto& batches = *s.batches();
@@ -544,9 +567,9 @@ Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     if (!fb::VerifySizePrefixedSceneBuffer(verifier))
         return Error{"the blob is truncated or corrupted (its tables do not verify)"};
     if (Result<void> placed = place_sections(data, size, v); !placed) return placed.error();
-    for (auto check :
-         {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
-          verify_source_files, verify_batches, verify_lights, verify_textures, verify_skybox})
+    for (auto check : {verify_struct_alignment, verify_header, verify_meshes,
+                       verify_nodes_and_draws, verify_source_files, verify_names, verify_batches,
+                       verify_lights, verify_textures, verify_skybox})
         if (Result<void> checked = check(v); !checked) return checked.error();
     return v;
 }

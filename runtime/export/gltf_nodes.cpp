@@ -4,6 +4,8 @@
 // (a Matrix op as one or two static nodes, each Spin and Curve op as one node the animation
 // drives). Draws hang on the world node as meshes; lights and the camera are nodes of their own.
 #include "export/gltf_internal.h"
+#include "info/blob_info.h"
+#include "text/utf8_text.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtx/quaternion.hpp>
@@ -71,9 +73,12 @@ void mark_world(tinygltf::Node& node, uint32_t blob_node) {
     node.extras = tinygltf::Value(std::move(extras));
 }
 
-std::string node_name(const fb::Node& node, uint32_t index) {
-    std::string name = "node " + std::to_string(index);
-    if (node.source_line() > 0) name += " (line " + std::to_string(node.source_line()) + ")";
+// "Earth (line 12)" for a group with name="Earth", "node 3 (line 12)" for one without.
+std::string gltf_node_name(const fb::Scene& scene, uint32_t index) {
+    const std::string written = node_name(scene, index);
+    std::string name = written.empty() ? "node " + std::to_string(index) : utf8_text(written);
+    const uint32_t line = scene.nodes()->Get(index)->source_line();
+    if (line > 0) name += " (line " + std::to_string(line) + ")";
     return name;
 }
 
@@ -83,7 +88,7 @@ Result<void> add_blob_nodes(NodeBuilder& nb, const fb::Scene& scene, std::vector
     const auto& nodes = *scene.nodes();
     for (uint32_t i = 0; i < nodes.size(); ++i) {
         const fb::Node& node = *nodes.Get(i);
-        const std::string name = node_name(node, i);
+        const std::string name = gltf_node_name(scene, i);
         const int parent = node.parent() >= 0 ? world_of[node.parent()] : -1;
         int last = parent;
         if (node.op_count() == 0) {
@@ -122,13 +127,22 @@ Result<void> add_blob_nodes(NodeBuilder& nb, const fb::Scene& scene, std::vector
     return {};
 }
 
+// A (mesh, material) pair drawn on a node, and the first draw of it (for its model's name).
+struct NodeDraw {
+    uint32_t mesh = 0;
+    uint32_t material = 0;
+    uint32_t draw = 0;
+};
+
 // The distinct (mesh, material) pairs drawn on each node, in draw order.
-std::vector<std::vector<std::pair<uint32_t, uint32_t>>> draws_per_node(const fb::Scene& scene) {
-    std::vector<std::vector<std::pair<uint32_t, uint32_t>>> out(scene.nodes()->size());
+std::vector<std::vector<NodeDraw>> draws_per_node(const fb::Scene& scene) {
+    std::vector<std::vector<NodeDraw>> out(scene.nodes()->size());
     std::set<std::tuple<uint32_t, uint32_t, uint32_t>> seen;
-    for (const fb::Draw* d : *scene.draws())
+    for (uint32_t i = 0; i < scene.draws()->size(); ++i) {
+        const fb::Draw* d = scene.draws()->Get(i);
         if (seen.insert({d->node(), d->mesh(), d->material()}).second)
-            out[d->node()].emplace_back(d->mesh(), d->material());
+            out[d->node()].push_back({d->mesh(), d->material(), i});
+    }
     return out;
 }
 
@@ -139,14 +153,19 @@ void add_draws(Builder& b, NodeBuilder& nb, const fb::Scene& scene, const BlobVi
     for (uint32_t i = 0; i < per_node.size(); ++i) {
         const auto& pairs = per_node[i];
         if (pairs.size() == 1) {
-            b.model.nodes[world_of[i]].mesh = meshes.mesh_for(pairs[0].first, pairs[0].second);
+            b.model.nodes[world_of[i]].mesh = meshes.mesh_for(pairs[0].mesh, pairs[0].material);
             continue;
         }
         for (size_t k = 0; k < pairs.size(); ++k) {
             tinygltf::Node model;
-            model.name = b.model.nodes[world_of[i]].name + " model " + std::to_string(k);
+            const std::string written = draw_name(scene, pairs[k].draw);
+            model.name =
+                written.empty()
+                    ? b.model.nodes[world_of[i]].name + " model " + std::to_string(k)
+                    : utf8_text(written) + " (line " +
+                          std::to_string(scene.draws()->Get(pairs[k].draw)->source_line()) + ")";
             model.extras = tag(i, "model");
-            model.mesh = meshes.mesh_for(pairs[k].first, pairs[k].second);
+            model.mesh = meshes.mesh_for(pairs[k].mesh, pairs[k].material);
             nb.add(world_of[i], std::move(model));
         }
     }

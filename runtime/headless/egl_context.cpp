@@ -5,7 +5,7 @@
 
 namespace orrery {
 
-Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
+Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const HeadlessOptions& options) {
     // The surfaceless platform needs no X server and no DRM device: it is what CI has.
     // eglGetDisplay(EGL_DEFAULT_DISPLAY) would pick X11 and fail without a DISPLAY.
     EGLDisplay display = EGL_NO_DISPLAY;
@@ -28,12 +28,15 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
         const EGLint any[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
         if (!eglChooseConfig(display, any, &config, 1, &count) || count < 1) config = nullptr;
     }
+    // EGL_CONTEXT_OPENGL_DEBUG is EGL 1.5's; Mesa's surfaceless platform has it.
     const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                                       4,
                                       EGL_CONTEXT_MINOR_VERSION,
                                       5,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                       EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_CONTEXT_OPENGL_DEBUG,
+                                      options.debug ? EGL_TRUE : EGL_FALSE,
                                       EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, context_attribs);
     if (context == EGL_NO_CONTEXT)
@@ -41,10 +44,12 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
     out->context_ = context;
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
         return Error{"cannot make the EGL context current without a surface"};
+    if (options.debug) out->debug_ = std::make_unique<GlDebugLog>(options.debug_echo);
     return out;
 }
 
 HeadlessContext::~HeadlessContext() {
+    debug_.reset(); // while its context is still current
     if (!display_) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_) eglDestroyContext(display_, context_);

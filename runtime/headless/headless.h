@@ -5,31 +5,42 @@
 // an object, current on the thread that made it while it lives.
 #pragma once
 
+#include "gl/gl_debug.h"
 #include "gl/renderer.h"
 #include "orrery_generated.h"
 #include "result.h"
 #include "stage_clock.h"
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace orrery {
 
+struct HeadlessOptions {
+    // A debug context with GL debug output on (gl/gl_debug.h): the tests' and --debug-gl's.
+    bool debug = false;
+    std::ostream* debug_echo = nullptr; // where each message is written; null: kept in the log
+};
+
 class HeadlessContext {
   public:
     // A context current on this thread, or why none can be had.
-    static Result<std::unique_ptr<HeadlessContext>> create();
+    static Result<std::unique_ptr<HeadlessContext>> create(const HeadlessOptions& options = {});
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
     std::string renderer_name() const; // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    // The debug messages of a context made with `debug`; null otherwise.
+    GlDebugLog* debug_log() const { return debug_.get(); }
 
   private:
     HeadlessContext() = default;
     void* display_ = nullptr;
     void* context_ = nullptr;
+    std::unique_ptr<GlDebugLog> debug_;
 };
 
 // RGBA8, top row first (as image files store it).

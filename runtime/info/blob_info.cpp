@@ -162,6 +162,24 @@ std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers:
                : std::string();
 }
 
+namespace {
+
+std::string name_at(const fb::Scene& s, const flatbuffers::Vector<int32_t>* table, size_t i) {
+    if (!table || i >= table->size()) return {};
+    const int32_t name = table->Get(static_cast<uint32_t>(i));
+    return name < 0 ? std::string() : string_at(s.names(), static_cast<size_t>(name));
+}
+
+} // namespace
+
+std::string node_name(const fb::Scene& scene, size_t node) {
+    return name_at(scene, scene.node_names(), node);
+}
+
+std::string draw_name(const fb::Scene& scene, size_t draw) {
+    return name_at(scene, scene.draw_names(), draw);
+}
+
 const char* texture_format_name(fb::TextureFormat format) {
     switch (format) {
     case fb::TextureFormat::RGBA8:
@@ -226,6 +244,11 @@ void text_assets(const fb::Scene& s, std::ostringstream& out) {
             << l->source_line() << ")\n";
 }
 
+// ' "Earth"' after a group or a model that has a name, nothing otherwise.
+std::string quoted(const std::string& name) {
+    return name.empty() ? std::string() : " \"" + name + "\"";
+}
+
 // The node tree with its models, and the batches.
 void text_graph(const fb::Scene& s, std::ostringstream& out) {
     out << "\nnodes:\n";
@@ -236,7 +259,7 @@ void text_graph(const fb::Scene& s, std::ostringstream& out) {
     for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
         const fb::Node& n = *s.nodes()->Get(i);
         const std::string indent(2 + 2 * depth[i], ' ');
-        out << indent << "group " << i << " (line " << n.source_line()
+        out << indent << "group " << i << quoted(node_name(s, i)) << " (line " << n.source_line()
             << included_file(s, s.node_files(), i) << ")";
         for (uint32_t k = 0; k < n.op_count(); ++k) {
             const fb::AnimOp& op = *s.anim_ops()->Get(n.first_op() + k);
@@ -246,7 +269,7 @@ void text_graph(const fb::Scene& s, std::ostringstream& out) {
         out << "\n";
         for (uint32_t d : draws_of[i]) {
             const fb::Draw& draw = *s.draws()->Get(d);
-            out << indent << "  model (line " << draw.source_line()
+            out << indent << "  model" << quoted(draw_name(s, d)) << " (line " << draw.source_line()
                 << included_file(s, s.draw_files(), d) << "): mesh " << draw.mesh() << " "
                 << string_at(s.mesh_sources(), draw.mesh()) << ", material " << draw.material()
                 << "\n";
@@ -368,15 +391,24 @@ Json json_lights(const fb::Scene& s) {
 // Nodes, draws and batches: the scene graph and what is drawn.
 void add_graph(const fb::Scene& s, Json& out) {
     Json nodes = Json::array(), draws = Json::array(), batches = Json::array();
-    for (const fb::Node* n : *s.nodes())
+    // "name" only on what has one: the output of a scene without names stays as it was.
+    for (uint32_t i = 0; i < s.nodes()->size(); ++i) {
+        const fb::Node* n = s.nodes()->Get(i);
         nodes.push_back({{"parent", n->parent()},
                          {"line", n->source_line()},
                          {"animated", n->op_count() != 0}});
-    for (const fb::Draw* d : *s.draws())
+        if (const std::string name = node_name(s, i); !name.empty())
+            nodes.back()["name"] = json_text(name);
+    }
+    for (uint32_t i = 0; i < s.draws()->size(); ++i) {
+        const fb::Draw* d = s.draws()->Get(i);
         draws.push_back({{"node", d->node()},
                          {"mesh", d->mesh()},
                          {"material", d->material()},
                          {"line", d->source_line()}});
+        if (const std::string name = draw_name(s, i); !name.empty())
+            draws.back()["name"] = json_text(name);
+    }
     for (const fb::Batch* b : *s.batches())
         batches.push_back({{"pipeline", pipeline_name(b->pipeline())},
                            {"texture", b->texture()},

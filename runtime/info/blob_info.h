@@ -19,6 +19,11 @@ std::string describe_blob_json(const fb::Scene& scene, size_t file_size);
 std::string string_at(const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>* table,
                       size_t i);
 
+// The name= of node i's group or of draw i's model, or "" where it has none or the blob has no
+// names (the inspector, `orrery info`, picking, the glTF export).
+std::string node_name(const fb::Scene& scene, size_t node);
+std::string draw_name(const fb::Scene& scene, size_t draw);
+
 // "RGBA8", "BC1" or "BC3" (`orrery info`, the inspector).
 const char* texture_format_name(fb::TextureFormat format);
 

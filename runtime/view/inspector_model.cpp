@@ -62,6 +62,7 @@ InspectorNode make_node(const fb::Scene& s, uint32_t i, const std::vector<Inspec
     node.parent = n.parent();
     node.file = file_of(s, s.node_files(), i);
     node.line = n.source_line();
+    node.name = node_name(s, i);
     node.animated = n.op_count() > 0 || (n.parent() >= 0 && done[n.parent()].animated);
     node.transforms = split_lines(string_at(s.node_transforms(), i));
     for (uint32_t k = 0; k < n.op_count(); ++k)
@@ -114,6 +115,7 @@ void add_models(const fb::Scene& s, InspectorScene& out) {
             model.material = d.material();
             model.file = file;
             model.line = d.source_line();
+            model.name = draw_name(s, i);
             fill_mesh(s, model);
             fill_material(s, model);
             out.models.push_back(std::move(model));
@@ -156,6 +158,18 @@ InspectorCamera make_camera(const fb::Camera& c) {
 
 std::string InspectorModel::location() const {
     return file + ":" + std::to_string(line);
+}
+
+std::string InspectorScene::picked_text(uint32_t model) const {
+    const InspectorModel& m = models[model];
+    std::string text = m.location() + " (model " + std::to_string(model);
+    if (!m.name.empty()) text += " \"" + m.name + "\"";
+    for (int n = static_cast<int>(m.node); n >= 0; n = nodes[size_t(n)].parent) {
+        if (nodes[size_t(n)].name.empty()) continue;
+        text += " in \"" + nodes[size_t(n)].name + "\"";
+        break;
+    }
+    return text + ", " + m.mesh_source + ")";
 }
 
 std::optional<uint32_t> InspectorScene::model_of_draw(uint32_t draw) const {

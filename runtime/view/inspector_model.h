@@ -27,6 +27,7 @@ struct InspectorNode {
     std::vector<uint32_t> models; // indices into InspectorScene::models
     std::string file;             // the scene file its <group> is in
     uint32_t line = 0;            // of the <group>; 0: none
+    std::string name;             // its name=; empty: none
     bool animated = false;        // its world matrix changes with time (its own ops or a parent's)
     std::vector<std::string> transforms; // as the scene wrote them (empty on an older blob)
     std::vector<std::string> ops;        // what the runtime evaluates per frame (animated only)
@@ -41,6 +42,7 @@ struct InspectorModel {
     uint32_t material = 0;
     std::string file; // the scene file its <model> is in
     uint32_t line = 0;
+    std::string name;            // its name=; empty: none
     std::vector<uint32_t> draws; // indices into the blob's draws (and commands)
     // The mesh
     std::string mesh_source; // how it was made: "sphere 1 10 10", "file x.3d", ...
@@ -89,6 +91,9 @@ struct InspectorScene {
     std::optional<uint32_t> model_of_draw(uint32_t draw) const;
     // The nodes from a root down to `node`, root first: what the tree opens to show it.
     std::vector<uint32_t> path_to(uint32_t node) const;
+    // What a pick prints of a model: `FILE:LINE (model N "NAME" in "GROUP", MESH)`, the names
+    // where the model and the nearest group above it that has one have them.
+    std::string picked_text(uint32_t model) const;
 };
 
 // Reads everything the panel shows out of a verified blob.

@@ -38,7 +38,8 @@ void draw_model_leaf(TreeContext& tree, uint32_t m) {
                                ImGuiTreeNodeFlags_SpanAvailWidth;
     const bool selected = tree.selection.model == m;
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
-    ImGui::TreeNodeEx(&model, flags, "model  %s  (line %u)", model.mesh_source.c_str(), model.line);
+    ImGui::TreeNodeEx(&model, flags, "model  %s%s%s  (line %u)", model.name.c_str(),
+                      model.name.empty() ? "" : "  ", model.mesh_source.c_str(), model.line);
     if (selected && tree.selection.reveal) ImGui::SetScrollHereY(0.3f);
     if (ImGui::IsItemClicked()) {
         tree.selection.model = m;
@@ -49,9 +50,9 @@ void draw_model_leaf(TreeContext& tree, uint32_t m) {
 void draw_node(TreeContext& tree, uint32_t n) {
     const InspectorNode& node = tree.scene.nodes[n];
     if (tree.reveal.count(n)) ImGui::SetNextItemOpen(true);
-    const bool open =
-        ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_SpanAvailWidth, "group  line %u%s", node.line,
-                          node.animated ? "  [animated]" : "");
+    const bool open = ImGui::TreeNodeEx(
+        &node, ImGuiTreeNodeFlags_SpanAvailWidth, "group  %s%sline %u%s", node.name.c_str(),
+        node.name.empty() ? "" : "  ", node.line, node.animated ? "  [animated]" : "");
     if (!open) return;
     if (node.file != tree.scene.source) ImGui::TextDisabled("in %s", node.file.c_str());
     ImGui::TextDisabled("origin at t = 0: %.3g %.3g %.3g", node.world_position.x,

@@ -1,5 +1,6 @@
 #include "view/viewer.h"
 
+#include "gl/gl_debug.h"
 #include "gl/gpu_timer.h"
 #include "gl/renderer.h"
 #include "headless/headless.h"
@@ -138,9 +139,7 @@ void print_selection(const ViewerState& s) {
     if (!s.selection.model) {
         std::cout << "picked: nothing\n";
     } else {
-        const InspectorModel& m = s.inspector.models[*s.selection.model];
-        std::cout << "picked: " << m.location() << " (model " << *s.selection.model << ", "
-                  << m.mesh_source << ")\n";
+        std::cout << "picked: " << s.inspector.picked_text(*s.selection.model) << "\n";
     }
     std::cout.flush();
 }
@@ -473,6 +472,7 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, options.debug_gl ? GLFW_TRUE : GLFW_FALSE);
     const fb::Window& size = *blob.scene->window();
     GLFWwindow* window =
         glfwCreateWindow(static_cast<int>(size.width()), static_cast<int>(size.height()),
@@ -485,8 +485,17 @@ int run_viewer(const std::string& path, Blob blob, const ViewerOptions& options,
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     if (stages) stages->mark("context");
-    // The viewer's GL objects (in show's state) go before the window and its context.
+    // The viewer's GL objects (in show's state) and the debug log go before the window and its
+    // context.
+    std::unique_ptr<GlDebugLog> debug_log;
+    if (options.debug_gl) {
+        debug_log = std::make_unique<GlDebugLog>(&std::cerr);
+        if (!debug_log->active())
+            std::cerr << error_message("orrery", "this GL gives no debug output (KHR_debug)")
+                      << "\n";
+    }
     const int status = show(window, path, std::move(blob), options, stages);
+    debug_log.reset();
     glfwDestroyWindow(window);
     glfwTerminate();
     return status;

@@ -27,6 +27,7 @@ struct ViewerOptions {
     // Scripted left clicks at window pixels (x, y from the top-left), one per frame after the
     // first: the same path as a real click (tests, and showing a selection in a screenshot).
     std::vector<std::pair<int, int>> clicks;
+    bool debug_gl = false; // a debug context, each GL debug message printed to stderr
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.
