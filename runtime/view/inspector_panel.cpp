@@ -91,6 +91,7 @@ void draw_selected(const InspectorScene& scene, const InspectorSelection& select
     }
     const InspectorModel& m = scene.models[*selection.model];
     ImGui::Text("%s", m.location().c_str());
+    if (!m.name.empty()) ImGui::Text("name: %s", m.name.c_str());
     ImGui::Text("mesh %u: %s", m.mesh, m.mesh_source.c_str());
     ImGui::Text("%u vertices, %llu triangles, %s", m.vertices,
                 static_cast<unsigned long long>(m.triangles),
