@@ -28,6 +28,7 @@ add_library(orrery_runtime STATIC
     gl/frames_view.cpp
     gl/renderer.cpp
     gl/gpu_timer.cpp
+    gl/gl_debug.cpp
     headless/egl_context.cpp
     headless/render_image.cpp
     headless/frame_bench.cpp

@@ -31,6 +31,7 @@ struct ViewerOptions {
     // Scripted key presses, one per frame after the first, after that frame's click: the
     // same path as a pressed key (tests: F2's <camera> on stdout).
     std::vector<Key> keys;
+    bool debug_gl = false; // a debug context, each GL debug message printed to stderr
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.
