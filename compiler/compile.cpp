@@ -73,6 +73,13 @@ void warn_if_empty(const Scene& scene, const std::vector<FlatDraw>& draws,
                             : "the scene draws nothing: none of its models has triangles");
 }
 
+// `orreryc --align course`: every align="true" curve gets the course's carried frame.
+void use_course_align(Scene& scene) {
+    for (Group& group : scene.groups)
+        for (TransformOp& op : group.transforms)
+            op.course_align = op.course_align || op.align;
+}
+
 } // namespace
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,
@@ -82,7 +89,8 @@ CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnost
     ReadOptions read_options{options.search, options.strict};
     double parse_milliseconds = 0.0;
     read_options.parse_milliseconds = &parse_milliseconds;
-    const Scene scene = read_scene_file(scene_path, diagnostics, read_options);
+    Scene scene = read_scene_file(scene_path, diagnostics, read_options);
+    if (options.course_align) use_course_align(scene);
     clock.mark("read XML");
     // Not a stage of its own: the part of "read XML" inside tinyxml2's Parse.
     result.stages.push_back({"read XML: tinyxml2 Parse", parse_milliseconds});

@@ -54,6 +54,9 @@ struct CompileOptions {
     // How hard each block is fitted when compressing: range fit by default, much faster than
     // cluster fit for a conformance score close to it (docs/BENCHMARKS.md has the figures).
     CompressionQuality texture_quality = CompressionQuality::Range;
+    // Every align="true" curve aligned as the course's engines do (align="course"): the frame
+    // carried from step to step at schema/course_align.h's rate, baked into the blob.
+    bool course_align = false;
 };
 
 CompileResult compile_scene(const std::string& scene_path, Diagnostics& diagnostics,

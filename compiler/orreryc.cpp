@@ -22,6 +22,7 @@ struct Options {
     bool verbose = false, werror = false, watch = false;
     orrery::WriteOptions write; // --fsync
     orrery::CompileOptions compile;
+    std::string align = "time"; // --align
 };
 
 // A Make rule: "out: in1 in2 ...", spaces in names escaped as Make wants them.
@@ -207,6 +208,12 @@ void add_options(CLI::App& app, Options& o, std::string& quality) {
                    "2-3 dB closer)")
         ->check(CLI::IsMember({"range", "cluster"}))
         ->type_name("range|cluster");
+    app.add_option("--align", o.align,
+                   "how align=\"true\" curves turn the object: time (the frame as a function of "
+                   "the time alone, the default) or course (the course's engines' frame, carried "
+                   "from frame to frame at 60 Hz from t = 0, baked into the blob)")
+        ->check(CLI::IsMember({"time", "course"}))
+        ->type_name("time|course");
     app.add_option("--deps", o.deps, "write a Make-style depfile of every input used");
     app.add_flag("--watch", o.watch, "compile again whenever the scene or a file it uses changes");
     app.add_flag("--fsync", o.write.fsync,
@@ -223,6 +230,7 @@ int main(int argc, char** argv) {
     add_options(app, o, quality);
     if (int status = orrery::parse_command_line(app, argc, argv); status >= 0) return status;
     if (quality == "cluster") o.compile.texture_quality = orrery::CompressionQuality::Cluster;
+    o.compile.course_align = o.align == "course";
 
     if (o.output.empty()) o.output = fs::path(o.input).replace_extension(".orb").string();
     if (o.watch) watch(o);

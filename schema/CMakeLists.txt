@@ -17,7 +17,7 @@ target_include_directories(orrery_schema INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/i
 target_link_libraries(orrery_schema INTERFACE flatbuffers::flatbuffers)
 
 # orrery_animation: the meaning of the blob's animation ops, linked by compiler and runtime.
-add_library(orrery_animation STATIC animation.cpp)
+add_library(orrery_animation STATIC animation.cpp course_align.cpp)
 target_include_directories(orrery_animation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(orrery_animation PUBLIC orrery_glm PRIVATE orrery_warnings)
 

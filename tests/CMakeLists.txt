@@ -2,7 +2,10 @@
 include(GoogleTest)
 
 # The course material beside the project; tests that need it skip when it is absent.
-get_filename_component(ORRERY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+# (-DORRERY_SHARED_DIR=... points a build elsewhere, e.g. from a worktree.)
+if(NOT ORRERY_SHARED_DIR)
+    get_filename_component(ORRERY_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+endif()
 
 set(ORRERY_TEST_ENVIRONMENT
     "__EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/50_mesa.json"
@@ -12,7 +15,7 @@ set(ORRERY_TEST_ENVIRONMENT
 # leaks a few blocks at exit from a driver module already unloaded, so their stacks end in
 # "<unknown module>" and no suppression can name them.
 set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
-    course_scenes_test extensions_render_test fidelity_test quantize_test render_test
+    course_scenes_test conformance_time_test extensions_render_test fidelity_test quantize_test render_test
     student_project_test viewer_test picking_test syscalls_test)
 
 function(orrery_test name)
@@ -87,6 +90,7 @@ orrery_test(viewer_test)
 orrery_test(inspector_test)
 orrery_test(picking_test)
 orrery_test(course_animation_test)
+orrery_test(course_align_test)
 orrery_test(extensions_render_test)
 orrery_test(quantize_test)
 orrery_test(output_faults_test)
@@ -118,6 +122,10 @@ add_dependencies(course_scenes_test orreryc orrery generator)
 # the course material is absent.
 orrery_test(conformance_scores_test)
 target_link_libraries(conformance_scores_test PRIVATE orrery_conformance_lib)
+# The time search: a synthetic animated scene found at the time it was rendered, and test_3_1
+# with the course's align at the time that fits its screenshot.
+orrery_test(conformance_time_test)
+target_link_libraries(conformance_time_test PRIVATE orrery_conformance_lib)
 # orrery_conformance --compare, which the browser tests (tests/web/) score screenshots with.
 orrery_test(image_compare_test)
 target_link_libraries(image_compare_test PRIVATE orrery_conformance_lib

@@ -1,6 +1,7 @@
 #include "flatten/flatten.h"
 
 #include "animation.h"
+#include "course_align.h"
 
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
@@ -36,7 +37,7 @@ std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
     std::vector<AnimOp> ops;
     glm::mat4 run(1.0f);
     auto flush = [&]() {
-        if (run != glm::mat4(1.0f)) ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, {}});
+        if (run != glm::mat4(1.0f)) ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, {}, {}});
         run = glm::mat4(1.0f);
     };
     for (const TransformOp& t : transforms) {
@@ -54,6 +55,8 @@ std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
             op.kind = AnimKind::Curve;
             op.align = t.align;
             op.points = t.points;
+            if (t.align && t.course_align)
+                op.course_up = anim::bake_course_up(op.points.data(), op.points.size(), op.period);
         }
         ops.push_back(op);
     }
@@ -68,6 +71,9 @@ glm::mat4 op_matrix(const AnimOp& op, double time) {
     case AnimKind::Spin:
         return anim::spin_matrix(op.axis, op.period, time);
     case AnimKind::Curve:
+        if (!op.course_up.empty())
+            return anim::course_curve_matrix(op.points.data(), op.points.size(), op.period,
+                                             op.course_up.data(), op.course_up.size(), time);
         return anim::curve_matrix(op.points.data(), op.points.size(), op.period, op.align, time);
     }
     return glm::mat4(1.0f);
@@ -119,7 +125,7 @@ void append_transform(std::string& out, const TransformOp& t) {
     case TransformKind::Curve:
         out += "translate time=";
         append_g(out, t.period);
-        out += t.align ? " align" : "";
+        out += t.align ? (t.course_align ? " align=course" : " align") : "";
         out += " through " + std::to_string(t.points.size()) + " points";
         return;
     }

@@ -28,6 +28,7 @@ struct AnimOp {
     glm::vec3 axis{0.0f, 1.0f, 0.0f}; // Spin
     float period = 0.0f;              // Spin and Curve, seconds
     bool align = false;               // Curve
+    std::vector<glm::vec3> course_up; // Curve with the course's align: bake_course_up's table
     std::vector<glm::vec3> points;    // Curve
 };
 

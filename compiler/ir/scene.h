@@ -56,6 +56,7 @@ struct TransformOp {
     float angle_degrees = 0.0f;
     float period = 0.0f;           // seconds, for Spin and Curve
     bool align = false;            // Curve: the object's X axis follows the tangent
+    bool course_align = false;     // with align: the course's carried frame (course_align.h)
     std::vector<glm::vec3> points; // Curve: at least 4
     int line = 0;
 

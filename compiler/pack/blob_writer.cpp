@@ -154,12 +154,15 @@ template <typename T> using Structs = flatbuffers::Offset<flatbuffers::Vector<co
 using Strings = flatbuffers::Offset<flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>>;
 
 // Animated nodes' ops go into three tables beside the nodes: the ops, the static matrices they
-// refer to, and the curves' points.
+// refer to, and the curves' points; curves with the course's align also into two more, made
+// only when one is there so that a blob without them keeps its bytes.
 struct NodeTables {
     Structs<fb::Node> nodes;
     Structs<fb::AnimOp> ops;
     Structs<fb::Mat4> matrices;
     Structs<fb::Vec3> points;
+    Structs<fb::CourseFrames> course_frames;
+    Structs<fb::Vec3> course_up;
 };
 
 NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat) {
@@ -167,6 +170,8 @@ NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat)
     std::vector<fb::AnimOp> ops;
     std::vector<fb::Mat4> matrices;
     std::vector<fb::Vec3> points;
+    std::vector<fb::CourseFrames> course_frames;
+    std::vector<fb::Vec3> course_up;
     for (const FlatNode& n : flat.nodes) {
         const uint32_t first_op = static_cast<uint32_t>(ops.size());
         for (const AnimOp& op : n.ops) {
@@ -185,6 +190,12 @@ NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat)
                                  static_cast<uint32_t>(op.points.size()), op.period, fb::Vec3());
                 for (const glm::vec3& p : op.points)
                     points.push_back(to_fb(p));
+                if (op.course_up.empty()) break;
+                course_frames.emplace_back(static_cast<uint32_t>(ops.size() - 1),
+                                           static_cast<uint32_t>(course_up.size()),
+                                           static_cast<uint32_t>(op.course_up.size()));
+                for (const glm::vec3& up : op.course_up)
+                    course_up.push_back(to_fb(up));
                 break;
             }
         }
@@ -196,6 +207,9 @@ NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat)
     out.ops = fbb.CreateVectorOfStructs(ops);
     out.matrices = fbb.CreateVectorOfStructs(matrices);
     out.points = fbb.CreateVectorOfStructs(points);
+    if (course_frames.empty()) return out;
+    out.course_frames = fbb.CreateVectorOfStructs(course_frames);
+    out.course_up = fbb.CreateVectorOfStructs(course_up);
     return out;
 }
 
@@ -370,6 +384,10 @@ void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
     scene.add_node_files(sources.node_files);
     scene.add_draw_files(sources.draw_files);
     scene.add_node_transforms(sources.node_transforms);
+    if (!nodes.course_frames.IsNull()) {
+        scene.add_course_frames(nodes.course_frames);
+        scene.add_course_up(nodes.course_up);
+    }
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
 }
 

@@ -163,7 +163,9 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
 
 void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     r.number(e, "time", op.period);
-    op.align = r.boolean(e, "align", false);
+    const char* align = r.attribute(e, "align");
+    op.course_align = align && lowercase(align) == "course";
+    op.align = op.course_align || r.boolean(e, "align", false);
     uint64_t children = 0;
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement())
         ++children;

@@ -1,5 +1,6 @@
 #include "anim/node_animator.h"
 
+#include "anim/curve_op.h"
 #include "animation.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -17,7 +18,8 @@ glm::vec3 to_glm(const fb::Vec3& v) {
 
 } // namespace
 
-NodeAnimator::NodeAnimator(const fb::Scene& scene) : scene_(scene) {
+NodeAnimator::NodeAnimator(const fb::Scene& scene)
+    : scene_(scene), course_frames_(course_frames_by_op(scene)) {
     const auto& nodes = *scene.nodes();
     worlds_.resize(nodes.size());
     first_animated_ = nodes.size();
@@ -29,12 +31,10 @@ NodeAnimator::NodeAnimator(const fb::Scene& scene) : scene_(scene) {
 
 glm::mat4 NodeAnimator::prefix(uint32_t node_index, uint32_t op_count, double time) const {
     const fb::Node& node = *scene_.nodes()->Get(node_index);
-    // Curve points are Vec3 structs of three floats, laid out exactly as glm::vec3.
-    static_assert(sizeof(fb::Vec3) == sizeof(glm::vec3));
-    const glm::vec3* points = reinterpret_cast<const glm::vec3*>(scene_.curve_points()->data());
     glm::mat4 m = node.parent() >= 0 ? worlds_[node.parent()] : glm::mat4(1.0f);
     for (uint32_t k = 0; k < op_count; ++k) {
-        const fb::AnimOp& op = *scene_.anim_ops()->Get(node.first_op() + k);
+        const uint32_t index = node.first_op() + k;
+        const fb::AnimOp& op = *scene_.anim_ops()->Get(index);
         switch (op.kind()) {
         case fb::AnimOpKind::Matrix:
             m = m * to_glm(*scene_.matrices()->Get(op.index()));
@@ -43,8 +43,7 @@ glm::mat4 NodeAnimator::prefix(uint32_t node_index, uint32_t op_count, double ti
             m = m * anim::spin_matrix(to_glm(op.axis()), op.period(), time);
             break;
         case fb::AnimOpKind::Curve:
-            m = m *
-                anim::curve_matrix(points + op.index(), op.count(), op.period(), op.align(), time);
+            m = m * curve_op_matrix(scene_, op, course_frames_[index], time);
             break;
         }
     }

@@ -9,6 +9,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace orrery {
@@ -29,6 +30,7 @@ class NodeAnimator {
 
   private:
     const fb::Scene& scene_;
+    std::vector<int32_t> course_frames_; // per anim op, course_frames_by_op
     std::vector<glm::mat4> worlds_;
     uint32_t first_animated_ = 0;
 };

@@ -178,6 +178,36 @@ Result<void> verify_anim_op(const fb::Scene& s, const fb::AnimOp& op) {
     return Error{"has an unknown kind"};
 }
 
+// The course's align tables: both or neither; each entry names a distinct aligned Curve op and
+// a run of at least two finite unit-length up vectors inside course_up.
+Result<void> verify_course_frames(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.course_frames() && !s.course_up()) return {};
+    if (!s.course_frames() || !s.course_up())
+        return Error{"the blob has one of the course align tables without the other"};
+    std::vector<bool> seen(s.anim_ops()->size(), false);
+    for (uint32_t i = 0; i < s.course_frames()->size(); ++i) {
+        const fb::CourseFrames& f = *s.course_frames()->Get(i);
+        const std::string name = item("course frame table", i);
+        if (f.op() >= s.anim_ops()->size() || seen[f.op()])
+            return Error{name + " refers to an animation op that does not exist or has one"};
+        seen[f.op()] = true;
+        const fb::AnimOp& op = *s.anim_ops()->Get(f.op());
+        if (op.kind() != fb::AnimOpKind::Curve || !op.align())
+            return Error{name + " refers to an op that is not an aligned curve"};
+        if (f.count() < 2 || uint64_t(f.first()) + f.count() > s.course_up()->size())
+            return Error{name + " has fewer than 2 up vectors or some outside the table"};
+        for (uint32_t k = 0; k < f.count(); ++k) {
+            const fb::Vec3& up = *s.course_up()->Get(f.first() + k);
+            const double length2 =
+                double(up.x()) * up.x() + double(up.y()) * up.y() + double(up.z()) * up.z();
+            if (!finite(up) || !(std::fabs(length2 - 1.0) < 1e-3))
+                return Error{name + " has an up vector that is not a finite unit vector"};
+        }
+    }
+    return {};
+}
+
 // Whether `c` draws exactly one of mesh `m`'s chunks (the chunks are in index order).
 bool draws_a_chunk(const fb::Scene& s, const fb::Mesh& m, const fb::DrawCommand& c) {
     const auto& chunks = *s.mesh_chunks();
@@ -379,7 +409,9 @@ Result<void> verify_struct_alignment(const BlobView& v) {
         !elements_aligned(s.anim_ops()) || !elements_aligned(s.matrices()) ||
         !elements_aligned(s.curve_points()) || !elements_aligned(s.lights()) ||
         !elements_aligned(s.textures()) || !elements_aligned(s.texture_levels()) ||
-        (sky && !elements_aligned(sky->levels())))
+        (sky && !elements_aligned(sky->levels())) ||
+        (s.course_frames() && !elements_aligned(s.course_frames())) ||
+        (s.course_up() && !elements_aligned(s.course_up())))
         return Error{"the blob is truncated or corrupted (a table of structs is misaligned)"};
     return {};
 }
@@ -544,9 +576,9 @@ Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     if (!fb::VerifySizePrefixedSceneBuffer(verifier))
         return Error{"the blob is truncated or corrupted (its tables do not verify)"};
     if (Result<void> placed = place_sections(data, size, v); !placed) return placed.error();
-    for (auto check :
-         {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
-          verify_source_files, verify_batches, verify_lights, verify_textures, verify_skybox})
+    for (auto check : {verify_struct_alignment, verify_header, verify_meshes,
+                       verify_nodes_and_draws, verify_source_files, verify_batches, verify_lights,
+                       verify_textures, verify_skybox, verify_course_frames})
         if (Result<void> checked = check(v); !checked) return checked.error();
     return v;
 }

@@ -3,14 +3,18 @@
 // Finds the client area inside a window capture, scores our frame against it (line F1 for
 // wireframe scenes, 8×8 block error and silhouette F1 for lit ones) and writes the
 // side-by-side images, index.html, summary.png and summary.json. Scores are measurements to
-// read, never a pass/fail verdict. Must not compile, load or render scenes (the tool's main
-// does that) and must not call GL; the reference images are the course's and are only read.
+// read, never a pass/fail verdict. Must not compile or load scenes (the tool's main does that);
+// only the time search renders (through render_image, in the caller's context); the reference
+// images are the course's and are only read.
 #pragma once
 
+#include "blob/blob.h"
 #include "headless/headless.h"
+#include "orrery_generated.h"
 #include "result.h"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,6 +96,43 @@ Result<Comparison> compare_images(const Image& ours, const Image& reference);
 std::string comparison_json(const Comparison& c); // one JSON object and a newline
 std::string comparison_text(const Comparison& c); // lines of "name value" for people
 
+// ---- the time an animated reference shows (time_search.cpp) ----
+
+// The scene's period: the shortest time, up to `longest` seconds, that is a whole number of
+// periods of every timed op (30 for a 3-s rotation and a 10-s curve); `longest` when there is
+// none that short; 0 for a static scene.
+double scene_period(const fb::Scene& scene, double longest = 120.0);
+
+struct TimeSearch {
+    double coarse_step = 0.05; // seconds between the samples of the first stage
+    int refine = 5;            // each later stage samples ±1 step of the last at step / refine
+    int stages = 3;
+    size_t keep = 6; // candidate times carried from one stage to the next
+};
+
+struct TimeFit {
+    double time = 0.0;  // in [0, period)
+    double score = 0.0; // the fitness there (higher is better)
+};
+
+// Coarse to fine over one period: samples the whole period at `coarse_step`, then around the
+// best local maxima at ever finer steps. `fitness(time, stage)` scores a frame (stage 0 the
+// coarsest, so a caller may score it more leniently); the best of the last stage is returned.
+TimeFit search_time(double period, const std::function<double(double, int)>& fitness,
+                    const TimeSearch& search = {});
+
+enum class TestKind { Wireframe, Lit };
+
+// How well a frame fits the reference, higher better: the white-line F1 of a wireframe test
+// (lines within `tolerance` px), the block score of a lit one.
+double fitness(TestKind kind, const Image& ours, const Image& reference, int tolerance = 2);
+
+// An animated scene's screenshot was taken at a time nobody wrote down: the time in the
+// scene's first period whose frame (rendered as `request` asks) fits `reference` best.
+// Nothing for a static scene or an empty reference: those are scored at t = 0.
+std::optional<double> fit_reference_time(TestKind kind, const BlobView& blob, RenderRequest request,
+                                         const Image& reference);
+
 // ---- images for people (composite.cpp) ----
 
 // |a − b| × 2 per channel over the overlapping area, opaque.
@@ -105,8 +146,6 @@ Image contact_sheet(const std::vector<Image>& images, int columns);
 
 // ---- reports (report_writer.cpp) ----
 
-enum class TestKind { Wireframe, Lit };
-
 struct TestResult {
     std::string name;      // the XML's stem, e.g. test_1_1
     std::string xml;       // the XML's path
@@ -119,7 +158,8 @@ struct TestResult {
     Rect client;       // where the client area was found in the reference
     std::optional<LineScore> geometry, axes, silhouette;
     std::optional<BlockScore> block;
-    std::string image; // the side-by-side PNG's file name inside the output folder
+    std::optional<double> time; // an animated scene: the time that fits the reference best
+    std::string image;          // the side-by-side PNG's file name inside the output folder
 };
 
 // The phase of a test from its name (test_3_2 → 3) or else its folder (test_files_phase_3).

@@ -21,6 +21,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -94,22 +95,18 @@ std::string first_error(const orrery::Diagnostics& diagnostics) {
     return "compile failed";
 }
 
-// Scores `ours` against the test's reference screenshot, when it has one that decodes, and
-// returns the side-by-side image.
-orrery::Image compare(TestResult& r, const orrery::Image& ours) {
-    orrery::Image reference;
-    if (!r.reference.empty()) {
-        const orrery::Result<orrery::Image> capture = read_image(r.reference);
-        if (capture) {
-            r.client = find_client_area(*capture);
-            reference = crop(*capture, r.client);
-            score(r, reference, ours);
-        } else {
-            std::cerr << r.reference << ": warning: " << capture.error().what << "\n";
-            r.reference.clear();
-        }
+// The client area of the test's reference screenshot; empty (and no reference) when it has
+// none or it does not decode.
+orrery::Image load_reference(TestResult& r) {
+    if (r.reference.empty()) return {};
+    const orrery::Result<orrery::Image> capture = read_image(r.reference);
+    if (!capture) {
+        std::cerr << r.reference << ": warning: " << capture.error().what << "\n";
+        r.reference.clear();
+        return {};
     }
-    return side_by_side(reference, ours);
+    r.client = find_client_area(*capture);
+    return crop(*capture, r.client);
 }
 
 // Compiles, renders and scores one test; `side` gets its side-by-side image.
@@ -153,13 +150,18 @@ TestResult run_test(const std::string& xml, const std::string& name, const fs::p
     request.axes = true;
     // The course's engines draw the Catmull-Rom curves their models follow (test_3_1 shows it).
     request.paths = true;
+    const orrery::Image reference = load_reference(r);
+    if (const std::optional<double> time =
+            fit_reference_time(r.kind, blob->view, request, reference))
+        r.time = request.time = *time;
     orrery::Result<orrery::RenderResult> frame = orrery::render_image(blob->view, request);
     if (!frame) {
         fail(r, xml, "render failed: " + frame.error().what);
         return r;
     }
     r.rendered = true;
-    side = compare(r, frame->image);
+    if (reference.width > 0) score(r, reference, frame->image);
+    side = side_by_side(reference, frame->image);
     r.image = name + ".png";
     if (orrery::Result<void> written = write_png((out_dir / r.image).string(), side); !written) {
         std::cerr << (out_dir / r.image).string() << ": warning: " << written.error().what << "\n";
@@ -192,6 +194,12 @@ int parse_options(int argc, char** argv, Options& options) {
     app.add_option("-o,--output", options.output, "folder for the blobs, images and reports")
         ->capture_default_str();
     app.add_flag("--quantize", options.compile.quantize, "compile as orreryc --quantize does");
+    std::string align = "course";
+    app.add_option("--align", align,
+                   "compile align=\"true\" curves as orreryc --align does: course (the "
+                   "course's engines' frame, as the references show it; the default) or time")
+        ->check(CLI::IsMember({"time", "course"}))
+        ->type_name("time|course");
     app.add_flag("--compress", options.compile.compress_textures,
                  "compile as orreryc --compress does (S3TC textures)");
     std::string quality = "range";
@@ -207,6 +215,7 @@ int parse_options(int argc, char** argv, Options& options) {
         return orrery::kExitBadUsage;
     }
     if (quality == "cluster") options.compile.texture_quality = orrery::CompressionQuality::Cluster;
+    options.compile.course_align = align == "course";
     return -1;
 }
 

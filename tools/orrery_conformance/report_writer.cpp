@@ -58,6 +58,7 @@ const std::vector<Column>& columns() {
          [](const TestResult& r) { return r.block ? number(r.block->score, 3) : "-"; }},
         {"silhouette_f1",
          [](const TestResult& r) { return optional_number(r.silhouette, &LineScore::f1, "-"); }},
+        {"time", [](const TestResult& r) { return r.time ? number(*r.time, 3) : "-"; }},
         {"status", status},
     };
     return kColumns;
@@ -91,6 +92,7 @@ Json test_json(const TestResult& r) {
     out["block_black_error"] = r.block ? Json(rounded(r.block->black_error)) : Json(nullptr);
     out["block_score"] = r.block ? Json(rounded(r.block->score)) : Json(nullptr);
     json_line_score(out, "silhouette", r.silhouette);
+    out["time"] = r.time ? Json(rounded(*r.time)) : Json(nullptr);
     out["compiled"] = r.compiled;
     out["rendered"] = r.rendered;
     out["xml"] = utf8_text(r.xml);
