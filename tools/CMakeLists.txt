@@ -25,7 +25,8 @@ add_library(orrery_conformance_lib STATIC
     orrery_conformance/image_compare.cpp
     orrery_conformance/composite.cpp
     orrery_conformance/report_writer.cpp
-    orrery_conformance/time_search.cpp)
+    orrery_conformance/time_search.cpp
+    orrery_conformance/timed_frames.cpp)
 target_include_directories(orrery_conformance_lib
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/orrery_conformance)
 target_link_libraries(orrery_conformance_lib

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -121,6 +122,25 @@ struct TimeFit {
 TimeFit search_time(double period, const std::function<double(double, int)>& fitness,
                     const TimeSearch& search = {});
 
+// One scene's frames at any times, drawn as render_image draws `request` (its time aside) but
+// with one renderer and one framebuffer for them all: a time search draws hundreds of frames,
+// and making a renderer compiles its programs again each time. Needs a current context.
+class TimedFrames {
+  public:
+    static Result<TimedFrames> create(const BlobView& blob, const RenderRequest& request);
+    TimedFrames(TimedFrames&&) noexcept;
+    TimedFrames& operator=(TimedFrames&&) noexcept;
+    ~TimedFrames();
+    Image at(double time);
+
+  private:
+    TimedFrames();
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<OffscreenTarget> target_;
+    FrameParams params_;
+    int width_ = 0, height_ = 0;
+};
+
 enum class TestKind { Wireframe, Lit };
 
 // How well a frame fits the reference, higher better: the white-line F1 of a wireframe test
@@ -130,8 +150,8 @@ double fitness(TestKind kind, const Image& ours, const Image& reference, int tol
 // An animated scene's screenshot was taken at a time nobody wrote down: the time in the
 // scene's first period whose frame (rendered as `request` asks) fits `reference` best.
 // Nothing for a static scene or an empty reference: those are scored at t = 0.
-std::optional<double> fit_reference_time(TestKind kind, const BlobView& blob, RenderRequest request,
-                                         const Image& reference);
+std::optional<double> fit_reference_time(TestKind kind, const BlobView& blob,
+                                         const RenderRequest& request, const Image& reference);
 
 // ---- images for people (composite.cpp) ----
 

@@ -91,19 +91,17 @@ double fitness(TestKind kind, const Image& ours, const Image& reference, int tol
 
 // The coarse stages match lines within 8 and 4 px, so that a frame near the right time
 // already scores; the last uses the report's 2 px.
-std::optional<double> fit_reference_time(TestKind kind, const BlobView& blob, RenderRequest request,
-                                         const Image& reference) {
+std::optional<double> fit_reference_time(TestKind kind, const BlobView& blob,
+                                         const RenderRequest& request, const Image& reference) {
     const double period = scene_period(*blob.scene);
     if (period <= 0.0 || reference.width == 0) return std::nullopt;
     const int tolerance[] = {8, 4, 2};
-    TimeSearch search;
-    search.stages = 3;
+    Result<TimedFrames> frames = TimedFrames::create(blob, request);
+    if (!frames) return std::nullopt;
     auto fit = [&](double time, int stage) {
-        request.time = time;
-        const Result<RenderResult> frame = render_image(blob, request);
-        return frame ? fitness(kind, frame->image, reference, tolerance[stage]) : 0.0;
+        return fitness(kind, frames->at(time), reference, tolerance[stage]);
     };
-    return search_time(period, fit, search).time;
+    return search_time(period, fit).time;
 }
 
 } // namespace orrery::conformance
