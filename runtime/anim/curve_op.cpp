@@ -13,6 +13,13 @@ std::vector<int32_t> course_frames_by_op(const fb::Scene& scene) {
     return out;
 }
 
+int32_t course_frames_of(const fb::Scene& scene, uint32_t op) {
+    if (!scene.course_frames()) return -1;
+    for (uint32_t i = 0; i < scene.course_frames()->size(); ++i)
+        if (scene.course_frames()->Get(i)->op() == op) return static_cast<int32_t>(i);
+    return -1;
+}
+
 glm::mat4 curve_op_matrix(const fb::Scene& scene, const fb::AnimOp& op, int32_t frames,
                           double time) {
     // Vec3 structs are three floats, laid out exactly as glm::vec3.

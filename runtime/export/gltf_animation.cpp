@@ -6,6 +6,7 @@
 // whose error between keys stays within the op's share of the tolerance, the error measured
 // as a viewer that interpolates quaternions component-wise (nlerp, the coarser of the two
 // readings of LINEAR rotation) would show it.
+#include "anim/curve_op.h"
 #include "export/gltf_internal.h"
 
 #include "animation.h"
@@ -50,9 +51,9 @@ Pose pose(const fb::Scene& scene, const fb::AnimOp& op, double time) {
         const fb::Vec3& a = op.axis();
         m = anim::spin_matrix({a.x(), a.y(), a.z()}, op.period(), time);
     } else {
-        const glm::vec3* points =
-            reinterpret_cast<const glm::vec3*>(scene.curve_points()->data()) + op.index();
-        m = anim::curve_matrix(points, op.count(), op.period(), op.align(), time);
+        // `op` lies in the scene's op table: its place there names its course frames.
+        const auto index = static_cast<uint32_t>(&op - scene.anim_ops()->Get(0));
+        m = curve_op_matrix(scene, op, course_frames_of(scene, index), time);
     }
     const glm::dmat4 d(m);
     return {glm::dvec3(d[3]), glm::normalize(glm::quat_cast(glm::dmat3(d)))};

@@ -57,8 +57,8 @@ TimeFit search_time(double period, const std::function<double(double, int)>& fit
     for (int stage = 0; stage < search.stages; ++stage) {
         std::vector<std::pair<double, double>> next;
         const double fine = stage == 0 ? step : step / search.refine;
-        for (const auto& [centre, unused] : survivors) {
-            (void)unused;
+        for (const auto& survivor : survivors) {
+            const double centre = survivor.first;
             std::vector<std::pair<double, double>> samples;
             const int count =
                 stage == 0 ? static_cast<int>(std::round(period / step)) : 2 * search.refine + 1;
