@@ -159,6 +159,23 @@ TEST(CourseAlign, VerifierRejectsAnUpVectorThatIsNotUnitLength) {
     EXPECT_TRUE(test::contains(bad.error().what, "course frame table 0")) << bad.error().what;
 }
 
+TEST(CourseAlign, AnUnknownAlignValueNamesTheThreeItTakes) {
+    const std::string path = test::tmp_path("course_align_bad_value.xml");
+    test::write_text(path, scene_text("sideways"));
+    Diagnostics diagnostics;
+    CompileResult result = compile_scene(path, diagnostics);
+    EXPECT_TRUE(result.blob.empty());
+    EXPECT_TRUE(test::contains(diagnostics.to_string(),
+                               "<translate> attribute 'align' must be true, false or course, "
+                               "not 'sideways'"))
+        << diagnostics.to_string();
+    for (const char* fine : {"TRUE", "no", "Course"}) {
+        test::write_text(path, scene_text(fine));
+        Diagnostics ok;
+        EXPECT_FALSE(compile_scene(path, ok).blob.empty()) << fine << ": " << ok.to_string();
+    }
+}
+
 TEST(CourseAlign, StepsAreSixtyASecondRoundedToWholeLoops) {
     EXPECT_EQ(anim::course_align_steps(10.0), 600u);
     EXPECT_EQ(anim::course_align_steps(0.01), 1u);

@@ -245,6 +245,12 @@ glm::vec3 ReaderContext::vector(const XMLElement* e, glm::vec3 fallback, const c
     return fallback;
 }
 
+bool is_boolean_text(const char* text) {
+    const std::string value = lowercase(text);
+    return value == "true" || value == "yes" || value == "1" || value == "false" || value == "no" ||
+           value == "0";
+}
+
 bool ReaderContext::boolean(const XMLElement* e, const char* name, bool fallback) {
     const char* text = attribute(e, name);
     if (!text) return fallback;

@@ -23,6 +23,10 @@ using tinyxml2::XMLElement;
 
 std::string lowercase(std::string s);
 
+// Whether `text` is one of the words ReaderContext::boolean reads (true/false, yes/no, 1/0, any
+// case).
+bool is_boolean_text(const char* text);
+
 // The known name nearest to `name` by edit distance, or "" when none is plausibly meant.
 std::string closest_name(const std::string& name, std::initializer_list<const char*> known);
 std::string closest_name(const std::string& name, const std::vector<std::string>& known);

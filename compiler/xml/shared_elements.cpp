@@ -165,7 +165,16 @@ void read_curve(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     r.number(e, "time", op.period);
     const char* align = r.attribute(e, "align");
     op.course_align = align && lowercase(align) == "course";
-    op.align = op.course_align || r.boolean(e, "align", false);
+    if (op.course_align) {
+        op.align = true;
+    } else if (align && !is_boolean_text(align)) {
+        // Named here, not by r.boolean: "course" is a third value its message would not list.
+        r.error(e, std::string("<translate> attribute 'align' must be true, false or course, "
+                               "not '") +
+                       align + "'");
+    } else {
+        op.align = r.boolean(e, "align", false);
+    }
     uint64_t children = 0;
     for (const XMLElement* p = e->FirstChildElement(); p; p = p->NextSiblingElement())
         ++children;
