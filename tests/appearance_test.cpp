@@ -31,6 +31,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -999,6 +1000,39 @@ TEST_F(AppearRender, TextureQuadrantsOnThePlane) {
         // fraction mixes in a few percent of the neighbours.
         EXPECT_TRUE(about(pixel(image, at), q.colour.r, q.colour.g, q.colour.b, 8)) << q.name;
     }
+}
+
+TEST_F(AppearRender, ForcedColourReplacesTheTexture) {
+    const Picture quad =
+        picture(2, 2, {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 0, 255}});
+    const std::string material = "<diffuse R=\"200\" G=\"120\" B=\"40\" /><ambient R=\"30\" "
+                                 "G=\"30\" B=\"30\" /></color>";
+    const std::string light = "<light type=\"directional\" dirX=\"0\" dirY=\"1\" dirZ=\"1\" />\n";
+    const std::string camera = camera_xml({0, 6, 0}, kNorthUp);
+    std::map<std::string, Image> images;
+    for (const std::string name : {"plain", "forced", "textured"}) {
+        const std::string dir = scene_dir("force_" + name);
+        save_png(dir + "/quad.png", quad);
+        const std::string inside =
+            name == "plain"    ? "<color>" + material
+            : name == "forced" ? texture_xml("quad.png") + "<color force=\"true\">" + material
+                               : texture_xml("quad.png") + "<color>" + material;
+        compiled_ = compile_in(dir, lit_world(camera, light, model_xml("plane_4_1.3d", inside)));
+        ASSERT_COMPILED(compiled_);
+        EXPECT_EQ(compiled_->diagnostics.to_string().find("warning"), std::string::npos)
+            << compiled_->diagnostics.to_string();
+        RenderRequest request;
+        request.width = 96;
+        request.height = 96;
+        Result<RenderResult> result = render_image(compiled_->view(), request);
+        ASSERT_TRUE(result) << result.error().what;
+        images_.push_back(result->image);
+        images[name] = result->image;
+    }
+    EXPECT_TRUE(images["forced"].rgba == images["plain"].rgba)
+        << "a forced material draws as the untextured one";
+    EXPECT_FALSE(images["textured"].rgba == images["plain"].rgba)
+        << "without force the texture shows";
 }
 
 } // namespace

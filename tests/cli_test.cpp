@@ -1,5 +1,6 @@
 // The command-line tools, run as a user runs them: exit statuses, messages and files.
 #include "blob/blob.h"
+#include "mesh_checks.h"
 #include "model_files/model_file.h"
 #include "test_util.h"
 
@@ -281,6 +282,91 @@ TEST_F(Cli, GeneratorOutputCompiles) {
     Result<Blob> blob = load_blob(path("scene.orb"));
     ASSERT_TRUE(blob) << blob.error().what;
     EXPECT_EQ(blob->scene->meshes()->Get(0)->index_count(), 3u * 2 * 8 * 2);
+}
+
+// The geometry sections of a blob, byte for byte.
+std::string geometry_bytes(const Blob& blob) {
+    const BlobView& v = blob.view;
+    auto bytes = [](const auto& span) {
+        return std::string(reinterpret_cast<const char*>(span.data), span.bytes());
+    };
+    return bytes(v.vertices) + "|" + bytes(v.indices) + "|" + bytes(v.quantized_vertices) + "|" +
+           bytes(v.indices16);
+}
+
+// A blob's first mesh (a Float32 one) as an indexed mesh.
+Mesh first_mesh(const Blob& blob) {
+    const fb::Mesh& m = *blob.scene->meshes()->Get(0);
+    Mesh mesh;
+    for (uint32_t i = 0; i < m.vertex_count(); ++i) {
+        const fb::Vertex& v = blob.view.vertices[m.base_vertex() + i];
+        Vertex out;
+        out.position = {v.position().x(), v.position().y(), v.position().z()};
+        out.normal = {v.normal().x(), v.normal().y(), v.normal().z()};
+        out.uv = {v.uv()->Get(0), v.uv()->Get(1)};
+        mesh.vertices.push_back(out);
+    }
+    for (uint32_t i = 0; i < m.index_count(); ++i)
+        mesh.indices.push_back(blob.view.indices[m.first_index() + i]);
+    return mesh;
+}
+
+TEST_F(Cli, GeneratorInsideModelEqualsTheGeneratorsFile) {
+    ASSERT_EQ(run(generator("sphere 1 10 10 " + sh_quote(path("ball.3d")))).status, 0);
+    const Result<Mesh> written = parse_3d(read_text(path("ball.3d")));
+    ASSERT_TRUE(written) << written.error().what;
+    const char* models[] = {"<model><generator>sphere 1 10 10</generator></model>",
+                            "<model><generator type=\"sphere\">1 10 10</generator></model>",
+                            "<model><generator type=\"Sphere\" radius=\"1\" slices=\"10\" "
+                            "stacks=\"10\"/></model>",
+                            "<model file=\"ball.3d\"/>"};
+    std::string first;
+    for (const char* model : models) {
+        const std::string s = scene("scene.xml", std::string("<world><group><models>") + model +
+                                                     "</models></group></world>");
+        const test::CommandResult r = run(orreryc(sh_quote(s)));
+        ASSERT_EQ(r.status, 0) << model << ": " << r.output;
+        EXPECT_FALSE(contains(r.output, "warning")) << model << ": " << r.output;
+        Result<Blob> blob = load_blob(path("scene.orb"));
+        ASSERT_TRUE(blob) << blob.error().what;
+        ASSERT_EQ(blob->scene->meshes()->size(), 1u);
+        ASSERT_EQ(blob->scene->meshes()->Get(0)->format(), fb::VertexFormat::Float32);
+        // The same vertices and triangles as the generator's file (a file's mesh may be
+        // reordered for the vertex cache, so the triangles are compared as a set).
+        const Mesh mesh = first_mesh(*blob);
+        EXPECT_EQ(mesh.vertices.size(), written->vertices.size()) << model;
+        EXPECT_EQ(mesh.indices.size(), written->indices.size()) << model;
+        EXPECT_EQ(test::triangle_set_digest(mesh), test::triangle_set_digest(*written)) << model;
+        // The three ways of writing the generator give the same blob geometry.
+        if (contains(model, "file=")) continue;
+        if (first.empty()) first = geometry_bytes(*blob);
+        EXPECT_TRUE(geometry_bytes(*blob) == first) << model;
+    }
+}
+
+TEST_F(Cli, GeneratorInsideModelErrors) {
+    struct Case {
+        const char* model;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"<model><generator>cube 1 2</generator></model>",
+         "<generator> primitive 'cube' is not one of"},
+        {"<model><generator>sphere 1 10</generator></model>",
+         "<generator> takes sphere radius slices stacks (3 parameters), not 2"},
+        {"<model><generator/></model>", "<generator> needs a primitive"},
+        {"<model file=\"a.3d\"><generator>box 1 1</generator></model>",
+         "takes either a <generator> or a 'file'"},
+        {"<model><generator>sphere 0 10 10</generator></model>", "radius must be greater than 0"},
+    };
+    for (const Case& c : cases) {
+        const std::string s = scene("scene.xml", std::string("<world><group><models>") + c.model +
+                                                     "</models></group></world>");
+        const test::CommandResult r = run(orreryc(sh_quote(s)));
+        EXPECT_NE(r.status, 0) << c.model;
+        EXPECT_TRUE(contains(r.output, "scene.xml:1: error: ")) << c.model << ": " << r.output;
+        EXPECT_TRUE(contains(r.output, c.message)) << c.model << ": " << r.output;
+    }
 }
 
 TEST_F(Cli, GeneratorBadParameters) {

@@ -146,7 +146,7 @@ CookedAppearance cook_appearance(const Scene& scene, const SearchPaths& search,
     std::map<std::string, int> material_index; // material_key → index into out.materials
     for (const Model& model : scene.models) {
         Material m = model_material(model, colors);
-        if (!model.texture.empty()) m.texture = texture_for(model);
+        if (!model.texture.empty() && !model.force_material) m.texture = texture_for(model);
         // The table stays in first-use order, which keeps blobs byte-identical across runs.
         const auto [entry, fresh] =
             material_index.try_emplace(material_key(m), static_cast<int>(out.materials.size()));

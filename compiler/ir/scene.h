@@ -97,6 +97,8 @@ struct Model {
     std::optional<glm::vec3> color;
     bool lines = false;  // our extension lines="true": drawn as lines
     std::string texture; // image file as written; empty: colour only
+    // Our extension <color force="true">: the material replaces the texture, which is not read.
+    bool force_material = false;
     int texture_line = 0;
     int source_file =
         0; // index into Scene::files: the file it was written in (names are relative to it)

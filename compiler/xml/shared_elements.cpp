@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 #include <strings.h>
 
 namespace orrery::xml {
@@ -355,7 +356,8 @@ glm::vec3 read_rgb(ReaderContext& r, const XMLElement* e, glm::vec3 fallback) {
 // The statement's <color> block: <diffuse R= G= B=/>, ..., <shininess value=/>; or, our
 // extension, <color R= G= B=/> with attributes: the colour the model is drawn in.
 void read_color(ReaderContext& r, const XMLElement* color, Model& model) {
-    r.check_attributes(color, {"R", "G", "B"});
+    r.check_attributes(color, {"R", "G", "B", "force"});
+    model.force_material = r.boolean(color, "force", model.force_material);
     if (std::optional<glm::vec3> rgb = read_color_attributes(r, color)) model.color = rgb;
     MaterialDesc& m = model.material;
     static const std::initializer_list<const char*> kParts = {"diffuse", "ambient", "specular",
@@ -467,7 +469,8 @@ bool read_model_attributes_2017(ReaderContext& r, const XMLElement* e, Model& mo
 }
 
 bool read_model_part(ReaderContext& r, const XMLElement* e, Model& model) {
-    const std::string_view name = r.element_name(e, {"color", "texture"});
+    const std::string_view name = r.element_name(e, {"color", "texture", "generator"});
+    if (name == "generator") return true; // read with the model's source (read_model_source)
     if (name == "color")
         read_color(r, e, model);
     else if (name == "texture")
@@ -515,6 +518,64 @@ bool is_model_extension(const char* name) {
                        [&](const char* k) { return same_name(k, name); });
 }
 
+constexpr const char* kPrimitiveList =
+    "plane, box, sphere, cone, torus, cylinder, ring, disc, patch";
+
+// The words of `text` split at white space.
+std::vector<std::string> words_of(const char* text) {
+    std::vector<std::string> words;
+    std::istringstream in(text ? text : "");
+    for (std::string w; in >> w;)
+        words.push_back(w);
+    return words;
+}
+
+// <generator> inside <model>: the generator's command line less its output file, as text
+// (<generator>sphere 1 10 10</generator>), or type= with the parameters as text or by name
+// (<generator type="sphere" radius="1" slices="10" stacks="10"/>). The model is then the
+// primitive it names, tessellated as the generator would write it.
+bool read_generator(ReaderContext& r, const XMLElement* g, Model& model) {
+    std::vector<std::string> words = words_of(g->GetText());
+    if (const char* type = r.attribute(g, "type"); type && *type) {
+        model.primitive = lowercase(type);
+    } else if (!words.empty()) {
+        model.primitive = lowercase(words.front());
+        words.erase(words.begin());
+    } else {
+        r.error(g, "<generator> needs a primitive: type=\"sphere\" or its command line as "
+                   "text, e.g. <generator>sphere 1 10 10</generator>");
+        return false;
+    }
+    const std::vector<std::string> names = primitive_parameters(model.primitive);
+    if (names.empty()) {
+        r.error(g,
+                "<generator> primitive '" + model.primitive + "' is not one of: " + kPrimitiveList);
+        return false;
+    }
+    if (!words.empty() && words.size() != names.size()) {
+        std::string usage;
+        for (const std::string& n : names)
+            usage += " " + n;
+        r.error(g, "<generator> takes " + model.primitive + usage + " (" +
+                       std::to_string(names.size()) + " parameters), not " +
+                       std::to_string(words.size()));
+        return false;
+    }
+    for (size_t i = 0; i < words.size(); ++i)
+        model.params.emplace_back(names[i], words[i]);
+    for (const tinyxml2::XMLAttribute* a = g->FirstAttribute(); a; a = a->Next()) {
+        const std::string name = lowercase(a->Name());
+        if (name == "type") continue;
+        if (std::find(names.begin(), names.end(), name) != names.end() && words.empty()) {
+            model.params.emplace_back(name, a->Value());
+            continue;
+        }
+        r.warning(g,
+                  std::string("unknown attribute '") + a->Name() + "' on <generator> is ignored");
+    }
+    return true;
+}
+
 } // namespace
 
 bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
@@ -525,12 +586,19 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
     if (const char* name = r.attribute(e, "name")) model.name = name;
     const char* file = r.attribute(e, "file");
     const char* primitive = r.attribute(e, "primitive");
+    if (const XMLElement* g = e->FirstChildElement("generator")) {
+        if ((file && *file) || (primitive && *primitive)) {
+            r.error(e, "<model> takes either a <generator> or a 'file' (or 'primitive'), not both");
+            return false;
+        }
+        return read_generator(r, g, model);
+    }
     if (primitive && *primitive) {
         model.primitive = lowercase(primitive);
         const std::vector<std::string> names = primitive_parameters(model.primitive);
         if (names.empty()) {
-            r.error(e, std::string("<model> primitive '") + primitive + "' is not one of: " +
-                           "plane, box, sphere, cone, torus, cylinder, ring, disc, patch");
+            r.error(e, std::string("<model> primitive '") + primitive +
+                           "' is not one of: " + kPrimitiveList);
             return false;
         }
         for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
