@@ -48,6 +48,17 @@ target_link_libraries(orrery_runtime
     PUBLIC orrery_schema orrery_animation orrery_glm orrery_common
     PRIVATE PkgConfig::EPOXY orrery_stb PNG::PNG nlohmann_json::nlohmann_json orrery_warnings)
 
+# orrery_reference: a reference screenshot over a frame and the conformance scores, for `orrery
+# render|view --reference` and the conformance tool. It decodes the one image the orrery binary
+# reads (libpng); orrery_runtime does not link it.
+add_library(orrery_reference STATIC
+    reference/reference_crop.cpp
+    reference/image_scores.cpp
+    reference/reference_overlay.cpp)
+target_link_libraries(orrery_reference
+    PUBLIC orrery_runtime
+    PRIVATE PNG::PNG orrery_warnings)
+
 # orrery_viewer: the window (GLFW, and its key codes as the controls' keys) and the inspector
 # panel (Dear ImGui). GLFW and ImGui are linked here only: never into orrery_runtime, `orrery
 # render` or the tests that draw headless.
@@ -89,7 +100,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/OrreryWebBundle.cmake)
 
 add_executable(orrery orrery.cpp)
 target_compile_definitions(orrery PRIVATE ORRERY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(orrery PRIVATE orrery_viewer orrery_runtime orrery_export
+target_link_libraries(orrery PRIVATE orrery_viewer orrery_runtime orrery_reference orrery_export
                              orrery_web_bundle orrery_cli orrery_warnings)
 
 # Install: the viewer in the Orrery package (Orrery::orrery).

@@ -6,6 +6,7 @@
 #include "headless/frame_bench.h"
 #include "headless/headless.h"
 #include "info/blob_info.h"
+#include "reference/reference_overlay.h"
 #include "stage_clock.h"
 #include "view/camera_xml.h"
 #include "view/viewer.h"
@@ -50,6 +51,8 @@ struct Args {
     std::string shading = "vertex", polygon = "scene";
     std::string camera;            // --camera: a <camera> element, or a file that holds one
     std::vector<std::string> show; // --show's debug views
+    std::string reference;         // --reference: a screenshot to lay over the frame
+    std::string overlay = "blend"; // --overlay: blend, difference or flicker
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
     std::vector<std::string> keys;   // key names, as the help shows them
@@ -69,6 +72,20 @@ int fail(const std::string& path, const orrery::Error& error) {
     return orrery::kExitBadInput;
 }
 
+// Lays --reference over `frame` as --overlay asks and prints the conformance tool's score of
+// the frame (before the overlay) against it.
+int overlay_reference(const Args& a, const orrery::fb::Scene& scene, orrery::Image& frame) {
+    const orrery::Result<orrery::Image> reference =
+        orrery::read_reference(a.reference, frame.width, frame.height);
+    if (!reference) return fail(a.reference, reference.error());
+    const bool wireframe = orrery::is_wireframe_scene(scene);
+    std::printf("%s: %s %.4f\n", a.reference.c_str(), wireframe ? "line F1" : "block score",
+                orrery::reference_score(frame, *reference, wireframe));
+    std::fflush(stdout);
+    frame = orrery::overlay_image(frame, *reference, *orrery::overlay_mode(a.overlay));
+    return orrery::kExitOk;
+}
+
 // `stages` is null unless -v asked for the stage timings.
 int render(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest& request,
            orrery::StageClock* stages) {
@@ -78,9 +95,10 @@ int render(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest&
     const auto context = orrery::HeadlessContext::create(context_options);
     if (!context) return fail("orrery", context.error());
     if (stages) stages->mark("context");
-    const orrery::Result<orrery::RenderResult> result =
-        orrery::render_image(blob.view, request, stages);
+    orrery::Result<orrery::RenderResult> result = orrery::render_image(blob.view, request, stages);
     if (!result) return fail(a.input, result.error());
+    if (!a.reference.empty())
+        if (int status = overlay_reference(a, *blob.scene, result->image)) return status;
     if (const orrery::Result<void> written = orrery::write_png(a.output, result->image); !written)
         return fail(a.output, written.error());
     if (stages) {
@@ -251,6 +269,11 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
         ->check([](const std::string& text) {
             return text.empty() ? "expected a <camera> element or a file's name" : "";
         });
+    render->add_option("--reference", a.reference,
+                       "a screenshot (PNG; a course window capture is cropped to its client "
+                       "area) to lay over the frame; prints the conformance score");
+    render->add_option("--overlay", a.overlay, "with --reference: blend, difference or flicker")
+        ->check(CLI::IsMember({"blend", "difference", "flicker"}));
 }
 
 void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {

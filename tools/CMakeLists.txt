@@ -20,8 +20,7 @@ endif()
 # screenshot (tools/conformance runs it). The scoring is a library so that its tests link it.
 add_library(orrery_conformance_lib STATIC
     orrery_conformance/image_io.cpp
-    orrery_conformance/reference_crop.cpp
-    orrery_conformance/image_scores.cpp
+    orrery_conformance/reference_files.cpp
     orrery_conformance/image_compare.cpp
     orrery_conformance/composite.cpp
     orrery_conformance/report_writer.cpp
@@ -30,7 +29,7 @@ add_library(orrery_conformance_lib STATIC
 target_include_directories(orrery_conformance_lib
     PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/orrery_conformance)
 target_link_libraries(orrery_conformance_lib
-    PUBLIC orrery_runtime
+    PUBLIC orrery_runtime orrery_reference
     PRIVATE orrery_compiler nlohmann_json::nlohmann_json orrery_warnings)
 
 add_executable(orrery_conformance orrery_conformance/conformance_main.cpp)

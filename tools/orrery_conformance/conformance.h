@@ -11,6 +11,8 @@
 #include "blob/blob.h"
 #include "headless/headless.h"
 #include "orrery_generated.h"
+#include "reference/image_scores.h"
+#include "reference/reference_crop.h"
 #include "result.h"
 
 #include <cstdint>
@@ -28,57 +30,11 @@ namespace orrery::conformance {
 // error says why it cannot (the caller names `path`).
 Result<Image> read_image(const std::string& path);
 
-// ---- references (reference_crop.cpp) ----
-
-struct Rect {
-    int x = 0, y = 0, width = 0, height = 0;
-};
-
-// The client area of a window capture: below the light title bar and inside the 1-px frame
-// (grey, light or transparent), found by scanning inwards from each edge while a row or column
-// is mostly frame-coloured. A capture with no frame gives the whole image.
-Rect find_client_area(const Image& capture);
-Image crop(const Image& image, const Rect& rect);
+// ---- references (reference_files.cpp; the crop is reference/reference_crop.h) ----
 
 // The reference screenshot of a test: NAME.png beside the XML, else the name without its
 // "test_" prefix (4_1.png for test_4_1.xml). Empty when there is none.
 std::string find_reference(const std::string& xml_path);
-
-// ---- scores (image_scores.cpp) ----
-
-// One bit per pixel.
-struct Mask {
-    int width = 0, height = 0;
-    std::vector<uint8_t> on;
-    bool at(int x, int y) const { return on[size_t(y) * width + x] != 0; }
-};
-
-bool is_geometry_pixel(const uint8_t* rgba);   // white lines: all channels > 90, max−min < 60
-bool is_axis_pixel(const uint8_t* rgba);       // one channel > 90, the other two < 80
-bool is_silhouette_pixel(const uint8_t* rgba); // any channel > 24 and not an axis colour
-
-enum class PixelClass { Geometry, Axes, Silhouette };
-Mask make_mask(const Image& image, PixelClass which);
-
-struct LineScore {
-    double precision = 0.0; // our pixels within `tolerance` of a reference pixel
-    double recall = 0.0;    // reference pixels within `tolerance` of one of ours
-    double f1 = 0.0;        // 1 when both masks are empty, 0 when only one is
-};
-
-// Compares the overlapping area of the two masks, aligned top-left; a pixel matches when the
-// other mask has a pixel within a Euclidean distance of `tolerance`.
-LineScore line_f1(const Mask& ours, const Mask& reference, int tolerance = 2);
-
-struct BlockScore {
-    double error = 0.0; // mean |ours − reference| per RGB channel of block averages, 0–255
-    double black_error = 0.0; // the same for an all-black frame
-    double score = 0.0;       // 1 − error / black_error, clamped at 0
-};
-
-// Compares the overlapping area aligned top-left in `block`×`block` averages (edge blocks
-// average what they cover).
-BlockScore block_score(const Image& ours, const Image& reference, int block = 8);
 
 // ---- one frame against another (image_compare.cpp) ----
 

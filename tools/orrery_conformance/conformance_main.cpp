@@ -6,6 +6,7 @@
 // the same size instead (the browser tests' screenshots against `orrery render`): exit status 0
 // with the scores printed, 1 when an image cannot be read or the sizes differ.
 #include "conformance.h"
+#include "reference/reference_overlay.h"
 
 #include "atomic_file.h"
 #include "blob/blob.h"
@@ -64,10 +65,7 @@ TestKind kind_from_xml(const std::string& xml) {
 }
 
 TestKind kind_from_blob(const orrery::fb::Scene& scene) {
-    if (const auto* batches = scene.batches())
-        for (const orrery::fb::Batch* b : *batches)
-            if (b->pipeline() != orrery::fb::Pipeline::Wireframe) return TestKind::Lit;
-    return TestKind::Wireframe;
+    return orrery::is_wireframe_scene(scene) ? TestKind::Wireframe : TestKind::Lit;
 }
 
 void score(TestResult& r, const orrery::Image& reference, const orrery::Image& ours) {

@@ -1,8 +1,7 @@
-// Where the 512×512 client area sits inside a window capture, and which capture goes with a test.
-#include "conformance.h"
+// Where the 512×512 client area sits inside a window capture.
+#include "reference/reference_crop.h"
 
 #include <algorithm>
-#include <filesystem>
 
 namespace orrery::conformance {
 namespace {
@@ -90,20 +89,6 @@ Image crop(const Image& image, const Rect& rect) {
         std::copy_n(image.pixel(x0, y0 + y), size_t(out.width) * 4,
                     &out.rgba[size_t(y) * out.width * 4]);
     return out;
-}
-
-std::string find_reference(const std::string& xml_path) {
-    namespace fs = std::filesystem;
-    const fs::path xml(xml_path);
-    const std::string stem = xml.stem().string();
-    std::vector<fs::path> candidates{xml.parent_path() / (stem + ".png")};
-    if (stem.rfind("test_", 0) == 0)
-        candidates.push_back(xml.parent_path() / (stem.substr(5) + ".png"));
-    for (const fs::path& p : candidates) {
-        std::error_code ec;
-        if (fs::is_regular_file(p, ec)) return p.string();
-    }
-    return {};
 }
 
 } // namespace orrery::conformance

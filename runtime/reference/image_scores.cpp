@@ -1,5 +1,5 @@
 // The scores: line F1 within a pixel tolerance, and 8×8 block error against an all-black frame.
-#include "conformance.h"
+#include "reference/image_scores.h"
 
 #include <algorithm>
 #include <cmath>
