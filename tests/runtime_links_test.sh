@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The runtime links no compiler code, no XML parser and no image decoder: check the symbols
-# of the `orrery` binary. Usage: runtime_links_test.sh PATH_TO_ORRERY
+# of the `orrery` binary. (Its one decoded image, `render --reference`'s screenshot, goes
+# through libpng's simplified reader, png_image_*, in orrery_reference; no scene's texture does.)
+# Usage: runtime_links_test.sh PATH_TO_ORRERY
 set -euo pipefail
 binary=$1
 symbols=$(nm -C "$binary")
