@@ -27,6 +27,7 @@ add_library(orrery_runtime STATIC
     gl/debug_lines.cpp
     gl/lights_view.cpp
     gl/frames_view.cpp
+    gl/model_axes_view.cpp
     gl/renderer.cpp
     gl/gpu_timer.cpp
     gl/gl_debug.cpp

@@ -28,6 +28,8 @@ inline constexpr uint32_t kQuantizedSteps = 65535;
 // GL implementations commonly allow.
 inline constexpr uint32_t kMaxWindowSize = 16384;
 inline constexpr uint32_t kMaxTextureSize = 16384;
+// The most segments a curve's always-drawn path may ask for (<translate segments="N">).
+inline constexpr uint32_t kMaxPathSegments = 100000;
 
 // ---- Shader interface: binding points and locations ----
 

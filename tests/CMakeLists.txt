@@ -17,7 +17,7 @@ set(ORRERY_TEST_ENVIRONMENT
 set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_animation_test
     course_scenes_test conformance_time_test extensions_render_test fidelity_test quantize_test
     render_test student_project_test viewer_test picking_test syscalls_test camera_xml_test
-    debug_views_test gl_debug_test)
+    debug_views_test gl_debug_test debug_drawing_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -94,6 +94,7 @@ orrery_test(picking_test)
 orrery_test(camera_xml_test)
 add_dependencies(camera_xml_test orrery)
 orrery_test(debug_views_test)
+orrery_test(debug_drawing_test)
 orrery_test(course_animation_test)
 orrery_test(course_align_test)
 orrery_test(extensions_render_test)

@@ -54,6 +54,7 @@ std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
         } else {
             op.kind = AnimKind::Curve;
             op.align = t.align;
+            op.path_segments = static_cast<uint32_t>(t.path_segments);
             op.points = t.points;
             if (t.align && t.course_align)
                 op.course_up = anim::bake_course_up(op.points.data(), op.points.size(), op.period);
@@ -216,7 +217,7 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
                          static_cast<uint32_t>(model_mesh[i]),
                          static_cast<uint32_t>(model_material[i]), models[i].line, models[i].lines,
-                         models[i].source_file, models[i].name});
+                         models[i].source_file, models[i].name, models[i].axis});
     }
     return draws;
 }

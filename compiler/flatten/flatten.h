@@ -28,6 +28,7 @@ struct AnimOp {
     glm::vec3 axis{0.0f, 1.0f, 0.0f}; // Spin
     float period = 0.0f;              // Spin and Curve, seconds
     bool align = false;               // Curve
+    uint32_t path_segments = 0;       // Curve: drawn always with this many segments; 0: not
     std::vector<glm::vec3> course_up; // Curve with the course's align: bake_course_up's table
     std::vector<glm::vec3> points;    // Curve
 };
@@ -56,6 +57,7 @@ struct FlatDraw {
     bool lines = false;  // the model asked to be drawn as lines (lines="true")
     int source_file = 0; // index into Scene::files: where its <model> is
     std::string name{};  // the model's name=, empty: none
+    float axis = 0.0f;   // the model's axis=: its local axes' length; 0: none
 };
 
 struct FlatLight {

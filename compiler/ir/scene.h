@@ -27,6 +27,7 @@ inline constexpr float kDefaultFar = 1000.0f;
 struct Window {
     int width = kDefaultWindowSize;
     int height = kDefaultWindowSize;
+    bool axes = false; // our extension axis="true": the axes drawn by default
 };
 
 struct Camera {
@@ -58,6 +59,7 @@ struct TransformOp {
     bool align = false;            // Curve: the object's X axis follows the tangent
     bool course_align = false;     // with align: the course's carried frame (course_align.h)
     std::vector<glm::vec3> points; // Curve: at least 4
+    int path_segments = 0; // Curve, our extension segments="N": its loop always drawn, N lines
     int line = 0;
 
     bool animated() const { return kind == TransformKind::Spin || kind == TransformKind::Curve; }
@@ -101,7 +103,8 @@ struct Model {
     int source_file =
         0; // index into Scene::files: the file it was written in (names are relative to it)
     int line = 0;
-    std::string name; // name="..." as written; empty: none
+    std::string name;  // name="..." as written; empty: none
+    float axis = 0.0f; // our extension axis="SIZE": its local axes drawn this long; 0: none
 };
 
 enum class LightType { Point, Directional, Spot };

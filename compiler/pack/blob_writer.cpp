@@ -167,6 +167,7 @@ struct NodeTables {
     Structs<fb::Vec3> points;
     Structs<fb::CourseFrames> course_frames;
     Structs<fb::Vec3> course_up;
+    flatbuffers::Offset<flatbuffers::Vector<uint32_t>> path_segments; // null: no op asks
 };
 
 NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat) {
@@ -176,9 +177,13 @@ NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat)
     std::vector<fb::Vec3> points;
     std::vector<fb::CourseFrames> course_frames;
     std::vector<fb::Vec3> course_up;
+    std::vector<uint32_t> path_segments;
+    bool any_path = false;
     for (const FlatNode& n : flat.nodes) {
         const uint32_t first_op = static_cast<uint32_t>(ops.size());
         for (const AnimOp& op : n.ops) {
+            path_segments.push_back(op.path_segments);
+            any_path = any_path || op.path_segments != 0;
             switch (op.kind) {
             case AnimKind::Matrix:
                 ops.emplace_back(fb::AnimOpKind::Matrix, false,
@@ -211,6 +216,7 @@ NodeTables add_nodes(flatbuffers::FlatBufferBuilder& fbb, const FlatScene& flat)
     out.ops = fbb.CreateVectorOfStructs(ops);
     out.matrices = fbb.CreateVectorOfStructs(matrices);
     out.points = fbb.CreateVectorOfStructs(points);
+    if (any_path) out.path_segments = fbb.CreateVector(path_segments);
     if (course_frames.empty()) return out;
     out.course_frames = fbb.CreateVectorOfStructs(course_frames);
     out.course_up = fbb.CreateVectorOfStructs(course_up);
@@ -298,11 +304,24 @@ struct SourceTables {
     Strings node_transforms;
     Strings names; // all three unset when the scene names nothing
     flatbuffers::Offset<flatbuffers::Vector<int32_t>> node_names, draw_names;
+    flatbuffers::Offset<flatbuffers::Vector<float>> draw_axes; // null when no model asks
 };
 
 // Each distinct name once, in order of first use, and per node and per draw its index (-1:
 // none). Unset when nothing is named, so that a scene without names writes the bytes it always
 // has.
+// Each draw's axis= length (0: none), or nothing when no model asks.
+void add_draw_axes(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s, SourceTables& out) {
+    std::vector<float> axes;
+    axes.reserve(s.commands.draws.size());
+    bool any = false;
+    for (const FlatDraw& d : s.commands.draws) {
+        axes.push_back(d.axis);
+        any = any || d.axis != 0.0f;
+    }
+    if (any) out.draw_axes = fbb.CreateVector(axes);
+}
+
 void add_names(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s, SourceTables& out) {
     std::vector<std::string> names;
     std::unordered_map<std::string, int32_t> index_of;
@@ -319,6 +338,7 @@ void add_names(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s, Sour
     draw_names.reserve(s.commands.draws.size());
     for (const FlatDraw& d : s.commands.draws)
         draw_names.push_back(index(d.name));
+    add_draw_axes(fbb, s, out);
     if (names.empty()) return;
     out.names = fbb.CreateVectorOfStrings(names);
     out.node_names = fbb.CreateVector(node_names);
@@ -425,6 +445,10 @@ void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
         scene.add_course_frames(nodes.course_frames);
         scene.add_course_up(nodes.course_up);
     }
+    // Written only when asked for, so that a scene without them keeps its bytes.
+    if (s.window.axes) scene.add_show_axes(true);
+    if (!nodes.path_segments.IsNull()) scene.add_path_segments(nodes.path_segments);
+    if (!sources.draw_axes.IsNull()) scene.add_draw_axes(sources.draw_axes);
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <strings.h>
 
 namespace orrery::xml {
@@ -240,14 +241,30 @@ bool read_rotation(ReaderContext& r, const XMLElement* e, TransformOp& op) {
     return r.number(e, "angle", op.angle_degrees);
 }
 
+// Our extension segments="N" on a <translate time>: its loop is always drawn, with N segments.
+bool read_path_segments(ReaderContext& r, const XMLElement* e, TransformOp& op) {
+    if (!r.given(e, "segments")) return true;
+    float segments = 0.0f;
+    if (!r.number(e, "segments", segments)) return false;
+    if (!(segments >= 1 && segments <= float(gpu::kMaxPathSegments)) ||
+        segments != std::floor(segments)) {
+        r.error(e, "<translate> segments must be a whole number from 1 to " +
+                       std::to_string(gpu::kMaxPathSegments));
+        return false;
+    }
+    op.path_segments = static_cast<int>(segments);
+    return true;
+}
+
 bool read_transform_op(ReaderContext& r, const XMLElement* e, std::string_view name,
                        TransformOp& op) {
     op.line = e->GetLineNum();
     if (name == "translate") {
         if (r.given(e, "time")) {
-            r.check_attributes(e, {"time", "align"});
+            r.check_attributes(e, {"time", "align", "segments"});
             op.kind = TransformKind::Curve;
             read_curve(r, e, op);
+            if (!read_path_segments(r, e, op)) return false;
             return op.points.size() >= 4 && op.period > 0;
         }
         if (r.has(e, "time")) {
@@ -508,11 +525,20 @@ namespace {
 
 // Our extensions on <model>: r g b, the colour it is drawn in, and lines="true"; and name=,
 // which student scenes write and the inspector, picking and the glTF export show.
-constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines", "name"};
+constexpr const char* kModelExtensions[] = {"r", "g", "b", "lines", "name", "axis"};
 
 bool is_model_extension(const char* name) {
     return std::any_of(std::begin(kModelExtensions), std::end(kModelExtensions),
                        [&](const char* k) { return same_name(k, name); });
+}
+
+// Our extension axis="SIZE": the model's local axes drawn SIZE long (in its own units).
+bool read_model_axis(ReaderContext& r, const XMLElement* e, Model& model) {
+    if (!r.given(e, "axis")) return true;
+    if (!r.number(e, "axis", model.axis)) return false;
+    if (model.axis > 0) return true;
+    r.error(e, "<model> axis must be a length greater than 0");
+    return false;
 }
 
 } // namespace
@@ -523,6 +549,7 @@ bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
     if (std::optional<glm::vec3> rgb = read_color_attributes(r, e)) model.color = rgb;
     model.lines = r.boolean(e, "lines", false);
     if (const char* name = r.attribute(e, "name")) model.name = name;
+    if (!read_model_axis(r, e, model)) return false;
     const char* file = r.attribute(e, "file");
     const char* primitive = r.attribute(e, "primitive");
     if (primitive && *primitive) {

@@ -131,7 +131,9 @@ void read_skybox(ReaderContext& r, const XMLElement* e) {
 }
 
 void read_window(ReaderContext& r, const XMLElement* e) {
-    r.check_attributes(e, {"width", "height"});
+    r.check_attributes(e, {"width", "height", "axis"});
+    // Our extension axis="true": the scene asks for the axes (orrery render --axes) by default.
+    const bool axes = r.boolean(e, "axis", false);
     float width = static_cast<float>(r.scene.window.width);
     float height = static_cast<float>(r.scene.window.height);
     if (!r.number(e, "width", width) || !r.number(e, "height", height)) return;
@@ -149,7 +151,7 @@ void read_window(ReaderContext& r, const XMLElement* e) {
                        std::to_string(kMaxWindowSize) + " pixels");
         return;
     }
-    r.scene.window = {static_cast<int>(width), static_cast<int>(height)};
+    r.scene.window = {static_cast<int>(width), static_cast<int>(height), axes};
 }
 
 void read_camera(ReaderContext& r, const XMLElement* camera) {

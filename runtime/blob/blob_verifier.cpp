@@ -208,6 +208,38 @@ Result<void> verify_course_frames(const BlobView& v) {
     return {};
 }
 
+// The per-op path segments, when present: one per op, and non-zero only on a Curve op, at most
+// gpu::kMaxPathSegments.
+Result<void> verify_path_segments(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.path_segments()) return {};
+    if (s.path_segments()->size() != s.anim_ops()->size())
+        return Error{"the blob's path segment table does not have one entry per animation op"};
+    for (uint32_t i = 0; i < s.path_segments()->size(); ++i) {
+        const uint32_t segments = s.path_segments()->Get(i);
+        if (segments == 0) continue;
+        if (s.anim_ops()->Get(i)->kind() != fb::AnimOpKind::Curve ||
+            segments > gpu::kMaxPathSegments)
+            return Error{item("path segment entry", i) +
+                         " is on an op that is not a curve or asks for too many segments"};
+    }
+    return {};
+}
+
+// The per-draw axis lengths, when present: one per draw, each 0 or finite and positive.
+Result<void> verify_draw_axes(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.draw_axes()) return {};
+    if (s.draw_axes()->size() != s.draws()->size())
+        return Error{"the blob's draw axes table does not have one entry per draw"};
+    for (uint32_t i = 0; i < s.draw_axes()->size(); ++i) {
+        const float length = s.draw_axes()->Get(i);
+        if (length != 0.0f && !(std::isfinite(length) && length > 0.0f))
+            return Error{item("draw axes entry", i) + " is not 0 or a finite positive length"};
+    }
+    return {};
+}
+
 // Whether `c` draws exactly one of mesh `m`'s chunks (the chunks are in index order).
 bool draws_a_chunk(const fb::Scene& s, const fb::Mesh& m, const fb::DrawCommand& c) {
     const auto& chunks = *s.mesh_chunks();
@@ -599,9 +631,10 @@ Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     if (!fb::VerifySizePrefixedSceneBuffer(verifier))
         return Error{"the blob is truncated or corrupted (its tables do not verify)"};
     if (Result<void> placed = place_sections(data, size, v); !placed) return placed.error();
-    for (auto check : {verify_struct_alignment, verify_header, verify_meshes,
-                       verify_nodes_and_draws, verify_source_files, verify_names, verify_batches,
-                       verify_lights, verify_textures, verify_skybox, verify_course_frames})
+    for (auto check :
+         {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
+          verify_source_files, verify_names, verify_batches, verify_lights, verify_textures,
+          verify_skybox, verify_course_frames, verify_path_segments, verify_draw_axes})
         if (Result<void> checked = check(v); !checked) return checked.error();
     return v;
 }

@@ -13,7 +13,7 @@ namespace orrery {
 namespace {
 
 // Points a curve's loop is drawn through.
-constexpr int kPathSamples = 128;
+constexpr uint32_t kPathSamples = 128;
 
 } // namespace
 
@@ -62,11 +62,15 @@ PathsView PathsView::upload(const fb::Scene& scene) {
         for (uint32_t k = 0; k < node.op_count(); ++k) {
             const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
             if (op.kind() != fb::AnimOpKind::Curve) continue;
-            view.paths_.push_back({n, k, static_cast<uint32_t>(samples.size()), kPathSamples});
-            for (int i = 0; i < kPathSamples; ++i)
-                samples.push_back(anim::catmull_rom_loop(points + op.index(), op.count(),
-                                                         double(i) / kPathSamples)
-                                      .position);
+            // A curve the scene asks to see (segments="N") is drawn always, with its N lines.
+            const uint32_t asked =
+                scene.path_segments() ? scene.path_segments()->Get(node.first_op() + k) : 0;
+            const uint32_t count = asked ? asked : kPathSamples;
+            view.paths_.push_back({n, k, static_cast<uint32_t>(samples.size()), count, asked != 0});
+            for (uint32_t i = 0; i < count; ++i)
+                samples.push_back(
+                    anim::catmull_rom_loop(points + op.index(), op.count(), double(i) / count)
+                        .position);
         }
     }
     view.samples_ = gl::make_buffer(samples.data(), samples.size() * sizeof(glm::vec3));
@@ -79,18 +83,23 @@ PathsView PathsView::upload(const fb::Scene& scene) {
     return view;
 }
 
-uint32_t PathsView::draw(ProgramCache& programs, const NodeAnimator& animator, double time) const {
-    if (paths_.empty()) return 0;
+uint32_t PathsView::draw(ProgramCache& programs, const NodeAnimator& animator, double time,
+                         bool all) const {
+    const auto shown = [all](const Path& p) { return all || p.always; };
+    if (std::none_of(paths_.begin(), paths_.end(), shown)) return 0;
     const GLuint program = programs.get(ShaderProgram::Path);
     if (!program) return 0;
     glUseProgram(program);
     glBindVertexArray(array_.get());
+    uint32_t calls = 0;
     for (const Path& p : paths_) {
+        if (!shown(p)) continue;
+        ++calls;
         const glm::mat4 model = animator.prefix(p.node, p.op, time);
         glUniformMatrix4fv(gpu::kModelUniform, 1, GL_FALSE, glm::value_ptr(model));
         glDrawArrays(GL_LINE_LOOP, static_cast<GLint>(p.first), static_cast<GLsizei>(p.count));
     }
-    return static_cast<uint32_t>(paths_.size());
+    return calls;
 }
 
 } // namespace orrery

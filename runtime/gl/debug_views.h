@@ -41,13 +41,17 @@ class PathsView {
   public:
     // Samples every curve once, in the space its op applies in.
     static PathsView upload(const fb::Scene& scene);
-    // Returns the draw calls.
-    uint32_t draw(ProgramCache& programs, const NodeAnimator& animator, double time) const;
+    // Draws every curve with `all` (--paths), else only those the scene asks to see; returns
+    // the draw calls.
+    uint32_t draw(ProgramCache& programs, const NodeAnimator& animator, double time,
+                  bool all) const;
 
   private:
-    // A curve: node `node`'s op `op` samples, at samples_[first .. first + count).
+    // A curve: node `node`'s op `op` samples, at samples_[first .. first + count); `always`:
+    // the scene asks for it (segments="N"), drawn without --paths too.
     struct Path {
         uint32_t node, op, first, count;
+        bool always;
     };
     std::vector<Path> paths_;
     gl::Buffer samples_;

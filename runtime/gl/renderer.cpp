@@ -1,5 +1,6 @@
 #include "gl/renderer.h"
 
+#include "gl/model_axes_view.h"
 #include "gl/textures.h"
 
 #include "gpu_contract.h"
@@ -129,7 +130,7 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
     // The debug views draw every command: they are for looking at the whole scene.
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, buffers_.commands.get());
     if (params.normals) stats.draw_calls += normals_.draw(buffers_, programs_);
-    if (params.paths) stats.draw_calls += paths_.draw(programs_, animator_, params.time);
+    stats.draw_calls += paths_.draw(programs_, animator_, params.time, params.paths);
     stats.draw_calls += draw_lines(params);
     stats.draw_calls += picking_.draw_outline(buffers_, programs_, params);
     glBindVertexArray(0);
@@ -139,8 +140,9 @@ FrameStats Renderer::draw_frame(const FrameParams& params) {
 }
 
 uint32_t Renderer::draw_lines(const FrameParams& params) {
-    if (!params.lights && !params.frames) return 0;
+    if (!params.lights && !params.frames && !scene_.draw_axes()) return 0;
     lines_.clear();
+    add_model_axes(scene_, animator_.worlds(), lines_);
     if (params.lights) lights_.add_lines(scene_, animator_.worlds(), params.light_mask, lines_);
     if (params.frames) frames_.add_lines(scene_, animator_, params.time, params.selection, lines_);
     return lines_.draw(programs_);

@@ -80,7 +80,8 @@ Result<RenderResult> render_image(const BlobView& blob, const RenderRequest& req
     params.projection = projection_matrix(camera, width, height);
     params.width = width;
     params.height = height;
-    params.axes = request.axes;
+    // A scene may ask for the axes itself (<window axis="true">).
+    params.axes = request.axes || scene.show_axes();
     params.time = request.time;
     params.shading = request.shading;
     params.polygon = request.polygon;

@@ -474,7 +474,8 @@ int show(GLFWwindow* window, const std::string& path, Blob blob, const ViewerOpt
     s.inspector = build_inspector_scene(s.blob->view);
     s.gpu_timer = std::make_unique<GpuTimer>();
     s.toggles.inspector = options.inspector;
-    s.toggles.axes = options.axes;
+    // A scene may ask for the axes itself (<window axis="true">); X still turns them off.
+    s.toggles.axes = options.axes || s.blob->scene->show_axes();
     s.clock.time = options.start_time;
     s.clock.paused = options.paused;
     s.reset_camera();
