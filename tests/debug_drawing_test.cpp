@@ -102,7 +102,9 @@ class DebugDrawingTest : public HeadlessTest {
 TEST_F(DebugDrawingTest, BlobsWithoutTheAttributesHaveNoneOfTheFields) {
     std::optional<Blob> blob = compile("plain", scene_xml("", "", kBox));
     ASSERT_TRUE(blob);
-    EXPECT_FALSE(blob->scene->CheckField(fb::Scene::VT_SHOW_AXES));
+    // No slot at all, not a false one: the bytes of a writer that never knew the field.
+    const auto* table = reinterpret_cast<const flatbuffers::Table*>(blob->scene);
+    EXPECT_FALSE(table->CheckField(fb::Scene::VT_SHOW_AXES));
     EXPECT_EQ(blob->scene->path_segments(), nullptr);
     EXPECT_EQ(blob->scene->draw_axes(), nullptr);
     const auto [without, compiled] = blob_bytes(scene_xml("", "", kBox));

@@ -37,7 +37,8 @@ std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
     std::vector<AnimOp> ops;
     glm::mat4 run(1.0f);
     auto flush = [&]() {
-        if (run != glm::mat4(1.0f)) ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, {}, {}});
+        if (run != glm::mat4(1.0f))
+            ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, 0, {}, {}});
         run = glm::mat4(1.0f);
     };
     for (const TransformOp& t : transforms) {
