@@ -37,7 +37,8 @@ std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
     std::vector<AnimOp> ops;
     glm::mat4 run(1.0f);
     auto flush = [&]() {
-        if (run != glm::mat4(1.0f)) ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, {}, {}});
+        if (run != glm::mat4(1.0f))
+            ops.push_back({AnimKind::Matrix, run, {}, 0.0f, false, 0, {}, {}});
         run = glm::mat4(1.0f);
     };
     for (const TransformOp& t : transforms) {
@@ -54,6 +55,7 @@ std::vector<AnimOp> group_ops(const std::vector<TransformOp>& transforms) {
         } else {
             op.kind = AnimKind::Curve;
             op.align = t.align;
+            op.path_segments = static_cast<uint32_t>(t.path_segments);
             op.points = t.points;
             if (t.align && t.course_align)
                 op.course_up = anim::bake_course_up(op.points.data(), op.points.size(), op.period);
@@ -216,7 +218,7 @@ std::vector<FlatDraw> make_draws(const std::vector<Model>& models, const FlatSce
         draws.push_back({static_cast<uint32_t>(flat.group_node[models[i].group]),
                          static_cast<uint32_t>(model_mesh[i]),
                          static_cast<uint32_t>(model_material[i]), models[i].line, models[i].lines,
-                         models[i].source_file, models[i].name});
+                         models[i].source_file, models[i].name, models[i].axis});
     }
     return draws;
 }
