@@ -90,13 +90,6 @@ struct AlignedCopy {
 class DebugDrawingTest : public HeadlessTest {
   protected:
     DebugDrawingTest() : HeadlessTest("debug_drawing_") {}
-
-    std::optional<Image> render(const std::string& name, const BlobView& blob,
-                                RenderRequest request = {}) {
-        std::optional<RenderResult> result = render_and_keep(name, blob, request);
-        if (!result) return std::nullopt;
-        return result->image;
-    }
 };
 
 TEST_F(DebugDrawingTest, BlobsWithoutTheAttributesHaveNoneOfTheFields) {

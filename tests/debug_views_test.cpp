@@ -82,13 +82,6 @@ bool colour_near(const Image& image, glm::vec2 at, int radius, const Rgb& colour
 class DebugViewsTest : public HeadlessTest {
   protected:
     DebugViewsTest() : HeadlessTest("debug_views_") {}
-
-    std::optional<Image> render(const std::string& name, const BlobView& blob,
-                                RenderRequest request = {}) {
-        std::optional<RenderResult> result = render_and_keep(name, blob, request);
-        if (!result) return std::nullopt;
-        return result->image;
-    }
 };
 
 // Every pixel is `colour` or the black background; returns how many are `colour`.

@@ -157,6 +157,14 @@ class HeadlessTest : public ::testing::Test {
         return result;
     }
 
+    // The image alone, kept as render_and_keep keeps it.
+    std::optional<Image> render(const std::string& name, const BlobView& scene,
+                                const RenderRequest& request = {}) {
+        std::optional<RenderResult> result = render_and_keep(name, scene, request);
+        if (!result) return std::nullopt;
+        return result->image;
+    }
+
     void keep(const std::string& name, const Image& image) { images_.emplace_back(name, image); }
 
     inline static HeadlessContext* context_ = nullptr;
