@@ -378,27 +378,16 @@ TEST(GltfCompression, KeyframesAloneNeedNoMeshQuantization) {
 // The blob fuzzer's corpus: every blob that verifies and exports plain exports compressed too,
 // and decodes to the same asset.
 TEST(GltfCompression, FuzzCorpusBlobsDecodeToThePlainExport) {
-    namespace fs = std::filesystem;
-    const fs::path root = fs::path(ORRERY_SOURCE_DIR) / "tests" / "fuzz";
     int compared = 0;
-    for (const char* dir : {"corpus/blob", "regressions/blob"}) {
-        if (!fs::exists(root / dir)) continue;
-        for (const auto& entry : fs::directory_iterator(root / dir)) {
-            SCOPED_TRACE(entry.path().string());
-            const std::string bytes = test::read_text(entry.path().string());
-            std::unique_ptr<uint8_t[]> copy(new uint8_t[bytes.size() + 64]);
-            uint8_t* data = copy.get() + (64 - reinterpret_cast<uintptr_t>(copy.get()) % 64) % 64;
-            std::memcpy(data, bytes.data(), bytes.size());
-            const Result<BlobView> view = view_blob(data, bytes.size());
-            if (!view || !export_gltf(*view, {}, GltfContainer::Binary, "")) continue;
-            std::optional<Pair> pair = export_both(*view);
-            ASSERT_TRUE(pair);
-            expect_valid(pair->decoded);
-            for (const std::string& d : differences(*pair, *view->scene))
-                ADD_FAILURE() << d;
-            ++compared;
-        }
-    }
+    test::for_each_fuzz_blob([&](const BlobView& view) {
+        if (!export_gltf(view, {}, GltfContainer::Binary, "")) return;
+        std::optional<Pair> pair = export_both(view);
+        ASSERT_TRUE(pair);
+        expect_valid(pair->decoded);
+        for (const std::string& d : differences(*pair, *view.scene))
+            ADD_FAILURE() << d;
+        ++compared;
+    });
     EXPECT_GT(compared, 0);
 }
 

@@ -685,32 +685,18 @@ TEST(GltfExportCourse, Phase3And4ScenesRoundTrip) {
 // The blob fuzzer's corpus and regression inputs: every one that verifies exports to a valid
 // model or is refused with a reason (never a crash, under ASan too).
 TEST(GltfExport, FuzzCorpusBlobsExportOrAreRefused) {
-    namespace fs = std::filesystem;
-    const fs::path root = fs::path(ORRERY_SOURCE_DIR) / "tests" / "fuzz";
-    int verified = 0, exported_ok = 0;
-    for (const char* dir : {"corpus/blob", "regressions/blob"}) {
-        if (!fs::exists(root / dir)) continue;
-        for (const auto& entry : fs::directory_iterator(root / dir)) {
-            SCOPED_TRACE(entry.path().string());
-            const std::string bytes = test::read_text(entry.path().string());
-            std::unique_ptr<uint8_t[]> copy(new uint8_t[bytes.size() + 64]);
-            uint8_t* data = copy.get() + (64 - reinterpret_cast<uintptr_t>(copy.get()) % 64) % 64;
-            std::memcpy(data, bytes.data(), bytes.size());
-            std::string error;
-            const Result<BlobView> view = view_blob(data, bytes.size());
-            if (!view) continue;
-            ++verified;
-            Result<GltfExport> out = export_gltf(*view, {}, GltfContainer::Binary, "");
-            if (!out) {
-                EXPECT_FALSE(out.error().what.empty());
-                continue;
-            }
-            ++exported_ok;
-            tinygltf::Model model;
-            ASSERT_TRUE(load_glb(out->json_or_glb, model));
-            expect_valid(model);
+    int exported_ok = 0;
+    const int verified = test::for_each_fuzz_blob([&](const BlobView& view) {
+        Result<GltfExport> out = export_gltf(view, {}, GltfContainer::Binary, "");
+        if (!out) {
+            EXPECT_FALSE(out.error().what.empty());
+            return;
         }
-    }
+        ++exported_ok;
+        tinygltf::Model model;
+        ASSERT_TRUE(load_glb(out->json_or_glb, model));
+        expect_valid(model);
+    });
     std::cout << verified << " corpus blobs verify, " << exported_ok << " export\n";
     EXPECT_GT(verified, 0);
 }

@@ -10,7 +10,9 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -153,6 +155,29 @@ inline std::vector<std::filesystem::path> course_phase_3_and_4_scenes() {
             if (entry.path().extension() == ".xml") scenes.push_back(entry.path());
     std::sort(scenes.begin(), scenes.end());
     return scenes;
+}
+
+// Calls visit(view) for every blob of the blob fuzzer's corpus and regressions that verifies,
+// each copied to 64-byte-aligned memory as a mapping would hold it; returns how many verified.
+template <typename Visit> int for_each_fuzz_blob(Visit visit) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(ORRERY_SOURCE_DIR) / "tests" / "fuzz";
+    int verified = 0;
+    for (const char* dir : {"corpus/blob", "regressions/blob"}) {
+        if (!fs::exists(root / dir)) continue;
+        for (const auto& entry : fs::directory_iterator(root / dir)) {
+            SCOPED_TRACE(entry.path().string());
+            const std::string bytes = test::read_text(entry.path().string());
+            std::unique_ptr<uint8_t[]> copy(new uint8_t[bytes.size() + 64]);
+            uint8_t* data = copy.get() + (64 - reinterpret_cast<uintptr_t>(copy.get()) % 64) % 64;
+            std::memcpy(data, bytes.data(), bytes.size());
+            const Result<BlobView> view = view_blob(data, bytes.size());
+            if (!view) continue;
+            ++verified;
+            visit(*view);
+        }
+    }
+    return verified;
 }
 
 } // namespace orrery::test
