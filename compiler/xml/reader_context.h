@@ -188,6 +188,14 @@ void read_model_list(ReaderContext& r, const XMLElement* models, int group, Mode
 // A <model>'s file="..." or primitive="..." with its parameters, and our extensions r g b and
 // lines; false after reporting when it has neither. Warns about attributes neither form knows,
 // except those in `also_known`.
+// The primitives a <model primitive> or <generator> may name, for messages.
+inline constexpr const char* kPrimitiveList =
+    "plane, box, sphere, cone, torus, cylinder, ring, disc, patch";
+
+// <generator> inside <model> (generator_element.cpp): the model becomes the primitive it names;
+// false after reporting an error.
+bool read_generator(ReaderContext& r, const XMLElement* g, Model& model);
+
 bool read_model_source(ReaderContext& r, const XMLElement* e, Model& model,
                        std::initializer_list<const char*> also_known = {});
 
