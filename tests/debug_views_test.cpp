@@ -342,6 +342,39 @@ TEST_F(DebugViewsTest, FramesDrawEachAnimatedGroupsAxesAndTheCurvesAlignFrames) 
     }
 }
 
+// A loop that climbs at its last point, so that the course's carried up vector turns away from
+// the one align="true" computes at each time (course_align_test checks the frames themselves).
+std::string climbing_loop_scene(const char* align) {
+    return scene_xml(kFramesEye, {0, 0, 0},
+                     kLight + group_xml(std::string("<translate time=\"8\" align=\"") + align +
+                                            "\"><point x=\"0\" y=\"0\" z=\"3\"/><point "
+                                            "x=\"3\" y=\"0\" z=\"0\"/><point x=\"0\" y=\"0\" "
+                                            "z=\"-3\"/><point x=\"-3\" y=\"4\" z=\"0\"/>"
+                                            "</translate>",
+                                        "<model file=\"sphere_0.2_8_8.3d\" />"));
+}
+
+TEST_F(DebugViewsTest, FramesOfACourseAlignedCurveAreTheCarriedOnes) {
+    std::optional<Blob> course = compile("course", climbing_loop_scene("course"));
+    std::optional<Blob> per_time = compile("per_time", climbing_loop_scene("true"));
+    ASSERT_TRUE(course && per_time);
+    ASSERT_TRUE(course->scene->course_frames());
+    // At t = 0 the two frames agree, so the models are drawn alike ...
+    std::optional<Image> course_plain = render("course_plain", course->view);
+    std::optional<Image> per_time_plain = render("per_time_plain", per_time->view);
+    RenderRequest request;
+    request.frames = true;
+    std::optional<Image> course_frames = render("course_frames", course->view, request);
+    std::optional<Image> per_time_frames = render("per_time_frames", per_time->view, request);
+    ASSERT_TRUE(course_plain && per_time_plain && course_frames && per_time_frames);
+    EXPECT_EQ(course_plain->rgba, per_time_plain->rgba);
+    // ... but along the loop the carried frames turn away from the per-time ones.
+    size_t differing = 0;
+    for (size_t i = 0; i < course_frames->rgba.size(); ++i)
+        differing += course_frames->rgba[i] != per_time_frames->rgba[i];
+    EXPECT_GT(differing, 100u) << "the frames view drew align=\"true\"'s frames";
+}
+
 TEST_F(DebugViewsTest, PointModeDrawsOnlyTheVertices) {
     const glm::vec3 eye(4, 3, 5);
     std::optional<Blob> blob =

@@ -1,5 +1,6 @@
 #include "gl/frames_view.h"
 
+#include "anim/curve_op.h"
 #include "animation.h"
 
 #include <glm/geometric.hpp>
@@ -61,14 +62,22 @@ void FramesView::add_node(const fb::Scene& scene, const NodeAnimator& animator, 
     const fb::Node& node = *scene.nodes()->Get(n);
     add_axes(animator.worlds()[n], length_, lines);
     for (uint32_t k = 0; k < node.op_count(); ++k) {
-        const fb::AnimOp& op = *scene.anim_ops()->Get(node.first_op() + k);
+        const uint32_t op_index = node.first_op() + k;
+        const fb::AnimOp& op = *scene.anim_ops()->Get(op_index);
         if (op.kind() != fb::AnimOpKind::Curve) continue;
         const glm::mat4 placement = animator.prefix(n, k, time);
-        // A period of 1 makes the time the loop fraction.
-        for (int i = 0; i < kCurveFrames; ++i)
-            add_axes(placement * anim::curve_matrix(points + op.index(), op.count(), 1.0, true,
-                                                    double(i) / kCurveFrames),
-                     length_, lines);
+        // A course-aligned op's frame depends on the path taken so far, so its frames are the
+        // ones the model has at those points during the first loop; any other curve shows the
+        // per-time frame align="true" gives, aligned or not, so that a wrong tangent shows.
+        const int32_t course = course_frames_of(scene, op_index);
+        for (int i = 0; i < kCurveFrames; ++i) {
+            // (For the per-time frame, a period of 1 makes the time the loop fraction.)
+            const glm::mat4 frame =
+                course >= 0 ? curve_op_matrix(scene, op, course, op.period() * i / kCurveFrames)
+                            : anim::curve_matrix(points + op.index(), op.count(), 1.0, true,
+                                                 double(i) / kCurveFrames);
+            add_axes(placement * frame, length_, lines);
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 #include "info/blob_info.h"
 
+#include "anim/curve_op.h"
 #include "text/utf8_text.h"
 
 #include <nlohmann/json.hpp>
@@ -265,6 +266,9 @@ void text_graph(const fb::Scene& s, std::ostringstream& out) {
             const fb::AnimOp& op = *s.anim_ops()->Get(n.first_op() + k);
             out << (k ? ", " : ": ") << op_name(op.kind());
             if (op.kind() != fb::AnimOpKind::Matrix) out << " " << op.period() << " s";
+            if (op.kind() == fb::AnimOpKind::Curve && op.align())
+                out << (course_frames_of(s, n.first_op() + k) >= 0 ? " aligned as the course"
+                                                                   : " aligned");
         }
         out << "\n";
         for (uint32_t d : draws_of[i]) {

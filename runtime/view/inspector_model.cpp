@@ -1,5 +1,6 @@
 #include "view/inspector_model.h"
 
+#include "anim/curve_op.h"
 #include "info/blob_info.h"
 
 #include <cstdio>
@@ -38,7 +39,8 @@ std::vector<std::string> split_lines(const std::string& text) {
     return lines;
 }
 
-std::string describe_op(const fb::AnimOp& op) {
+// `course`: the op bakes the course's carried frame (align="course").
+std::string describe_op(const fb::AnimOp& op, bool course) {
     char text[128];
     switch (op.kind()) {
     case fb::AnimOpKind::Spin:
@@ -47,7 +49,10 @@ std::string describe_op(const fb::AnimOp& op) {
         break;
     case fb::AnimOpKind::Curve:
         std::snprintf(text, sizeof text, "Catmull-Rom loop, %u points, %g s%s", op.count(),
-                      op.period(), op.align() ? ", aligned" : "");
+                      op.period(),
+                      course       ? ", aligned as the course"
+                      : op.align() ? ", aligned"
+                                   : "");
         break;
     default:
         std::snprintf(text, sizeof text, "static matrix");
@@ -66,7 +71,8 @@ InspectorNode make_node(const fb::Scene& s, uint32_t i, const std::vector<Inspec
     node.animated = n.op_count() > 0 || (n.parent() >= 0 && done[n.parent()].animated);
     node.transforms = split_lines(string_at(s.node_transforms(), i));
     for (uint32_t k = 0; k < n.op_count(); ++k)
-        node.ops.push_back(describe_op(*s.anim_ops()->Get(n.first_op() + k)));
+        node.ops.push_back(describe_op(*s.anim_ops()->Get(n.first_op() + k),
+                                       course_frames_of(s, n.first_op() + k) >= 0));
     const auto& m = *n.world().m();
     node.world_position = {m[12], m[13], m[14]};
     return node;
