@@ -89,6 +89,29 @@ TEST_F(InspectorModelTest, AnimatedGroupHasItsTransformsAsWrittenAndItsOps) {
               it->ops.end());
 }
 
+// Three loops, one for each align; the op text of the inspector and of `orrery info` of each.
+TEST(InspectorCurveOps, SayHowEachCurveIsAligned) {
+    std::string xml = "<world>";
+    for (const char* align : {"false", "true", "course"})
+        xml += std::string("<group><transform><translate time=\"4\" align=\"") + align +
+               "\"><point x=\"0\" y=\"0\" z=\"3\"/><point x=\"3\" y=\"0\" z=\"0\"/><point "
+               "x=\"0\" y=\"0\" z=\"-3\"/><point x=\"-3\" y=\"1\" z=\"0\"/></translate>"
+               "</transform><models><model file=\"box_1_1.3d\"/></models></group>";
+    std::optional<Blob> blob =
+        test::compile_to_blob("inspector_aligns", "aligns", xml + "</world>");
+    ASSERT_TRUE(blob);
+    std::vector<std::string> ops;
+    for (const InspectorNode& node : build_inspector_scene(blob->view).nodes)
+        ops.insert(ops.end(), node.ops.begin(), node.ops.end());
+    const std::string loop = "Catmull-Rom loop, 4 points, 4 s";
+    EXPECT_EQ(ops, (std::vector<std::string>{loop, loop + ", aligned",
+                                             loop + ", aligned as the course"}));
+    const std::string info = describe_blob_text(*blob->scene, 0);
+    EXPECT_NE(info.find(": curve 4 s\n"), std::string::npos) << info;
+    EXPECT_NE(info.find(": curve 4 s aligned\n"), std::string::npos) << info;
+    EXPECT_NE(info.find(": curve 4 s aligned as the course\n"), std::string::npos) << info;
+}
+
 TEST_F(InspectorModelTest, ModelsKnowTheirMeshFileLineAndMaterial) {
     ASSERT_EQ(scene_.models.size(), 3u);
     const InspectorModel* sphere = model_at_line(10);
