@@ -996,73 +996,104 @@ TEST_F(FidelityTest, FiftyModelsTwoTexturesOneColourAreThreeBatches) {
 // =============================================================================================
 // 5. The polygon override.
 
-TEST_F(FidelityTest, PolygonOverrideDrawsLinesOrFills) {
-    constexpr int kSize = 256;
+// The scene both polygon-override tests draw, a box of diffuse 200 seen square-on, and where its
+// +Z face falls on screen.
+struct BoxFace {
+    static constexpr int kSize = 256;
     const CameraSpec camera{{0, 0, 5}, {0, 0, 0}, {0, 1, 0}};
-    const View view = view_of(camera, kSize, kSize);
-    // The box's +Z face: corners (±1, ±1, 1), 4 units away.
-    const glm::vec2 lo = view.project({-1, 1, 1}), hi = view.project({1, -1, 1});
-    const int l = pixel_of(lo.x), t = pixel_of(lo.y), r = pixel_of(hi.x), b = pixel_of(hi.y);
-    const double area = double(hi.x - lo.x) * double(hi.y - lo.y); // in pixels
+    glm::vec2 lo, hi;             // the face's top-left and bottom-right corners, on screen
+    int left, top, right, bottom; // the pixels those corners fall in
+    double area;                  // in pixels
+
+    BoxFace() {
+        const View view = view_of(camera, kSize, kSize);
+        // The box's +Z face: corners (±1, ±1, 1), 4 units away.
+        lo = view.project({-1, 1, 1});
+        hi = view.project({1, -1, 1});
+        left = pixel_of(lo.x);
+        top = pixel_of(lo.y);
+        right = pixel_of(hi.x);
+        bottom = pixel_of(hi.y);
+        area = double(hi.x - lo.x) * double(hi.y - lo.y);
+    }
+
+    // The world with `lights` (none leaves the box unlit, which draws it as a wireframe).
+    std::string xml(const std::string& lights) const {
+        MaterialSpec m;
+        m.diffuse = glm::vec3(200.0f);
+        return world_xml(kSize, kSize, camera, lights, group_xml(model_xml("box_2_1.3d", m)));
+    }
+
     // Well inside the face and away from its diagonal (bottom-left to top-right).
-    auto interior = [&](int x, int y) {
+    bool interior(int x, int y) const {
         const double u = (x + 0.5 - lo.x) / (hi.x - lo.x), v = (y + 0.5 - lo.y) / (hi.y - lo.y);
         return u > 0.1 && u < 0.9 && v > 0.1 && v < 0.9 && std::abs(u + v - 1.0) > 0.08;
-    };
-    auto interior_count = [&](const Image& image, const std::function<bool(Rgb)>& predicate) {
+    }
+
+    // How many interior pixels satisfy `predicate`, and how many interior pixels there are.
+    std::pair<int, int> interior_count(const Image& image,
+                                       const std::function<bool(Rgb)>& predicate) const {
         int n = 0, all = 0;
-        for (int y = t; y <= b; ++y)
-            for (int x = l; x <= r; ++x)
+        for (int y = top; y <= bottom; ++y)
+            for (int x = left; x <= right; ++x)
                 if (interior(x, y)) {
                     ++all;
                     n += predicate(at(image, x, y));
                 }
-        return std::pair{n, all};
-    };
+        return {n, all};
+    }
+};
 
-    MaterialSpec m;
-    m.diffuse = glm::vec3(200.0f);
-    std::optional<Blob> lit =
-        compile("polygon_lit", world_xml(kSize, kSize, camera, directional({0, 0, 1}),
-                                         group_xml(model_xml("box_2_1.3d", m))));
-    std::optional<Blob> unlit =
-        compile("polygon_unlit",
-                world_xml(kSize, kSize, camera, "", group_xml(model_xml("box_2_1.3d", m))));
-    ASSERT_TRUE(lit && unlit);
+bool is_exactly(Rgb p, Rgb c) {
+    return p.r == c.r && p.g == c.g && p.b == c.b;
+}
 
-    // Lit: filled by default; Line draws the edges alone, black inside.
+// Lit: filled by default; Line draws the edges alone, black inside; Fill changes nothing.
+TEST_F(FidelityTest, PolygonOverrideLineOutlinesALitBox) {
+    const BoxFace face;
+    std::optional<Blob> lit = compile("polygon_lit", face.xml(directional({0, 0, 1})));
+    ASSERT_TRUE(lit);
     std::optional<RenderResult> lit_scene = render("lit_scene", lit->view);
     std::optional<RenderResult> lit_line =
         render("lit_line", lit->view, Shading::Fragment, 0.0, PolygonOverride::Line);
     std::optional<RenderResult> lit_fill =
         render("lit_fill", lit->view, Shading::Fragment, 0.0, PolygonOverride::Fill);
     ASSERT_TRUE(lit_scene && lit_line && lit_fill);
+    const double area = face.area;
     const int filled = count_lit(lit_scene->image), lined = count_lit(lit_line->image);
     std::cout << "  lit: " << filled << " lit pixels filled, " << lined << " as lines; the face is "
               << area << " pixels\n";
     EXPECT_NEAR(filled, area, 0.05 * area);
-    EXPECT_GT(lined, 4 * (r - l));
+    EXPECT_GT(lined, 4 * (face.right - face.left));
     EXPECT_LT(lined, area / 5);
-    const auto [black_inside, inside_all] =
-        interior_count(lit_line->image, [](Rgb p) { return p.r == 0 && p.g == 0 && p.b == 0; });
+    const auto [black_inside, inside_all] = face.interior_count(lit_line->image, [](Rgb p) {
+        return is_exactly(p, {0, 0, 0});
+    });
     EXPECT_EQ(black_inside, inside_all) << "Line: the face's inside is black";
-    const auto [lit_inside, lit_all] = interior_count(lit_scene->image, [](Rgb p) {
+    const auto [lit_inside, lit_all] = face.interior_count(lit_scene->image, [](Rgb p) {
         return std::abs(p.r - 200) <= 2 && p.r == p.g && p.g == p.b;
     });
     EXPECT_EQ(lit_inside, lit_all) << "Scene: the lit face is filled with 200";
     // The lines are lit like the faces they edge.
-    EXPECT_TRUE(near_colour(lit_line->image, (l + r) / 2, t, {200, 200, 200}, 2) ||
-                near_colour(lit_line->image, (l + r) / 2, t + 1, {200, 200, 200}, 2))
-        << describe(lit_line->image, (l + r) / 2, t);
+    const int middle = (face.left + face.right) / 2;
+    EXPECT_TRUE(near_colour(lit_line->image, middle, face.top, {200, 200, 200}, 2) ||
+                near_colour(lit_line->image, middle, face.top + 1, {200, 200, 200}, 2))
+        << describe(lit_line->image, middle, face.top);
     EXPECT_TRUE(lit_fill->image.rgba == lit_scene->image.rgba) << "Fill is the lit scene's look";
+}
 
-    // Unlit: white edges by default; Fill makes the inside solid white.
+// Unlit: white edges by default; Fill makes the inside solid white; Line changes nothing.
+TEST_F(FidelityTest, PolygonOverrideFillFillsAnUnlitBox) {
+    const BoxFace face;
+    std::optional<Blob> unlit = compile("polygon_unlit", face.xml(""));
+    ASSERT_TRUE(unlit);
     std::optional<RenderResult> unlit_scene = render("unlit_scene", unlit->view);
     std::optional<RenderResult> unlit_fill =
         render("unlit_fill", unlit->view, Shading::Fragment, 0.0, PolygonOverride::Fill);
     std::optional<RenderResult> unlit_line =
         render("unlit_line", unlit->view, Shading::Fragment, 0.0, PolygonOverride::Line);
     ASSERT_TRUE(unlit_scene && unlit_fill && unlit_line);
+    const double area = face.area;
     const int white_scene = count_exact(unlit_scene->image, {255, 255, 255});
     const int white_fill = count_exact(unlit_fill->image, {255, 255, 255});
     std::cout << "  unlit: " << white_scene << " white pixels as lines, " << white_fill
@@ -1070,11 +1101,13 @@ TEST_F(FidelityTest, PolygonOverrideDrawsLinesOrFills) {
     EXPECT_LT(white_scene, area / 5);
     EXPECT_NEAR(white_fill, area, 0.05 * area);
     EXPECT_EQ(white_fill, count_lit(unlit_fill->image)) << "filled white, nothing else";
-    const auto [white_inside, white_all] = interior_count(
-        unlit_fill->image, [](Rgb p) { return p.r == 255 && p.g == 255 && p.b == 255; });
+    const auto [white_inside, white_all] = face.interior_count(unlit_fill->image, [](Rgb p) {
+        return is_exactly(p, {255, 255, 255});
+    });
     EXPECT_EQ(white_inside, white_all) << "Fill: the inside is solid white";
-    const auto [dark_inside, dark_all] =
-        interior_count(unlit_scene->image, [](Rgb p) { return p.r == 0 && p.g == 0 && p.b == 0; });
+    const auto [dark_inside, dark_all] = face.interior_count(unlit_scene->image, [](Rgb p) {
+        return is_exactly(p, {0, 0, 0});
+    });
     EXPECT_EQ(dark_inside, dark_all) << "Scene: the wireframe's inside is black";
     EXPECT_TRUE(unlit_line->image.rgba == unlit_scene->image.rgba)
         << "Line is the unlit scene's look";

@@ -394,6 +394,60 @@ TEST_F(RenderTest, BackFacesAreCulled) {
     EXPECT_EQ(count_other_colours(from_above->image), 0);
 }
 
+// One order of transforms: its XML, the matrix it should make and where that puts the plane.
+struct TransformCase {
+    const char* name;
+    std::string transforms;
+    glm::mat4 model;
+    glm::vec3 centre;
+};
+
+// The plane's footprint on screen, its corners through `model`: the smallest and largest x, y.
+struct Footprint {
+    glm::vec2 lo{1e9f}, hi{-1e9f};
+};
+
+Footprint projected_plane(const View& view, const glm::mat4& model) {
+    Footprint f;
+    for (glm::vec3 corner :
+         {glm::vec3(-1, 0, -1), glm::vec3(1, 0, -1), glm::vec3(1, 0, 1), glm::vec3(-1, 0, 1)}) {
+        const glm::vec2 p = view.project(glm::vec3(model * glm::vec4(corner, 1.0f)));
+        f.lo = glm::min(f.lo, p);
+        f.hi = glm::max(f.hi, p);
+    }
+    return f;
+}
+
+// The white pixels' box matches the expected footprint, whose middle is the case's centre.
+void expect_plane_where_the_matrix_says(const View& view, const TransformCase& c,
+                                        const PixelBox& box) {
+    const auto [lo, hi] = projected_plane(view, c.model);
+    const glm::vec2 centre = view.project(c.centre);
+    EXPECT_NEAR(0.5f * (lo.x + hi.x), centre.x, 1e-3);
+    EXPECT_NEAR(0.5f * (lo.y + hi.y), centre.y, 1e-3);
+
+    ASSERT_FALSE(box.empty());
+    EXPECT_NEAR(box.min_x, pixel_of(lo.x), 1);
+    EXPECT_NEAR(box.max_x, pixel_of(hi.x), 1);
+    EXPECT_NEAR(box.min_y, pixel_of(lo.y), 1);
+    EXPECT_NEAR(box.max_y, pixel_of(hi.y), 1);
+    EXPECT_NEAR(box.centre_x(), centre.x, 1.0);
+    EXPECT_NEAR(box.centre_y(), centre.y, 1.0);
+}
+
+// How many of four points along the mesh's diagonal from `from` to `to` (in its own frame,
+// carried by `model`) have white pixels near them.
+int diagonal_drawn(const View& view, const Image& image, const glm::mat4& model, glm::vec3 from,
+                   glm::vec3 to) {
+    int hits = 0;
+    for (float s : {0.25f, 0.35f, 0.65f, 0.75f}) {
+        const glm::vec3 local = from + s * (to - from);
+        const glm::vec2 p = view.project(glm::vec3(model * glm::vec4(local, 1.0f)));
+        hits += has_near(image, pixel_of(p.x), pixel_of(p.y), kWhite);
+    }
+    return hits;
+}
+
 // glTranslate then glRotate differs from glRotate then glTranslate: with a translation of 3
 // along X and a quarter turn about Y, the first leaves the plane at (3, 0, 0), the second
 // carries it to (0, 0, −3). Seen from above (−Z up on screen): right of centre, and above it.
@@ -402,15 +456,9 @@ TEST_F(RenderTest, TransformOrderPutsTheObjectWhereTheMatricesSay) {
     const glm::vec3 eye(0, 10, 0), target(0), up(0, 0, -1);
     const std::string translate_xml = R"(<translate x="3" y="0" z="0" />)";
     const std::string rotate_xml = R"(<rotate angle="90" x="0" y="1" z="0" />)";
-    struct Case {
-        const char* name;
-        std::string transforms;
-        glm::mat4 model;
-        glm::vec3 centre;
-    };
     const glm::mat4 T = glm::translate(glm::mat4(1.0f), glm::vec3(3, 0, 0));
     const glm::mat4 R = glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 1, 0));
-    const Case cases[] = {
+    const TransformCase cases[] = {
         {"translate_then_rotate", translate_xml + rotate_xml, T * R, {3, 0, 0}},
         {"rotate_then_translate", rotate_xml + translate_xml, R * T, {0, 0, -3}},
         {"translate_only", translate_xml, T, {3, 0, 0}},
@@ -419,7 +467,7 @@ TEST_F(RenderTest, TransformOrderPutsTheObjectWhereTheMatricesSay) {
     PixelBox boxes[3];
     Image images[3];
     for (int i = 0; i < 3; ++i) {
-        const Case& c = cases[i];
+        const TransformCase& c = cases[i];
         SCOPED_TRACE(c.name);
         std::optional<Blob> blob =
             compile(c.name, world_xml(kSize, kSize, eye, target, up,
@@ -428,27 +476,8 @@ TEST_F(RenderTest, TransformOrderPutsTheObjectWhereTheMatricesSay) {
         std::optional<RenderResult> result = render(c.name, blob->view, kSize, kSize);
         ASSERT_TRUE(result);
         images[i] = result->image;
-
-        // The expected footprint: the plane's corners through the case's matrix.
-        glm::vec2 lo(1e9f), hi(-1e9f);
-        for (glm::vec3 corner :
-             {glm::vec3(-1, 0, -1), glm::vec3(1, 0, -1), glm::vec3(1, 0, 1), glm::vec3(-1, 0, 1)}) {
-            const glm::vec2 p = view.project(glm::vec3(c.model * glm::vec4(corner, 1.0f)));
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-        const glm::vec2 centre = view.project(c.centre);
-        EXPECT_NEAR(0.5f * (lo.x + hi.x), centre.x, 1e-3);
-        EXPECT_NEAR(0.5f * (lo.y + hi.y), centre.y, 1e-3);
-
         boxes[i] = bounding_box(result->image, kWhite);
-        ASSERT_FALSE(boxes[i].empty());
-        EXPECT_NEAR(boxes[i].min_x, pixel_of(lo.x), 1);
-        EXPECT_NEAR(boxes[i].max_x, pixel_of(hi.x), 1);
-        EXPECT_NEAR(boxes[i].min_y, pixel_of(lo.y), 1);
-        EXPECT_NEAR(boxes[i].max_y, pixel_of(hi.y), 1);
-        EXPECT_NEAR(boxes[i].centre_x(), centre.x, 1.0);
-        EXPECT_NEAR(boxes[i].centre_y(), centre.y, 1.0);
+        ASSERT_NO_FATAL_FAILURE(expect_plane_where_the_matrix_says(view, c, boxes[i]));
     }
     // Right of centre versus above it: far apart.
     EXPECT_GT(boxes[0].centre_x() - kSize / 2.0, 40.0);
@@ -457,26 +486,16 @@ TEST_F(RenderTest, TransformOrderPutsTheObjectWhereTheMatricesSay) {
     EXPECT_LT(boxes[1].centre_y() - kSize / 2.0, -40.0);
 
     // The quarter turn shows in the diagonal too: unrotated, the plane's diagonal joins its
-    // corners (−1, −1) and (1, 1) in x, z; turned, it joins the other two.
-    auto diagonal_drawn = [&](const Image& image, const glm::mat4& model, glm::vec3 from,
-                              glm::vec3 to) {
-        int hits = 0;
-        for (float s : {0.25f, 0.35f, 0.65f, 0.75f}) {
-            const glm::vec3 local = from + s * (to - from);
-            const glm::vec2 p = view.project(glm::vec3(model * glm::vec4(local, 1.0f)));
-            hits += has_near(image, pixel_of(p.x), pixel_of(p.y), kWhite);
-        }
-        return hits;
-    };
-    // In each mesh's own frame the drawn diagonal is the same one: (−1, −1) to (1, 1).
+    // corners (−1, −1) and (1, 1) in x, z; turned, it joins the other two. In each mesh's own
+    // frame the drawn diagonal is the same one: (−1, −1) to (1, 1).
     for (int i = 0; i < 3; ++i) {
         SCOPED_TRACE(cases[i].name);
-        EXPECT_EQ(diagonal_drawn(images[i], cases[i].model, {-1, 0, -1}, {1, 0, 1}), 4);
-        EXPECT_EQ(diagonal_drawn(images[i], cases[i].model, {1, 0, -1}, {-1, 0, 1}), 0);
+        EXPECT_EQ(diagonal_drawn(view, images[i], cases[i].model, {-1, 0, -1}, {1, 0, 1}), 4);
+        EXPECT_EQ(diagonal_drawn(view, images[i], cases[i].model, {1, 0, -1}, {-1, 0, 1}), 0);
     }
     // So on screen the rotated plane's diagonal is the unrotated one's mirror image.
-    EXPECT_EQ(diagonal_drawn(images[0], T, {1, 0, -1}, {-1, 0, 1}), 4);
-    EXPECT_EQ(diagonal_drawn(images[2], T, {1, 0, -1}, {-1, 0, 1}), 0);
+    EXPECT_EQ(diagonal_drawn(view, images[0], T, {1, 0, -1}, {-1, 0, 1}), 4);
+    EXPECT_EQ(diagonal_drawn(view, images[2], T, {1, 0, -1}, {-1, 0, 1}), 0);
 }
 
 // A parent's transform applies to its children: a child group inherits the translation.
