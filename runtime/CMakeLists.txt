@@ -29,6 +29,7 @@ add_library(orrery_runtime STATIC
     gl/frames_view.cpp
     gl/model_axes_view.cpp
     gl/renderer.cpp
+    gl/reference_pass.cpp
     gl/gpu_timer.cpp
     gl/gl_debug.cpp
     headless/egl_context.cpp
@@ -50,8 +51,8 @@ target_link_libraries(orrery_runtime
     PRIVATE PkgConfig::EPOXY orrery_stb PNG::PNG nlohmann_json::nlohmann_json orrery_warnings)
 
 # orrery_reference: a reference screenshot over a frame and the conformance scores, for `orrery
-# render|view --reference` and the conformance tool. It decodes the one image the orrery binary
-# reads (libpng); orrery_runtime does not link it.
+# render|view --reference` (orrery and its viewer library) and the conformance tool. It decodes
+# the one image the orrery binary reads (libpng); orrery_runtime does not link it.
 add_library(orrery_reference STATIC
     reference/reference_crop.cpp
     reference/image_scores.cpp
@@ -60,16 +61,18 @@ target_link_libraries(orrery_reference
     PUBLIC orrery_runtime
     PRIVATE PNG::PNG orrery_warnings)
 
-# orrery_viewer: the window (GLFW, and its key codes as the controls' keys) and the inspector
-# panel (Dear ImGui). GLFW and ImGui are linked here only: never into orrery_runtime, `orrery
-# render` or the tests that draw headless.
+# orrery_viewer: the window (GLFW, and its key codes as the controls' keys), the inspector
+# panel (Dear ImGui) and the reference overlay with its live score (orrery_reference). GLFW and
+# ImGui are linked here only: never into orrery_runtime, `orrery render` or the tests that draw
+# headless.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(orrery_viewer STATIC view/viewer.cpp view/glfw_keys.cpp view/inspector_panel.cpp)
+add_library(orrery_viewer STATIC view/viewer.cpp view/glfw_keys.cpp view/inspector_panel.cpp
+                                 view/reference_view.cpp)
 target_include_directories(orrery_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(orrery_viewer
     PUBLIC orrery_runtime
     PRIVATE PkgConfig::EPOXY glfw ${IMGUI_LINK_LIBRARIES} ${CMAKE_DL_LIBS} orrery_cli
-            orrery_warnings)
+            orrery_reference orrery_warnings)
 
 # orrery_export: `orrery export`, a blob as glTF 2.0 (runtime/export/gltf_export.h). Its own
 # library so that the runtime library does not depend on tinygltf (Debian's libtinygltf-dev,

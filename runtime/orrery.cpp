@@ -53,6 +53,7 @@ struct Args {
     std::vector<std::string> show; // --show's debug views
     std::string reference;         // --reference: a screenshot to lay over the frame
     std::string overlay = "blend"; // --overlay: blend, difference or flicker
+    double overlay_opacity = 0.5;  // --overlay-opacity: the blend's weight of the reference
     orrery::ViewerOptions viewer;
     std::vector<std::string> clicks; // "X,Y"
     std::vector<std::string> keys;   // key names, as the help shows them
@@ -82,7 +83,8 @@ int overlay_reference(const Args& a, const orrery::fb::Scene& scene, orrery::Ima
     std::printf("%s: %s %.4f\n", a.reference.c_str(), wireframe ? "line F1" : "block score",
                 orrery::reference_score(frame, *reference, wireframe));
     std::fflush(stdout);
-    frame = orrery::overlay_image(frame, *reference, *orrery::overlay_mode(a.overlay));
+    frame = orrery::overlay_image(frame, *reference, *orrery::overlay_mode(a.overlay),
+                                  a.overlay_opacity);
     return orrery::kExitOk;
 }
 
@@ -186,6 +188,17 @@ int bench(const orrery::Blob& blob, const Args& a, const orrery::RenderRequest& 
 
 int view(orrery::Blob blob, Args& a, orrery::StageClock* stages) {
     a.viewer.axes = a.axes;
+    if (!a.reference.empty()) {
+        // Before the window opens: a reference that cannot be used is said at once.
+        const orrery::fb::Window& window = *blob.scene->window();
+        orrery::Result<orrery::Image> reference =
+            orrery::read_reference(a.reference, int(window.width()), int(window.height()));
+        if (!reference) return fail(a.reference, reference.error());
+        a.viewer.reference_path = a.reference;
+        a.viewer.reference = std::move(*reference);
+        a.viewer.overlay = orrery::overlay_mode(a.overlay);
+        a.viewer.overlay_opacity = float(a.overlay_opacity);
+    }
     for (const std::string& text : a.clicks) {
         int x = 0, y = 0;
         std::sscanf(text.c_str(), "%d,%d", &x, &y);
@@ -194,6 +207,24 @@ int view(orrery::Blob blob, Args& a, orrery::StageClock* stages) {
     for (const std::string& name : a.keys)
         a.viewer.keys.push_back(orrery::key_from_name(name));
     return orrery::run_viewer(a.input, std::move(blob), a.viewer, stages);
+}
+
+// --reference, --overlay and --overlay-opacity, which view and render share.
+void add_reference_options(CLI::App& command, Args& a, const std::string& over) {
+    CLI::Option* reference = command.add_option(
+        "--reference", a.reference,
+        "a screenshot (PNG; a course window capture is cropped to its client area) to lay over " +
+            over + "; prints the conformance score");
+    command
+        .add_option("--overlay", a.overlay,
+                    "with --reference: blend (the default), difference or flicker")
+        ->check(CLI::IsMember({"blend", "difference", "flicker"}))
+        ->needs(reference);
+    command
+        .add_option("--overlay-opacity", a.overlay_opacity,
+                    "with --reference: the blend's weight of the reference, 0 to 1 (default 0.5)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->needs(reference);
 }
 
 void add_view(CLI::App& app, Commands& c, Args& a) {
@@ -225,6 +256,7 @@ void add_view(CLI::App& app, Commands& c, Args& a) {
                        ? std::string()
                        : "expected X,Y in pixels, e.g. 160,120";
         });
+    add_reference_options(*view, a, "the live view");
     view->add_option("--key", a.keys,
                      "KEY: a scripted key press (as the help names it: F2, R, +), one per "
                      "frame after the first (repeatable; for tests)")
@@ -269,11 +301,7 @@ void add_render(CLI::App& app, Commands& c, Args& a) {
         ->check([](const std::string& text) {
             return text.empty() ? "expected a <camera> element or a file's name" : "";
         });
-    render->add_option("--reference", a.reference,
-                       "a screenshot (PNG; a course window capture is cropped to its client "
-                       "area) to lay over the frame; prints the conformance score");
-    render->add_option("--overlay", a.overlay, "with --reference: blend, difference or flicker")
-        ->check(CLI::IsMember({"blend", "difference", "flicker"}));
+    add_reference_options(*render, a, "the frame");
 }
 
 void add_bench_and_info(CLI::App& app, Commands& c, Args& a) {

@@ -50,6 +50,9 @@ inline constexpr uint32_t kCullBatchStorage = 7;
 inline constexpr uint32_t kSceneTextureUnit = 0; // a lit batch's texture
 inline constexpr uint32_t kSkyTextureUnit = 1;   // the skybox's cube map
 inline constexpr uint32_t kMaskTextureUnit = 2;  // the selection's ID mask, for the outline
+// The viewer's reference overlay (gl/reference_pass.h): a copy of the frame and the screenshot.
+inline constexpr uint32_t kOverlayFrameTextureUnit = 3;
+inline constexpr uint32_t kOverlayReferenceTextureUnit = 4;
 // Vertex attributes of the scene's vertex arrays; the draw index is per instance.
 inline constexpr uint32_t kPositionAttribute = 0;
 inline constexpr uint32_t kNormalAttribute = 1;
@@ -63,6 +66,10 @@ inline constexpr uint32_t kTexturedUniform = 0;     // lit: whether the batch is
 inline constexpr uint32_t kNormalLengthUniform = 1; // normals view: the lines' length
 inline constexpr uint32_t kModelUniform = 1;        // paths view: the curve's placement
 inline constexpr uint32_t kQuantizedUniform = 3;    // scene: whether vertices are Quantized16
+// The reference overlay's: its mode (0 blend, 1 difference, 2 the reference alone) and the
+// blend's weight of the reference.
+inline constexpr uint32_t kOverlayModeUniform = 0;
+inline constexpr uint32_t kOverlayOpacityUniform = 1;
 
 // The culling pass's workgroup: this many draws are tested at once, one per invocation.
 inline constexpr uint32_t kCullGroupSize = 256;

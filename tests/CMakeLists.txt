@@ -18,7 +18,7 @@ set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_anima
     course_scenes_test conformance_time_test extensions_render_test fidelity_test quantize_test
     render_test student_project_test viewer_test picking_test syscalls_test camera_xml_test
     debug_views_test gl_debug_test reference_overlay_test
-    debug_drawing_test)
+    debug_drawing_test reference_pass_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -97,6 +97,8 @@ add_dependencies(camera_xml_test orrery)
 orrery_test(debug_views_test)
 orrery_test(reference_overlay_test)
 add_dependencies(reference_overlay_test orrery)
+orrery_test(reference_pass_test)
+target_link_libraries(reference_pass_test PRIVATE orrery_reference)
 orrery_test(debug_drawing_test)
 orrery_test(course_animation_test)
 orrery_test(course_align_test)

@@ -391,7 +391,7 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
         {GLFW_KEY_F11, Action::ToggleFullscreen}, {GLFW_KEY_ESCAPE, Action::Quit},
         {GLFW_KEY_EQUAL, Action::CameraFaster},   {GLFW_KEY_KP_ADD, Action::CameraFaster},
         {GLFW_KEY_MINUS, Action::CameraSlower},   {GLFW_KEY_KP_SUBTRACT, Action::CameraSlower},
-        {GLFW_KEY_F2, Action::PrintCamera},
+        {GLFW_KEY_F2, Action::PrintCamera},       {GLFW_KEY_F3, Action::CycleOverlay},
     };
     for (const auto& [key, action] : expected) {
         SCOPED_TRACE("key " + std::to_string(key));
@@ -408,7 +408,7 @@ TEST(ViewerKeys, DocumentedKeysGiveTheirActions) {
     }
     // Keys with no binding, WASD and Space (held, not pressed) among them.
     for (const int key : {GLFW_KEY_9, GLFW_KEY_0, GLFW_KEY_Q, GLFW_KEY_W, GLFW_KEY_A, GLFW_KEY_S,
-                          GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F3, GLFW_KEY_UNKNOWN}) {
+                          GLFW_KEY_D, GLFW_KEY_SPACE, GLFW_KEY_F4, GLFW_KEY_UNKNOWN}) {
         SCOPED_TRACE("key " + std::to_string(key));
         EXPECT_EQ(static_cast<int>(binding_for_key(key_from_glfw(key)).action),
                   static_cast<int>(Action::None));
@@ -463,6 +463,8 @@ std::string key_label(Key key) {
         return "F1";
     case Key::F2:
         return "F2";
+    case Key::F3:
+        return "F3";
     case Key::F11:
         return "F11";
     case Key::F12:
@@ -533,7 +535,7 @@ TEST(ViewerKeys, EveryActionHasAHelpLine) {
             << "key " << static_cast<int>(b.key) << " (" << key_label(b.key) << ") is not in '"
             << line->keys << "'";
     }
-    for (int a = static_cast<int>(Action::Quit); a <= static_cast<int>(Action::CameraSlower); ++a) {
+    for (int a = static_cast<int>(Action::Quit); a <= static_cast<int>(Action::CycleOverlay); ++a) {
         SCOPED_TRACE("action " + std::to_string(a));
         ASSERT_TRUE(lines_of.count(a)) << "no key for action " << a;
         for (const KeyBinding* l : lines_of[a]) {
@@ -570,6 +572,8 @@ std::map<std::string, double> fields(const ViewToggles& t, const TimeControl& c)
             {"fullscreen", t.fullscreen},
             {"inspector", t.inspector},
             {"isolate", t.isolate},
+            {"overlay", t.overlay ? 1.0 + static_cast<int>(*t.overlay) : 0.0},
+            {"overlay_opacity", t.overlay_opacity},
             {"time", c.time},
             {"rate", c.rate},
             {"paused", c.paused}};
@@ -602,8 +606,8 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
         {Action::ToggleIsolate, {"isolate"}},
     };
     const std::set<Action> viewer_only = {
-        Action::Quit,       Action::SwitchCamera, Action::ResetCamera, Action::PrintCamera,
-        Action::Screenshot, Action::CameraFaster, Action::CameraSlower};
+        Action::Quit,       Action::SwitchCamera, Action::ResetCamera,  Action::PrintCamera,
+        Action::Screenshot, Action::CameraFaster, Action::CameraSlower, Action::CycleOverlay};
     std::vector<KeyBinding> all = key_bindings();
     all.push_back(binding_for_key(Key::Q)); // Action::None
     for (const KeyBinding& b : all) {
@@ -642,6 +646,24 @@ TEST(ViewerKeys, ApplyActionFlipsExactlyTheNamedToggle) {
                                        [&](const KeyBinding& b) { return b.action == a; });
         EXPECT_TRUE(bound) << static_cast<int>(a);
     }
+}
+
+// F3 cycles the reference overlay off → blend → difference → flicker → off (the viewer does it,
+// and only with a reference: apply_action leaves it alone).
+TEST(ViewerKeys, F3CyclesTheOverlay) {
+    EXPECT_EQ(static_cast<int>(binding_for_key(Key::F3).action),
+              static_cast<int>(Action::CycleOverlay));
+    EXPECT_EQ(key_from_name("F3"), Key::F3);
+    std::optional<OverlayMode> mode;
+    std::vector<std::string> seen;
+    for (int i = 0; i < 5; ++i) {
+        mode = next_overlay(mode);
+        seen.push_back(mode ? overlay_mode_name(*mode) : "off");
+    }
+    EXPECT_EQ(seen, (std::vector<std::string>{"blend", "difference", "flicker", "off", "blend"}));
+    EXPECT_TRUE(contains(controls_help(), "\nF3       reference overlay: off / blend / difference "
+                                          "/ flicker (--reference)\n"))
+        << controls_help();
 }
 
 TEST(ViewerKeys, LightKeysAreIndependent) {
@@ -1779,6 +1801,136 @@ TEST_F(Window, StartTimeIsTheFrameTime) {
     expect_same(*shot, *ref);
     // The box has gone a third of the way round: another picture.
     EXPECT_GT(compare(*shot, *at_zero).differing, shot->rgba.size() / 4 / 1000);
+}
+
+// The reference overlay (--reference): kLitScene at time 0 under a synthetic "screenshot", the
+// same scene at time 1.5 (the box a third of the way round). What the window shows is `orrery
+// render --overlay`'s picture, and it prints render's score.
+class Overlay : public Window {
+  protected:
+    void SetUp() override {
+        Window::SetUp();
+        if (IsSkipped()) return;
+        write_png_texture(dir_ + "/tex.png", 16, 16);
+        blob_ = compile("lit", kLitScene);
+        reference_ = dir_ + "/reference.png";
+        ASSERT_TRUE(render(blob_, "--time 1.5", reference_));
+    }
+    // The viewer's output at the third frame, its screenshot in `shot`.
+    test::CommandResult view_overlay(const std::string& options, const std::string& shot,
+                                     int frames = 3) {
+        return run(xvfb() + sh_quote(bin_path("orrery")) + " view --debug-gl --paused " +
+                   sh_quote(blob_) + " --screenshot " + sh_quote(shot) + " --screenshot-after " +
+                   std::to_string(frames) + " " + options);
+    }
+    std::string with_reference(const std::string& overlay) const {
+        return "--reference " + sh_quote(reference_) + (overlay.empty() ? "" : " --overlay ") +
+               overlay;
+    }
+    // The line `PATH: block score 0.xxxx` in `output`; "" when there is none.
+    std::string score_line(const std::string& output) const {
+        const size_t at = output.find(reference_ + ": ");
+        if (at == std::string::npos) return "";
+        return output.substr(at, output.find('\n', at) - at);
+    }
+    void expect_identical(const Picture& a, const Picture& b) {
+        ASSERT_EQ(a.width, b.width);
+        ASSERT_EQ(a.height, b.height);
+        size_t differing = 0;
+        for (size_t i = 0; i < a.rgba.size(); ++i)
+            differing += i % 4 != 3 && a.rgba[i] != b.rgba[i];
+        EXPECT_EQ(differing, 0u) << "colour bytes that differ";
+    }
+    std::string blob_, reference_;
+};
+
+TEST_F(Overlay, TheWindowShowsRendersOverlayAndPrintsItsScore) {
+    for (const std::string overlay : {"difference", "blend --overlay-opacity 0.5"}) {
+        SCOPED_TRACE(overlay);
+        const std::string shot = dir_ + "/shot.png", out = dir_ + "/out.png";
+        const test::CommandResult v = view_overlay(with_reference(overlay), shot);
+        ASSERT_EQ(v.status, 0) << v.output;
+        EXPECT_FALSE(contains(v.output, "GL debug: error")) << v.output;
+        const test::CommandResult r =
+            run(sh_quote(bin_path("orrery")) + " render " + sh_quote(blob_) + " -o " +
+                sh_quote(out) + " " + with_reference(overlay));
+        ASSERT_EQ(r.status, 0) << r.output;
+        const std::optional<Picture> viewed = decode(shot), rendered = decode(out);
+        const std::optional<Picture> plain = render(blob_, "", dir_ + "/plain.png");
+        ASSERT_TRUE(viewed && rendered && plain);
+        expect_identical(*viewed, *rendered);
+        EXPECT_GT(compare(*viewed, *plain).differing, viewed->rgba.size() / 4 / 100)
+            << "the overlay changed the picture";
+        const std::string line = score_line(r.output);
+        EXPECT_TRUE(contains(line, ": block score 0.")) << r.output;
+        EXPECT_EQ(score_line(v.output), line) << v.output;
+    }
+}
+
+// F3 (scripted with --key, one press after each frame) steps blend → difference and flicker →
+// off; flicker starts with the reference.
+TEST_F(Overlay, F3CyclesTheModes) {
+    const std::optional<Picture> difference =
+        render(blob_, with_reference("difference"), dir_ + "/difference.png");
+    const std::optional<Picture> plain = render(blob_, "", dir_ + "/plain.png");
+    const std::optional<Picture> reference = decode(reference_);
+    ASSERT_TRUE(difference && plain && reference);
+    const std::string shot = dir_ + "/shot.png";
+    test::CommandResult v = view_overlay(with_reference("") + " --key F3", shot);
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_TRUE(contains(v.output, "overlay: difference\n")) << v.output;
+    std::optional<Picture> p = decode(shot);
+    ASSERT_TRUE(p);
+    expect_identical(*p, *difference);
+
+    v = view_overlay(with_reference("flicker"), shot);
+    ASSERT_EQ(v.status, 0) << v.output;
+    p = decode(shot);
+    ASSERT_TRUE(p);
+    expect_identical(*p, *reference);
+
+    v = view_overlay(with_reference("flicker") + " --key F3", shot);
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_TRUE(contains(v.output, "overlay: off\n")) << v.output;
+    p = decode(shot);
+    ASSERT_TRUE(p);
+    expect_identical(*p, *plain);
+    // Off still scores the frame.
+    EXPECT_TRUE(contains(score_line(v.output), ": block score 0.")) << v.output;
+}
+
+TEST_F(Overlay, F3WithoutAReferenceSaysSoOnceAndChangesNothing) {
+    const std::string shot = dir_ + "/shot.png";
+    const test::CommandResult v = view_overlay("--key F3 --key F3", shot, 4);
+    ASSERT_EQ(v.status, 0) << v.output;
+    const std::string said = "start the viewer with --reference";
+    const size_t at = v.output.find(said);
+    EXPECT_NE(at, std::string::npos) << v.output;
+    EXPECT_EQ(v.output.find(said, at + 1), std::string::npos) << "said once\n" << v.output;
+    EXPECT_FALSE(contains(v.output, "\noverlay: ")) << v.output;
+    const std::optional<Picture> p = decode(shot), plain = render(blob_, "", dir_ + "/plain.png");
+    ASSERT_TRUE(p && plain);
+    expect_identical(*p, *plain);
+}
+
+TEST_F(Overlay, AnUnusableReferenceIsRefusedBeforeAWindowOpens) {
+    std::vector<uint8_t> black(size_t(50) * 40 * 4, 0);
+    for (size_t i = 3; i < black.size(); i += 4)
+        black[i] = 255; // opaque: a transparent edge would be taken for a window frame
+    const std::string small = dir_ + "/small.png";
+    ASSERT_TRUE(stbi_write_png(small.c_str(), 50, 40, 4, black.data(), 50 * 4));
+    test::CommandResult v = view_overlay("--reference " + sh_quote(small), dir_ + "/shot.png");
+    EXPECT_EQ(v.status, 1) << v.output;
+    EXPECT_TRUE(contains(v.output, small + ": error: the reference is 50x40 (its client area), "
+                                           "the frame 320x240"))
+        << v.output;
+    EXPECT_FALSE(contains(v.output, "controls")) << "no window was opened\n" << v.output;
+    write_text(dir_ + "/not_a.png", "not a PNG");
+    v = view_overlay("--reference " + sh_quote(dir_ + "/not_a.png"), dir_ + "/shot.png");
+    EXPECT_EQ(v.status, 1) << v.output;
+    EXPECT_TRUE(contains(v.output, "not_a.png: error: cannot read the reference")) << v.output;
+    v = view_overlay("--overlay difference", dir_ + "/shot.png");
+    EXPECT_EQ(v.status, 2) << "--overlay needs --reference\n" << v.output;
 }
 
 // F2 prints the view through the same function as the tests' round trips: at first the scene's

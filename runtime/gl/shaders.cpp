@@ -184,6 +184,30 @@ void main() {
 }
 )";
 
+// The reference overlay (gl/reference_pass.h), over the same screen triangle. Each channel in
+// whole 0-255 levels, as reference_overlay.cpp's overlay_image computes it on the CPU, so that
+// the viewer's picture is `orrery render --overlay`'s byte for byte. The reference's rows run
+// top-down and it is scaled when the window is not its size.
+const char* const kOverlayFragment = R"(
+layout(binding = OVERLAY_FRAME_TEXTURE_UNIT) uniform sampler2D u_frame;
+layout(binding = OVERLAY_REFERENCE_TEXTURE_UNIT) uniform sampler2D u_reference;
+layout(location = OVERLAY_MODE_UNIFORM) uniform int u_mode; // 0 blend, 1 difference, 2 reference
+layout(location = OVERLAY_OPACITY_UNIFORM) uniform float u_opacity;
+out vec4 f_color;
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy), frame_size = textureSize(u_frame, 0);
+    ivec2 size = textureSize(u_reference, 0);
+    ivec2 q = ivec2((vec2(p) + 0.5) * vec2(size) / vec2(max(frame_size, ivec2(1))));
+    q = clamp(ivec2(q.x, size.y - 1 - q.y), ivec2(0), size - 1);
+    vec3 r = round(texelFetch(u_reference, q, 0).rgb * 255.0);
+    vec3 f = round(texelFetch(u_frame, p, 0).rgb * 255.0);
+    vec3 out_level = r;
+    if (u_mode == 0) out_level = floor(f + (r - f) * u_opacity + 0.5);
+    if (u_mode == 1) out_level = min(abs(f - r) * 2.0, vec3(255.0));
+    f_color = vec4(out_level / 255.0, 1.0);
+}
+)";
+
 const char* const kPathFragment = R"(
 out vec4 f_color;
 void main() { f_color = vec4(1.0); }
@@ -389,6 +413,8 @@ std::string contract_prelude() {
         {"SCENE_TEXTURE_UNIT", gpu::kSceneTextureUnit},
         {"SKY_TEXTURE_UNIT", gpu::kSkyTextureUnit},
         {"MASK_TEXTURE_UNIT", gpu::kMaskTextureUnit},
+        {"OVERLAY_FRAME_TEXTURE_UNIT", gpu::kOverlayFrameTextureUnit},
+        {"OVERLAY_REFERENCE_TEXTURE_UNIT", gpu::kOverlayReferenceTextureUnit},
         {"POSITION_ATTRIBUTE", gpu::kPositionAttribute},
         {"NORMAL_ATTRIBUTE", gpu::kNormalAttribute},
         {"UV_ATTRIBUTE", gpu::kUvAttribute},
@@ -398,6 +424,8 @@ std::string contract_prelude() {
         {"NORMAL_LENGTH_UNIFORM", gpu::kNormalLengthUniform},
         {"MODEL_UNIFORM", gpu::kModelUniform},
         {"QUANTIZED_UNIFORM", gpu::kQuantizedUniform},
+        {"OVERLAY_MODE_UNIFORM", gpu::kOverlayModeUniform},
+        {"OVERLAY_OPACITY_UNIFORM", gpu::kOverlayOpacityUniform},
         {"CULL_GROUP_SIZE", gpu::kCullGroupSize},
     };
     std::string prelude;
@@ -455,6 +483,8 @@ Stages stages(ShaderProgram program) {
         return {kSceneVertex, nullptr, kUvFragment};
     case ShaderProgram::Lines:
         return {kLinesVertex, nullptr, kAxesFragment};
+    case ShaderProgram::Overlay:
+        return {kOutlineVertex, nullptr, kOverlayFragment};
     case ShaderProgram::Count:
         break;
     }

@@ -18,6 +18,7 @@ namespace orrery {
 // Id writes each fragment's draw index + 1 (picking, the selection's mask); Outline draws the
 // selection's outline from that mask, over the frame. Faces and Uv replace a batch's look in
 // the debug views of those names; Lines draws coloured world-space lines (lights, frames).
+// Overlay lays a reference screenshot over the frame (the viewer's --reference).
 enum class ShaderProgram {
     Wireframe,
     LitVertex,
@@ -32,6 +33,7 @@ enum class ShaderProgram {
     Faces,
     Uv,
     Lines,
+    Overlay,
     Count
 };
 

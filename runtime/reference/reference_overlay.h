@@ -8,18 +8,13 @@
 
 #include "headless/headless.h"
 #include "orrery_generated.h"
+#include "reference/overlay_mode.h"
 #include "result.h"
 
 #include <optional>
 #include <string>
 
 namespace orrery {
-
-enum class OverlayMode {
-    Blend,      // (1 − opacity) · frame + opacity · reference
-    Difference, // |frame − reference| × 2 per channel, as the conformance tool's composite
-    Flicker,    // the reference alone (a viewer alternates it with the frame)
-};
 
 // "blend", "difference" or "flicker"; nothing for any other name.
 std::optional<OverlayMode> overlay_mode(const std::string& name);

@@ -125,6 +125,31 @@ void draw_views(ViewToggles& toggles) {
         ImGui::Checkbox(label, on);
 }
 
+// The reference overlay: F3's modes as radio buttons, the blend's opacity, the live score.
+void draw_reference(const InspectorReference& reference, ViewToggles& toggles) {
+    const bool open_at_first = !reference.path.empty();
+    if (!ImGui::CollapsingHeader("Reference", open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+        return;
+    if (reference.path.empty()) {
+        ImGui::TextDisabled("none: start with --reference shot.png");
+        return;
+    }
+    ImGui::TextWrapped("%s", reference.path.c_str());
+    const std::pair<const char*, std::optional<OverlayMode>> modes[] = {
+        {"off", std::nullopt},
+        {"blend", OverlayMode::Blend},
+        {"difference", OverlayMode::Difference},
+        {"flicker", OverlayMode::Flicker},
+    };
+    for (const auto& [label, mode] : modes) {
+        if (mode) ImGui::SameLine();
+        if (ImGui::RadioButton(label, toggles.overlay == mode)) toggles.overlay = mode;
+    }
+    ImGui::SliderFloat("opacity", &toggles.overlay_opacity, 0.0f, 1.0f, "%.2f");
+    ImGui::Text("%s", reference.score.c_str());
+    ImGui::TextDisabled("read back and scored in %.2f ms", reference.score_ms);
+}
+
 void draw_lights(const InspectorScene& scene, ViewToggles& toggles) {
     if (!ImGui::CollapsingHeader("Lights")) return;
     if (scene.lights.empty()) ImGui::TextDisabled("none: the scene draws unlit wireframe");
@@ -225,7 +250,8 @@ void InspectorPanel::press_next_frame(double x, double y) {
 
 void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& history,
                           TimeControl& clock, ViewToggles& toggles, InspectorSelection& selection,
-                          const std::string& view_camera, int width, int height) {
+                          const std::string& view_camera, const InspectorReference& reference,
+                          int width, int height) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (press_frames_ > 0) {
@@ -248,6 +274,7 @@ void InspectorPanel::draw(const InspectorScene& scene, const FrameHistory& histo
     draw_clock(clock);
     draw_stats(scene, history);
     draw_views(toggles);
+    draw_reference(reference, toggles);
     draw_lights(scene, toggles);
     draw_camera(scene, view_camera);
     ImGui::End();

@@ -1,7 +1,8 @@
 // The inspector panel of `orrery view`: draws an InspectorScene (view/inspector_model.h) with
 // Dear ImGui over the frame, docked at the window's right edge — the node tree, the selected
 // model's mesh, material and texture, the lights, the camera, the clock (time slider, pause,
-// speed) and the frame stats — and reports what the user changed.
+// speed), the frame stats and the reference overlay (mode, opacity, live score) — and reports what
+// the user changed.
 //
 // Only the drawing lives here: the data comes ready from the model, the picking from the
 // renderer. This is the one module that uses ImGui; it is linked into the viewer only, never
@@ -17,6 +18,15 @@
 struct GLFWwindow;
 
 namespace orrery {
+
+// The reference overlay's section: the screenshot's file (empty: there is none, no
+// --reference) and its live score (view/reference_view.h). The mode and the opacity are the
+// toggles'.
+struct InspectorReference {
+    std::string path;
+    std::string score;
+    double score_ms = 0.0; // what the last score's readback and scoring took
+};
 
 // What the panel shows selected and what it asks the viewer to do.
 struct InspectorSelection {
@@ -39,7 +49,7 @@ class InspectorPanel {
     // under the scene's camera with a button that copies it to the clipboard.
     void draw(const InspectorScene& scene, const FrameHistory& history, TimeControl& clock,
               ViewToggles& toggles, InspectorSelection& selection, const std::string& view_camera,
-              int width, int height);
+              const InspectorReference& reference, int width, int height);
     // Whether window point (x, y) was on the panel in the last frame drawn.
     bool covers(double x, double y) const;
     // A scripted click of the left button at (x, y): pressed on the next frame, released there

@@ -10,6 +10,7 @@
 #include "view/glfw_keys.h"
 #include "view/inspector_model.h"
 #include "view/inspector_panel.h"
+#include "view/reference_view.h"
 #include "view/text_overlay.h"
 #include "view/viewer_controls.h"
 
@@ -47,6 +48,9 @@ struct ViewerState {
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<TextOverlay> overlay;
     GLFWwindow* window = nullptr;
+    std::unique_ptr<ReferenceView> reference; // null without --reference
+    uint64_t generation = 0;                  // blobs reloaded
+    bool said_no_reference = false;           // F3 without --reference said so once
 
     CameraPose home;
     // Until the camera is moved the view is `home` to the bit, not the orbit camera's
@@ -175,6 +179,21 @@ void click(ViewerState& s, double x, double y) {
     print_selection(s);
 }
 
+// F3: the next overlay, or (once) why there is none.
+void cycle_overlay(ViewerState& s) {
+    if (s.reference) {
+        s.toggles.overlay = next_overlay(s.toggles.overlay);
+        std::cout << "overlay: "
+                  << (s.toggles.overlay ? overlay_mode_name(*s.toggles.overlay) : "off") << "\n";
+        return;
+    }
+    if (!s.said_no_reference)
+        std::cerr << error_message("orrery", "F3 lays a screenshot over the view: start the "
+                                             "viewer with --reference shot.png")
+                  << "\n";
+    s.said_no_reference = true;
+}
+
 // A key pressed, from the window or scripted (--key).
 void press_key(ViewerState& s, Key key) {
     const KeyBinding binding = binding_for_key(key);
@@ -208,6 +227,9 @@ void press_key(ViewerState& s, Key key) {
         break;
     case Action::Screenshot:
         s.screenshot_requested = true;
+        break;
+    case Action::CycleOverlay:
+        cycle_overlay(s);
         break;
     default:
         break;
@@ -293,6 +315,7 @@ void watch_blob(ViewerState& s, double now) {
     s.renderer = std::move(renderer);
     s.blob = std::move(blob);
     s.inspector = build_inspector_scene(s.blob->view);
+    ++s.generation;
     select_model(s, std::nullopt);
     s.message.clear();
     std::cout << "reloaded " << s.path << "\n";
@@ -318,10 +341,12 @@ void take_screenshot(ViewerState& s, int width, int height) {
     const std::string path = next_screenshot_path(s);
     const Result<void> written = write_png(path, image);
     if (clock) clock->mark("encode");
-    if (written)
-        std::cout << "screenshot: " << path << "\n";
-    else
-        std::cerr << error_message(path, written.error().what) << "\n";
+    if (written) std::cout << "screenshot: " << path << "\n";
+    if (written && s.reference) std::cout << s.reference->score_line() << "\n";
+    if (written && s.reference && s.verbose)
+        std::printf("score: %.2f ms (readback and scoring, %d frames scored)\n",
+                    s.reference->score_ms(), s.reference->scores());
+    if (!written) std::cerr << error_message(path, written.error().what) << "\n";
     if (clock == &own) own.print(stdout);
 }
 
@@ -336,6 +361,7 @@ void update_stats(ViewerState& s, double now) {
         static_cast<unsigned long long>(s.frame_stats.triangles), s.clock.time, s.clock.rate,
         s.clock.paused ? " (paused)" : "");
     s.stats_line = line;
+    if (s.reference) s.stats_line += "  " + s.reference->score_text();
     glfwSetWindowTitle(s.window, ("orrery - " + s.path + " | " + s.stats_line).c_str());
     s.stats_start = now;
     s.stats_frames = 0;
@@ -377,13 +403,22 @@ void draw_frame(ViewerState& s, int width, int height) {
         glFinish(); // so that the frame's time is the frame's, not the swap's
         s.startup->mark("first frame");
     }
-    // Screenshots show the scene, not the overlay; with the inspector open, the whole window.
+    if (s.reference)
+        s.reference->draw(
+            {s.blob->scene, params, s.generation, glfwGetTime(), s.screenshot_requested},
+            s.toggles.overlay, s.toggles.overlay_opacity);
+    // Screenshots show the scene (and the reference over it), not the text; with the inspector
+    // open, the whole window.
     if (s.screenshot_requested && !s.toggles.inspector) take_screenshot(s, width, height);
 
     if (s.toggles.inspector) {
         if (!s.panel) s.panel = std::make_unique<InspectorPanel>(s.window);
         const std::string view = camera_xml(s.pose(), *s.blob->scene->camera());
-        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, view, width, height);
+        InspectorReference reference;
+        if (s.reference)
+            reference = {s.reference->path(), s.reference->score_text(), s.reference->score_ms()};
+        s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, view, reference,
+                      width, height);
         if (s.selection.changed) {
             select_model(s, s.selection.model);
             s.selection.changed = false;
@@ -469,6 +504,17 @@ int show(GLFWwindow* window, const std::string& path, Blob blob, const ViewerOpt
         // As `orrery render` says it: the blob is what cannot be drawn.
         std::cerr << error_message(path, made.error().what) << "\n";
         return 1;
+    }
+    if (options.reference) {
+        Result<std::unique_ptr<ReferenceView>> reference =
+            ReferenceView::create(options.reference_path, *options.reference);
+        if (!reference) {
+            std::cerr << error_message("orrery", reference.error().what) << "\n";
+            return 1;
+        }
+        s.reference = std::move(reference).value();
+        s.toggles.overlay = options.overlay;
+        s.toggles.overlay_opacity = options.overlay_opacity;
     }
     s.home = scene_camera_pose(*s.blob->scene->camera());
     s.inspector = build_inspector_scene(s.blob->view);

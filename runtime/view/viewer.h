@@ -2,13 +2,17 @@
 // controls of viewer_controls.h (printed at start, F1 shows them on screen), stats in an
 // overlay and the title, optional live reload of the blob when it changes on disk, and the
 // inspector (I): a panel of what the blob holds, and picking — a click selects the model
-// under the cursor, outlines it and prints its file:line.
+// under the cursor, outlines it and prints its file:line. With a reference screenshot, F3 lays
+// it over the frame and the conformance score is shown live (view/reference_view.h).
 #pragma once
 
 #include "blob/blob.h"
+#include "headless/headless.h"
+#include "reference/overlay_mode.h"
 #include "stage_clock.h"
 #include "view/viewer_controls.h"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +36,12 @@ struct ViewerOptions {
     // same path as a pressed key (tests: F2's <camera> on stdout).
     std::vector<Key> keys;
     bool debug_gl = false; // a debug context, each GL debug message printed to stderr
+    // --reference: the screenshot (as read_reference read it, at the window's size) and its
+    // file, the overlay to start with (none: off) and the blend's weight of the reference.
+    std::string reference_path;
+    std::optional<Image> reference;
+    std::optional<OverlayMode> overlay;
+    float overlay_opacity = 0.5f;
 };
 
 // Runs until the window closes. Returns a process exit status; prints errors to stderr.

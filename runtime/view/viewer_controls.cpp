@@ -15,6 +15,8 @@ const std::vector<KeyBinding>& key_bindings() {
             {Key::Tab, Action::SwitchCamera, 0, "", ""},
             {Key::R, Action::ResetCamera, 0, "R", "reset the camera to the scene's"},
             {Key::F2, Action::PrintCamera, 0, "F2", "print the view as a <camera> element"},
+            {Key::F3, Action::CycleOverlay, 0, "F3",
+             "reference overlay: off / blend / difference / flicker (--reference)"},
             {Key::Equal, Action::CameraFaster, 0, "+ / -", "camera speed up / down"},
             {Key::KeypadAdd, Action::CameraFaster, 0, "", ""},
             {Key::Minus, Action::CameraSlower, 0, "", ""},
@@ -85,6 +87,19 @@ std::string controls_help() {
         out += line;
     }
     return out;
+}
+
+std::optional<OverlayMode> next_overlay(std::optional<OverlayMode> mode) {
+    if (!mode) return OverlayMode::Blend;
+    switch (*mode) {
+    case OverlayMode::Blend:
+        return OverlayMode::Difference;
+    case OverlayMode::Difference:
+        return OverlayMode::Flicker;
+    case OverlayMode::Flicker:
+        return std::nullopt;
+    }
+    return std::nullopt;
 }
 
 bool apply_action(const KeyBinding& binding, ViewToggles& t, TimeControl& time) {

@@ -6,7 +6,10 @@
 // translates its window system's key codes to them.
 #pragma once
 
+#include "reference/overlay_mode.h"
+
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +65,7 @@ enum class Action {
     CameraSlower,
     ToggleInspector,
     ToggleIsolate,
+    CycleOverlay, // the reference overlay: off, blend, difference, flicker (viewer-only)
 };
 
 struct KeyBinding {
@@ -111,7 +115,14 @@ struct ViewToggles {
     bool fullscreen = false;
     bool inspector = false; // the inspector panel (view/inspector_panel.h)
     bool isolate = false;   // draw only the inspector's selection
+    // The reference overlay (orrery view --reference): none for off, and the blend's weight
+    // of the reference.
+    std::optional<OverlayMode> overlay;
+    float overlay_opacity = 0.5f;
 };
+
+// The overlay after `mode` in F3's cycle: off → blend → difference → flicker → off.
+std::optional<OverlayMode> next_overlay(std::optional<OverlayMode> mode);
 
 // Applies an action that changes only toggles or time; returns false for the ones the
 // viewer itself must carry out (quit, camera, screenshot).
