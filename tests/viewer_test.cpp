@@ -1899,6 +1899,28 @@ TEST_F(Overlay, F3CyclesTheModes) {
     EXPECT_TRUE(contains(score_line(v.output), ": block score 0.")) << v.output;
 }
 
+// The score reads the frame back only when the picture changed: a paused, still view scores
+// its first frame and never again; one key that changes the picture (X, the axes) scores once
+// more, by the screenshot at the latest. -v prints the count with the screenshot.
+TEST_F(Overlay, AStillViewIsScoredOnce) {
+    const std::string shot = dir_ + "/shot.png";
+    test::CommandResult v = view_overlay("-v " + with_reference(""), shot, 12);
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_TRUE(contains(v.output, "(1 frames scored)")) << v.output;
+    v = view_overlay("-v --key X " + with_reference(""), shot, 12);
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_TRUE(contains(v.output, "(2 frames scored)")) << v.output;
+    const std::optional<Picture> p = decode(shot);
+    const std::optional<Picture> axes =
+        render(blob_, "--axes " + with_reference("blend"), dir_ + "/axes.png");
+    ASSERT_TRUE(p && axes);
+    expect_identical(*p, *axes);
+    const test::CommandResult r = run(sh_quote(bin_path("orrery")) + " render --axes " +
+                                      sh_quote(blob_) + " -o " + sh_quote(dir_ + "/axes.png") +
+                                      " " + with_reference(""));
+    EXPECT_EQ(score_line(v.output), score_line(r.output)) << v.output << r.output;
+}
+
 TEST_F(Overlay, F3WithoutAReferenceSaysSoOnceAndChangesNothing) {
     const std::string shot = dir_ + "/shot.png";
     const test::CommandResult v = view_overlay("--key F3 --key F3", shot, 4);

@@ -147,7 +147,8 @@ void draw_reference(const InspectorReference& reference, ViewToggles& toggles) {
     }
     ImGui::SliderFloat("opacity", &toggles.overlay_opacity, 0.0f, 1.0f, "%.2f");
     ImGui::Text("%s", reference.score.c_str());
-    ImGui::TextDisabled("read back and scored in %.2f ms", reference.score_ms);
+    ImGui::TextDisabled("readback %.2f ms, scoring %.2f ms", reference.readback_ms,
+                        reference.score_ms);
 }
 
 void draw_lights(const InspectorScene& scene, ViewToggles& toggles) {

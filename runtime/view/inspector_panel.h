@@ -25,7 +25,7 @@ namespace orrery {
 struct InspectorReference {
     std::string path;
     std::string score;
-    double score_ms = 0.0; // what the last score's readback and scoring took
+    double readback_ms = 0.0, score_ms = 0.0; // what the last score's two halves took
 };
 
 // What the panel shows selected and what it asks the viewer to do.

@@ -65,12 +65,19 @@ void ReferenceView::score(const ViewedFrame& frame) {
                       std::to_string(reference_.width) + "x" + std::to_string(reference_.height);
         return;
     }
-    const auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const auto ms = [](Clock::time_point a, Clock::time_point b) {
+        return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    // The frame's own drawing is finished first, so that the readback's time is the copy's.
+    glFinish();
+    const Clock::time_point start = Clock::now();
     const Image drawn = read_pixels(p.width, p.height);
+    const Clock::time_point read = Clock::now();
     const bool wireframe = is_wireframe_scene(*frame.scene);
     const double value = reference_score(drawn, reference_, wireframe);
-    score_ms_ =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    readback_ms_ = ms(start, read);
+    score_ms_ = ms(read, Clock::now());
     ++scores_;
     char text[64];
     std::snprintf(text, sizeof text, "%s %.4f", wireframe ? "line F1" : "block score", value);

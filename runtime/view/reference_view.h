@@ -54,7 +54,9 @@ class ReferenceView {
     const std::string& score_text() const { return score_text_; }
     // `path: score_text`, `orrery render --reference`'s line.
     std::string score_line() const { return path_ + ": " + score_text_; }
-    // Milliseconds the last score took, its readback included.
+    // Milliseconds the last score's readback (glReadPixels of the finished frame) and scoring
+    // (on the CPU) took.
+    double readback_ms() const { return readback_ms_; }
     double score_ms() const { return score_ms_; }
     int scores() const { return scores_; } // how many frames were scored
 
@@ -72,7 +74,7 @@ class ReferenceView {
     uint64_t scored_generation_ = 0;
     double scored_at_ = 0.0;
     std::string score_text_;
-    double score_ms_ = 0.0;
+    double readback_ms_ = 0.0, score_ms_ = 0.0;
     int scores_ = 0;
     std::optional<OverlayMode> last_mode_;
     int flicker_frame_ = 0; // frames since flicker was chosen

@@ -344,8 +344,8 @@ void take_screenshot(ViewerState& s, int width, int height) {
     if (written) std::cout << "screenshot: " << path << "\n";
     if (written && s.reference) std::cout << s.reference->score_line() << "\n";
     if (written && s.reference && s.verbose)
-        std::printf("score: %.2f ms (readback and scoring, %d frames scored)\n",
-                    s.reference->score_ms(), s.reference->scores());
+        std::printf("score: readback %.2f ms, scoring %.2f ms (%d frames scored)\n",
+                    s.reference->readback_ms(), s.reference->score_ms(), s.reference->scores());
     if (!written) std::cerr << error_message(path, written.error().what) << "\n";
     if (clock == &own) own.print(stdout);
 }
@@ -416,7 +416,8 @@ void draw_frame(ViewerState& s, int width, int height) {
         const std::string view = camera_xml(s.pose(), *s.blob->scene->camera());
         InspectorReference reference;
         if (s.reference)
-            reference = {s.reference->path(), s.reference->score_text(), s.reference->score_ms()};
+            reference = {s.reference->path(), s.reference->score_text(), s.reference->readback_ms(),
+                         s.reference->score_ms()};
         s.panel->draw(s.inspector, s.history, s.clock, s.toggles, s.selection, view, reference,
                       width, height);
         if (s.selection.changed) {
