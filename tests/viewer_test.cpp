@@ -1915,10 +1915,33 @@ TEST_F(Overlay, AStillViewIsScoredOnce) {
         render(blob_, "--axes " + with_reference("blend"), dir_ + "/axes.png");
     ASSERT_TRUE(p && axes);
     expect_identical(*p, *axes);
-    const test::CommandResult r = run(sh_quote(bin_path("orrery")) + " render --axes " +
-                                      sh_quote(blob_) + " -o " + sh_quote(dir_ + "/axes.png") +
-                                      " " + with_reference(""));
+    const test::CommandResult r =
+        run(sh_quote(bin_path("orrery")) + " render --axes " + sh_quote(blob_) + " -o " +
+            sh_quote(dir_ + "/axes.png") + " " + with_reference(""));
     EXPECT_EQ(score_line(v.output), score_line(r.output)) << v.output << r.output;
+}
+
+// With the inspector open (its Reference section drawn, under --debug-gl), the overlay is under
+// the panel: left of it, the screenshot is render's difference.
+TEST_F(Overlay, TheInspectorDrawsOverTheOverlay) {
+    const std::string shot = dir_ + "/shot.png";
+    const test::CommandResult v = view_overlay("--inspector " + with_reference("difference"), shot);
+    ASSERT_EQ(v.status, 0) << v.output;
+    EXPECT_FALSE(contains(v.output, "GL debug: error")) << v.output;
+    const std::optional<Picture> p = decode(shot);
+    const std::optional<Picture> difference =
+        render(blob_, with_reference("difference"), dir_ + "/difference.png");
+    ASSERT_TRUE(p && difference);
+    ASSERT_EQ(p->width, 320);
+    size_t differing = 0, panel = 0;
+    for (int y = 0; y < p->height; ++y)
+        for (int x = 0; x < p->width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const size_t i = (size_t(y) * p->width + x) * 4 + c;
+                (x < 160 ? differing : panel) += p->rgba[i] != difference->rgba[i];
+            }
+    EXPECT_EQ(differing, 0u) << "left of the panel";
+    EXPECT_GT(panel, 160u * 240u) << "the panel is drawn over the right half";
 }
 
 TEST_F(Overlay, F3WithoutAReferenceSaysSoOnceAndChangesNothing) {

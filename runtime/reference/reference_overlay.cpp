@@ -14,9 +14,9 @@
 namespace orrery {
 
 std::optional<OverlayMode> overlay_mode(const std::string& name) {
-    if (name == "blend") return OverlayMode::Blend;
-    if (name == "difference") return OverlayMode::Difference;
-    if (name == "flicker") return OverlayMode::Flicker;
+    for (const OverlayMode mode :
+         {OverlayMode::Blend, OverlayMode::Difference, OverlayMode::Flicker})
+        if (name == overlay_mode_name(mode)) return mode;
     return std::nullopt;
 }
 
