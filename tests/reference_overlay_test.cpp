@@ -108,6 +108,16 @@ TEST(ReferenceOverlay, BlendWithBlackHalvesTheFrameAndFlickerShowsTheReference) 
         if (i % 4 == 3) continue;
         ASSERT_LE(std::abs(int(blend.rgba[i]) - int(plain.rgba[i]) / 2), 1) << "byte " << i;
     }
+    // --overlay-opacity weighs the reference: a quarter of black leaves three quarters.
+    r = render(path("half.orb"), path("half_quarter.png"),
+               reference + " --overlay blend --overlay-opacity 0.25");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const MipLevel quarter = pixels(path("half_quarter.png"));
+    ASSERT_EQ(plain.rgba.size(), quarter.rgba.size());
+    for (size_t i = 0; i < plain.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;
+        ASSERT_LE(std::abs(int(quarter.rgba[i]) - int(plain.rgba[i]) * 3 / 4), 1) << "byte " << i;
+    }
     r = render(path("half.orb"), path("half_flicker.png"), reference + " --overlay flicker");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(pixels(path("half_flicker.png")).rgba, pixels(path("black.png")).rgba);
@@ -130,6 +140,12 @@ TEST(ReferenceOverlay, AReferenceOfTheWrongSizeOrNoneIsAnError) {
     r = render(path("bad.orb"), path("bad_out.png"), "--reference " + sh_quote(path("none.png")));
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_TRUE(test::contains(r.output, "none.png: error: cannot read the reference")) << r.output;
+    // The overlay's options need a reference; an opacity is between 0 and 1.
+    r = render(path("bad.orb"), path("bad_out.png"), "--overlay difference");
+    EXPECT_EQ(r.status, 2) << r.output;
+    r = render(path("bad.orb"), path("bad_out.png"),
+               "--reference " + sh_quote(path("small.png")) + " --overlay-opacity 1.5");
+    EXPECT_EQ(r.status, 2) << r.output;
 }
 
 } // namespace

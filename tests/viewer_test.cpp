@@ -1868,7 +1868,7 @@ TEST_F(Overlay, TheWindowShowsRendersOverlayAndPrintsItsScore) {
 }
 
 // F3 (scripted with --key, one press after each frame) steps blend → difference and flicker →
-// off; flicker starts with the reference.
+// off; flicker shows the reference for 30 frames, then the frame.
 TEST_F(Overlay, F3CyclesTheModes) {
     const std::optional<Picture> difference =
         render(blob_, with_reference("difference"), dir_ + "/difference.png");
@@ -1888,6 +1888,13 @@ TEST_F(Overlay, F3CyclesTheModes) {
     p = decode(shot);
     ASSERT_TRUE(p);
     expect_identical(*p, *reference);
+
+    // Frames 31 to 60 show the frame.
+    v = view_overlay(with_reference("flicker"), shot, 35);
+    ASSERT_EQ(v.status, 0) << v.output;
+    p = decode(shot);
+    ASSERT_TRUE(p);
+    expect_identical(*p, *plain);
 
     v = view_overlay(with_reference("flicker") + " --key F3", shot);
     ASSERT_EQ(v.status, 0) << v.output;
