@@ -1163,24 +1163,36 @@ class Info : public ::testing::Test {
     std::optional<Blob> blob_;
 };
 
-TEST_F(Info, JsonMatchesTheBlob) {
-    // stdout alone: the JSON must be all that is printed there.
-    const test::CommandResult r =
-        run(sh_quote(bin_path("orrery")) + " info --json " + sh_quote(blob_path_) + " 2>/dev/null");
-    ASSERT_EQ(r.status, 0) << r.output;
-    JsonParser parser(r.output);
-    const std::optional<Json> parsed = parser.parse();
-    ASSERT_TRUE(parsed) << parser.error << "\n" << r.output;
-    const Json& j = *parsed;
-    const fb::Scene& s = *blob_->scene;
+// `orrery info --json` of the fixture's blob, parsed; a failure and nothing when it is not JSON.
+class InfoJson : public Info {
+  protected:
+    void SetUp() override {
+        ASSERT_NO_FATAL_FAILURE(Info::SetUp());
+        // stdout alone: the JSON must be all that is printed there.
+        const test::CommandResult r = run(sh_quote(bin_path("orrery")) + " info --json " +
+                                          sh_quote(blob_path_) + " 2>/dev/null");
+        ASSERT_EQ(r.status, 0) << r.output;
+        JsonParser parser(r.output);
+        json_ = parser.parse();
+        ASSERT_TRUE(json_) << parser.error << "\n" << r.output;
+    }
+    std::optional<Json> json_;
+};
 
+TEST_F(InfoJson, HeaderMatchesTheBlob) {
+    const Json& j = *json_;
+    const fb::Scene& s = *blob_->scene;
     EXPECT_EQ(j["format_version"].integer(), static_cast<long long>(s.format_version()));
     EXPECT_EQ(j["generator"].text, s.generator()->str());
     EXPECT_TRUE(contains(j["source"].text, "scene.xml")) << j["source"].text;
     EXPECT_EQ(j["bytes"].integer(), static_cast<long long>(blob_->file.size()));
     EXPECT_EQ(j["window"]["width"].integer(), 320);
     EXPECT_EQ(j["window"]["height"].integer(), 240);
+}
 
+TEST_F(InfoJson, MeshesAndTexturesMatchTheBlob) {
+    const Json& j = *json_;
+    const fb::Scene& s = *blob_->scene;
     // Meshes: one, shared by both models.
     ASSERT_EQ(s.meshes()->size(), 1u);
     ASSERT_EQ(j["meshes"].size(), 1u);
@@ -1204,7 +1216,11 @@ TEST_F(Info, JsonMatchesTheBlob) {
     EXPECT_EQ(j["textures"][0]["levels"].integer(), 4);
     EXPECT_EQ(j["textures"][0]["levels"].integer(), s.textures()->Get(0)->level_count());
     EXPECT_EQ(j["sections"]["texels"]["count"].integer(), (8 * 4 + 4 * 2 + 2 * 1 + 1) * 4);
+}
 
+TEST_F(InfoJson, LightsAndNodesMatchTheBlob) {
+    const Json& j = *json_;
+    const fb::Scene& s = *blob_->scene;
     // The light.
     ASSERT_EQ(j["lights"].size(), 1u);
     ASSERT_EQ(s.lights()->size(), 1u);
@@ -1227,7 +1243,11 @@ TEST_F(Info, JsonMatchesTheBlob) {
         }
     }
     EXPECT_EQ(animated, 1);
+}
 
+TEST_F(InfoJson, DrawsAndBatchesMatchTheBlob) {
+    const Json& j = *json_;
+    const fb::Scene& s = *blob_->scene;
     // Draws: two models, one mesh.
     ASSERT_EQ(j["draws"].size(), 2u);
     ASSERT_EQ(s.draws()->size(), 2u);
