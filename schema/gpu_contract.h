@@ -15,6 +15,8 @@ namespace orrery::gpu {
 // Lights one scene may have: fixed-function GL's GL_LIGHT0..7, which the course's engines
 // use. The shaders' Lights block holds this many.
 inline constexpr uint32_t kMaxLights = 8;
+// A spot light's GL_SPOT_EXPONENT is at most this, as glLightf allows (LightSpot).
+inline constexpr float kMaxSpotExponent = 128.0f;
 // The blob's command list is aligned to this many bytes (orrery.fbs says so with force_align,
 // which cannot name a constant), and a blob in memory too, so that the commands are read in
 // place as GL's DrawElementsIndirectCommand array.

@@ -237,7 +237,9 @@ std::vector<FlatLight> flatten_lights(const std::vector<Light>& lights, const Fl
                     l.ambient,
                     l.constant_attenuation,
                     l.linear_attenuation,
-                    l.quadratic_attenuation};
+                    l.quadratic_attenuation,
+                    l.spot_exponent,
+                    l.outer_cutoff_degrees};
         const int node = l.group >= 0 ? flat.group_node[l.group] : -1;
         if (node >= 0 && flat.nodes[node].ops.empty()) {
             const glm::mat4& world = flat.nodes[node].world;

@@ -74,6 +74,8 @@ struct FlatLight {
     float constant_attenuation = 1.0f;
     float linear_attenuation = 0.0f;
     float quadratic_attenuation = 0.0f;
+    float spot_exponent = 0.0f;        // as the IR's Light
+    float outer_cutoff_degrees = 0.0f; // 0: none
 };
 
 // A group's transforms as the scene wrote them, one per line ("translate 2 0 0",

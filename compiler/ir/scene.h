@@ -116,6 +116,10 @@ struct Light {
     glm::vec3 position{0.0f};               // point and spot
     glm::vec3 direction{0.0f, 0.0f, -1.0f}; // directional: towards the light; spot: its axis
     float cutoff_degrees = 180.0f;          // spot: half-angle of the cone
+    // Our extension, spot only: GL_SPOT_EXPONENT, and the outer half-angle (above
+    // cutoff_degrees, at most 90) of a soft edge from the cutoff; 0: none, GL's hard edge.
+    float spot_exponent = 0.0f;
+    float outer_cutoff_degrees = 0.0f;
     // Our extension, 0..1: GL's defaults for GL_LIGHT0 (white diffuse and specular, no ambient).
     glm::vec3 diffuse{1.0f};
     glm::vec3 specular{1.0f};

@@ -371,6 +371,21 @@ SourceTables add_sources(flatbuffers::FlatBufferBuilder& fbb, const CompiledScen
     return out;
 }
 
+// Each light's spot falloff, or null when no light has one: a scene without them keeps the
+// bytes it had before they existed.
+flatbuffers::Offset<flatbuffers::Vector<const fb::LightSpot*>>
+add_light_spots(flatbuffers::FlatBufferBuilder& fbb, const std::vector<FlatLight>& lights) {
+    const bool any = std::any_of(lights.begin(), lights.end(), [](const FlatLight& l) {
+        return l.spot_exponent != 0.0f || l.outer_cutoff_degrees > 0.0f;
+    });
+    if (!any) return {};
+    return create_structs<fb::LightSpot>(fbb, lights, [](const FlatLight& l) {
+        const float outer =
+            l.outer_cutoff_degrees > 0.0f ? l.outer_cutoff_degrees : l.cutoff_degrees;
+        return fb::LightSpot(l.spot_exponent, outer);
+    });
+}
+
 // The tables, in the order they have always been written: the bytes depend on it.
 void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
                const SectionPlan& plan) {
@@ -392,6 +407,7 @@ void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
     const TextureTables textures = add_textures(fbb, s);
     const CommandTables commands = add_commands(fbb, s);
     const SourceTables sources = add_sources(fbb, s);
+    const auto light_spots = add_light_spots(fbb, s.lights);
 
     const fb::Window window(static_cast<uint32_t>(s.window.width),
                             static_cast<uint32_t>(s.window.height));
@@ -449,6 +465,7 @@ void add_scene(flatbuffers::FlatBufferBuilder& fbb, const CompiledScene& s,
     if (s.window.axes) scene.add_show_axes(true);
     if (!nodes.path_segments.IsNull()) scene.add_path_segments(nodes.path_segments);
     if (!sources.draw_axes.IsNull()) scene.add_draw_axes(sources.draw_axes);
+    if (!light_spots.IsNull()) scene.add_light_spots(light_spots);
     fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
 }
 

@@ -1,4 +1,5 @@
 // Elements that read the same in both dialects: lights, curves, rotations, model sources.
+#include "gpu_contract.h"
 #include "tessellate/primitives.h"
 #include "xml/reader_context.h"
 
@@ -113,6 +114,67 @@ bool read_attenuation(ReaderContext& r, const XMLElement* e, Light& light) {
     return true;
 }
 
+const char* light_kind_name(LightType type) {
+    switch (type) {
+    case LightType::Point:
+        return "point";
+    case LightType::Directional:
+        return "directional";
+    case LightType::Spot:
+        return "spot";
+    }
+    return "";
+}
+
+// cutoff, else angle; an empty cutoff="" is warned about and the angle read.
+void read_spot_cutoff(ReaderContext& r, const XMLElement* e, Light& light) {
+    light.cutoff_degrees = 45.0f;
+    r.number(e, "cutoff", light.cutoff_degrees);
+    if (!r.given(e, "cutoff")) r.number(e, "angle", light.cutoff_degrees);
+    if (light.cutoff_degrees >= 0 && light.cutoff_degrees <= 90) return;
+    // glLightf refuses such a cutoff and keeps its default, 180: a point light.
+    r.lenient(e, "<light> spot cutoff must be between 0 and 90 degrees; " +
+                     std::to_string(light.cutoff_degrees) +
+                     " is drawn as GL would, as a point light");
+    light.type = LightType::Point;
+    light.cutoff_degrees = 180.0f;
+}
+
+// Our soft spot: exponent (GL_SPOT_EXPONENT) and an outer cutoff, spelt outercutoff or, as
+// student engines write it, outtercutoff. A value out of range is dropped, as glLightf drops it.
+void read_spot_falloff(ReaderContext& r, const XMLElement* e, Light& light) {
+    float exponent = 0.0f;
+    if (r.number(e, "exponent", exponent) &&
+        !(exponent >= 0 && exponent <= gpu::kMaxSpotExponent)) {
+        r.lenient(e, "<light> spot exponent must be between 0 and 128; " +
+                         std::to_string(exponent) +
+                         " is read as 0, as GL keeps its default when it refuses one");
+        exponent = 0.0f;
+    }
+    light.spot_exponent = exponent;
+    const char* outer_name = r.given(e, "outercutoff") ? "outercutoff" : "outtercutoff";
+    if (r.given(e, "outercutoff") && r.given(e, "outtercutoff"))
+        r.warning(e, "<light> has both outercutoff and outtercutoff; outtercutoff is ignored");
+    float outer = light.cutoff_degrees;
+    if (!r.number(e, outer_name, outer)) return;
+    if (!(outer >= light.cutoff_degrees && outer <= 90)) {
+        r.lenient(e, "<light> spot " + std::string(outer_name) + " must be between the cutoff (" +
+                         std::to_string(light.cutoff_degrees) + ") and 90 degrees; " +
+                         std::to_string(outer) + " is read as a hard edge at the cutoff");
+        return;
+    }
+    if (outer > light.cutoff_degrees) light.outer_cutoff_degrees = outer;
+}
+
+// exponent and the outer cutoff on a light that was never a spot.
+void warn_spot_only(ReaderContext& r, const XMLElement* e, const Light& light) {
+    for (const char* name : {"exponent", "outercutoff", "outtercutoff"})
+        if (r.has(e, name))
+            r.warning(e, std::string("<light> attribute '") + name +
+                             "' applies to spot lights only; it is ignored on a " +
+                             light_kind_name(light.type) + " light");
+}
+
 } // namespace
 
 void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
@@ -122,29 +184,21 @@ void read_light_list(ReaderContext& r, const XMLElement* lights, int group) {
             r.unknown_element(e, {"light"});
             continue;
         }
-        r.check_attributes(e, {"type", "posX", "posY", "posZ", "dirX", "dirY", "dirZ", "cutoff",
-                               "angle", "r", "g", "b", "constant", "linear", "quadratic", "x", "y",
-                               "z"});
+        r.check_attributes(e, {"type",     "posX",        "posY",        "posZ", "dirX", "dirY",
+                               "dirZ",     "cutoff",      "angle",       "r",    "g",    "b",
+                               "constant", "linear",      "quadratic",   "x",    "y",    "z",
+                               "exponent", "outercutoff", "outtercutoff"});
         Light light;
         light.line = e->GetLineNum();
         light.source_file = r.file;
         light.group = group;
         if (!read_light_kind(r, e, light)) continue;
         read_light_vectors(r, e, light);
-        if (light.type == LightType::Spot) {
-            light.cutoff_degrees = 45.0f;
-            // cutoff, else angle; an empty cutoff="" is warned about and the angle read.
-            r.number(e, "cutoff", light.cutoff_degrees);
-            if (!r.given(e, "cutoff")) r.number(e, "angle", light.cutoff_degrees);
-            if (!(light.cutoff_degrees >= 0 && light.cutoff_degrees <= 90)) {
-                // glLightf refuses such a cutoff and keeps its default, 180: a point light.
-                r.lenient(e, "<light> spot cutoff must be between 0 and 90 degrees; " +
-                                 std::to_string(light.cutoff_degrees) +
-                                 " is drawn as GL would, as a point light");
-                light.type = LightType::Point;
-                light.cutoff_degrees = 180.0f;
-            }
-        }
+        const bool written_as_spot = light.type == LightType::Spot;
+        if (written_as_spot) read_spot_cutoff(r, e, light);
+        // A spot whose cutoff made it a point light has been warned about once already.
+        if (light.type == LightType::Spot) read_spot_falloff(r, e, light);
+        if (!written_as_spot) warn_spot_only(r, e, light);
         if (light.type != LightType::Point && light.direction == glm::vec3(0.0f)) {
             r.error(e, "<light> direction dirX, dirY, dirZ must not be all zero");
             continue;

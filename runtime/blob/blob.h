@@ -63,6 +63,13 @@ struct BlobView {
     size_t flatbuffer_bytes = 0; // the size prefix and the FlatBuffer
 };
 
+// Light `light`'s spot falloff in a verified blob: its light_spots entry, or, in a blob without
+// that table, exponent 0 and a hard edge at its cutoff.
+inline fb::LightSpot light_spot(const fb::Scene& scene, uint32_t light) {
+    if (const auto* spots = scene.light_spots()) return *spots->Get(light);
+    return fb::LightSpot(0.0f, scene.lights()->Get(light)->cutoff_degrees());
+}
+
 // Checks that `size` bytes at `data` are a complete, consistent blob this runtime can draw,
 // and returns its parts, which point into `data`; otherwise says what is wrong, in one
 // sentence. `data` must be aligned to at least 16 bytes (a mapping is page aligned; so is a

@@ -240,6 +240,28 @@ Result<void> verify_draw_axes(const BlobView& v) {
     return {};
 }
 
+// The per-light spot falloff, when present: one per light; on a spot an exponent in GL's
+// range and an outer cutoff from the cutoff to 90 degrees, on any other light none at all.
+Result<void> verify_light_spots(const BlobView& v) {
+    const fb::Scene& s = *v.scene;
+    if (!s.light_spots()) return {};
+    if (s.light_spots()->size() != s.lights()->size())
+        return Error{"the blob's light spot table does not have one entry per light"};
+    for (uint32_t i = 0; i < s.light_spots()->size(); ++i) {
+        const fb::LightSpot& spot = *s.light_spots()->Get(i);
+        const fb::Light& light = *s.lights()->Get(i);
+        const float cutoff = light.cutoff_degrees(), outer = spot.outer_cutoff_degrees();
+        const bool valid = light.type() == fb::LightType::Spot
+                               ? spot.exponent() >= 0 && spot.exponent() <= gpu::kMaxSpotExponent &&
+                                     outer >= cutoff && outer <= 90
+                               : spot.exponent() == 0 && outer == cutoff;
+        if (!valid)
+            return Error{item("light spot entry", i) +
+                         " has an exponent or outer cutoff out of range for its light"};
+    }
+    return {};
+}
+
 // Whether `c` draws exactly one of mesh `m`'s chunks (the chunks are in index order).
 bool draws_a_chunk(const fb::Scene& s, const fb::Mesh& m, const fb::DrawCommand& c) {
     const auto& chunks = *s.mesh_chunks();
@@ -466,7 +488,8 @@ Result<void> verify_struct_alignment(const BlobView& v) {
         !elements_aligned(s.textures()) || !elements_aligned(s.texture_levels()) ||
         (sky && !elements_aligned(sky->levels())) ||
         (s.course_frames() && !elements_aligned(s.course_frames())) ||
-        (s.course_up() && !elements_aligned(s.course_up())))
+        (s.course_up() && !elements_aligned(s.course_up())) ||
+        (s.light_spots() && !elements_aligned(s.light_spots())))
         return Error{"the blob is truncated or corrupted (a table of structs is misaligned)"};
     return {};
 }
@@ -631,10 +654,10 @@ Result<BlobView> view_blob(const uint8_t* data, size_t size) {
     if (!fb::VerifySizePrefixedSceneBuffer(verifier))
         return Error{"the blob is truncated or corrupted (its tables do not verify)"};
     if (Result<void> placed = place_sections(data, size, v); !placed) return placed.error();
-    for (auto check :
-         {verify_struct_alignment, verify_header, verify_meshes, verify_nodes_and_draws,
-          verify_source_files, verify_names, verify_batches, verify_lights, verify_textures,
-          verify_skybox, verify_course_frames, verify_path_segments, verify_draw_axes})
+    for (auto check : {verify_struct_alignment, verify_header, verify_meshes,
+                       verify_nodes_and_draws, verify_source_files, verify_names, verify_batches,
+                       verify_lights, verify_textures, verify_skybox, verify_course_frames,
+                       verify_path_segments, verify_draw_axes, verify_light_spots})
         if (Result<void> checked = check(v); !checked) return checked.error();
     return v;
 }

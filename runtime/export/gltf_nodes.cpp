@@ -3,6 +3,7 @@
 // matrix (its world under its parent's inverse), an animated node's ops one after another
 // (a Matrix op as one or two static nodes, each Spin and Curve op as one node the animation
 // drives). Draws hang on the world node as meshes; lights and the camera are nodes of their own.
+#include "blob/blob.h"
 #include "export/gltf_internal.h"
 #include "info/blob_info.h"
 #include "text/utf8_text.h"
@@ -182,7 +183,7 @@ glm::dvec3 colour(const fb::Vec3& c) {
     return {c.x(), c.y(), c.z()};
 }
 
-tinygltf::Value light_extras(const fb::Light& l) {
+tinygltf::Value light_extras(const fb::Light& l, const fb::LightSpot& spot) {
     tinygltf::Value::Object o;
     o["diffuse"] = number_array({l.diffuse().x(), l.diffuse().y(), l.diffuse().z()});
     o["specular"] = number_array({l.specular().x(), l.specular().y(), l.specular().z()});
@@ -190,6 +191,11 @@ tinygltf::Value light_extras(const fb::Light& l) {
     o["attenuation"] =
         number_array({l.constant_attenuation(), l.linear_attenuation(), l.quadratic_attenuation()});
     o["cutoff_degrees"] = tinygltf::Value(double(l.cutoff_degrees()));
+    // Only where they change the light, as the blob keeps them: the page reads their absence
+    // as GL's hard spot.
+    if (spot.exponent() != 0.0f) o["spot_exponent"] = tinygltf::Value(double(spot.exponent()));
+    if (spot.outer_cutoff_degrees() != l.cutoff_degrees())
+        o["outer_cutoff_degrees"] = tinygltf::Value(double(spot.outer_cutoff_degrees()));
     tinygltf::Value::Object extras;
     extras["orrery"] = tinygltf::Value(std::move(o));
     return tinygltf::Value(std::move(extras));
@@ -204,7 +210,8 @@ double punctual_intensity(const fb::Light& l, double reference) {
     return reference * reference / (kc + kl * reference + kq * reference * reference);
 }
 
-tinygltf::Light light(const fb::Light& l, uint32_t index, double reference) {
+tinygltf::Light light(const fb::Light& l, const fb::LightSpot& spot, uint32_t index,
+                      double reference) {
     tinygltf::Light out;
     out.name = "light " + std::to_string(index);
     const glm::dvec3 diffuse = colour(l.diffuse());
@@ -219,12 +226,17 @@ tinygltf::Light light(const fb::Light& l, uint32_t index, double reference) {
         out.intensity = peak * punctual_intensity(l, reference);
     }
     if (l.type() == fb::LightType::Spot) {
-        // GL's spot cuts off hard: the inner cone is all but the outer one.
-        const double outer = std::clamp(glm::radians(double(l.cutoff_degrees())), 1e-4, M_PI / 2);
+        // GL's spot cuts off hard: the inner cone is all but the outer one. A soft edge fades
+        // from the cutoff to its outer cutoff, as glTF's cone angles do.
+        const bool soft = spot.outer_cutoff_degrees() != l.cutoff_degrees();
+        const double outer =
+            std::clamp(glm::radians(double(spot.outer_cutoff_degrees())), 1e-4, M_PI / 2);
         out.spot.outerConeAngle = outer;
-        out.spot.innerConeAngle = outer * 0.999;
+        out.spot.innerConeAngle =
+            soft ? std::min(glm::radians(double(l.cutoff_degrees())), outer * 0.999)
+                 : outer * 0.999;
     }
-    out.extras = light_extras(l);
+    out.extras = light_extras(l, spot);
     return out;
 }
 
@@ -235,7 +247,7 @@ void add_lights(Builder& b, NodeBuilder& nb, const fb::Scene& scene,
     const double reference = std::max(diagonal / 4.0, 1e-6);
     for (uint32_t i = 0; i < scene.lights()->size(); ++i) {
         const fb::Light& l = *scene.lights()->Get(i);
-        b.model.lights.push_back(light(l, i, reference));
+        b.model.lights.push_back(light(l, light_spot(scene, i), i, reference));
         tinygltf::Node node;
         node.name = "light " + std::to_string(i);
         if (l.source_line() > 0) node.name += " (line " + std::to_string(l.source_line()) + ")";

@@ -89,6 +89,10 @@ void LightsView::add_lines(const fb::Scene& scene, const std::vector<glm::mat4>&
         if (l.type() != fb::LightType::Spot) continue;
         add_arrow(position, position + arrow_ * direction, color, lines);
         add_cone(position, direction, l.cutoff_degrees(), arrow_, color, lines);
+        // A soft edge's outer cone, dimmer: where the light has faded to nothing.
+        const float outer = light_spot(scene, i).outer_cutoff_degrees();
+        if (outer != l.cutoff_degrees())
+            add_cone(position, direction, outer, arrow_, 0.5f * color, lines);
     }
 }
 

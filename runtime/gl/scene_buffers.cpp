@@ -22,11 +22,12 @@ constexpr GLuint kDrawIdBinding = 1;
 // The Lights uniform block, std140.
 struct GpuLight {
     glm::vec4 position; // eye space; w = 0: directional
-    glm::vec4 spot;     // eye-space axis, w = cos(cutoff); -2: not a spot
+    glm::vec4 spot;     // eye-space axis, w = cos(the outer cutoff); -2: not a spot
     glm::vec4 diffuse;
     glm::vec4 specular;
     glm::vec4 ambient;
     glm::vec4 attenuation; // constant, linear, quadratic; w = 1: attenuate
+    glm::vec4 falloff;     // exponent, cos(cutoff), 1: a soft edge, 1: either applies
 };
 struct LightBlock {
     GpuLight lights[gpu::kMaxLights];
@@ -34,7 +35,7 @@ struct LightBlock {
     int32_t lighting;
     int32_t padding[2];
 };
-static_assert(sizeof(GpuLight) == 96 && sizeof(LightBlock) == gpu::kMaxLights * 96 + 16,
+static_assert(sizeof(GpuLight) == 112 && sizeof(LightBlock) == gpu::kMaxLights * 112 + 16,
               "std140 layout");
 // std430 Material in gl/shaders.cpp: five vec4, then four 32-bit scalars.
 static_assert(sizeof(fb::Material) == 96, "the shaders read materials with a 96-byte stride");
@@ -180,7 +181,17 @@ void upload_lights(const SceneBuffers& buffers, const fb::Scene& scene,
         }
         g.position = to_eye * glm::vec4(to_glm(l.position()), 1.0f);
         const bool spot = l.type() == fb::LightType::Spot;
-        g.spot = glm::vec4(direction, spot ? std::cos(glm::radians(l.cutoff_degrees())) : -2.0f);
+        const fb::LightSpot falloff = light_spot(scene, light);
+        const float cos_cutoff = std::cos(glm::radians(l.cutoff_degrees()));
+        const float cos_edge = std::cos(glm::radians(falloff.outer_cutoff_degrees()));
+        // An edge too thin for a float's cosines is hard, so the shader never divides by 0;
+        // then the cone is the cutoff's, computed as it always was.
+        const bool soft = cos_edge < cos_cutoff;
+        const float cos_outer = soft ? cos_edge : cos_cutoff;
+        g.spot = glm::vec4(direction, spot ? cos_outer : -2.0f);
+        const bool applies = spot && (soft || falloff.exponent() != 0.0f);
+        g.falloff =
+            glm::vec4(falloff.exponent(), cos_cutoff, soft ? 1.0f : 0.0f, applies ? 1.0f : 0.0f);
         // GL's default (1, 0, 0) skips the division: it would be 1, and skipping it keeps the
         // course scenes' pixels what fixed-function GL gives.
         const bool attenuated = attenuation != glm::vec3(1.0f, 0.0f, 0.0f);

@@ -23,11 +23,12 @@ layout(std140, binding = FRAME_UNIFORMS) uniform Frame {
 };
 struct Light {
     vec4 position;       // eye space; w = 0: a direction towards the light
-    vec4 spot;           // eye-space axis, w = cos(cutoff); w <= -1: not a spot
+    vec4 spot;           // eye-space axis, w = cos(the outer cutoff); w <= -1: not a spot
     vec4 diffuse;
     vec4 specular;
     vec4 ambient;
     vec4 attenuation;    // constant, linear, quadratic; w = 0: none (GL's default 1, 0, 0)
+    vec4 falloff;        // GL_SPOT_EXPONENT, cos(cutoff), z = 1: a soft edge, w = 0: neither
 };
 layout(std140, binding = LIGHT_UNIFORMS) uniform Lights {
     Light lights[MAX_LIGHTS];
@@ -57,10 +58,21 @@ struct MeshRange {
 };
 layout(std430, binding = MESH_STORAGE) readonly buffer Meshes { MeshRange meshes[]; };
 
+// A spot's falloff at cos_angle (the cosine of the angle off its axis, inside its outer cone):
+// GL's cos^exponent (x^0 is 1, as GL defines it and GLSL's pow does not), times the soft edge
+// falling linearly in the cosine from 1 at the cutoff to 0 at the outer cutoff.
+float spot_falloff(Light light, float cos_angle) {
+    float factor = light.falloff.x > 0.0 ? pow(max(cos_angle, 0.0), light.falloff.x) : 1.0;
+    if (light.falloff.z != 0.0)
+        factor *= clamp((cos_angle - light.spot.w) / (light.falloff.y - light.spot.w), 0.0, 1.0);
+    return factor;
+}
+
 // The fixed-function lighting equation: emissive + global ambient (1, 1, 1) x the material's
 // ambient + for each light, attenuation x spot x (its ambient x the material's + its diffuse
 // x max(N.L, 0) x the material's + its specular x max(N.H, 0)^shininess x the material's),
-// with an infinite viewer (half vector L + (0, 0, 1)), a hard spot cut-off, and the sum
+// with an infinite viewer (half vector L + (0, 0, 1)), a hard spot cut-off (or our soft one and
+// GL's spot exponent: spot_falloff), and the sum
 // clamped to [0, 1]: the only clamp, since material colours may pass 1. Each term is added on
 // its own and in this order, which fixes the rounding the pixel tests' references hold, so
 // that GL_LIGHT0's defaults (white, no ambient, no attenuation) give bit-identical results.
@@ -71,13 +83,16 @@ vec4 shade(vec3 P, vec3 N, Material m) {
         vec3 to_light = lights[i].position.w == 0.0 ? lights[i].position.xyz
                                                     : lights[i].position.xyz - P;
         vec3 L = normalize(to_light);
-        if (lights[i].spot.w > -1.0 && dot(-L, lights[i].spot.xyz) < lights[i].spot.w) continue;
+        float cos_angle = dot(-L, lights[i].spot.xyz);
+        if (lights[i].spot.w > -1.0 && cos_angle < lights[i].spot.w) continue;
         // Directional lights carry w = 0 here, so only positional ones are attenuated.
         float attenuation = 1.0;
         if (lights[i].attenuation.w != 0.0) {
             float d = length(to_light);
             attenuation = 1.0 / max(dot(lights[i].attenuation.xyz, vec3(1.0, d, d * d)), 1e-30);
         }
+        // Skipped when neither is asked for, which keeps a hard spot's pixels what they were.
+        if (lights[i].falloff.w != 0.0) attenuation *= spot_falloff(lights[i], cos_angle);
         color += (attenuation * lights[i].ambient.rgb) * m.ambient.rgb;
         float diffuse = max(dot(N, L), 0.0);
         color += ((attenuation * diffuse) * lights[i].diffuse.rgb) * m.diffuse.rgb;

@@ -1,5 +1,6 @@
 #include "info/blob_info.h"
 
+#include "blob/blob.h"
 #include "text/utf8_text.h"
 
 #include <nlohmann/json.hpp>
@@ -115,6 +116,20 @@ const char* op_name(fb::AnimOpKind kind) {
         return "curve";
     }
     return "?";
+}
+
+// ", cutoff 30, exponent 10, outer cutoff 40" for a spot (its exponent and outer cutoff only
+// when it has them), nothing for another light.
+std::string spot_text(const fb::Scene& s, uint32_t light) {
+    const fb::Light& l = *s.lights()->Get(light);
+    if (l.type() != fb::LightType::Spot) return "";
+    std::ostringstream out;
+    out << ", cutoff " << l.cutoff_degrees();
+    const fb::LightSpot spot = light_spot(s, light);
+    if (spot.exponent() != 0.0f) out << ", exponent " << spot.exponent();
+    if (spot.outer_cutoff_degrees() != l.cutoff_degrees())
+        out << ", outer cutoff " << spot.outer_cutoff_degrees();
+    return out.str();
 }
 
 const char* light_name(fb::LightType type) {
@@ -233,15 +248,17 @@ void text_assets(const fb::Scene& s, std::ostringstream& out) {
     else
         out << "none\n";
     out << "\nlights:\n";
-    for (const fb::Light* l : *s.lights())
+    for (uint32_t i = 0; i < s.lights()->size(); ++i) {
+        const fb::Light* l = s.lights()->Get(i);
         out << "  " << light_name(l->type()) << " at (" << l->position().x() << ", "
             << l->position().y() << ", " << l->position().z() << ") direction ("
             << l->direction().x() << ", " << l->direction().y() << ", " << l->direction().z() << ")"
-            << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "") << ", diffuse "
-            << rgb(l->diffuse()) << ", specular " << rgb(l->specular()) << ", ambient "
-            << rgb(l->ambient()) << ", attenuation " << l->constant_attenuation() << " "
-            << l->linear_attenuation() << " " << l->quadratic_attenuation() << " (line "
+            << (l->node() >= 0 ? ", on node " + std::to_string(l->node()) : "") << spot_text(s, i)
+            << ", diffuse " << rgb(l->diffuse()) << ", specular " << rgb(l->specular())
+            << ", ambient " << rgb(l->ambient()) << ", attenuation " << l->constant_attenuation()
+            << " " << l->linear_attenuation() << " " << l->quadratic_attenuation() << " (line "
             << l->source_line() << ")\n";
+    }
 }
 
 // ' "Earth"' after a group or a model that has a name, nothing otherwise.
@@ -375,7 +392,8 @@ Json json_skybox(const fb::Scene& s) {
 
 Json json_lights(const fb::Scene& s) {
     Json lights = Json::array();
-    for (const fb::Light* l : *s.lights())
+    for (uint32_t i = 0; i < s.lights()->size(); ++i) {
+        const fb::Light* l = s.lights()->Get(i);
         lights.push_back({{"type", light_name(l->type())},
                           {"node", l->node()},
                           {"diffuse", json_rgb(l->diffuse())},
@@ -385,6 +403,12 @@ Json json_lights(const fb::Scene& s) {
                                                        shown(l->linear_attenuation()),
                                                        shown(l->quadratic_attenuation())})},
                           {"line", l->source_line()}});
+        if (l->type() != fb::LightType::Spot) continue;
+        const fb::LightSpot spot = light_spot(s, i);
+        lights.back()["cutoff"] = shown(l->cutoff_degrees());
+        lights.back()["exponent"] = shown(spot.exponent());
+        lights.back()["outer_cutoff"] = shown(spot.outer_cutoff_degrees());
+    }
     return lights;
 }
 
