@@ -18,7 +18,7 @@ set(ORRERY_GL_TESTS appearance_test cli_test compressed_render_test course_anima
     course_scenes_test conformance_time_test extensions_render_test fidelity_test quantize_test
     render_test student_project_test viewer_test picking_test syscalls_test camera_xml_test
     debug_views_test gl_debug_test reference_overlay_test
-    debug_drawing_test)
+    debug_drawing_test soft_spot_test)
 
 function(orrery_test name)
     add_executable(${name} ${name}.cpp ${ARGN})
@@ -98,6 +98,8 @@ orrery_test(debug_views_test)
 orrery_test(reference_overlay_test)
 add_dependencies(reference_overlay_test orrery)
 orrery_test(debug_drawing_test)
+orrery_test(soft_spot_test)
+target_link_libraries(soft_spot_test PRIVATE nlohmann_json::nlohmann_json)
 orrery_test(course_animation_test)
 orrery_test(course_align_test)
 orrery_test(extensions_render_test)
@@ -183,6 +185,7 @@ if(ORRERY_WEB)
     foreach(test IN ITEMS
             "web_look_demo look_test.mjs demo"
             "web_look_wireframe look_test.mjs wireframe"
+            "web_look_soft_spot look_test.mjs soft_spot"
             "web_look_course look_test.mjs course"
             "web_controls controls_test.mjs"
             "web_served_page served_page_test.mjs"

@@ -330,6 +330,33 @@ void expect_moving_lights_follow(const Exported& e) {
     EXPECT_GT(moving, 0);
 }
 
+TEST(GltfExport, SoftSpotConesAndTheirGlValues) {
+    const std::string xml =
+        "<world><lights>"
+        "<light type=\"spot\" posX=\"0\" posY=\"4\" posZ=\"0\" dirX=\"0\" dirY=\"-1\" "
+        "dirZ=\"0\" cutoff=\"20\" outtercutoff=\"30\" exponent=\"8\" />"
+        "<light type=\"spot\" posX=\"0\" posY=\"4\" posZ=\"0\" dirX=\"0\" dirY=\"-1\" "
+        "dirZ=\"0\" cutoff=\"25\" /></lights>"
+        "<group><models><model file=\"plane_2_1.3d\" /></models></group></world>";
+    std::optional<Exported> e = exported("soft_spot", xml);
+    ASSERT_TRUE(e);
+    expect_valid(e->model);
+    ASSERT_EQ(e->model.lights.size(), 2u);
+    const tinygltf::Light& soft = e->model.lights[0];
+    EXPECT_NEAR(soft.spot.innerConeAngle, 20 * M_PI / 180, 1e-6);
+    EXPECT_NEAR(soft.spot.outerConeAngle, 30 * M_PI / 180, 1e-6);
+    const tinygltf::Value& gl = soft.extras.Get("orrery");
+    EXPECT_EQ(gl.Get("cutoff_degrees").GetNumberAsDouble(), 20.0);
+    EXPECT_EQ(gl.Get("spot_exponent").GetNumberAsDouble(), 8.0);
+    EXPECT_EQ(gl.Get("outer_cutoff_degrees").GetNumberAsDouble(), 30.0);
+    // A hard spot: as before, the inner cone all but the outer, and no falloff in its extras.
+    const tinygltf::Light& hard = e->model.lights[1];
+    EXPECT_NEAR(hard.spot.outerConeAngle, 25 * M_PI / 180, 1e-6);
+    EXPECT_DOUBLE_EQ(hard.spot.innerConeAngle, hard.spot.outerConeAngle * 0.999);
+    EXPECT_FALSE(hard.extras.Get("orrery").Has("spot_exponent"));
+    EXPECT_FALSE(hard.extras.Get("orrery").Has("outer_cutoff_degrees"));
+}
+
 TEST(GltfExport, LitMaterialsAndLights) {
     std::optional<Exported> e = exported("lit", kLit);
     ASSERT_TRUE(e);

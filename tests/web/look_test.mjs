@@ -1,8 +1,8 @@
 // The page against `orrery render`: each prepared frame of the scenes in one group (the
-// argument: demo, wireframe or course) opened from file:// at its time, paused, at its size,
-// and its canvas scored against the reference frame (block score for lit scenes, line F1 for
-// wireframe ones, MIN_SCORE each). Also: no request leaves the page, no console error, and
-// orreryReady set. Skips a group with no scenes (the course's without ../shared).
+// argument: demo, wireframe, soft_spot or course) opened from file:// at its time, paused, at
+// its size, and its canvas scored against the reference frame (block score for lit scenes,
+// line F1 for wireframe ones, MIN_SCORE each). Also: no request leaves the page, no console
+// error, and orreryReady set. Skips a group with no scenes (the course's without ../shared).
 import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';

@@ -26,6 +26,12 @@ function catalogue() {
       group: 'wireframe',
       frames: [0, 3].map((t) => ({ t, width: 400, height: 400 })),
     },
+    {
+      name: 'soft_spot',
+      xml: path.join(sourceDir, 'tests/web/scenes/soft_spot.xml'),
+      group: 'soft_spot',
+      frames: [{ t: 0, width: 256, height: 256 }],
+    },
   ];
   const course = coursePhase4Scenes().map((xml) => ({
     name: path.basename(xml, '.xml'),

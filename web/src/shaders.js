@@ -10,11 +10,12 @@ export const MAX_LIGHTS = 8;
 
 const common = /* glsl */ `
 uniform vec4 u_lightPosition[${MAX_LIGHTS}];    // eye space; w = 0: towards the light
-uniform vec4 u_lightSpot[${MAX_LIGHTS}];        // eye-space axis, w = cos(cutoff); <= -1: none
+uniform vec4 u_lightSpot[${MAX_LIGHTS}];        // eye-space axis, w = cos(outer cutoff); <= -1: none
 uniform vec3 u_lightDiffuse[${MAX_LIGHTS}];
 uniform vec3 u_lightSpecular[${MAX_LIGHTS}];
 uniform vec3 u_lightAmbient[${MAX_LIGHTS}];
 uniform vec4 u_lightAttenuation[${MAX_LIGHTS}]; // constant, linear, quadratic; w = 0: none
+uniform vec4 u_lightFalloff[${MAX_LIGHTS}];     // exponent, cos(cutoff), z = 1: soft edge; w = 0: none
 uniform int u_lightCount;
 uniform bool u_lighting;
 uniform vec4 u_diffuse;
@@ -22,6 +23,14 @@ uniform vec3 u_ambient;
 uniform vec3 u_specular;
 uniform vec3 u_emissive;
 uniform float u_shininess;
+
+// GL's spot exponent times the soft edge, as runtime/gl/shaders.cpp's spot_falloff.
+float spotFalloff(int i, float cosAngle) {
+  vec4 f = u_lightFalloff[i];
+  float factor = f.x > 0.0 ? pow(max(cosAngle, 0.0), f.x) : 1.0;
+  if (f.z != 0.0) factor *= clamp((cosAngle - u_lightSpot[i].w) / (f.y - u_lightSpot[i].w), 0.0, 1.0);
+  return factor;
+}
 
 vec4 shade(vec3 P, vec3 N) {
   if (!u_lighting) return vec4(clamp(u_diffuse.rgb + u_emissive, 0.0, 1.0), u_diffuse.a);
@@ -31,12 +40,14 @@ vec4 shade(vec3 P, vec3 N) {
     vec3 to_light = u_lightPosition[i].w == 0.0 ? u_lightPosition[i].xyz
                                                 : u_lightPosition[i].xyz - P;
     vec3 L = normalize(to_light);
-    if (u_lightSpot[i].w > -1.0 && dot(-L, u_lightSpot[i].xyz) < u_lightSpot[i].w) continue;
+    float cosAngle = dot(-L, u_lightSpot[i].xyz);
+    if (u_lightSpot[i].w > -1.0 && cosAngle < u_lightSpot[i].w) continue;
     float attenuation = 1.0;
     if (u_lightAttenuation[i].w != 0.0) {
       float d = length(to_light);
       attenuation = 1.0 / max(dot(u_lightAttenuation[i].xyz, vec3(1.0, d, d * d)), 1e-30);
     }
+    if (u_lightFalloff[i].w != 0.0) attenuation *= spotFalloff(i, cosAngle);
     color += (attenuation * u_lightAmbient[i]) * u_ambient;
     float diffuse = max(dot(N, L), 0.0);
     color += ((attenuation * diffuse) * u_lightDiffuse[i]) * u_diffuse.rgb;
