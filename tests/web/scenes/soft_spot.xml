@@ -1,6 +1,8 @@
 <!-- The browser tests' soft spot: GL's spot exponent and a soft edge (outtercutoff, as student
      engines spell it) on a finely divided floor, shaded per vertex as `orrery render` draws it,
-     with a hard spot beside it for contrast. -->
+     with a hard spot beside it for contrast. The soft one is wide and steep enough that a page
+     ignoring the exponent or the edge would score below 0.9 against `orrery render` (0.63
+     and 0.76 measured). -->
 <world>
     <window width="256" height="256" />
     <camera>
@@ -11,7 +13,7 @@
     </camera>
     <lights>
         <light type="spot" posX="-1.5" posY="4" posZ="0" dirX="0" dirY="-1" dirZ="0"
-               cutoff="15" outtercutoff="30" exponent="20" />
+               cutoff="5" outtercutoff="45" exponent="10" />
         <light type="spot" posX="2" posY="4" posZ="0" dirX="0" dirY="-1" dirZ="0" cutoff="12" />
     </lights>
     <group>
