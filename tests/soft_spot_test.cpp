@@ -153,7 +153,8 @@ TEST_F(SoftSpotTest, OuterCutoffGivesAGradientRingBetweenTheCones) {
     std::optional<Blob> blob =
         compile("outer", floor_scene(spot_at(0, "cutoff=\"15\" outtercutoff=\"30\"")));
     ASSERT_TRUE(blob);
-    const float cos_inner = std::cos(glm::radians(15.0f)), cos_outer = std::cos(glm::radians(30.0f));
+    const float cos_inner = std::cos(glm::radians(15.0f)),
+                cos_outer = std::cos(glm::radians(30.0f));
     for (Shading shading : {Shading::Fragment, Shading::Vertex}) {
         std::optional<Image> image = render_with("outer", blob->view, shading);
         ASSERT_TRUE(image);
@@ -213,9 +214,9 @@ TEST_F(SoftSpotTest, AHardSpotDrawsAsItDidBesideASoftOne) {
 
 TEST_F(SoftSpotTest, BothSpellingsInAnyCaseAndBothDialects) {
     for (const char* attribute : {"outercutoff", "outtercutoff", "OuterCutOff", "outterCutoff"}) {
-        std::optional<Blob> blob =
-            compile("spelling", floor_scene(spot_at(0, std::string("cutoff=\"20\" exponent=\"3\" ") +
-                                                           attribute + "=\"32.5\"")));
+        std::optional<Blob> blob = compile(
+            "spelling", floor_scene(spot_at(0, std::string("cutoff=\"20\" exponent=\"3\" ") +
+                                                   attribute + "=\"32.5\"")));
         ASSERT_TRUE(blob) << attribute;
         ASSERT_NE(blob->scene->light_spots(), nullptr) << attribute;
         ASSERT_EQ(blob->scene->light_spots()->size(), 1u);
@@ -235,10 +236,10 @@ TEST_F(SoftSpotTest, BothSpellingsInAnyCaseAndBothDialects) {
 }
 
 TEST_F(SoftSpotTest, EveryLightHasAnEntryAndOthersHaveNone) {
-    std::optional<Blob> blob =
-        compile("entries", floor_scene("<light type=\"point\" posX=\"0\" posY=\"3\" posZ=\"0\" />\n" +
-                                       spot_at(0, "cutoff=\"20\"") +
-                                       spot_at(1, "cutoff=\"25\" exponent=\"4\"")));
+    std::optional<Blob> blob = compile(
+        "entries",
+        floor_scene("<light type=\"point\" posX=\"0\" posY=\"3\" posZ=\"0\" />\n" +
+                    spot_at(0, "cutoff=\"20\"") + spot_at(1, "cutoff=\"25\" exponent=\"4\"")));
     ASSERT_TRUE(blob);
     const auto* spots = blob->scene->light_spots();
     ASSERT_NE(spots, nullptr);
@@ -258,7 +259,8 @@ TEST_F(SoftSpotTest, BadValuesAreReportedOnTheirLine) {
     };
     const std::vector<Case> cases = {
         {spot_at(0, "cutoff=\"20\" exponent=\"200\""),
-         "warning: <light> spot exponent must be between 0 and 128; 200.000000 is read as 0", false},
+         "warning: <light> spot exponent must be between 0 and 128; 200.000000 is read as 0",
+         false},
         {spot_at(0, "cutoff=\"20\" exponent=\"-1\""), "warning: <light> spot exponent", false},
         {spot_at(0, "cutoff=\"20\" outercutoff=\"10\""),
          "warning: <light> spot outercutoff must be between the cutoff (20.000000) and 90 "
@@ -292,11 +294,14 @@ TEST_F(SoftSpotTest, BadValuesAreReportedOnTheirLine) {
     // Under --strict the leniencies are errors.
     CompileOptions strict;
     strict.strict = true;
-    EXPECT_FALSE(diagnose(floor_scene(spot_at(0, "cutoff=\"20\" exponent=\"200\"")), strict).second);
-    EXPECT_FALSE(diagnose(floor_scene(spot_at(0, "cutoff=\"20\" outercutoff=\"10\"")), strict).second);
+    EXPECT_FALSE(
+        diagnose(floor_scene(spot_at(0, "cutoff=\"20\" exponent=\"200\"")), strict).second);
+    EXPECT_FALSE(
+        diagnose(floor_scene(spot_at(0, "cutoff=\"20\" outercutoff=\"10\"")), strict).second);
     // A cutoff that makes the spot a point light has said so; its falloff is not warned about
     // again.
-    const auto [text, compiled] = diagnose(floor_scene(spot_at(0, "cutoff=\"100\" exponent=\"2\"")));
+    const auto [text, compiled] =
+        diagnose(floor_scene(spot_at(0, "cutoff=\"100\" exponent=\"2\"")));
     EXPECT_TRUE(compiled);
     EXPECT_EQ(text.find("applies to spot lights only"), std::string::npos) << text;
 }
@@ -312,7 +317,8 @@ TEST_F(SoftSpotTest, ScenesWithoutThemKeepTheirBytes) {
     EXPECT_EQ(bytes_of(floor_scene(spot_at(0, "cutoff=\"20\" exponent=\"0\" outercutoff=\"20\""))),
               bytes_of(plain));
     // The course's lit scenes have none.
-    const std::string course = std::string(ORRERY_SHARED_DIR) + "/uminho/2022-23/test_files_phase_4";
+    const std::string course =
+        std::string(ORRERY_SHARED_DIR) + "/uminho/2022-23/test_files_phase_4";
     if (!std::filesystem::is_directory(course)) GTEST_SKIP() << "no " << course;
     for (int i = 1; i <= 6; ++i) {
         const std::string xml = course + "/test_4_" + std::to_string(i) + ".xml";
@@ -333,9 +339,9 @@ std::vector<uint64_t> aligned_copy(const Blob& blob) {
 }
 
 TEST_F(SoftSpotTest, TheVerifierChecksTheTable) {
-    std::optional<Blob> blob =
-        compile("verify", floor_scene("<light type=\"point\" posX=\"0\" posY=\"3\" posZ=\"0\" />\n" +
-                                      spot_at(0, "cutoff=\"20\" outercutoff=\"30\" exponent=\"4\"")));
+    std::optional<Blob> blob = compile(
+        "verify", floor_scene("<light type=\"point\" posX=\"0\" posY=\"3\" posZ=\"0\" />\n" +
+                              spot_at(0, "cutoff=\"20\" outercutoff=\"30\" exponent=\"4\"")));
     ASSERT_TRUE(blob);
     const auto* spots = blob->scene->light_spots();
     ASSERT_NE(spots, nullptr);
@@ -354,8 +360,8 @@ TEST_F(SoftSpotTest, TheVerifierChecksTheTable) {
               "the blob's light spot table does not have one entry per light");
     const std::string bad = "light spot entry 1 has an exponent or outer cutoff out of range for "
                             "its light";
-    for (fb::LightSpot spot : {fb::LightSpot(129, 30), fb::LightSpot(-1, 30), fb::LightSpot(NAN, 30),
-                               fb::LightSpot(4, 19), fb::LightSpot(4, 91)})
+    for (fb::LightSpot spot : {fb::LightSpot(129, 30), fb::LightSpot(-1, 30),
+                               fb::LightSpot(NAN, 30), fb::LightSpot(4, 19), fb::LightSpot(4, 91)})
         EXPECT_EQ(refused(at + sizeof(fb::LightSpot), &spot, sizeof spot), bad)
             << spot.exponent() << " " << spot.outer_cutoff_degrees();
     // On a point light: nothing but no falloff at its cutoff, 180.
@@ -365,9 +371,9 @@ TEST_F(SoftSpotTest, TheVerifierChecksTheTable) {
 }
 
 TEST_F(SoftSpotTest, InfoListsThem) {
-    std::optional<Blob> blob = compile(
-        "info", floor_scene(spot_at(0, "cutoff=\"20\" outtercutoff=\"30\" exponent=\"4\"") +
-                            spot_at(1, "cutoff=\"12\"")));
+    std::optional<Blob> blob =
+        compile("info", floor_scene(spot_at(0, "cutoff=\"20\" outtercutoff=\"30\" exponent=\"4\"") +
+                                    spot_at(1, "cutoff=\"12\"")));
     ASSERT_TRUE(blob);
     const std::string text = describe_blob_text(*blob->scene, blob->file.size());
     EXPECT_NE(text.find("direction (0, -1, 0), cutoff 20, exponent 4, outer cutoff 30, diffuse"),
