@@ -241,7 +241,8 @@ Result<void> verify_draw_axes(const BlobView& v) {
 }
 
 // The per-light spot falloff, when present: one per light; on a spot an exponent in GL's
-// range and an outer cutoff from the cutoff to 90 degrees, on any other light none at all.
+// range and an outer cutoff from the cutoff to 90 degrees; on any other light exponent 0 and
+// the light's own cutoff (no falloff).
 Result<void> verify_light_spots(const BlobView& v) {
     const fb::Scene& s = *v.scene;
     if (!s.light_spots()) return {};

@@ -1,8 +1,8 @@
 // Internal to gl/: the lights debug view. Each light that is on, in its diffuse colour: a
 // point or spot light as a small three-axis cross at its position, a spot also with an arrow
 // along its axis and its cone at the cutoff (eight edges and the rim; a soft edge's outer cone
-// too, in half the colour), and a directional light
-// as an arrow that ends at the scene's centre, pointing the way its light travels.
+// too, in half the colour), and a directional light as an arrow that ends at the scene's
+// centre, pointing the way its light travels.
 #pragma once
 
 #include "blob/blob.h"
