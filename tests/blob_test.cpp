@@ -1698,7 +1698,9 @@ TEST(BuiltBlob, LightsChecked) {
     const std::string bad = "light 0 has a non-finite position, direction or cutoff";
     p.lights = {light(fb::LightType::Point, -1, fb::Vec3(INFINITY, 0, 0), 180)};
     EXPECT_EQ(built_error(p), bad);
-    p.lights = {light(fb::LightType::Spot, -1, up, 0)};
+    p.lights = {light(fb::LightType::Spot, -1, up, 0)}; // GL's narrowest cone
+    EXPECT_EQ(built_error(p), "");
+    p.lights = {light(fb::LightType::Spot, -1, up, -1)};
     EXPECT_EQ(built_error(p), bad);
     p.lights = {light(fb::LightType::Spot, -1, up, 181)};
     EXPECT_EQ(built_error(p), bad);

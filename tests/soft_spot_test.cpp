@@ -212,6 +212,19 @@ TEST_F(SoftSpotTest, AHardSpotDrawsAsItDidBesideASoftOne) {
     }
 }
 
+// glLightf takes a cutoff of 0, and so does the compiler: the blob must load, and a soft edge
+// from it lights the floor under the spot.
+TEST_F(SoftSpotTest, ACutoffOfZeroLoadsAndItsSoftEdgeShines) {
+    std::optional<Blob> hard = compile("zero_hard", floor_scene(spot_at(0, "cutoff=\"0\"")));
+    std::optional<Blob> soft =
+        compile("zero_soft", floor_scene(spot_at(0, "cutoff=\"0\" outercutoff=\"20\"")));
+    ASSERT_TRUE(hard && soft);
+    std::optional<Image> image = render_with("zero_soft", soft->view, Shading::Fragment);
+    ASSERT_TRUE(image);
+    EXPECT_GT(grey_at(*image, pixel_at(0.3f, 0)), 100) << "inside the outer cone";
+    EXPECT_EQ(grey_at(*image, pixel_at(2.5f, 0)), 50) << "beyond it: the ambient alone";
+}
+
 TEST_F(SoftSpotTest, BothSpellingsInAnyCaseAndBothDialects) {
     for (const char* attribute : {"outercutoff", "outtercutoff", "OuterCutOff", "outterCutoff"}) {
         std::optional<Blob> blob = compile(

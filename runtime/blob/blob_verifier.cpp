@@ -416,7 +416,7 @@ Result<void> verify_lights(const BlobView& v) {
         if (l.node() < -1 || l.node() >= static_cast<int64_t>(s.nodes()->size()))
             return Error{item("light", i) + " is on a node that does not exist"};
         if (!finite(l.position()) || !finite(l.direction()) ||
-            !(l.cutoff_degrees() > 0 && l.cutoff_degrees() <= 180))
+            !(l.cutoff_degrees() >= 0 && l.cutoff_degrees() <= 180))
             return Error{item("light", i) + " has a non-finite position, direction or cutoff"};
         if (!finite(l.diffuse()) || !finite(l.specular()) || !finite(l.ambient()))
             return Error{item("light", i) + " has a colour that is not finite"};
