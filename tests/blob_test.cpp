@@ -839,93 +839,132 @@ structs(flatbuffers::FlatBufferBuilder& fbb, const std::vector<T>& items, bool a
     return fbb.CreateVectorOfStructs(items.data(), items.size());
 }
 
-// The blob's bytes: the size-prefixed FlatBuffer, then the sections as blob_layout.h lays them
-// out (or as the overrides say they are).
-std::vector<uint8_t> build_blob(const BlobParts& p) {
+// Where build_blob puts the five sections: as blob_layout.h lays them out, or as the parts'
+// overrides say they are.
+struct SectionLayout {
+    uint64_t sizes[5] = {};
+    uint64_t offsets[5] = {};
+    fb::Section sections[5];
+    uint64_t end = 0; // past the last section, from the section base
+};
+
+SectionLayout lay_out(const BlobParts& p) {
+    SectionLayout l;
     const uint64_t sizes[5] = {p.vertices.size() * sizeof(fb::Vertex), p.indices.size() * 4,
                                p.quantized_vertices.size() * sizeof(fb::QuantizedVertex),
                                p.indices16.size() * 2, p.texels.size()};
-    uint64_t offsets[5];
-    const uint64_t end = blob_layout::lay_out_sections(sizes, 5, offsets);
-    fb::Section sections[5];
+    std::copy(sizes, sizes + 5, l.sizes);
+    l.end = blob_layout::lay_out_sections(l.sizes, 5, l.offsets);
     for (int i = 0; i < 5; ++i)
-        sections[i] =
-            p.section_override[i] ? *p.section_override[i] : fb::Section(offsets[i], sizes[i]);
+        l.sections[i] =
+            p.section_override[i] ? *p.section_override[i] : fb::Section(l.offsets[i], l.sizes[i]);
+    return l;
+}
 
-    flatbuffers::FlatBufferBuilder fbb;
-    fbb.ForceDefaults(true);
-    auto meshes = structs(fbb, p.meshes, false);
-    auto chunks = structs(fbb, p.mesh_chunks, false);
-    auto nodes = structs(fbb, p.nodes, false);
-    auto materials = structs(fbb, p.materials, false);
-    auto draws = structs(fbb, p.draws, false);
+using StringList =
+    flatbuffers::Offset<flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>>;
+
+// The Scene table's children, built before the table itself as FlatBuffers requires.
+struct SceneChildren {
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Mesh*>> meshes;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::MeshChunk*>> chunks;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Node*>> nodes;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Material*>> materials;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Draw*>> draws;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::DrawCommand*>> commands;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Batch*>> batches;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::AnimOp*>> anim_ops;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Mat4*>> matrices;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Vec3*>> curve_points;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Light*>> lights;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::Texture*>> textures;
+    flatbuffers::Offset<flatbuffers::Vector<const fb::TextureLevel*>> texture_levels;
+    flatbuffers::Offset<flatbuffers::String> generator;
+    flatbuffers::Offset<fb::Skybox> skybox;
+    StringList source_files, node_transforms;
+    flatbuffers::Offset<flatbuffers::Vector<uint32_t>> node_files, draw_files;
+};
+
+SceneChildren build_children(flatbuffers::FlatBufferBuilder& fbb, const BlobParts& p) {
+    SceneChildren c;
+    c.meshes = structs(fbb, p.meshes, false);
+    c.chunks = structs(fbb, p.mesh_chunks, false);
+    c.nodes = structs(fbb, p.nodes, false);
+    c.materials = structs(fbb, p.materials, false);
+    c.draws = structs(fbb, p.draws, false);
     for (int k = 0; k < p.pad_before_commands; ++k)
         fbb.PushElement<uint32_t>(0);
-    auto commands = structs(fbb, p.commands, p.pad_before_commands == 0);
-    auto batches = structs(fbb, p.batches, false);
-    auto anim_ops = structs(fbb, p.anim_ops, false);
-    auto matrices = structs(fbb, p.matrices, false);
-    auto curve_points = structs(fbb, p.curve_points, false);
-    auto lights = structs(fbb, p.lights, false);
-    auto textures = structs(fbb, p.textures, false);
-    auto texture_levels = structs(fbb, p.texture_levels, false);
-    auto generator = fbb.CreateString("blob_test");
-    flatbuffers::Offset<fb::Skybox> skybox;
+    c.commands = structs(fbb, p.commands, p.pad_before_commands == 0);
+    c.batches = structs(fbb, p.batches, false);
+    c.anim_ops = structs(fbb, p.anim_ops, false);
+    c.matrices = structs(fbb, p.matrices, false);
+    c.curve_points = structs(fbb, p.curve_points, false);
+    c.lights = structs(fbb, p.lights, false);
+    c.textures = structs(fbb, p.textures, false);
+    c.texture_levels = structs(fbb, p.texture_levels, false);
+    c.generator = fbb.CreateString("blob_test");
     if (p.with_skybox) {
         flatbuffers::Offset<flatbuffers::Vector<const fb::TextureLevel*>> sky_levels;
         if (p.with_sky_levels) sky_levels = structs(fbb, p.sky_levels, false);
-        skybox = fb::CreateSkybox(fbb, p.sky_face_size, p.sky_level_count, sky_levels, p.sky_layout,
-                                  0, 1, p.sky_format);
+        c.skybox = fb::CreateSkybox(fbb, p.sky_face_size, p.sky_level_count, sky_levels,
+                                    p.sky_layout, 0, 1, p.sky_format);
     }
-    flatbuffers::Offset<flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>> source_files,
-        node_transforms;
-    flatbuffers::Offset<flatbuffers::Vector<uint32_t>> node_files, draw_files;
-    if (p.source_files) source_files = fbb.CreateVectorOfStrings(*p.source_files);
-    if (p.node_transforms) node_transforms = fbb.CreateVectorOfStrings(*p.node_transforms);
-    if (p.node_files) node_files = fbb.CreateVector(*p.node_files);
-    if (p.draw_files) draw_files = fbb.CreateVector(*p.draw_files);
+    if (p.source_files) c.source_files = fbb.CreateVectorOfStrings(*p.source_files);
+    if (p.node_transforms) c.node_transforms = fbb.CreateVectorOfStrings(*p.node_transforms);
+    if (p.node_files) c.node_files = fbb.CreateVector(*p.node_files);
+    if (p.draw_files) c.draw_files = fbb.CreateVector(*p.draw_files);
+    return c;
+}
+
+flatbuffers::Offset<fb::Scene> build_scene(flatbuffers::FlatBufferBuilder& fbb, const BlobParts& p,
+                                           const SceneChildren& c, const SectionLayout& l) {
     fb::SceneBuilder scene(fbb);
     scene.add_format_version(p.format_version);
-    scene.add_generator(generator);
+    scene.add_generator(c.generator);
     scene.add_window(&p.window);
     scene.add_camera(&p.camera);
-    scene.add_vertices(&sections[0]);
-    if (p.with_indices) scene.add_indices(&sections[1]);
-    scene.add_quantized_vertices(&sections[2]);
-    scene.add_indices16(&sections[3]);
-    scene.add_texels(&sections[4]);
-    if (p.with_meshes) scene.add_meshes(meshes);
-    scene.add_mesh_chunks(chunks);
-    scene.add_nodes(nodes);
-    scene.add_materials(materials);
-    scene.add_draws(draws);
-    scene.add_commands(commands);
-    scene.add_batches(batches);
+    scene.add_vertices(&l.sections[0]);
+    if (p.with_indices) scene.add_indices(&l.sections[1]);
+    scene.add_quantized_vertices(&l.sections[2]);
+    scene.add_indices16(&l.sections[3]);
+    scene.add_texels(&l.sections[4]);
+    if (p.with_meshes) scene.add_meshes(c.meshes);
+    scene.add_mesh_chunks(c.chunks);
+    scene.add_nodes(c.nodes);
+    scene.add_materials(c.materials);
+    scene.add_draws(c.draws);
+    scene.add_commands(c.commands);
+    scene.add_batches(c.batches);
     scene.add_scene_bounds(&p.bounds);
-    scene.add_anim_ops(anim_ops);
-    scene.add_matrices(matrices);
-    scene.add_curve_points(curve_points);
-    scene.add_lights(lights);
-    scene.add_textures(textures);
-    scene.add_texture_levels(texture_levels);
-    if (p.with_skybox) scene.add_skybox(skybox);
-    if (p.source_files) scene.add_source_files(source_files);
-    if (p.node_files) scene.add_node_files(node_files);
-    if (p.draw_files) scene.add_draw_files(draw_files);
-    if (p.node_transforms) scene.add_node_transforms(node_transforms);
-    fbb.FinishSizePrefixed(scene.Finish(), fb::SceneIdentifier());
+    scene.add_anim_ops(c.anim_ops);
+    scene.add_matrices(c.matrices);
+    scene.add_curve_points(c.curve_points);
+    scene.add_lights(c.lights);
+    scene.add_textures(c.textures);
+    scene.add_texture_levels(c.texture_levels);
+    if (p.with_skybox) scene.add_skybox(c.skybox);
+    if (p.source_files) scene.add_source_files(c.source_files);
+    if (p.node_files) scene.add_node_files(c.node_files);
+    if (p.draw_files) scene.add_draw_files(c.draw_files);
+    if (p.node_transforms) scene.add_node_transforms(c.node_transforms);
+    return scene.Finish();
+}
+
+// The blob's bytes: the size-prefixed FlatBuffer, then the sections where lay_out puts them.
+std::vector<uint8_t> build_blob(const BlobParts& p) {
+    const SectionLayout l = lay_out(p);
+    flatbuffers::FlatBufferBuilder fbb;
+    fbb.ForceDefaults(true);
+    const SceneChildren children = build_children(fbb, p);
+    fbb.FinishSizePrefixed(build_scene(fbb, p, children, l), fb::SceneIdentifier());
 
     const uint64_t base = blob_layout::section_base(fbb.GetSize() - 4);
-    std::vector<uint8_t> bytes(base + end + p.trailing_bytes, 0);
+    std::vector<uint8_t> bytes(base + l.end + p.trailing_bytes, 0);
     std::memcpy(bytes.data(), fbb.GetBufferPointer(), fbb.GetSize());
-    auto put = [&](int i, const void* data) {
-        if (sizes[i]) std::memcpy(bytes.data() + base + offsets[i], data, sizes[i]);
-    };
-    put(0, p.vertices.data());
-    put(1, p.indices.data());
-    put(2, p.quantized_vertices.data());
-    put(3, p.indices16.data());
-    put(4, p.texels.data());
+    const void* data[5] = {p.vertices.data(), p.indices.data(), p.quantized_vertices.data(),
+                           p.indices16.data(), p.texels.data()};
+    for (int i = 0; i < 5; ++i)
+        if (l.sizes[i]) std::memcpy(bytes.data() + base + l.offsets[i], data[i], l.sizes[i]);
     return bytes;
 }
 
