@@ -146,7 +146,8 @@ void read_spot_falloff(ReaderContext& r, const XMLElement* e, Light& light) {
     float exponent = 0.0f;
     if (r.number(e, "exponent", exponent) &&
         !(exponent >= 0 && exponent <= gpu::kMaxSpotExponent)) {
-        r.lenient(e, "<light> spot exponent must be between 0 and 128; " +
+        r.lenient(e, "<light> spot exponent must be between 0 and " +
+                         std::to_string(int(gpu::kMaxSpotExponent)) + "; " +
                          std::to_string(exponent) +
                          " is read as 0, as GL keeps its default when it refuses one");
         exponent = 0.0f;
