@@ -34,7 +34,8 @@ int32_t animated_group_of(const fb::Scene& scene, uint32_t draw) {
 } // namespace
 
 FramesView::FramesView(const fb::Scene& scene)
-    : length_(kFrameAxisFraction * scene_extent(scene)) {}
+    : length_(kFrameAxisFraction * scene_extent(scene)),
+      course_frames_(course_frames_by_op(scene)) {}
 
 void FramesView::add_lines(const fb::Scene& scene, const NodeAnimator& animator, double time,
                            BlobSpan<uint32_t> selection, DebugLines& lines) const {
@@ -69,7 +70,7 @@ void FramesView::add_node(const fb::Scene& scene, const NodeAnimator& animator, 
         // A course-aligned op's frame depends on the path taken so far, so its frames are the
         // ones the model has at those points during the first loop; any other curve shows the
         // per-time frame align="true" gives, aligned or not, so that a wrong tangent shows.
-        const int32_t course = course_frames_of(scene, op_index);
+        const int32_t course = course_frames_[op_index];
         for (int i = 0; i < kCurveFrames; ++i) {
             // (For the per-time frame, a period of 1 makes the time the loop fraction.)
             const glm::mat4 frame =

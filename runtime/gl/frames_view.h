@@ -9,6 +9,9 @@
 #include "gl/debug_lines.h"
 #include "orrery_generated.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace orrery {
 
 // Align frames drawn along each curve.
@@ -28,7 +31,8 @@ class FramesView {
   private:
     void add_node(const fb::Scene& scene, const NodeAnimator& animator, double time, uint32_t n,
                   DebugLines& lines) const;
-    float length_ = kFrameAxisFraction; // each axis's length, in world units
+    float length_ = kFrameAxisFraction;  // each axis's length, in world units
+    std::vector<int32_t> course_frames_; // per anim op, course_frames_by_op's entry
 };
 
 } // namespace orrery
