@@ -21,7 +21,8 @@ constexpr int kHeight = 120;
 constexpr float kFov = 60.0f;
 const glm::vec3 kEye(4, 3, 5);
 
-using Rgb = std::array<int, 3>;
+using test::colour_near;
+using test::Rgb;
 const Rgb kWhite = {255, 255, 255};
 const Rgb kAxisColours[] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
 
@@ -41,25 +42,11 @@ std::string scene_xml(const std::string& window, const std::string& transforms,
 
 const std::string kBox = "<model file=\"box_0.5_1.3d\" />";
 
-// Where world point `p` lands, in pixels from the top-left.
+// Where world point `p` lands in the image of the scene's camera.
 glm::vec2 project(glm::vec3 p) {
     const glm::mat4 vp =
         test::view_projection_of(kEye, {0, 0, 0}, {0, 1, 0}, kFov, kWidth, kHeight, 0.1f);
-    const glm::vec4 clip = vp * glm::vec4(p, 1.0f);
-    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    return {(ndc.x * 0.5f + 0.5f) * kWidth, (0.5f - ndc.y * 0.5f) * kHeight};
-}
-
-// Whether a pixel of `colour` lies within `radius` pixels of `at`.
-bool colour_near(const Image& image, glm::vec2 at, int radius, const Rgb& colour) {
-    const int cx = test::pixel_of(at.x), cy = test::pixel_of(at.y);
-    for (int y = cy - radius; y <= cy + radius; ++y)
-        for (int x = cx - radius; x <= cx + radius; ++x) {
-            if (!test::inside(image, x, y)) continue;
-            const uint8_t* p = image.pixel(x, y);
-            if (Rgb{p[0], p[1], p[2]} == colour) return true;
-        }
-    return false;
+    return test::image_point(vp, p, kWidth, kHeight);
 }
 
 // Compiles `xml`, written to one file whatever the scene, as orreryc does: its blob's bytes, and
@@ -72,20 +59,6 @@ std::pair<std::vector<uint8_t>, bool> blob_bytes(const std::string& xml) {
     return {std::vector<uint8_t>(compiled.blob.begin(), compiled.blob.end()),
             !diagnostics.has_errors() && !compiled.blob.empty()};
 }
-
-// A copy of a blob's bytes, aligned as verify_blob requires.
-struct AlignedCopy {
-    struct alignas(64) Block {
-        uint8_t bytes[64];
-    };
-    explicit AlignedCopy(const MappedFile& file)
-        : blocks((file.size() + 63) / 64), size(file.size()) {
-        std::memcpy(blocks.data(), file.data(), size);
-    }
-    uint8_t* data() { return blocks.data()->bytes; }
-    std::vector<Block> blocks;
-    size_t size;
-};
 
 class DebugDrawingTest : public HeadlessTest {
   protected:
@@ -176,21 +149,21 @@ TEST_F(DebugDrawingTest, TheVerifierChecksTheNewTables) {
     std::optional<Blob> axis =
         compile("verify_axis", scene_xml("", "", "<model file=\"box_0.5_1.3d\" axis=\"1\" />"));
     ASSERT_TRUE(curve && axis);
-    AlignedCopy segments(curve->file);
+    test::AlignedBytes segments(curve->file.data(), curve->file.size());
     const size_t at = reinterpret_cast<const uint8_t*>(curve->scene->path_segments()->data()) -
                       curve->file.data();
     const uint32_t too_many = 100001;
     std::memcpy(segments.data() + at, &too_many, sizeof too_many);
-    Result<void> rejected = verify_blob(segments.data(), segments.size);
+    Result<void> rejected = verify_blob(segments.data(), segments.size());
     ASSERT_FALSE(rejected);
     EXPECT_NE(rejected.error().what.find("path segment"), std::string::npos)
         << rejected.error().what;
-    AlignedCopy lengths(axis->file);
+    test::AlignedBytes lengths(axis->file.data(), axis->file.size());
     const size_t axis_at =
         reinterpret_cast<const uint8_t*>(axis->scene->draw_axes()->data()) - axis->file.data();
     const float negative = -1.0f;
     std::memcpy(lengths.data() + axis_at, &negative, sizeof negative);
-    rejected = verify_blob(lengths.data(), lengths.size);
+    rejected = verify_blob(lengths.data(), lengths.size());
     ASSERT_FALSE(rejected);
     EXPECT_NE(rejected.error().what.find("draw axes"), std::string::npos) << rejected.error().what;
 }

@@ -28,15 +28,12 @@ constexpr int kWidth = 160;
 constexpr int kHeight = 120;
 constexpr float kFov = 60.0f;
 
-using Rgb = std::array<int, 3>;
+using test::colour_near;
+using test::Rgb;
+using test::rgb_at;
 constexpr Rgb kBlack = {0, 0, 0};
 constexpr Rgb kFront = {0, 0, 255};
 constexpr Rgb kBack = {255, 0, 0};
-
-Rgb rgb_at(const Image& image, int x, int y) {
-    const uint8_t* p = image.pixel(x, y);
-    return {p[0], p[1], p[2]};
-}
 
 int count_of(const Image& image, const Rgb& colour) {
     int n = 0;
@@ -63,20 +60,9 @@ std::string group_xml(const std::string& transforms, const std::string& models) 
            "</models>\n</group>\n";
 }
 
-// Where world point `p` lands, in pixels from the top-left (the pixel centre's coordinates).
+// Where world point `p` lands in the kWidth × kHeight image.
 glm::vec2 project(const glm::mat4& view_projection, glm::vec3 p) {
-    const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
-    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    return {(ndc.x * 0.5f + 0.5f) * kWidth, (0.5f - ndc.y * 0.5f) * kHeight};
-}
-
-// Whether a pixel of `colour` lies within `radius` pixels of `at`.
-bool colour_near(const Image& image, glm::vec2 at, int radius, const Rgb& colour) {
-    const int cx = test::pixel_of(at.x), cy = test::pixel_of(at.y);
-    for (int y = cy - radius; y <= cy + radius; ++y)
-        for (int x = cx - radius; x <= cx + radius; ++x)
-            if (test::inside(image, x, y) && rgb_at(image, x, y) == colour) return true;
-    return false;
+    return test::image_point(view_projection, p, kWidth, kHeight);
 }
 
 class DebugViewsTest : public HeadlessTest {

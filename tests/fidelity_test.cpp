@@ -139,9 +139,7 @@ struct View {
 
     // Image coordinates: x right, y down, (0, 0) the top-left corner of the top-left pixel.
     glm::vec2 project(const glm::vec3& p) const {
-        const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
-        const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
-        return {(ndc.x * 0.5f + 0.5f) * float(width), (0.5f - ndc.y * 0.5f) * float(height)};
+        return test::image_point(view_projection, p, width, height);
     }
 };
 

@@ -168,10 +168,8 @@ template <typename Visit> int for_each_fuzz_blob(Visit visit) {
         for (const auto& entry : fs::directory_iterator(root / dir)) {
             SCOPED_TRACE(entry.path().string());
             const std::string bytes = test::read_text(entry.path().string());
-            std::unique_ptr<uint8_t[]> copy(new uint8_t[bytes.size() + 64]);
-            uint8_t* data = copy.get() + (64 - reinterpret_cast<uintptr_t>(copy.get()) % 64) % 64;
-            std::memcpy(data, bytes.data(), bytes.size());
-            const Result<BlobView> view = view_blob(data, bytes.size());
+            test::AlignedBytes copy(bytes.data(), bytes.size());
+            const Result<BlobView> view = view_blob(copy.data(), copy.size());
             if (!view) continue;
             ++verified;
             visit(*view);

@@ -1,6 +1,7 @@
 // Render helpers shared by the headless pixel tests: compiling scene text to a loaded blob as
 // orreryc and `orrery render` do, rendering it, writing a failed test's images, pixel bounds,
-// the expected view-projection matrix, and a fixture base holding one headless context.
+// the expected view-projection matrix and where a point lands in the image, colours near a
+// point, and a fixture base holding one headless context.
 #pragma once
 
 #include "blob/blob.h"
@@ -10,10 +11,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -30,6 +33,32 @@ inline bool inside(const Image& image, int x, int y) {
 // The pixel a continuous image coordinate falls in.
 inline int pixel_of(float coordinate) {
     return static_cast<int>(std::floor(coordinate));
+}
+
+// Where world point `p` lands in a width × height image seen through `view_projection`:
+// continuous image coordinates, x right, y down, (0, 0) the top-left corner of the top-left
+// pixel, so that pixel (i, j) covers [i, i+1) × [j, j+1).
+inline glm::vec2 image_point(const glm::mat4& view_projection, glm::vec3 p, int width, int height) {
+    const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+    const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
+    return {(ndc.x * 0.5f + 0.5f) * float(width), (0.5f - ndc.y * 0.5f) * float(height)};
+}
+
+// An opaque colour, 0..255 per channel, as the line and debug-view tests compare them.
+using Rgb = std::array<int, 3>;
+
+inline Rgb rgb_at(const Image& image, int x, int y) {
+    const uint8_t* p = image.pixel(x, y);
+    return {p[0], p[1], p[2]};
+}
+
+// Whether a pixel of exactly `colour` lies within `radius` pixels (a square) of `at`.
+inline bool colour_near(const Image& image, glm::vec2 at, int radius, const Rgb& colour) {
+    const int cx = pixel_of(at.x), cy = pixel_of(at.y);
+    for (int y = cy - radius; y <= cy + radius; ++y)
+        for (int x = cx - radius; x <= cx + radius; ++x)
+            if (inside(image, x, y) && rgb_at(image, x, y) == colour) return true;
+    return false;
 }
 
 // glm::perspective × glm::lookAt on the scene's camera numbers.

@@ -111,9 +111,7 @@ struct View {
     // Image coordinates, continuous: x to the right, y down, (0, 0) the top-left corner of the
     // top-left pixel; pixel (i, j) covers [i, i+1) × [j, j+1).
     glm::vec2 project(const glm::vec3& p) const {
-        const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
-        const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
-        return {(ndc.x * 0.5f + 0.5f) * width, (1.0f - (ndc.y * 0.5f + 0.5f)) * height};
+        return test::image_point(view_projection, p, width, height);
     }
     bool in_front(const glm::vec3& p) const {
         return (view_projection * glm::vec4(p, 1.0f)).w > 0.0f;

@@ -344,13 +344,6 @@ TEST_F(SoftSpotTest, ScenesWithoutThemKeepTheirBytes) {
     }
 }
 
-// A copy of a blob's bytes, aligned as verify_blob requires.
-std::vector<uint64_t> aligned_copy(const Blob& blob) {
-    std::vector<uint64_t> words((blob.file.size() + 7) / 8 + 8);
-    std::memcpy(words.data(), blob.file.data(), blob.file.size());
-    return words;
-}
-
 TEST_F(SoftSpotTest, TheVerifierChecksTheTable) {
     std::optional<Blob> blob = compile(
         "verify", floor_scene("<light type=\"point\" posX=\"0\" posY=\"3\" posZ=\"0\" />\n" +
@@ -362,9 +355,9 @@ TEST_F(SoftSpotTest, TheVerifierChecksTheTable) {
     const size_t size = blob->file.size();
     // The checks view_blob runs on the bytes, with one change made at `offset`.
     const auto refused = [&](size_t offset, const void* value, size_t bytes) -> std::string {
-        std::vector<uint64_t> copy = aligned_copy(*blob);
-        std::memcpy(reinterpret_cast<uint8_t*>(copy.data()) + offset, value, bytes);
-        Result<void> checked = verify_blob(reinterpret_cast<const uint8_t*>(copy.data()), size);
+        test::AlignedBytes copy(blob->file.data(), size);
+        std::memcpy(copy.data() + offset, value, bytes);
+        Result<void> checked = verify_blob(copy.data(), size);
         return checked ? "" : checked.error().what;
     };
     EXPECT_EQ(refused(at, spots->Get(0), sizeof(fb::LightSpot)), "") << "unchanged";

@@ -1,15 +1,36 @@
-// Helpers shared by the tests: temporary files, text searches and running the command-line
-// tools.
+// Helpers shared by the tests: temporary files, text searches, running the command-line
+// tools, and aligned copies of bytes.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace orrery::test {
+
+// A copy of `size` bytes that starts on a 64-byte boundary, as a mapped blob does (the blob
+// reader requires its sections aligned); a string's or a vector's bytes need not be.
+class AlignedBytes {
+  public:
+    AlignedBytes(const void* data, size_t size) : blocks_(size / 64 + 1), size_(size) {
+        if (size) std::memcpy(blocks_.data(), data, size);
+    }
+    uint8_t* data() { return blocks_.data()->bytes; }
+    size_t size() const { return size_; }
+
+  private:
+    struct alignas(64) Block {
+        uint8_t bytes[64];
+    };
+    std::vector<Block> blocks_;
+    size_t size_;
+};
 
 inline std::string tmp_path(const std::string& name) {
     return std::string(ORRERY_TEST_TMP_DIR) + "/" + name;
