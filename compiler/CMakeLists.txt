@@ -8,6 +8,7 @@ add_library(orrery_compiler STATIC
     xml/scene_reader.cpp
     xml/reader_context.cpp
     xml/shared_elements.cpp
+    xml/light_elements.cpp
     xml/generator_element.cpp
     xml/world_reader.cpp
     xml/scene2017_reader.cpp

@@ -136,7 +136,7 @@ struct ReaderContext {
     bool depth_limit_reported = false, groups_limit_reported = false, models_limit_reported = false;
 };
 
-// Elements both dialects share (shared_elements.cpp).
+// Elements both dialects share (shared_elements.cpp; the lights in light_elements.cpp).
 void read_light_list(ReaderContext& r, const XMLElement* lights, int group);
 // Our colour extension: r g b (or R G B) attributes, all <= 1 read as 0..1, else as 0..255.
 // Returns nothing when none of the three is present.
