@@ -14,6 +14,7 @@ endif()
 add_library(orrery_runtime STATIC
     blob/mapped_file.cpp
     blob/blob_verifier.cpp
+    blob/texture_verifier.cpp
     anim/curve_op.cpp
     anim/node_animator.cpp
     gl/gl_handles.cpp
