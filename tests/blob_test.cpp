@@ -65,23 +65,7 @@ Compiled compile_text(const std::string& dir, const std::string& xml) {
     return c;
 }
 
-// A buffer aligned as verify_blob requires (a mapping is page aligned; so is this, to 16).
-class AlignedBytes {
-  public:
-    explicit AlignedBytes(const std::vector<uint8_t>& bytes)
-        : chunks_((bytes.size() + 15) / 16 + 1), size_(bytes.size()) {
-        if (!bytes.empty()) std::memcpy(data(), bytes.data(), bytes.size());
-    }
-    uint8_t* data() { return chunks_.front().b; }
-    size_t size() const { return size_; }
-
-  private:
-    struct alignas(16) Chunk {
-        uint8_t b[16];
-    };
-    std::vector<Chunk> chunks_;
-    size_t size_;
-};
+using test::AlignedBytes;
 
 // verify_blob's error, or "" for a blob it accepts.
 std::string error_of(const Result<void>& verified) {

@@ -3,6 +3,7 @@
 // A synthetic scene rendered at a known time must be found at that time; test_3_1, compiled
 // with the course's align, must fit its screenshot with a geometry F1 of at least 0.9 (skipped
 // without ../shared).
+#include "render_helpers.h"
 #include "test_util.h"
 
 #include "blob/blob.h"
@@ -19,12 +20,9 @@ namespace orrery::conformance {
 namespace {
 
 std::vector<uint8_t> compile_file(const std::string& path, bool course_align) {
-    Diagnostics diagnostics;
     CompileOptions options;
     options.course_align = course_align;
-    CompileResult result = compile_scene(path, diagnostics, options);
-    EXPECT_FALSE(result.blob.empty()) << diagnostics.to_string();
-    return std::move(result.blob);
+    return test::compile_bytes(path, options);
 }
 
 // As the tool renders a test: the axes and the curves drawn.

@@ -2,6 +2,7 @@
 // to frame, baked at compile time. Checked against a direct, step-by-step run of the course's
 // method (Z = normalize(X × Y_prev), Y = normalize(Z × X), Y_prev = (0, 1, 0) at first, one
 // step per 1/60 s from t = 0); align="true" blobs must stay as they were, byte for byte.
+#include "render_helpers.h"
 #include "test_util.h"
 
 #include "anim/node_animator.h"
@@ -37,12 +38,9 @@ std::vector<uint8_t> compile_text(const std::string& name, const std::string& te
                                   bool course_align = false) {
     const std::string path = test::tmp_path(name);
     test::write_text(path, text);
-    Diagnostics diagnostics;
     CompileOptions options;
     options.course_align = course_align;
-    CompileResult result = compile_scene(path, diagnostics, options);
-    EXPECT_FALSE(result.blob.empty()) << diagnostics.to_string();
-    return std::move(result.blob);
+    return test::compile_bytes(path, options);
 }
 
 glm::vec3 unit_tangent(double time) {

@@ -70,6 +70,16 @@ inline glm::mat4 view_projection_of(glm::vec3 position, glm::vec3 target, glm::v
            glm::lookAt(position, target, up);
 }
 
+// The blob orreryc would write for the scene at `path`; a failure (and no bytes) when it does
+// not compile.
+inline std::vector<uint8_t> compile_bytes(const std::string& path,
+                                          const CompileOptions& options = {}) {
+    Diagnostics diagnostics;
+    CompileResult result = compile_scene(path, diagnostics, options);
+    EXPECT_FALSE(result.blob.empty()) << path << ":\n" << diagnostics.to_string();
+    return std::move(result.blob);
+}
+
 // Writes `xml` to <stem>.xml, compiles it as orreryc does, writes <stem>.orb and maps it back as
 // `orrery render` does. Reports a failure (and returns nothing) when any step fails.
 inline std::optional<Blob> compile_to_blob(const std::string& stem, const std::string& name,

@@ -21,6 +21,8 @@ class AlignedBytes {
     AlignedBytes(const void* data, size_t size) : blocks_(size / 64 + 1), size_(size) {
         if (size) std::memcpy(blocks_.data(), data, size);
     }
+    explicit AlignedBytes(const std::vector<uint8_t>& bytes)
+        : AlignedBytes(bytes.data(), bytes.size()) {}
     uint8_t* data() { return blocks_.data()->bytes; }
     size_t size() const { return size_; }
 
